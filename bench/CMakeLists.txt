@@ -1,0 +1,4 @@
+# Timing programs. Each prints its figure with the machine it ran on.
+add_executable(bench_explicit explicit_cost.cpp)
+target_link_libraries(bench_explicit PRIVATE seatfe::seatfe OpenMP::OpenMP_CXX seatfe_warnings)
+target_include_directories(bench_explicit PRIVATE ${PROJECT_SOURCE_DIR}/libseatfe/src)

@@ -1,0 +1,7 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace seatfe::cli {
+int solve_command(const std::vector<std::string>& args);
+}  // namespace seatfe::cli

@@ -1,0 +1,50 @@
+// seatfe: command-line entry point. Subcommands dispatch through one table.
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "seatfe/core/version.hpp"
+
+namespace {
+void usage(std::FILE* f) {
+  std::fprintf(f,
+               "seatfe %s: finite elements for seating comfort\n\n"
+               "usage: seatfe COMMAND [options]\n\n"
+               "commands:\n"
+               "  solve DECK     run an LS-DYNA keyword deck (seatfe solve --help)\n\n"
+               "options:\n"
+               "  --help         this text\n"
+               "  --version      the version\n\n"
+               "exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure, 4 output error\n",
+               seatfe::version());
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    usage(stderr);
+    return seatfe::cli::kUsage;
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    usage(stdout);
+    return seatfe::cli::kOk;
+  }
+  if (args[0] == "--version") {
+    std::printf("seatfe %s\n", seatfe::version());
+    return seatfe::cli::kOk;
+  }
+  static const std::map<std::string, std::function<int(const std::vector<std::string>&)>> cmds = {
+      {"solve", seatfe::cli::solve_command}};
+  auto it = cmds.find(args[0]);
+  if (it == cmds.end()) {
+    std::fprintf(stderr, "seatfe: unknown command '%s' (seatfe --help lists them)\n",
+                 args[0].c_str());
+    return seatfe::cli::kUsage;
+  }
+  return it->second(std::vector<std::string>(args.begin() + 1, args.end()));
+}

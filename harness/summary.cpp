@@ -1,0 +1,69 @@
+#include "summary.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/core/version.hpp"
+#include "seatfe/io/json_writer.hpp"
+
+namespace seatfe::cli {
+
+void write_summary(const std::string& path, const Model& model, const solve::RunResult& r,
+                   const SummaryInfo& info) {
+  std::ostringstream s;
+  io::JsonWriter j(s);
+  j.begin_object();
+  j.value("seatfe_version", version());
+  j.value("deck", info.deck);
+  j.value("title", model.title);
+  j.value("status", info.status);
+  if (!info.error.empty()) j.value("error", info.error);
+  j.value("solver", "explicit");
+  j.value("nodes", static_cast<long>(model.num_nodes()));
+  j.value("elements", static_cast<long>(model.num_elements()));
+  j.value("final_time", r.time);
+  j.value("cycles", r.cycles);
+  j.value("last_dt", r.dt);
+  if (model.controls.dynamic_relaxation) {
+    j.begin_object("dynamic_relaxation");
+    j.value("converged", r.dr_converged);
+    j.value("cycles", r.dr_cycles);
+    j.end_object();
+  }
+  j.begin_object("energy");
+  j.value("kinetic", r.energy.kinetic);
+  j.value("internal", r.energy.internal);
+  j.value("external_work", r.energy.external_work);
+  j.value("damping", r.energy.damping);
+  j.value("balance_error", r.energy.balance_error);
+  j.end_object();
+  j.begin_array("reactions");
+  for (const auto& rr : r.reactions) {
+    j.begin_object();
+    j.value("kind", rr.kind);
+    j.value("set_id", static_cast<long>(rr.set_id));
+    j.begin_array("force_N");
+    for (int k = 0; k < 3; ++k) j.value(rr.force[k]);
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.begin_array("skipped_keywords");
+  for (const auto& sk : model.skipped) {
+    j.begin_object();
+    j.value("keyword", sk.keyword);
+    j.value("where", sk.where);
+    j.end_object();
+  }
+  j.end_array();
+  j.value("threads", static_cast<long>(info.threads));
+  j.value("wall_time_s", info.wall_s);
+  j.end_object();
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw InputError(path, "cannot open the summary for writing");
+  f << s.str();
+  if (!f) throw InputError(path, "write failed");
+}
+
+}  // namespace seatfe::cli

@@ -1,0 +1,22 @@
+#pragma once
+// The JSON summary of a solve: final time, energies, reactions per set, wall time.
+#include <string>
+
+#include "seatfe/mesh/model.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
+
+namespace seatfe::cli {
+
+struct SummaryInfo {
+  std::string deck;
+  std::string status;  ///< "ok" or "failed"
+  std::string error;
+  double wall_s = 0.0;
+  int threads = 1;
+};
+
+/// Writes the summary; throws InputError when the file cannot be written.
+void write_summary(const std::string& path, const Model& model, const solve::RunResult& r,
+                   const SummaryInfo& info);
+
+}  // namespace seatfe::cli

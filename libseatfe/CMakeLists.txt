@@ -1,0 +1,38 @@
+# libseatfe: the C++ library. Public headers under include/seatfe/, one folder per module.
+configure_file(src/core/seatfe_version_config.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/seatfe_version_config.hpp @ONLY)
+
+add_library(seatfe
+  src/core/version.cpp
+  src/mesh/curve.cpp
+  src/mesh/model.cpp
+  src/mesh/box_mesh.cpp
+  src/material/neo_hookean_law.cpp
+  src/material/linear_elastic_law.cpp
+  src/material/foam_law.cpp
+  src/material/law.cpp
+  src/element/solid_block.cpp
+  src/solve/explicit_solver.cpp
+  src/io/card_reader.cpp
+  src/io/keyword_reader.cpp
+  src/io/keyword_writer.cpp
+  src/io/vtu_writer.cpp
+  src/io/json_writer.cpp
+)
+add_library(seatfe::seatfe ALIAS seatfe)
+target_include_directories(seatfe
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated src)
+target_link_libraries(seatfe PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX
+  $<BUILD_INTERFACE:seatfe_warnings>)
+target_compile_features(seatfe PUBLIC cxx_std_20)
+set_target_properties(seatfe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  POSITION_INDEPENDENT_CODE ON EXPORT_NAME seatfe)
+
+install(TARGETS seatfe EXPORT seatfeTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/seatfe DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,5 @@
+#pragma once
+namespace seatfe {
+/// Library version as "MAJOR.MINOR.PATCH".
+const char* version();
+}  // namespace seatfe

@@ -1,0 +1,24 @@
+#pragma once
+// LS-DYNA keyword deck reader (subset). Fixed-width and comma-separated cards, *INCLUDE,
+// *TITLE, comments, *END. Every error names the file, the line and the keyword.
+#include <string>
+
+#include "seatfe/mesh/model.hpp"
+
+namespace seatfe::io {
+
+struct ReadOptions {
+  /// When false (default), an unsupported keyword stops the read with an InputError. When true,
+  /// it is skipped and listed in Model::skipped.
+  bool skip_unsupported = false;
+};
+
+/// Reads a deck from a file. Throws seatfe::InputError.
+Model read_keyword_file(const std::string& path, const ReadOptions& options = {});
+/// Reads a deck held in memory; `name` is used in messages and to resolve *INCLUDE paths.
+Model read_keyword_string(const std::string& text, const std::string& name = "<string>",
+                          const ReadOptions& options = {});
+/// The keywords the reader supports, for --help.
+const char* const* supported_keywords();
+
+}  // namespace seatfe::io

@@ -1,0 +1,33 @@
+#pragma once
+// VTK XML unstructured grid (.vtu) and ParaView collection (.pvd) writers.
+#include <string>
+#include <vector>
+
+#include "seatfe/mesh/model.hpp"
+
+namespace seatfe::io {
+
+/// Point and cell fields of one output state. Any pointer may be null.
+struct VtuFields {
+  const std::vector<double>* displacement = nullptr;  ///< 3 per node
+  const std::vector<double>* velocity = nullptr;      ///< 3 per node
+  const std::vector<double>* stress = nullptr;  ///< 6 per element (xx yy zz xy yz zx), block order
+};
+
+/// Writes the reference mesh with its fields; throws InputError if the file cannot be written.
+void write_vtu(const std::string& path, const Model& model, const VtuFields& fields);
+
+/// Collects time steps and writes a .pvd that points at the .vtu files (relative names).
+class PvdWriter {
+ public:
+  explicit PvdWriter(std::string path) : path_(std::move(path)) {}
+  void add(double time, const std::string& vtu_name);
+  void write() const;
+  std::size_t size() const { return steps_.size(); }
+
+ private:
+  std::string path_;
+  std::vector<std::pair<double, std::string>> steps_;
+};
+
+}  // namespace seatfe::io

@@ -1,0 +1,52 @@
+#pragma once
+// Low-density foam after LS-DYNA MAT_57: uncoupled principal nominal stresses from a curve,
+// linear in tension, hysteretic unloading through an energy-based factor (HU, SHAPE).
+// Theory: docs/theory/materials.md ("Low-density foam").
+#include <vector>
+
+#include "seatfe/core/types.hpp"
+#include "seatfe/mesh/model.hpp"
+
+namespace seatfe::material {
+
+class FoamLaw {
+ public:
+  /// `curve` is the loading curve (nominal compressive strain -> nominal compressive stress,
+  /// both positive); its scale factors are applied (SFO is the stress scale).
+  FoamLaw(const LowDensityFoam& p, const Curve& curve);
+
+  /// Nominal stress for a principal stretch (negative in compression) on the loading path.
+  double tau(double stretch) const;
+  /// d tau / d stretch.
+  double dtau(double stretch) const;
+  /// Energy of the loading path per reference volume for one principal stretch.
+  double w(double stretch) const;
+
+  /// Loading-path (undamaged) strain energy W0(F) = sum_i w(lambda_i).
+  double energy(const Mat3& F) const;
+  /// P = D(W0, Wmax) P0(F). `wmax` is the history (largest W0 so far).
+  Mat3 stress(const Mat3& F, double wmax) const;
+  void tangent(const Mat3& F, double wmax, Mat9& A) const;
+  /// Unloading factor D = 1 - (1 - HU) (1 - (W/Wmax)^SHAPE) for W < Wmax, else 1.
+  double unloading_factor(double W, double wmax) const;
+  /// New history after a converged state at F.
+  double update_history(const Mat3& F, double wmax) const;
+
+  /// Viscous (DAMP) first Piola-Kirchhoff stress for rate Fdot; explicit solver only.
+  Mat3 viscous_stress(const Mat3& F, const Mat3& Fdot, double rho, double length) const;
+
+  /// Largest principal tangent modulus at F, at least E (wave speed; no Poisson coupling, so
+  /// it is also the stable-step modulus, explicit.md EX-2).
+  double wave_modulus(const Mat3& F) const;
+  double stability_modulus(const Mat3& F) const { return wave_modulus(F); }
+  double hourglass_modulus() const { return initial_slope_; }
+  bool has_history() const { return hu_ < 1.0; }
+  double damp() const { return damp_; }
+
+ private:
+  std::vector<double> eps_, sig_, wcum_;  // curve points incl. (0,0), cumulative energy
+  double E_, tc_, hu_, shape_, damp_;
+  double max_slope_, initial_slope_;
+};
+
+}  // namespace seatfe::material

@@ -1,0 +1,198 @@
+#pragma once
+// Model: the plain data every builder and reader produces and every solver consumes.
+// Units: mm, tonne, s, N, MPa. Nothing here knows about a solver or a file.
+#include <array>
+#include <limits>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "seatfe/core/types.hpp"
+#include "seatfe/mesh/curve.hpp"
+
+namespace seatfe {
+
+enum class ElementType { Tet4, Hex8 };
+inline constexpr int nodes_per_element(ElementType t) { return t == ElementType::Tet4 ? 4 : 8; }
+const char* to_string(ElementType t);
+
+/// Solid formulation (from *SECTION_SOLID ELFORM).
+enum class SolidFormulation {
+  Reduced,  ///< hex8 one-point with hourglass control (ELFORM 1); tet4 one-point (ELFORM 10)
+  Full,     ///< hex8 2x2x2 Gauss (ELFORM 2)
+};
+
+/// One element type and one part per block; connectivity holds node indices (not ids).
+struct ElementBlock {
+  ElementType type = ElementType::Hex8;
+  Id part_id = 0;
+  std::vector<Id> element_ids;
+  std::vector<int> connectivity;  ///< nodes_per_element(type) indices per element
+  std::size_t size() const { return element_ids.size(); }
+  bool operator==(const ElementBlock&) const = default;
+};
+
+struct Part {
+  Id id = 0;
+  std::string title;
+  Id section_id = 0;
+  Id material_id = 0;
+  bool operator==(const Part&) const = default;
+};
+
+struct Section {
+  Id id = 0;
+  int elform = 1;
+  double hourglass_coefficient = 0.1;  ///< QM, stiffness-form hourglass (docs/theory/elements.md)
+  SolidFormulation formulation() const;
+  bool operator==(const Section&) const = default;
+};
+
+/// Hooke's law in small strain; St. Venant-Kirchhoff in large deformation (*MAT_ELASTIC).
+struct LinearElastic {
+  double E = 0.0, nu = 0.0;
+  bool operator==(const LinearElastic&) const = default;
+};
+
+/// Compressible Neo-Hookean (*MAT_HYPERELASTIC_RUBBER with C10 and PR, N = 0).
+/// Stored as the deck writes it; mu = 2 C10 and K = 2 mu (1 + PR) / (3 (1 - 2 PR)).
+struct NeoHookean {
+  enum class Form {
+    Decoupled,   ///< W = mu/2 (I1bar - 3) + K/2 (J - 1)^2 (LS-DYNA, CalculiX)
+    Logarithmic  ///< W = mu/2 (I1 - 3) - mu ln J + lambda/2 (ln J)^2 (FEBio)
+  };
+  double c10 = 0.0;
+  double pr = 0.0;
+  Form form = Form::Decoupled;
+  double mu() const { return 2.0 * c10; }
+  double bulk() const { return 2.0 * mu() * (1.0 + pr) / (3.0 * (1.0 - 2.0 * pr)); }
+  /// From shear and bulk moduli (materials.md, NH-0).
+  static NeoHookean from_moduli(double mu, double K, Form form = Form::Decoupled) {
+    return {0.5 * mu, (3.0 * K - 2.0 * mu) / (2.0 * (3.0 * K + mu)), form};
+  }
+  bool operator==(const NeoHookean&) const = default;
+};
+
+/// Low-density foam after LS-DYNA MAT_57 (*MAT_LOW_DENSITY_FOAM).
+struct LowDensityFoam {
+  double E = 0.0;        ///< tension modulus
+  Id curve_id = 0;       ///< nominal stress vs nominal strain in compression (both positive)
+  double tc = 1e20;      ///< tension cut-off
+  double hu = 1.0;       ///< hysteretic unloading factor, 1 = none
+  double beta = 0.0;     ///< decay constant (rate effects; only 0 supported)
+  double damp = 0.0;     ///< viscous coefficient
+  double shape = 1.0;    ///< shape factor for unloading (stress scale: the curve's SFO)
+  bool operator==(const LowDensityFoam&) const = default;
+};
+
+struct Material {
+  Id id = 0;
+  std::string title;
+  double density = 0.0;  ///< t/mm^3
+  std::variant<LinearElastic, NeoHookean, LowDensityFoam> law;
+  bool operator==(const Material&) const = default;
+};
+
+struct NodeSet {
+  Id id = 0;
+  std::string title;
+  std::vector<int> nodes;  ///< node indices
+  bool operator==(const NodeSet&) const = default;
+};
+
+/// Fixed translations on a node set or on single nodes (*BOUNDARY_SPC_SET / _NODE).
+struct Spc {
+  Id set_id = 0;              ///< 0 when given per node
+  std::vector<int> nodes;     ///< node indices
+  std::array<bool, 3> dof{};  ///< x, y, z fixed
+  bool operator==(const Spc&) const = default;
+};
+
+/// *BOUNDARY_PRESCRIBED_MOTION_SET.
+struct PrescribedMotion {
+  enum class Kind { Velocity = 0, Acceleration = 1, Displacement = 2 };
+  Id set_id = 0;
+  std::vector<int> nodes;
+  int dof = 3;  ///< 1, 2, 3 = x, y, z
+  Kind kind = Kind::Displacement;
+  Id curve_id = 0;
+  double sf = 1.0;
+  double death = 1e28, birth = 0.0;
+  bool operator==(const PrescribedMotion&) const = default;
+};
+
+/// *LOAD_BODY_X/Y/Z: a base acceleration a(t) = sf * curve(t); the body force is -m a.
+struct BodyLoad {
+  int direction = 2;  ///< 0, 1, 2 = x, y, z
+  Id curve_id = 0;
+  double sf = 1.0;
+  bool operator==(const BodyLoad&) const = default;
+};
+
+/// *LOAD_NODE_SET / *LOAD_NODE_POINT: a force sf * curve(t) on each node, along dof 1, 2, 3.
+struct NodalLoad {
+  Id set_id = 0;  ///< 0 when given per node
+  std::vector<int> nodes;
+  int dof = 3;
+  Id curve_id = 0;
+  double sf = 1.0;
+  bool operator==(const NodalLoad&) const = default;
+};
+
+struct Controls {
+  double end_time = 0.0;                 ///< *CONTROL_TERMINATION ENDTIM
+  long end_cycles = 0;                   ///< *CONTROL_TERMINATION ENDCYC (0: none)
+  double dt_init = 0.0;                  ///< *CONTROL_TIMESTEP DTINIT (0: computed)
+  double tssfac = 0.9;                   ///< time-step scale factor
+  double dt_max = 0.0;                   ///< 0: no limit (from LCTM curve not supported)
+  double damping = 0.0;                  ///< *DAMPING_GLOBAL VALDMP (1/s)
+  Id damping_curve = 0;                  ///< *DAMPING_GLOBAL LCID (0: constant)
+  bool dynamic_relaxation = false;       ///< *CONTROL_DYNAMIC_RELAXATION IDRFLG != 0
+  int dr_check_cycles = 250;             ///< NRCYCK
+  double dr_tolerance = 1e-3;            ///< DRTOL, distortional kinetic energy ratio
+  double dr_factor = 0.995;              ///< DRFCTR, velocity scale per cycle
+  double dr_end_time = 1e28;             ///< DRTERM
+  double dr_tssfac = 0.0;                ///< TSSFDR (0: use tssfac)
+  double output_interval = 0.0;          ///< *DATABASE_BINARY_D3PLOT DT (0: start and end only)
+  bool operator==(const Controls&) const = default;
+};
+
+/// A keyword that was read but not supported, kept so the user sees it listed.
+struct SkippedKeyword {
+  std::string keyword, where;
+  bool operator==(const SkippedKeyword&) const = default;
+};
+
+struct Model {
+  std::string title;
+  std::vector<Id> node_ids;
+  std::vector<Vec3> coords;  ///< reference coordinates, same order as node_ids
+  std::vector<ElementBlock> blocks;
+  std::vector<Part> parts;
+  std::vector<Section> sections;
+  std::vector<Material> materials;
+  std::vector<Curve> curves;
+  std::vector<NodeSet> node_sets;
+  std::vector<Spc> spcs;
+  std::vector<PrescribedMotion> motions;
+  std::vector<BodyLoad> body_loads;
+  std::vector<NodalLoad> nodal_loads;
+  Controls controls;
+  std::vector<SkippedKeyword> skipped;
+
+  std::size_t num_nodes() const { return coords.size(); }
+  std::size_t num_elements() const;
+  const Part* find_part(Id id) const;
+  const Section* find_section(Id id) const;
+  const Material* find_material(Id id) const;
+  const Curve* find_curve(Id id) const;
+  const NodeSet* find_node_set(Id id) const;
+
+  /// Checks every reference (parts, sections, materials, curves, node indices) and throws
+  /// InputError naming the entity when one is broken.
+  void validate() const;
+  bool operator==(const Model&) const = default;
+};
+
+}  // namespace seatfe

@@ -1,0 +1,69 @@
+#pragma once
+// Explicit central-difference integrator with lumped mass, mass-proportional damping,
+// dynamic relaxation and energy bookkeeping. Theory: docs/theory/explicit.md.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seatfe/element/solid_block.hpp"
+#include "seatfe/mesh/model.hpp"
+#include "seatfe/solve/observer.hpp"
+
+namespace seatfe::solve {
+
+struct ExplicitOptions {
+  int threads = 0;                   ///< 0: OpenMP default
+  double progress_interval_s = 0.5;  ///< wall seconds between progress reports
+  int dt_update_cycles = 10;         ///< stable step re-estimated every N cycles
+  long max_cycles = 0;               ///< 0: unlimited (ENDCYC)
+};
+
+/// Force on the model from the supports of one set (global frame), N.
+struct SetReaction {
+  std::string kind;  ///< "spc" or "prescribed_motion"
+  Id set_id = 0;     ///< 0 for per-node SPCs
+  Vec3 force = Vec3::Zero();
+};
+
+struct RunResult {
+  bool ok = true;
+  std::string error;      ///< solver failure message (element, part, time)
+  double time = 0.0;      ///< final simulation time
+  long cycles = 0;
+  double dt = 0.0;        ///< last time step
+  Energies energy;
+  std::vector<SetReaction> reactions;
+  bool dr_converged = false;
+  long dr_cycles = 0;
+  double wall_s = 0.0;
+};
+
+class ExplicitSolver {
+ public:
+  /// Validates the model and builds the element blocks; throws InputError.
+  ExplicitSolver(const Model& model, ExplicitOptions options = {});
+  ~ExplicitSolver();
+  ExplicitSolver(const ExplicitSolver&) = delete;
+  ExplicitSolver& operator=(const ExplicitSolver&) = delete;
+
+  /// Runs dynamic relaxation (if the model asks for it) and the transient to END_TIME.
+  /// A solver failure returns ok = false with the last good state kept in state().
+  RunResult run(Observer* observer = nullptr);
+
+  /// Stable time step of the current configuration.
+  double stable_dt() const;
+
+  const std::vector<double>& displacement() const;
+  const std::vector<double>& velocity() const;
+  const std::vector<double>& lumped_mass() const;  ///< one per node
+  const std::vector<element::SolidBlock>& blocks() const;
+  /// Integration-point history of block k (foam Wmax).
+  const std::vector<double>& history(std::size_t k) const;
+  const Model& model() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace seatfe::solve

@@ -1,0 +1,44 @@
+#pragma once
+// How solvers report: progress, output states and messages. The harness plugs its sinks
+// (terminal, VTU writer, LCM publisher) in here; the library itself knows none of them.
+#include <string>
+#include <vector>
+
+#include "seatfe/core/types.hpp"
+
+namespace seatfe::solve {
+
+/// Energy bookkeeping (docs/theory/explicit.md, "Energy balance").
+struct Energies {
+  double kinetic = 0.0;
+  double internal = 0.0;
+  double external_work = 0.0;  ///< by loads and by prescribed motions
+  double damping = 0.0;        ///< dissipated by mass-proportional damping and DR
+  double balance_error = 0.0;  ///< |E_kin + E_int + E_damp - W_ext - E0| / max(...)
+};
+
+struct Progress {
+  std::string phase;  ///< "dynamic relaxation" or "transient"
+  double time = 0.0, end_time = 0.0;
+  long cycle = 0;
+  double dt = 0.0;
+  Energies energy;
+  double dr_ratio = 0.0;  ///< kinetic energy over its peak (dynamic relaxation)
+};
+
+/// A snapshot handed to observers at output times.
+struct StateView {
+  double time = 0.0;
+  long cycle = 0;
+  const std::vector<double>* u = nullptr;  ///< displacements, 3 per node
+  const std::vector<double>* v = nullptr;  ///< velocities, 3 per node
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void progress(const Progress&) {}
+  virtual void output(const StateView&) {}
+};
+
+}  // namespace seatfe::solve

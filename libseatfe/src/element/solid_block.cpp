@@ -1,0 +1,282 @@
+#include "seatfe/element/solid_block.hpp"
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "seatfe/core/error.hpp"
+#include "solid_kernel.hpp"
+
+namespace seatfe::element {
+
+namespace {
+// Natural coordinates of the hex8 nodes (LS-DYNA / standard ordering).
+constexpr double kHexNodes[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                    {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+// Tet4 dN/dxi for N = (1 - xi - eta - zeta, xi, eta, zeta).
+constexpr double kTetDN[4][3] = {{-1, -1, -1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
+std::string elem_name(Id eid, Id pid) {
+  std::ostringstream s;
+  s << "element " << eid << " (part " << pid << ")";
+  return s.str();
+}
+}  // namespace
+
+void hex8_dshape(double xi, double eta, double zeta, double dN[8][3]) {
+  // N_a = (1 + xi xi_a)(1 + eta eta_a)(1 + zeta zeta_a) / 8 (elements.md, EL-3)
+  for (int a = 0; a < 8; ++a) {
+    const double xa = kHexNodes[a][0], ya = kHexNodes[a][1], za = kHexNodes[a][2];
+    dN[a][0] = 0.125 * xa * (1 + eta * ya) * (1 + zeta * za);
+    dN[a][1] = 0.125 * ya * (1 + xi * xa) * (1 + zeta * za);
+    dN[a][2] = 0.125 * za * (1 + xi * xa) * (1 + eta * ya);
+  }
+}
+
+SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
+  SolidBlock b;
+  b.type = eb.type;
+  b.part_id = eb.part_id;
+  b.ids = eb.element_ids;
+  b.conn = eb.connectivity;
+  b.npe = nodes_per_element(eb.type);
+  const Part* part = model.find_part(eb.part_id);
+  if (!part) throw InputError("", "element block refers to missing part " + std::to_string(eb.part_id));
+  const Section* sec = model.find_section(part->section_id);
+  const Material* mat = model.find_material(part->material_id);
+  if (!sec || !mat)
+    throw InputError("", "part " + std::to_string(part->id) + ": missing section or material");
+  b.formulation = eb.type == ElementType::Tet4 ? SolidFormulation::Reduced : sec->formulation();
+  b.density = mat->density;
+  b.law = material::make_law(*mat, model);
+  const bool hex = eb.type == ElementType::Hex8;
+  const bool reduced = hex && b.formulation == SolidFormulation::Reduced;
+  b.ngp = hex && !reduced ? 8 : 1;
+  const std::size_t ne = eb.size();
+  b.B.resize(ne * b.ngp * b.npe * 3);
+  b.wJ.resize(ne * b.ngp);
+  b.volume.resize(ne);
+  if (reduced) {
+    b.gamma.resize(ne * 32);
+    b.khg.resize(ne);
+  }
+  const double hgmod =
+      std::visit([](const auto& l) { return l.hourglass_modulus(); }, b.law);
+  const double gp = 1.0 / std::sqrt(3.0);
+
+  for (std::size_t e = 0; e < ne; ++e) {
+    Eigen::Matrix<double, 8, 3> Xe;
+    for (int a = 0; a < b.npe; ++a) Xe.row(a) = model.coords[b.conn[e * b.npe + a]].transpose();
+    auto compute = [&](const double (*dN)[3], int npe, double* Bout, double& detJ) {
+      Mat3 J = Mat3::Zero();  // J_ij = dX_i / dxi_j
+      for (int a = 0; a < npe; ++a)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) J(i, j) += Xe(a, i) * dN[a][j];
+      detJ = J.determinant();
+      const Mat3 Jinv = J.inverse();
+      for (int a = 0; a < npe; ++a)
+        for (int j = 0; j < 3; ++j)  // dN/dX_j = sum_k dN/dxi_k (J^-1)_kj (EL-4)
+          Bout[3 * a + j] = dN[a][0] * Jinv(0, j) + dN[a][1] * Jinv(1, j) + dN[a][2] * Jinv(2, j);
+    };
+    auto fail = [&](double detJ) {
+      std::ostringstream s;
+      s << elem_name(eb.element_ids[e], eb.part_id)
+        << " is inverted or degenerate in the input (reference Jacobian " << detJ
+        << "); check its node order";
+      throw InputError("", s.str());
+    };
+    if (!hex) {
+      double detJ;
+      compute(kTetDN, 4, &b.B[e * 12], detJ);
+      if (!(detJ > 0.0)) fail(detJ);
+      b.wJ[e] = detJ / 6.0;
+      b.volume[e] = detJ / 6.0;
+      continue;
+    }
+    // 2x2x2 Gauss is exact for the volume and for the mean gradient of a trilinear hex.
+    double vol = 0.0;
+    double Bbar[24] = {};
+    for (int g = 0; g < 8; ++g) {
+      double dN[8][3], detJ;
+      hex8_dshape(kHexNodes[g][0] * gp, kHexNodes[g][1] * gp, kHexNodes[g][2] * gp, dN);
+      double Btmp[24];
+      double* Bg = reduced ? Btmp : &b.B[(e * 8 + g) * 24];
+      compute(dN, 8, Bg, detJ);
+      if (!(detJ > 0.0)) fail(detJ);
+      vol += detJ;
+      if (!reduced) b.wJ[e * 8 + g] = detJ;
+      for (int k = 0; k < 24; ++k) Bbar[k] += detJ * Bg[k];
+    }
+    b.volume[e] = vol;
+    if (reduced) {
+      // uniform gradient B_bar = (1/V) int grad N dV, Flanagan & Belytschko 1981 (EL-6)
+      double* Bc = &b.B[e * 24];
+      for (int k = 0; k < 24; ++k) Bc[k] = Bbar[k] / vol;
+      const double V0 = vol;
+      b.wJ[e] = V0;
+      // gamma_a^m = (h_a^m - (sum_b h_b^m X_bj) B_aj) / 8, Flanagan & Belytschko 1981 (EL-7)
+      double bb = 0.0;
+      for (int a = 0; a < 8; ++a)
+        for (int j = 0; j < 3; ++j) bb += Bc[3 * a + j] * Bc[3 * a + j];
+      for (int m = 0; m < 4; ++m) {
+        double hm[8];
+        for (int a = 0; a < 8; ++a) {
+          const double* n = kHexNodes[a];
+          hm[a] = m == 0 ? n[0] * n[1] : m == 1 ? n[1] * n[2] : m == 2 ? n[2] * n[0]
+                                                                       : n[0] * n[1] * n[2];
+        }
+        double hx[3] = {0, 0, 0};
+        for (int a = 0; a < 8; ++a)
+          for (int j = 0; j < 3; ++j) hx[j] += hm[a] * Xe(a, j);
+        for (int a = 0; a < 8; ++a)
+          b.gamma[e * 32 + a * 4 + m] =
+              0.125 * (hm[a] - (hx[0] * Bc[3 * a] + hx[1] * Bc[3 * a + 1] + hx[2] * Bc[3 * a + 2]));
+      }
+      // k = QM M V0 (B:B) / 3 with gamma carrying the 1/8 (EL-8)
+      b.khg[e] = sec->hourglass_coefficient * hgmod * V0 * bb / 3.0 * 8.0;
+    }
+  }
+  return b;
+}
+
+double element_force(const SolidBlock& b, std::size_t e, const double* X, const double* x,
+                     const double* h, double* fe) {
+  return std::visit(
+      [&](const auto& law) { return detail::force(b, law, e, X, x, nullptr, h, fe, nullptr); },
+      b.law);
+}
+
+void element_tangent(const SolidBlock& b, std::size_t e, const double* X, const double* x,
+                     const double* h, Eigen::MatrixXd& Ke) {
+  (void)X;
+  const int n3 = 3 * b.npe;
+  Ke.setZero(n3, n3);
+  double xe[24];
+  detail::gather(b, e, x, xe);
+  std::visit(
+      [&](const auto& law) {
+        Mat9 A;
+        for (int g = 0; g < b.ngp; ++g) {
+          const double* Bg = detail::grad(b, e, g);
+          const Mat3 F = detail::def_grad(Bg, xe, b.npe);
+          material::dpk1(law, F, h ? h[e * b.ngp + g] : 0.0, A);
+          const double w = b.wJ[e * b.ngp + g];
+          // K_(ai)(bk) = wJ sum_JL B_aJ A_iJkL B_bL (elements.md, EL-9)
+          for (int a = 0; a < b.npe; ++a)
+            for (int bb = 0; bb < b.npe; ++bb)
+              for (int i = 0; i < 3; ++i)
+                for (int k = 0; k < 3; ++k) {
+                  double s = 0.0;
+                  for (int J = 0; J < 3; ++J)
+                    for (int L = 0; L < 3; ++L)
+                      s += Bg[3 * a + J] * A(i + 3 * J, k + 3 * L) * Bg[3 * bb + L];
+                  Ke(3 * a + i, 3 * bb + k) += w * s;
+                }
+        }
+      },
+      b.law);
+  if (b.has_hourglass()) {
+    const double* gm = &b.gamma[e * 32];
+    for (int a = 0; a < 8; ++a)
+      for (int c = 0; c < 8; ++c) {
+        double s = 0.0;
+        for (int m = 0; m < 4; ++m) s += gm[a * 4 + m] * gm[c * 4 + m];
+        for (int i = 0; i < 3; ++i) Ke(3 * a + i, 3 * c + i) += b.khg[e] * s;  // (EL-10)
+      }
+  }
+}
+
+double element_energy(const SolidBlock& b, std::size_t e, const double* X, const double* x,
+                      const double* h) {
+  double xe[24];
+  detail::gather(b, e, x, xe);
+  double W = 0.0;
+  std::visit(
+      [&](const auto& law) {
+        for (int g = 0; g < b.ngp; ++g) {
+          const Mat3 F = detail::def_grad(detail::grad(b, e, g), xe, b.npe);
+          W += b.wJ[e * b.ngp + g] * material::strain_energy(law, F);
+        }
+      },
+      b.law);
+  (void)h;
+  if (b.has_hourglass()) {
+    const int* c = &b.conn[e * 8];
+    const double* gm = &b.gamma[e * 32];
+    for (int m = 0; m < 4; ++m) {
+      double q[3] = {0, 0, 0};
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i) q[i] += gm[a * 4 + m] * (xe[3 * a + i] - X[3 * c[a] + i]);
+      W += 0.5 * b.khg[e] * (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);  // (EL-11)
+    }
+  }
+  return W;
+}
+
+Mat3 deformation_gradient(const SolidBlock& b, std::size_t e, int g, const double* x) {
+  double xe[24];
+  detail::gather(b, e, x, xe);
+  return detail::def_grad(detail::grad(b, e, g), xe, b.npe);
+}
+
+void element_cauchy(const SolidBlock& b, std::size_t e, const double* x, const double* h,
+                    double s[6]) {
+  double xe[24];
+  detail::gather(b, e, x, xe);
+  Mat3 sig = Mat3::Zero();
+  double wsum = 0.0;
+  std::visit(
+      [&](const auto& law) {
+        for (int g = 0; g < b.ngp; ++g) {
+          const Mat3 F = detail::def_grad(detail::grad(b, e, g), xe, b.npe);
+          const double J = F.determinant();
+          const Mat3 P = material::pk1(law, F, h ? h[e * b.ngp + g] : 0.0);
+          const double w = b.wJ[e * b.ngp + g];
+          sig += w * (P * F.transpose() / J);  // sigma = P F^T / J (materials.md, MT-1)
+          wsum += w;
+        }
+      },
+      b.law);
+  sig /= wsum;
+  s[0] = sig(0, 0); s[1] = sig(1, 1); s[2] = sig(2, 2);
+  s[3] = sig(0, 1); s[4] = sig(1, 2); s[5] = sig(2, 0);
+}
+
+double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x) {
+  double xe[24];
+  detail::gather(b, e, x, xe);
+  Mat3 G = Mat3::Zero();
+  double M = 0.0;
+  std::visit(
+      [&](const auto& law) {
+        for (int g = 0; g < b.ngp; ++g) {
+          const double* Bg = detail::grad(b, e, g);
+          const Mat3 F = detail::def_grad(Bg, xe, b.npe);
+          const Mat3 Finv = F.inverse();
+          for (int a = 0; a < b.npe; ++a) {  // current gradient b_a = B_a F^-1
+            const Eigen::RowVector3d ba = Eigen::Map<const Eigen::RowVector3d>(Bg + 3 * a) * Finv;
+            G += b.wJ[e * b.ngp + g] * ba.transpose() * ba;
+          }
+          M = std::max(M, law.stability_modulus(F));
+        }
+      },
+      b.law);
+  // omega^2 <= npe c_max lambda_max(sum_g w_g sum_a b_a b_a^T) / (rho V) (explicit.md, EX-2)
+  Eigen::SelfAdjointEigenSolver<Mat3> es;
+  es.computeDirect(G, Eigen::EigenvaluesOnly);
+  double w2 = b.npe * M * es.eigenvalues().maxCoeff() / (b.density * b.volume[e]);
+  if (b.has_hourglass()) {
+    const double* gm = &b.gamma[e * 32];
+    double gmax = 0.0;
+    for (int m = 0; m < 4; ++m) {
+      double s = 0.0;
+      for (int a = 0; a < 8; ++a) s += gm[a * 4 + m] * gm[a * 4 + m];
+      gmax = std::max(gmax, s);
+    }
+    w2 += b.khg[e] * gmax * 8.0 / (b.density * b.volume[e]);  // hourglass modes (EX-2)
+  }
+  return w2;
+}
+
+}  // namespace seatfe::element

@@ -1,0 +1,693 @@
+#include "seatfe/io/keyword_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "card_reader.hpp"
+#include "seatfe/core/error.hpp"
+#include "seatfe/element/solid_block.hpp"
+
+namespace seatfe::io {
+
+using detail::Card;
+using detail::Line;
+
+namespace {
+
+const std::vector<int> k8x10(8, 10);
+const std::vector<int> k10x8(10, 8);
+
+struct Block {
+  std::string name;  // keyword without '*', upper case, options stripped of _TITLE
+  bool has_title = false;
+  const Line* head = nullptr;
+  std::vector<const Line*> cards;      // non-blank data cards
+  std::vector<const Line*> all_cards;  // including blank ones (titles), trailing blanks cut
+};
+
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(' ');
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(' ') - b + 1);
+}
+
+struct RawElement {
+  Id id, pid;
+  std::array<Id, 8> n;
+  int nn;
+  const Line* where;
+};
+struct RawSet {
+  Id id;
+  std::string title;
+  std::vector<Id> nodes;
+  const Line* where;
+};
+struct RawSpc {
+  Id set_id, node_id;
+  std::array<bool, 3> dof;
+  const Line* where;
+};
+
+struct Reader {
+  Model model;
+  ReadOptions opt;
+  std::vector<Id> node_ids;
+  std::vector<const Line*> node_where;
+  std::vector<RawElement> elements;
+  std::vector<RawSet> sets;
+  std::vector<RawSpc> spcs;
+  std::vector<std::pair<PrescribedMotion, const Line*>> motions;
+  std::map<Id, const Line*> part_where, section_where, material_where, curve_where;
+  std::vector<std::pair<BodyLoad, const Line*>> body_loads;
+  struct RawNodalLoad {
+    NodalLoad load;
+    Id node_id;
+    const Line* where;
+  };
+  std::vector<RawNodalLoad> nodal_loads;
+  const Line* damping_where = nullptr;
+
+  [[noreturn]] static void fail(const Line* l, const std::string& m) {
+    throw InputError(l ? l->where() : "", m);
+  }
+  static std::string id_str(Id id) { return std::to_string(id); }
+
+  void need_cards(const Block& b, std::size_t n, const std::string& what) {
+    if (b.cards.size() < n)
+      fail(b.head, "*" + b.name + ": expected " + what + ", found " +
+                       (b.cards.size() == 0 ? "no data card" : "only " +
+                        std::to_string(b.cards.size()) + " card(s)") + " (truncated keyword)");
+  }
+  // With the _TITLE option the first card (possibly blank) is the title; returns the title
+  // and removes it from the data cards.
+  std::string take_title(Block& b) {
+    if (!b.has_title) return "";
+    if (b.all_cards.empty()) need_cards(b, 1, "a title card");
+    const Line* t = b.all_cards.front();
+    if (!b.cards.empty() && b.cards.front() == t) b.cards.erase(b.cards.begin());
+    return trimmed(t->text);
+  }
+
+  void node(Block& b) {
+    static const std::vector<int> w{8, 16, 16, 16, 8, 8};
+    static const std::vector<std::string> n{"NID", "X", "Y", "Z", "TC", "RC"};
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, w, n);
+      const Id id = c.integer_required(0);
+      node_ids.push_back(id);
+      node_where.push_back(l);
+      model.coords.emplace_back(c.real(1), c.real(2), c.real(3));
+      const Id tc = c.integer(4);
+      if (tc < 0 || tc > 7) c.fail(4, "translational constraint code must be 0..7");
+      if (tc) {
+        static const std::array<std::array<bool, 3>, 8> codes{{{false, false, false},
+                                                               {true, false, false},
+                                                               {false, true, false},
+                                                               {false, false, true},
+                                                               {true, true, false},
+                                                               {false, true, true},
+                                                               {true, false, true},
+                                                               {true, true, true}}};
+        spcs.push_back({0, id, codes[static_cast<std::size_t>(tc)], l});
+      }
+    }
+  }
+
+  void element_solid(Block& b) {
+    static const std::vector<std::string> names{"EID", "PID", "N1", "N2", "N3",
+                                                "N4",  "N5",  "N6", "N7", "N8"};
+    for (std::size_t k = 0; k < b.cards.size(); ++k) {
+      const Line* l = b.cards[k];
+      Card c(*l, b.name, k10x8, names);
+      RawElement e{c.integer_required(0), c.integer_required(1), {}, 0, l};
+      int first = 2;
+      const Card* nodes = &c;
+      Card c2 = c;
+      if (c.size() <= 2 || (c.blank(2) && c.blank(3))) {  // two-card format: nodes next line
+        if (k + 1 >= b.cards.size())
+          c.fail(2, "missing nodes (the card is truncated and no node card follows)");
+        c2 = Card(*b.cards[++k], b.name, k10x8,
+                  {"N1", "N2", "N3", "N4", "N5", "N6", "N7", "N8", "N9", "N10"});
+        nodes = &c2;
+        first = 0;
+      }
+      for (int q = 0; q < 8; ++q) e.n[q] = nodes->integer(first + q);
+      for (int q = 0; q < 4; ++q)
+        if (e.n[q] == 0)
+          nodes->fail(first + q, "missing node (a solid needs at least 4 nodes)");
+      const bool tail_zero = e.n[4] == 0 && e.n[5] == 0 && e.n[6] == 0 && e.n[7] == 0;
+      const bool tail_n4 = e.n[4] == e.n[3] && e.n[5] == e.n[3] && e.n[6] == e.n[3] &&
+                           e.n[7] == e.n[3];
+      if (tail_zero || tail_n4) {
+        e.nn = 4;
+      } else if (std::all_of(e.n.begin() + 4, e.n.end(), [](Id x) { return x != 0; })) {
+        e.nn = 8;
+        std::array<Id, 8> s = e.n;
+        std::sort(s.begin(), s.end());
+        if (std::adjacent_find(s.begin(), s.end()) != s.end())
+          fail(l, "*ELEMENT_SOLID element " + id_str(e.id) +
+                      ": degenerate hexahedron (wedge or pyramid) is not supported; use tet4 "
+                      "(N5..N8 = N4) or hex8");
+      } else {
+        fail(l, "*ELEMENT_SOLID element " + id_str(e.id) +
+                    ": nodes N5..N8 must all be given (hex8) or all be 0 or N4 (tet4)");
+      }
+      elements.push_back(e);
+    }
+  }
+
+  void part(Block& b) {
+    const auto& cards = b.all_cards;
+    if (cards.empty() || cards.size() % 2 != 0)
+      fail(cards.empty() ? b.head : cards.back(),
+           "*PART: expected a heading card and a card with PID SECID MID (truncated keyword)");
+    for (std::size_t k = 0; k < cards.size(); k += 2) {
+      Card c(*cards[k + 1], "PART", k10x8,
+             {"PID", "SECID", "MID", "EOSID", "HGID", "GRAV", "ADPOPT", "TMID"});
+      Part p{c.integer_required(0), trimmed(cards[k]->text), c.integer_required(1),
+             c.integer_required(2)};
+      if (c.integer(3) != 0) c.fail(3, "equations of state are not supported");
+      if (part_where.count(p.id))
+        fail(cards[k + 1], "*PART: duplicate part id " + id_str(p.id) + " (first at " +
+                                 part_where[p.id]->where() + ")");
+      part_where[p.id] = cards[k + 1];
+      model.parts.push_back(p);
+    }
+  }
+
+  void section_solid(Block& b) {
+    const std::string title = take_title(b);
+    const std::size_t s = 0;
+    need_cards(b, s + 1, "a card with SECID ELFORM");
+    for (std::size_t k = s; k < b.cards.size(); ++k) {
+      Card c(*b.cards[k], b.name, k10x8, {"SECID", "ELFORM", "AET"});
+      Section sec{c.integer_required(0), static_cast<int>(c.integer(1, 1)), 0.1};
+      if (sec.elform == 0) sec.elform = 1;
+      if (sec.elform != 1 && sec.elform != 2 && sec.elform != 10)
+        c.fail(1, "ELFORM " + std::to_string(sec.elform) +
+                      " is not supported (1: one-point with hourglass control, 2: fully "
+                      "integrated hex8, 10: one-point tet4)");
+      if (section_where.count(sec.id))
+        fail(b.cards[k], "duplicate section id " + id_str(sec.id) + " (first at " +
+                             section_where[sec.id]->where() + ")");
+      section_where[sec.id] = b.cards[k];
+      model.sections.push_back(sec);
+    }
+  }
+
+  void add_material(Material m, const Line* l) {
+    if (material_where.count(m.id))
+      fail(l, "duplicate material id " + id_str(m.id) + " (first at " +
+                  material_where[m.id]->where() + ")");
+    if (!(m.density > 0.0)) fail(l, "material " + id_str(m.id) + ": density RO must be > 0");
+    material_where[m.id] = l;
+    model.materials.push_back(std::move(m));
+  }
+
+  void mat_elastic(Block& b) {
+    const std::string title = take_title(b);
+    const std::size_t s = 0;
+    need_cards(b, s + 1, "a card with MID RO E PR");
+    Card c(*b.cards[s], b.name, k8x10, {"MID", "RO", "E", "PR", "DA", "DB", "K"});
+    LinearElastic le{c.real_required(2), c.real(3)};
+    if (!(le.E > 0.0)) c.fail(2, "Young's modulus must be > 0");
+    if (!(le.nu > -1.0 && le.nu < 0.5)) c.fail(3, "Poisson's ratio must be in (-1, 0.5)");
+    add_material({c.integer_required(0), title, c.real_required(1), le},
+                 b.cards[s]);
+  }
+
+  void mat_hyperelastic_rubber(Block& b) {
+    const std::string title = take_title(b);
+    const std::size_t s = 0;
+    need_cards(b, s + 1, "a card with MID RO PR N C10");
+    Card c(*b.cards[s], b.name, k8x10, {"MID", "RO", "PR", "N", "C10", "C01", "C11", "C20"});
+    if (c.integer(3) != 0)
+      c.fail(3, "N > 0 (constants fitted from test data) is not supported; give C10");
+    for (int k = 5; k < 8; ++k)
+      if (c.real(k) != 0.0) c.fail(k, "only C10 (Neo-Hookean) is supported; set it to 0");
+    if (b.cards.size() > s + 1) {
+      Card c2(*b.cards[s + 1], b.name, k8x10, {"C02", "C30", "THERML"});
+      for (int k = 0; k < 2; ++k)
+        if (c2.real(k) != 0.0) c2.fail(k, "only C10 (Neo-Hookean) is supported; set it to 0");
+    }
+    NeoHookean nh{c.real_required(4), c.real_required(2), NeoHookean::Form::Decoupled};
+    if (!(nh.c10 > 0.0)) c.fail(4, "C10 must be > 0");
+    if (!(nh.pr > -1.0 && nh.pr < 0.5)) c.fail(2, "PR must be in (-1, 0.5)");
+    add_material({c.integer_required(0), title, c.real_required(1), nh},
+                 b.cards[s]);
+  }
+
+  void mat_low_density_foam(Block& b) {
+    const std::string title = take_title(b);
+    const std::size_t s = 0;
+    need_cards(b, s + 1, "a card with MID RO E LCID TC HU BETA DAMP");
+    Card c(*b.cards[s], b.name, k8x10, {"MID", "RO", "E", "LCID", "TC", "HU", "BETA", "DAMP"});
+    LowDensityFoam f;
+    f.E = c.real_required(2);
+    f.curve_id = c.integer_required(3);
+    f.tc = c.real(4, 1e20);
+    if (f.tc == 0.0) f.tc = 1e20;
+    f.hu = c.blank(5) ? 1.0 : c.real(5);
+    f.beta = c.real(6);
+    f.damp = c.real(7);
+    if (!(f.E > 0.0)) c.fail(2, "tension modulus E must be > 0");
+    if (f.hu < 0.0 || f.hu > 1.0) c.fail(5, "HU must be in [0, 1]");
+    if (f.beta != 0.0) c.fail(6, "rate effects (BETA > 0) are not supported");
+    if (f.damp < 0.0) c.fail(7, "DAMP must be >= 0");
+    if (b.cards.size() > s + 1) {
+      Card c2(*b.cards[s + 1], b.name, k8x10,
+              {"SHAPE", "FAIL", "BVFLAG", "ED", "BETA1", "KCON", "REF"});
+      f.shape = c2.blank(0) || c2.real(0) == 0.0 ? 1.0 : c2.real(0);
+      if (c2.real(1) != 0.0) c2.fail(1, "failure (FAIL) is not supported");
+      if (c2.real(2) != 0.0) c2.fail(2, "bulk viscosity flag (BVFLAG) is not supported");
+      if (c2.real(3) != 0.0) c2.fail(3, "ED (Young's relaxation) is not supported");
+      if (c2.real(6) != 0.0) c2.fail(6, "REF is not supported");
+      if (f.shape <= 0.0) c2.fail(0, "SHAPE must be > 0");
+    }
+    add_material({c.integer_required(0), title, c.real_required(1), f},
+                 b.cards[s]);
+  }
+
+  void define_curve(Block& b) {
+    const std::string title = take_title(b);
+    const std::size_t s = 0;
+    need_cards(b, s + 2, "a card with LCID SIDR SFA SFO OFFA OFFO and at least one point");
+    Card c(*b.cards[s], b.name, k8x10, {"LCID", "SIDR", "SFA", "SFO", "OFFA", "OFFO", "DATTYP"});
+    Curve cv;
+    cv.id = c.integer_required(0);
+    cv.sidr = static_cast<int>(c.integer(1));
+    if (cv.sidr < 0 || cv.sidr > 2) c.fail(1, "SIDR must be 0, 1 or 2");
+    cv.sfa = c.real(2) == 0.0 ? 1.0 : c.real(2);
+    cv.sfo = c.real(3) == 0.0 ? 1.0 : c.real(3);
+    cv.offa = c.real(4);
+    cv.offo = c.real(5);
+    if (c.integer(6) != 0) c.fail(6, "DATTYP other than 0 is not supported");
+    cv.title = title;
+    for (std::size_t k = s + 1; k < b.cards.size(); ++k) {
+      Card p(*b.cards[k], b.name, {20, 20}, {"A", "O"});
+      const double a = p.real_required(0), o = p.real_required(1);
+      if (!cv.a.empty() && !(a > cv.a.back()))
+        fail(b.cards[k], "*DEFINE_CURVE " + id_str(cv.id) + ": abscissa " + p.text(0) +
+                             " is not greater than the previous one (points out of order)");
+      cv.a.push_back(a);
+      cv.o.push_back(o);
+    }
+    if (curve_where.count(cv.id))
+      fail(b.cards[s], "duplicate curve id " + id_str(cv.id) + " (first at " +
+                           curve_where[cv.id]->where() + ")");
+    curve_where[cv.id] = b.cards[s];
+    model.curves.push_back(std::move(cv));
+  }
+
+  void set_node_list(Block& b) {
+    const std::string title = take_title(b);
+    const std::size_t s = 0;
+    need_cards(b, s + 1, "a card with SID");
+    Card c(*b.cards[s], b.name, k8x10, {"SID", "DA1", "DA2", "DA3", "DA4", "SOLVER"});
+    RawSet set{c.integer_required(0), title, {}, b.cards[s]};
+    for (const auto& rs : sets)
+      if (rs.id == set.id)
+        fail(b.cards[s], "duplicate node set id " + id_str(set.id) + " (first at " +
+                             rs.where->where() + ")");
+    for (std::size_t k = s + 1; k < b.cards.size(); ++k) {
+      Card n(*b.cards[k], b.name, k8x10,
+             {"NID1", "NID2", "NID3", "NID4", "NID5", "NID6", "NID7", "NID8"});
+      for (int q = 0; q < 8; ++q)
+        if (Id id = n.integer(q); id != 0) set.nodes.push_back(id);
+    }
+    sets.push_back(std::move(set));
+  }
+
+  std::array<bool, 3> dofs(const Card& c, int first) {
+    std::array<bool, 3> d{};
+    for (int k = 0; k < 3; ++k) {
+      const Id v = c.integer(first + k);
+      if (v != 0 && v != 1) c.fail(first + k, "must be 0 or 1");
+      d[k] = v == 1;
+    }
+    return d;
+  }
+
+  void spc(Block& b, bool by_set) {
+    need_cards(b, 1, "a card with the node or set and its DOF flags");
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k8x10,
+             {by_set ? "NSID" : "NID", "CID", "DOFX", "DOFY", "DOFZ", "DOFRX", "DOFRY", "DOFRZ"});
+      const Id id = c.integer_required(0);
+      if (c.integer(1) != 0) c.fail(1, "local coordinate systems are not supported (CID = 0)");
+      spcs.push_back({by_set ? id : 0, by_set ? 0 : id, dofs(c, 2), l});
+    }
+  }
+
+  void prescribed_motion_set(Block& b) {
+    need_cards(b, 1, "a card with NSID DOF VAD LCID");
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k8x10, {"NSID", "DOF", "VAD", "LCID", "SF", "VID", "DEATH", "BIRTH"});
+      PrescribedMotion m;
+      m.set_id = c.integer_required(0);
+      m.dof = static_cast<int>(c.integer_required(1));
+      if (m.dof < 1 || m.dof > 3) c.fail(1, "only translations x, y, z (DOF 1, 2, 3) are supported");
+      const Id vad = c.integer(2);
+      if (vad < 0 || vad > 2) c.fail(2, "VAD must be 0 (velocity), 1 (acceleration) or 2 (displacement)");
+      m.kind = static_cast<PrescribedMotion::Kind>(vad);
+      m.curve_id = c.integer_required(3);
+      m.sf = c.blank(4) || c.real(4) == 0.0 ? 1.0 : c.real(4);
+      if (c.integer(5) != 0) c.fail(5, "VID is not supported");
+      m.death = c.blank(6) || c.real(6) == 0.0 ? 1e28 : c.real(6);
+      m.birth = c.real(7);
+      motions.push_back({m, l});
+    }
+  }
+
+  void load_body(Block& b, int dir) {
+    need_cards(b, 1, "a card with LCID SF");
+    Card c(*b.cards[0], b.name, k8x10, {"LCID", "SF", "LCIDDR", "XC", "YC", "ZC", "CID"});
+    BodyLoad l{dir, c.integer_required(0), c.blank(1) ? 1.0 : c.real(1)};
+    if (c.integer(2) != 0) c.fail(2, "LCIDDR is not supported; use SIDR on the curve");
+    if (c.integer(6) != 0) c.fail(6, "local coordinate systems are not supported (CID = 0)");
+    body_loads.push_back({l, b.cards[0]});
+  }
+
+  void load_node(Block& b, bool by_set) {
+    need_cards(b, 1, "a card with the node or set, DOF, LCID, SF");
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k8x10, {by_set ? "NSID" : "NID", "DOF", "LCID", "SF", "CID", "M1", "M2", "M3"});
+      NodalLoad nl;
+      const Id id = c.integer_required(0);
+      nl.set_id = by_set ? id : 0;
+      nl.dof = static_cast<int>(c.integer_required(1));
+      if (nl.dof < 1 || nl.dof > 3) c.fail(1, "only forces along x, y, z (DOF 1, 2, 3) are supported");
+      nl.curve_id = c.integer_required(2);
+      nl.sf = c.blank(3) ? 1.0 : c.real(3);
+      if (c.integer(4) != 0) c.fail(4, "local coordinate systems are not supported (CID = 0)");
+      nodal_loads.push_back({nl, by_set ? 0 : id, l});
+    }
+  }
+
+  void control_termination(Block& b) {
+    need_cards(b, 1, "a card with ENDTIM");
+    Card c(*b.cards[0], b.name, k8x10, {"ENDTIM", "ENDCYC", "DTMIN", "ENDENG", "ENDMAS"});
+    model.controls.end_time = c.real(0);
+    model.controls.end_cycles = static_cast<long>(c.integer(1));
+    if (model.controls.end_time < 0.0) c.fail(0, "must be >= 0");
+  }
+
+  void control_timestep(Block& b) {
+    need_cards(b, 1, "a card with DTINIT TSSFAC");
+    Card c(*b.cards[0], b.name, k8x10,
+           {"DTINIT", "TSSFAC", "ISDO", "TSLIMT", "DT2MS", "LCTM", "ERODE", "MS1ST"});
+    model.controls.dt_init = c.real(0);
+    model.controls.tssfac = c.real(1) == 0.0 ? 0.9 : c.real(1);
+    if (model.controls.tssfac < 0.0 || model.controls.tssfac > 1.0) c.fail(1, "must be in (0, 1]");
+    if (c.real(4) != 0.0) c.fail(4, "mass scaling (DT2MS) is not supported");
+    if (c.integer(5) != 0) c.fail(5, "a time-step limit curve (LCTM) is not supported");
+  }
+
+  void damping_global(Block& b) {
+    need_cards(b, 1, "a card with LCID VALDMP");
+    Card c(*b.cards[0], b.name, k8x10,
+           {"LCID", "VALDMP", "STX", "STY", "STZ", "SRX", "SRY", "SRZ"});
+    model.controls.damping_curve = c.integer(0);
+    model.controls.damping = c.real(1);
+    if (model.controls.damping < 0.0) c.fail(1, "must be >= 0");
+    for (int k = 2; k < 8; ++k)
+      if (c.real(k) != 0.0) c.fail(k, "directional scale factors are not supported");
+    damping_where = b.cards[0];
+  }
+
+  void control_dynamic_relaxation(Block& b) {
+    need_cards(b, 1, "a card with NRCYCK DRTOL DRFCTR");
+    Card c(*b.cards[0], b.name, k8x10,
+           {"NRCYCK", "DRTOL", "DRFCTR", "DRTERM", "TSSFDR", "IRELAL", "EDTTL", "IDRFLG"});
+    Controls& k = model.controls;
+    k.dr_check_cycles = c.integer(0) == 0 ? 250 : static_cast<int>(c.integer(0));
+    k.dr_tolerance = c.real(1) == 0.0 ? 1e-3 : c.real(1);
+    k.dr_factor = c.real(2) == 0.0 ? 0.995 : c.real(2);
+    k.dr_end_time = c.real(3) == 0.0 ? 1e28 : c.real(3);
+    k.dr_tssfac = c.real(4);
+    if (c.integer(5) != 0) c.fail(5, "IRELAL is not supported");
+    if (k.dr_factor <= 0.0 || k.dr_factor > 1.0) c.fail(2, "DRFCTR must be in (0, 1]");
+    if (k.dr_check_cycles < 0) c.fail(0, "must be > 0");
+    const Id flag = c.integer(7);
+    if (flag != 0 && flag != 1) c.fail(7, "IDRFLG must be 0 or 1 (other modes not supported)");
+    k.dynamic_relaxation = flag == 1;
+  }
+
+  void database_binary_d3plot(Block& b) {
+    need_cards(b, 1, "a card with DT");
+    Card c(*b.cards[0], b.name, k8x10, {"DT", "LCDT", "BEAM", "NPLTC", "PSETID"});
+    model.controls.output_interval = c.real(0);
+    if (c.real(0) < 0.0) c.fail(0, "must be >= 0");
+  }
+
+  // ---- resolution: ids -> indices, every reference checked, with the line that made it ----
+  void resolve() {
+    std::unordered_map<Id, int> node_index;
+    node_index.reserve(node_ids.size());
+    for (std::size_t i = 0; i < node_ids.size(); ++i) {
+      auto [it, ok] = node_index.emplace(node_ids[i], static_cast<int>(i));
+      if (!ok)
+        fail(node_where[i], "*NODE: duplicate node id " + id_str(node_ids[i]) + " (first at " +
+                                node_where[static_cast<std::size_t>(it->second)]->where() + ")");
+    }
+    model.node_ids = node_ids;
+    auto nidx = [&](Id id, const Line* l, const std::string& who) {
+      auto it = node_index.find(id);
+      if (it == node_index.end()) fail(l, who + " refers to node " + id_str(id) + ", which is not defined");
+      return it->second;
+    };
+    // elements into blocks by (part, type), in order of first appearance
+    std::unordered_map<Id, const Line*> elem_where;
+    std::map<std::pair<Id, int>, std::size_t> block_of;
+    for (const auto& e : elements) {
+      auto [it, ok] = elem_where.emplace(e.id, e.where);
+      if (!ok)
+        fail(e.where, "*ELEMENT_SOLID: duplicate element id " + id_str(e.id) + " (first at " +
+                          it->second->where() + ")");
+      if (!part_where.count(e.pid))
+        fail(e.where, "element " + id_str(e.id) + " refers to part " + id_str(e.pid) +
+                          ", which is not defined");
+      const ElementType t = e.nn == 4 ? ElementType::Tet4 : ElementType::Hex8;
+      auto key = std::make_pair(e.pid, static_cast<int>(t));
+      auto bit = block_of.find(key);
+      if (bit == block_of.end()) {
+        bit = block_of.emplace(key, model.blocks.size()).first;
+        model.blocks.push_back(ElementBlock{t, e.pid, {}, {}});
+      }
+      ElementBlock& blk = model.blocks[bit->second];
+      blk.element_ids.push_back(e.id);
+      for (int q = 0; q < e.nn; ++q)
+        blk.connectivity.push_back(nidx(e.n[q], e.where, "element " + id_str(e.id)));
+    }
+    for (const auto& p : model.parts) {
+      if (!section_where.count(p.section_id))
+        fail(part_where[p.id], "part " + id_str(p.id) + " refers to section " +
+                                   id_str(p.section_id) + ", which is not defined");
+      if (!material_where.count(p.material_id))
+        fail(part_where[p.id], "part " + id_str(p.id) + " refers to material " +
+                                   id_str(p.material_id) + ", which is not defined");
+    }
+    for (const auto& m : model.materials)
+      if (const auto* f = std::get_if<LowDensityFoam>(&m.law))
+        if (!curve_where.count(f->curve_id))
+          fail(material_where[m.id], "material " + id_str(m.id) + " refers to curve " +
+                                         id_str(f->curve_id) + ", which is not defined");
+    for (const auto& rs : sets) {
+      NodeSet ns{rs.id, rs.title, {}};
+      for (Id id : rs.nodes) ns.nodes.push_back(nidx(id, rs.where, "node set " + id_str(rs.id)));
+      model.node_sets.push_back(std::move(ns));
+    }
+    auto set_nodes = [&](Id sid, const Line* l, const std::string& who) {
+      const NodeSet* s = model.find_node_set(sid);
+      if (!s) fail(l, who + " refers to node set " + id_str(sid) + ", which is not defined");
+      return s->nodes;
+    };
+    for (const auto& s : spcs) {
+      Spc out{s.set_id, {}, s.dof};
+      if (s.set_id) out.nodes = set_nodes(s.set_id, s.where, "*BOUNDARY_SPC_SET");
+      else out.nodes = {nidx(s.node_id, s.where, "*BOUNDARY_SPC_NODE")};
+      model.spcs.push_back(std::move(out));
+    }
+    for (auto& [m, l] : motions) {
+      m.nodes = set_nodes(m.set_id, l, "*BOUNDARY_PRESCRIBED_MOTION_SET");
+      if (!curve_where.count(m.curve_id))
+        fail(l, "*BOUNDARY_PRESCRIBED_MOTION_SET refers to curve " + id_str(m.curve_id) +
+                    ", which is not defined");
+      model.motions.push_back(m);
+    }
+    for (auto& [bl, l] : body_loads) {
+      if (bl.curve_id && !curve_where.count(bl.curve_id))
+        fail(l, "*LOAD_BODY refers to curve " + id_str(bl.curve_id) + ", which is not defined");
+      model.body_loads.push_back(bl);
+    }
+    for (auto& [nl, nid, l] : nodal_loads) {
+      if (nl.set_id) nl.nodes = set_nodes(nl.set_id, l, "*LOAD_NODE_SET");
+      else nl.nodes = {nidx(nid, l, "*LOAD_NODE_POINT")};
+      if (!curve_where.count(nl.curve_id))
+        fail(l, "*LOAD_NODE refers to curve " + id_str(nl.curve_id) + ", which is not defined");
+      model.nodal_loads.push_back(nl);
+    }
+    if (model.controls.damping_curve && !curve_where.count(model.controls.damping_curve))
+      fail(damping_where, "*DAMPING_GLOBAL refers to curve " +
+                              id_str(model.controls.damping_curve) + ", which is not defined");
+    for (const auto& c : model.curves)
+      if (c.sidr >= 1) model.controls.dynamic_relaxation = true;
+    check_geometry(elem_where);
+  }
+
+  // An element inverted or degenerate in the input is reported at its card.
+  void check_geometry(const std::unordered_map<Id, const Line*>& where) {
+    for (const auto& b : model.blocks) {
+      const int npe = nodes_per_element(b.type);
+      for (std::size_t e = 0; e < b.size(); ++e) {
+        const int* c = &b.connectivity[e * npe];
+        double worst = 1e300;
+        if (b.type == ElementType::Tet4) {
+          const Vec3 &p0 = model.coords[c[0]], &p1 = model.coords[c[1]], &p2 = model.coords[c[2]],
+                     &p3 = model.coords[c[3]];
+          worst = (p1 - p0).cross(p2 - p0).dot(p3 - p0);  // 6 V
+        } else {
+          const double g = 1.0 / std::sqrt(3.0);
+          for (int q = 0; q < 8; ++q) {
+            double dN[8][3];
+            element::hex8_dshape((q & 1 ? g : -g), (q & 2 ? g : -g), (q & 4 ? g : -g), dN);
+            Mat3 J = Mat3::Zero();
+            for (int a = 0; a < 8; ++a)
+              for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) J(i, j) += model.coords[c[a]][i] * dN[a][j];
+            worst = std::min(worst, J.determinant());
+          }
+        }
+        if (!(worst > 0.0)) {
+          std::ostringstream m;
+          m << "element " << b.element_ids[e] << " (part " << b.part_id
+            << ") is inverted or degenerate in the input (Jacobian " << worst
+            << " <= 0); check its node order";
+          fail(where.at(b.element_ids[e]), m.str());
+        }
+      }
+    }
+  }
+};
+
+using Handler = std::function<void(Reader&, Block&)>;
+
+// One table maps each keyword to its handler (FEBio/OpenRadioss style registry).
+const std::map<std::string, Handler>& registry() {
+  static const std::map<std::string, Handler> r = {
+      {"KEYWORD", [](Reader&, Block&) {}},
+      {"TITLE",
+       [](Reader& rd, Block& b) {
+         if (!b.all_cards.empty()) rd.model.title = trimmed(b.all_cards[0]->text);
+       }},
+      {"NODE", [](Reader& rd, Block& b) { rd.node(b); }},
+      {"ELEMENT_SOLID", [](Reader& rd, Block& b) { rd.element_solid(b); }},
+      {"PART", [](Reader& rd, Block& b) { rd.part(b); }},
+      {"SECTION_SOLID", [](Reader& rd, Block& b) { rd.section_solid(b); }},
+      {"MAT_ELASTIC", [](Reader& rd, Block& b) { rd.mat_elastic(b); }},
+      {"MAT_001", [](Reader& rd, Block& b) { rd.mat_elastic(b); }},
+      {"MAT_HYPERELASTIC_RUBBER", [](Reader& rd, Block& b) { rd.mat_hyperelastic_rubber(b); }},
+      {"MAT_077_H", [](Reader& rd, Block& b) { rd.mat_hyperelastic_rubber(b); }},
+      {"MAT_LOW_DENSITY_FOAM", [](Reader& rd, Block& b) { rd.mat_low_density_foam(b); }},
+      {"MAT_057", [](Reader& rd, Block& b) { rd.mat_low_density_foam(b); }},
+      {"DEFINE_CURVE", [](Reader& rd, Block& b) { rd.define_curve(b); }},
+      {"SET_NODE_LIST", [](Reader& rd, Block& b) { rd.set_node_list(b); }},
+      {"BOUNDARY_SPC_NODE", [](Reader& rd, Block& b) { rd.spc(b, false); }},
+      {"BOUNDARY_SPC_SET", [](Reader& rd, Block& b) { rd.spc(b, true); }},
+      {"BOUNDARY_PRESCRIBED_MOTION_SET",
+       [](Reader& rd, Block& b) { rd.prescribed_motion_set(b); }},
+      {"LOAD_BODY_X", [](Reader& rd, Block& b) { rd.load_body(b, 0); }},
+      {"LOAD_BODY_Y", [](Reader& rd, Block& b) { rd.load_body(b, 1); }},
+      {"LOAD_BODY_Z", [](Reader& rd, Block& b) { rd.load_body(b, 2); }},
+      {"LOAD_NODE_SET", [](Reader& rd, Block& b) { rd.load_node(b, true); }},
+      {"LOAD_NODE_POINT", [](Reader& rd, Block& b) { rd.load_node(b, false); }},
+      {"CONTROL_TERMINATION", [](Reader& rd, Block& b) { rd.control_termination(b); }},
+      {"CONTROL_TIMESTEP", [](Reader& rd, Block& b) { rd.control_timestep(b); }},
+      {"DAMPING_GLOBAL", [](Reader& rd, Block& b) { rd.damping_global(b); }},
+      {"CONTROL_DYNAMIC_RELAXATION",
+       [](Reader& rd, Block& b) { rd.control_dynamic_relaxation(b); }},
+      {"DATABASE_BINARY_D3PLOT", [](Reader& rd, Block& b) { rd.database_binary_d3plot(b); }},
+  };
+  return r;
+}
+
+// Keywords that take a _TITLE option (first card is the title).
+bool takes_title(const std::string& base) {
+  return base.rfind("MAT_", 0) == 0 || base == "DEFINE_CURVE" || base == "SET_NODE_LIST" ||
+         base == "SECTION_SOLID";
+}
+
+Model read(const std::string& name, const std::string* text, const ReadOptions& opt) {
+  const std::vector<Line> lines = detail::load_lines(name, text);
+  Reader rd;
+  rd.opt = opt;
+  std::vector<Block> blocks;
+  for (const Line& l : lines) {
+    std::size_t b = l.text.find_first_not_of(' ');
+    if (b != std::string::npos && l.text[b] == '*') {
+      std::string kw = l.text.substr(b + 1);
+      kw = kw.substr(0, kw.find_first_of(" ,"));
+      for (auto& ch : kw) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      Block blk{kw, false, &l, {}, {}};
+      if (kw.size() > 6 && kw.compare(kw.size() - 6, 6, "_TITLE") == 0 &&
+          takes_title(kw.substr(0, kw.size() - 6))) {
+        blk.name = kw.substr(0, kw.size() - 6);
+        blk.has_title = true;
+      }
+      blocks.push_back(std::move(blk));
+    } else {
+      const bool is_blank = b == std::string::npos;
+      if (blocks.empty()) {
+        if (is_blank) continue;
+        throw InputError(l.where(), "data card before the first keyword (expected *KEYWORD)");
+      }
+      blocks.back().all_cards.push_back(&l);
+      if (!is_blank) blocks.back().cards.push_back(&l);
+    }
+  }
+  for (Block& b : blocks) {
+    while (!b.all_cards.empty() && trimmed(b.all_cards.back()->text).empty())
+      b.all_cards.pop_back();
+    auto it = registry().find(b.name);
+    if (it == registry().end()) {
+      if (!opt.skip_unsupported)
+        throw InputError(b.head->where(),
+                         "keyword *" + b.name +
+                             " is not supported (run with --skip-unsupported to skip it)");
+      rd.model.skipped.push_back({b.name, b.head->where()});
+      continue;
+    }
+    it->second(rd, b);
+  }
+  rd.resolve();
+  return std::move(rd.model);
+}
+
+}  // namespace
+
+Model read_keyword_file(const std::string& path, const ReadOptions& options) {
+  return read(path, nullptr, options);
+}
+
+Model read_keyword_string(const std::string& text, const std::string& name,
+                          const ReadOptions& options) {
+  return read(name, &text, options);
+}
+
+const char* const* supported_keywords() {
+  static std::vector<const char*> names;
+  static std::vector<std::string> store;
+  if (names.empty()) {
+    for (const auto& [k, v] : registry()) store.push_back("*" + k);
+    for (const auto& s : store) names.push_back(s.c_str());
+    names.push_back(nullptr);
+  }
+  return names.data();
+}
+
+}  // namespace seatfe::io

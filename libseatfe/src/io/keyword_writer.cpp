@@ -1,0 +1,144 @@
+#include "seatfe/io/keyword_writer.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "seatfe/core/error.hpp"
+
+namespace seatfe::io {
+
+namespace {
+// Shortest text that reads back to the same double.
+std::string num(double v) {
+  char buf[32];
+  for (int p = 6; p <= 17; ++p) {
+    std::snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+std::string id(Id v) { return std::to_string(v); }
+}  // namespace
+
+void write_keyword(const Model& m, std::ostream& out) {
+  auto title_line = [&](const std::string& t) { out << (t.empty() ? "" : t) << "\n"; };
+  out << "*KEYWORD\n";
+  out << "$ written by seatfe; comma-separated cards at full precision\n";
+  if (!m.title.empty()) out << "*TITLE\n" << m.title << "\n";
+  const Controls& c = m.controls;
+  out << "*CONTROL_TERMINATION\n" << num(c.end_time) << "," << c.end_cycles << "\n";
+  out << "*CONTROL_TIMESTEP\n" << num(c.dt_init) << "," << num(c.tssfac) << "\n";
+  if (c.damping != 0.0 || c.damping_curve != 0)
+    out << "*DAMPING_GLOBAL\n" << id(c.damping_curve) << "," << num(c.damping) << "\n";
+  if (c.dynamic_relaxation)
+    out << "*CONTROL_DYNAMIC_RELAXATION\n"
+        << c.dr_check_cycles << "," << num(c.dr_tolerance) << "," << num(c.dr_factor) << ","
+        << num(c.dr_end_time) << "," << num(c.dr_tssfac) << ",0,0,1\n";
+  if (c.output_interval > 0.0)
+    out << "*DATABASE_BINARY_D3PLOT\n" << num(c.output_interval) << "\n";
+  for (const auto& cv : m.curves) {
+    out << (cv.title.empty() ? "*DEFINE_CURVE\n" : "*DEFINE_CURVE_TITLE\n");
+    if (!cv.title.empty()) title_line(cv.title);
+    out << id(cv.id) << "," << cv.sidr << "," << num(cv.sfa) << "," << num(cv.sfo) << ","
+        << num(cv.offa) << "," << num(cv.offo) << "\n";
+    for (std::size_t k = 0; k < cv.a.size(); ++k) out << num(cv.a[k]) << "," << num(cv.o[k]) << "\n";
+  }
+  for (const auto& mat : m.materials) {
+    const bool t = !mat.title.empty();
+    if (const auto* le = std::get_if<LinearElastic>(&mat.law)) {
+      out << (t ? "*MAT_ELASTIC_TITLE\n" : "*MAT_ELASTIC\n");
+      if (t) title_line(mat.title);
+      out << id(mat.id) << "," << num(mat.density) << "," << num(le->E) << "," << num(le->nu)
+          << "\n";
+    } else if (const auto* nh = std::get_if<NeoHookean>(&mat.law)) {
+      if (nh->form != NeoHookean::Form::Decoupled)
+        throw InputError("", "material " + id(mat.id) +
+                                 ": the logarithmic Neo-Hookean form has no LS-DYNA keyword");
+      out << (t ? "*MAT_HYPERELASTIC_RUBBER_TITLE\n" : "*MAT_HYPERELASTIC_RUBBER\n");
+      if (t) title_line(mat.title);
+      out << id(mat.id) << "," << num(mat.density) << "," << num(nh->pr) << ",0,"
+          << num(nh->c10) << ",0,0,0\n0,0,0\n";
+    } else {
+      const auto& f = std::get<LowDensityFoam>(mat.law);
+      out << (t ? "*MAT_LOW_DENSITY_FOAM_TITLE\n" : "*MAT_LOW_DENSITY_FOAM\n");
+      if (t) title_line(mat.title);
+      out << id(mat.id) << "," << num(mat.density) << "," << num(f.E) << "," << id(f.curve_id)
+          << "," << num(f.tc) << "," << num(f.hu) << "," << num(f.beta) << "," << num(f.damp)
+          << "\n" << num(f.shape) << "\n";
+    }
+  }
+  for (const auto& s : m.sections) out << "*SECTION_SOLID\n" << id(s.id) << "," << s.elform << "\n";
+  for (const auto& p : m.parts)
+    out << "*PART\n" << p.title << "\n" << id(p.id) << "," << id(p.section_id) << ","
+        << id(p.material_id) << "\n";
+  out << "*NODE\n";
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    out << id(m.node_ids[i]) << "," << num(m.coords[i].x()) << "," << num(m.coords[i].y()) << ","
+        << num(m.coords[i].z()) << "\n";
+  out << "*ELEMENT_SOLID\n";
+  for (const auto& b : m.blocks) {
+    const int npe = nodes_per_element(b.type);
+    for (std::size_t e = 0; e < b.size(); ++e) {
+      out << id(b.element_ids[e]) << "," << id(b.part_id);
+      for (int q = 0; q < 8; ++q)
+        out << "," << id(m.node_ids[b.connectivity[e * npe + std::min(q, npe - 1)]]);
+      out << "\n";
+    }
+  }
+  for (const auto& s : m.node_sets) {
+    out << (s.title.empty() ? "*SET_NODE_LIST\n" : "*SET_NODE_LIST_TITLE\n");
+    if (!s.title.empty()) title_line(s.title);
+    out << id(s.id) << "\n";
+    for (std::size_t k = 0; k < s.nodes.size(); ++k)
+      out << id(m.node_ids[s.nodes[k]]) << ((k % 8 == 7 || k + 1 == s.nodes.size()) ? "\n" : ",");
+  }
+  for (const auto& s : m.spcs) {
+    auto flags = [&] {
+      return std::to_string(s.dof[0]) + "," + std::to_string(s.dof[1]) + "," +
+             std::to_string(s.dof[2]);
+    };
+    if (s.set_id) {
+      out << "*BOUNDARY_SPC_SET\n" << id(s.set_id) << ",0," << flags() << "\n";
+    } else {
+      out << "*BOUNDARY_SPC_NODE\n";
+      for (int n : s.nodes) out << id(m.node_ids[n]) << ",0," << flags() << "\n";
+    }
+  }
+  for (const auto& pm : m.motions)
+    out << "*BOUNDARY_PRESCRIBED_MOTION_SET\n"
+        << id(pm.set_id) << "," << pm.dof << "," << static_cast<int>(pm.kind) << ","
+        << id(pm.curve_id) << "," << num(pm.sf) << ",0," << num(pm.death) << "," << num(pm.birth)
+        << "\n";
+  static const char* dirs[3] = {"X", "Y", "Z"};
+  for (const auto& l : m.body_loads)
+    out << "*LOAD_BODY_" << dirs[l.direction] << "\n" << id(l.curve_id) << "," << num(l.sf) << "\n";
+  for (const auto& l : m.nodal_loads) {
+    if (l.set_id) {
+      out << "*LOAD_NODE_SET\n" << id(l.set_id) << "," << l.dof << "," << id(l.curve_id) << ","
+          << num(l.sf) << "\n";
+    } else {
+      out << "*LOAD_NODE_POINT\n";
+      for (int n : l.nodes)
+        out << id(m.node_ids[n]) << "," << l.dof << "," << id(l.curve_id) << "," << num(l.sf) << "\n";
+    }
+  }
+  out << "*END\n";
+}
+
+std::string write_keyword_string(const Model& model) {
+  std::ostringstream s;
+  write_keyword(model, s);
+  return s.str();
+}
+
+void write_keyword_file(const Model& model, const std::string& path) {
+  const std::string text = write_keyword_string(model);
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path, "cannot open the file for writing");
+  out << text;
+  if (!out) throw InputError(path, "write failed");
+}
+
+}  // namespace seatfe::io

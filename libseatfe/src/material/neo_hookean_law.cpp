@@ -1,0 +1,77 @@
+#include "seatfe/material/neo_hookean_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seatfe::material {
+
+NeoHookeanLaw::NeoHookeanLaw(const NeoHookean& p)
+    : mu_(p.mu()), K_(p.bulk()), lambda_(p.bulk() - 2.0 / 3.0 * p.mu()), form_(p.form) {}
+
+double NeoHookeanLaw::stability_modulus(const Mat3& F) const {
+  // c_max <= 3 K_t + 2 mu_t: K_t = K max(1, 2J - 1), mu_t = mu J^-2/3 max(1, I1 / 3) (EX-2)
+  const double J = F.determinant(), I1 = F.squaredNorm();
+  return 3.0 * K_ * std::max(1.0, 2.0 * J - 1.0) +
+         2.0 * mu_ * std::pow(J, -2.0 / 3.0) * std::max(1.0, I1 / 3.0);
+}
+
+double NeoHookeanLaw::energy(const Mat3& F) const {
+  const double J = F.determinant();
+  const double I1 = F.squaredNorm();
+  if (form_ == NeoHookean::Form::Decoupled) {
+    // W = mu/2 (J^-2/3 I1 - 3) + K/2 (J - 1)^2  (docs/theory/materials.md, eq. NH-1)
+    return 0.5 * mu_ * (std::pow(J, -2.0 / 3.0) * I1 - 3.0) + 0.5 * K_ * (J - 1.0) * (J - 1.0);
+  }
+  // W = mu/2 (I1 - 3) - mu ln J + lambda/2 (ln J)^2  (docs/theory/materials.md, eq. NH-4)
+  const double lnJ = std::log(J);
+  return 0.5 * mu_ * (I1 - 3.0) - mu_ * lnJ + 0.5 * lambda_ * lnJ * lnJ;
+}
+
+Mat3 NeoHookeanLaw::stress(const Mat3& F) const {
+  const double J = F.determinant();
+  const Mat3 H = F.inverse().transpose();
+  if (form_ == NeoHookean::Form::Decoupled) {
+    // P = mu J^-2/3 (F - I1/3 F^-T) + K (J - 1) J F^-T  (docs/theory/materials.md, eq. NH-2)
+    const double I1 = F.squaredNorm();
+    const double c = mu_ * std::pow(J, -2.0 / 3.0);
+    return c * (F - (I1 / 3.0) * H) + K_ * (J - 1.0) * J * H;
+  }
+  // P = mu F + (lambda ln J - mu) F^-T  (docs/theory/materials.md, eq. NH-5)
+  return mu_ * F + (lambda_ * std::log(J) - mu_) * H;
+}
+
+void NeoHookeanLaw::tangent(const Mat3& F, Mat9& A) const {
+  const double J = F.determinant();
+  const Mat3 H = F.inverse().transpose();
+  A.setZero();
+  auto idx = [](int i, int Jc) { return i + 3 * Jc; };
+  if (form_ == NeoHookean::Form::Decoupled) {
+    // dP/dF of eq. NH-2 (docs/theory/materials.md, eq. NH-3)
+    const double I1 = F.squaredNorm();
+    const double c = mu_ * std::pow(J, -2.0 / 3.0);
+    const double a1 = K_ * (2.0 * J - 1.0) * J, a2 = K_ * (J - 1.0) * J;
+    for (int i = 0; i < 3; ++i)
+      for (int Jc = 0; Jc < 3; ++Jc)
+        for (int k = 0; k < 3; ++k)
+          for (int L = 0; L < 3; ++L) {
+            double v = c * (-2.0 / 3.0 * (F(i, Jc) * H(k, L) + H(i, Jc) * F(k, L)) +
+                            2.0 / 9.0 * I1 * H(i, Jc) * H(k, L) + I1 / 3.0 * H(i, L) * H(k, Jc));
+            if (i == k && Jc == L) v += c;
+            v += a1 * H(i, Jc) * H(k, L) - a2 * H(i, L) * H(k, Jc);
+            A(idx(i, Jc), idx(k, L)) = v;
+          }
+    return;
+  }
+  // dP/dF of eq. NH-5 (docs/theory/materials.md, eq. NH-6)
+  const double b = lambda_ * std::log(J) - mu_;
+  for (int i = 0; i < 3; ++i)
+    for (int Jc = 0; Jc < 3; ++Jc)
+      for (int k = 0; k < 3; ++k)
+        for (int L = 0; L < 3; ++L) {
+          double v = lambda_ * H(i, Jc) * H(k, L) - b * H(i, L) * H(k, Jc);
+          if (i == k && Jc == L) v += mu_;
+          A(idx(i, Jc), idx(k, L)) = v;
+        }
+}
+
+}  // namespace seatfe::material

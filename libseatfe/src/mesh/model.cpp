@@ -1,0 +1,105 @@
+#include "seatfe/mesh/model.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "seatfe/core/error.hpp"
+
+namespace seatfe {
+
+const char* to_string(ElementType t) { return t == ElementType::Tet4 ? "tet4" : "hex8"; }
+
+SolidFormulation Section::formulation() const {
+  return elform == 2 ? SolidFormulation::Full : SolidFormulation::Reduced;
+}
+
+std::size_t Model::num_elements() const {
+  std::size_t n = 0;
+  for (const auto& b : blocks) n += b.size();
+  return n;
+}
+
+namespace {
+template <class T>
+const T* find_by_id(const std::vector<T>& v, Id id) {
+  auto it = std::find_if(v.begin(), v.end(), [id](const T& x) { return x.id == id; });
+  return it == v.end() ? nullptr : &*it;
+}
+}  // namespace
+
+const Part* Model::find_part(Id id) const { return find_by_id(parts, id); }
+const Section* Model::find_section(Id id) const { return find_by_id(sections, id); }
+const Material* Model::find_material(Id id) const { return find_by_id(materials, id); }
+const Curve* Model::find_curve(Id id) const { return find_by_id(curves, id); }
+const NodeSet* Model::find_node_set(Id id) const { return find_by_id(node_sets, id); }
+
+void Model::validate() const {
+  auto fail = [](const std::string& msg) { throw InputError("", msg); };
+  const int nn = static_cast<int>(num_nodes());
+  if (node_ids.size() != coords.size()) fail("model: node id and coordinate counts differ");
+  auto check_nodes = [&](const std::vector<int>& v, const std::string& what) {
+    for (int i : v)
+      if (i < 0 || i >= nn) fail(what + " refers to node index " + std::to_string(i) +
+                                 " outside 0.." + std::to_string(nn - 1));
+  };
+  for (const auto& b : blocks) {
+    const Part* p = find_part(b.part_id);
+    if (!p) fail("element block refers to missing part " + std::to_string(b.part_id));
+    const std::size_t npe = static_cast<std::size_t>(nodes_per_element(b.type));
+    if (b.connectivity.size() != npe * b.size())
+      fail("element block of part " + std::to_string(b.part_id) + ": connectivity size " +
+           std::to_string(b.connectivity.size()) + ", expected " + std::to_string(npe * b.size()));
+    check_nodes(b.connectivity, "element block of part " + std::to_string(b.part_id));
+  }
+  for (const auto& p : parts) {
+    if (!find_section(p.section_id))
+      fail("part " + std::to_string(p.id) + " refers to missing section " +
+           std::to_string(p.section_id));
+    const Material* m = find_material(p.material_id);
+    if (!m)
+      fail("part " + std::to_string(p.id) + " refers to missing material " +
+           std::to_string(p.material_id));
+    if (m->density <= 0.0)
+      fail("material " + std::to_string(m->id) + ": density must be positive");
+  }
+  for (const auto& m : materials) {
+    if (const auto* f = std::get_if<LowDensityFoam>(&m.law)) {
+      const Curve* c = find_curve(f->curve_id);
+      if (!c)
+        fail("material " + std::to_string(m.id) + " (low-density foam) refers to missing curve " +
+             std::to_string(f->curve_id));
+    }
+  }
+  for (const auto& c : curves) {
+    if (c.a.size() != c.o.size() || c.a.empty())
+      fail("curve " + std::to_string(c.id) + " has no points");
+    for (std::size_t k = 1; k < c.a.size(); ++k)
+      if (!(c.a[k] > c.a[k - 1]))
+        fail("curve " + std::to_string(c.id) + ": abscissa not increasing at point " +
+             std::to_string(k + 1));
+  }
+  for (const auto& s : node_sets) check_nodes(s.nodes, "node set " + std::to_string(s.id));
+  for (const auto& s : spcs) check_nodes(s.nodes, "SPC on set " + std::to_string(s.set_id));
+  for (const auto& m : motions) {
+    check_nodes(m.nodes, "prescribed motion on set " + std::to_string(m.set_id));
+    if (!find_curve(m.curve_id))
+      fail("prescribed motion on set " + std::to_string(m.set_id) + " refers to missing curve " +
+           std::to_string(m.curve_id));
+    if (m.dof < 1 || m.dof > 3)
+      fail("prescribed motion on set " + std::to_string(m.set_id) + ": DOF " +
+           std::to_string(m.dof) + " not supported (1, 2 or 3)");
+  }
+  for (const auto& l : body_loads)
+    if (l.curve_id != 0 && !find_curve(l.curve_id))
+      fail("body load refers to missing curve " + std::to_string(l.curve_id));
+  for (const auto& l : nodal_loads) {
+    check_nodes(l.nodes, "nodal load on set " + std::to_string(l.set_id));
+    if (l.curve_id != 0 && !find_curve(l.curve_id))
+      fail("nodal load refers to missing curve " + std::to_string(l.curve_id));
+    if (l.dof < 1 || l.dof > 3) fail("nodal load: DOF must be 1, 2 or 3");
+  }
+  if (controls.damping_curve != 0 && !find_curve(controls.damping_curve))
+    fail("*DAMPING_GLOBAL refers to missing curve " + std::to_string(controls.damping_curve));
+}
+
+}  // namespace seatfe

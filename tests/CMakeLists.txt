@@ -1,0 +1,43 @@
+# Tests mirror the library's modules. Labels: unit, verification, validation, harness.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(seatfe_test_support INTERFACE)
+target_include_directories(seatfe_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(seatfe_test_support INTERFACE seatfe::seatfe GTest::gtest_main OpenMP::OpenMP_CXX seatfe_warnings)
+
+# seatfe_test(NAME LABEL SOURCES...)
+function(seatfe_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE seatfe_test_support)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/libseatfe/src)
+  target_compile_definitions(${name} PRIVATE
+    SEATFE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SEATFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SEATFE_CLI="$<TARGET_FILE:seatfe_cli>"
+    SEATFE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+
+seatfe_test(test_material unit
+  material/test_neo_hookean.cpp material/test_linear_elastic.cpp material/test_foam.cpp)
+seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_tangent.cpp)
+seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)
+seatfe_test(test_io unit io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp)
+seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp)
+if(SEATFE_BUILD_HARNESS)
+  seatfe_test(test_cli harness harness/test_cli.cpp)
+  add_dependencies(test_cli seatfe_cli)
+endif()
+
+# An outside CMake project finds the installed library with find_package(seatfe).
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DSEATFE_BUILD=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer_find_package PROPERTIES LABELS unit TIMEOUT 300)

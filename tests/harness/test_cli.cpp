@@ -1,0 +1,95 @@
+// The seatfe command: help, usage errors, input errors (exit 2, message with file:line),
+// a solver failure (exit 3, last good state written), and a successful solve with its outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct CliRun {
+  int code;
+  std::string out;
+};
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(SEATFE_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+std::string tmp(const std::string& name) { return std::string(SEATFE_TEST_TMP) + "/" + name; }
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+std::string slurp(const std::string& path) {
+  std::stringstream s;
+  s << std::ifstream(path).rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST(Cli, HelpAndUsage) {
+  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_NE(run("--help").out.find("solve DECK"), std::string::npos);
+  EXPECT_EQ(run("solve --help").code, 0);
+  EXPECT_EQ(run("").code, 1);
+  EXPECT_EQ(run("frobnicate").code, 1);
+  EXPECT_EQ(run("solve").code, 1);
+  EXPECT_EQ(run("solve a.k --bogus").code, 1);
+  EXPECT_EQ(run("--version").code, 0);
+}
+
+TEST(Cli, InputErrorExitsTwoWithFileAndLine) {
+  write(tmp("cli_bad.k"), "*KEYWORD\n*NODE\n1,0,x,0\n");
+  const CliRun r = run("solve " + tmp("cli_bad.k"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("cli_bad.k:3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'x' is not a number"), std::string::npos) << r.out;
+  EXPECT_EQ(run("solve " + tmp("does_not_exist.k")).code, 2);
+  write(tmp("cli_unsup.k"), "*KEYWORD\n*HOURGLASS\n1,4\n");
+  EXPECT_EQ(run("solve " + tmp("cli_unsup.k")).code, 2);
+}
+
+TEST(Cli, SolvesADeckAndWritesOutputs) {
+  const std::string deck = std::string(SEATFE_SOURCE_DIR) + "/data/examples/foam_block_dead_load.k";
+  const std::string out = tmp("cli_out");
+  fs::remove_all(out);
+  const CliRun r = run("solve " + deck + " --out " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("finished"), std::string::npos);
+  const std::string js = slurp(out + "/summary.json");
+  EXPECT_NE(js.find("\"status\": \"ok\""), std::string::npos) << js;
+  EXPECT_NE(js.find("\"reactions\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(out + "/foam_block_dead_load.pvd"));
+  EXPECT_TRUE(fs::exists(out + "/foam_block_dead_load_0000.vtu"));
+}
+
+TEST(Cli, SkipUnsupportedRunsAndListsThem) {
+  write(tmp("cli_skip.k"), std::string("*KEYWORD\n*HOURGLASS\n1,4\n") +
+                               "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,0,0,1\n6,1,0,1\n7,1,1,1\n8,0,1,1\n"
+                               "*PART\np\n1,1,1\n*SECTION_SOLID\n1,1\n*MAT_ELASTIC\n1,1e-9,1.0,0.3\n"
+                               "*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,8\n*CONTROL_TERMINATION\n1e-5\n");
+  const CliRun r = run("solve " + tmp("cli_skip.k") + " --skip-unsupported --no-vtu --out " + tmp("cli_skip_out"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("skipped unsupported keyword *HOURGLASS at"), std::string::npos) << r.out;
+}
+
+TEST(Cli, SolverFailureExitsThreeAndWritesLastGoodState) {
+  write(tmp("cli_invert.k"),
+        "*KEYWORD\n*NODE\n1,0,0,0\n2,10,0,0\n3,10,10,0\n4,0,10,0\n5,0,0,10\n6,10,0,10\n7,10,10,10\n8,0,10,10\n"
+        "*PART\np\n1,1,1\n*SECTION_SOLID\n1,1\n*MAT_HYPERELASTIC_RUBBER\n1,1e-9,0.45,0,1e-5\n"
+        "*ELEMENT_SOLID\n77,1,1,2,3,4,5,6,7,8\n*SET_NODE_LIST\n1\n1,2,3,4\n*BOUNDARY_SPC_SET\n1,0,1,1,1\n"
+        "*DEFINE_CURVE\n1\n0,1\n1,1\n*LOAD_NODE_POINT\n7,3,1,-100\n*CONTROL_TERMINATION\n1.0\n");
+  const std::string out = tmp("cli_invert_out");
+  fs::remove_all(out);
+  const CliRun r = run("solve " + tmp("cli_invert.k") + " --out " + out);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("element 77 (part 1) inverted"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(out + "/summary.json").find("\"status\": \"failed\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(out + "/cli_invert_0001.vtu")) << "last good state after the initial one";
+}

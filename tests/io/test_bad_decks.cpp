@@ -1,0 +1,113 @@
+// Bad decks: each gives an InputError naming the file and line (or the file when it cannot be
+// opened) and what was expected. The CLI test checks the exit code and that nothing crashes.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/io/keyword_reader.hpp"
+
+using namespace seatfe;
+
+namespace {
+struct Bad {
+  const char* name;
+  std::string deck;
+  std::string where;  // expected "file:line"
+  std::string what;   // expected part of the message
+};
+
+const std::string kHead = "*KEYWORD\n";
+const std::string kMesh =
+    "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,0,0,1\n6,1,0,1\n7,1,1,1\n8,0,1,1\n"
+    "*PART\np\n1,1,1\n*SECTION_SOLID\n1,1\n*MAT_ELASTIC\n1,1e-9,1.0,0.3\n";  // lines 2..17
+
+std::vector<Bad> cases() {
+  return {
+      {"truncated_part", kHead + "*PART\nonly a heading\n", "bad.k:3", "truncated"},
+      {"non_numeric", kHead + "*NODE\n1,0.0,abc,0\n", "bad.k:3", "field 3 (Y): 'abc' is not a number"},
+      {"non_integer_id", kHead + "*NODE\n1.5,0,0,0\n", "bad.k:3", "not an integer"},
+      {"unknown_keyword", kHead + "*FOO_BAR\n1\n", "bad.k:2", "keyword *FOO_BAR is not supported"},
+      {"missing_node", kHead + kMesh + "*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,99\n", "bad.k:19",
+       "refers to node 99, which is not defined"},
+      {"duplicate_node", kHead + "*NODE\n1,0,0,0\n1,1,0,0\n", "bad.k:4", "duplicate node id 1 (first at bad.k:3)"},
+      {"duplicate_element", kHead + kMesh + "*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,8\n1,1,1,2,3,4,5,6,7,8\n",
+       "bad.k:20", "duplicate element id 1"},
+      {"inverted_element", kHead + kMesh + "*ELEMENT_SOLID\n1,1,5,6,7,8,1,2,3,4\n", "bad.k:19",
+       "inverted or degenerate in the input"},
+      {"missing_include", kHead + "*INCLUDE\nno_such_file.k\n", "bad.k:3", "cannot open"},
+      {"curve_out_of_order", kHead + "*DEFINE_CURVE\n1\n0,0\n2,1\n1,2\n", "bad.k:6", "out of order"},
+      {"missing_part", kHead + kMesh + "*ELEMENT_SOLID\n1,9,1,2,3,4,5,6,7,8\n", "bad.k:19",
+       "refers to part 9, which is not defined"},
+      {"missing_material", kHead + "*PART\np\n1,1,5\n*SECTION_SOLID\n1,1\n", "bad.k:4",
+       "refers to material 5, which is not defined"},
+      {"missing_section", kHead + "*PART\np\n1,3,1\n*MAT_ELASTIC\n1,1e-9,1,0.3\n", "bad.k:4",
+       "refers to section 3"},
+      {"missing_set", kHead + "*BOUNDARY_SPC_SET\n4,0,1,1,1\n", "bad.k:3", "refers to node set 4"},
+      {"missing_curve_foam", kHead + "*MAT_LOW_DENSITY_FOAM\n1,5e-11,0.05,77\n", "bad.k:3",
+       "refers to curve 77"},
+      {"bad_elform", kHead + "*SECTION_SOLID\n1,3\n", "bad.k:3", "ELFORM 3 is not supported"},
+      {"data_before_keyword", "1,2,3\n*KEYWORD\n", "bad.k:1", "before the first keyword"},
+      {"zero_density", kHead + "*MAT_ELASTIC\n1,0,1,0.3\n", "bad.k:3", "density RO must be > 0"},
+      {"bad_poisson", kHead + "*MAT_ELASTIC\n1,1e-9,1,0.5\n", "bad.k:3", "Poisson's ratio"},
+      {"curve_without_points", kHead + "*DEFINE_CURVE\n1\n", "bad.k:2", "truncated"},
+      {"rubber_fit_n", kHead + "*MAT_HYPERELASTIC_RUBBER\n1,1e-9,0.49,2,0.001\n", "bad.k:3",
+       "N > 0"},
+      {"element_too_few_nodes", kHead + kMesh + "*ELEMENT_SOLID\n1,1,1,2,3\n", "bad.k:19",
+       "missing node"},
+      {"wedge", kHead + kMesh + "*ELEMENT_SOLID\n1,1,1,2,3,3,5,6,7,7\n", "bad.k:19",
+       "degenerate hexahedron"},
+      {"mass_scaling", kHead + "*CONTROL_TIMESTEP\n0,0.9,0,0,-1e-6\n", "bad.k:3",
+       "mass scaling (DT2MS) is not supported"},
+      {"include_without_name", kHead + "*INCLUDE\n*NODE\n", "bad.k:2", "expected a file name"},
+      {"bad_dof_flag", kHead + "*NODE\n1,0,0,0\n*BOUNDARY_SPC_NODE\n1,0,2,0,0\n", "bad.k:5",
+       "must be 0 or 1"},
+  };
+}
+}  // namespace
+
+class BadDeck : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(BadDeck, GivesFileLineAndWhat) {
+  const Bad& b = GetParam();
+  const std::string path = std::string(SEATFE_TEST_TMP) + "/bad.k";
+  {
+    std::ofstream f(path);
+    f << b.deck;
+  }
+  try {
+    io::read_keyword_string(b.deck, "bad.k");
+    FAIL() << b.name << ": no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), b.where) << b.name << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find(b.what), std::string::npos) << b.name << ": " << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, BadDeck, ::testing::ValuesIn(cases()),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(BadDeckFile, MissingDeckNamesTheFile) {
+  try {
+    io::read_keyword_file("/nonexistent/deck.k");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "/nonexistent/deck.k");
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+  }
+}
+
+TEST(BadDeckFile, IncludeCycleIsReported) {
+  const std::string path = std::string(SEATFE_TEST_TMP) + "/cycle.k";
+  {
+    std::ofstream f(path);
+    f << "*KEYWORD\n*INCLUDE\ncycle.k\n";
+  }
+  try {
+    io::read_keyword_file(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cycle"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where(), path + ":3");
+  }
+}

@@ -1,0 +1,96 @@
+// Keyword reader: fixed-width and comma-separated cards, *INCLUDE, *TITLE, comments, *END,
+// options, unsupported keywords; writer round trip.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/io/keyword_reader.hpp"
+#include "seatfe/io/keyword_writer.hpp"
+
+using namespace seatfe;
+
+namespace {
+const std::string kDecks = std::string(SEATFE_TEST_DATA) + "/decks/";
+}
+
+TEST(KeywordReader, FixedFormatDeck) {
+  const Model m = io::read_keyword_file(kDecks + "fixed_format.k");
+  EXPECT_EQ(m.title, "two hexes and a tet, fixed-width cards");
+  EXPECT_DOUBLE_EQ(m.controls.end_time, 0.01);
+  EXPECT_DOUBLE_EQ(m.controls.tssfac, 0.8);
+  EXPECT_DOUBLE_EQ(m.controls.damping, 12.5);
+  EXPECT_DOUBLE_EQ(m.controls.output_interval, 0.0025);
+  EXPECT_TRUE(m.controls.dynamic_relaxation);  // curve 11 has SIDR = 1
+  EXPECT_EQ(m.controls.dr_check_cycles, 100);
+  EXPECT_DOUBLE_EQ(m.controls.dr_tolerance, 1e-5);
+  EXPECT_DOUBLE_EQ(m.controls.dr_factor, 0.99);
+  ASSERT_EQ(m.num_nodes(), 13u);
+  EXPECT_DOUBLE_EQ(m.coords[12].x(), 30.0);
+  ASSERT_EQ(m.parts.size(), 2u);
+  EXPECT_EQ(m.parts[0].title, "foam part");
+  EXPECT_EQ(m.parts[1].title, "");
+  ASSERT_EQ(m.blocks.size(), 2u);
+  EXPECT_EQ(m.blocks[0].type, ElementType::Hex8);
+  EXPECT_EQ(m.blocks[0].size(), 2u);
+  EXPECT_EQ(m.blocks[1].type, ElementType::Tet4);
+  EXPECT_EQ(m.blocks[1].element_ids[0], 201);
+  EXPECT_EQ(m.sections[0].formulation(), SolidFormulation::Full);
+  const auto& foam = std::get<LowDensityFoam>(m.find_material(1)->law);
+  EXPECT_EQ(m.find_material(1)->title, "seat foam");
+  EXPECT_DOUBLE_EQ(foam.hu, 0.65);
+  EXPECT_DOUBLE_EQ(foam.shape, 8.0);
+  EXPECT_DOUBLE_EQ(foam.damp, 0.1);
+  EXPECT_DOUBLE_EQ(m.find_material(1)->density, 5e-11);
+  const auto& nh = std::get<NeoHookean>(m.find_material(2)->law);
+  EXPECT_DOUBLE_EQ(nh.c10, 0.0015);
+  EXPECT_DOUBLE_EQ(nh.pr, 0.4995);
+  EXPECT_DOUBLE_EQ(m.find_curve(10)->sfo, 1.15);
+  EXPECT_EQ(m.find_curve(10)->title, "foam curve");
+  EXPECT_EQ(m.find_curve(10)->a.size(), 3u);
+  EXPECT_EQ(m.find_node_set(1)->nodes.size(), 7u);
+  ASSERT_EQ(m.spcs.size(), 3u);  // TC on node 13, the set, the node
+  EXPECT_EQ(m.body_loads[0].direction, 2);
+  EXPECT_DOUBLE_EQ(m.body_loads[0].sf, 9810.0);
+  EXPECT_NO_THROW(m.validate());
+}
+
+TEST(KeywordReader, FreeFormatWithInclude) {
+  const Model m = io::read_keyword_file(kDecks + "main_free.k");
+  EXPECT_EQ(m.num_nodes(), 8u);
+  EXPECT_EQ(m.num_elements(), 1u);
+  const auto& le = std::get<LinearElastic>(m.find_material(1)->law);
+  EXPECT_DOUBLE_EQ(le.E, 210000.0);
+  EXPECT_DOUBLE_EQ(m.coords[6].z(), 1.0);
+}
+
+TEST(KeywordReader, FortranExponentsAndIntegralReals) {
+  const Model m = io::read_keyword_string(
+      "*KEYWORD\n*NODE\n1,1.5-3,2.0D2,-4.e+1\n*CONTROL_TERMINATION\n2.5E-1\n*END\n", "mem.k");
+  EXPECT_DOUBLE_EQ(m.coords[0].x(), 1.5e-3);
+  EXPECT_DOUBLE_EQ(m.coords[0].y(), 200.0);
+  EXPECT_DOUBLE_EQ(m.coords[0].z(), -40.0);
+  EXPECT_DOUBLE_EQ(m.controls.end_time, 0.25);
+}
+
+TEST(KeywordReader, SkipUnsupportedListsEachKeyword) {
+  const std::string deck = "*KEYWORD\n*NODE\n1,0,0,0\n*HOURGLASS\n1,4,0.1\n*DATABASE_GLSTAT\n0.1\n*END\n";
+  EXPECT_THROW(io::read_keyword_string(deck, "skip.k"), InputError);
+  io::ReadOptions o;
+  o.skip_unsupported = true;
+  const Model m = io::read_keyword_string(deck, "skip.k", o);
+  ASSERT_EQ(m.skipped.size(), 2u);
+  EXPECT_EQ(m.skipped[0].keyword, "HOURGLASS");
+  EXPECT_EQ(m.skipped[0].where, "skip.k:4");
+  EXPECT_EQ(m.skipped[1].keyword, "DATABASE_GLSTAT");
+}
+
+TEST(KeywordWriter, RoundTripGivesTheSameModel) {
+  for (const char* deck : {"fixed_format.k", "main_free.k"}) {
+    const Model a = io::read_keyword_file(kDecks + deck);
+    const std::string text = io::write_keyword_string(a);
+    const Model b = io::read_keyword_string(text, "roundtrip.k");
+    EXPECT_TRUE(a == b) << deck << "\n" << text;
+    EXPECT_EQ(io::write_keyword_string(b), text) << "writing is stable";
+  }
+}

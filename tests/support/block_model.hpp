@@ -1,0 +1,58 @@
+#pragma once
+// Test helpers: small models built in code (so each test states its whole problem).
+#include <random>
+
+#include "seatfe/mesh/box_mesh.hpp"
+#include "seatfe/mesh/model.hpp"
+
+namespace seatfe::test {
+
+/// A one-part model of a box with the given material law, density and section.
+inline Model box_model(const BoxSpec& spec, decltype(Material::law) law, double density,
+                       int elform = 1, BoxGrid* grid = nullptr) {
+  Model m;
+  m.parts.push_back({spec.part_id, "box", 1, 1});
+  m.sections.push_back({1, elform, 0.1});
+  m.materials.push_back({1, "mat", density, law});
+  BoxGrid g = add_box(m, spec);
+  if (grid) *grid = g;
+  return m;
+}
+
+/// Adds a node set and returns its id.
+inline Id add_set(Model& m, Id id, const std::vector<int>& nodes) {
+  m.node_sets.push_back({id, "", nodes});
+  return id;
+}
+
+inline Id add_constant_curve(Model& m, Id id, double value = 1.0, int sidr = 0) {
+  Curve c;
+  c.id = id;
+  c.sidr = sidr;
+  c.a = {0.0, 1e6};
+  c.o = {value, value};
+  m.curves.push_back(c);
+  return id;
+}
+
+/// Random rotation matrix from a seed.
+inline Mat3 random_rotation(unsigned seed) {
+  std::mt19937 r(seed);
+  std::normal_distribution<double> n;
+  Eigen::Quaterniond q(n(r), n(r), n(r), n(r));
+  q.normalize();
+  return q.toRotationMatrix();
+}
+
+/// A random deformation gradient near identity with det > 0.
+inline Mat3 random_F(unsigned seed, double amp = 0.3) {
+  std::mt19937 r(seed);
+  std::uniform_real_distribution<double> u(-amp, amp);
+  Mat3 F = Mat3::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) F(i, j) += u(r);
+  if (F.determinant() < 0.2) F = Mat3::Identity() + 0.1 * (F - Mat3::Identity());
+  return F;
+}
+
+}  // namespace seatfe::test
