@@ -1,6 +1,7 @@
 // Explicit cost in microseconds per element-cycle per core for tet4 and hex8 with Neo-Hookean
 // and foam on blocks of at least 100k elements (target <= 0.25; the reference study's LS-DYNA
-// run is about 1.3 including contact). Usage: bench_explicit [cycles] [min_elements]
+// run is about 1.3 including contact). Usage: bench_explicit [cycles] [min_elements] [filter]
+// where filter (e.g. "hex8" or "foam") keeps only the cases whose label contains it.
 #include <omp.h>
 #include <sys/utsname.h>
 
@@ -101,8 +102,11 @@ int main(int argc, char** argv) {
                {ElementType::Hex8, 1, 1, "foam", "1pt+hg"},
                {ElementType::Hex8, 0, 2, "neo-hookean", "2x2x2"},
                {ElementType::Hex8, 1, 2, "foam", "2x2x2"}};
+  const std::string filter = argc > 3 ? argv[3] : "";
   for (const auto& c : cases)
     for (int th : {1, omp_get_num_procs()}) {
+      const std::string label = std::string(to_string(c.t)) + " " + c.name + " " + c.integ;
+      if (label.find(filter) == std::string::npos) continue;
       std::size_t ne = 0;
       const double us = run(c.t, c.law, c.elform, cycles, min_elems, th, ne);
       std::printf("%-6s %-12s %-10s %9zu %8d %12.3f\n", to_string(c.t), c.name, c.integ, ne, th, us);

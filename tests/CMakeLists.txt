@@ -16,7 +16,10 @@ function(seatfe_test name label)
     SEATFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SEATFE_CLI="$<TARGET_FILE:seatfe_cli>"
     SEATFE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # one OpenMP thread per test process: ctest runs tests side by side (the determinism test
+  # sets its own thread counts)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label}
+    ENVIRONMENT "OMP_NUM_THREADS=1;LCM_DEFAULT_URL=memq://")
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)

@@ -60,7 +60,9 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
   if (reduced) {
     b.gamma.resize(ne * 32);
     b.khg.resize(ne);
+    b.gammaX.resize(ne * 12);
   }
+  b.G0.resize(ne * 6);
   const double hgmod =
       std::visit([](const auto& l) { return l.hourglass_modulus(); }, b.law);
   const double gp = 1.0 / std::sqrt(3.0);
@@ -79,6 +81,20 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
         for (int j = 0; j < 3; ++j)  // dN/dX_j = sum_k dN/dxi_k (J^-1)_kj (EL-4)
           Bout[3 * a + j] = dN[a][0] * Jinv(0, j) + dN[a][1] * Jinv(1, j) + dN[a][2] * Jinv(2, j);
     };
+    // G0 = sum_g w_g sum_a B_a B_a^T / V, for the stable-step bound (explicit.md, EX-2)
+    auto store_G0 = [&](std::size_t el) {
+      Mat3 G = Mat3::Zero();
+      for (int g = 0; g < b.ngp; ++g) {
+        const double* Bg = &b.B[(el * b.ngp + g) * b.npe * 3];
+        for (int a = 0; a < b.npe; ++a) {
+          const Vec3 ba(Bg[3 * a], Bg[3 * a + 1], Bg[3 * a + 2]);
+          G += b.wJ[el * b.ngp + g] * ba * ba.transpose();
+        }
+      }
+      G /= b.volume[el];
+      double* o = &b.G0[el * 6];
+      o[0] = G(0, 0); o[1] = G(1, 1); o[2] = G(2, 2); o[3] = G(0, 1); o[4] = G(1, 2); o[5] = G(2, 0);
+    };
     auto fail = [&](double detJ) {
       std::ostringstream s;
       s << elem_name(eb.element_ids[e], eb.part_id)
@@ -92,6 +108,7 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
       if (!(detJ > 0.0)) fail(detJ);
       b.wJ[e] = detJ / 6.0;
       b.volume[e] = detJ / 6.0;
+      store_G0(e);
       continue;
     }
     // 2x2x2 Gauss is exact for the volume and for the mean gradient of a trilinear hex.
@@ -135,7 +152,14 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
       }
       // k = QM M V0 (B:B) / 3 with gamma carrying the 1/8 (EL-8)
       b.khg[e] = sec->hourglass_coefficient * hgmod * V0 * bb / 3.0 * 8.0;
+      for (int m = 0; m < 4; ++m)
+        for (int i = 0; i < 3; ++i) {
+          double q = 0.0;
+          for (int a = 0; a < 8; ++a) q += b.gamma[e * 32 + a * 4 + m] * Xe(a, i);
+          b.gammaX[e * 12 + m * 3 + i] = q;  // zero up to round-off (EL-7)
+        }
     }
+    store_G0(e);
   }
   return b;
 }
@@ -246,26 +270,23 @@ void element_cauchy(const SolidBlock& b, std::size_t e, const double* x, const d
 double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x) {
   double xe[24];
   detail::gather(b, e, x, xe);
-  Mat3 G = Mat3::Zero();
+  // the element's mean deformation gradient stands for all its points here
+  Mat3 F = Mat3::Zero();
+  for (int g = 0; g < b.ngp; ++g) F += b.wJ[e * b.ngp + g] * detail::def_grad(detail::grad(b, e, g), xe, b.npe);
+  F /= b.volume[e];
   double M = 0.0;
-  std::visit(
-      [&](const auto& law) {
-        for (int g = 0; g < b.ngp; ++g) {
-          const double* Bg = detail::grad(b, e, g);
-          const Mat3 F = detail::def_grad(Bg, xe, b.npe);
-          const Mat3 Finv = F.inverse();
-          for (int a = 0; a < b.npe; ++a) {  // current gradient b_a = B_a F^-1
-            const Eigen::RowVector3d ba = Eigen::Map<const Eigen::RowVector3d>(Bg + 3 * a) * Finv;
-            G += b.wJ[e * b.ngp + g] * ba.transpose() * ba;
-          }
-          M = std::max(M, law.stability_modulus(F));
-        }
-      },
-      b.law);
+  std::visit([&](const auto& law) { M = law.stability_modulus(F); }, b.law);
+  const double* o = &b.G0[e * 6];
+  Mat3 G0;
+  G0 << o[0], o[3], o[5], o[3], o[1], o[4], o[5], o[4], o[2];
+  const Mat3 Finv = F.inverse();
+  const Mat3 G = Finv.transpose() * G0 * Finv;  // current sum b_a b_a^T with b_a = B_a F^-1
+  // Gershgorin bound on lambda_max (>= the largest eigenvalue, exact for diagonal G)
+  double lmax = 0.0;
+  for (int r = 0; r < 3; ++r)
+    lmax = std::max(lmax, std::abs(G(r, 0)) + std::abs(G(r, 1)) + std::abs(G(r, 2)));
   // omega^2 <= npe c_max lambda_max(sum_g w_g sum_a b_a b_a^T) / (rho V) (explicit.md, EX-2)
-  Eigen::SelfAdjointEigenSolver<Mat3> es;
-  es.computeDirect(G, Eigen::EigenvaluesOnly);
-  double w2 = b.npe * M * es.eigenvalues().maxCoeff() / (b.density * b.volume[e]);
+  double w2 = b.npe * M * lmax / b.density;
   if (b.has_hourglass()) {
     const double* gm = &b.gamma[e * 32];
     double gmax = 0.0;

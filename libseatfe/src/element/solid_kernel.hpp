@@ -39,47 +39,91 @@ inline void add_hourglass(const SolidBlock& b, std::size_t e, const double* ue, 
   }
 }
 
-/// Internal force of one element; returns min det F over its points. `v` may be null.
-template <class L>
-double force(const SolidBlock& b, const L& law, std::size_t e, const double* X, const double* x,
-             const double* v, const double* h, double* fe, double* h_new) {
-  double xe[24], ue[24];
-  gather(b, e, x, xe);
-  const int n3 = 3 * b.npe;
-  for (int k = 0; k < n3; ++k) fe[k] = 0.0;
+/// Internal force of one element, with the node count and point count fixed at compile time;
+/// returns min det F over its points. `v` (velocities) may be null; `h_new` receives the updated
+/// history when not null.
+template <int NPE, int NGP, class L>
+double force_t(const SolidBlock& b, const L& law, std::size_t e, const double* X, const double* x,
+               const double* v, const double* h, double* fe, double* h_new) {
+  double xe[3 * NPE];
+  const int* c = &b.conn[e * NPE];
+  for (int a = 0; a < NPE; ++a)
+    for (int i = 0; i < 3; ++i) xe[3 * a + i] = x[3 * c[a] + i];
+  for (int k = 0; k < 3 * NPE; ++k) fe[k] = 0.0;
   double minJ = 1e300;
-  for (int g = 0; g < b.ngp; ++g) {
-    const double* Bg = grad(b, e, g);
-    const Mat3 F = def_grad(Bg, xe, b.npe);
+  for (int g = 0; g < NGP; ++g) {
+    const double* Bg = &b.B[(e * NGP + g) * NPE * 3];
+    Mat3 F = Mat3::Zero();  // F_ij = sum_a x_ai B_aj (EL-1)
+    for (int a = 0; a < NPE; ++a)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) F(i, j) += xe[3 * a + i] * Bg[3 * a + j];
     const double J = F.determinant();
     minJ = std::min(minJ, J);
     if (!(J > 0.0)) return J;
-    const double hg = h ? h[e * b.ngp + g] : 0.0;
-    Mat3 P = material::pk1(law, F, hg);
+    double hg = h ? h[e * NGP + g] : 0.0;
+    Mat3 P;
     if constexpr (std::is_same_v<L, material::FoamLaw>) {
-      if (v && law.damp() > 0.0) {
-        double ve[24];
-        gather(b, e, v, ve);
-        const Mat3 Fdot = def_grad(Bg, ve, b.npe);
-        const double len = std::cbrt(b.volume[e]);
-        P += law.viscous_stress(F, Fdot, b.density, len);
+      if (h_new) {
+        P = law.stress_update(F, hg);
+        h_new[e * NGP + g] = hg;
+      } else {
+        P = law.stress(F, hg);
       }
+      if (v && law.damp() > 0.0) {
+        double ve[3 * NPE];
+        for (int a = 0; a < NPE; ++a)
+          for (int i = 0; i < 3; ++i) ve[3 * a + i] = v[3 * c[a] + i];
+        const Mat3 Fdot = def_grad(Bg, ve, NPE);
+        P += law.viscous_stress(F, Fdot, b.density, std::cbrt(b.volume[e]));
+      }
+    } else {
+      P = material::pk1(law, F, hg);
+      if (h_new) h_new[e * NGP + g] = hg;
     }
-    if (h_new) h_new[e * b.ngp + g] = material::update_history(law, F, hg);
-    const double w = b.wJ[e * b.ngp + g];
+    P *= b.wJ[e * NGP + g];
     // f_ai += wJ P_ij B_aj (elements.md, EL-2)
-    for (int a = 0; a < b.npe; ++a)
+    for (int a = 0; a < NPE; ++a)
       for (int i = 0; i < 3; ++i)
-        fe[3 * a + i] += w * (P(i, 0) * Bg[3 * a] + P(i, 1) * Bg[3 * a + 1] +
-                              P(i, 2) * Bg[3 * a + 2]);
+        fe[3 * a + i] += P(i, 0) * Bg[3 * a] + P(i, 1) * Bg[3 * a + 1] + P(i, 2) * Bg[3 * a + 2];
   }
-  if (b.has_hourglass()) {
-    const int* c = &b.conn[e * b.npe];
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i) ue[3 * a + i] = xe[3 * a + i] - X[3 * c[a] + i];
-    add_hourglass(b, e, ue, fe);
+  if constexpr (NPE == 8 && NGP == 1) {
+    if (b.has_hourglass()) {
+      // q_m = gamma^m . u = gamma^m . x - gamma^m . X; f_a += k sum_m gamma_a^m q_m (EL-5)
+      const double* gm = &b.gamma[e * 32];
+      const double* gx = &b.gammaX[e * 12];
+      const double k = b.khg[e];
+      double q[4][3];
+      for (int m = 0; m < 4; ++m)
+        for (int i = 0; i < 3; ++i) q[m][i] = -gx[m * 3 + i];
+      for (int a = 0; a < 8; ++a)
+        for (int m = 0; m < 4; ++m)
+          for (int i = 0; i < 3; ++i) q[m][i] += gm[a * 4 + m] * xe[3 * a + i];
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i)
+          fe[3 * a + i] += k * (gm[a * 4] * q[0][i] + gm[a * 4 + 1] * q[1][i] +
+                                gm[a * 4 + 2] * q[2][i] + gm[a * 4 + 3] * q[3][i]);
+    }
   }
+  (void)X;
   return minJ;
+}
+
+/// Calls f with the kernel of block b's element kind: f(kernel) where kernel has the signature
+/// of force_t. One dispatch per block, none per element.
+template <class L, class Fn>
+void with_kernel(const SolidBlock& b, Fn&& f) {
+  if (b.npe == 4) f(&force_t<4, 1, L>);
+  else if (b.ngp == 1) f(&force_t<8, 1, L>);
+  else f(&force_t<8, 8, L>);
+}
+
+/// Internal force of one element (runtime dispatch; tests and assembly).
+template <class L>
+double force(const SolidBlock& b, const L& law, std::size_t e, const double* X, const double* x,
+             const double* v, const double* h, double* fe, double* h_new) {
+  double J = 0.0;
+  with_kernel<L>(b, [&](auto k) { J = k(b, law, e, X, x, v, h, fe, h_new); });
+  return J;
 }
 
 }  // namespace seatfe::element::detail

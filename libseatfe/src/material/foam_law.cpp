@@ -105,6 +105,19 @@ Mat3 FoamLaw::stress(const Mat3& F, double wmax) const {
   return D * (F * S);
 }
 
+Mat3 FoamLaw::stress_update(const Mat3& F, double& wmax) const {
+  const Principal p = principal(F);
+  Mat3 S = Mat3::Zero();  // (FM-3)
+  for (int i = 0; i < 3; ++i) S += (tau(p.l[i]) / p.l[i]) * p.N.col(i) * p.N.col(i).transpose();
+  double D = 1.0;
+  if (hu_ < 1.0) {
+    const double W = w(p.l[0]) + w(p.l[1]) + w(p.l[2]);
+    D = unloading_factor(W, wmax);  // (FM-5)
+    wmax = std::max(wmax, W);
+  }
+  return D * (F * S);
+}
+
 void FoamLaw::tangent(const Mat3& F, double wmax, Mat9& A) const {
   const Principal p = principal(F);
   Mat3 n;

@@ -27,19 +27,6 @@ double NeoHookeanLaw::energy(const Mat3& F) const {
   return 0.5 * mu_ * (I1 - 3.0) - mu_ * lnJ + 0.5 * lambda_ * lnJ * lnJ;
 }
 
-Mat3 NeoHookeanLaw::stress(const Mat3& F) const {
-  const double J = F.determinant();
-  const Mat3 H = F.inverse().transpose();
-  if (form_ == NeoHookean::Form::Decoupled) {
-    // P = mu J^-2/3 (F - I1/3 F^-T) + K (J - 1) J F^-T  (docs/theory/materials.md, eq. NH-2)
-    const double I1 = F.squaredNorm();
-    const double c = mu_ * std::pow(J, -2.0 / 3.0);
-    return c * (F - (I1 / 3.0) * H) + K_ * (J - 1.0) * J * H;
-  }
-  // P = mu F + (lambda ln J - mu) F^-T  (docs/theory/materials.md, eq. NH-5)
-  return mu_ * F + (lambda_ * std::log(J) - mu_) * H;
-}
-
 void NeoHookeanLaw::tangent(const Mat3& F, Mat9& A) const {
   const double J = F.determinant();
   const Mat3 H = F.inverse().transpose();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -22,10 +23,14 @@ struct ExplicitSolver::Impl {
   ExplicitOptions opt;
   std::vector<element::SolidBlock> blocks;
   std::vector<std::vector<double>> hist, hist_new;
-  std::vector<std::vector<double>> fe;   // per block, element-local forces
-  std::vector<int> node_ptr;             // CSR node -> slots
-  std::vector<std::pair<int, int>> slot;  // (block, element-local slot index: e * npe + a)
-  std::vector<double> X, u, v, a, fint, fext, mass, u_prev, v_prev;
+  // per block, chunks of kChunk consecutive elements grouped in colours: no two chunks of a
+  // colour share a node, so a colour is assembled in parallel without races, chunks keep memory
+  // locality, and every node receives its contributions in the same order for any thread count
+  // (deterministic sums). colours[k][c] lists the first element of each chunk of colour c.
+  static constexpr int kChunk = 64;
+  std::vector<std::vector<std::vector<int>>> colours;
+  std::vector<double> X, x, u, v, a, fint, fext, mass, u_prev;
+  std::vector<double> inv_mass;  // per dof, 0 on constrained and massless dofs
   std::vector<int> dof_kind;  // kFree, kFixed, or index into model.motions
   std::map<Id, const Curve*> curves;
   std::size_t nn = 0;
@@ -39,29 +44,32 @@ struct ExplicitSolver::Impl {
       for (int k = 0; k < 3; ++k) X[3 * i + k] = model.coords[i][k];
     for (const auto& eb : model.blocks) blocks.push_back(element::SolidBlock::build(eb, model));
     mass.assign(nn, 0.0);
-    std::vector<int> count(nn + 1, 0);
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const auto& b = blocks[k];
       hist.emplace_back(b.size() * b.ngp, 0.0);
-      fe.emplace_back(b.size() * b.npe * 3, 0.0);
       for (std::size_t e = 0; e < b.size(); ++e)
         for (int q = 0; q < b.npe; ++q) {
           const int n = b.conn[e * b.npe + q];
           mass[n] += b.density * b.volume[e] / b.npe;  // row-sum lumping (explicit.md, EX-1)
-          ++count[n + 1];
         }
     }
     hist_new = hist;
-    node_ptr.assign(nn + 1, 0);
-    for (std::size_t i = 0; i < nn; ++i) node_ptr[i + 1] = node_ptr[i] + count[i + 1];
-    slot.resize(node_ptr[nn]);
-    std::vector<int> fill(node_ptr.begin(), node_ptr.end() - 1);
-    for (std::size_t k = 0; k < blocks.size(); ++k)  // fixed order: deterministic sums
-      for (std::size_t e = 0; e < blocks[k].size(); ++e)
-        for (int q = 0; q < blocks[k].npe; ++q) {
-          const int n = blocks[k].conn[e * blocks[k].npe + q];
-          slot[fill[n]++] = {static_cast<int>(k), static_cast<int>(e * blocks[k].npe + q)};
-        }
+    for (const auto& b : blocks) {  // greedy colouring of chunks, at most 64 colours
+      std::vector<std::uint64_t> used(nn, 0);
+      std::vector<std::vector<int>> cl;
+      for (std::size_t e0 = 0; e0 < b.size(); e0 += kChunk) {
+        const std::size_t e1 = std::min(b.size(), e0 + kChunk);
+        std::uint64_t mask = 0;
+        for (std::size_t q = e0 * b.npe; q < e1 * b.npe; ++q) mask |= used[b.conn[q]];
+        int col = 0;
+        while (col < 64 && (mask >> col & 1u)) ++col;
+        if (col == 64) throw InputError("", "element colouring needs more than 64 colours");
+        if (col >= static_cast<int>(cl.size())) cl.resize(col + 1);
+        cl[col].push_back(static_cast<int>(e0));
+        for (std::size_t q = e0 * b.npe; q < e1 * b.npe; ++q) used[b.conn[q]] |= std::uint64_t{1} << col;
+      }
+      colours.push_back(std::move(cl));
+    }
     dof_kind.assign(3 * nn, kFree);
     for (std::size_t i = 0; i < nn; ++i)
       if (mass[i] == 0.0)
@@ -74,7 +82,10 @@ struct ExplicitSolver::Impl {
       for (int n : model.motions[q].nodes)
         dof_kind[3 * n + model.motions[q].dof - 1] = static_cast<int>(q);
     u.assign(3 * nn, 0.0);
-    v = a = fint = fext = u_prev = v_prev = u;
+    v = a = fint = fext = u_prev = x = u;
+    inv_mass.assign(3 * nn, 0.0);
+    for (std::size_t d = 0; d < 3 * nn; ++d)
+      if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
   }
 
   double curve(Id id, double t) const {
@@ -82,54 +93,66 @@ struct ExplicitSolver::Impl {
     return (*curves.at(id))(t);
   }
 
-  /// Internal forces at x = X + u into fint; returns false and names the element on inversion.
+  /// Internal forces at x (= X + u, kept by the caller) into fint; returns false and names the
+  /// element on inversion.
   bool internal_forces(const std::vector<double>& vel, bool with_history, std::string& err) {
-    std::vector<double> x(3 * nn);
-    for (std::size_t i = 0; i < 3 * nn; ++i) x[i] = X[i] + u[i];
+    std::fill(fint.begin(), fint.end(), 0.0);
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const auto& b = blocks[k];
-      const long ne = static_cast<long>(b.size());
       long bad = -1;
       double badJ = 0.0;
+      const double* hk = hist[k].data();
+      double* hn = with_history ? hist_new[k].data() : nullptr;
       std::visit(
           [&](const auto& law) {
+            using L = std::decay_t<decltype(law)>;
+            element::detail::with_kernel<L>(b, [&](auto kernel) {
+              for (const auto& col : colours[k]) {
+                const long nc = static_cast<long>(col.size());
 #pragma omp parallel for schedule(static)
-            for (long e = 0; e < ne; ++e) {
-              const double J = element::detail::force(
-                  b, law, static_cast<std::size_t>(e), X.data(), x.data(), vel.data(),
-                  hist[k].data(), &fe[k][static_cast<std::size_t>(e) * b.npe * 3],
-                  with_history ? hist_new[k].data() : nullptr);
-              if (!(J > 0.0)) {
+                for (long q = 0; q < nc; ++q) {
+                  const auto e0 = static_cast<std::size_t>(col[q]);
+                  const std::size_t e1 = std::min(b.size(), e0 + kChunk);
+                  for (std::size_t e = e0; e < e1; ++e) {
+                    double f[24];
+                    const double J =
+                        kernel(b, law, e, X.data(), x.data(), vel.data(), hk, f, hn);
+                    if (!(J > 0.0)) {
 #pragma omp critical
-                if (bad < 0 || e < bad) {
-                  bad = e;
-                  badJ = J;
+                      if (bad < 0 || static_cast<long>(e) < bad) {
+                        bad = static_cast<long>(e);
+                        badJ = J;
+                      }
+                      continue;
+                    }
+                    const int* cn = &b.conn[e * b.npe];
+                    for (int na = 0; na < b.npe; ++na) {
+                      double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
+                      fn[0] += f[3 * na];
+                      fn[1] += f[3 * na + 1];
+                      fn[2] += f[3 * na + 2];
+                    }
+                  }
                 }
               }
-            }
+            });
           },
           b.law);
       if (bad >= 0) {
-        std::ostringstream s;
-        s << "element " << b.ids[bad] << " (part " << b.part_id << ") inverted (det F = " << badJ
+        std::ostringstream o;
+        o << "element " << b.ids[bad] << " (part " << b.part_id << ") inverted (det F = " << badJ
           << ")";
-        err = s.str();
+        err = o.str();
         return false;
       }
     }
-    const long n = static_cast<long>(nn);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      double f[3] = {0, 0, 0};
-      for (int s = node_ptr[i]; s < node_ptr[i + 1]; ++s) {
-        const double* p = &fe[slot[s].first][3 * static_cast<std::size_t>(slot[s].second)];
-        f[0] += p[0];
-        f[1] += p[1];
-        f[2] += p[2];
-      }
-      for (int k = 0; k < 3; ++k) fint[3 * i + k] = f[k];
-    }
     return true;
+  }
+
+  void update_x() {
+    const long nd = static_cast<long>(3 * nn);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nd; ++i) x[i] = X[i] + u[i];
   }
 
   /// f_ext = -m a_base for body loads (explicit.md, EX-6). `dr` evaluates curves for DR.
@@ -141,7 +164,9 @@ struct ExplicitSolver::Impl {
         const Curve& c = *curves.at(l.curve_id);
         s *= dr ? (c.sidr >= 1 ? c(t) : c(0.0)) : (c.sidr == 1 ? c(0.0) : c(t));
       }
-      for (std::size_t i = 0; i < nn; ++i) fext[3 * i + l.direction] -= mass[i] * s;
+      const long n = static_cast<long>(nn);
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < n; ++i) fext[3 * i + l.direction] -= mass[i] * s;
     }
     for (const auto& l : model.nodal_loads) {  // f = sf curve(t) (explicit.md, EX-6)
       double s = l.sf;
@@ -154,8 +179,8 @@ struct ExplicitSolver::Impl {
   }
 
   double stable_dt() const {
-    std::vector<double> x(3 * nn);
-    for (std::size_t i = 0; i < 3 * nn; ++i) x[i] = X[i] + u[i];
+    std::vector<double> xc(3 * nn);
+    for (std::size_t i = 0; i < 3 * nn; ++i) xc[i] = X[i] + u[i];
     double dt = 1e300;
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const auto& b = blocks[k];
@@ -168,7 +193,7 @@ struct ExplicitSolver::Impl {
               damp = law.damp();
 #pragma omp parallel for reduction(min : bdt) schedule(static)
             for (long e = 0; e < ne; ++e) {
-              const double w2 = element::max_frequency_sq(b, static_cast<std::size_t>(e), x.data());
+              const double w2 = element::max_frequency_sq(b, static_cast<std::size_t>(e), xc.data());
               // dt = 2 / omega_max, reduced for the foam's viscous term (EX-3, EX-4)
               bdt = std::min(bdt, 2.0 / std::sqrt(w2) / (1.0 + damp));
             }
@@ -207,6 +232,8 @@ RunResult ExplicitSolver::run(Observer* obs) {
   const std::size_t ndof = 3 * s.nn;
   std::vector<double> fint_old(ndof), fext_old(ndof), react(ndof, 0.0), react_old(ndof, 0.0);
   std::vector<double> v_new(ndof, 0.0), a_presc(ndof, 0.0);
+  std::vector<double> pm_value(m.motions.size(), 0.0);
+  std::vector<char> pm_alive(m.motions.size(), 0);
   Energies E;
   double ke0 = 0.0;
   for (std::size_t d = 0; d < ndof; ++d) ke0 += 0.5 * s.mass[d / 3] * s.v[d] * s.v[d];
@@ -254,6 +281,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
     double e_scale = std::max(ke0, 1e-300);  // largest energy so far: the balance's scale
     bool converged = false;
     s.external_forces(0.0, dr);
+    s.update_x();
     if (!s.internal_forces(s.v, false, err)) return false;
     accelerations();
     reactions(react);
@@ -267,36 +295,44 @@ RunResult ExplicitSolver::run(Observer* obs) {
       const double D = dr ? 0.0 : (c.damping_curve ? c.damping * s.curve(c.damping_curve, t)
                                                    : c.damping);
       const double tn = t + dt;
-      for (std::size_t d = 0; d < ndof; ++d) {
+      // prescribed values of this step, once per motion
+      for (std::size_t q = 0; q < m.motions.size(); ++q) {
+        const PrescribedMotion& pm = m.motions[q];
+        pm_alive[q] = tn >= pm.birth && tn <= pm.death;
+        pm_value[q] = pm.kind == PrescribedMotion::Kind::Displacement
+                          ? pm.sf * s.curve(pm.curve_id, tn)
+                      : pm.kind == PrescribedMotion::Kind::Velocity
+                          ? pm.sf * s.curve(pm.curve_id, t + 0.5 * dt)
+                          : pm.sf * s.curve(pm.curve_id, t);
+      }
+      const double c1 = 1.0 - 0.5 * D * dtavg, c2 = 1.0 / (1.0 + 0.5 * D * dtavg);
+      const double drf = dr ? c.dr_factor : 1.0;
+      const long nd = static_cast<long>(ndof);
+      double ke = 0.0, pdamp = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : ke, pdamp)
+      for (long d = 0; d < nd; ++d) {
         double vn = s.v[d];
         const int kind = s.dof_kind[d];
+        const double md = s.mass[d / 3];
         if (kind == kFree) {
-          // v^{n+1/2} = [(1 - D dt/2) v^{n-1/2} + dt a^n] / (1 + D dt/2) (EX-5)
-          vn = ((1.0 - 0.5 * D * dtavg) * vn + dtavg * s.a[d]) / (1.0 + 0.5 * D * dtavg);
-          if (dr) vn *= c.dr_factor;  // DR velocity scaling (EX-8)
+          // v^{n+1/2} = [(1 - D dt/2) v^{n-1/2} + dt a^n] / (1 + D dt/2) (EX-5); DR scaling (EX-8)
+          vn = (c1 * vn + dtavg * s.a[d]) * c2 * drf;
         } else if (kind == kFixed) {
           vn = 0.0;
         } else {
-          const PrescribedMotion& pm = m.motions[static_cast<std::size_t>(kind)];
-          if (tn < pm.birth || tn > pm.death) {
-            vn += dtavg * (s.fext[d] - s.fint[d]) / s.mass[d / 3];
-          } else if (pm.kind == PrescribedMotion::Kind::Displacement) {
-            vn = (pm.sf * s.curve(pm.curve_id, tn) - s.u[d]) / dt;
-          } else if (pm.kind == PrescribedMotion::Kind::Velocity) {
-            vn = pm.sf * s.curve(pm.curve_id, t + 0.5 * dt);
-          } else {
-            vn += dtavg * pm.sf * s.curve(pm.curve_id, t);
-          }
+          const auto q = static_cast<std::size_t>(kind);
+          const PrescribedMotion::Kind pk = m.motions[q].kind;
+          if (!pm_alive[q]) vn += dtavg * (s.fext[d] - s.fint[d]) / md;
+          else if (pk == PrescribedMotion::Kind::Displacement) vn = (pm_value[q] - s.u[d]) / dt;
+          else if (pk == PrescribedMotion::Kind::Velocity) vn = pm_value[q];
+          else vn += dtavg * pm_value[q];
           a_presc[d] = (vn - s.v[d]) / dtavg;
         }
         v_new[d] = vn;
-      }
-      // kinetic energy at t^n from the mean of the half-step velocities (EX-9)
-      double ke = 0.0, pdamp = 0.0;
-      for (std::size_t d = 0; d < ndof; ++d) {
-        const double vv = first ? s.v[d] : 0.5 * (s.v[d] + v_new[d]);
-        ke += 0.5 * s.mass[d / 3] * vv * vv;
-        pdamp += D * s.mass[d / 3] * v_new[d] * v_new[d];
+        // kinetic energy at t^n from the mean of the half-step velocities (EX-9)
+        const double vv = first ? s.v[d] : 0.5 * (s.v[d] + vn);
+        ke += 0.5 * md * vv * vv;
+        pdamp += D * md * vn * vn;
       }
       E.kinetic = ke;
       if (!dr) {
@@ -316,16 +352,20 @@ RunResult ExplicitSolver::run(Observer* obs) {
           ke_window = 0.0;
         }
       }
-      s.u_prev = s.u;
-      s.v_prev = s.v;
-      for (std::size_t d = 0; d < ndof; ++d) s.u[d] += dt * v_new[d];
-      fint_old = s.fint;
-      fext_old = s.fext;
-      react_old = react;
+      s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
+#pragma omp parallel for schedule(static)
+      for (long d = 0; d < nd; ++d) {
+        s.u[d] = s.u_prev[d] + dt * v_new[d];
+        s.x[d] = s.X[d] + s.u[d];
+      }
+      fint_old.swap(s.fint);
+      fext_old.swap(s.fext);
+      react_old.swap(react);
       s.external_forces(tn, dr);
       if (!s.internal_forces(v_new, true, err)) {
-        s.u = s.u_prev;  // keep the last good state
-        s.v = s.v_prev;
+        s.u.swap(s.u_prev);  // keep the last good state (v is still v^{n-1/2})
+        s.fint.swap(fint_old);
+        s.update_x();
         std::ostringstream o;
         o << err << " at time " << tn << " (" << name << ", cycle " << cyc + 1 << ")";
         err = o.str();
@@ -335,12 +375,15 @@ RunResult ExplicitSolver::run(Observer* obs) {
       t = tn;
       ++cyc;
       for (std::size_t k = 0; k < s.blocks.size(); ++k) s.hist[k].swap(s.hist_new[k]);
-      s.v = v_new;
-      accelerations();
-      reactions(react);
-      // incremental work, trapezoid in time (EX-10)
+      s.v.swap(v_new);
+      // accelerations, reactions (EX-7) and the work increments, trapezoid in time (EX-10)
       double dEi = 0.0, dW = 0.0;
-      for (std::size_t d = 0; d < ndof; ++d) {
+#pragma omp parallel for schedule(static) reduction(+ : dEi, dW)
+      for (long d = 0; d < nd; ++d) {
+        const bool free = s.dof_kind[d] == kFree;
+        const double r = s.fext[d] - s.fint[d];
+        s.a[d] = r * s.inv_mass[d];
+        react[d] = free ? 0.0 : s.mass[d / 3] * a_presc[d] - r;
         const double du = s.u[d] - s.u_prev[d];
         dEi += 0.5 * (fint_old[d] + s.fint[d]) * du;
         dW += 0.5 * (fext_old[d] + s.fext[d] + react_old[d] + react[d]) * du;

@@ -29,6 +29,9 @@ class FoamLaw {
   void tangent(const Mat3& F, double wmax, Mat9& A) const;
   /// Unloading factor D = 1 - (1 - HU) (1 - (W/Wmax)^SHAPE) for W < Wmax, else 1.
   double unloading_factor(double W, double wmax) const;
+  /// Stress at F and, in the same eigen-decomposition, the history after it: wmax becomes
+  /// max(wmax, W0(F)). The explicit solver's call.
+  Mat3 stress_update(const Mat3& F, double& wmax) const;
   /// New history after a converged state at F.
   double update_history(const Mat3& F, double wmax) const;
 

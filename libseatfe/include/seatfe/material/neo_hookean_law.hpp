@@ -1,6 +1,8 @@
 #pragma once
 // Compressible Neo-Hookean: first Piola-Kirchhoff stress and its tangent dP/dF.
 // Theory: docs/theory/materials.md (sections "Neo-Hookean, decoupled" and "Neo-Hookean, FEBio").
+#include <cmath>
+
 #include "seatfe/core/types.hpp"
 #include "seatfe/mesh/model.hpp"
 
@@ -11,8 +13,30 @@ class NeoHookeanLaw {
   explicit NeoHookeanLaw(const NeoHookean& p);
   /// Strain energy per reference volume.
   double energy(const Mat3& F) const;
-  /// First Piola-Kirchhoff stress.
-  Mat3 stress(const Mat3& F) const;
+  /// First Piola-Kirchhoff stress (inline: the explicit hot path).
+  Mat3 stress(const Mat3& F) const {
+    // cofactor cof(F) = J F^-T, so the stress needs no division by J
+    Mat3 cof;
+    cof(0, 0) = F(1, 1) * F(2, 2) - F(1, 2) * F(2, 1);
+    cof(0, 1) = F(1, 2) * F(2, 0) - F(1, 0) * F(2, 2);
+    cof(0, 2) = F(1, 0) * F(2, 1) - F(1, 1) * F(2, 0);
+    cof(1, 0) = F(0, 2) * F(2, 1) - F(0, 1) * F(2, 2);
+    cof(1, 1) = F(0, 0) * F(2, 2) - F(0, 2) * F(2, 0);
+    cof(1, 2) = F(0, 1) * F(2, 0) - F(0, 0) * F(2, 1);
+    cof(2, 0) = F(0, 1) * F(1, 2) - F(0, 2) * F(1, 1);
+    cof(2, 1) = F(0, 2) * F(1, 0) - F(0, 0) * F(1, 2);
+    cof(2, 2) = F(0, 0) * F(1, 1) - F(0, 1) * F(1, 0);
+    const double J = F(0, 0) * cof(0, 0) + F(0, 1) * cof(0, 1) + F(0, 2) * cof(0, 2);
+    if (form_ == NeoHookean::Form::Decoupled) {
+      // P = mu J^-2/3 (F - I1/3 F^-T) + K (J - 1) J F^-T  (docs/theory/materials.md, NH-2)
+      const double I1 = F.squaredNorm();
+      const double cr = std::cbrt(J);
+      const double c = mu_ / (cr * cr);
+      return c * F + (K_ * (J - 1.0) - c * I1 / (3.0 * J)) * cof;
+    }
+    // P = mu F + (lambda ln J - mu) F^-T  (docs/theory/materials.md, NH-5)
+    return mu_ * F + ((lambda_ * std::log(J) - mu_) / J) * cof;
+  }
   /// dP_iJ/dF_kL as 9x9 with index i + 3 J.
   void tangent(const Mat3& F, Mat9& A) const;
   /// Largest eigenvalue c_max of the tangent on strains at F, for the stable step (explicit.md, EX-2).
