@@ -39,7 +39,8 @@ double run(ElementType type, int law, int elform, long cycles, int min_elems, in
   c.id = 10;
   c.sfo = 1.15;
   c.a = {0.02, 0.05, 0.10, 0.20, 0.30, 0.40, 0.50, 0.60, 0.65, 0.70, 0.75, 0.80};
-  c.o = {0.92e-3, 1.71e-3, 2.40e-3, 3.00e-3, 3.29e-3, 3.50e-3, 3.74e-3, 4.19e-3, 4.61e-3, 5.30e-3, 6.57e-3, 9.31e-3};
+  c.o = {0.92e-3, 1.71e-3, 2.40e-3, 3.00e-3, 3.29e-3, 3.50e-3,
+         3.74e-3, 4.19e-3, 4.61e-3, 5.30e-3, 6.57e-3, 9.31e-3};
   m.curves.push_back(c);
   if (law == 0) {
     m.materials.push_back({1, "flesh", 1e-9, NeoHookean::from_moduli(0.003, 0.15)});
@@ -87,8 +88,8 @@ int main(int argc, char** argv) {
   const int min_elems = argc > 2 ? std::atoi(argv[2]) : 100000;
   utsname u;
   uname(&u);
-  std::printf("seatfe explicit cost, %s, %d cores, %s %s\n", cpu_name().c_str(), omp_get_num_procs(),
-              u.sysname, u.release);
+  std::printf("seatfe explicit cost, %s, %d cores, %s %s\n", cpu_name().c_str(),
+              omp_get_num_procs(), u.sysname, u.release);
   std::printf("%-6s %-12s %-10s %9s %8s %12s\n", "elem", "material", "integr.", "elements",
               "threads", "us/el-cycle/core");
   struct Case {
@@ -109,7 +110,8 @@ int main(int argc, char** argv) {
       if (label.find(filter) == std::string::npos) continue;
       std::size_t ne = 0;
       const double us = run(c.t, c.law, c.elform, cycles, min_elems, th, ne);
-      std::printf("%-6s %-12s %-10s %9zu %8d %12.3f\n", to_string(c.t), c.name, c.integ, ne, th, us);
+      std::printf("%-6s %-12s %-10s %9zu %8d %12.3f\n", to_string(c.t), c.name, c.integ, ne, th,
+                  us);
       std::fflush(stdout);
       if (omp_get_num_procs() == 1) break;
     }

@@ -1,7 +1,9 @@
 // seatfe solve DECK: read a keyword deck, run it, write VTU/PVD and a JSON summary.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -14,6 +16,7 @@
 #include "seatfe/io/keyword_reader.hpp"
 #include "seatfe/io/vtu_writer.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
 #include "summary.hpp"
 #include "terminal_progress.hpp"
 
@@ -27,13 +30,21 @@ void help() {
   std::printf(
       "usage: seatfe solve DECK [options]\n\n"
       "Runs an LS-DYNA keyword deck with the explicit solver (dynamic relaxation first when the\n"
-      "deck asks for it) and writes, in the output folder:\n"
+      "deck asks for it), or quasi-statically (Newton, KINSOL) when the deck has\n"
+      "*CONTROL_IMPLICIT_GENERAL with IMFLAG 1 or --quasi-static is given, and writes, in the\n"
+      "output folder:\n"
       "  NAME.pvd + NAME_NNNN.vtu   states for ParaView (displacement, velocity, stress)\n"
       "  summary.json               final time, energies, reaction forces per set, wall time\n\n"
       "options:\n"
       "  --out DIR             output folder (default: NAME_out beside the deck)\n"
       "  --skip-unsupported    skip keywords seatfe does not support (each is listed)\n"
       "  --threads N           OpenMP threads (default: all cores)\n"
+      "  --quasi-static        solve for static equilibrium (load steps, Newton)\n"
+      "  --explicit            explicit dynamics even if the deck asks for implicit\n"
+      "  --steps N             quasi-static: initial number of load steps (default: ENDTIM/DT0\n"
+      "                        or 10)\n"
+      "  --iterative           quasi-static: incomplete-Cholesky preconditioned GMRES instead\n"
+      "                        of the sparse Cholesky (for models too large to factor)\n"
       "  --no-vtu              write only the summary\n"
       "  --quiet               no progress on the terminal\n"
       "  --help                this text\n\n"
@@ -41,12 +52,19 @@ void help() {
       "written), 4 output error\n");
 }
 
+// Writes the states a solver hands over (VTU + PVD) and shows its progress.
+template <class Solver>
 class Sink : public solve::Observer {
  public:
-  Sink(const Model& m, const solve::ExplicitSolver& s, fs::path out, std::string name, bool vtu,
+  Sink(const Model& m, const Solver& s, fs::path out, std::string name, bool vtu,
        TerminalProgress& tp)
-      : model_(m), solver_(s), out_(std::move(out)), name_(std::move(name)), vtu_(vtu),
-        pvd_((out_ / (name_ + ".pvd")).string()), tp_(tp) {}
+      : model_(m),
+        solver_(s),
+        out_(std::move(out)),
+        name_(std::move(name)),
+        vtu_(vtu),
+        pvd_((out_ / (name_ + ".pvd")).string()),
+        tp_(tp) {}
   void progress(const solve::Progress& p) override { tp_.report(p); }
   void output(const solve::StateView& sv) override { write_state(sv.time, *sv.u, *sv.v); }
 
@@ -73,7 +91,7 @@ class Sink : public solve::Observer {
 
  private:
   const Model& model_;
-  const solve::ExplicitSolver& solver_;
+  const Solver& solver_;
   fs::path out_;
   std::string name_;
   bool vtu_;
@@ -87,7 +105,8 @@ int solve_command(const std::vector<std::string>& args) {
   std::string deck, out;
   io::ReadOptions ro;
   int threads = 0;
-  bool quiet = false, vtu = true;
+  bool quiet = false, vtu = true, force_qs = false, force_ex = false, iterative = false;
+  int steps = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto next = [&](const char* what) -> std::string {
@@ -107,6 +126,15 @@ int solve_command(const std::vector<std::string>& args) {
         if (threads < 1) throw std::invalid_argument("--threads needs a positive number");
       } else if (a == "--quiet") {
         quiet = true;
+      } else if (a == "--quasi-static") {
+        force_qs = true;
+      } else if (a == "--explicit") {
+        force_ex = true;
+      } else if (a == "--iterative") {
+        iterative = true;
+      } else if (a == "--steps") {
+        steps = std::stoi(next("a number"));
+        if (steps < 1) throw std::invalid_argument("--steps needs a positive number");
       } else if (a == "--no-vtu") {
         vtu = false;
       } else if (!a.empty() && a[0] == '-') {
@@ -114,7 +142,8 @@ int solve_command(const std::vector<std::string>& args) {
       } else if (deck.empty()) {
         deck = a;
       } else {
-        throw std::invalid_argument("only one deck can be given (got '" + deck + "' and '" + a + "')");
+        throw std::invalid_argument("only one deck can be given (got '" + deck + "' and '" + a +
+                                    "')");
       }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "seatfe solve: %s (seatfe solve --help)\n", e.what());
@@ -134,10 +163,11 @@ int solve_command(const std::vector<std::string>& args) {
     return kInputError;
   }
   for (const auto& s : model.skipped)
-    std::fprintf(stderr, "seatfe solve: skipped unsupported keyword *%s at %s\n",
-                 s.keyword.c_str(), s.where.c_str());
+    std::fprintf(stderr, "seatfe solve: skipped unsupported keyword *%s at %s\n", s.keyword.c_str(),
+                 s.where.c_str());
   const std::string name = fs::path(deck).stem().string();
-  const fs::path out_dir = out.empty() ? fs::path(deck).parent_path() / (name + "_out") : fs::path(out);
+  const fs::path out_dir =
+      out.empty() ? fs::path(deck).parent_path() / (name + "_out") : fs::path(out);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) {
@@ -147,39 +177,82 @@ int solve_command(const std::vector<std::string>& args) {
   }
   if (threads > 0) omp_set_num_threads(threads);
   TerminalProgress tp(quiet);
+  if (force_qs && force_ex) {
+    std::fprintf(stderr, "seatfe solve: --quasi-static and --explicit exclude each other\n");
+    return kUsage;
+  }
+  const bool quasi_static = force_qs || (model.controls.implicit && !force_ex);
   try {
+    solve::RunResult r;
+    std::vector<double> u_final, v_final;
+    auto report = [&](auto& solver, auto& sink) {
+      tp.finish();
+      SummaryInfo info{deck, r.ok ? "ok" : "failed", r.error,
+                       0.0,  omp_get_max_threads(),  quasi_static ? "quasi-static" : "explicit"};
+      info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (!r.ok) sink.write_state(r.time, solver.displacement(), v_final);
+      write_summary((out_dir / "summary.json").string(), model, r, info);
+      std::printf("seatfe solve: %s (%s)\n", r.ok ? "finished" : "FAILED", info.solver.c_str());
+      if (!r.ok)
+        std::printf("  error           %s\n  last good state written (time %.6g)\n",
+                    r.error.c_str(), r.time);
+      if (quasi_static)
+        std::printf("  final time      %.6g in %ld load steps\n", r.time, r.cycles);
+      else
+        std::printf("  final time      %.6g s in %ld cycles (last dt %.4g s)\n", r.time, r.cycles,
+                    r.dt);
+      if (model.controls.dynamic_relaxation && !quasi_static)
+        std::printf("  dyn. relaxation %s after %ld cycles\n",
+                    r.dr_converged ? "converged" : "NOT converged", r.dr_cycles);
+      std::printf(
+          "  energy          kinetic %.6g  internal %.6g  external work %.6g  damping %.6g"
+          "  (balance error %.3g)\n",
+          r.energy.kinetic, r.energy.internal, r.energy.external_work, r.energy.damping,
+          r.energy.balance_error);
+      double umax = 0.0;
+      const auto& u = solver.displacement();
+      for (std::size_t i = 0; i + 2 < u.size(); i += 3)
+        umax = std::max(umax, std::sqrt(u[i] * u[i] + u[i + 1] * u[i + 1] + u[i + 2] * u[i + 2]));
+      std::printf("  max displacement %.6g mm\n", umax);
+      for (const auto& rr : r.reactions)
+        std::printf("  reaction        %s set %lld: (%.6g, %.6g, %.6g) N\n", rr.kind.c_str(),
+                    static_cast<long long>(rr.set_id), rr.force.x(), rr.force.y(), rr.force.z());
+      std::printf("  wall time       %.3f s on %d thread(s)\n  output          %s\n", info.wall_s,
+                  info.threads, out_dir.string().c_str());
+      return r.ok ? kOk : kSolverFailure;
+    };
+    if (quasi_static) {
+      solve::QuasiStaticOptions qo;
+      qo.threads = threads;
+      qo.linear_solver =
+          iterative ? solve::LinearSolverKind::Iterative : solve::LinearSolverKind::Direct;
+      if (steps > 0)
+        qo.initial_steps = steps;
+      else if (model.controls.implicit_dt0 > 0.0 && model.controls.end_time > 0.0)
+        qo.initial_steps = static_cast<int>(
+            std::ceil(model.controls.end_time / model.controls.implicit_dt0 - 1e-9));
+      solve::QuasiStaticSolver solver(model, qo);
+      Sink<solve::QuasiStaticSolver> sink(model, solver, out_dir, name, vtu, tp);
+      if (!quiet)
+        std::fprintf(stderr, "seatfe solve: %s: %zu nodes, %zu elements, quasi-static, %d steps\n",
+                     deck.c_str(), model.num_nodes(), model.num_elements(), qo.initial_steps);
+      r = solver.run(&sink);
+      v_final.assign(solver.displacement().size(), 0.0);
+      return report(solver, sink);
+    }
     solve::ExplicitOptions eo;
     eo.threads = threads;
     eo.max_cycles = model.controls.end_cycles;
     solve::ExplicitSolver solver(model, eo);
-    Sink sink(model, solver, out_dir, name, vtu, tp);
+    Sink<solve::ExplicitSolver> sink(model, solver, out_dir, name, vtu, tp);
     if (!quiet)
-      std::fprintf(stderr, "seatfe solve: %s: %zu nodes, %zu elements, stable dt %.4g s\n",
+      std::fprintf(stderr,
+                   "seatfe solve: %s: %zu nodes, %zu elements, explicit, stable dt %.4g s\n",
                    deck.c_str(), model.num_nodes(), model.num_elements(),
                    model.controls.tssfac * solver.stable_dt());
-    solve::RunResult r = solver.run(&sink);
-    tp.finish();
-    SummaryInfo info{deck, r.ok ? "ok" : "failed", r.error, 0.0, omp_get_max_threads()};
-    info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    if (!r.ok) sink.write_state(r.time, solver.displacement(), solver.velocity());
-    write_summary((out_dir / "summary.json").string(), model, r, info);
-    std::printf("seatfe solve: %s\n", r.ok ? "finished" : "FAILED");
-    if (!r.ok) std::printf("  error           %s\n  last good state written (time %.6g)\n",
-                           r.error.c_str(), r.time);
-    std::printf("  final time      %.6g s in %ld cycles (last dt %.4g s)\n", r.time, r.cycles, r.dt);
-    if (model.controls.dynamic_relaxation)
-      std::printf("  dyn. relaxation %s after %ld cycles\n",
-                  r.dr_converged ? "converged" : "NOT converged", r.dr_cycles);
-    std::printf("  energy          kinetic %.6g  internal %.6g  external work %.6g  damping %.6g"
-                "  (balance error %.3g)\n",
-                r.energy.kinetic, r.energy.internal, r.energy.external_work, r.energy.damping,
-                r.energy.balance_error);
-    for (const auto& rr : r.reactions)
-      std::printf("  reaction        %s set %lld: (%.6g, %.6g, %.6g) N\n", rr.kind.c_str(),
-                  static_cast<long long>(rr.set_id), rr.force.x(), rr.force.y(), rr.force.z());
-    std::printf("  wall time       %.3f s on %d thread(s)\n  output          %s\n", info.wall_s,
-                info.threads, out_dir.string().c_str());
-    return r.ok ? kOk : kSolverFailure;
+    r = solver.run(&sink);
+    v_final = solver.velocity();
+    return report(solver, sink);
   } catch (const InputError& e) {
     tp.finish();
     std::fprintf(stderr, "seatfe solve: %s: %s\n",

@@ -19,11 +19,11 @@ void write_summary(const std::string& path, const Model& model, const solve::Run
   j.value("title", model.title);
   j.value("status", info.status);
   if (!info.error.empty()) j.value("error", info.error);
-  j.value("solver", "explicit");
+  j.value("solver", info.solver);
   j.value("nodes", static_cast<long>(model.num_nodes()));
   j.value("elements", static_cast<long>(model.num_elements()));
   j.value("final_time", r.time);
-  j.value("cycles", r.cycles);
+  j.value(info.solver == "explicit" ? "cycles" : "load_steps", r.cycles);
   j.value("last_dt", r.dt);
   if (model.controls.dynamic_relaxation) {
     j.begin_object("dynamic_relaxation");

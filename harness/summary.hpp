@@ -13,6 +13,7 @@ struct SummaryInfo {
   std::string error;
   double wall_s = 0.0;
   int threads = 1;
+  std::string solver = "explicit";
 };
 
 /// Writes the summary; throws InputError when the file cannot be written.

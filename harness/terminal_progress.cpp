@@ -22,11 +22,15 @@ void TerminalProgress::report(const solve::Progress& p) {
   if (p.phase == "dynamic relaxation")
     std::snprintf(line, sizeof line, "%-18s cycle %8ld  t %.4e  dt %.3e  KE/KEmax %.3e",
                   p.phase.c_str(), p.cycle, p.time, p.dt, p.dr_ratio);
+  else if (p.phase == "quasi-static")
+    std::snprintf(line, sizeof line,
+                  "%-18s %5.1f%%  step %5ld  t %.4e  dt %.3e  residual %.2e  IE %.4e",
+                  p.phase.c_str(), frac, p.cycle, p.time, p.dt, p.dr_ratio, p.energy.internal);
   else
     std::snprintf(line, sizeof line,
                   "%-18s %5.1f%%  cycle %8ld  t %.4e  dt %.3e  KE %.3e  IE %.3e  bal %.2e",
-                  p.phase.c_str(), frac, p.cycle, p.time, p.dt, p.energy.kinetic,
-                  p.energy.internal, p.energy.balance_error);
+                  p.phase.c_str(), frac, p.cycle, p.time, p.dt, p.energy.kinetic, p.energy.internal,
+                  p.energy.balance_error);
   if (tty_) {
     std::fprintf(stderr, "\r%s\033[K", line);
     open_line_ = true;

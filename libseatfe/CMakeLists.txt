@@ -12,7 +12,10 @@ add_library(seatfe
   src/material/foam_law.cpp
   src/material/law.cpp
   src/element/solid_block.cpp
+  src/element/colouring.cpp
   src/solve/explicit_solver.cpp
+  src/solve/tangent_assembly.cpp
+  src/solve/quasi_static_solver.cpp
   src/io/card_reader.cpp
   src/io/keyword_reader.cpp
   src/io/keyword_writer.cpp
@@ -25,7 +28,9 @@ target_include_directories(seatfe
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated src)
 target_link_libraries(seatfe PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX
+  SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspgmr ${CHOLMOD_LIBRARY}
   $<BUILD_INTERFACE:seatfe_warnings>)
+target_include_directories(seatfe PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_compile_features(seatfe PUBLIC cxx_std_20)
 set_target_properties(seatfe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON EXPORT_NAME seatfe)

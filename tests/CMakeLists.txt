@@ -30,6 +30,7 @@ seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_ta
 seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)
 seatfe_test(test_io unit io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp)
 seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp)
+seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp)
 if(SEATFE_BUILD_HARNESS)
   seatfe_test(test_cli harness harness/test_cli.cpp)
   add_dependencies(test_cli seatfe_cli)

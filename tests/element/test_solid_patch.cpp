@@ -108,9 +108,10 @@ TEST_P(SolidPatch, HomogeneousDeformationAndRotation) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Elements, SolidPatch,
-                         ::testing::Values(Case{ElementType::Hex8, 1, 0}, Case{ElementType::Hex8, 2, 0},
-                                           Case{ElementType::Tet4, 10, 0}, Case{ElementType::Hex8, 1, 1},
-                                           Case{ElementType::Hex8, 2, 1}, Case{ElementType::Tet4, 10, 1},
-                                           Case{ElementType::Hex8, 2, 2}, Case{ElementType::Tet4, 10, 2}),
-                         CaseName);
+INSTANTIATE_TEST_SUITE_P(
+    Elements, SolidPatch,
+    ::testing::Values(Case{ElementType::Hex8, 1, 0}, Case{ElementType::Hex8, 2, 0},
+                      Case{ElementType::Tet4, 10, 0}, Case{ElementType::Hex8, 1, 1},
+                      Case{ElementType::Hex8, 2, 1}, Case{ElementType::Tet4, 10, 1},
+                      Case{ElementType::Hex8, 2, 2}, Case{ElementType::Tet4, 10, 2}),
+    CaseName);

@@ -79,9 +79,10 @@ TEST_P(SolidTangent, MatchesFiniteDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Elements, SolidTangent,
-                         ::testing::Values(Case{ElementType::Hex8, 1, 0}, Case{ElementType::Hex8, 2, 0},
-                                           Case{ElementType::Tet4, 10, 0}, Case{ElementType::Hex8, 1, 1},
-                                           Case{ElementType::Hex8, 2, 1}, Case{ElementType::Tet4, 10, 1},
-                                           Case{ElementType::Hex8, 1, 2}, Case{ElementType::Tet4, 10, 2}),
-                         CaseName);
+INSTANTIATE_TEST_SUITE_P(
+    Elements, SolidTangent,
+    ::testing::Values(Case{ElementType::Hex8, 1, 0}, Case{ElementType::Hex8, 2, 0},
+                      Case{ElementType::Tet4, 10, 0}, Case{ElementType::Hex8, 1, 1},
+                      Case{ElementType::Hex8, 2, 1}, Case{ElementType::Tet4, 10, 1},
+                      Case{ElementType::Hex8, 1, 2}, Case{ElementType::Tet4, 10, 2}),
+    CaseName);

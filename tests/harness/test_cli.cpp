@@ -70,20 +70,24 @@ TEST(Cli, SolvesADeckAndWritesOutputs) {
 }
 
 TEST(Cli, SkipUnsupportedRunsAndListsThem) {
-  write(tmp("cli_skip.k"), std::string("*KEYWORD\n*HOURGLASS\n1,4\n") +
-                               "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,0,0,1\n6,1,0,1\n7,1,1,1\n8,0,1,1\n"
-                               "*PART\np\n1,1,1\n*SECTION_SOLID\n1,1\n*MAT_ELASTIC\n1,1e-9,1.0,0.3\n"
-                               "*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,8\n*CONTROL_TERMINATION\n1e-5\n");
-  const CliRun r = run("solve " + tmp("cli_skip.k") + " --skip-unsupported --no-vtu --out " + tmp("cli_skip_out"));
+  write(tmp("cli_skip.k"),
+        std::string("*KEYWORD\n*HOURGLASS\n1,4\n") +
+            "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,0,0,1\n6,1,0,1\n7,1,1,1\n8,0,1,1\n"
+            "*PART\np\n1,1,1\n*SECTION_SOLID\n1,1\n*MAT_ELASTIC\n1,1e-9,1.0,0.3\n"
+            "*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,8\n*CONTROL_TERMINATION\n1e-5\n");
+  const CliRun r = run("solve " + tmp("cli_skip.k") + " --skip-unsupported --no-vtu --out " +
+                       tmp("cli_skip_out"));
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("skipped unsupported keyword *HOURGLASS at"), std::string::npos) << r.out;
 }
 
 TEST(Cli, SolverFailureExitsThreeAndWritesLastGoodState) {
   write(tmp("cli_invert.k"),
-        "*KEYWORD\n*NODE\n1,0,0,0\n2,10,0,0\n3,10,10,0\n4,0,10,0\n5,0,0,10\n6,10,0,10\n7,10,10,10\n8,0,10,10\n"
+        "*KEYWORD\n*NODE\n1,0,0,0\n2,10,0,0\n3,10,10,0\n4,0,10,0\n5,0,0,10\n6,10,0,10\n7,10,10,"
+        "10\n8,0,10,10\n"
         "*PART\np\n1,1,1\n*SECTION_SOLID\n1,1\n*MAT_HYPERELASTIC_RUBBER\n1,1e-9,0.45,0,1e-5\n"
-        "*ELEMENT_SOLID\n77,1,1,2,3,4,5,6,7,8\n*SET_NODE_LIST\n1\n1,2,3,4\n*BOUNDARY_SPC_SET\n1,0,1,1,1\n"
+        "*ELEMENT_SOLID\n77,1,1,2,3,4,5,6,7,8\n*SET_NODE_LIST\n1\n1,2,3,4\n*BOUNDARY_SPC_SET\n1,0,"
+        "1,1,1\n"
         "*DEFINE_CURVE\n1\n0,1\n1,1\n*LOAD_NODE_POINT\n7,3,1,-100\n*CONTROL_TERMINATION\n1.0\n");
   const std::string out = tmp("cli_invert_out");
   fs::remove_all(out);

@@ -74,7 +74,8 @@ TEST(KeywordReader, FortranExponentsAndIntegralReals) {
 }
 
 TEST(KeywordReader, SkipUnsupportedListsEachKeyword) {
-  const std::string deck = "*KEYWORD\n*NODE\n1,0,0,0\n*HOURGLASS\n1,4,0.1\n*DATABASE_GLSTAT\n0.1\n*END\n";
+  const std::string deck =
+      "*KEYWORD\n*NODE\n1,0,0,0\n*HOURGLASS\n1,4,0.1\n*DATABASE_GLSTAT\n0.1\n*END\n";
   EXPECT_THROW(io::read_keyword_string(deck, "skip.k"), InputError);
   io::ReadOptions o;
   o.skip_unsupported = true;

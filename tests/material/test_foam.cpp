@@ -127,8 +127,10 @@ TEST(Foam, TangentMatchesFiniteDifferences) {
         const Mat3 dP = (m->stress(Fp, wmax) - m->stress(Fm, wmax)) / (2 * h);
         for (int r = 0; r < 9; ++r) Afd(r, k) = dP.data()[r];
       }
-      EXPECT_LT((A - Afd).norm(), 2e-4 * A.norm()) << "F =\n" << F << "\nA =\n" << A
-                                                   << "\nFD =\n" << Afd;
+      EXPECT_LT((A - Afd).norm(), 2e-4 * A.norm()) << "F =\n"
+                                                   << F << "\nA =\n"
+                                                   << A << "\nFD =\n"
+                                                   << Afd;
     }
   }
 }

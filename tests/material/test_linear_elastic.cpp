@@ -32,7 +32,8 @@ TEST(LinearElastic, TangentMatchesFiniteDifferences) {
       Fp.data()[c] += h;
       Fm.data()[c] -= h;
       const Mat3 dP = (m.stress(Fp) - m.stress(Fm)) / (2 * h);
-      EXPECT_NEAR((m.energy(Fp) - m.energy(Fm)) / (2 * h), m.stress(F).data()[c], 1e-6 * m.stress(F).norm());
+      EXPECT_NEAR((m.energy(Fp) - m.energy(Fm)) / (2 * h), m.stress(F).data()[c],
+                  1e-6 * m.stress(F).norm());
       for (int r = 0; r < 9; ++r) EXPECT_NEAR(A(r, c), dP.data()[r], 1e-6 * A.norm());
     }
   }

@@ -17,7 +17,8 @@ Mat3 cauchy(const NeoHookeanLaw& m, const Mat3& F) {
 // E = 1, nu = 0.3: mu = 0.384615, lambda = 0.576923, K = lambda + 2 mu / 3 (physics.md)
 NeoHookeanLaw febio() {
   const double E = 1.0, nu = 0.3, mu = E / (2 * (1 + nu)), lam = E * nu / ((1 + nu) * (1 - 2 * nu));
-  return NeoHookeanLaw(NeoHookean::from_moduli(mu, lam + 2.0 * mu / 3.0, NeoHookean::Form::Logarithmic));
+  return NeoHookeanLaw(
+      NeoHookean::from_moduli(mu, lam + 2.0 * mu / 3.0, NeoHookean::Form::Logarithmic));
 }
 }  // namespace
 

@@ -13,7 +13,8 @@ TEST(BoxMesh, HexAndTetCountsAndVolume) {
     s.divisions = {4, 3, 2};
     s.type = type;
     BoxGrid g;
-    Model m = test::box_model(s, LinearElastic{1, 0.3}, 1e-9, type == ElementType::Tet4 ? 10 : 1, &g);
+    Model m =
+        test::box_model(s, LinearElastic{1, 0.3}, 1e-9, type == ElementType::Tet4 ? 10 : 1, &g);
     EXPECT_EQ(m.num_nodes(), 5u * 4u * 3u);
     EXPECT_EQ(m.num_elements(), (type == ElementType::Hex8 ? 1u : 6u) * 24u);
     const auto b = element::SolidBlock::build(m.blocks[0], m);

@@ -42,7 +42,8 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
   b.conn = eb.connectivity;
   b.npe = nodes_per_element(eb.type);
   const Part* part = model.find_part(eb.part_id);
-  if (!part) throw InputError("", "element block refers to missing part " + std::to_string(eb.part_id));
+  if (!part)
+    throw InputError("", "element block refers to missing part " + std::to_string(eb.part_id));
   const Section* sec = model.find_section(part->section_id);
   const Material* mat = model.find_material(part->material_id);
   if (!sec || !mat)
@@ -63,14 +64,13 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
     b.gammaX.resize(ne * 12);
   }
   b.G0.resize(ne * 6);
-  const double hgmod =
-      std::visit([](const auto& l) { return l.hourglass_modulus(); }, b.law);
+  const double hgmod = std::visit([](const auto& l) { return l.hourglass_modulus(); }, b.law);
   const double gp = 1.0 / std::sqrt(3.0);
 
   for (std::size_t e = 0; e < ne; ++e) {
     Eigen::Matrix<double, 8, 3> Xe;
     for (int a = 0; a < b.npe; ++a) Xe.row(a) = model.coords[b.conn[e * b.npe + a]].transpose();
-    auto compute = [&](const double (*dN)[3], int npe, double* Bout, double& detJ) {
+    auto compute = [&](const double(*dN)[3], int npe, double* Bout, double& detJ) {
       Mat3 J = Mat3::Zero();  // J_ij = dX_i / dxi_j
       for (int a = 0; a < npe; ++a)
         for (int i = 0; i < 3; ++i)
@@ -93,7 +93,12 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
       }
       G /= b.volume[el];
       double* o = &b.G0[el * 6];
-      o[0] = G(0, 0); o[1] = G(1, 1); o[2] = G(2, 2); o[3] = G(0, 1); o[4] = G(1, 2); o[5] = G(2, 0);
+      o[0] = G(0, 0);
+      o[1] = G(1, 1);
+      o[2] = G(2, 2);
+      o[3] = G(0, 1);
+      o[4] = G(1, 2);
+      o[5] = G(2, 0);
     };
     auto fail = [&](double detJ) {
       std::ostringstream s;
@@ -140,8 +145,10 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
         double hm[8];
         for (int a = 0; a < 8; ++a) {
           const double* n = kHexNodes[a];
-          hm[a] = m == 0 ? n[0] * n[1] : m == 1 ? n[1] * n[2] : m == 2 ? n[2] * n[0]
-                                                                       : n[0] * n[1] * n[2];
+          hm[a] = m == 0   ? n[0] * n[1]
+                  : m == 1 ? n[1] * n[2]
+                  : m == 2 ? n[2] * n[0]
+                           : n[0] * n[1] * n[2];
         }
         double hx[3] = {0, 0, 0};
         for (int a = 0; a < 8; ++a)
@@ -186,17 +193,21 @@ void element_tangent(const SolidBlock& b, std::size_t e, const double* X, const 
           const Mat3 F = detail::def_grad(Bg, xe, b.npe);
           material::dpk1(law, F, h ? h[e * b.ngp + g] : 0.0, A);
           const double w = b.wJ[e * b.ngp + g];
-          // K_(ai)(bk) = wJ sum_JL B_aJ A_iJkL B_bL (elements.md, EL-9)
+          // K_(ai)(bk) = wJ sum_JL B_aJ A_iJkL B_bL (elements.md, EL-9), in two contractions:
+          // C_a(i, kL) = sum_J B_aJ A_iJkL, then K = sum_L C_a(i, kL) B_bL
+          double C[8][3][9];
+          for (int a = 0; a < b.npe; ++a)
+            for (int i = 0; i < 3; ++i)
+              for (int kL = 0; kL < 9; ++kL)
+                C[a][i][kL] = Bg[3 * a] * A(i, kL) + Bg[3 * a + 1] * A(i + 3, kL) +
+                              Bg[3 * a + 2] * A(i + 6, kL);
           for (int a = 0; a < b.npe; ++a)
             for (int bb = 0; bb < b.npe; ++bb)
               for (int i = 0; i < 3; ++i)
-                for (int k = 0; k < 3; ++k) {
-                  double s = 0.0;
-                  for (int J = 0; J < 3; ++J)
-                    for (int L = 0; L < 3; ++L)
-                      s += Bg[3 * a + J] * A(i + 3 * J, k + 3 * L) * Bg[3 * bb + L];
-                  Ke(3 * a + i, 3 * bb + k) += w * s;
-                }
+                for (int k = 0; k < 3; ++k)
+                  Ke(3 * a + i, 3 * bb + k) +=
+                      w * (C[a][i][k] * Bg[3 * bb] + C[a][i][k + 3] * Bg[3 * bb + 1] +
+                           C[a][i][k + 6] * Bg[3 * bb + 2]);
         }
       },
       b.law);
@@ -263,8 +274,12 @@ void element_cauchy(const SolidBlock& b, std::size_t e, const double* x, const d
       },
       b.law);
   sig /= wsum;
-  s[0] = sig(0, 0); s[1] = sig(1, 1); s[2] = sig(2, 2);
-  s[3] = sig(0, 1); s[4] = sig(1, 2); s[5] = sig(2, 0);
+  s[0] = sig(0, 0);
+  s[1] = sig(1, 1);
+  s[2] = sig(2, 2);
+  s[3] = sig(0, 1);
+  s[4] = sig(1, 2);
+  s[5] = sig(2, 0);
 }
 
 double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x) {
@@ -272,7 +287,8 @@ double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x) {
   detail::gather(b, e, x, xe);
   // the element's mean deformation gradient stands for all its points here
   Mat3 F = Mat3::Zero();
-  for (int g = 0; g < b.ngp; ++g) F += b.wJ[e * b.ngp + g] * detail::def_grad(detail::grad(b, e, g), xe, b.npe);
+  for (int g = 0; g < b.ngp; ++g)
+    F += b.wJ[e * b.ngp + g] * detail::def_grad(detail::grad(b, e, g), xe, b.npe);
   F /= b.volume[e];
   double M = 0.0;
   std::visit([&](const auto& law) { M = law.stability_modulus(F); }, b.law);

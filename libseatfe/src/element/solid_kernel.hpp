@@ -112,9 +112,12 @@ double force_t(const SolidBlock& b, const L& law, std::size_t e, const double* X
 /// of force_t. One dispatch per block, none per element.
 template <class L, class Fn>
 void with_kernel(const SolidBlock& b, Fn&& f) {
-  if (b.npe == 4) f(&force_t<4, 1, L>);
-  else if (b.ngp == 1) f(&force_t<8, 1, L>);
-  else f(&force_t<8, 8, L>);
+  if (b.npe == 4)
+    f(&force_t<4, 1, L>);
+  else if (b.ngp == 1)
+    f(&force_t<8, 1, L>);
+  else
+    f(&force_t<8, 8, L>);
 }
 
 /// Internal force of one element (runtime dispatch; tests and assembly).

@@ -65,8 +65,10 @@ void load(const std::string& path, const std::string* text, std::vector<Line>& o
     if (pending_include) {
       if (t[0] == '*') throw InputError(include_where, "*INCLUDE: expected a file name");
       fs::path inc(t);
-      if (inc.is_relative() && !text) inc = fs::path(path).parent_path() / inc;
-      else if (inc.is_relative()) inc = fs::current_path() / inc;
+      if (inc.is_relative() && !text)
+        inc = fs::path(path).parent_path() / inc;
+      else if (inc.is_relative())
+        inc = fs::current_path() / inc;
       load(inc.string(), nullptr, out, stack, line.where());
       pending_include = false;
       continue;

@@ -79,9 +79,11 @@ struct Reader {
 
   void need_cards(const Block& b, std::size_t n, const std::string& what) {
     if (b.cards.size() < n)
-      fail(b.head, "*" + b.name + ": expected " + what + ", found " +
-                       (b.cards.size() == 0 ? "no data card" : "only " +
-                        std::to_string(b.cards.size()) + " card(s)") + " (truncated keyword)");
+      fail(b.head,
+           "*" + b.name + ": expected " + what + ", found " +
+               (b.cards.size() == 0 ? "no data card"
+                                    : "only " + std::to_string(b.cards.size()) + " card(s)") +
+               " (truncated keyword)");
   }
   // With the _TITLE option the first card (possibly blank) is the title; returns the title
   // and removes it from the data cards.
@@ -138,11 +140,10 @@ struct Reader {
       }
       for (int q = 0; q < 8; ++q) e.n[q] = nodes->integer(first + q);
       for (int q = 0; q < 4; ++q)
-        if (e.n[q] == 0)
-          nodes->fail(first + q, "missing node (a solid needs at least 4 nodes)");
+        if (e.n[q] == 0) nodes->fail(first + q, "missing node (a solid needs at least 4 nodes)");
       const bool tail_zero = e.n[4] == 0 && e.n[5] == 0 && e.n[6] == 0 && e.n[7] == 0;
-      const bool tail_n4 = e.n[4] == e.n[3] && e.n[5] == e.n[3] && e.n[6] == e.n[3] &&
-                           e.n[7] == e.n[3];
+      const bool tail_n4 =
+          e.n[4] == e.n[3] && e.n[5] == e.n[3] && e.n[6] == e.n[3] && e.n[7] == e.n[3];
       if (tail_zero || tail_n4) {
         e.nn = 4;
       } else if (std::all_of(e.n.begin() + 4, e.n.end(), [](Id x) { return x != 0; })) {
@@ -174,7 +175,7 @@ struct Reader {
       if (c.integer(3) != 0) c.fail(3, "equations of state are not supported");
       if (part_where.count(p.id))
         fail(cards[k + 1], "*PART: duplicate part id " + id_str(p.id) + " (first at " +
-                                 part_where[p.id]->where() + ")");
+                               part_where[p.id]->where() + ")");
       part_where[p.id] = cards[k + 1];
       model.parts.push_back(p);
     }
@@ -217,8 +218,7 @@ struct Reader {
     LinearElastic le{c.real_required(2), c.real(3)};
     if (!(le.E > 0.0)) c.fail(2, "Young's modulus must be > 0");
     if (!(le.nu > -1.0 && le.nu < 0.5)) c.fail(3, "Poisson's ratio must be in (-1, 0.5)");
-    add_material({c.integer_required(0), title, c.real_required(1), le},
-                 b.cards[s]);
+    add_material({c.integer_required(0), title, c.real_required(1), le}, b.cards[s]);
   }
 
   void mat_hyperelastic_rubber(Block& b) {
@@ -238,8 +238,7 @@ struct Reader {
     NeoHookean nh{c.real_required(4), c.real_required(2), NeoHookean::Form::Decoupled};
     if (!(nh.c10 > 0.0)) c.fail(4, "C10 must be > 0");
     if (!(nh.pr > -1.0 && nh.pr < 0.5)) c.fail(2, "PR must be in (-1, 0.5)");
-    add_material({c.integer_required(0), title, c.real_required(1), nh},
-                 b.cards[s]);
+    add_material({c.integer_required(0), title, c.real_required(1), nh}, b.cards[s]);
   }
 
   void mat_low_density_foam(Block& b) {
@@ -269,8 +268,7 @@ struct Reader {
       if (c2.real(6) != 0.0) c2.fail(6, "REF is not supported");
       if (f.shape <= 0.0) c2.fail(0, "SHAPE must be > 0");
     }
-    add_material({c.integer_required(0), title, c.real_required(1), f},
-                 b.cards[s]);
+    add_material({c.integer_required(0), title, c.real_required(1), f}, b.cards[s]);
   }
 
   void define_curve(Block& b) {
@@ -312,8 +310,8 @@ struct Reader {
     RawSet set{c.integer_required(0), title, {}, b.cards[s]};
     for (const auto& rs : sets)
       if (rs.id == set.id)
-        fail(b.cards[s], "duplicate node set id " + id_str(set.id) + " (first at " +
-                             rs.where->where() + ")");
+        fail(b.cards[s],
+             "duplicate node set id " + id_str(set.id) + " (first at " + rs.where->where() + ")");
     for (std::size_t k = s + 1; k < b.cards.size(); ++k) {
       Card n(*b.cards[k], b.name, k8x10,
              {"NID1", "NID2", "NID3", "NID4", "NID5", "NID6", "NID7", "NID8"});
@@ -351,9 +349,11 @@ struct Reader {
       PrescribedMotion m;
       m.set_id = c.integer_required(0);
       m.dof = static_cast<int>(c.integer_required(1));
-      if (m.dof < 1 || m.dof > 3) c.fail(1, "only translations x, y, z (DOF 1, 2, 3) are supported");
+      if (m.dof < 1 || m.dof > 3)
+        c.fail(1, "only translations x, y, z (DOF 1, 2, 3) are supported");
       const Id vad = c.integer(2);
-      if (vad < 0 || vad > 2) c.fail(2, "VAD must be 0 (velocity), 1 (acceleration) or 2 (displacement)");
+      if (vad < 0 || vad > 2)
+        c.fail(2, "VAD must be 0 (velocity), 1 (acceleration) or 2 (displacement)");
       m.kind = static_cast<PrescribedMotion::Kind>(vad);
       m.curve_id = c.integer_required(3);
       m.sf = c.blank(4) || c.real(4) == 0.0 ? 1.0 : c.real(4);
@@ -376,12 +376,14 @@ struct Reader {
   void load_node(Block& b, bool by_set) {
     need_cards(b, 1, "a card with the node or set, DOF, LCID, SF");
     for (const Line* l : b.cards) {
-      Card c(*l, b.name, k8x10, {by_set ? "NSID" : "NID", "DOF", "LCID", "SF", "CID", "M1", "M2", "M3"});
+      Card c(*l, b.name, k8x10,
+             {by_set ? "NSID" : "NID", "DOF", "LCID", "SF", "CID", "M1", "M2", "M3"});
       NodalLoad nl;
       const Id id = c.integer_required(0);
       nl.set_id = by_set ? id : 0;
       nl.dof = static_cast<int>(c.integer_required(1));
-      if (nl.dof < 1 || nl.dof > 3) c.fail(1, "only forces along x, y, z (DOF 1, 2, 3) are supported");
+      if (nl.dof < 1 || nl.dof > 3)
+        c.fail(1, "only forces along x, y, z (DOF 1, 2, 3) are supported");
       nl.curve_id = c.integer_required(2);
       nl.sf = c.blank(3) ? 1.0 : c.real(3);
       if (c.integer(4) != 0) c.fail(4, "local coordinate systems are not supported (CID = 0)");
@@ -438,6 +440,17 @@ struct Reader {
     k.dynamic_relaxation = flag == 1;
   }
 
+  void control_implicit_general(Block& b) {
+    need_cards(b, 1, "a card with IMFLAG DT0");
+    Card c(*b.cards[0], b.name, k8x10,
+           {"IMFLAG", "DT0", "IMFORM", "NSBS", "IGS", "CNSTN", "FORM", "ZERO_V"});
+    const Id flag = c.integer(0);
+    if (flag != 0 && flag != 1) c.fail(0, "IMFLAG must be 0 (explicit) or 1 (implicit)");
+    model.controls.implicit = flag == 1;
+    model.controls.implicit_dt0 = c.real(1);
+    if (model.controls.implicit_dt0 < 0.0) c.fail(1, "DT0 must be >= 0");
+  }
+
   void database_binary_d3plot(Block& b) {
     need_cards(b, 1, "a card with DT");
     Card c(*b.cards[0], b.name, k8x10, {"DT", "LCDT", "BEAM", "NPLTC", "PSETID"});
@@ -458,7 +471,8 @@ struct Reader {
     model.node_ids = node_ids;
     auto nidx = [&](Id id, const Line* l, const std::string& who) {
       auto it = node_index.find(id);
-      if (it == node_index.end()) fail(l, who + " refers to node " + id_str(id) + ", which is not defined");
+      if (it == node_index.end())
+        fail(l, who + " refers to node " + id_str(id) + ", which is not defined");
       return it->second;
     };
     // elements into blocks by (part, type), in order of first appearance
@@ -509,8 +523,10 @@ struct Reader {
     };
     for (const auto& s : spcs) {
       Spc out{s.set_id, {}, s.dof};
-      if (s.set_id) out.nodes = set_nodes(s.set_id, s.where, "*BOUNDARY_SPC_SET");
-      else out.nodes = {nidx(s.node_id, s.where, "*BOUNDARY_SPC_NODE")};
+      if (s.set_id)
+        out.nodes = set_nodes(s.set_id, s.where, "*BOUNDARY_SPC_SET");
+      else
+        out.nodes = {nidx(s.node_id, s.where, "*BOUNDARY_SPC_NODE")};
       model.spcs.push_back(std::move(out));
     }
     for (auto& [m, l] : motions) {
@@ -526,8 +542,10 @@ struct Reader {
       model.body_loads.push_back(bl);
     }
     for (auto& [nl, nid, l] : nodal_loads) {
-      if (nl.set_id) nl.nodes = set_nodes(nl.set_id, l, "*LOAD_NODE_SET");
-      else nl.nodes = {nidx(nid, l, "*LOAD_NODE_POINT")};
+      if (nl.set_id)
+        nl.nodes = set_nodes(nl.set_id, l, "*LOAD_NODE_SET");
+      else
+        nl.nodes = {nidx(nid, l, "*LOAD_NODE_POINT")};
       if (!curve_where.count(nl.curve_id))
         fail(l, "*LOAD_NODE refers to curve " + id_str(nl.curve_id) + ", which is not defined");
       model.nodal_loads.push_back(nl);
@@ -599,8 +617,7 @@ const std::map<std::string, Handler>& registry() {
       {"SET_NODE_LIST", [](Reader& rd, Block& b) { rd.set_node_list(b); }},
       {"BOUNDARY_SPC_NODE", [](Reader& rd, Block& b) { rd.spc(b, false); }},
       {"BOUNDARY_SPC_SET", [](Reader& rd, Block& b) { rd.spc(b, true); }},
-      {"BOUNDARY_PRESCRIBED_MOTION_SET",
-       [](Reader& rd, Block& b) { rd.prescribed_motion_set(b); }},
+      {"BOUNDARY_PRESCRIBED_MOTION_SET", [](Reader& rd, Block& b) { rd.prescribed_motion_set(b); }},
       {"LOAD_BODY_X", [](Reader& rd, Block& b) { rd.load_body(b, 0); }},
       {"LOAD_BODY_Y", [](Reader& rd, Block& b) { rd.load_body(b, 1); }},
       {"LOAD_BODY_Z", [](Reader& rd, Block& b) { rd.load_body(b, 2); }},
@@ -611,6 +628,7 @@ const std::map<std::string, Handler>& registry() {
       {"DAMPING_GLOBAL", [](Reader& rd, Block& b) { rd.damping_global(b); }},
       {"CONTROL_DYNAMIC_RELAXATION",
        [](Reader& rd, Block& b) { rd.control_dynamic_relaxation(b); }},
+      {"CONTROL_IMPLICIT_GENERAL", [](Reader& rd, Block& b) { rd.control_implicit_general(b); }},
       {"DATABASE_BINARY_D3PLOT", [](Reader& rd, Block& b) { rd.database_binary_d3plot(b); }},
   };
   return r;
@@ -656,9 +674,9 @@ Model read(const std::string& name, const std::string* text, const ReadOptions& 
     auto it = registry().find(b.name);
     if (it == registry().end()) {
       if (!opt.skip_unsupported)
-        throw InputError(b.head->where(),
-                         "keyword *" + b.name +
-                             " is not supported (run with --skip-unsupported to skip it)");
+        throw InputError(
+            b.head->where(),
+            "keyword *" + b.name + " is not supported (run with --skip-unsupported to skip it)");
       rd.model.skipped.push_back({b.name, b.head->where()});
       continue;
     }

@@ -36,14 +36,17 @@ void write_keyword(const Model& m, std::ostream& out) {
     out << "*CONTROL_DYNAMIC_RELAXATION\n"
         << c.dr_check_cycles << "," << num(c.dr_tolerance) << "," << num(c.dr_factor) << ","
         << num(c.dr_end_time) << "," << num(c.dr_tssfac) << ",0,0,1\n";
-  if (c.output_interval > 0.0)
-    out << "*DATABASE_BINARY_D3PLOT\n" << num(c.output_interval) << "\n";
+  if (c.implicit || c.implicit_dt0 != 0.0)
+    out << "*CONTROL_IMPLICIT_GENERAL\n"
+        << (c.implicit ? 1 : 0) << "," << num(c.implicit_dt0) << "\n";
+  if (c.output_interval > 0.0) out << "*DATABASE_BINARY_D3PLOT\n" << num(c.output_interval) << "\n";
   for (const auto& cv : m.curves) {
     out << (cv.title.empty() ? "*DEFINE_CURVE\n" : "*DEFINE_CURVE_TITLE\n");
     if (!cv.title.empty()) title_line(cv.title);
     out << id(cv.id) << "," << cv.sidr << "," << num(cv.sfa) << "," << num(cv.sfo) << ","
         << num(cv.offa) << "," << num(cv.offo) << "\n";
-    for (std::size_t k = 0; k < cv.a.size(); ++k) out << num(cv.a[k]) << "," << num(cv.o[k]) << "\n";
+    for (std::size_t k = 0; k < cv.a.size(); ++k)
+      out << num(cv.a[k]) << "," << num(cv.o[k]) << "\n";
   }
   for (const auto& mat : m.materials) {
     const bool t = !mat.title.empty();
@@ -58,21 +61,23 @@ void write_keyword(const Model& m, std::ostream& out) {
                                  ": the logarithmic Neo-Hookean form has no LS-DYNA keyword");
       out << (t ? "*MAT_HYPERELASTIC_RUBBER_TITLE\n" : "*MAT_HYPERELASTIC_RUBBER\n");
       if (t) title_line(mat.title);
-      out << id(mat.id) << "," << num(mat.density) << "," << num(nh->pr) << ",0,"
-          << num(nh->c10) << ",0,0,0\n0,0,0\n";
+      out << id(mat.id) << "," << num(mat.density) << "," << num(nh->pr) << ",0," << num(nh->c10)
+          << ",0,0,0\n0,0,0\n";
     } else {
       const auto& f = std::get<LowDensityFoam>(mat.law);
       out << (t ? "*MAT_LOW_DENSITY_FOAM_TITLE\n" : "*MAT_LOW_DENSITY_FOAM\n");
       if (t) title_line(mat.title);
       out << id(mat.id) << "," << num(mat.density) << "," << num(f.E) << "," << id(f.curve_id)
           << "," << num(f.tc) << "," << num(f.hu) << "," << num(f.beta) << "," << num(f.damp)
-          << "\n" << num(f.shape) << "\n";
+          << "\n"
+          << num(f.shape) << "\n";
     }
   }
   for (const auto& s : m.sections) out << "*SECTION_SOLID\n" << id(s.id) << "," << s.elform << "\n";
   for (const auto& p : m.parts)
-    out << "*PART\n" << p.title << "\n" << id(p.id) << "," << id(p.section_id) << ","
-        << id(p.material_id) << "\n";
+    out << "*PART\n"
+        << p.title << "\n"
+        << id(p.id) << "," << id(p.section_id) << "," << id(p.material_id) << "\n";
   out << "*NODE\n";
   for (std::size_t i = 0; i < m.num_nodes(); ++i)
     out << id(m.node_ids[i]) << "," << num(m.coords[i].x()) << "," << num(m.coords[i].y()) << ","
@@ -116,12 +121,13 @@ void write_keyword(const Model& m, std::ostream& out) {
     out << "*LOAD_BODY_" << dirs[l.direction] << "\n" << id(l.curve_id) << "," << num(l.sf) << "\n";
   for (const auto& l : m.nodal_loads) {
     if (l.set_id) {
-      out << "*LOAD_NODE_SET\n" << id(l.set_id) << "," << l.dof << "," << id(l.curve_id) << ","
-          << num(l.sf) << "\n";
+      out << "*LOAD_NODE_SET\n"
+          << id(l.set_id) << "," << l.dof << "," << id(l.curve_id) << "," << num(l.sf) << "\n";
     } else {
       out << "*LOAD_NODE_POINT\n";
       for (int n : l.nodes)
-        out << id(m.node_ids[n]) << "," << l.dof << "," << id(l.curve_id) << "," << num(l.sf) << "\n";
+        out << id(m.node_ids[n]) << "," << l.dof << "," << id(l.curve_id) << "," << num(l.sf)
+            << "\n";
     }
   }
   out << "*END\n";

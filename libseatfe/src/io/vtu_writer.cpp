@@ -51,7 +51,8 @@ void write_vtu(const std::string& path, const Model& m, const VtuFields& fl) {
   };
   vec("displacement", fl.displacement);
   vec("velocity", fl.velocity);
-  o << "</PointData>\n<CellData>\n<DataArray type=\"Int64\" Name=\"element_id\" format=\"ascii\">\n";
+  o << "</PointData>\n<CellData>\n<DataArray type=\"Int64\" Name=\"element_id\" "
+       "format=\"ascii\">\n";
   for (const auto& b : m.blocks)
     for (Id id : b.element_ids) o << id << "\n";
   o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"part_id\" format=\"ascii\">\n";
@@ -69,9 +70,10 @@ void write_vtu(const std::string& path, const Model& m, const VtuFields& fl) {
     for (std::size_t e = 0; e < ne; ++e) {
       const double* q = &s[6 * e];
       // sigma_vm = sqrt(1/2 [(s1-s2)^2 + (s2-s3)^2 + (s3-s1)^2] + 3 (t12^2 + t23^2 + t31^2))
-      const double vm = std::sqrt(0.5 * ((q[0] - q[1]) * (q[0] - q[1]) + (q[1] - q[2]) * (q[1] - q[2]) +
-                                         (q[2] - q[0]) * (q[2] - q[0])) +
-                                  3.0 * (q[3] * q[3] + q[4] * q[4] + q[5] * q[5]));
+      const double vm =
+          std::sqrt(0.5 * ((q[0] - q[1]) * (q[0] - q[1]) + (q[1] - q[2]) * (q[1] - q[2]) +
+                           (q[2] - q[0]) * (q[2] - q[0])) +
+                    3.0 * (q[3] * q[3] + q[4] * q[4] + q[5] * q[5]));
       o << vm << "\n";
     }
     o << "</DataArray>\n";
@@ -83,7 +85,9 @@ void write_vtu(const std::string& path, const Model& m, const VtuFields& fl) {
   if (!f) throw InputError(path, "write failed");
 }
 
-void PvdWriter::add(double time, const std::string& vtu_name) { steps_.emplace_back(time, vtu_name); }
+void PvdWriter::add(double time, const std::string& vtu_name) {
+  steps_.emplace_back(time, vtu_name);
+}
 
 void PvdWriter::write() const {
   std::ofstream f(path_, std::ios::binary);

@@ -42,7 +42,7 @@ std::size_t seg(const std::vector<double>& x, double v) {
 
 double FoamLaw::tau(double l) const {
   if (l >= 1.0) return std::min(E_ * (l - 1.0), tc_);  // tension: tau = E eps, capped (FM-2)
-  const double e = 1.0 - l;  // compressive nominal strain (FM-1)
+  const double e = 1.0 - l;                            // compressive nominal strain (FM-1)
   if (eps_.size() < 2) return 0.0;
   const std::size_t k = seg(eps_, e);  // linear, extrapolated beyond the last point
   const double s = (sig_[k + 1] - sig_[k]) / (eps_[k + 1] - eps_[k]);
@@ -158,8 +158,7 @@ void FoamLaw::tangent(const Mat3& F, double wmax, Mat9& A) const {
     const double W = w(p.l[0]) + w(p.l[1]) + w(p.l[2]);
     const double D = unloading_factor(W, wmax);
     double dD = 0.0;
-    if (W < wmax && wmax > 0.0)
-      dD = (1.0 - hu_) * shape_ * std::pow(W / wmax, shape_ - 1.0) / wmax;
+    if (W < wmax && wmax > 0.0) dD = (1.0 - hu_) * shape_ * std::pow(W / wmax, shape_ - 1.0) / wmax;
     A = D * A + dD * vec(P0) * vec(P0).transpose();
   }
 }

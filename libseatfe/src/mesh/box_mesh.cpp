@@ -25,7 +25,8 @@ BoxGrid add_box(Model& m, const BoxSpec& s) {
       for (int i = 0; i <= nx; ++i) {
         g.node_index.push_back(static_cast<int>(m.coords.size()));
         m.node_ids.push_back(nid++);
-        m.coords.emplace_back(s.origin.x() + s.size.x() * i / nx, s.origin.y() + s.size.y() * j / ny,
+        m.coords.emplace_back(s.origin.x() + s.size.x() * i / nx,
+                              s.origin.y() + s.size.y() * j / ny,
                               s.origin.z() + s.size.z() * k / nz);
       }
   ElementBlock b{s.type, s.part_id, {}, {}};
@@ -36,10 +37,14 @@ BoxGrid add_box(Model& m, const BoxSpec& s) {
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        const int h[8] = {g.node(i, j, k),         g.node(i + 1, j, k),
-                          g.node(i + 1, j + 1, k), g.node(i, j + 1, k),
-                          g.node(i, j, k + 1),     g.node(i + 1, j, k + 1),
-                          g.node(i + 1, j + 1, k + 1), g.node(i, j + 1, k + 1)};
+        const int h[8] = {g.node(i, j, k),
+                          g.node(i + 1, j, k),
+                          g.node(i + 1, j + 1, k),
+                          g.node(i, j + 1, k),
+                          g.node(i, j, k + 1),
+                          g.node(i + 1, j, k + 1),
+                          g.node(i + 1, j + 1, k + 1),
+                          g.node(i, j + 1, k + 1)};
         if (s.type == ElementType::Hex8) {
           b.element_ids.push_back(eid++);
           b.connectivity.insert(b.connectivity.end(), h, h + 8);

@@ -39,8 +39,9 @@ void Model::validate() const {
   if (node_ids.size() != coords.size()) fail("model: node id and coordinate counts differ");
   auto check_nodes = [&](const std::vector<int>& v, const std::string& what) {
     for (int i : v)
-      if (i < 0 || i >= nn) fail(what + " refers to node index " + std::to_string(i) +
-                                 " outside 0.." + std::to_string(nn - 1));
+      if (i < 0 || i >= nn)
+        fail(what + " refers to node index " + std::to_string(i) + " outside 0.." +
+             std::to_string(nn - 1));
   };
   for (const auto& b : blocks) {
     const Part* p = find_part(b.part_id);
@@ -59,8 +60,7 @@ void Model::validate() const {
     if (!m)
       fail("part " + std::to_string(p.id) + " refers to missing material " +
            std::to_string(p.material_id));
-    if (m->density <= 0.0)
-      fail("material " + std::to_string(m->id) + ": density must be positive");
+    if (m->density <= 0.0) fail("material " + std::to_string(m->id) + ": density must be positive");
   }
   for (const auto& m : materials) {
     if (const auto* f = std::get_if<LowDensityFoam>(&m.law)) {

@@ -4,13 +4,14 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <sstream>
 
 #include "../element/solid_kernel.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/element/colouring.hpp"
 
 namespace seatfe::solve {
 
@@ -23,15 +24,11 @@ struct ExplicitSolver::Impl {
   ExplicitOptions opt;
   std::vector<element::SolidBlock> blocks;
   std::vector<std::vector<double>> hist, hist_new;
-  // per block, chunks of kChunk consecutive elements grouped in colours: no two chunks of a
-  // colour share a node, so a colour is assembled in parallel without races, chunks keep memory
-  // locality, and every node receives its contributions in the same order for any thread count
-  // (deterministic sums). colours[k][c] lists the first element of each chunk of colour c.
-  static constexpr int kChunk = 64;
-  std::vector<std::vector<std::vector<int>>> colours;
+  // per block, coloured chunks of elements: race-free, deterministic assembly (colouring.hpp)
+  std::vector<element::ChunkColouring> colours;
   std::vector<double> X, x, u, v, a, fint, fext, mass, u_prev;
   std::vector<double> inv_mass;  // per dof, 0 on constrained and massless dofs
-  std::vector<int> dof_kind;  // kFree, kFixed, or index into model.motions
+  std::vector<int> dof_kind;     // kFree, kFixed, or index into model.motions
   std::map<Id, const Curve*> curves;
   std::size_t nn = 0;
 
@@ -54,22 +51,7 @@ struct ExplicitSolver::Impl {
         }
     }
     hist_new = hist;
-    for (const auto& b : blocks) {  // greedy colouring of chunks, at most 64 colours
-      std::vector<std::uint64_t> used(nn, 0);
-      std::vector<std::vector<int>> cl;
-      for (std::size_t e0 = 0; e0 < b.size(); e0 += kChunk) {
-        const std::size_t e1 = std::min(b.size(), e0 + kChunk);
-        std::uint64_t mask = 0;
-        for (std::size_t q = e0 * b.npe; q < e1 * b.npe; ++q) mask |= used[b.conn[q]];
-        int col = 0;
-        while (col < 64 && (mask >> col & 1u)) ++col;
-        if (col == 64) throw InputError("", "element colouring needs more than 64 colours");
-        if (col >= static_cast<int>(cl.size())) cl.resize(col + 1);
-        cl[col].push_back(static_cast<int>(e0));
-        for (std::size_t q = e0 * b.npe; q < e1 * b.npe; ++q) used[b.conn[q]] |= std::uint64_t{1} << col;
-      }
-      colours.push_back(std::move(cl));
-    }
+    for (const auto& b : blocks) colours.push_back(element::colour_chunks(b, nn));
     dof_kind.assign(3 * nn, kFree);
     for (std::size_t i = 0; i < nn; ++i)
       if (mass[i] == 0.0)
@@ -107,16 +89,16 @@ struct ExplicitSolver::Impl {
           [&](const auto& law) {
             using L = std::decay_t<decltype(law)>;
             element::detail::with_kernel<L>(b, [&](auto kernel) {
-              for (const auto& col : colours[k]) {
+              const std::size_t chunk = static_cast<std::size_t>(colours[k].chunk);
+              for (const auto& col : colours[k].colours) {
                 const long nc = static_cast<long>(col.size());
 #pragma omp parallel for schedule(static)
                 for (long q = 0; q < nc; ++q) {
                   const auto e0 = static_cast<std::size_t>(col[q]);
-                  const std::size_t e1 = std::min(b.size(), e0 + kChunk);
+                  const std::size_t e1 = std::min(b.size(), e0 + chunk);
                   for (std::size_t e = e0; e < e1; ++e) {
                     double f[24];
-                    const double J =
-                        kernel(b, law, e, X.data(), x.data(), vel.data(), hk, f, hn);
+                    const double J = kernel(b, law, e, X.data(), x.data(), vel.data(), hk, f, hn);
                     if (!(J > 0.0)) {
 #pragma omp critical
                       if (bad < 0 || static_cast<long>(e) < bad) {
@@ -193,7 +175,8 @@ struct ExplicitSolver::Impl {
               damp = law.damp();
 #pragma omp parallel for reduction(min : bdt) schedule(static)
             for (long e = 0; e < ne; ++e) {
-              const double w2 = element::max_frequency_sq(b, static_cast<std::size_t>(e), xc.data());
+              const double w2 =
+                  element::max_frequency_sq(b, static_cast<std::size_t>(e), xc.data());
               // dt = 2 / omega_max, reduced for the foam's viscous term (EX-3, EX-4)
               bdt = std::min(bdt, 2.0 / std::sqrt(w2) / (1.0 + damp));
             }
@@ -292,8 +275,8 @@ RunResult ExplicitSolver::run(Observer* obs) {
       if (s.opt.max_cycles > 0 && res.cycles + cyc >= s.opt.max_cycles) break;
       if (!dr && t + dt > t_end) dt = t_end - t;
       const double dtavg = first ? 0.5 * dt : 0.5 * (dt + dt_prev);
-      const double D = dr ? 0.0 : (c.damping_curve ? c.damping * s.curve(c.damping_curve, t)
-                                                   : c.damping);
+      const double D =
+          dr ? 0.0 : (c.damping_curve ? c.damping * s.curve(c.damping_curve, t) : c.damping);
       const double tn = t + dt;
       // prescribed values of this step, once per motion
       for (std::size_t q = 0; q < m.motions.size(); ++q) {
@@ -322,10 +305,14 @@ RunResult ExplicitSolver::run(Observer* obs) {
         } else {
           const auto q = static_cast<std::size_t>(kind);
           const PrescribedMotion::Kind pk = m.motions[q].kind;
-          if (!pm_alive[q]) vn += dtavg * (s.fext[d] - s.fint[d]) / md;
-          else if (pk == PrescribedMotion::Kind::Displacement) vn = (pm_value[q] - s.u[d]) / dt;
-          else if (pk == PrescribedMotion::Kind::Velocity) vn = pm_value[q];
-          else vn += dtavg * pm_value[q];
+          if (!pm_alive[q])
+            vn += dtavg * (s.fext[d] - s.fint[d]) / md;
+          else if (pk == PrescribedMotion::Kind::Displacement)
+            vn = (pm_value[q] - s.u[d]) / dt;
+          else if (pk == PrescribedMotion::Kind::Velocity)
+            vn = pm_value[q];
+          else
+            vn += dtavg * pm_value[q];
           a_presc[d] = (vn - s.v[d]) / dtavg;
         }
         v_new[d] = vn;

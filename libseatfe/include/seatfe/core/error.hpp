@@ -21,8 +21,7 @@ class InputError : public std::runtime_error {
 /// A solver failure (inverted element, divergence). Carries the simulation time.
 class SolverError : public std::runtime_error {
  public:
-  SolverError(const std::string& what, double time)
-      : std::runtime_error(what), time_(time) {}
+  SolverError(const std::string& what, double time) : std::runtime_error(what), time_(time) {}
   double time() const noexcept { return time_; }
 
  private:

@@ -18,14 +18,14 @@ struct SolidBlock {
   int ngp = 1;  ///< integration points per element
   Id part_id = 0;
   std::vector<Id> ids;
-  std::vector<int> conn;      ///< ne * npe node indices
-  std::vector<double> B;      ///< ne * ngp * npe * 3: dN_a / dX_j
-  std::vector<double> wJ;     ///< ne * ngp: weight times reference Jacobian determinant
-  std::vector<double> gamma;  ///< ne * 8 * 4 hourglass vectors (hex8 reduced only)
-  std::vector<double> khg;    ///< ne hourglass stiffness (hex8 reduced only)
-  std::vector<double> gammaX; ///< ne * 4 * 3: sum_a gamma_a^m X_a, so q_m = gamma^m . x - gammaX_m
-  std::vector<double> G0;     ///< ne * 6: sum_g w_g sum_a B_a B_a^T / V (xx yy zz xy yz zx)
-  std::vector<double> volume; ///< ne exact reference volumes (for lumped mass)
+  std::vector<int> conn;       ///< ne * npe node indices
+  std::vector<double> B;       ///< ne * ngp * npe * 3: dN_a / dX_j
+  std::vector<double> wJ;      ///< ne * ngp: weight times reference Jacobian determinant
+  std::vector<double> gamma;   ///< ne * 8 * 4 hourglass vectors (hex8 reduced only)
+  std::vector<double> khg;     ///< ne hourglass stiffness (hex8 reduced only)
+  std::vector<double> gammaX;  ///< ne * 4 * 3: sum_a gamma_a^m X_a, so q_m = gamma^m . x - gammaX_m
+  std::vector<double> G0;      ///< ne * 6: sum_g w_g sum_a B_a B_a^T / V (xx yy zz xy yz zx)
+  std::vector<double> volume;  ///< ne exact reference volumes (for lumped mass)
   double density = 0.0;
   material::Law law = material::LinearElasticLaw(LinearElastic{});
 

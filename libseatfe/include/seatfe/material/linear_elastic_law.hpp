@@ -12,7 +12,8 @@ class LinearElasticLaw {
   double energy(const Mat3& F) const;
   Mat3 stress(const Mat3& F) const;
   void tangent(const Mat3& F, Mat9& A) const;
-  /// Largest eigenvalue c_max of the tangent on strains at F, for the stable step (explicit.md, EX-2).
+  /// Largest eigenvalue c_max of the tangent on strains at F, for the stable step (explicit.md,
+  /// EX-2).
   double stability_modulus(const Mat3& F) const;
   double hourglass_modulus() const { return 2.0 * mu_; }
 

@@ -39,7 +39,8 @@ class NeoHookeanLaw {
   }
   /// dP_iJ/dF_kL as 9x9 with index i + 3 J.
   void tangent(const Mat3& F, Mat9& A) const;
-  /// Largest eigenvalue c_max of the tangent on strains at F, for the stable step (explicit.md, EX-2).
+  /// Largest eigenvalue c_max of the tangent on strains at F, for the stable step (explicit.md,
+  /// EX-2).
   double stability_modulus(const Mat3& F) const;
   /// Modulus of the stiffness-form hourglass control (elements.md, EL-8).
   double hourglass_modulus() const { return 2.0 * mu_; }

@@ -14,14 +14,14 @@ struct BoxSpec {
   std::array<int, 3> divisions{1, 1, 1};
   ElementType type = ElementType::Hex8;
   Id part_id = 1;
-  Id first_node_id = 1;     ///< ids are consecutive from here
+  Id first_node_id = 1;  ///< ids are consecutive from here
   Id first_element_id = 1;
 };
 
 /// The node grid of a box that was added to a model.
 struct BoxGrid {
-  std::array<int, 3> n{};         ///< divisions
-  std::vector<int> node_index;    ///< (n0+1)(n1+1)(n2+1) model node indices, x fastest
+  std::array<int, 3> n{};       ///< divisions
+  std::vector<int> node_index;  ///< (n0+1)(n1+1)(n2+1) model node indices, x fastest
   int node(int i, int j, int k) const {
     return node_index[static_cast<std::size_t>((k * (n[1] + 1) + j) * (n[0] + 1) + i)];
   }

@@ -76,13 +76,13 @@ struct NeoHookean {
 
 /// Low-density foam after LS-DYNA MAT_57 (*MAT_LOW_DENSITY_FOAM).
 struct LowDensityFoam {
-  double E = 0.0;        ///< tension modulus
-  Id curve_id = 0;       ///< nominal stress vs nominal strain in compression (both positive)
-  double tc = 1e20;      ///< tension cut-off
-  double hu = 1.0;       ///< hysteretic unloading factor, 1 = none
-  double beta = 0.0;     ///< decay constant (rate effects; only 0 supported)
-  double damp = 0.0;     ///< viscous coefficient
-  double shape = 1.0;    ///< shape factor for unloading (stress scale: the curve's SFO)
+  double E = 0.0;      ///< tension modulus
+  Id curve_id = 0;     ///< nominal stress vs nominal strain in compression (both positive)
+  double tc = 1e20;    ///< tension cut-off
+  double hu = 1.0;     ///< hysteretic unloading factor, 1 = none
+  double beta = 0.0;   ///< decay constant (rate effects; only 0 supported)
+  double damp = 0.0;   ///< viscous coefficient
+  double shape = 1.0;  ///< shape factor for unloading (stress scale: the curve's SFO)
   bool operator==(const LowDensityFoam&) const = default;
 };
 
@@ -141,20 +141,22 @@ struct NodalLoad {
 };
 
 struct Controls {
-  double end_time = 0.0;                 ///< *CONTROL_TERMINATION ENDTIM
-  long end_cycles = 0;                   ///< *CONTROL_TERMINATION ENDCYC (0: none)
-  double dt_init = 0.0;                  ///< *CONTROL_TIMESTEP DTINIT (0: computed)
-  double tssfac = 0.9;                   ///< time-step scale factor
-  double dt_max = 0.0;                   ///< 0: no limit (from LCTM curve not supported)
-  double damping = 0.0;                  ///< *DAMPING_GLOBAL VALDMP (1/s)
-  Id damping_curve = 0;                  ///< *DAMPING_GLOBAL LCID (0: constant)
-  bool dynamic_relaxation = false;       ///< *CONTROL_DYNAMIC_RELAXATION IDRFLG != 0
-  int dr_check_cycles = 250;             ///< NRCYCK
-  double dr_tolerance = 1e-3;            ///< DRTOL, distortional kinetic energy ratio
-  double dr_factor = 0.995;              ///< DRFCTR, velocity scale per cycle
-  double dr_end_time = 1e28;             ///< DRTERM
-  double dr_tssfac = 0.0;                ///< TSSFDR (0: use tssfac)
-  double output_interval = 0.0;          ///< *DATABASE_BINARY_D3PLOT DT (0: start and end only)
+  double end_time = 0.0;            ///< *CONTROL_TERMINATION ENDTIM
+  long end_cycles = 0;              ///< *CONTROL_TERMINATION ENDCYC (0: none)
+  double dt_init = 0.0;             ///< *CONTROL_TIMESTEP DTINIT (0: computed)
+  double tssfac = 0.9;              ///< time-step scale factor
+  double dt_max = 0.0;              ///< 0: no limit (from LCTM curve not supported)
+  double damping = 0.0;             ///< *DAMPING_GLOBAL VALDMP (1/s)
+  Id damping_curve = 0;             ///< *DAMPING_GLOBAL LCID (0: constant)
+  bool dynamic_relaxation = false;  ///< *CONTROL_DYNAMIC_RELAXATION IDRFLG != 0
+  int dr_check_cycles = 250;        ///< NRCYCK
+  double dr_tolerance = 1e-3;       ///< DRTOL, distortional kinetic energy ratio
+  double dr_factor = 0.995;         ///< DRFCTR, velocity scale per cycle
+  double dr_end_time = 1e28;        ///< DRTERM
+  double dr_tssfac = 0.0;           ///< TSSFDR (0: use tssfac)
+  double output_interval = 0.0;     ///< *DATABASE_BINARY_D3PLOT DT (0: start and end only)
+  bool implicit = false;            ///< *CONTROL_IMPLICIT_GENERAL IMFLAG = 1: quasi-static
+  double implicit_dt0 = 0.0;        ///< *CONTROL_IMPLICIT_GENERAL DT0, the first step
   bool operator==(const Controls&) const = default;
 };
 

@@ -27,10 +27,10 @@ struct SetReaction {
 
 struct RunResult {
   bool ok = true;
-  std::string error;      ///< solver failure message (element, part, time)
-  double time = 0.0;      ///< final simulation time
+  std::string error;  ///< solver failure message (element, part, time)
+  double time = 0.0;  ///< final simulation time
   long cycles = 0;
-  double dt = 0.0;        ///< last time step
+  double dt = 0.0;  ///< last time step
   Energies energy;
   std::vector<SetReaction> reactions;
   bool dr_converged = false;

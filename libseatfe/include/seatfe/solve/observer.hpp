@@ -23,7 +23,8 @@ struct Progress {
   long cycle = 0;
   double dt = 0.0;
   Energies energy;
-  double dr_ratio = 0.0;  ///< kinetic energy over its peak (dynamic relaxation)
+  double dr_ratio = 0.0;  ///< dynamic relaxation: kinetic energy over its peak; quasi-static:
+                          ///< the residual norm over the reference force
 };
 
 /// A snapshot handed to observers at output times.

@@ -1,0 +1,210 @@
+// Peer benchmark (issue: quasi-static at least 10x faster than CalculiX on the same deck).
+// A Neo-Hookean block 100 x 100 x 50 mm, C10 = 0.0005 MPa, D1 = 4 (K = 0.5 MPa), bottom held in
+// z (one bottom corner also in x and y, the next corner along x also in y), top displaced
+// -20 mm, nonlinear geometry, 10 increments. The program writes the mesh as a CalculiX deck and
+// as a seatfe (LS-DYNA keyword) deck, runs both on this machine, checks the top reactions agree
+// within 1 % (closed form -21.766 N), and prints the wall-time ratio; then seatfe alone on 2x,
+// 4x and 8x the element count, with the exponent of time against unknowns.
+// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] (CalculiX from the calculix-ccx package)
+#include <sys/utsname.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "seatfe/io/keyword_reader.hpp"
+#include "seatfe/io/keyword_writer.hpp"
+#include "seatfe/mesh/box_mesh.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
+
+using namespace seatfe;
+namespace fs = std::filesystem;
+
+namespace {
+struct Level {
+  int nx, ny, nz;
+};
+
+Model block_model(const Level& L, BoxGrid& g) {
+  Model m;
+  m.title = "Neo-Hookean block, 40 % compression (peer benchmark)";
+  m.parts.push_back({1, "block", 1, 1});
+  m.sections.push_back({1, 2, 0.1});  // fully integrated hex8, as CalculiX C3D8
+  m.materials.push_back({1, "neo-hookean", 1e-9, NeoHookean::from_moduli(2 * 0.0005, 2.0 / 4.0)});
+  BoxSpec s;
+  s.size = Vec3(100, 100, 50);
+  s.divisions = {L.nx, L.ny, L.nz};
+  g = add_box(m, s);
+  m.node_sets.push_back({1, "bottom", g.face(2, 0)});
+  m.node_sets.push_back({2, "top", g.face(2, 1)});
+  m.node_sets.push_back({3, "corner", {g.node(0, 0, 0)}});
+  m.node_sets.push_back({4, "corner along x", {g.node(1, 0, 0)}});
+  m.spcs.push_back({1, g.face(2, 0), {false, false, true}});
+  m.spcs.push_back({3, {g.node(0, 0, 0)}, {true, true, false}});
+  m.spcs.push_back({4, {g.node(1, 0, 0)}, {false, true, false}});
+  Curve ramp;
+  ramp.id = 1;
+  ramp.a = {0.0, 1.0};
+  ramp.o = {0.0, -20.0};
+  m.curves.push_back(ramp);
+  PrescribedMotion pm;
+  pm.set_id = 2;
+  pm.nodes = g.face(2, 1);
+  pm.dof = 3;
+  pm.kind = PrescribedMotion::Kind::Displacement;
+  pm.curve_id = 1;
+  m.motions.push_back(pm);
+  m.controls.end_time = 1.0;
+  m.controls.implicit = true;
+  m.controls.implicit_dt0 = 0.1;
+  return m;
+}
+
+void write_ccx(const Model& m, const BoxGrid& g, const std::string& path) {
+  std::ofstream f(path);
+  f.precision(12);
+  f << "*HEADING\n" << m.title << "\n*NODE\n";
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    f << m.node_ids[i] << ", " << m.coords[i].x() << ", " << m.coords[i].y() << ", "
+      << m.coords[i].z() << "\n";
+  f << "*ELEMENT, TYPE=C3D8, ELSET=EALL\n";
+  const auto& b = m.blocks[0];
+  for (std::size_t e = 0; e < b.size(); ++e) {
+    f << b.element_ids[e];
+    for (int q = 0; q < 8; ++q) f << ", " << m.node_ids[b.connectivity[e * 8 + q]];
+    f << "\n";
+  }
+  auto nset = [&](const char* name, const std::vector<int>& nodes) {
+    f << "*NSET, NSET=" << name << "\n";
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      f << m.node_ids[nodes[k]] << ((k % 10 == 9 || k + 1 == nodes.size()) ? "\n" : ", ");
+  };
+  nset("BOTTOM", g.face(2, 0));
+  nset("TOP", g.face(2, 1));
+  nset("C1", {g.node(0, 0, 0)});
+  nset("C2", {g.node(1, 0, 0)});
+  f << "*MATERIAL, NAME=NH\n*HYPERELASTIC, NEO HOOKE\n0.0005, 4.0\n"
+    << "*SOLID SECTION, ELSET=EALL, MATERIAL=NH\n"
+    << "*BOUNDARY\nBOTTOM, 3, 3, 0.\nC1, 1, 2, 0.\nC2, 2, 2, 0.\n"
+    << "*STEP, NLGEOM, INC=1000\n*STATIC, DIRECT\n0.1, 1.0\n*BOUNDARY\nTOP, 3, 3, -20.\n"
+    << "*NODE PRINT, NSET=TOP, TOTALS=ONLY\nRF\n*END STEP\n";
+}
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The last "total force" line of a CalculiX .dat file: fz.
+double ccx_reaction(const std::string& dat) {
+  std::ifstream f(dat);
+  std::string line;
+  double fz = NAN;
+  bool next = false;
+  while (std::getline(f, line)) {
+    if (line.find("total force") != std::string::npos) {
+      next = true;
+      continue;
+    }
+    if (next && line.find_first_not_of(' ') != std::string::npos) {
+      std::istringstream s(line);
+      double fx, fy;
+      s >> fx >> fy >> fz;
+      next = false;
+    }
+  }
+  return fz;
+}
+
+struct SeatfeRun {
+  double wall, reaction;
+  int unknowns, iterations;
+};
+
+SeatfeRun run_seatfe(const std::string& deck) {
+  const double t0 = now();
+  const Model m = io::read_keyword_file(deck);
+  solve::QuasiStaticOptions o;
+  o.initial_steps = 10;
+  solve::QuasiStaticSolver s(m, o);
+  const auto r = s.run();
+  const double wall = now() - t0;
+  if (!r.ok) std::fprintf(stderr, "seatfe failed: %s\n", r.error.c_str());
+  int its = 0;
+  for (const auto& st : s.steps()) its += st.iterations;
+  int neq = 0;
+  (void)neq;
+  return {wall, r.reactions.back().force.z(), static_cast<int>(3 * m.num_nodes()), its};
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool ccx = true;
+  int ccx_levels = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--no-ccx") ccx = false;
+    else if (a == "--ccx-levels" && i + 1 < argc) ccx_levels = std::atoi(argv[++i]);
+  }
+  if (ccx && std::system("command -v ccx > /dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "ccx not found (apt-get install calculix-ccx); running seatfe only\n");
+    ccx = false;
+  }
+  const fs::path dir = fs::temp_directory_path() / "seatfe_peer_bench";
+  fs::create_directories(dir);
+  utsname u;
+  uname(&u);
+  std::printf("peer benchmark: Neo-Hookean block, 40 %% compression, 10 increments (%s %s)\n",
+              u.sysname, u.release);
+  std::printf("closed form top reaction: -21.766 N (peers.md)\n\n");
+  std::printf("%-10s %8s %9s %12s %12s %9s %10s %10s %8s\n", "mesh", "elements", "unknowns",
+              "seatfe Fz", "ccx Fz", "diff %", "seatfe s", "ccx s", "ratio");
+  const std::vector<Level> levels = {{24, 24, 12}, {30, 30, 15}, {38, 38, 19}, {48, 48, 24}};
+  std::vector<double> logn, logt;
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    const Level& L = levels[k];
+    BoxGrid g;
+    const Model m = block_model(L, g);
+    char name[64];
+    std::snprintf(name, sizeof name, "block_%dx%dx%d", L.nx, L.ny, L.nz);
+    const std::string deck = (dir / (std::string(name) + ".k")).string();
+    io::write_keyword_file(m, deck);
+    const SeatfeRun sr = run_seatfe(deck);
+    double cfz = NAN, cwall = NAN;
+    if (ccx && static_cast<int>(k) < ccx_levels) {
+      write_ccx(m, g, (dir / (std::string(name) + ".inp")).string());
+      const double t0 = now();
+      const std::string cmd = "cd " + dir.string() + " && OMP_NUM_THREADS=2 ccx -i " + name +
+                              " > " + name + ".ccxlog 2>&1";
+      if (std::system(cmd.c_str()) == 0) {
+        cwall = now() - t0;
+        cfz = ccx_reaction((dir / (std::string(name) + ".dat")).string());
+      }
+    }
+    std::printf("%-10s %8zu %9d %12.4f %12.4f %9.3f %10.3f %10.3f %8.1f\n",
+                (std::to_string(L.nx) + "x" + std::to_string(L.ny) + "x" + std::to_string(L.nz)).c_str(),
+                m.num_elements(), sr.unknowns, sr.reaction, cfz,
+                100.0 * (sr.reaction - cfz) / std::abs(cfz), sr.wall, cwall, cwall / sr.wall);
+    std::fflush(stdout);
+    logn.push_back(std::log(sr.unknowns));
+    logt.push_back(std::log(sr.wall));
+  }
+  // least-squares slope of log time against log unknowns
+  double mn = 0, mt = 0;
+  for (std::size_t i = 0; i < logn.size(); ++i) {
+    mn += logn[i] / logn.size();
+    mt += logt[i] / logt.size();
+  }
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < logn.size(); ++i) {
+    sxy += (logn[i] - mn) * (logt[i] - mt);
+    sxx += (logn[i] - mn) * (logn[i] - mn);
+  }
+  std::printf("\nseatfe time grows as unknowns^%.2f (goal <= 1.3)\n", sxy / sxx);
+  return 0;
+}

@@ -1,0 +1,70 @@
+#pragma once
+// Quasi-static equilibrium f_int(u) - f_ext = 0 by Newton's method with line search (SUNDIALS
+// KINSOL), load stepping with cut-back and growth. Theory: docs/theory/quasi_static.md.
+// SUNDIALS stays behind this header.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seatfe/mesh/model.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/solve/observer.hpp"
+
+namespace seatfe::solve {
+
+enum class LinearSolverKind {
+  Direct,     ///< sparse Cholesky (CHOLMOD supernodal) of the tangent, reused as preconditioner
+  Iterative,  ///< preconditioned conjugate gradients with an incomplete Cholesky preconditioner
+};
+
+struct QuasiStaticOptions {
+  int initial_steps = 10;        ///< the load path is split into this many steps at first
+  int max_steps = 1000;          ///< steps, all cut-backs included
+  int max_cutbacks = 10;         ///< halvings of one step before giving up
+  int max_iterations = 25;       ///< Newton iterations per step
+  double tolerance = 1e-6;       ///< max residual over the reference force (QS-5)
+  double growth = 1.5;           ///< step growth after an easy step (<= easy_iterations)
+  int easy_iterations = 4;
+  LinearSolverKind linear_solver = LinearSolverKind::Direct;
+  /// Viscous regularisation eta (1/s^2 scale of the lumped mass) for problems not supported at
+  /// the start; it is driven to zero by continuation within each step (see docs).
+  double regularization = 0.0;
+  int threads = 0;
+};
+
+/// One converged (or failed) load step, as reported to the observer.
+struct StepReport {
+  int step = 0;
+  double time = 0.0;   ///< pseudo-time reached (or load factor when the deck has no ENDTIM)
+  double dt = 0.0;
+  int iterations = 0;
+  int linear_iterations = 0;
+  double residual = 0.0;  ///< unregularised residual norm / reference force norm
+  double energy = 0.0;    ///< internal (strain) energy
+  int cutbacks = 0;
+  double wall_s = 0.0;
+};
+
+class QuasiStaticSolver {
+ public:
+  QuasiStaticSolver(const Model& model, QuasiStaticOptions options = {});
+  ~QuasiStaticSolver();
+  QuasiStaticSolver(const QuasiStaticSolver&) = delete;
+  QuasiStaticSolver& operator=(const QuasiStaticSolver&) = delete;
+
+  /// Runs the load path; a failure that cut-back cannot cure returns ok = false, names the step
+  /// and the node with the largest residual, and keeps the last converged state.
+  RunResult run(Observer* observer = nullptr);
+
+  const std::vector<StepReport>& steps() const;
+  const std::vector<double>& displacement() const;
+  const std::vector<element::SolidBlock>& blocks() const;
+  const std::vector<double>& history(std::size_t k) const;
+  const Model& model() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace seatfe::solve

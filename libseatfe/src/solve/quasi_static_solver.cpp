@@ -1,0 +1,498 @@
+#include "seatfe/solve/quasi_static_solver.hpp"
+
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <omp.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "seatfe/core/error.hpp"
+#include "tangent_assembly.hpp"
+
+namespace seatfe::solve {
+
+namespace {
+using SpMat = Eigen::SparseMatrix<double>;
+
+/// The preconditioner: a factorisation of the tangent (direct) or an incomplete Cholesky
+/// (iterative). The Krylov solver (GMRES) works on the exact tangent, so a stale or approximate
+/// factorisation still gives the exact Newton step (docs/theory/quasi_static.md, QS-3).
+class Preconditioner {
+ public:
+  explicit Preconditioner(LinearSolverKind k) : kind_(k) {}
+  double t_factor = 0, t_solve = 0;
+  long n_factor = 0, n_solve = 0;
+  bool factor(const SpMat& K) {
+    const auto t0 = std::chrono::steady_clock::now();
+    struct Timer {
+      std::chrono::steady_clock::time_point t0;
+      double& acc;
+      ~Timer() { acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+    } timer{t0, t_factor};
+    ++n_factor;
+    if (kind_ == LinearSolverKind::Iterative) {
+      if (!analysed_) ic_.analyzePattern(K);
+      analysed_ = true;
+      ic_.factorize(K);
+      return ic_.info() == Eigen::Success;
+    }
+    if (!analysed_) {  // symbolic analysis once, reused for every step
+      llt_.cholmod().print = 0;  // an indefinite tangent is handled below, not reported
+      llt_.analyzePattern(K);
+      ldlt_.analyzePattern(K);
+      analysed_ = true;
+    }
+    llt_.factorize(K);
+    use_ldlt_ = llt_.info() != Eigen::Success;  // indefinite tangent: LDL^T instead
+    if (use_ldlt_) ldlt_.factorize(K);
+    return use_ldlt_ ? ldlt_.info() == Eigen::Success : true;
+  }
+  void solve(Eigen::Map<Eigen::VectorXd> v) {
+    ++n_solve;
+    struct Timer {
+      std::chrono::steady_clock::time_point t0;
+      double& acc;
+      ~Timer() { acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+    } timer{std::chrono::steady_clock::now(), t_solve};
+    if (kind_ == LinearSolverKind::Iterative) v = ic_.solve(Eigen::VectorXd(v));
+    else if (use_ldlt_) v = ldlt_.solve(Eigen::VectorXd(v));
+    else v = llt_.solve(Eigen::VectorXd(v));
+  }
+
+ private:
+  LinearSolverKind kind_;
+  bool analysed_ = false, use_ldlt_ = false;
+  Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt_;
+  Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt_;
+  Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
+};
+
+constexpr int kFree = -1, kFixed = -2;
+}  // namespace
+
+struct QuasiStaticSolver::Impl {
+  const Model& model;
+  QuasiStaticOptions opt;
+  std::vector<element::SolidBlock> blocks;
+  std::vector<std::vector<double>> hist;
+  std::vector<double> X, u, x, mass, fint, fext;
+  std::vector<int> dof_kind, eq;
+  std::vector<int> free_dofs;
+  int neq = 0;
+  std::map<Id, const Curve*> curves;
+  std::unique_ptr<detail::TangentAssembly> asmb;
+  Preconditioner prec;
+  std::vector<StepReport> reports;
+  // state of the current nonlinear solve
+  double t_now = 0.0, eta = 0.0;
+  std::vector<double> u_reg;  // regularisation reference
+  std::vector<double> last_assembled;
+  bool assembled = false;
+  bool factor_valid = false;
+  long its_at_setup = 0;
+  long reuse_limit = 10;
+  std::string err;
+  long linear_its = 0;
+  bool by_factor = false;  // no ENDTIM: the load factor is the pseudo-time
+  double t_end = 1.0;
+
+  Impl(const Model& m, QuasiStaticOptions o) : model(m), opt(o), prec(o.linear_solver) {
+    model.validate();
+    if (model.blocks.empty()) throw InputError("", "model has no elements");
+    const std::size_t nn = model.num_nodes();
+    for (const auto& c : model.curves) curves[c.id] = &c;
+    for (const auto& eb : model.blocks) blocks.push_back(element::SolidBlock::build(eb, model));
+    X.resize(3 * nn);
+    for (std::size_t i = 0; i < nn; ++i)
+      for (int k = 0; k < 3; ++k) X[3 * i + k] = model.coords[i][k];
+    mass.assign(nn, 0.0);
+    for (const auto& b : blocks) {
+      hist.emplace_back(b.size() * b.ngp, 0.0);
+      for (std::size_t e = 0; e < b.size(); ++e)
+        for (int q = 0; q < b.npe; ++q) mass[b.conn[e * b.npe + q]] += b.density * b.volume[e] / b.npe;
+    }
+    dof_kind.assign(3 * nn, kFree);
+    for (std::size_t i = 0; i < nn; ++i)
+      if (mass[i] == 0.0)
+        for (int k = 0; k < 3; ++k) dof_kind[3 * i + k] = kFixed;
+    for (const auto& s : model.spcs)
+      for (int n : s.nodes)
+        for (int k = 0; k < 3; ++k)
+          if (s.dof[k]) dof_kind[3 * n + k] = kFixed;
+    for (std::size_t q = 0; q < model.motions.size(); ++q) {
+      const auto& pm = model.motions[q];
+      if (pm.kind != PrescribedMotion::Kind::Displacement)
+        throw InputError("", "prescribed motion on set " + std::to_string(pm.set_id) +
+                                 ": the quasi-static solver takes displacements only (VAD = 2)");
+      for (int n : pm.nodes) dof_kind[3 * n + pm.dof - 1] = static_cast<int>(q);
+    }
+    eq.assign(3 * nn, -1);
+    for (std::size_t d = 0; d < 3 * nn; ++d)
+      if (dof_kind[d] == kFree) {
+        eq[d] = neq++;
+        free_dofs.push_back(static_cast<int>(d));
+      }
+    u.assign(3 * nn, 0.0);
+    x = fint = fext = u;
+    asmb = std::make_unique<detail::TangentAssembly>(blocks, nn, eq, neq);
+    by_factor = model.controls.end_time <= 0.0;
+    t_end = by_factor ? 1.0 : model.controls.end_time;
+  }
+
+  /// Curve value on the load path: with ENDTIM the transient semantics at pseudo-time t; without
+  /// it, the load factor t times the end-of-relaxation value (QS-1).
+  double load_value(Id id, double t) const {
+    if (id == 0) return by_factor ? t : 1.0;
+    const Curve& c = *curves.at(id);
+    if (!by_factor) return c.sidr == 1 ? c(0.0) : c(t);
+    const double end = c.sidr >= 1 ? c(c.sfa * (c.a.back() + c.offa)) : c(0.0);
+    return t * end;
+  }
+
+  void external_forces(double t) {
+    std::fill(fext.begin(), fext.end(), 0.0);
+    for (const auto& l : model.body_loads) {
+      const double a = l.sf * load_value(l.curve_id, t);  // f = -m a (explicit.md, EX-6)
+      for (std::size_t i = 0; i < mass.size(); ++i) fext[3 * i + l.direction] -= mass[i] * a;
+    }
+    for (const auto& l : model.nodal_loads) {
+      const double f = l.sf * load_value(l.curve_id, t);
+      for (int n : l.nodes) fext[3 * static_cast<std::size_t>(n) + l.dof - 1] += f;
+    }
+  }
+
+  void prescribed(double t) {
+    for (std::size_t q = 0; q < model.motions.size(); ++q) {
+      const auto& pm = model.motions[q];
+      const bool alive = by_factor || (t >= pm.birth && t <= pm.death);
+      if (!alive) continue;
+      const double v = pm.sf * load_value(pm.curve_id, t);
+      for (int n : pm.nodes) u[3 * static_cast<std::size_t>(n) + pm.dof - 1] = v;
+    }
+  }
+
+  void set_free(const double* uf) {
+    for (int k = 0; k < neq; ++k) u[free_dofs[k]] = uf[k];
+    for (std::size_t d = 0; d < u.size(); ++d) x[d] = X[d] + u[d];
+  }
+
+  /// R = f_int - f_ext (+ eta M (u - u_reg)) on the free equations (QS-2).
+  long n_asm = 0;
+  double t_asm = 0;
+  bool residual(const double* uf, double* R, bool tangent) {
+    set_free(uf);
+    const auto ta = std::chrono::steady_clock::now();
+    const bool okk = asmb->evaluate(X.data(), x.data(), hist, fint, tangent, err);
+    if (tangent) {
+      ++n_asm;
+      t_asm += std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
+    }
+    if (!okk) return false;
+    for (int k = 0; k < neq; ++k) {
+      const int d = free_dofs[k];
+      R[k] = fint[d] - fext[d];
+      if (eta > 0.0) R[k] += eta * mass[d / 3] * (u[d] - u_reg[d]);
+    }
+    if (tangent && eta > 0.0) {
+      SpMat& K = asmb->matrix();
+      for (int k = 0; k < neq; ++k) K.coeffRef(k, k) += eta * mass[free_dofs[k] / 3];
+    }
+    if (tangent) {
+      last_assembled.assign(uf, uf + neq);
+      assembled = true;
+    }
+    return true;
+  }
+
+  void ensure_tangent(const double* uf) {
+    if (assembled && std::equal(uf, uf + neq, last_assembled.begin())) return;
+    std::vector<double> R(neq);
+    residual(uf, R.data(), true);
+  }
+
+  // ---- KINSOL callbacks ----
+  static int func(N_Vector uu, N_Vector fval, void* data) {
+    auto* s = static_cast<Impl*>(data);
+    return s->residual(N_VGetArrayPointer(uu), N_VGetArrayPointer(fval), false) ? 0 : 1;
+  }
+  static int jtimes(N_Vector v, N_Vector Jv, N_Vector uu, sunbooleantype* new_uu, void* data) {
+    auto* s = static_cast<Impl*>(data);
+    s->ensure_tangent(N_VGetArrayPointer(uu));
+    *new_uu = SUNFALSE;
+    Eigen::Map<const Eigen::VectorXd> vv(N_VGetArrayPointer(v), s->neq);
+    Eigen::Map<Eigen::VectorXd> out(N_VGetArrayPointer(Jv), s->neq);
+    out = s->asmb->matrix().selfadjointView<Eigen::Lower>() * vv;  // K v, K symmetric (QS-3)
+    ++s->linear_its;
+    return 0;
+  }
+  static int psetup(N_Vector uu, N_Vector, N_Vector, N_Vector, void* data) {
+    auto* s = static_cast<Impl*>(data);
+    // Reuse the factorisation while GMRES on the exact tangent needs few iterations with it;
+    // refactor when the last Newton step needed more (QS-3)
+    const long its = s->linear_its - s->its_at_setup;
+    s->its_at_setup = s->linear_its;
+    if (s->factor_valid && its <= s->reuse_limit) return 0;
+    s->ensure_tangent(N_VGetArrayPointer(uu));
+    s->factor_valid = s->prec.factor(s->asmb->matrix());
+    return s->factor_valid ? 0 : 1;
+  }
+  static int psolve(N_Vector, N_Vector, N_Vector, N_Vector, N_Vector v, void* data) {
+    auto* s = static_cast<Impl*>(data);
+    s->prec.solve(Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(v), s->neq));
+    return 0;
+  }
+
+  double strain_energy() const {
+    double W = 0.0;
+    for (std::size_t k = 0; k < blocks.size(); ++k)
+      for (std::size_t e = 0; e < blocks[k].size(); ++e)
+        W += element::element_energy(blocks[k], e, X.data(), x.data(), hist[k].data());
+    return W;
+  }
+};
+
+QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticOptions options)
+    : impl_(std::make_unique<Impl>(model, options)) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+}
+QuasiStaticSolver::~QuasiStaticSolver() = default;
+const std::vector<StepReport>& QuasiStaticSolver::steps() const { return impl_->reports; }
+const std::vector<double>& QuasiStaticSolver::displacement() const { return impl_->u; }
+const std::vector<element::SolidBlock>& QuasiStaticSolver::blocks() const { return impl_->blocks; }
+const std::vector<double>& QuasiStaticSolver::history(std::size_t k) const { return impl_->hist[k]; }
+const Model& QuasiStaticSolver::model() const { return impl_->model; }
+
+RunResult QuasiStaticSolver::run(Observer* obs) {
+  Impl& s = *impl_;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  RunResult res;
+  const std::size_t ndof = s.u.size();
+  SUNContext ctx = nullptr;
+  SUNContext_Create(nullptr, &ctx);
+  N_Vector uv = N_VNew_Serial(s.neq, ctx), scale = N_VNew_Serial(s.neq, ctx);
+  N_VConst(1.0, scale);
+  void* kmem = KINCreate(ctx);
+  const int maxl = s.opt.linear_solver == LinearSolverKind::Direct ? 30 : 300;
+  SUNLinearSolver LS = SUNLinSol_SPGMR(uv, SUN_PREC_RIGHT, maxl, ctx);
+  KINInit(kmem, Impl::func, uv);
+  KINSetUserData(kmem, &s);
+  KINSetLinearSolver(kmem, LS, nullptr);
+  KINSetJacTimesVecFn(kmem, Impl::jtimes);
+  KINSetPreconditioner(kmem, Impl::psetup, Impl::psolve);
+  KINSetNumMaxIters(kmem, s.opt.max_iterations);
+  KINSetMaxSetupCalls(kmem, 1);  // psetup every Newton iteration; it decides to refactor
+  s.reuse_limit = s.opt.linear_solver == LinearSolverKind::Direct ? 25 : 0;
+  KINSetPrintLevel(kmem, 0);
+  KINSetErrHandlerFn(kmem, [](int, const char*, const char*, char*, void*) {}, nullptr);
+  KINSetScaledStepTol(kmem, 1e-14);
+  // Newton steps solved to a tight relative tolerance: GMRES on the exact tangent makes them
+  // (nearly) exact Newton steps even with a stale preconditioner (QS-3)
+  KINSetEtaForm(kmem, KIN_ETACONSTANT);
+  KINSetEtaConstValue(kmem, 1e-6);
+
+  std::vector<double> u_conv = s.u, R(s.neq), fext_old(ndof, 0.0);
+  std::vector<double> react(ndof, 0.0), react_old(ndof, 0.0);
+  const double dt_max = s.t_end / std::max(1, s.opt.initial_steps);
+  double t = 0.0, dt = dt_max, dt_prev = 0.0;
+  Energies E;
+  int step = 0, cut = 0;
+  std::string failure;
+  auto reactions = [&] {
+    for (std::size_t d = 0; d < ndof; ++d)
+      react[d] = s.dof_kind[d] == kFree ? 0.0 : s.fint[d] - s.fext[d];  // (EX-7)
+  };
+  if (obs) obs->output(StateView{0.0, 0, &s.u, &s.u});
+  while (t < s.t_end * (1 - 1e-12)) {
+    if (step + cut >= s.opt.max_steps) {
+      failure = "too many steps";
+      break;
+    }
+    const double step_wall0 = wall();
+    dt = std::min(dt, s.t_end - t);
+    const double tn = t + dt;
+    s.t_now = tn;
+    s.external_forces(tn);
+    // predictor (QS-4): the linear response to the step's increments from the converged state,
+    // u_f = u_conv - K^-1 [R(u_conv) + dR/du_p du_p], with dR/du_p du_p by a directional
+    // difference (the nonlinear residual at the full prescribed increment would over-distort
+    // thin layers next to the prescribed nodes)
+    double* uf = N_VGetArrayPointer(uv);
+    s.u = u_conv;
+    for (int k = 0; k < s.neq; ++k) uf[k] = u_conv[s.free_dofs[k]];
+    s.eta = 0.0;
+    s.assembled = false;
+    // the step's factorisation: the tangent at the converged state; Newton iterations of the
+    // step reuse it as GMRES preconditioner while it works (QS-3)
+    bool pred_ok = s.residual(uf, R.data(), true);
+    if (pred_ok) s.factor_valid = s.prec.factor(s.asmb->matrix());
+    s.its_at_setup = s.linear_its;
+    pred_ok = pred_ok && s.factor_valid;
+    s.prescribed(tn);
+    std::vector<double> u_target = s.u;
+    double r_pred = 0.0;  // linearised out-of-balance of the step
+    if (pred_ok) {
+      const double h = 1e-4;
+      for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + h * (u_target[d] - u_conv[d]);
+      std::vector<double> Rb(s.neq);
+      pred_ok = s.residual(uf, Rb.data(), false);
+      for (int k = 0; k < s.neq && pred_ok; ++k) {
+        R[k] += (Rb[k] - R[k]) / h;
+        r_pred = std::max(r_pred, std::abs(R[k]));
+      }
+    }
+    s.u = u_target;
+    if (pred_ok) {
+      Eigen::Map<Eigen::VectorXd> Rv(R.data(), s.neq);
+      s.prec.solve(Rv);
+      for (int k = 0; k < s.neq; ++k) uf[k] -= R[k];
+    }
+    s.err.clear();
+    s.set_free(uf);
+    // reference force: loads, the out-of-balance of the predictor, last reactions (QS-5)
+    s.eta = 0.0;
+    s.assembled = false;
+    double fref = r_pred;
+    for (int k = 0; k < s.neq; ++k) fref = std::max(fref, std::abs(s.fext[s.free_dofs[k]]));
+    bool ok = s.residual(uf, R.data(), false);
+    for (double r : react) fref = std::max(fref, std::abs(r));
+    fref = std::max(fref, 1e-30);
+    long nit = 0;
+    const long lin0 = s.linear_its;
+    double rnorm = 0.0;
+    if (ok) {
+      s.eta = s.opt.regularization;
+      s.u_reg = s.u;
+      for (int pass = 0; pass < (s.eta > 0.0 ? 30 : 1); ++pass) {
+        KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
+        KINSetMaxNewtonStep(kmem, 1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
+        const int flag = KINSol(kmem, uv, KIN_LINESEARCH, scale, scale);
+        long it = 0;
+        KINGetNumNonlinSolvIters(kmem, &it);
+        nit += it;
+        // the unregularised residual decides convergence (QS-6)
+        const double eta = s.eta;
+        s.eta = 0.0;
+        ok = s.residual(uf, R.data(), false);
+        rnorm = 0.0;
+        for (int k = 0; k < s.neq && ok; ++k) rnorm = std::max(rnorm, std::abs(R[k]));
+        rnorm /= fref;
+        s.eta = eta;
+        ok = ok && (flag >= 0 || rnorm <= s.opt.tolerance);
+        if (!ok || s.eta == 0.0 || rnorm <= s.opt.tolerance) break;
+        s.u_reg = s.u;  // continuation: move the regularisation reference to the new state
+        s.eta *= 0.3;
+      }
+      ok = ok && rnorm <= s.opt.tolerance;
+    }
+    if (!ok) {
+      if (++cut > s.opt.max_cutbacks) {
+        // name the node with the largest residual at the failed iterate
+        std::size_t worst = 0;
+        double rmax = -1.0;
+        for (int k = 0; k < s.neq; ++k)
+          if (std::abs(R[k]) > rmax) {
+            rmax = std::abs(R[k]);
+            worst = static_cast<std::size_t>(s.free_dofs[k]);
+          }
+        std::ostringstream o;
+        o << "step " << step + 1 << " (time " << tn << ") did not converge after " << cut - 1
+          << " cut-backs";
+        if (!s.err.empty()) o << "; " << s.err;
+        o << "; largest residual " << rmax << " N at node " << s.model.node_ids[worst / 3]
+          << " (" << "xyz"[worst % 3] << ")";
+        failure = o.str();
+        break;
+      }
+      s.err.clear();
+      s.factor_valid = false;  // refactor at the restored state
+      dt *= 0.5;  // cut-back (QS-7)
+      continue;
+    }
+    // converged: history, reactions, energies
+    for (std::size_t k = 0; k < s.blocks.size(); ++k) {
+      auto& b = s.blocks[k];
+      std::visit(
+          [&](const auto& law) {
+            for (std::size_t e = 0; e < b.size(); ++e)
+              for (int g = 0; g < b.ngp; ++g) {
+                const Mat3 F = element::deformation_gradient(b, e, g, s.x.data());
+                double& h = s.hist[k][e * b.ngp + g];
+                h = material::update_history(law, F, h);
+              }
+          },
+          b.law);
+    }
+    react_old = react;
+    reactions();
+    double dW = 0.0;
+    for (std::size_t d = 0; d < ndof; ++d)
+      dW += 0.5 * (fext_old[d] + s.fext[d] + react_old[d] + react[d]) * (s.u[d] - u_conv[d]);
+    fext_old = s.fext;
+    E.external_work += dW;
+    E.internal = s.strain_energy();
+    E.kinetic = 0.0;
+    E.balance_error = std::abs(E.internal - E.external_work) / std::max({E.internal, std::abs(E.external_work), 1e-300});
+    u_conv = s.u;
+    t = tn;
+    dt_prev = dt;
+    ++step;
+    StepReport rep{step, t, dt, static_cast<int>(nit), static_cast<int>(s.linear_its - lin0),
+                   rnorm, E.internal, cut, wall() - step_wall0};
+    s.reports.push_back(rep);
+    if (obs) {
+      obs->progress(Progress{"quasi-static", t, s.t_end, step, dt, E, rnorm});
+      obs->output(StateView{t, step, &s.u, &s.u});
+    }
+    cut = 0;
+    if (nit <= s.opt.easy_iterations) dt = std::min(dt_max, dt * s.opt.growth);  // growth (QS-7)
+  }
+  res.cycles = step;
+  res.time = t;
+  res.dt = dt_prev;
+  res.energy = E;
+  if (!failure.empty()) {
+    res.ok = false;
+    res.error = failure;
+    s.u = u_conv;  // the last converged state
+    for (std::size_t d = 0; d < ndof; ++d) s.x[d] = s.X[d] + s.u[d];
+  }
+  for (const auto& spc : s.model.spcs) {
+    SetReaction r{"spc", spc.set_id, Vec3::Zero()};
+    for (int n : spc.nodes)
+      for (int k = 0; k < 3; ++k)
+        if (spc.dof[k]) r.force[k] += react[3 * n + k];
+    res.reactions.push_back(r);
+  }
+  for (const auto& pm : s.model.motions) {
+    SetReaction r{"prescribed_motion", pm.set_id, Vec3::Zero()};
+    for (int n : pm.nodes) r.force[pm.dof - 1] += react[3 * n + pm.dof - 1];
+    res.reactions.push_back(r);
+  }
+  if (std::getenv("SEATFE_QS_STATS"))  // linear-algebra costs, for tuning
+    std::fprintf(stderr, "factor %ld x %.3f s, solve %ld x %.4f s, assembly %ld x %.3f s\n", s.prec.n_factor,
+                 s.prec.t_factor / std::max(1L, s.prec.n_factor), s.prec.n_solve,
+                 s.prec.t_solve / std::max(1L, s.prec.n_solve), s.n_asm, s.t_asm / std::max(1L, s.n_asm));
+  KINFree(&kmem);
+  SUNLinSolFree(LS);
+  N_VDestroy(uv);
+  N_VDestroy(scale);
+  SUNContext_Free(&ctx);
+  res.wall_s = wall();
+  return res;
+}
+
+}  // namespace seatfe::solve

@@ -1,0 +1,188 @@
+// Quasi-static (KINSOL) verification: the FE core's static problems with the same references
+// and tolerances, explicit dynamic relaxation against the quasi-static solve on a gravity-loaded
+// Neo-Hookean block, homogeneous compression against the closed form, divergence reporting.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
+#include "support/block_model.hpp"
+#include "support/foam_curve.hpp"
+
+using namespace seatfe;
+
+namespace {
+// Column under its own weight (as in test_explicit.cpp): u_z = -rho g (2 L z - z^2) / (2 E).
+TEST(QuasiStatic, ColumnUnderOwnWeight) {
+  BoxSpec s;
+  s.size = Vec3(10, 10, 100);
+  s.divisions = {1, 1, 20};
+  BoxGrid g;
+  Model m = test::box_model(s, LinearElastic{10.0, 0.0}, 1e-9, 1, &g);
+  test::add_set(m, 1, g.face(2, 0));
+  m.spcs.push_back({1, g.face(2, 0), {false, false, true}});
+  m.spcs.push_back({0, {g.node(0, 0, 0)}, {true, true, false}});
+  m.spcs.push_back({0, {g.node(1, 0, 0)}, {false, true, false}});
+  test::add_constant_curve(m, 1, 1.0, 1);
+  m.body_loads.push_back({2, 1, 9810.0});
+  solve::QuasiStaticSolver qs(m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  for (int k = 1; k <= 20; ++k) {
+    const double z = 5.0 * k;
+    const double expect = -1e-9 * 9810.0 * (200.0 * z - z * z) / 20.0;
+    EXPECT_NEAR(qs.displacement()[3 * g.node(1, 1, k) + 2], expect, 0.01 * std::abs(expect));
+  }
+  EXPECT_NEAR(r.reactions[0].force.z(), 1e-9 * 9810.0 * 1e4, 1e-6 * 9.81e-2);
+}
+
+// Uniaxial compression of a Neo-Hookean block, lateral faces free: homogeneous, so every mesh
+// gives the closed form of materials.md NH-2 (lateral stretch from sigma_2 = 0, by bisection
+// here). The peer benchmark's problem: 100 x 100 x 50 mm, C10 = 0.0005, K = 0.5, 40 %.
+double closed_form_reaction(double mu, double K, double l, double A0) {
+  auto sig = [&](double l1, double lt, int i) {
+    const double J = l1 * lt * lt, I1 = l1 * l1 + 2 * lt * lt, li = i == 0 ? l1 : lt;
+    return mu * std::pow(J, -5.0 / 3.0) * (li * li - I1 / 3.0) + K * (J - 1.0);
+  };
+  double lo = 0.5, hi = 2.0;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (sig(l, mid, 1) > 0 ? hi : lo) = mid;
+  }
+  const double lt = 0.5 * (lo + hi);
+  return sig(l, lt, 0) * lt * lt * A0;  // nominal force = sigma_11 times the current area
+}
+
+class Compression : public ::testing::TestWithParam<int> {};
+
+TEST_P(Compression, MatchesClosedForm) {
+  BoxSpec s;
+  s.size = Vec3(100, 100, 50);
+  s.divisions = {4, 4, 2};
+  BoxGrid g;
+  const double mu = 0.001, K = 0.5;
+  Model m = test::box_model(s, NeoHookean::from_moduli(mu, K), 1e-9, GetParam(), &g);
+  test::add_set(m, 1, g.face(2, 0));
+  test::add_set(m, 2, g.face(2, 1));
+  m.spcs.push_back({1, g.face(2, 0), {false, false, true}});
+  m.spcs.push_back({0, {g.node(0, 0, 0)}, {true, true, false}});
+  m.spcs.push_back({0, {g.node(4, 0, 0)}, {false, true, false}});
+  Curve ramp;
+  ramp.id = 1;
+  ramp.a = {0.0, 1.0};
+  ramp.o = {0.0, -20.0};
+  m.curves.push_back(ramp);
+  PrescribedMotion pm;
+  pm.set_id = 2;
+  pm.nodes = g.face(2, 1);
+  pm.dof = 3;
+  pm.kind = PrescribedMotion::Kind::Displacement;
+  pm.curve_id = 1;
+  m.motions.push_back(pm);
+  m.controls.end_time = 1.0;
+  solve::QuasiStaticSolver qs(m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(qs.steps().size(), 10u);
+  const double expect = closed_form_reaction(mu, K, 0.6, 1e4);
+  EXPECT_NEAR(expect, -21.766, 0.01) << "physics.md / peers.md closed form";
+  EXPECT_NEAR(r.reactions.back().force.z(), expect, 1e-5 * std::abs(expect));
+  for (const auto& st : qs.steps()) EXPECT_LE(st.residual, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formulations, Compression, ::testing::Values(1, 2));
+
+// Foam under a dead load: tau(eps) = m g / A (as the explicit test), within 1 %.
+TEST(QuasiStatic, FoamDeadLoad) {
+  BoxSpec s;
+  s.size = Vec3(50, 50, 50);
+  s.divisions = {2, 2, 4};
+  LowDensityFoam f;
+  f.E = 0.05;
+  f.curve_id = 10;
+  f.hu = 0.65;
+  f.shape = 8.0;  // monotonic loading: the unloading branch is never met
+  BoxGrid g;
+  Model m = test::box_model(s, f, 5e-11, 1, &g);
+  m.curves.push_back(test::physics_foam_curve(10, 1.15));
+  test::add_set(m, 1, g.face(2, 0));
+  m.spcs.push_back({1, g.face(2, 0), {false, false, true}});
+  std::vector<int> all(m.num_nodes());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  test::add_set(m, 2, all);
+  m.spcs.push_back({2, all, {true, true, false}});
+  const double F = 0.9e-3 * 9810.0, A = 2500.0;
+  test::add_constant_curve(m, 1, 1.0, 1);
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i) {
+      const double w = (i == 1 ? 2.0 : 1.0) * (j == 1 ? 2.0 : 1.0) / 16.0;
+      m.nodal_loads.push_back({0, {g.node(i, j, 4)}, 3, 1, -F * w});
+    }
+  solve::QuasiStaticSolver qs(m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  const double eps = -qs.displacement()[3 * g.node(1, 1, 4) + 2] / 50.0;
+  // strain where the scaled curve reaches F/A: between the points 0.2 and 0.3
+  const double s2 = 1.15 * 3.00e-3, s3 = 1.15 * 3.29e-3;
+  const double expect = 0.2 + 0.1 * (F / A - s2) / (s3 - s2);
+  EXPECT_NEAR(eps, expect, 0.01 * expect);
+  EXPECT_NEAR(r.reactions[0].force.z(), F, 1e-6 * F);
+}
+
+// Explicit dynamic relaxation and the quasi-static solve agree within 1 % on a gravity-loaded
+// Neo-Hookean block on a fixed base.
+TEST(QuasiStatic, AgreesWithDynamicRelaxation) {
+  BoxSpec s;
+  s.size = Vec3(60, 60, 30);
+  s.divisions = {6, 6, 3};
+  BoxGrid g;
+  Model m = test::box_model(s, NeoHookean::from_moduli(0.002, 0.05), 1e-9, 1, &g);
+  test::add_set(m, 1, g.face(2, 0));
+  m.spcs.push_back({1, g.face(2, 0), {true, true, true}});
+  test::add_constant_curve(m, 1, 1.0, 1);
+  m.body_loads.push_back({2, 1, 9810.0 * 5});  // 5 g: visible deformation
+  m.body_loads.push_back({0, 1, 9810.0 * 1});  // and a shear
+  m.controls.dynamic_relaxation = true;
+  m.controls.dr_tolerance = 1e-9;
+  m.controls.dr_check_cycles = 100;
+  solve::ExplicitSolver ex(m);
+  const auto re = ex.run();
+  ASSERT_TRUE(re.ok && re.dr_converged) << re.error;
+  solve::QuasiStaticSolver qs(m);
+  const auto rq = qs.run();
+  ASSERT_TRUE(rq.ok) << rq.error;
+  const std::size_t top = 3 * g.node(3, 3, 3);
+  for (int k : {0, 2}) {
+    const double a = ex.displacement()[top + k], b = qs.displacement()[top + k];
+    EXPECT_NEAR(a, b, 0.01 * std::abs(b)) << "component " << k;
+  }
+  EXPECT_GT(std::abs(qs.displacement()[top + 2]), 0.5) << "the block deforms visibly";
+}
+
+// A load no equilibrium can carry (a point load far beyond what the soft block takes): the
+// solve stops with the step and the node with the largest residual, last converged state kept.
+TEST(QuasiStatic, DivergenceNamesStepAndNode) {
+  BoxSpec s;
+  s.size = Vec3(10, 10, 10);
+  BoxGrid g;
+  Model m = test::box_model(s, NeoHookean::from_moduli(1e-4, 1e-3), 1e-9, 1, &g);
+  test::add_set(m, 1, g.face(2, 0));
+  m.spcs.push_back({1, g.face(2, 0), {true, true, true}});
+  Curve ramp;
+  ramp.id = 1;
+  ramp.a = {0.0, 1.0};
+  ramp.o = {0.0, 1.0};
+  m.curves.push_back(ramp);
+  m.nodal_loads.push_back({0, {g.node(1, 1, 1)}, 3, 1, -500.0});
+  m.controls.end_time = 1.0;
+  solve::QuasiStaticOptions o;
+  o.max_cutbacks = 4;
+  solve::QuasiStaticSolver qs(m, o);
+  const auto r = qs.run();
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("did not converge"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("at node"), std::string::npos) << r.error;
+  for (double v : qs.displacement()) EXPECT_TRUE(std::isfinite(v));
+}
+}  // namespace
