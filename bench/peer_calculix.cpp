@@ -148,8 +148,10 @@ int main(int argc, char** argv) {
   int ccx_levels = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--no-ccx") ccx = false;
-    else if (a == "--ccx-levels" && i + 1 < argc) ccx_levels = std::atoi(argv[++i]);
+    if (a == "--no-ccx")
+      ccx = false;
+    else if (a == "--ccx-levels" && i + 1 < argc)
+      ccx_levels = std::atoi(argv[++i]);
   }
   if (ccx && std::system("command -v ccx > /dev/null 2>&1") != 0) {
     std::fprintf(stderr, "ccx not found (apt-get install calculix-ccx); running seatfe only\n");
@@ -186,10 +188,11 @@ int main(int argc, char** argv) {
         cfz = ccx_reaction((dir / (std::string(name) + ".dat")).string());
       }
     }
-    std::printf("%-10s %8zu %9d %12.4f %12.4f %9.3f %10.3f %10.3f %8.1f\n",
-                (std::to_string(L.nx) + "x" + std::to_string(L.ny) + "x" + std::to_string(L.nz)).c_str(),
-                m.num_elements(), sr.unknowns, sr.reaction, cfz,
-                100.0 * (sr.reaction - cfz) / std::abs(cfz), sr.wall, cwall, cwall / sr.wall);
+    std::printf(
+        "%-10s %8zu %9d %12.4f %12.4f %9.3f %10.3f %10.3f %8.1f\n",
+        (std::to_string(L.nx) + "x" + std::to_string(L.ny) + "x" + std::to_string(L.nz)).c_str(),
+        m.num_elements(), sr.unknowns, sr.reaction, cfz,
+        100.0 * (sr.reaction - cfz) / std::abs(cfz), sr.wall, cwall, cwall / sr.wall);
     std::fflush(stdout);
     logn.push_back(std::log(sr.unknowns));
     logt.push_back(std::log(sr.wall));

@@ -69,6 +69,21 @@ TEST(Cli, SolvesADeckAndWritesOutputs) {
   EXPECT_TRUE(fs::exists(out + "/foam_block_dead_load_0000.vtu"));
 }
 
+// The same deck quasi-statically: the same support reaction (the 4 kg dead load) and strain.
+TEST(Cli, QuasiStaticSolveOfTheExampleDeck) {
+  const std::string deck = std::string(SEATFE_SOURCE_DIR) + "/data/examples/foam_block_dead_load.k";
+  const std::string out = tmp("cli_qs_out");
+  fs::remove_all(out);
+  const CliRun r = run("solve " + deck + " --quasi-static --out " + out + " --quiet --no-vtu");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("finished (quasi-static)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("spc set 1: (0, 0, 39.24) N"), std::string::npos) << r.out;
+  const std::string js = slurp(out + "/summary.json");
+  EXPECT_NE(js.find("\"solver\": \"quasi-static\""), std::string::npos) << js;
+  EXPECT_NE(js.find("\"load_steps\": 10"), std::string::npos) << js;
+  EXPECT_EQ(run("solve " + deck + " --quasi-static --explicit").code, 1);
+}
+
 TEST(Cli, SkipUnsupportedRunsAndListsThem) {
   write(tmp("cli_skip.k"),
         std::string("*KEYWORD\n*HOURGLASS\n1,4\n") +

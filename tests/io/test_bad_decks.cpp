@@ -64,6 +64,7 @@ std::vector<Bad> cases() {
       {"mass_scaling", kHead + "*CONTROL_TIMESTEP\n0,0.9,0,0,-1e-6\n", "bad.k:3",
        "mass scaling (DT2MS) is not supported"},
       {"include_without_name", kHead + "*INCLUDE\n*NODE\n", "bad.k:2", "expected a file name"},
+      {"bad_imflag", kHead + "*CONTROL_IMPLICIT_GENERAL\n2,0.1\n", "bad.k:3", "IMFLAG must be 0"},
       {"bad_dof_flag", kHead + "*NODE\n1,0,0,0\n*BOUNDARY_SPC_NODE\n1,0,2,0,0\n", "bad.k:5",
        "must be 0 or 1"},
   };

@@ -21,6 +21,8 @@ TEST(KeywordReader, FixedFormatDeck) {
   EXPECT_DOUBLE_EQ(m.controls.tssfac, 0.8);
   EXPECT_DOUBLE_EQ(m.controls.damping, 12.5);
   EXPECT_DOUBLE_EQ(m.controls.output_interval, 0.0025);
+  EXPECT_FALSE(m.controls.implicit);
+  EXPECT_DOUBLE_EQ(m.controls.implicit_dt0, 0.001);
   EXPECT_TRUE(m.controls.dynamic_relaxation);  // curve 11 has SIDR = 1
   EXPECT_EQ(m.controls.dr_check_cycles, 100);
   EXPECT_DOUBLE_EQ(m.controls.dr_tolerance, 1e-5);

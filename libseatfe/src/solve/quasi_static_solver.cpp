@@ -11,9 +11,9 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -38,7 +38,9 @@ class Preconditioner {
     struct Timer {
       std::chrono::steady_clock::time_point t0;
       double& acc;
-      ~Timer() { acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+      ~Timer() {
+        acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
     } timer{t0, t_factor};
     ++n_factor;
     if (kind_ == LinearSolverKind::Iterative) {
@@ -47,7 +49,7 @@ class Preconditioner {
       ic_.factorize(K);
       return ic_.info() == Eigen::Success;
     }
-    if (!analysed_) {  // symbolic analysis once, reused for every step
+    if (!analysed_) {            // symbolic analysis once, reused for every step
       llt_.cholmod().print = 0;  // an indefinite tangent is handled below, not reported
       llt_.analyzePattern(K);
       ldlt_.analyzePattern(K);
@@ -63,11 +65,16 @@ class Preconditioner {
     struct Timer {
       std::chrono::steady_clock::time_point t0;
       double& acc;
-      ~Timer() { acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+      ~Timer() {
+        acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
     } timer{std::chrono::steady_clock::now(), t_solve};
-    if (kind_ == LinearSolverKind::Iterative) v = ic_.solve(Eigen::VectorXd(v));
-    else if (use_ldlt_) v = ldlt_.solve(Eigen::VectorXd(v));
-    else v = llt_.solve(Eigen::VectorXd(v));
+    if (kind_ == LinearSolverKind::Iterative)
+      v = ic_.solve(Eigen::VectorXd(v));
+    else if (use_ldlt_)
+      v = ldlt_.solve(Eigen::VectorXd(v));
+    else
+      v = llt_.solve(Eigen::VectorXd(v));
   }
 
  private:
@@ -120,7 +127,8 @@ struct QuasiStaticSolver::Impl {
     for (const auto& b : blocks) {
       hist.emplace_back(b.size() * b.ngp, 0.0);
       for (std::size_t e = 0; e < b.size(); ++e)
-        for (int q = 0; q < b.npe; ++q) mass[b.conn[e * b.npe + q]] += b.density * b.volume[e] / b.npe;
+        for (int q = 0; q < b.npe; ++q)
+          mass[b.conn[e * b.npe + q]] += b.density * b.volume[e] / b.npe;
     }
     dof_kind.assign(3 * nn, kFree);
     for (std::size_t i = 0; i < nn; ++i)
@@ -270,7 +278,9 @@ QuasiStaticSolver::~QuasiStaticSolver() = default;
 const std::vector<StepReport>& QuasiStaticSolver::steps() const { return impl_->reports; }
 const std::vector<double>& QuasiStaticSolver::displacement() const { return impl_->u; }
 const std::vector<element::SolidBlock>& QuasiStaticSolver::blocks() const { return impl_->blocks; }
-const std::vector<double>& QuasiStaticSolver::history(std::size_t k) const { return impl_->hist[k]; }
+const std::vector<double>& QuasiStaticSolver::history(std::size_t k) const {
+  return impl_->hist[k];
+}
 const Model& QuasiStaticSolver::model() const { return impl_->model; }
 
 RunResult QuasiStaticSolver::run(Observer* obs) {
@@ -297,7 +307,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   KINSetMaxSetupCalls(kmem, 1);  // psetup every Newton iteration; it decides to refactor
   s.reuse_limit = s.opt.linear_solver == LinearSolverKind::Direct ? 25 : 0;
   KINSetPrintLevel(kmem, 0);
-  KINSetErrHandlerFn(kmem, [](int, const char*, const char*, char*, void*) {}, nullptr);
+  KINSetErrHandlerFn(
+      kmem, [](int, const char*, const char*, char*, void*) {}, nullptr);
   KINSetScaledStepTol(kmem, 1e-14);
   // Newton steps solved to a tight relative tolerance: GMRES on the exact tangent makes them
   // (nearly) exact Newton steps even with a stale preconditioner (QS-3)
@@ -378,7 +389,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       s.u_reg = s.u;
       for (int pass = 0; pass < (s.eta > 0.0 ? 30 : 1); ++pass) {
         KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
-        KINSetMaxNewtonStep(kmem, 1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
+        KINSetMaxNewtonStep(
+            kmem,
+            1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
         const int flag = KINSol(kmem, uv, KIN_LINESEARCH, scale, scale);
         long it = 0;
         KINGetNumNonlinSolvIters(kmem, &it);
@@ -412,14 +425,14 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         o << "step " << step + 1 << " (time " << tn << ") did not converge after " << cut - 1
           << " cut-backs";
         if (!s.err.empty()) o << "; " << s.err;
-        o << "; largest residual " << rmax << " N at node " << s.model.node_ids[worst / 3]
-          << " (" << "xyz"[worst % 3] << ")";
+        o << "; largest residual " << rmax << " N at node " << s.model.node_ids[worst / 3] << " ("
+          << "xyz"[worst % 3] << ")";
         failure = o.str();
         break;
       }
       s.err.clear();
       s.factor_valid = false;  // refactor at the restored state
-      dt *= 0.5;  // cut-back (QS-7)
+      dt *= 0.5;               // cut-back (QS-7)
       continue;
     }
     // converged: history, reactions, energies
@@ -445,13 +458,15 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     E.external_work += dW;
     E.internal = s.strain_energy();
     E.kinetic = 0.0;
-    E.balance_error = std::abs(E.internal - E.external_work) / std::max({E.internal, std::abs(E.external_work), 1e-300});
+    E.balance_error = std::abs(E.internal - E.external_work) /
+                      std::max({E.internal, std::abs(E.external_work), 1e-300});
     u_conv = s.u;
     t = tn;
     dt_prev = dt;
     ++step;
-    StepReport rep{step, t, dt, static_cast<int>(nit), static_cast<int>(s.linear_its - lin0),
-                   rnorm, E.internal, cut, wall() - step_wall0};
+    StepReport rep{
+        step,  t,          dt,  static_cast<int>(nit), static_cast<int>(s.linear_its - lin0),
+        rnorm, E.internal, cut, wall() - step_wall0};
     s.reports.push_back(rep);
     if (obs) {
       obs->progress(Progress{"quasi-static", t, s.t_end, step, dt, E, rnorm});
@@ -483,9 +498,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     res.reactions.push_back(r);
   }
   if (std::getenv("SEATFE_QS_STATS"))  // linear-algebra costs, for tuning
-    std::fprintf(stderr, "factor %ld x %.3f s, solve %ld x %.4f s, assembly %ld x %.3f s\n", s.prec.n_factor,
-                 s.prec.t_factor / std::max(1L, s.prec.n_factor), s.prec.n_solve,
-                 s.prec.t_solve / std::max(1L, s.prec.n_solve), s.n_asm, s.t_asm / std::max(1L, s.n_asm));
+    std::fprintf(stderr, "factor %ld x %.3f s, solve %ld x %.4f s, assembly %ld x %.3f s\n",
+                 s.prec.n_factor, s.prec.t_factor / std::max(1L, s.prec.n_factor), s.prec.n_solve,
+                 s.prec.t_solve / std::max(1L, s.prec.n_solve), s.n_asm,
+                 s.t_asm / std::max(1L, s.n_asm));
   KINFree(&kmem);
   SUNLinSolFree(LS);
   N_VDestroy(uv);

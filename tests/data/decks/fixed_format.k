@@ -13,6 +13,9 @@ $     LCID    VALDMP
          0      12.5
 *DATABASE_BINARY_D3PLOT
     0.0025
+*CONTROL_IMPLICIT_GENERAL
+$   IMFLAG       DT0
+         0     0.001
 *PART
 foam part
 $    PID   SECID     MID

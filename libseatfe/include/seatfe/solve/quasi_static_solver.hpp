@@ -18,12 +18,12 @@ enum class LinearSolverKind {
 };
 
 struct QuasiStaticOptions {
-  int initial_steps = 10;        ///< the load path is split into this many steps at first
-  int max_steps = 1000;          ///< steps, all cut-backs included
-  int max_cutbacks = 10;         ///< halvings of one step before giving up
-  int max_iterations = 25;       ///< Newton iterations per step
-  double tolerance = 1e-6;       ///< max residual over the reference force (QS-5)
-  double growth = 1.5;           ///< step growth after an easy step (<= easy_iterations)
+  int initial_steps = 10;   ///< the load path is split into this many steps at first
+  int max_steps = 1000;     ///< steps, all cut-backs included
+  int max_cutbacks = 10;    ///< halvings of one step before giving up
+  int max_iterations = 25;  ///< Newton iterations per step
+  double tolerance = 1e-6;  ///< max residual over the reference force (QS-5)
+  double growth = 1.5;      ///< step growth after an easy step (<= easy_iterations)
   int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::Direct;
   /// Viscous regularisation eta (1/s^2 scale of the lumped mass) for problems not supported at
@@ -35,7 +35,7 @@ struct QuasiStaticOptions {
 /// One converged (or failed) load step, as reported to the observer.
 struct StepReport {
   int step = 0;
-  double time = 0.0;   ///< pseudo-time reached (or load factor when the deck has no ENDTIM)
+  double time = 0.0;  ///< pseudo-time reached (or load factor when the deck has no ENDTIM)
   double dt = 0.0;
   int iterations = 0;
   int linear_iterations = 0;
