@@ -13,6 +13,7 @@ add_library(seatfe
   src/material/law.cpp
   src/element/solid_block.cpp
   src/element/colouring.cpp
+  src/solve/discretisation.cpp
   src/solve/explicit_solver.cpp
   src/solve/tangent_assembly.cpp
   src/solve/quasi_static_solver.cpp

@@ -8,7 +8,7 @@
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "support/block_model.hpp"
-#include "support/foam_curve.hpp"
+#include "support/foam_dead_load.hpp"
 
 using namespace seatfe;
 
@@ -93,41 +93,17 @@ TEST_P(Compression, MatchesClosedForm) {
 
 INSTANTIATE_TEST_SUITE_P(Formulations, Compression, ::testing::Values(1, 2));
 
-// Foam under a dead load: tau(eps) = m g / A (as the explicit test), within 1 %.
+// Foam under a dead load: tau(eps) = m g / A (as the explicit test), within 1 %; with
+// hysteresis on (HU 0.65, SHAPE 8) since the loading is monotonic.
 TEST(QuasiStatic, FoamDeadLoad) {
-  BoxSpec s;
-  s.size = Vec3(50, 50, 50);
-  s.divisions = {2, 2, 4};
-  LowDensityFoam f;
-  f.E = 0.05;
-  f.curve_id = 10;
-  f.hu = 0.65;
-  f.shape = 8.0;  // monotonic loading: the unloading branch is never met
-  BoxGrid g;
-  Model m = test::box_model(s, f, 5e-11, 1, &g);
-  m.curves.push_back(test::physics_foam_curve(10, 1.15));
-  test::add_set(m, 1, g.face(2, 0));
-  m.spcs.push_back({1, g.face(2, 0), {false, false, true}});
-  std::vector<int> all(m.num_nodes());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  test::add_set(m, 2, all);
-  m.spcs.push_back({2, all, {true, true, false}});
-  const double F = 0.9e-3 * 9810.0, A = 2500.0;
-  test::add_constant_curve(m, 1, 1.0, 1);
-  for (int j = 0; j <= 2; ++j)
-    for (int i = 0; i <= 2; ++i) {
-      const double w = (i == 1 ? 2.0 : 1.0) * (j == 1 ? 2.0 : 1.0) / 16.0;
-      m.nodal_loads.push_back({0, {g.node(i, j, 4)}, 3, 1, -F * w});
-    }
-  solve::QuasiStaticSolver qs(m);
+  const test::FoamDeadLoad p = test::foam_dead_load(1, 0.65, 8.0);
+  solve::QuasiStaticSolver qs(p.model);
   const auto r = qs.run();
   ASSERT_TRUE(r.ok) << r.error;
-  const double eps = -qs.displacement()[3 * g.node(1, 1, 4) + 2] / 50.0;
-  // strain where the scaled curve reaches F/A: between the points 0.2 and 0.3
-  const double s2 = 1.15 * 3.00e-3, s3 = 1.15 * 3.29e-3;
-  const double expect = 0.2 + 0.1 * (F / A - s2) / (s3 - s2);
+  const double eps = -qs.displacement()[p.top_centre_z_dof()] / 50.0;
+  const double expect = test::inverse_curve(p.model.curves[0], p.force / p.area);
   EXPECT_NEAR(eps, expect, 0.01 * expect);
-  EXPECT_NEAR(r.reactions[0].force.z(), F, 1e-6 * F);
+  EXPECT_NEAR(r.reactions[0].force.z(), p.force, 1e-6 * p.force);
 }
 
 // Explicit dynamic relaxation and the quasi-static solve agree within 1 % on a gravity-loaded

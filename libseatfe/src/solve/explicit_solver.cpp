@@ -10,59 +10,37 @@
 #include <sstream>
 
 #include "../element/solid_kernel.hpp"
+#include "discretisation.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/colouring.hpp"
 
 namespace seatfe::solve {
 
-namespace {
-constexpr int kFree = -1, kFixed = -2;
-}
+using detail::kFixed;
+using detail::kFree;
 
 struct ExplicitSolver::Impl {
   const Model& model;
   ExplicitOptions opt;
-  std::vector<element::SolidBlock> blocks;
+  detail::Discretisation disc;
+  std::vector<element::SolidBlock>& blocks = disc.blocks;
+  std::vector<double>& X = disc.X;
+  std::vector<double>& mass = disc.mass;
+  std::vector<int>& dof_kind = disc.dof_kind;  // kFree, kFixed, or index into model.motions
+  std::map<Id, const Curve*>& curves = disc.curves;
   std::vector<std::vector<double>> hist, hist_new;
   // per block, coloured chunks of elements: race-free, deterministic assembly (colouring.hpp)
   std::vector<element::ChunkColouring> colours;
-  std::vector<double> X, x, u, v, a, fint, fext, mass, u_prev;
+  std::vector<double> x, u, v, a, fint, fext, u_prev;
   std::vector<double> inv_mass;  // per dof, 0 on constrained and massless dofs
-  std::vector<int> dof_kind;     // kFree, kFixed, or index into model.motions
-  std::map<Id, const Curve*> curves;
-  std::size_t nn = 0;
+  std::size_t nn = disc.num_nodes();
 
-  Impl(const Model& m, ExplicitOptions o) : model(m), opt(o) {
-    model.validate();
-    nn = model.num_nodes();
-    for (const auto& c : model.curves) curves[c.id] = &c;
-    X.resize(3 * nn);
-    for (std::size_t i = 0; i < nn; ++i)
-      for (int k = 0; k < 3; ++k) X[3 * i + k] = model.coords[i][k];
-    for (const auto& eb : model.blocks) blocks.push_back(element::SolidBlock::build(eb, model));
-    mass.assign(nn, 0.0);
-    for (std::size_t k = 0; k < blocks.size(); ++k) {
-      const auto& b = blocks[k];
+  Impl(const Model& m, ExplicitOptions o) : model(m), opt(o), disc(m) {
+    for (const auto& b : blocks) {
       hist.emplace_back(b.size() * b.ngp, 0.0);
-      for (std::size_t e = 0; e < b.size(); ++e)
-        for (int q = 0; q < b.npe; ++q) {
-          const int n = b.conn[e * b.npe + q];
-          mass[n] += b.density * b.volume[e] / b.npe;  // row-sum lumping (explicit.md, EX-1)
-        }
+      colours.push_back(element::colour_chunks(b, nn));
     }
     hist_new = hist;
-    for (const auto& b : blocks) colours.push_back(element::colour_chunks(b, nn));
-    dof_kind.assign(3 * nn, kFree);
-    for (std::size_t i = 0; i < nn; ++i)
-      if (mass[i] == 0.0)
-        for (int k = 0; k < 3; ++k) dof_kind[3 * i + k] = kFixed;  // node on no element
-    for (const auto& s : model.spcs)
-      for (int n : s.nodes)
-        for (int k = 0; k < 3; ++k)
-          if (s.dof[k]) dof_kind[3 * n + k] = kFixed;
-    for (std::size_t q = 0; q < model.motions.size(); ++q)
-      for (int n : model.motions[q].nodes)
-        dof_kind[3 * n + model.motions[q].dof - 1] = static_cast<int>(q);
     u.assign(3 * nn, 0.0);
     v = a = fint = fext = u_prev = x = u;
     inv_mass.assign(3 * nn, 0.0);
@@ -121,10 +99,7 @@ struct ExplicitSolver::Impl {
           },
           b.law);
       if (bad >= 0) {
-        std::ostringstream o;
-        o << "element " << b.ids[bad] << " (part " << b.part_id << ") inverted (det F = " << badJ
-          << ")";
-        err = o.str();
+        err = detail::inverted_message(b, bad, badJ);
         return false;
       }
     }
@@ -191,7 +166,6 @@ struct ExplicitSolver::Impl {
 ExplicitSolver::ExplicitSolver(const Model& model, ExplicitOptions options)
     : impl_(std::make_unique<Impl>(model, options)) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  if (model.blocks.empty()) throw InputError("", "model has no elements");
 }
 ExplicitSolver::~ExplicitSolver() = default;
 

@@ -17,6 +17,7 @@
 #include <map>
 #include <sstream>
 
+#include "discretisation.hpp"
 #include "seatfe/core/error.hpp"
 #include "tangent_assembly.hpp"
 
@@ -85,19 +86,23 @@ class Preconditioner {
   Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
 };
 
-constexpr int kFree = -1, kFixed = -2;
+using detail::kFree;
 }  // namespace
 
 struct QuasiStaticSolver::Impl {
   const Model& model;
   QuasiStaticOptions opt;
-  std::vector<element::SolidBlock> blocks;
+  detail::Discretisation disc;
+  std::vector<element::SolidBlock>& blocks = disc.blocks;
+  std::vector<double>& X = disc.X;
+  std::vector<double>& mass = disc.mass;
+  std::vector<int>& dof_kind = disc.dof_kind;
+  std::map<Id, const Curve*>& curves = disc.curves;
   std::vector<std::vector<double>> hist;
-  std::vector<double> X, u, x, mass, fint, fext;
-  std::vector<int> dof_kind, eq;
+  std::vector<double> u, x, fint, fext;
+  std::vector<int> eq;
   std::vector<int> free_dofs;
   int neq = 0;
-  std::map<Id, const Curve*> curves;
   std::unique_ptr<detail::TangentAssembly> asmb;
   Preconditioner prec;
   std::vector<StepReport> reports;
@@ -114,37 +119,13 @@ struct QuasiStaticSolver::Impl {
   bool by_factor = false;  // no ENDTIM: the load factor is the pseudo-time
   double t_end = 1.0;
 
-  Impl(const Model& m, QuasiStaticOptions o) : model(m), opt(o), prec(o.linear_solver) {
-    model.validate();
-    if (model.blocks.empty()) throw InputError("", "model has no elements");
+  Impl(const Model& m, QuasiStaticOptions o) : model(m), opt(o), disc(m), prec(o.linear_solver) {
     const std::size_t nn = model.num_nodes();
-    for (const auto& c : model.curves) curves[c.id] = &c;
-    for (const auto& eb : model.blocks) blocks.push_back(element::SolidBlock::build(eb, model));
-    X.resize(3 * nn);
-    for (std::size_t i = 0; i < nn; ++i)
-      for (int k = 0; k < 3; ++k) X[3 * i + k] = model.coords[i][k];
-    mass.assign(nn, 0.0);
-    for (const auto& b : blocks) {
-      hist.emplace_back(b.size() * b.ngp, 0.0);
-      for (std::size_t e = 0; e < b.size(); ++e)
-        for (int q = 0; q < b.npe; ++q)
-          mass[b.conn[e * b.npe + q]] += b.density * b.volume[e] / b.npe;
-    }
-    dof_kind.assign(3 * nn, kFree);
-    for (std::size_t i = 0; i < nn; ++i)
-      if (mass[i] == 0.0)
-        for (int k = 0; k < 3; ++k) dof_kind[3 * i + k] = kFixed;
-    for (const auto& s : model.spcs)
-      for (int n : s.nodes)
-        for (int k = 0; k < 3; ++k)
-          if (s.dof[k]) dof_kind[3 * n + k] = kFixed;
-    for (std::size_t q = 0; q < model.motions.size(); ++q) {
-      const auto& pm = model.motions[q];
+    for (const auto& b : blocks) hist.emplace_back(b.size() * b.ngp, 0.0);
+    for (const auto& pm : model.motions)
       if (pm.kind != PrescribedMotion::Kind::Displacement)
         throw InputError("", "prescribed motion on set " + std::to_string(pm.set_id) +
                                  ": the quasi-static solver takes displacements only (VAD = 2)");
-      for (int n : pm.nodes) dof_kind[3 * n + pm.dof - 1] = static_cast<int>(q);
-    }
     eq.assign(3 * nn, -1);
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "../element/solid_kernel.hpp"
+#include "discretisation.hpp"
 
 namespace seatfe::solve::detail {
 
@@ -95,10 +96,7 @@ bool TangentAssembly::evaluate(const double* X, const double* x,
       }
     }
     if (bad >= 0) {
-      std::ostringstream o;
-      o << "element " << b.ids[bad] << " (part " << b.part_id << ") inverted (det F = " << badJ
-        << ")";
-      err = o.str();
+      err = inverted_message(b, bad, badJ);
       return false;
     }
   }
