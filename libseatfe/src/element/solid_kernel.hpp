@@ -26,19 +26,6 @@ inline void gather(const SolidBlock& b, std::size_t e, const double* x, double* 
     for (int i = 0; i < 3; ++i) xe[3 * a + i] = x[3 * c[a] + i];
 }
 
-/// Hourglass force f_ai += k sum_m gamma_am (sum_b gamma_bm u_bi) (elements.md, EL-5)
-inline void add_hourglass(const SolidBlock& b, std::size_t e, const double* ue, double* fe) {
-  const double* gm = &b.gamma[e * 32];
-  const double k = b.khg[e];
-  for (int m = 0; m < 4; ++m) {
-    double q[3] = {0, 0, 0};
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i) q[i] += gm[a * 4 + m] * ue[3 * a + i];
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i) fe[3 * a + i] += k * gm[a * 4 + m] * q[i];
-  }
-}
-
 /// Internal force of one element, with the node count and point count fixed at compile time;
 /// returns min det F over its points. `v` (velocities) may be null; `h_new` receives the updated
 /// history when not null.
