@@ -36,6 +36,7 @@ endif()
 
 add_subdirectory(libseatfe)
 if(SEATFE_BUILD_HARNESS)
+  add_subdirectory(lcmtypes)
   add_subdirectory(harness)
 endif()
 if(SEATFE_BUILD_BENCH)

@@ -34,6 +34,8 @@ seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp)
 if(SEATFE_BUILD_HARNESS)
   seatfe_test(test_cli harness harness/test_cli.cpp)
   add_dependencies(test_cli seatfe_cli)
+  seatfe_test(test_lcm_types harness harness/test_lcm_types.cpp)
+  target_link_libraries(test_lcm_types PRIVATE seatfe_lcmtypes)
 endif()
 
 # An outside CMake project finds the installed library with find_package(seatfe).

@@ -14,9 +14,9 @@ inline constexpr int kFree = -1, kFixed = -2;
 
 struct Discretisation {
   std::vector<element::SolidBlock> blocks;
-  std::vector<double> X;       ///< reference coordinates, 3 per node
-  std::vector<double> mass;    ///< lumped mass per node (explicit.md, EX-1)
-  std::vector<int> dof_kind;   ///< kFree, kFixed, or the index of the prescribed motion
+  std::vector<double> X;      ///< reference coordinates, 3 per node
+  std::vector<double> mass;   ///< lumped mass per node (explicit.md, EX-1)
+  std::vector<int> dof_kind;  ///< kFree, kFixed, or the index of the prescribed motion
   std::map<Id, const Curve*> curves;
 
   /// Validates the model and builds everything; throws InputError.
