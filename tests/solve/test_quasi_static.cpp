@@ -162,3 +162,48 @@ TEST(QuasiStatic, DivergenceNamesStepAndNode) {
   for (double v : qs.displacement()) EXPECT_TRUE(std::isfinite(v));
 }
 }  // namespace
+
+namespace {
+// A block whose supports leave rigid-body modes free (bottom on rollers only: x, y translation
+// and rotation about z are unconstrained) under a vertical load. The tangent is singular; the
+// viscous regularisation (QS-6) makes every step solvable, vanishes by continuation, and the
+// result is the equilibrium of the fully supported block, with the unregularised residual
+// reported.
+TEST(QuasiStatic, RegularisationHandlesRigidBodyModes) {
+  auto make = [](bool pinned, BoxGrid& g) {
+    BoxSpec s;
+    s.size = Vec3(40, 40, 20);
+    s.divisions = {4, 4, 2};
+    Model m = test::box_model(s, NeoHookean::from_moduli(0.01, 0.2), 1e-9, 1, &g);
+    test::add_set(m, 1, g.face(2, 0));
+    m.spcs.push_back({1, g.face(2, 0), {false, false, true}});
+    if (pinned) {
+      m.spcs.push_back({0, {g.node(0, 0, 0)}, {true, true, false}});
+      m.spcs.push_back({0, {g.node(4, 0, 0)}, {false, true, false}});
+    }
+    test::add_constant_curve(m, 1, 1.0, 1);
+    m.body_loads.push_back({2, 1, 9810.0 * 50});
+    return m;
+  };
+  BoxGrid g1, g2;
+  const Model supported = make(true, g1), floating = make(false, g2);
+  solve::QuasiStaticSolver a(supported);
+  const auto ra = a.run();
+  ASSERT_TRUE(ra.ok) << ra.error;
+  {  // without regularisation the free modes are caught, not returned as an answer
+    solve::QuasiStaticSolver c(floating);
+    const auto rc = c.run();
+    EXPECT_FALSE(rc.ok);
+    EXPECT_NE(rc.error.find("not supported"), std::string::npos) << rc.error;
+  }
+  solve::QuasiStaticOptions o;
+  o.regularization = 1e4;  // 1/s^2: eta M is about a tenth of the block's stiffness
+  solve::QuasiStaticSolver b(floating, o);
+  const auto rb = b.run();
+  ASSERT_TRUE(rb.ok) << rb.error;
+  for (const auto& st : b.steps()) EXPECT_LE(st.residual, o.tolerance) << "unregularised";
+  const std::size_t top = 3 * static_cast<std::size_t>(g1.node(2, 2, 2)) + 2;
+  EXPECT_NEAR(b.displacement()[top], a.displacement()[top], 1e-3 * std::abs(a.displacement()[top]));
+  EXPECT_GT(std::abs(a.displacement()[top]), 0.01);
+}
+}  // namespace

@@ -117,6 +117,7 @@ struct QuasiStaticSolver::Impl {
   std::string err;
   long linear_its = 0;
   bool by_factor = false;  // no ENDTIM: the load factor is the pseudo-time
+  double size = 1.0;       // diagonal of the model's bounding box, mm
   double t_end = 1.0;
 
   Impl(const Model& m, QuasiStaticOptions o) : model(m), opt(o), disc(m), prec(o.linear_solver) {
@@ -137,6 +138,12 @@ struct QuasiStaticSolver::Impl {
     asmb = std::make_unique<detail::TangentAssembly>(blocks, nn, eq, neq);
     by_factor = model.controls.end_time <= 0.0;
     t_end = by_factor ? 1.0 : model.controls.end_time;
+    Vec3 lo = model.coords.front(), hi = lo;
+    for (const auto& c : model.coords) {
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+    size = std::max(1e-9, (hi - lo).norm());
   }
 
   /// Curve value on the load path: with ENDTIM the transient semantics at pseudo-time t; without
@@ -391,6 +398,16 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         s.eta *= 0.3;
       }
       ok = ok && rnorm <= s.opt.tolerance;
+      // a displacement far beyond the model's size is a free rigid-body mode, not an answer
+      double umax = 0.0;
+      for (int k = 0; k < s.neq; ++k) umax = std::max(umax, std::abs(uf[k]));
+      if (ok && umax > 100.0 * s.size) {
+        failure = "step " + std::to_string(step + 1) +
+                  ": the model is not supported (a rigid-body mode moved it " +
+                  std::to_string(umax) +
+                  " mm); add supports or use the viscous regularisation (QS-6)";
+        break;
+      }
     }
     if (!ok) {
       if (++cut > s.opt.max_cutbacks) {
