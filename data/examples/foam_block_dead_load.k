@@ -35,10 +35,11 @@ $     LCID      SIDR       SFA       SFO
               0.7500        6.570000e-03
               0.8000        9.310000e-03
 *DEFINE_CURVE_TITLE
-dead load, held during dynamic relaxation
+dead load, ramped during dynamic relaxation
         11         1
-                 0.0                 1.0
+                 0.0                 0.0
                  1.0                 1.0
+                10.0                 1.0
 *NODE
        1        0.000000        0.000000        0.000000
        2       25.000000        0.000000        0.000000

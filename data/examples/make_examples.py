@@ -29,8 +29,11 @@ def foam_block(path, nx=4, ny=4, nz=4, lx=100.0, ly=100.0, lz=50.0, mass_kg=4.0)
     for e, s in zip([0.02, 0.05, 0.10, 0.20, 0.30, 0.40, 0.50, 0.60, 0.65, 0.70, 0.75, 0.80],
                     [0.92, 1.71, 2.40, 3.00, 3.29, 3.50, 3.74, 4.19, 4.61, 5.30, 6.57, 9.31]):
         out.append("%20.4f%20.6e" % (e, s * 1e-3))
-    out += ["*DEFINE_CURVE_TITLE", "dead load, held during dynamic relaxation",
-            "        11         1", "%20.1f%20.1f" % (0.0, 1.0), "%20.1f%20.1f" % (1.0, 1.0), "*NODE"]
+    # the load is ramped over 1 s of relaxation pseudo-time: a sudden load would overshoot,
+    # and the hysteretic foam (HU 0.65) would then settle on its unloading branch, deeper
+    out += ["*DEFINE_CURVE_TITLE", "dead load, ramped during dynamic relaxation",
+            "        11         1", "%20.1f%20.1f" % (0.0, 0.0), "%20.1f%20.1f" % (1.0, 1.0),
+            "%20.1f%20.1f" % (10.0, 1.0), "*NODE"]
     for k in range(nz + 1):
         for j in range(ny + 1):
             for i in range(nx + 1):
