@@ -40,4 +40,22 @@ std::string inverted_message(const element::SolidBlock& b, long e, double J) {
   return o.str();
 }
 
+std::vector<SetReaction> set_reactions(const Model& model, const std::vector<double>& react) {
+  std::vector<SetReaction> out;
+  for (const auto& spc : model.spcs) {
+    SetReaction r{"spc", spc.set_id, Vec3::Zero()};
+    for (int n : spc.nodes)
+      for (int k = 0; k < 3; ++k)
+        if (spc.dof[k]) r.force[k] += react[3 * static_cast<std::size_t>(n) + k];
+    out.push_back(r);
+  }
+  for (const auto& pm : model.motions) {
+    SetReaction r{"prescribed_motion", pm.set_id, Vec3::Zero()};
+    for (int n : pm.nodes)
+      r.force[pm.dof - 1] += react[3 * static_cast<std::size_t>(n) + pm.dof - 1];
+    out.push_back(r);
+  }
+  return out;
+}
+
 }  // namespace seatfe::solve::detail

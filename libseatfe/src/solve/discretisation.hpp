@@ -1,12 +1,14 @@
 #pragma once
 // Private: what both solvers build from a Model: element blocks, reference coordinates, lumped
 // nodal masses and the kind of every dof (free, fixed, or prescribed by motion q).
+#include <chrono>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/mesh/model.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
 
 namespace seatfe::solve::detail {
 
@@ -26,5 +28,33 @@ struct Discretisation {
 
 /// "element E (part P) inverted (det F = J)".
 std::string inverted_message(const element::SolidBlock& b, long e, double J);
+
+/// The lowest-numbered inverted element of a parallel element loop (thread-safe record).
+struct FirstInversion {
+  long element = -1;
+  double J = 0.0;
+  void record(long e, double detJ) {
+#pragma omp critical(seatfe_first_inversion)
+    if (element < 0 || e < element) {
+      element = e;
+      J = detJ;
+    }
+  }
+  bool found() const { return element >= 0; }
+};
+
+/// Support forces per SPC set and per prescribed-motion set from the reactions of every dof
+/// (explicit.md, EX-7).
+std::vector<SetReaction> set_reactions(const Model& model, const std::vector<double>& react);
+
+/// Accumulates wall time into `acc` while alive (for the solver statistics).
+struct ScopedTimer {
+  explicit ScopedTimer(double& a) : acc(a), t0(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  double& acc;
+  std::chrono::steady_clock::time_point t0;
+};
 
 }  // namespace seatfe::solve::detail

@@ -59,8 +59,7 @@ struct ExplicitSolver::Impl {
     std::fill(fint.begin(), fint.end(), 0.0);
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const auto& b = blocks[k];
-      long bad = -1;
-      double badJ = 0.0;
+      detail::FirstInversion bad;
       const double* hk = hist[k].data();
       double* hn = with_history ? hist_new[k].data() : nullptr;
       std::visit(
@@ -78,11 +77,7 @@ struct ExplicitSolver::Impl {
                     double f[24];
                     const double J = kernel(b, law, e, X.data(), x.data(), vel.data(), hk, f, hn);
                     if (!(J > 0.0)) {
-#pragma omp critical
-                      if (bad < 0 || static_cast<long>(e) < bad) {
-                        bad = static_cast<long>(e);
-                        badJ = J;
-                      }
+                      bad.record(static_cast<long>(e), J);
                       continue;
                     }
                     const int* cn = &b.conn[e * b.npe];
@@ -98,8 +93,8 @@ struct ExplicitSolver::Impl {
             });
           },
           b.law);
-      if (bad >= 0) {
-        err = detail::inverted_message(b, bad, badJ);
+      if (bad.found()) {
+        err = detail::inverted_message(b, bad.element, bad.J);
         return false;
       }
     }
@@ -206,21 +201,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
     for (std::size_t d = 0; d < ndof; ++d)
       s.a[d] = s.dof_kind[d] == kFree ? (s.fext[d] - s.fint[d]) / s.mass[d / 3] : 0.0;
   };
-  auto collect_reactions = [&] {
-    res.reactions.clear();
-    for (const auto& spc : m.spcs) {
-      SetReaction r{"spc", spc.set_id, Vec3::Zero()};
-      for (int n : spc.nodes)
-        for (int k = 0; k < 3; ++k)
-          if (spc.dof[k]) r.force[k] += react[3 * n + k];
-      res.reactions.push_back(r);
-    }
-    for (const auto& pm : m.motions) {
-      SetReaction r{"prescribed_motion", pm.set_id, Vec3::Zero()};
-      for (int n : pm.nodes) r.force[pm.dof - 1] += react[3 * n + pm.dof - 1];
-      res.reactions.push_back(r);
-    }
-  };
+  auto collect_reactions = [&] { res.reactions = detail::set_reactions(m, react); };
 
   // One phase (dynamic relaxation or transient); false on a solver failure.
   auto phase = [&](const std::string& name, bool dr, double t_end) -> bool {

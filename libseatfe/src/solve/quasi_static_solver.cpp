@@ -35,14 +35,7 @@ class Preconditioner {
   double t_factor = 0, t_solve = 0;
   long n_factor = 0, n_solve = 0;
   bool factor(const SpMat& K) {
-    const auto t0 = std::chrono::steady_clock::now();
-    struct Timer {
-      std::chrono::steady_clock::time_point t0;
-      double& acc;
-      ~Timer() {
-        acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      }
-    } timer{t0, t_factor};
+    detail::ScopedTimer timer(t_factor);
     ++n_factor;
     if (kind_ == LinearSolverKind::Iterative) {
       if (!analysed_) ic_.analyzePattern(K);
@@ -63,13 +56,7 @@ class Preconditioner {
   }
   void solve(Eigen::Map<Eigen::VectorXd> v) {
     ++n_solve;
-    struct Timer {
-      std::chrono::steady_clock::time_point t0;
-      double& acc;
-      ~Timer() {
-        acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      }
-    } timer{std::chrono::steady_clock::now(), t_solve};
+    detail::ScopedTimer timer(t_solve);
     if (kind_ == LinearSolverKind::Iterative)
       v = ic_.solve(Eigen::VectorXd(v));
     else if (use_ldlt_)
@@ -107,7 +94,7 @@ struct QuasiStaticSolver::Impl {
   Preconditioner prec;
   std::vector<StepReport> reports;
   // state of the current nonlinear solve
-  double t_now = 0.0, eta = 0.0;
+  double eta = 0.0;
   std::vector<double> u_reg;  // regularisation reference
   std::vector<double> last_assembled;
   bool assembled = false;
@@ -323,7 +310,6 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     const double step_wall0 = wall();
     dt = std::min(dt, s.t_end - t);
     const double tn = t + dt;
-    s.t_now = tn;
     s.external_forces(tn);
     // predictor (QS-4): the linear response to the step's increments from the converged state,
     // u_f = u_conv - K^-1 [R(u_conv) + dR/du_p du_p], with dR/du_p du_p by a directional
@@ -483,18 +469,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.u = u_conv;  // the last converged state
     for (std::size_t d = 0; d < ndof; ++d) s.x[d] = s.X[d] + s.u[d];
   }
-  for (const auto& spc : s.model.spcs) {
-    SetReaction r{"spc", spc.set_id, Vec3::Zero()};
-    for (int n : spc.nodes)
-      for (int k = 0; k < 3; ++k)
-        if (spc.dof[k]) r.force[k] += react[3 * n + k];
-    res.reactions.push_back(r);
-  }
-  for (const auto& pm : s.model.motions) {
-    SetReaction r{"prescribed_motion", pm.set_id, Vec3::Zero()};
-    for (int n : pm.nodes) r.force[pm.dof - 1] += react[3 * n + pm.dof - 1];
-    res.reactions.push_back(r);
-  }
+  res.reactions = detail::set_reactions(s.model, react);
   if (std::getenv("SEATFE_QS_STATS"))  // linear-algebra costs, for tuning
     std::fprintf(stderr, "factor %ld x %.3f s, solve %ld x %.4f s, assembly %ld x %.3f s\n",
                  s.prec.n_factor, s.prec.t_factor / std::max(1L, s.prec.n_factor), s.prec.n_solve,

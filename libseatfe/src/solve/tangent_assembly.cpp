@@ -61,8 +61,7 @@ bool TangentAssembly::evaluate(const double* X, const double* x,
     const auto& b = blocks_[k];
     const int n3 = 3 * b.npe;
     const std::size_t chunk = static_cast<std::size_t>(colours_[k].chunk);
-    long bad = -1;
-    double badJ = 0.0;
+    FirstInversion bad;
     for (const auto& col : colours_[k].colours) {
       const long nc = static_cast<long>(col.size());
 #pragma omp parallel for schedule(static)
@@ -73,11 +72,7 @@ bool TangentAssembly::evaluate(const double* X, const double* x,
         for (std::size_t e = e0; e < std::min(b.size(), e0 + chunk); ++e) {
           const double J = element::element_force(b, e, X, x, hist[k].data(), f);
           if (!(J > 0.0)) {
-#pragma omp critical
-            if (bad < 0 || static_cast<long>(e) < bad) {
-              bad = static_cast<long>(e);
-              badJ = J;
-            }
+            bad.record(static_cast<long>(e), J);
             continue;
           }
           const int* cn = &b.conn[e * b.npe];
@@ -95,8 +90,8 @@ bool TangentAssembly::evaluate(const double* X, const double* x,
         }
       }
     }
-    if (bad >= 0) {
-      err = inverted_message(b, bad, badJ);
+    if (bad.found()) {
+      err = inverted_message(b, bad.element, bad.J);
       return false;
     }
   }
