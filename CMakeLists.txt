@@ -25,6 +25,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS kinsol nvecserial sunlinsolspgmr)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# Embree (contact search) stays behind the contact module
+find_package(embree 3 REQUIRED)
 
 add_library(seatfe_warnings INTERFACE)
 target_compile_options(seatfe_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

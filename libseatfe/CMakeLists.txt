@@ -7,12 +7,18 @@ add_library(seatfe
   src/mesh/curve.cpp
   src/mesh/model.cpp
   src/mesh/box_mesh.cpp
+  src/mesh/exterior_faces.cpp
   src/material/neo_hookean_law.cpp
   src/material/linear_elastic_law.cpp
   src/material/foam_law.cpp
   src/material/law.cpp
   src/element/solid_block.cpp
   src/element/colouring.cpp
+  src/contact/surface.cpp
+  src/contact/segment_geometry.cpp
+  src/contact/brute_force_search.cpp
+  src/contact/embree_search.cpp
+  src/contact/contact_system.cpp
   src/solve/discretisation.cpp
   src/solve/explicit_solver.cpp
   src/solve/tangent_assembly.cpp
@@ -29,7 +35,7 @@ target_include_directories(seatfe
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated src)
 target_link_libraries(seatfe PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX
-  SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspgmr ${CHOLMOD_LIBRARY}
+  embree SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspgmr ${CHOLMOD_LIBRARY}
   $<BUILD_INTERFACE:seatfe_warnings>)
 target_include_directories(seatfe PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_compile_features(seatfe PUBLIC cxx_std_20)

@@ -32,6 +32,8 @@ const Section* Model::find_section(Id id) const { return find_by_id(sections, id
 const Material* Model::find_material(Id id) const { return find_by_id(materials, id); }
 const Curve* Model::find_curve(Id id) const { return find_by_id(curves, id); }
 const NodeSet* Model::find_node_set(Id id) const { return find_by_id(node_sets, id); }
+const SegmentSet* Model::find_segment_set(Id id) const { return find_by_id(segment_sets, id); }
+const PartSet* Model::find_part_set(Id id) const { return find_by_id(part_sets, id); }
 
 void Model::validate() const {
   auto fail = [](const std::string& msg) { throw InputError("", msg); };
@@ -100,6 +102,46 @@ void Model::validate() const {
   }
   if (controls.damping_curve != 0 && !find_curve(controls.damping_curve))
     fail("*DAMPING_GLOBAL refers to missing curve " + std::to_string(controls.damping_curve));
+  for (const auto& s : segment_sets)
+    for (const auto& seg : s.segments)
+      check_nodes(std::vector<int>(seg.begin(), seg.end()),
+                  "segment set " + std::to_string(s.id));
+  for (const auto& s : part_sets)
+    for (Id p : s.parts)
+      if (!find_part(p))
+        fail("part set " + std::to_string(s.id) + " refers to missing part " + std::to_string(p));
+  for (const auto& c : contacts) {
+    const std::string who = "contact " + std::to_string(c.id);
+    for (const SurfaceRef* r : {&c.slave, &c.master}) {
+      const char* side = r == &c.slave ? "slave" : "master";
+      const bool found = r->kind == SurfaceRef::Kind::SegmentSet ? find_segment_set(r->id) != nullptr
+                         : r->kind == SurfaceRef::Kind::PartSet  ? find_part_set(r->id) != nullptr
+                                                                 : find_part(r->id) != nullptr;
+      if (!found)
+        fail(who + ": " + side + " surface refers to missing " +
+             (r->kind == SurfaceRef::Kind::SegmentSet ? "segment set "
+              : r->kind == SurfaceRef::Kind::PartSet  ? "part set "
+                                                      : "part ") +
+             std::to_string(r->id));
+    }
+    if (c.fs < 0.0 || c.fd < 0.0 || c.dc < 0.0)
+      fail(who + ": friction coefficients FS, FD and DC must not be negative");
+    if (c.soft != 0 && c.soft != 1) fail(who + ": SOFT " + std::to_string(c.soft) + " not supported (0 or 1)");
+  }
+  for (const auto& w : rigid_walls) {
+    const std::string who = "rigid wall " + std::to_string(w.id);
+    if (w.node_set != 0 && !find_node_set(w.node_set))
+      fail(who + " refers to missing node set " + std::to_string(w.node_set));
+    if (w.shape != RigidWall::Shape::Sphere && (w.head - w.tail).norm() == 0.0)
+      fail(who + ": tail and head coincide, the normal is undefined");
+    if (w.shape == RigidWall::Shape::Sphere && !(w.radius > 0.0))
+      fail(who + ": sphere radius must be positive");
+    if (w.shape == RigidWall::Shape::FlatFinite && !(w.len_l > 0.0 && w.len_m > 0.0))
+      fail(who + ": LENL and LENM must be positive");
+    if (w.motion_curve != 0 && !find_curve(w.motion_curve))
+      fail(who + " refers to missing curve " + std::to_string(w.motion_curve));
+    if (w.friction < 0.0) fail(who + ": FRIC must not be negative");
+  }
 }
 
 }  // namespace seatfe

@@ -34,6 +34,8 @@ struct ExplicitSolver::Impl {
   std::vector<double> x, u, v, a, fint, fext, u_prev;
   std::vector<double> inv_mass;  // per dof, 0 on constrained and massless dofs
   std::size_t nn = disc.num_nodes();
+  std::unique_ptr<contact::ContactSystem> contact;
+  std::vector<double> fcontact;
 
   Impl(const Model& m, ExplicitOptions o) : model(m), opt(o), disc(m) {
     for (const auto& b : blocks) {
@@ -46,6 +48,25 @@ struct ExplicitSolver::Impl {
     inv_mass.assign(3 * nn, 0.0);
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
+    if (!model.contacts.empty() || !model.rigid_walls.empty()) {
+      contact::ContactOptions co;
+      co.scheme = contact::Scheme::Explicit;
+      co.dt0 = model.controls.tssfac * stable_dt();  // the SOFT = 1 reference step (CT-4)
+      if (model.controls.dt_init > 0.0) co.dt0 = std::min(co.dt0, model.controls.dt_init);
+      contact = std::make_unique<contact::ContactSystem>(model, mass, co);
+      fcontact.assign(3 * nn, 0.0);
+    }
+  }
+
+  /// Contact forces at x (time t, step dt) taken off f_int: contact resists like the elements.
+  void contact_forces(double t, double dt) {
+    if (!contact) return;
+    contact->set_time(t, [&](Id id, double tt) { return curve(id, tt); });
+    std::fill(fcontact.begin(), fcontact.end(), 0.0);
+    contact->evaluate(x.data(), dt, fcontact);
+    const long nd = static_cast<long>(fint.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nd; ++i) fint[i] -= fcontact[i];
   }
 
   double curve(Id id, double t) const {
@@ -154,6 +175,8 @@ struct ExplicitSolver::Impl {
           b.law);
       dt = std::min(dt, bdt);
     }
+    if (contact && contact->max_frequency_sq() > 0.0)  // penalty springs (CT-4)
+      dt = std::min(dt, 2.0 / std::sqrt(contact->max_frequency_sq()));
     return dt;
   }
 };
@@ -171,6 +194,7 @@ const std::vector<double>& ExplicitSolver::lumped_mass() const { return impl_->m
 const std::vector<element::SolidBlock>& ExplicitSolver::blocks() const { return impl_->blocks; }
 const std::vector<double>& ExplicitSolver::history(std::size_t k) const { return impl_->hist[k]; }
 const Model& ExplicitSolver::model() const { return impl_->model; }
+const contact::ContactSystem* ExplicitSolver::contact() const { return impl_->contact.get(); }
 
 RunResult ExplicitSolver::run(Observer* obs) {
   Impl& s = *impl_;
@@ -201,7 +225,10 @@ RunResult ExplicitSolver::run(Observer* obs) {
     for (std::size_t d = 0; d < ndof; ++d)
       s.a[d] = s.dof_kind[d] == kFree ? (s.fext[d] - s.fint[d]) / s.mass[d / 3] : 0.0;
   };
-  auto collect_reactions = [&] { res.reactions = detail::set_reactions(m, react); };
+  auto collect_reactions = [&] {
+    res.reactions = detail::set_reactions(m, react);
+    if (s.contact) res.contacts = s.contact->results();
+  };
 
   // One phase (dynamic relaxation or transient); false on a solver failure.
   auto phase = [&](const std::string& name, bool dr, double t_end) -> bool {
@@ -221,6 +248,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
     s.external_forces(0.0, dr);
     s.update_x();
     if (!s.internal_forces(s.v, false, err)) return false;
+    s.contact_forces(0.0, dt);
     accelerations();
     reactions(react);
     if (obs && !dr) obs->output(StateView{t, cyc, &s.u, &s.v});
@@ -314,6 +342,8 @@ RunResult ExplicitSolver::run(Observer* obs) {
         res.time = t;
         return false;
       }
+      s.contact_forces(tn, dt);
+      if (s.contact) s.contact->commit(s.x.data());
       t = tn;
       ++cyc;
       for (std::size_t k = 0; k < s.blocks.size(); ++k) s.hist[k].swap(s.hist_new[k]);

@@ -37,6 +37,15 @@ class Preconditioner {
   bool factor(const SpMat& K) {
     detail::ScopedTimer timer(t_factor);
     ++n_factor;
+    // contact couples new pairs of nodes: a new sparsity pattern needs a new analysis
+    const bool same = K.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
+                      std::equal(inner_.begin(), inner_.end(), K.innerIndexPtr()) &&
+                      std::equal(outer_.begin(), outer_.end(), K.outerIndexPtr());
+    if (!same) {
+      analysed_ = false;
+      inner_.assign(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros());
+      outer_.assign(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1);
+    }
     if (kind_ == LinearSolverKind::Iterative) {
       if (!analysed_) ic_.analyzePattern(K);
       analysed_ = true;
@@ -68,6 +77,7 @@ class Preconditioner {
  private:
   LinearSolverKind kind_;
   bool analysed_ = false, use_ldlt_ = false;
+  std::vector<int> inner_, outer_;
   Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt_;
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt_;
   Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
@@ -91,6 +101,11 @@ struct QuasiStaticSolver::Impl {
   std::vector<int> free_dofs;
   int neq = 0;
   std::unique_ptr<detail::TangentAssembly> asmb;
+  std::unique_ptr<contact::ContactSystem> contact;
+  std::vector<double> fcontact;
+  std::vector<contact::StiffnessEntry> kc_entries;
+  SpMat K_total;        // element tangent plus contact stiffness (when there is contact)
+  double t_contact = 0.0, dt_contact = 0.0;
   Preconditioner prec;
   std::vector<StepReport> reports;
   // state of the current nonlinear solve
@@ -131,7 +146,15 @@ struct QuasiStaticSolver::Impl {
       hi = hi.cwiseMax(c);
     }
     size = std::max(1e-9, (hi - lo).norm());
+    if (!model.contacts.empty() || !model.rigid_walls.empty()) {
+      contact::ContactOptions co;
+      co.scheme = contact::Scheme::Implicit;
+      contact = std::make_unique<contact::ContactSystem>(model, mass, co);
+      fcontact.assign(3 * nn, 0.0);
+    }
   }
+
+  const SpMat& tangent() const { return contact ? K_total : asmb->matrix(); }
 
   /// Curve value on the load path: with ENDTIM the transient semantics at pseudo-time t; without
   /// it, the load factor t times the end-of-relaxation value (QS-1).
@@ -182,6 +205,13 @@ struct QuasiStaticSolver::Impl {
       t_asm += std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
     }
     if (!okk) return false;
+    if (contact) {  // contact resists like the elements: f_int - f_contact (CT-10)
+      contact->set_time(t_contact, [&](Id id, double tt) { return load_value(id, tt); });
+      std::fill(fcontact.begin(), fcontact.end(), 0.0);
+      kc_entries.clear();
+      contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr);
+      for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
+    }
     for (int k = 0; k < neq; ++k) {
       const int d = free_dofs[k];
       R[k] = fint[d] - fext[d];
@@ -190,6 +220,15 @@ struct QuasiStaticSolver::Impl {
     if (tangent && eta > 0.0) {
       SpMat& K = asmb->matrix();
       for (int k = 0; k < neq; ++k) K.coeffRef(k, k) += eta * mass[free_dofs[k] / 3];
+    }
+    if (tangent && contact) {
+      std::vector<Eigen::Triplet<double>> trip;
+      trip.reserve(kc_entries.size());
+      for (const auto& e : kc_entries)
+        if (eq[e.row] >= 0 && eq[e.col] >= 0) trip.emplace_back(eq[e.row], eq[e.col], e.value);
+      SpMat Kc(neq, neq);
+      Kc.setFromTriplets(trip.begin(), trip.end());
+      K_total = asmb->matrix() + Kc;
     }
     if (tangent) {
       last_assembled.assign(uf, uf + neq);
@@ -215,7 +254,7 @@ struct QuasiStaticSolver::Impl {
     *new_uu = SUNFALSE;
     Eigen::Map<const Eigen::VectorXd> vv(N_VGetArrayPointer(v), s->neq);
     Eigen::Map<Eigen::VectorXd> out(N_VGetArrayPointer(Jv), s->neq);
-    out = s->asmb->matrix().selfadjointView<Eigen::Lower>() * vv;  // K v, K symmetric (QS-3)
+    out = s->tangent().selfadjointView<Eigen::Lower>() * vv;  // K v, K symmetric (QS-3)
     ++s->linear_its;
     return 0;
   }
@@ -227,7 +266,7 @@ struct QuasiStaticSolver::Impl {
     s->its_at_setup = s->linear_its;
     if (s->factor_valid && its <= s->reuse_limit) return 0;
     s->ensure_tangent(N_VGetArrayPointer(uu));
-    s->factor_valid = s->prec.factor(s->asmb->matrix());
+    s->factor_valid = s->prec.factor(s->tangent());
     return s->factor_valid ? 0 : 1;
   }
   static int psolve(N_Vector, N_Vector, N_Vector, N_Vector, N_Vector v, void* data) {
@@ -257,6 +296,7 @@ const std::vector<double>& QuasiStaticSolver::history(std::size_t k) const {
   return impl_->hist[k];
 }
 const Model& QuasiStaticSolver::model() const { return impl_->model; }
+const contact::ContactSystem* QuasiStaticSolver::contact() const { return impl_->contact.get(); }
 
 RunResult QuasiStaticSolver::run(Observer* obs) {
   Impl& s = *impl_;
@@ -320,10 +360,12 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     for (int k = 0; k < s.neq; ++k) uf[k] = u_conv[s.free_dofs[k]];
     s.eta = 0.0;
     s.assembled = false;
+    s.t_contact = t;
+    s.dt_contact = dt;
     // the step's factorisation: the tangent at the converged state; Newton iterations of the
     // step reuse it as GMRES preconditioner while it works (QS-3)
     bool pred_ok = s.residual(uf, R.data(), true);
-    if (pred_ok) s.factor_valid = s.prec.factor(s.asmb->matrix());
+    if (pred_ok) s.factor_valid = s.prec.factor(s.tangent());
     s.its_at_setup = s.linear_its;
     pred_ok = pred_ok && s.factor_valid;
     s.prescribed(tn);
@@ -332,6 +374,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     if (pred_ok) {
       const double h = 1e-4;
       for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + h * (u_target[d] - u_conv[d]);
+      s.t_contact = t + h * dt;  // rigid walls move with the prescribed motions
       std::vector<double> Rb(s.neq);
       pred_ok = s.residual(uf, Rb.data(), false);
       for (int k = 0; k < s.neq && pred_ok; ++k) {
@@ -340,6 +383,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       }
     }
     s.u = u_target;
+    s.t_contact = tn;
     if (pred_ok) {
       Eigen::Map<Eigen::VectorXd> Rv(R.data(), s.neq);
       s.prec.solve(Rv);
@@ -409,6 +453,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         o << "step " << step + 1 << " (time " << tn << ") did not converge after " << cut - 1
           << " cut-backs";
         if (!s.err.empty()) o << "; " << s.err;
+        if (s.contact && !s.contact->sliding_summary().empty())
+          o << "; " << s.contact->sliding_summary()
+            << ": friction may not hold the load (no static equilibrium)";
         o << "; largest residual " << rmax << " N at node " << s.model.node_ids[worst / 3] << " ("
           << "xyz"[worst % 3] << ")";
         failure = o.str();
@@ -433,6 +480,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           },
           b.law);
     }
+    if (s.contact) s.contact->commit(s.x.data());  // friction slip is measured from here
     react_old = react;
     reactions();
     double dW = 0.0;
@@ -470,6 +518,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     for (std::size_t d = 0; d < ndof; ++d) s.x[d] = s.X[d] + s.u[d];
   }
   res.reactions = detail::set_reactions(s.model, react);
+  if (s.contact) res.contacts = s.contact->results();
   if (std::getenv("SEATFE_QS_STATS"))  // linear-algebra costs, for tuning
     std::fprintf(stderr, "factor %ld x %.3f s, solve %ld x %.4f s, assembly %ld x %.3f s\n",
                  s.prec.n_factor, s.prec.t_factor / std::max(1L, s.prec.n_factor), s.prec.n_solve,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "seatfe/core/types.hpp"
+#include "seatfe/mesh/contact_definition.hpp"
 #include "seatfe/mesh/curve.hpp"
 
 namespace seatfe {
@@ -157,6 +158,7 @@ struct Controls {
   double output_interval = 0.0;     ///< *DATABASE_BINARY_D3PLOT DT (0: start and end only)
   bool implicit = false;            ///< *CONTROL_IMPLICIT_GENERAL IMFLAG = 1: quasi-static
   double implicit_dt0 = 0.0;        ///< *CONTROL_IMPLICIT_GENERAL DT0, the first step
+  double contact_slsfac = 0.1;      ///< *CONTROL_CONTACT SLSFAC, penalty scale (contact.md)
   bool operator==(const Controls&) const = default;
 };
 
@@ -180,6 +182,10 @@ struct Model {
   std::vector<PrescribedMotion> motions;
   std::vector<BodyLoad> body_loads;
   std::vector<NodalLoad> nodal_loads;
+  std::vector<SegmentSet> segment_sets;
+  std::vector<PartSet> part_sets;
+  std::vector<ContactInterface> contacts;
+  std::vector<RigidWall> rigid_walls;
   Controls controls;
   std::vector<SkippedKeyword> skipped;
 
@@ -190,6 +196,8 @@ struct Model {
   const Material* find_material(Id id) const;
   const Curve* find_curve(Id id) const;
   const NodeSet* find_node_set(Id id) const;
+  const SegmentSet* find_segment_set(Id id) const;
+  const PartSet* find_part_set(Id id) const;
 
   /// Checks every reference (parts, sections, materials, curves, node indices) and throws
   /// InputError naming the entity when one is broken.

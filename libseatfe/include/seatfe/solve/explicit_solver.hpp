@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "seatfe/contact/contact_system.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/mesh/model.hpp"
 #include "seatfe/solve/observer.hpp"
@@ -33,6 +34,7 @@ struct RunResult {
   double dt = 0.0;  ///< last time step
   Energies energy;
   std::vector<SetReaction> reactions;
+  std::vector<contact::InterfaceResult> contacts;  ///< per interface and rigid wall, at the end
   bool dr_converged = false;
   long dr_cycles = 0;
   double wall_s = 0.0;
@@ -60,6 +62,8 @@ class ExplicitSolver {
   /// Integration-point history of block k (foam Wmax).
   const std::vector<double>& history(std::size_t k) const;
   const Model& model() const;
+  /// The model's contacts (nullptr when it has none): surface loads, initial penetrations.
+  const contact::ContactSystem* contact() const;
 
  private:
   struct Impl;

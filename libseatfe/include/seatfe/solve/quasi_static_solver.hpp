@@ -61,6 +61,8 @@ class QuasiStaticSolver {
   const std::vector<element::SolidBlock>& blocks() const;
   const std::vector<double>& history(std::size_t k) const;
   const Model& model() const;
+  /// The model's contacts (nullptr when it has none).
+  const contact::ContactSystem* contact() const;
 
  private:
   struct Impl;

@@ -1,0 +1,40 @@
+#pragma once
+// Closest point on a contact surface to a query point: Embree's BVH point query (refitted as
+// the surface moves) or a brute-force scan kept as the test oracle. Embree stays behind this
+// header.
+#include <array>
+#include <limits>
+#include <memory>
+
+#include "seatfe/contact/surface.hpp"
+
+namespace seatfe::contact {
+
+struct SurfaceHit {
+  int segment = -1;
+  std::array<double, 4> w{};  ///< weights of the segment's nodes at the closest point (sum 1)
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();  ///< outward unit normal of the facet holding the point
+  double distance2 = std::numeric_limits<double>::infinity();
+};
+
+class ClosestPointSearch {
+ public:
+  virtual ~ClosestPointSearch() = default;
+  /// Current coordinates of every model node (3 per node); the surface follows them.
+  virtual void update(const double* x) = 0;
+  /// The closest point within `radius` of p, skipping segments that hold node `exclude`;
+  /// false when there is none.
+  virtual bool closest(const Vec3& p, double radius, SurfaceHit& hit, int exclude = -1) const = 0;
+  /// Number of full hierarchy builds so far (refits not counted).
+  virtual long builds() const { return 0; }
+};
+
+std::unique_ptr<ClosestPointSearch> make_embree_search(const Surface& s);
+std::unique_ptr<ClosestPointSearch> make_brute_force_search(const Surface& s);
+
+/// Closest point on segment k of s at coordinates x (CT-2): the facet split used by both
+/// searches (a quadrilateral is four triangles around its centroid).
+SurfaceHit closest_on_segment(const Surface& s, int k, const double* x, const Vec3& p);
+
+}  // namespace seatfe::contact

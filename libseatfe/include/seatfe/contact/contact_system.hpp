@@ -1,0 +1,104 @@
+#pragma once
+// Every contact of a model: the two-way penalty interfaces (with Coulomb friction and the
+// tiebreak-like sliding interface) and the rigid walls, evaluated at the current configuration
+// for either solver. Theory: docs/theory/contact.md. Embree stays behind this header.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seatfe/contact/surface.hpp"
+#include "seatfe/mesh/model.hpp"
+
+namespace seatfe::contact {
+
+enum class Scheme { Explicit, Implicit };
+
+struct ContactOptions {
+  Scheme scheme = Scheme::Explicit;
+  double dt0 = 0.0;  ///< explicit: the initial time step, for SOFT = 1 and rigid walls (CT-4)
+  /// implicit: multiplies the SOFT = 0 stiffness (CT-4); the penetration error is about
+  /// p h / (SLSFAC scale K)
+  double implicit_scale = 100.0;
+  /// implicit: width of the quadratic start of the penalty law over the segment size (CT-6)
+  double smoothing = 0.01;
+  bool embree = true;  ///< false: brute-force search (the test oracle)
+};
+
+/// One stiffness entry d f_contact / d x, negated (a stiffness), on dofs 3 node + k.
+struct StiffnessEntry {
+  int row, col;
+  double value;
+};
+
+/// Resultants of one interface or rigid wall after the last evaluation (global frame).
+struct InterfaceResult {
+  std::string kind;  ///< "contact" or "rigid_wall"
+  Id id = 0;
+  Vec3 force_on_slave = Vec3::Zero();   ///< N, sum of contact forces on the slave side
+  Vec3 force_on_master = Vec3::Zero();  ///< N, on the master side (the wall for rigid walls)
+  int active_nodes = 0;                 ///< node-surface pairs carrying force
+  int sliding_nodes = 0;                ///< of those, at the friction limit
+  double max_penetration = 0.0;         ///< mm, beyond the baseline
+};
+
+/// Nodal contact forces and pressures on one surface (CT-8).
+struct SurfaceLoad {
+  Id interface_id = 0;
+  std::string side;              ///< "slave" or "master"
+  const Surface* surface = nullptr;
+  std::vector<double> node_force;     ///< 3 per surface node, N
+  std::vector<double> node_pressure;  ///< MPa, compression positive
+  std::vector<double> segment_pressure;
+};
+
+/// A penetration found in the reference configuration.
+struct InitialPenetration {
+  std::string where;  ///< "contact 1 (slave on master)" or "rigid wall 2"
+  Id node_id = 0;
+  double depth = 0.0;  ///< mm
+};
+
+class ContactSystem {
+ public:
+  /// mass: lumped nodal masses (explicit stiffness rules). Throws InputError.
+  ContactSystem(const Model& model, const std::vector<double>& mass, ContactOptions options);
+  ~ContactSystem();
+  ContactSystem(const ContactSystem&) = delete;
+  ContactSystem& operator=(const ContactSystem&) = delete;
+
+  bool empty() const;
+
+  /// Moves the rigid walls to time t; `curve(id, t)` gives a curve's value on the solver's
+  /// time axis (velocity walls are integrated in time).
+  void set_time(double t, const std::function<double(Id, double)>& curve);
+
+  /// Adds the contact forces at coordinates x (3 per node) to f. dt: the time (or load) step
+  /// since the last commit, for the friction's slip rate. With K, appends the stiffness.
+  void evaluate(const double* x, double dt, std::vector<double>& f,
+                std::vector<StiffnessEntry>* K = nullptr);
+
+  /// Accepts the friction state of the last evaluation (explicit: every cycle; implicit: a
+  /// converged step) with x as the new reference for slip.
+  void commit(const double* x);
+
+  /// Bound on the squared frequency of the penalty springs of the last evaluation (EX-2).
+  double max_frequency_sq() const;
+
+  std::vector<InterfaceResult> results() const;
+  /// Nodal forces and pressures per surface for the last evaluation (deformable interfaces).
+  std::vector<SurfaceLoad> surface_loads() const;
+  const std::vector<InitialPenetration>& initial_penetrations() const;
+  /// "contact 2: 14 of 30 nodes sliding" for every interface with sliding nodes (messages).
+  std::string sliding_summary() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Moves penetrating slave nodes onto the master surface for every interface that asks for it
+/// (IGNORE = 0), before any solver is built. Returns what was moved.
+std::vector<InitialPenetration> push_out_initial_penetrations(Model& model);
+
+}  // namespace seatfe::contact

@@ -1,0 +1,32 @@
+#pragma once
+// A contact surface: outward segments (element faces) with their penalty base stiffness, and the
+// distinct nodes on it with their tributary areas. Theory: docs/theory/contact.md.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "seatfe/mesh/model.hpp"
+
+namespace seatfe::contact {
+
+struct Surface {
+  std::string name;                         ///< e.g. "contact 1 slave (part 2)", for messages
+  std::vector<std::array<int, 4>> segments; ///< node indices, outward; a triangle repeats [2]
+  std::vector<double> seg_stiffness;        ///< K A^2 / V of the owning element (CT-1)
+  std::vector<double> seg_size;             ///< sqrt of the reference area, mm
+  std::vector<int> nodes;                   ///< distinct node indices, ascending
+  std::vector<double> node_stiffness;       ///< share of the adjacent segments' stiffness (CT-1)
+  std::vector<double> node_area;            ///< reference tributary area (CT-8)
+  std::vector<int> node_segment;            ///< one adjacent segment of each node
+  std::size_t size() const { return segments.size(); }
+  static bool is_triangle(const std::array<int, 4>& s) { return s[3] == s[2]; }
+};
+
+/// Builds the surface named by `ref`: the exterior faces of a part or a part set, or the
+/// segments of a segment set (each must be a face of a solid element). Throws InputError.
+Surface build_surface(const Model& model, const SurfaceRef& ref, const std::string& name);
+
+/// Bulk modulus used for the penalty stiffness of a material (CT-1).
+double contact_bulk_modulus(const Material& m);
+
+}  // namespace seatfe::contact

@@ -1,0 +1,30 @@
+#pragma once
+// Faces of solid elements, oriented with the outward normal, and the exterior (unshared) faces
+// of a group of parts: the raw material of contact surfaces and of pressure outputs.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "seatfe/mesh/model.hpp"
+
+namespace seatfe {
+
+struct ElementFace {
+  std::array<int, 4> nodes{};  ///< node indices, counter-clockwise seen from outside; a
+                               ///< triangle repeats its third node
+  int num_nodes = 4;
+  std::size_t block = 0;    ///< element block of the owning element
+  std::size_t element = 0;  ///< element within the block
+};
+
+/// Faces of the elements of `parts` that no other element of those parts shares, outward.
+std::vector<ElementFace> exterior_faces(const Model& model, const std::vector<Id>& parts);
+
+/// The element face with the same nodes as `nodes` (any order), searched among all elements,
+/// oriented outward; false when no element has such a face.
+bool find_element_face(const Model& model, const std::array<int, 4>& nodes, ElementFace& out);
+
+/// Volume of element e of block b in the reference configuration (tetrahedral split).
+double reference_volume(const Model& model, std::size_t block, std::size_t element);
+
+}  // namespace seatfe

@@ -1,0 +1,519 @@
+#include "seatfe/contact/contact_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "penalty_law.hpp"
+#include "seatfe/contact/closest_point_search.hpp"
+#include "seatfe/core/error.hpp"
+#include "seatfe/mesh/exterior_faces.hpp"
+
+namespace seatfe::contact {
+
+namespace {
+
+Vec3 node_x(const double* x, int n) { return Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]); }
+
+/// Geometry of a rigid wall at point p (CT-7): signed gap g along the outward normal n and the
+/// wall point c. False when p is beyond the edges of a finite wall.
+bool wall_gap(const RigidWall& w, const Vec3& off, const Vec3& p, double& g, Vec3& n, Vec3& c,
+              double& r) {
+  r = 0.0;
+  if (w.shape == RigidWall::Shape::Sphere) {
+    const Vec3 d = p - (w.tail + off);
+    r = d.norm();
+    if (r == 0.0) return false;
+    n = d / r;
+    g = r - w.radius;  // g = |x - c| - R (CT-7)
+    c = w.tail + off + w.radius * n;
+    return true;
+  }
+  n = (w.head - w.tail).normalized();
+  const Vec3 o = w.tail + off;
+  g = (p - o).dot(n);  // g = (x - x0) . n (CT-7)
+  c = p - g * n;
+  if (w.shape == RigidWall::Shape::FlatFinite) {
+    const Vec3 l = (w.edge - w.edge.dot(n) * n).normalized(), m = n.cross(l);
+    const double sl = (c - o).dot(l), sm = (c - o).dot(m);
+    if (sl < 0.0 || sl > w.len_l || sm < 0.0 || sm > w.len_m) return false;
+  }
+  return true;
+}
+
+struct Pair {
+  bool active = false, slide = false;
+  int seg = -1;
+  std::array<double, 4> w{};
+  Vec3 n = Vec3::Zero();
+  double k = 0.0, fn = 0.0, dF = 0.0, pen = 0.0, r = 0.0, trial = 0.0;
+  Vec3 ft = Vec3::Zero();
+};
+
+struct Pass {
+  int result = 0;
+  bool reverse = false;  // slave nodes are the interface's master side
+  int interface = -1;    // index into model.contacts, -1 for a wall
+  int slave_surface = -1, master_surface = -1, wall = -1;
+  std::vector<int> nodes;
+  std::vector<double> node_k;
+  std::vector<double> node_h;  // walls: the node's surface size
+  double scale = 1.0;
+  int soft = 0;
+  double sofscl = 0.1;
+  double fs = 0.0, fd = 0.0, dc = 0.0;
+  bool tiebreak = false;
+  double radius = 0.0;
+  double d0 = 0.0;
+  std::vector<double> g0;
+  std::vector<char> enabled;
+  std::vector<Pair> pair;
+  std::vector<Vec3> ft_commit;
+  bool friction() const { return fs > 0.0 || fd > 0.0; }
+};
+
+}  // namespace
+
+struct ContactSystem::Impl {
+  const Model& model;
+  std::vector<double> mass;
+  ContactOptions opt;
+  std::vector<Surface> surfaces;  // stable addresses after construction (reserved)
+  std::vector<std::unique_ptr<ClosestPointSearch>> search;
+  std::vector<Pass> passes;
+  std::vector<InterfaceResult> results;
+  std::vector<InitialPenetration> initial;
+  std::vector<Vec3> wall_off, wall_off_ref;
+  std::vector<double> wall_t;
+  std::vector<double> xref;
+  double max_w2 = 0.0;
+
+  Impl(const Model& m, const std::vector<double>& ms, ContactOptions o)
+      : model(m), mass(ms), opt(o) {
+    const std::size_t nn = m.num_nodes();
+    surfaces.reserve(2 * m.contacts.size() + 1);
+    const double slsfac = m.controls.contact_slsfac;
+    for (std::size_t c = 0; c < m.contacts.size(); ++c) {
+      const ContactInterface& ci = m.contacts[c];
+      const std::string who = "contact " + std::to_string(ci.id);
+      surfaces.push_back(build_surface(m, ci.slave, who + " slave"));
+      surfaces.push_back(build_surface(m, ci.master, who + " master"));
+      const int sa = static_cast<int>(surfaces.size()) - 2, sb = sa + 1;
+      results.push_back({"contact", ci.id});
+      for (int dir = 0; dir < (ci.tiebreak ? 1 : 2); ++dir) {
+        Pass p;
+        p.result = static_cast<int>(results.size()) - 1;
+        p.reverse = dir == 1;
+        p.interface = static_cast<int>(c);
+        p.slave_surface = dir == 0 ? sa : sb;
+        p.master_surface = dir == 0 ? sb : sa;
+        const Surface& ss = surfaces[p.slave_surface];
+        p.nodes = ss.nodes;
+        p.node_k = ss.node_stiffness;
+        p.scale = slsfac * (dir == 0 ? ci.sfs : ci.sfm);
+        p.soft = ci.soft;
+        p.sofscl = ci.sofscl;
+        p.fs = ci.fs;
+        p.fd = ci.fd;
+        p.dc = ci.dc;
+        p.tiebreak = ci.tiebreak;
+        const Surface& ms2 = surfaces[p.master_surface];
+        const double hmax = *std::max_element(ms2.seg_size.begin(), ms2.seg_size.end());
+        double hmean = 0.0;
+        for (double h : ms2.seg_size) hmean += h / ms2.seg_size.size();
+        p.radius = std::max(0.5 * hmax, ci.tie_tolerance);
+        p.d0 = opt.scheme == Scheme::Implicit ? opt.smoothing * hmean : 0.0;
+        passes.push_back(std::move(p));
+      }
+    }
+    // rigid walls: slave-node stiffness from the exterior surface of the whole model
+    std::vector<double> k_all, h_all;
+    if (!m.rigid_walls.empty()) {
+      std::vector<Id> all;
+      for (const auto& p : m.parts) all.push_back(p.id);
+      k_all.assign(nn, 0.0);
+      h_all.assign(nn, 0.0);
+      for (const auto& f : exterior_faces(m, all)) {
+        const ElementBlock& b = m.blocks[f.block];
+        const Material* mat = m.find_material(m.find_part(b.part_id)->material_id);
+        auto c = [&](int i) { return m.coords[static_cast<std::size_t>(f.nodes[i])]; };
+        const double A = f.num_nodes == 3 ? 0.5 * (c(1) - c(0)).cross(c(2) - c(0)).norm()
+                                          : 0.5 * (c(2) - c(0)).cross(c(3) - c(1)).norm();
+        const double V = reference_volume(m, f.block, f.element);
+        for (int a = 0; a < f.num_nodes; ++a) {
+          k_all[f.nodes[a]] += contact_bulk_modulus(*mat) * A * A / V / f.num_nodes;  // (CT-1)
+          h_all[f.nodes[a]] = std::max(h_all[f.nodes[a]], std::sqrt(A));
+        }
+      }
+    }
+    for (std::size_t wdx = 0; wdx < m.rigid_walls.size(); ++wdx) {
+      const RigidWall& w = m.rigid_walls[wdx];
+      if (opt.scheme == Scheme::Implicit && w.motion_curve != 0 && w.motion_kind != 1)
+        throw InputError("", "rigid wall " + std::to_string(w.id) +
+                                 ": the quasi-static solver takes displacement motion (OPT = 1)");
+      results.push_back({"rigid_wall", w.id});
+      Pass p;
+      p.result = static_cast<int>(results.size()) - 1;
+      p.wall = static_cast<int>(wdx);
+      if (w.node_set == 0) {
+        for (std::size_t i = 0; i < nn; ++i)
+          if (k_all[i] > 0.0) p.nodes.push_back(static_cast<int>(i));
+      } else {
+        p.nodes = m.find_node_set(w.node_set)->nodes;
+      }
+      double hmean = 0.0, kmean = 0.0;
+      int nk = 0;
+      for (double kk : k_all)
+        if (kk > 0.0) kmean += kk, ++nk;
+      kmean /= std::max(1, nk);
+      for (int n : p.nodes) {
+        p.node_k.push_back(k_all[n] > 0.0 ? k_all[n] : kmean);  // interior node: a typical value
+        p.node_h.push_back(h_all[n]);
+        hmean += h_all[n] / std::max<std::size_t>(1, p.nodes.size());
+      }
+      p.scale = slsfac * w.stiffness_scale;
+      p.soft = 1;
+      p.sofscl = 0.1;
+      p.fs = p.fd = w.friction;
+      p.radius = 0.0;
+      p.d0 = opt.scheme == Scheme::Implicit ? opt.smoothing * hmean : 0.0;
+      passes.push_back(std::move(p));
+    }
+    for (const auto& s : surfaces) search.push_back(opt.embree ? make_embree_search(s)
+                                                              : make_brute_force_search(s));
+    wall_off.assign(m.rigid_walls.size(), Vec3::Zero());
+    wall_off_ref = wall_off;
+    wall_t.assign(m.rigid_walls.size(), 0.0);
+    // reference configuration: baselines, tied nodes, initial penetrations
+    xref.resize(3 * nn);
+    for (std::size_t i = 0; i < nn; ++i)
+      for (int k = 0; k < 3; ++k) xref[3 * i + k] = m.coords[i][k];
+    for (auto& s : search) s->update(xref.data());
+    for (auto& p : passes) {
+      p.g0.assign(p.nodes.size(), 0.0);
+      p.enabled.assign(p.nodes.size(), 1);
+      p.pair.assign(p.nodes.size(), Pair{});
+      p.ft_commit.assign(p.nodes.size(), Vec3::Zero());
+      const ContactInterface* ci = p.interface >= 0 ? &m.contacts[p.interface] : nullptr;
+      double tie_tol = 0.0;
+      if (ci && ci->tiebreak) {
+        const Surface& ms2 = surfaces[p.master_surface];
+        double hmean = 0.0;
+        for (double h : ms2.seg_size) hmean += h / ms2.seg_size.size();
+        tie_tol = ci->tie_tolerance > 0.0 ? ci->tie_tolerance : 0.1 * hmean;  // (CT-9)
+      }
+      for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+        const Vec3 xp = node_x(xref.data(), p.nodes[i]);
+        double g = 0.0;
+        bool found = false;
+        if (p.wall >= 0) {
+          Vec3 n, c;
+          double r;
+          found = wall_gap(m.rigid_walls[p.wall], Vec3::Zero(), xp, g, n, c, r);
+        } else {
+          SurfaceHit hit;
+          found = search[p.master_surface]->closest(xp, std::max(p.radius, tie_tol), hit,
+                                                    p.nodes[i]);
+          if (found) g = (xp - hit.point).dot(hit.normal);
+        }
+        if (ci && ci->tiebreak) {
+          p.enabled[i] = found && std::abs(g) <= tie_tol;
+          if (p.enabled[i]) p.g0[i] = g;
+          continue;
+        }
+        if (!found || g >= 0.0) continue;
+        const double tol = 1e-9 * (1.0 + xp.norm());
+        if (g > -tol) continue;
+        std::ostringstream who;
+        if (ci)
+          who << "contact " << ci->id << (p.reverse ? " (master on slave)" : " (slave on master)");
+        else
+          who << "rigid wall " << m.rigid_walls[p.wall].id;
+        if (p.wall >= 0 && g < -p.node_h[i]) {
+          p.enabled[i] = 0;  // a node that starts behind a wall is not one of its slave nodes
+          continue;
+        }
+        initial.push_back({who.str(), m.node_ids[p.nodes[i]], -g});
+        if (ci && ci->initial == seatfe::InitialPenetration::Baseline) p.g0[i] = g;
+      }
+    }
+  }
+
+  double contact_stiffness(const Pass& p, std::size_t i, int seg) const {
+    const int n = p.nodes[i];
+    double k = p.scale * p.node_k[i];  // SOFT = 0 (CT-1)
+    double mstar = mass.empty() ? 0.0 : mass[n];
+    if (seg >= 0) {
+      const Surface& ms = surfaces[p.master_surface];
+      k = std::min(k, p.scale * ms.seg_stiffness[seg]);
+      if (!mass.empty()) {
+        const auto& sn = ms.segments[seg];
+        double mm = 0.0;
+        for (int a = 0; a < 4; ++a) mm += 0.25 * mass[sn[a]];
+        mstar = std::min(mstar, mm);
+      }
+    }
+    if (opt.scheme == Scheme::Implicit) return opt.implicit_scale * k;  // (CT-4)
+    if ((p.soft == 1 || p.wall >= 0) && opt.dt0 > 0.0)
+      k = std::max(k, p.sofscl * 0.5 * mstar / (opt.dt0 * opt.dt0));  // SOFT = 1 (CT-4)
+    return k;
+  }
+
+  void evaluate(const double* x, double dt, std::vector<double>& f,
+                std::vector<StiffnessEntry>* K) {
+    for (auto& s : search) s->update(x);
+    for (auto& r : results) {
+      const std::string kind = r.kind;
+      const Id id = r.id;
+      r = InterfaceResult{kind, id};
+    }
+    max_w2 = 0.0;
+    for (auto& p : passes) {
+      const long np = static_cast<long>(p.nodes.size());
+      const RigidWall* w = p.wall >= 0 ? &model.rigid_walls[p.wall] : nullptr;
+#pragma omp parallel for schedule(dynamic, 64)
+      for (long ii = 0; ii < np; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        Pair& q = p.pair[i];
+        q = Pair{};
+        if (!p.enabled[i]) continue;
+        const int sn = p.nodes[i];
+        const Vec3 xp = node_x(x, sn);
+        double g = 0.0;
+        Vec3 slip = xp - node_x(xref.data(), sn);
+        if (w) {
+          Vec3 c;
+          if (!wall_gap(*w, wall_off[p.wall], xp, g, q.n, c, q.r)) continue;
+          slip -= wall_off[p.wall] - wall_off_ref[p.wall];
+        } else {
+          SurfaceHit hit;
+          if (!search[p.master_surface]->closest(xp, p.radius, hit, sn)) continue;
+          g = (xp - hit.point).dot(hit.normal);  // gap along the outward normal (CT-2)
+          q.seg = hit.segment;
+          q.w = hit.w;
+          q.n = hit.normal;
+          const auto& mn = surfaces[p.master_surface].segments[q.seg];
+          for (int a = 0; a < 4; ++a)
+            if (q.w[a] != 0.0) slip -= q.w[a] * (node_x(x, mn[a]) - node_x(xref.data(), mn[a]));
+        }
+        q.pen = p.g0[i] - g;
+        q.k = contact_stiffness(p, i, q.seg);
+        if (p.tiebreak) {  // gap held both ways (CT-9)
+          q.fn = q.k * q.pen;
+          q.dF = q.k;
+        } else {
+          q.fn = detail::penalty_force(q.k, q.pen, p.d0, q.dF);
+          if (q.fn <= 0.0) continue;
+        }
+        q.active = true;
+        if (p.friction()) {
+          const Vec3 st = slip - slip.dot(q.n) * q.n;
+          Vec3 fo = p.ft_commit[i] - p.ft_commit[i].dot(q.n) * q.n;  // onto the new tangent plane
+          if (fo.norm() > 0.0) fo *= p.ft_commit[i].norm() / fo.norm();
+          const double mu =
+              detail::friction_coefficient(p.fs, p.fd, p.dc, dt > 0.0 ? st.norm() / dt : 0.0);
+          q.slide = detail::coulomb_return(fo, st, q.k, mu, std::abs(q.fn), q.ft, q.trial);
+        }
+      }
+      // serial assembly: deterministic
+      InterfaceResult& res = results[p.result];
+      for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+        const Pair& q = p.pair[i];
+        if (!q.active) continue;
+        const int sn = p.nodes[i];
+        const Vec3 F = q.fn * q.n + q.ft;  // on the slave node
+        for (int k = 0; k < 3; ++k) f[3 * sn + k] += F[k];
+        double inv_m = mass.empty() ? 0.0 : 1.0 / mass[sn];
+        int nodes[5] = {sn, -1, -1, -1, -1};
+        double coef[5] = {1.0, 0, 0, 0, 0};
+        int nl = 1;
+        if (q.seg >= 0) {
+          const auto& mn = surfaces[p.master_surface].segments[q.seg];
+          for (int a = 0; a < 4; ++a) {
+            if (q.w[a] == 0.0) continue;
+            for (int k = 0; k < 3; ++k) f[3 * mn[a] + k] -= q.w[a] * F[k];
+            nodes[nl] = mn[a];
+            coef[nl++] = -q.w[a];
+            if (!mass.empty()) inv_m += q.w[a] * q.w[a] / mass[mn[a]];
+          }
+        }
+        max_w2 = std::max(max_w2, q.k * inv_m);  // penalty spring frequency (CT-4)
+        const bool slave_side = !p.reverse;
+        res.force_on_slave += slave_side ? F : Vec3(-F);
+        res.force_on_master += slave_side ? Vec3(-F) : F;
+        ++res.active_nodes;
+        res.sliding_nodes += q.slide;
+        res.max_penetration = std::max(res.max_penetration, q.pen);
+        if (!K) continue;
+        // M = dF n n^T + friction (stick: k P; slip: mu fn / |f*| k (P - t t^T)) (CT-10)
+        Mat3 M = q.dF * q.n * q.n.transpose();
+        if (p.friction()) {
+          const Mat3 P = Mat3::Identity() - q.n * q.n.transpose();
+          if (!q.slide) {
+            M += q.k * P;
+          } else if (q.trial > 0.0) {
+            const Vec3 t = q.ft.normalized();
+            M += (q.ft.norm() / q.trial) * q.k * (P - t * t.transpose());
+          }
+        }
+        if (w && w->shape == RigidWall::Shape::Sphere && q.r > 0.0)  // curvature term (CT-10)
+          M -= (q.fn / q.r) * (Mat3::Identity() - q.n * q.n.transpose());
+        for (int a = 0; a < nl; ++a)
+          for (int b = 0; b < nl; ++b)
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c)
+                K->push_back({3 * nodes[a] + r, 3 * nodes[b] + c, coef[a] * coef[b] * M(r, c)});
+      }
+    }
+  }
+
+  void commit(const double* x) {
+    std::copy(x, x + xref.size(), xref.begin());
+    wall_off_ref = wall_off;
+    for (auto& p : passes)
+      for (std::size_t i = 0; i < p.nodes.size(); ++i)
+        p.ft_commit[i] = p.pair[i].active ? p.pair[i].ft : Vec3::Zero();
+  }
+};
+
+ContactSystem::ContactSystem(const Model& model, const std::vector<double>& mass,
+                             ContactOptions options)
+    : impl_(std::make_unique<Impl>(model, mass, options)) {}
+ContactSystem::~ContactSystem() = default;
+
+bool ContactSystem::empty() const { return impl_->passes.empty(); }
+
+void ContactSystem::set_time(double t, const std::function<double(Id, double)>& curve) {
+  Impl& s = *impl_;
+  for (std::size_t k = 0; k < s.model.rigid_walls.size(); ++k) {
+    const RigidWall& w = s.model.rigid_walls[k];
+    if (w.motion_curve == 0) continue;
+    const Vec3 dir = w.motion_dir.normalized();
+    if (w.motion_kind == 1) {
+      s.wall_off[k] = curve(w.motion_curve, t) * dir;  // displacement along the direction
+    } else {
+      if (t < s.wall_t[k]) s.wall_off[k].setZero(), s.wall_t[k] = 0.0;  // a new phase
+      // velocity integrated by the trapezoid rule
+      s.wall_off[k] += 0.5 * (curve(w.motion_curve, s.wall_t[k]) + curve(w.motion_curve, t)) *
+                       (t - s.wall_t[k]) * dir;
+    }
+    s.wall_t[k] = t;
+  }
+}
+
+void ContactSystem::evaluate(const double* x, double dt, std::vector<double>& f,
+                             std::vector<StiffnessEntry>* K) {
+  impl_->evaluate(x, dt, f, K);
+}
+void ContactSystem::commit(const double* x) { impl_->commit(x); }
+double ContactSystem::max_frequency_sq() const { return impl_->max_w2; }
+std::vector<InterfaceResult> ContactSystem::results() const { return impl_->results; }
+const std::vector<InitialPenetration>& ContactSystem::initial_penetrations() const {
+  return impl_->initial;
+}
+
+std::string ContactSystem::sliding_summary() const {
+  std::ostringstream o;
+  for (const auto& r : impl_->results)
+    if (r.sliding_nodes > 0)
+      o << (o.tellp() > 0 ? "; " : "") << (r.kind == "contact" ? "contact " : "rigid wall ")
+        << r.id << ": " << r.sliding_nodes << " of " << r.active_nodes
+        << " nodes sliding at the friction limit";
+  return o.str();
+}
+
+std::vector<SurfaceLoad> ContactSystem::surface_loads() const {
+  const Impl& s = *impl_;
+  std::vector<SurfaceLoad> out;
+  for (std::size_t c = 0; c < s.model.contacts.size(); ++c) {
+    for (int side = 0; side < 2; ++side) {
+      SurfaceLoad L;
+      L.interface_id = s.model.contacts[c].id;
+      L.side = side == 0 ? "slave" : "master";
+      L.surface = &s.surfaces[2 * c + side];
+      out.push_back(std::move(L));
+    }
+  }
+  auto local = [](const Surface& sf, int n) {
+    auto it = std::lower_bound(sf.nodes.begin(), sf.nodes.end(), n);
+    return it != sf.nodes.end() && *it == n ? static_cast<int>(it - sf.nodes.begin()) : -1;
+  };
+  for (auto& L : out) L.node_force.assign(3 * L.surface->nodes.size(), 0.0);
+  for (const auto& p : s.passes) {
+    if (p.interface < 0) continue;
+    SurfaceLoad& Ls = out[2 * p.interface + (p.reverse ? 1 : 0)];
+    SurfaceLoad& Lm = out[2 * p.interface + (p.reverse ? 0 : 1)];
+    for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+      const Pair& q = p.pair[i];
+      if (!q.active) continue;
+      const Vec3 F = q.fn * q.n + q.ft;
+      const int li = local(*Ls.surface, p.nodes[i]);
+      for (int k = 0; k < 3; ++k) Ls.node_force[3 * li + k] += F[k];
+      const auto& mn = s.surfaces[p.master_surface].segments[q.seg];
+      for (int a = 0; a < 4; ++a) {
+        if (q.w[a] == 0.0) continue;
+        const int lm = local(*Lm.surface, mn[a]);
+        for (int k = 0; k < 3; ++k) Lm.node_force[3 * lm + k] -= q.w[a] * F[k];
+      }
+    }
+  }
+  // pressure: the normal force over the reference tributary area (CT-8)
+  for (auto& L : out) {
+    const Surface& sf = *L.surface;
+    const double* x = s.xref.data();  // the last committed configuration
+    std::vector<Vec3> nrm(sf.nodes.size(), Vec3::Zero());
+    for (const auto& seg : sf.segments) {
+      const Vec3 a = node_x(x, seg[0]), b = node_x(x, seg[1]), c = node_x(x, seg[2]);
+      const Vec3 n = Surface::is_triangle(seg) ? Vec3((b - a).cross(c - a))
+                                               : Vec3((c - a).cross(node_x(x, seg[3]) - b));
+      for (int v = 0; v < (Surface::is_triangle(seg) ? 3 : 4); ++v) nrm[local(sf, seg[v])] += n;
+    }
+    L.node_pressure.assign(sf.nodes.size(), 0.0);
+    for (std::size_t i = 0; i < sf.nodes.size(); ++i) {
+      const Vec3 n = nrm[i].normalized();
+      const Vec3 F(L.node_force[3 * i], L.node_force[3 * i + 1], L.node_force[3 * i + 2]);
+      L.node_pressure[i] = sf.node_area[i] > 0.0 ? -F.dot(n) / sf.node_area[i] : 0.0;
+    }
+    L.segment_pressure.assign(sf.size(), 0.0);
+    for (std::size_t k = 0; k < sf.size(); ++k) {
+      const auto& seg = sf.segments[k];
+      const int nv = Surface::is_triangle(seg) ? 3 : 4;
+      for (int v = 0; v < nv; ++v) L.segment_pressure[k] += L.node_pressure[local(sf, seg[v])] / nv;
+    }
+  }
+  return out;
+}
+
+std::vector<InitialPenetration> push_out_initial_penetrations(Model& model) {
+  std::vector<InitialPenetration> moved;
+  for (const auto& ci : model.contacts) {
+    if (ci.tiebreak || ci.initial != seatfe::InitialPenetration::PushOut) continue;
+    const Surface slave = build_surface(model, ci.slave, "contact " + std::to_string(ci.id) + " slave");
+    const Surface master =
+        build_surface(model, ci.master, "contact " + std::to_string(ci.id) + " master");
+    for (int dir = 0; dir < 2; ++dir) {
+      const Surface& ss = dir == 0 ? slave : master;
+      const Surface& ms = dir == 0 ? master : slave;
+      std::vector<double> x(3 * model.num_nodes());
+      for (std::size_t i = 0; i < model.num_nodes(); ++i)
+        for (int k = 0; k < 3; ++k) x[3 * i + k] = model.coords[i][k];
+      auto srch = make_embree_search(ms);
+      srch->update(x.data());
+      const double r = 0.5 * *std::max_element(ms.seg_size.begin(), ms.seg_size.end());
+      for (int n : ss.nodes) {
+        const Vec3 p = model.coords[static_cast<std::size_t>(n)];
+        SurfaceHit hit;
+        if (!srch->closest(p, r, hit, n)) continue;
+        const double g = (p - hit.point).dot(hit.normal);
+        if (g >= -1e-9 * (1.0 + p.norm())) continue;
+        model.coords[static_cast<std::size_t>(n)] = p - g * hit.normal;  // onto the surface (CT-9)
+        moved.push_back({"contact " + std::to_string(ci.id) +
+                             (dir == 0 ? " (slave on master)" : " (master on slave)"),
+                         model.node_ids[static_cast<std::size_t>(n)], -g});
+      }
+    }
+  }
+  return moved;
+}
+
+}  // namespace seatfe::contact

@@ -1,0 +1,95 @@
+#include "seatfe/contact/surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/mesh/exterior_faces.hpp"
+
+namespace seatfe::contact {
+
+double contact_bulk_modulus(const Material& m) {
+  return std::visit(
+      [](const auto& law) -> double {
+        using L = std::decay_t<decltype(law)>;
+        if constexpr (std::is_same_v<L, LinearElastic>)
+          return law.E / (3.0 * (1.0 - 2.0 * law.nu));  // K = E / 3(1 - 2 nu) (CT-1)
+        else if constexpr (std::is_same_v<L, NeoHookean>)
+          return law.bulk();
+        else
+          return law.E / 3.0;  // MAT_57 has no Poisson effect: K = E / 3 (CT-1)
+      },
+      m.law);
+}
+
+namespace {
+double face_area(const Model& m, const std::array<int, 4>& n) {
+  auto c = [&](int i) { return m.coords[static_cast<std::size_t>(n[i])]; };
+  if (Surface::is_triangle(n)) return 0.5 * (c(1) - c(0)).cross(c(2) - c(0)).norm();
+  return 0.5 * (c(2) - c(0)).cross(c(3) - c(1)).norm();  // planar or mildly warped quad
+}
+}  // namespace
+
+Surface build_surface(const Model& model, const SurfaceRef& ref, const std::string& name) {
+  Surface s;
+  s.name = name;
+  std::vector<ElementFace> faces;
+  if (ref.kind == SurfaceRef::Kind::SegmentSet) {
+    const SegmentSet* ss = model.find_segment_set(ref.id);
+    if (!ss) throw InputError("", name + ": missing segment set " + std::to_string(ref.id));
+    for (std::size_t k = 0; k < ss->segments.size(); ++k) {
+      ElementFace f;
+      if (!find_element_face(model, ss->segments[k], f))
+        throw InputError("", name + ": segment " + std::to_string(k + 1) + " of segment set " +
+                                 std::to_string(ref.id) + " (nodes " +
+                                 std::to_string(model.node_ids[ss->segments[k][0]]) + " ...) is not "
+                                 "a face of any solid element");
+      faces.push_back(f);
+    }
+  } else {
+    std::vector<Id> parts;
+    if (ref.kind == SurfaceRef::Kind::Part) {
+      parts.push_back(ref.id);
+    } else {
+      const PartSet* ps = model.find_part_set(ref.id);
+      if (!ps) throw InputError("", name + ": missing part set " + std::to_string(ref.id));
+      parts = ps->parts;
+    }
+    faces = exterior_faces(model, parts);
+  }
+  if (faces.empty()) throw InputError("", name + ": the surface has no segments");
+  std::map<int, int> local;
+  for (const auto& f : faces) {
+    const ElementBlock& b = model.blocks[f.block];
+    const Part* p = model.find_part(b.part_id);
+    const Material* mat = p ? model.find_material(p->material_id) : nullptr;
+    const double K = mat ? contact_bulk_modulus(*mat) : 0.0;
+    const double A = face_area(model, f.nodes);
+    const double V = reference_volume(model, f.block, f.element);
+    s.segments.push_back(f.nodes);
+    s.seg_stiffness.push_back(V > 0.0 ? K * A * A / V : 0.0);  // k = K A^2 / V (CT-1)
+    s.seg_size.push_back(std::sqrt(A));
+    for (int a = 0; a < f.num_nodes; ++a) local.emplace(f.nodes[a], 0);
+  }
+  for (auto& [n, i] : local) {
+    i = static_cast<int>(s.nodes.size());
+    s.nodes.push_back(n);
+  }
+  s.node_stiffness.assign(s.nodes.size(), 0.0);
+  s.node_area.assign(s.nodes.size(), 0.0);
+  s.node_segment.assign(s.nodes.size(), -1);
+  for (std::size_t k = 0; k < s.segments.size(); ++k) {
+    const int nn = Surface::is_triangle(s.segments[k]) ? 3 : 4;
+    const double A = s.seg_size[k] * s.seg_size[k];
+    for (int a = 0; a < nn; ++a) {
+      const int i = local[s.segments[k][a]];
+      s.node_stiffness[i] += s.seg_stiffness[k] / nn;  // nodal share (CT-1)
+      s.node_area[i] += A / nn;                        // tributary area (CT-8)
+      if (s.node_segment[i] < 0) s.node_segment[i] = static_cast<int>(k);
+    }
+  }
+  return s;
+}
+
+}  // namespace seatfe::contact
