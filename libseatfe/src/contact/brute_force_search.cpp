@@ -8,13 +8,15 @@ class BruteForceSearch final : public ClosestPointSearch {
  public:
   explicit BruteForceSearch(const Surface& s) : s_(s) {}
   void update(const double* x) override { x_ = x; }
-  bool closest(const Vec3& p, double radius, SurfaceHit& hit, int exclude) const override {
+  bool closest(const Vec3& p, double radius, SurfaceHit& hit, int exclude,
+               const Vec3* facing) const override {
     hit = SurfaceHit{};
     for (int k = 0; k < static_cast<int>(s_.size()); ++k) {
       const auto& n = s_.segments[static_cast<std::size_t>(k)];
       if (exclude >= 0 && (n[0] == exclude || n[1] == exclude || n[2] == exclude || n[3] == exclude))
         continue;
       const SurfaceHit h = closest_on_segment(s_, k, x_, p);
+      if (facing && h.normal.dot(*facing) >= 0.0) continue;
       if (h.distance2 <= radius * radius && h.distance2 < hit.distance2) hit = h;
     }
     return hit.segment >= 0;

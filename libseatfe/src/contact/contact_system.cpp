@@ -41,12 +41,54 @@ bool wall_gap(const RigidWall& w, const Vec3& off, const Vec3& p, double& g, Vec
   return true;
 }
 
+/// Outward unit normal of every node of s: the sum of its segments' area normals.
+std::vector<Vec3> node_normals(const Surface& s, const double* x) {
+  std::vector<Vec3> nrm(s.nodes.size(), Vec3::Zero());
+  for (const auto& seg : s.segments) {
+    const Vec3 a = node_x(x, seg[0]), b = node_x(x, seg[1]), c = node_x(x, seg[2]);
+    const bool tri = Surface::is_triangle(seg);
+    const Vec3 n = tri ? Vec3((b - a).cross(c - a)) : Vec3((c - a).cross(node_x(x, seg[3]) - b));
+    for (int v = 0; v < (tri ? 3 : 4); ++v) {
+      const auto it = std::lower_bound(s.nodes.begin(), s.nodes.end(), seg[v]);
+      nrm[static_cast<std::size_t>(it - s.nodes.begin())] += n;
+    }
+  }
+  for (auto& n : nrm) n.normalize();
+  return nrm;
+}
+
+/// Area-weighted outward normal of every segment of s at x (|n| = area).
+std::vector<Vec3> segment_area_normals(const Surface& s, const double* x) {
+  std::vector<Vec3> out(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const auto& seg = s.segments[k];
+    const Vec3 a = node_x(x, seg[0]), b = node_x(x, seg[1]), c = node_x(x, seg[2]);
+    out[k] = Surface::is_triangle(seg) ? Vec3(0.5 * (b - a).cross(c - a))
+                                       : Vec3(0.5 * (c - a).cross(node_x(x, seg[3]) - b));
+  }
+  return out;
+}
+
+/// The part of node i's tributary area that faces direction d (unit): each adjacent segment
+/// counts with max(0, -n . d) (CT-8). A node on an edge carries only its facing side.
+double facing_area(const Surface& s, const std::vector<Vec3>& an, std::size_t i, const Vec3& d) {
+  double A = 0.0;
+  for (int q = s.adj_start[i]; q < s.adj_start[i + 1]; ++q) {
+    const int k = s.adj[q];
+    const double area = an[k].norm();
+    if (area <= 0.0) continue;
+    A += area / (Surface::is_triangle(s.segments[k]) ? 3 : 4) * std::max(0.0, -an[k].dot(d) / area);
+  }
+  return A;
+}
+
 struct Pair {
   bool active = false, slide = false;
   int seg = -1;
   std::array<double, 4> w{};
   Vec3 n = Vec3::Zero();
   double k = 0.0, fn = 0.0, dF = 0.0, pen = 0.0, r = 0.0, trial = 0.0;
+  double fade = 1.0;  // edge fade-out factor (CT-2)
   Vec3 ft = Vec3::Zero();
 };
 
@@ -57,7 +99,8 @@ struct Pass {
   int slave_surface = -1, master_surface = -1, wall = -1;
   std::vector<int> nodes;
   std::vector<double> node_k;
-  std::vector<double> node_h;  // walls: the node's surface size
+  std::vector<double> node_h;     // walls: the node's surface size
+  std::vector<double> node_area;  // slave tributary area (CT-8)
   double scale = 1.0;
   int soft = 0;
   double sofscl = 0.1;
@@ -110,6 +153,7 @@ struct ContactSystem::Impl {
         const Surface& ss = surfaces[p.slave_surface];
         p.nodes = ss.nodes;
         p.node_k = ss.node_stiffness;
+        p.node_area = ss.node_area;
         p.scale = slsfac * (dir == 0 ? ci.sfs : ci.sfm);
         p.soft = ci.soft;
         p.sofscl = ci.sofscl;
@@ -127,12 +171,13 @@ struct ContactSystem::Impl {
       }
     }
     // rigid walls: slave-node stiffness from the exterior surface of the whole model
-    std::vector<double> k_all, h_all;
+    std::vector<double> k_all, h_all, a_all;
     if (!m.rigid_walls.empty()) {
       std::vector<Id> all;
       for (const auto& p : m.parts) all.push_back(p.id);
       k_all.assign(nn, 0.0);
       h_all.assign(nn, 0.0);
+      a_all.assign(nn, 0.0);
       for (const auto& f : exterior_faces(m, all)) {
         const ElementBlock& b = m.blocks[f.block];
         const Material* mat = m.find_material(m.find_part(b.part_id)->material_id);
@@ -143,6 +188,7 @@ struct ContactSystem::Impl {
         for (int a = 0; a < f.num_nodes; ++a) {
           k_all[f.nodes[a]] += contact_bulk_modulus(*mat) * A * A / V / f.num_nodes;  // (CT-1)
           h_all[f.nodes[a]] = std::max(h_all[f.nodes[a]], std::sqrt(A));
+          a_all[f.nodes[a]] += A / f.num_nodes;
         }
       }
     }
@@ -169,6 +215,7 @@ struct ContactSystem::Impl {
       for (int n : p.nodes) {
         p.node_k.push_back(k_all[n] > 0.0 ? k_all[n] : kmean);  // interior node: a typical value
         p.node_h.push_back(h_all[n]);
+        p.node_area.push_back(a_all[n] > 0.0 ? a_all[n] : 1.0);
         hmean += h_all[n] / std::max<std::size_t>(1, p.nodes.size());
       }
       p.scale = slsfac * w.stiffness_scale;
@@ -195,6 +242,8 @@ struct ContactSystem::Impl {
       p.pair.assign(p.nodes.size(), Pair{});
       p.ft_commit.assign(p.nodes.size(), Vec3::Zero());
       const ContactInterface* ci = p.interface >= 0 ? &m.contacts[p.interface] : nullptr;
+      std::vector<Vec3> ns0;
+      if (p.slave_surface >= 0) ns0 = node_normals(surfaces[p.slave_surface], xref.data());
       double tie_tol = 0.0;
       if (ci && ci->tiebreak) {
         const Surface& ms2 = surfaces[p.master_surface];
@@ -213,8 +262,11 @@ struct ContactSystem::Impl {
         } else {
           SurfaceHit hit;
           found = search[p.master_surface]->closest(xp, std::max(p.radius, tie_tol), hit,
-                                                    p.nodes[i]);
-          if (found) g = (xp - hit.point).dot(hit.normal);
+                                                    p.nodes[i], &ns0[i]);
+          if (found) {
+            g = (xp - hit.point).dot(hit.normal);
+            found = (xp - hit.point - g * hit.normal).norm() <= std::abs(g) || (ci && ci->tiebreak);
+          }
         }
         if (ci && ci->tiebreak) {
           p.enabled[i] = found && std::abs(g) <= tie_tol;
@@ -239,13 +291,15 @@ struct ContactSystem::Impl {
     }
   }
 
-  double contact_stiffness(const Pass& p, std::size_t i, int seg) const {
+  double contact_stiffness(const Pass& p, std::size_t i, int seg, double area) const {
     const int n = p.nodes[i];
     double k = p.scale * p.node_k[i];  // SOFT = 0 (CT-1)
     double mstar = mass.empty() ? 0.0 : mass[n];
     if (seg >= 0) {
+      // the softer side's stiffness per unit area times the slave node's area (CT-1)
       const Surface& ms = surfaces[p.master_surface];
-      k = std::min(k, p.scale * ms.seg_stiffness[seg]);
+      const double A = ms.seg_size[seg] * ms.seg_size[seg];
+      k = p.scale * area * std::min(p.node_k[i] / p.node_area[i], ms.seg_stiffness[seg] / A);
       if (!mass.empty()) {
         const auto& sn = ms.segments[seg];
         double mm = 0.0;
@@ -270,6 +324,12 @@ struct ContactSystem::Impl {
     max_w2 = 0.0;
     for (auto& p : passes) {
       const long np = static_cast<long>(p.nodes.size());
+      // slave node normals: only master facets facing them are candidates (CT-2)
+      std::vector<Vec3> ns, an;
+      if (p.slave_surface >= 0) {
+        ns = node_normals(surfaces[p.slave_surface], x);
+        an = segment_area_normals(surfaces[p.slave_surface], x);
+      }
       const RigidWall* w = p.wall >= 0 ? &model.rigid_walls[p.wall] : nullptr;
 #pragma omp parallel for schedule(dynamic, 64)
       for (long ii = 0; ii < np; ++ii) {
@@ -287,8 +347,16 @@ struct ContactSystem::Impl {
           slip -= wall_off[p.wall] - wall_off_ref[p.wall];
         } else {
           SurfaceHit hit;
-          if (!search[p.master_surface]->closest(xp, p.radius, hit, sn)) continue;
+          if (!search[p.master_surface]->closest(xp, p.radius, hit, sn, &ns[i])) continue;
           g = (xp - hit.point).dot(hit.normal);  // gap along the outward normal (CT-2)
+          // a node beside the surface's edge is not over it: its force fades out smoothly with
+          // the offset along the surface over a quarter of the segment size (CT-2)
+          if (!p.tiebreak) {
+            const double e = (xp - hit.point - g * hit.normal).norm();
+            const double sz = std::min(1.0, e / (0.25 * surfaces[p.master_surface].seg_size[hit.segment]));
+            q.fade = 1.0 - sz * sz * (3.0 - 2.0 * sz);
+            if (q.fade <= 0.0) continue;
+          }
           q.seg = hit.segment;
           q.w = hit.w;
           q.n = hit.normal;
@@ -297,13 +365,18 @@ struct ContactSystem::Impl {
             if (q.w[a] != 0.0) slip -= q.w[a] * (node_x(x, mn[a]) - node_x(xref.data(), mn[a]));
         }
         q.pen = p.g0[i] - g;
-        q.k = contact_stiffness(p, i, q.seg);
+        // the slave area that faces the master: the stiffness per unit area times it (CT-1)
+        const double A = an.empty() ? p.node_area[i]
+                                    : facing_area(surfaces[p.slave_surface], an, i, q.n);
+        q.k = contact_stiffness(p, i, q.seg, A);
         if (p.tiebreak) {  // gap held both ways (CT-9)
           q.fn = q.k * q.pen;
           q.dF = q.k;
         } else {
           q.fn = detail::penalty_force(q.k, q.pen, p.d0, q.dF);
           if (q.fn <= 0.0) continue;
+          q.fn *= q.fade;
+          q.dF *= q.fade;
         }
         q.active = true;
         if (p.friction()) {
@@ -461,18 +534,20 @@ std::vector<SurfaceLoad> ContactSystem::surface_loads() const {
   for (auto& L : out) {
     const Surface& sf = *L.surface;
     const double* x = s.xref.data();  // the last committed configuration
-    std::vector<Vec3> nrm(sf.nodes.size(), Vec3::Zero());
-    for (const auto& seg : sf.segments) {
-      const Vec3 a = node_x(x, seg[0]), b = node_x(x, seg[1]), c = node_x(x, seg[2]);
-      const Vec3 n = Surface::is_triangle(seg) ? Vec3((b - a).cross(c - a))
-                                               : Vec3((c - a).cross(node_x(x, seg[3]) - b));
-      for (int v = 0; v < (Surface::is_triangle(seg) ? 3 : 4); ++v) nrm[local(sf, seg[v])] += n;
-    }
+    const std::vector<Vec3> an = segment_area_normals(sf, x);
     L.node_pressure.assign(sf.nodes.size(), 0.0);
     for (std::size_t i = 0; i < sf.nodes.size(); ++i) {
-      const Vec3 n = nrm[i].normalized();
       const Vec3 F(L.node_force[3 * i], L.node_force[3 * i + 1], L.node_force[3 * i + 2]);
-      L.node_pressure[i] = sf.node_area[i] > 0.0 ? -F.dot(n) / sf.node_area[i] : 0.0;
+      if (F.norm() == 0.0) continue;
+      // the normal force over the area facing it: the segments the force pushes in (CT-8)
+      Vec3 nf = Vec3::Zero();
+      const Vec3 d = F.normalized();
+      for (int q = sf.adj_start[i]; q < sf.adj_start[i + 1]; ++q) {
+        const Vec3& n = an[sf.adj[q]];
+        if (n.norm() > 0.0) nf += n * std::max(0.0, -n.dot(d) / n.norm());
+      }
+      const double A = facing_area(sf, an, i, d);
+      if (A > 0.0 && nf.norm() > 0.0) L.node_pressure[i] = -F.dot(nf.normalized()) / A;
     }
     L.segment_pressure.assign(sf.size(), 0.0);
     for (std::size_t k = 0; k < sf.size(); ++k) {
@@ -500,12 +575,15 @@ std::vector<InitialPenetration> push_out_initial_penetrations(Model& model) {
       auto srch = make_embree_search(ms);
       srch->update(x.data());
       const double r = 0.5 * *std::max_element(ms.seg_size.begin(), ms.seg_size.end());
-      for (int n : ss.nodes) {
+      const std::vector<Vec3> ns = node_normals(ss, x.data());
+      for (std::size_t i = 0; i < ss.nodes.size(); ++i) {
+        const int n = ss.nodes[i];
         const Vec3 p = model.coords[static_cast<std::size_t>(n)];
         SurfaceHit hit;
-        if (!srch->closest(p, r, hit, n)) continue;
+        if (!srch->closest(p, r, hit, n, &ns[i])) continue;
         const double g = (p - hit.point).dot(hit.normal);
         if (g >= -1e-9 * (1.0 + p.norm())) continue;
+        if ((p - hit.point - g * hit.normal).norm() > std::abs(g)) continue;  // beside the edge
         model.coords[static_cast<std::size_t>(n)] = p - g * hit.normal;  // onto the surface (CT-9)
         moved.push_back({"contact " + std::to_string(ci.id) +
                              (dir == 0 ? " (slave on master)" : " (master on slave)"),

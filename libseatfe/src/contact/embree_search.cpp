@@ -64,8 +64,9 @@ class EmbreeSearch final : public ClosestPointSearch {
 
   long builds() const override { return builds_; }
 
-  bool closest(const Vec3& p, double radius, SurfaceHit& hit, int exclude) const override {
-    Query q{this, p, exclude, radius * radius, SurfaceHit{}};
+  bool closest(const Vec3& p, double radius, SurfaceHit& hit, int exclude,
+               const Vec3* facing) const override {
+    Query q{this, p, exclude, facing, radius * radius, SurfaceHit{}};
     RTCPointQuery pq;
     pq.x = static_cast<float>(p.x());
     pq.y = static_cast<float>(p.y());
@@ -86,6 +87,7 @@ class EmbreeSearch final : public ClosestPointSearch {
     const EmbreeSearch* self;
     Vec3 p;
     int exclude;
+    const Vec3* facing;
     double r2;
     SurfaceHit best;
   };
@@ -118,6 +120,7 @@ class EmbreeSearch final : public ClosestPointSearch {
         (n[0] == q->exclude || n[1] == q->exclude || n[2] == q->exclude || n[3] == q->exclude))
       return false;
     const SurfaceHit h = closest_on_segment(self.s_, k, self.x_, q->p);
+    if (q->facing && h.normal.dot(*q->facing) >= 0.0) return false;
     if (h.distance2 > q->r2 || h.distance2 >= q->best.distance2) return false;
     q->best = h;
     // shrink the search sphere to the closest point found so far (rounded up)

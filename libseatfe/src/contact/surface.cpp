@@ -89,6 +89,15 @@ Surface build_surface(const Model& model, const SurfaceRef& ref, const std::stri
       if (s.node_segment[i] < 0) s.node_segment[i] = static_cast<int>(k);
     }
   }
+  s.adj_start.assign(s.nodes.size() + 1, 0);
+  for (const auto& seg : s.segments)
+    for (int a = 0; a < (Surface::is_triangle(seg) ? 3 : 4); ++a) ++s.adj_start[local[seg[a]] + 1];
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) s.adj_start[i + 1] += s.adj_start[i];
+  s.adj.assign(s.adj_start.back(), 0);
+  std::vector<int> fill(s.adj_start.begin(), s.adj_start.end() - 1);
+  for (std::size_t k = 0; k < s.segments.size(); ++k)
+    for (int a = 0; a < (Surface::is_triangle(s.segments[k]) ? 3 : 4); ++a)
+      s.adj[fill[local[s.segments[k][a]]]++] = static_cast<int>(k);
   return s;
 }
 

@@ -156,6 +156,20 @@ struct QuasiStaticSolver::Impl {
 
   const SpMat& tangent() const { return contact ? K_total : asmb->matrix(); }
 
+  /// eta M a tenth of the mean diagonal stiffness per dof, when there is contact (QS-6).
+  double eta0 = -1.0, eta_start = -1.0;
+  double automatic_regularization() const {
+    if (opt.regularization >= 0.0) return opt.regularization;
+    if (!contact || neq == 0) return 0.0;
+    const SpMat& K = asmb->matrix();
+    double kd = 0.0, md = 0.0;
+    for (int k = 0; k < neq; ++k) {
+      kd += K.coeff(k, k) / neq;
+      md += mass[free_dofs[k] / 3] / neq;
+    }
+    return md > 0.0 ? 0.1 * kd / md : 0.0;
+  }
+
   /// Curve value on the load path: with ENDTIM the transient semantics at pseudo-time t; without
   /// it, the load factor t times the end-of-relaxation value (QS-1).
   double load_value(Id id, double t) const {
@@ -362,6 +376,14 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.assembled = false;
     s.t_contact = t;
     s.dt_contact = dt;
+    if (s.eta0 < 0.0) {  // the automatic regularisation needs the first tangent (QS-6)
+      s.residual(uf, R.data(), true);
+      s.eta0 = s.automatic_regularization();
+      s.assembled = false;
+    }
+    // an unsupported body makes the predictor's tangent singular: regularise it too (QS-6)
+    s.eta = s.eta0;
+    s.u_reg = u_conv;
     // the step's factorisation: the tangent at the converged state; Newton iterations of the
     // step reuse it as GMRES preconditioner while it works (QS-3)
     bool pred_ok = s.residual(uf, R.data(), true);
@@ -402,10 +424,14 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     long nit = 0;
     const long lin0 = s.linear_its;
     double rnorm = 0.0;
+    int passes = 0;
     if (ok) {
-      s.eta = s.opt.regularization;
+      // continuation across steps: start from the regularisation the last step ended with,
+      // from the initial one after a cut-back (QS-6)
+      s.eta = s.eta_start < 0.0 ? s.eta0 : s.eta_start;
       s.u_reg = s.u;
       for (int pass = 0; pass < (s.eta > 0.0 ? 30 : 1); ++pass) {
+        passes = pass + 1;
         KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
         KINSetMaxNewtonStep(
             kmem,
@@ -422,6 +448,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         for (int k = 0; k < s.neq && ok; ++k) rnorm = std::max(rnorm, std::abs(R[k]));
         rnorm /= fref;
         s.eta = eta;
+        if (std::getenv("SEATFE_QS_DEBUG"))
+          std::fprintf(stderr, "step %d dt %g pass %d eta %g flag %d its %ld rnorm %g fref %g\n",
+                       step + 1, dt, pass, s.eta, flag, it, rnorm, fref);
         ok = ok && (flag >= 0 || rnorm <= s.opt.tolerance);
         if (!ok || s.eta == 0.0 || rnorm <= s.opt.tolerance) break;
         s.u_reg = s.u;  // continuation: move the regularisation reference to the new state
@@ -463,6 +492,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       }
       s.err.clear();
       s.factor_valid = false;  // refactor at the restored state
+      s.eta_start = s.eta0;
       dt *= 0.5;               // cut-back (QS-7)
       continue;
     }
@@ -505,7 +535,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       obs->output(StateView{t, step, &s.u, &s.u});
     }
     cut = 0;
-    if (nit <= s.opt.easy_iterations) dt = std::min(dt_max, dt * s.opt.growth);  // growth (QS-7)
+    s.eta_start = s.eta;
+    if (nit <= s.opt.easy_iterations * passes)
+      dt = std::min(dt_max, dt * s.opt.growth);  // growth (QS-7)
   }
   res.cycles = step;
   res.time = t;

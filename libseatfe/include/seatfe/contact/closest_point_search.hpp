@@ -23,9 +23,11 @@ class ClosestPointSearch {
   virtual ~ClosestPointSearch() = default;
   /// Current coordinates of every model node (3 per node); the surface follows them.
   virtual void update(const double* x) = 0;
-  /// The closest point within `radius` of p, skipping segments that hold node `exclude`;
-  /// false when there is none.
-  virtual bool closest(const Vec3& p, double radius, SurfaceHit& hit, int exclude = -1) const = 0;
+  /// The closest point within `radius` of p, skipping segments that hold node `exclude` and,
+  /// with `facing`, facets whose outward normal does not face against it (n . facing < 0 is
+  /// kept: the surfaces look at each other, CT-2); false when there is none.
+  virtual bool closest(const Vec3& p, double radius, SurfaceHit& hit, int exclude = -1,
+                       const Vec3* facing = nullptr) const = 0;
   /// Number of full hierarchy builds so far (refits not counted).
   virtual long builds() const { return 0; }
 };

@@ -17,9 +17,10 @@ enum class Scheme { Explicit, Implicit };
 struct ContactOptions {
   Scheme scheme = Scheme::Explicit;
   double dt0 = 0.0;  ///< explicit: the initial time step, for SOFT = 1 and rigid walls (CT-4)
-  /// implicit: multiplies the SOFT = 0 stiffness (CT-4); the penetration error is about
-  /// p h / (SLSFAC scale K)
-  double implicit_scale = 100.0;
+  /// implicit: multiplies the SOFT = 0 stiffness (CT-4); the penetration is about
+  /// p h / (SLSFAC scale K). Stiffer penalties (10, 100) did not converge reliably with the
+  /// approximate contact tangent on the verification problems (contact.md, CT-4).
+  double implicit_scale = 1.0;
   /// implicit: width of the quadratic start of the penalty law over the segment size (CT-6)
   double smoothing = 0.01;
   bool embree = true;  ///< false: brute-force search (the test oracle)

@@ -18,6 +18,7 @@ struct Surface {
   std::vector<double> node_stiffness;       ///< share of the adjacent segments' stiffness (CT-1)
   std::vector<double> node_area;            ///< reference tributary area (CT-8)
   std::vector<int> node_segment;            ///< one adjacent segment of each node
+  std::vector<int> adj_start, adj;          ///< segments around node i: adj[adj_start[i]..]
   std::size_t size() const { return segments.size(); }
   static bool is_triangle(const std::array<int, 4>& s) { return s[3] == s[2]; }
 };

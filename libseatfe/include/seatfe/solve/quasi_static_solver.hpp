@@ -27,8 +27,10 @@ struct QuasiStaticOptions {
   int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::Direct;
   /// Viscous regularisation eta (1/s^2 scale of the lumped mass) for problems not supported at
-  /// the start; it is driven to zero by continuation within each step (see docs).
-  double regularization = 0.0;
+  /// the start; it is driven to zero by continuation within each step (see docs). Negative:
+  /// automatic, chosen from the tangent when the model has contact (bodies that only touch
+  /// once loaded), off otherwise (QS-6).
+  double regularization = -1.0;
   int threads = 0;
 };
 
