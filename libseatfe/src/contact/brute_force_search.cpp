@@ -13,7 +13,8 @@ class BruteForceSearch final : public ClosestPointSearch {
     hit = SurfaceHit{};
     for (int k = 0; k < static_cast<int>(s_.size()); ++k) {
       const auto& n = s_.segments[static_cast<std::size_t>(k)];
-      if (exclude >= 0 && (n[0] == exclude || n[1] == exclude || n[2] == exclude || n[3] == exclude))
+      if (exclude >= 0 &&
+          (n[0] == exclude || n[1] == exclude || n[2] == exclude || n[3] == exclude))
         continue;
       const SurfaceHit h = closest_on_segment(s_, k, x_, p);
       if (facing && h.normal.dot(*facing) >= 0.0) continue;

@@ -226,8 +226,8 @@ struct ContactSystem::Impl {
       p.d0 = opt.scheme == Scheme::Implicit ? opt.smoothing * hmean : 0.0;
       passes.push_back(std::move(p));
     }
-    for (const auto& s : surfaces) search.push_back(opt.embree ? make_embree_search(s)
-                                                              : make_brute_force_search(s));
+    for (const auto& s : surfaces)
+      search.push_back(opt.embree ? make_embree_search(s) : make_brute_force_search(s));
     wall_off.assign(m.rigid_walls.size(), Vec3::Zero());
     wall_off_ref = wall_off;
     wall_t.assign(m.rigid_walls.size(), 0.0);
@@ -353,7 +353,8 @@ struct ContactSystem::Impl {
           // the offset along the surface over a quarter of the segment size (CT-2)
           if (!p.tiebreak) {
             const double e = (xp - hit.point - g * hit.normal).norm();
-            const double sz = std::min(1.0, e / (0.25 * surfaces[p.master_surface].seg_size[hit.segment]));
+            const double sz =
+                std::min(1.0, e / (0.25 * surfaces[p.master_surface].seg_size[hit.segment]));
             q.fade = 1.0 - sz * sz * (3.0 - 2.0 * sz);
             if (q.fade <= 0.0) continue;
           }
@@ -366,8 +367,8 @@ struct ContactSystem::Impl {
         }
         q.pen = p.g0[i] - g;
         // the slave area that faces the master: the stiffness per unit area times it (CT-1)
-        const double A = an.empty() ? p.node_area[i]
-                                    : facing_area(surfaces[p.slave_surface], an, i, q.n);
+        const double A =
+            an.empty() ? p.node_area[i] : facing_area(surfaces[p.slave_surface], an, i, q.n);
         q.k = contact_stiffness(p, i, q.seg, A);
         if (p.tiebreak) {  // gap held both ways (CT-9)
           q.fn = q.k * q.pen;
@@ -489,8 +490,8 @@ std::string ContactSystem::sliding_summary() const {
   std::ostringstream o;
   for (const auto& r : impl_->results)
     if (r.sliding_nodes > 0)
-      o << (o.tellp() > 0 ? "; " : "") << (r.kind == "contact" ? "contact " : "rigid wall ")
-        << r.id << ": " << r.sliding_nodes << " of " << r.active_nodes
+      o << (o.tellp() > 0 ? "; " : "") << (r.kind == "contact" ? "contact " : "rigid wall ") << r.id
+        << ": " << r.sliding_nodes << " of " << r.active_nodes
         << " nodes sliding at the friction limit";
   return o.str();
 }
@@ -563,7 +564,8 @@ std::vector<InitialPenetration> push_out_initial_penetrations(Model& model) {
   std::vector<InitialPenetration> moved;
   for (const auto& ci : model.contacts) {
     if (ci.tiebreak || ci.initial != seatfe::InitialPenetration::PushOut) continue;
-    const Surface slave = build_surface(model, ci.slave, "contact " + std::to_string(ci.id) + " slave");
+    const Surface slave =
+        build_surface(model, ci.slave, "contact " + std::to_string(ci.id) + " slave");
     const Surface master =
         build_surface(model, ci.master, "contact " + std::to_string(ci.id) + " master");
     for (int dir = 0; dir < 2; ++dir) {

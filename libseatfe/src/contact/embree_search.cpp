@@ -73,7 +73,8 @@ class EmbreeSearch final : public ClosestPointSearch {
     pq.z = static_cast<float>(p.z());
     pq.time = 0.0f;
     // the float query point is off by up to one ulp of the coordinates: pad the radius
-    const double pad = 4.0 * std::numeric_limits<float>::epsilon() * (p.cwiseAbs().maxCoeff() + 1.0);
+    const double pad =
+        4.0 * std::numeric_limits<float>::epsilon() * (p.cwiseAbs().maxCoeff() + 1.0);
     pq.radius = up(radius + pad);
     RTCPointQueryContext ctx;
     rtcInitPointQueryContext(&ctx);

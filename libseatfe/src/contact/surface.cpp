@@ -43,7 +43,8 @@ Surface build_surface(const Model& model, const SurfaceRef& ref, const std::stri
       if (!find_element_face(model, ss->segments[k], f))
         throw InputError("", name + ": segment " + std::to_string(k + 1) + " of segment set " +
                                  std::to_string(ref.id) + " (nodes " +
-                                 std::to_string(model.node_ids[ss->segments[k][0]]) + " ...) is not "
+                                 std::to_string(model.node_ids[ss->segments[k][0]]) +
+                                 " ...) is not "
                                  "a face of any solid element");
       faces.push_back(f);
     }

@@ -57,7 +57,8 @@ void for_each_face(const Model& m, std::size_t k, std::size_t e, F&& fn) {
       fn(f);
     }
   } else {
-    for (const auto& lf : kTetFaces) fn(ElementFace{{cn[lf[0]], cn[lf[1]], cn[lf[2]], cn[lf[2]]}, 3, k, e});
+    for (const auto& lf : kTetFaces)
+      fn(ElementFace{{cn[lf[0]], cn[lf[1]], cn[lf[2]], cn[lf[2]]}, 3, k, e});
   }
 }
 
@@ -116,7 +117,8 @@ double reference_volume(const Model& model, std::size_t block, std::size_t eleme
   const int* cn = &b.connectivity[element * npe];
   auto tet = [&](int a, int bb, int c, int d) {  // signed tetrahedron volume (elements.md, EL-12)
     const Vec3 x0 = coord(model, cn[a]);
-    return (coord(model, cn[bb]) - x0).dot((coord(model, cn[c]) - x0).cross(coord(model, cn[d]) - x0)) /
+    return (coord(model, cn[bb]) - x0)
+               .dot((coord(model, cn[c]) - x0).cross(coord(model, cn[d]) - x0)) /
            6.0;
   };
   if (b.type == ElementType::Tet4) return tet(0, 1, 2, 3);

@@ -104,8 +104,7 @@ void Model::validate() const {
     fail("*DAMPING_GLOBAL refers to missing curve " + std::to_string(controls.damping_curve));
   for (const auto& s : segment_sets)
     for (const auto& seg : s.segments)
-      check_nodes(std::vector<int>(seg.begin(), seg.end()),
-                  "segment set " + std::to_string(s.id));
+      check_nodes(std::vector<int>(seg.begin(), seg.end()), "segment set " + std::to_string(s.id));
   for (const auto& s : part_sets)
     for (Id p : s.parts)
       if (!find_part(p))
@@ -114,9 +113,10 @@ void Model::validate() const {
     const std::string who = "contact " + std::to_string(c.id);
     for (const SurfaceRef* r : {&c.slave, &c.master}) {
       const char* side = r == &c.slave ? "slave" : "master";
-      const bool found = r->kind == SurfaceRef::Kind::SegmentSet ? find_segment_set(r->id) != nullptr
-                         : r->kind == SurfaceRef::Kind::PartSet  ? find_part_set(r->id) != nullptr
-                                                                 : find_part(r->id) != nullptr;
+      const bool found = r->kind == SurfaceRef::Kind::SegmentSet
+                             ? find_segment_set(r->id) != nullptr
+                         : r->kind == SurfaceRef::Kind::PartSet ? find_part_set(r->id) != nullptr
+                                                                : find_part(r->id) != nullptr;
       if (!found)
         fail(who + ": " + side + " surface refers to missing " +
              (r->kind == SurfaceRef::Kind::SegmentSet ? "segment set "
@@ -126,7 +126,8 @@ void Model::validate() const {
     }
     if (c.fs < 0.0 || c.fd < 0.0 || c.dc < 0.0)
       fail(who + ": friction coefficients FS, FD and DC must not be negative");
-    if (c.soft != 0 && c.soft != 1) fail(who + ": SOFT " + std::to_string(c.soft) + " not supported (0 or 1)");
+    if (c.soft != 0 && c.soft != 1)
+      fail(who + ": SOFT " + std::to_string(c.soft) + " not supported (0 or 1)");
   }
   for (const auto& w : rigid_walls) {
     const std::string who = "rigid wall " + std::to_string(w.id);

@@ -104,7 +104,7 @@ struct QuasiStaticSolver::Impl {
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
   std::vector<contact::StiffnessEntry> kc_entries;
-  SpMat K_total;        // element tangent plus contact stiffness (when there is contact)
+  SpMat K_total;  // element tangent plus contact stiffness (when there is contact)
   double t_contact = 0.0, dt_contact = 0.0;
   Preconditioner prec;
   std::vector<StepReport> reports;
@@ -493,7 +493,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       s.err.clear();
       s.factor_valid = false;  // refactor at the restored state
       s.eta_start = s.eta0;
-      dt *= 0.5;               // cut-back (QS-7)
+      dt *= 0.5;  // cut-back (QS-7)
       continue;
     }
     // converged: history, reactions, energies

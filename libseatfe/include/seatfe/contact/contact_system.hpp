@@ -46,7 +46,7 @@ struct InterfaceResult {
 /// Nodal contact forces and pressures on one surface (CT-8).
 struct SurfaceLoad {
   Id interface_id = 0;
-  std::string side;              ///< "slave" or "master"
+  std::string side;  ///< "slave" or "master"
   const Surface* surface = nullptr;
   std::vector<double> node_force;     ///< 3 per surface node, N
   std::vector<double> node_pressure;  ///< MPa, compression positive

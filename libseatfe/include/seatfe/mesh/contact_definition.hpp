@@ -48,10 +48,10 @@ struct ContactInterface {
   double fs = 0.0, fd = 0.0;  ///< static and dynamic friction coefficients
   double dc = 0.0;            ///< exponential decay coefficient, s/mm
   double sfs = 1.0, sfm = 1.0;
-  int soft = 0;          ///< 0: segment-stiffness penalty; 1: also the time-step based one
-  double sofscl = 0.1;   ///< scale of the SOFT = 1 stiffness
-  bool tiebreak = false;      ///< _TIEBREAK with OPTION 4: normal gap held, sliding allowed
-  double tie_tolerance = 0.0; ///< nodes within this distance at t = 0 are tied (0: automatic)
+  int soft = 0;                ///< 0: segment-stiffness penalty; 1: also the time-step based one
+  double sofscl = 0.1;         ///< scale of the SOFT = 1 stiffness
+  bool tiebreak = false;       ///< _TIEBREAK with OPTION 4: normal gap held, sliding allowed
+  double tie_tolerance = 0.0;  ///< nodes within this distance at t = 0 are tied (0: automatic)
   InitialPenetration initial = InitialPenetration::PushOut;
   bool operator==(const ContactInterface&) const = default;
 };
@@ -68,9 +68,9 @@ struct RigidWall {
   double friction = 0.0;      ///< FRIC: 0 frictionless, < 1 Coulomb
   Vec3 edge = Vec3::UnitX();  ///< FlatFinite: direction of the L edge
   double len_l = 0.0, len_m = 0.0;
-  double radius = 0.0;          ///< Sphere
-  Id motion_curve = 0;          ///< 0: fixed wall
-  int motion_kind = 1;          ///< OPT: 0 velocity, 1 displacement along motion_dir
+  double radius = 0.0;  ///< Sphere
+  Id motion_curve = 0;  ///< 0: fixed wall
+  int motion_kind = 1;  ///< OPT: 0 velocity, 1 displacement along motion_dir
   Vec3 motion_dir = Vec3::UnitZ();
   double stiffness_scale = 1.0;  ///< RWKSF
   bool operator==(const RigidWall&) const = default;
