@@ -212,8 +212,9 @@ TEST(Incline, ExplicitSticksBelowTheFrictionAngle) {
   solve::ExplicitSolver ex(m);
   const auto r = ex.run();
   ASSERT_TRUE(r.ok) << r.error;
-  // elastic slip of the penalty springs only (sliding would travel about 8 mm here)
-  EXPECT_LT(std::abs(mean_x(m, ex.displacement())), 0.1);
+  // elastic slip of the penalty springs only (about m g sin t / sum k_t = 0.2 mm with the
+  // SOFT = 1 wall stiffness; sliding would travel about 8 mm here)
+  EXPECT_LT(std::abs(mean_x(m, ex.displacement())), 0.5);
   // mm/s: the elastic slip springs ring (no damping); sliding at 30 degrees reaches 200 mm/s
   EXPECT_LT(std::abs(velocity_x(ex)), 20.0);
   EXPECT_EQ(r.contacts[0].sliding_nodes, 0);

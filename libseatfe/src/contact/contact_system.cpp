@@ -69,15 +69,16 @@ std::vector<Vec3> segment_area_normals(const Surface& s, const double* x) {
   return out;
 }
 
-/// The part of node i's tributary area that faces direction d (unit): each adjacent segment
-/// counts with max(0, -n . d) (CT-8). A node on an edge carries only its facing side.
+/// The part of node i's tributary area that faces direction d (unit): the adjacent segments
+/// whose reference normal is within 60 degrees of -d (CT-8). A node on an edge carries only its
+/// facing side; piecewise constant, so the stiffness has no derivative to miss (CT-10).
 double facing_area(const Surface& s, const std::vector<Vec3>& an, std::size_t i, const Vec3& d) {
   double A = 0.0;
   for (int q = s.adj_start[i]; q < s.adj_start[i + 1]; ++q) {
     const int k = s.adj[q];
     const double area = an[k].norm();
-    if (area <= 0.0) continue;
-    A += area / (Surface::is_triangle(s.segments[k]) ? 3 : 4) * std::max(0.0, -an[k].dot(d) / area);
+    if (area > 0.0 && -an[k].dot(d) > 0.5 * area)
+      A += area / (Surface::is_triangle(s.segments[k]) ? 3 : 4);
   }
   return A;
 }
@@ -101,6 +102,7 @@ struct Pass {
   std::vector<double> node_k;
   std::vector<double> node_h;     // walls: the node's surface size
   std::vector<double> node_area;  // slave tributary area (CT-8)
+  std::vector<int> wall_local;    // walls: the node in the model surface, -1 when not on it
   double scale = 1.0;
   int soft = 0;
   double sofscl = 0.1;
@@ -121,7 +123,9 @@ struct ContactSystem::Impl {
   const Model& model;
   std::vector<double> mass;
   ContactOptions opt;
-  std::vector<Surface> surfaces;  // stable addresses after construction (reserved)
+  std::vector<Surface> surfaces;               // stable addresses after construction (reserved)
+  int wall_surface = -1;                       // the model's exterior surface, for rigid walls
+  std::vector<std::vector<Vec3>> ref_normals;  // per surface: reference area normals
   std::vector<std::unique_ptr<ClosestPointSearch>> search;
   std::vector<Pass> passes;
   std::vector<InterfaceResult> results;
@@ -170,26 +174,27 @@ struct ContactSystem::Impl {
         passes.push_back(std::move(p));
       }
     }
-    // rigid walls: slave-node stiffness from the exterior surface of the whole model
+    // rigid walls: slave-node stiffness and facing areas from the exterior surface of the
+    // whole model
     std::vector<double> k_all, h_all, a_all;
+    std::vector<int> local_all;
     if (!m.rigid_walls.empty()) {
       std::vector<Id> all;
       for (const auto& p : m.parts) all.push_back(p.id);
+      surfaces.push_back(build_surface_of_parts(m, all, "model"));
+      wall_surface = static_cast<int>(surfaces.size()) - 1;
+      const Surface& ws = surfaces.back();
       k_all.assign(nn, 0.0);
       h_all.assign(nn, 0.0);
       a_all.assign(nn, 0.0);
-      for (const auto& f : exterior_faces(m, all)) {
-        const ElementBlock& b = m.blocks[f.block];
-        const Material* mat = m.find_material(m.find_part(b.part_id)->material_id);
-        auto c = [&](int i) { return m.coords[static_cast<std::size_t>(f.nodes[i])]; };
-        const double A = f.num_nodes == 3 ? 0.5 * (c(1) - c(0)).cross(c(2) - c(0)).norm()
-                                          : 0.5 * (c(2) - c(0)).cross(c(3) - c(1)).norm();
-        const double V = reference_volume(m, f.block, f.element);
-        for (int a = 0; a < f.num_nodes; ++a) {
-          k_all[f.nodes[a]] += contact_bulk_modulus(*mat) * A * A / V / f.num_nodes;  // (CT-1)
-          h_all[f.nodes[a]] = std::max(h_all[f.nodes[a]], std::sqrt(A));
-          a_all[f.nodes[a]] += A / f.num_nodes;
-        }
+      local_all.assign(nn, -1);
+      for (std::size_t i = 0; i < ws.nodes.size(); ++i) {
+        const int n = ws.nodes[i];
+        k_all[n] = ws.node_stiffness[i];
+        a_all[n] = ws.node_area[i];
+        local_all[n] = static_cast<int>(i);
+        for (int q = ws.adj_start[i]; q < ws.adj_start[i + 1]; ++q)
+          h_all[n] = std::max(h_all[n], ws.seg_size[ws.adj[q]]);
       }
     }
     for (std::size_t wdx = 0; wdx < m.rigid_walls.size(); ++wdx) {
@@ -216,6 +221,7 @@ struct ContactSystem::Impl {
         p.node_k.push_back(k_all[n] > 0.0 ? k_all[n] : kmean);  // interior node: a typical value
         p.node_h.push_back(h_all[n]);
         p.node_area.push_back(a_all[n] > 0.0 ? a_all[n] : 1.0);
+        p.wall_local.push_back(local_all[n]);
         hmean += h_all[n] / std::max<std::size_t>(1, p.nodes.size());
       }
       p.scale = slsfac * w.stiffness_scale;
@@ -235,6 +241,7 @@ struct ContactSystem::Impl {
     xref.resize(3 * nn);
     for (std::size_t i = 0; i < nn; ++i)
       for (int k = 0; k < 3; ++k) xref[3 * i + k] = m.coords[i][k];
+    for (const auto& sf : surfaces) ref_normals.push_back(segment_area_normals(sf, xref.data()));
     for (auto& s : search) s->update(xref.data());
     for (auto& p : passes) {
       p.g0.assign(p.nodes.size(), 0.0);
@@ -293,13 +300,14 @@ struct ContactSystem::Impl {
 
   double contact_stiffness(const Pass& p, std::size_t i, int seg, double area) const {
     const int n = p.nodes[i];
-    double k = p.scale * p.node_k[i];  // SOFT = 0 (CT-1)
+    // stiffness per unit area of the slave side, of the master segment when softer, times the
+    // slave node's facing area (CT-1)
+    double per_area = p.node_k[i] / p.node_area[i];
     double mstar = mass.empty() ? 0.0 : mass[n];
     if (seg >= 0) {
-      // the softer side's stiffness per unit area times the slave node's area (CT-1)
       const Surface& ms = surfaces[p.master_surface];
       const double A = ms.seg_size[seg] * ms.seg_size[seg];
-      k = p.scale * area * std::min(p.node_k[i] / p.node_area[i], ms.seg_stiffness[seg] / A);
+      per_area = std::min(per_area, ms.seg_stiffness[seg] / A);
       if (!mass.empty()) {
         const auto& sn = ms.segments[seg];
         double mm = 0.0;
@@ -307,6 +315,7 @@ struct ContactSystem::Impl {
         mstar = std::min(mstar, mm);
       }
     }
+    double k = p.scale * area * per_area;
     if (opt.scheme == Scheme::Implicit) return opt.implicit_scale * k;  // (CT-4)
     if ((p.soft == 1 || p.wall >= 0) && opt.dt0 > 0.0)
       k = std::max(k, p.sofscl * 0.5 * mstar / (opt.dt0 * opt.dt0));  // SOFT = 1 (CT-4)
@@ -325,11 +334,11 @@ struct ContactSystem::Impl {
     for (auto& p : passes) {
       const long np = static_cast<long>(p.nodes.size());
       // slave node normals: only master facets facing them are candidates (CT-2)
-      std::vector<Vec3> ns, an;
-      if (p.slave_surface >= 0) {
-        ns = node_normals(surfaces[p.slave_surface], x);
-        an = segment_area_normals(surfaces[p.slave_surface], x);
-      }
+      std::vector<Vec3> ns;
+      if (p.slave_surface >= 0) ns = node_normals(surfaces[p.slave_surface], x);
+      const std::vector<Vec3>* an = p.slave_surface >= 0 ? &ref_normals[p.slave_surface]
+                                    : p.wall >= 0        ? &ref_normals[wall_surface]
+                                                         : nullptr;
       const RigidWall* w = p.wall >= 0 ? &model.rigid_walls[p.wall] : nullptr;
 #pragma omp parallel for schedule(dynamic, 64)
       for (long ii = 0; ii < np; ++ii) {
@@ -367,8 +376,11 @@ struct ContactSystem::Impl {
         }
         q.pen = p.g0[i] - g;
         // the slave area that faces the master: the stiffness per unit area times it (CT-1)
-        const double A =
-            an.empty() ? p.node_area[i] : facing_area(surfaces[p.slave_surface], an, i, q.n);
+        double A = p.node_area[i];
+        if (p.slave_surface >= 0)
+          A = facing_area(surfaces[p.slave_surface], *an, i, q.n);
+        else if (p.wall >= 0 && p.wall_local[i] >= 0)
+          A = facing_area(surfaces[wall_surface], *an, p.wall_local[i], q.n);
         q.k = contact_stiffness(p, i, q.seg, A);
         if (p.tiebreak) {  // gap held both ways (CT-9)
           q.fn = q.k * q.pen;
@@ -534,18 +546,18 @@ std::vector<SurfaceLoad> ContactSystem::surface_loads() const {
   // pressure: the normal force over the reference tributary area (CT-8)
   for (auto& L : out) {
     const Surface& sf = *L.surface;
-    const double* x = s.xref.data();  // the last committed configuration
-    const std::vector<Vec3> an = segment_area_normals(sf, x);
+    // out[j] describes surfaces[j]: the j-th interface side
+    const std::vector<Vec3>& an = s.ref_normals[static_cast<std::size_t>(&L - out.data())];
     L.node_pressure.assign(sf.nodes.size(), 0.0);
     for (std::size_t i = 0; i < sf.nodes.size(); ++i) {
       const Vec3 F(L.node_force[3 * i], L.node_force[3 * i + 1], L.node_force[3 * i + 2]);
       if (F.norm() == 0.0) continue;
       // the normal force over the area facing it: the segments the force pushes in (CT-8)
-      Vec3 nf = Vec3::Zero();
       const Vec3 d = F.normalized();
+      Vec3 nf = Vec3::Zero();
       for (int q = sf.adj_start[i]; q < sf.adj_start[i + 1]; ++q) {
         const Vec3& n = an[sf.adj[q]];
-        if (n.norm() > 0.0) nf += n * std::max(0.0, -n.dot(d) / n.norm());
+        if (-n.dot(d) > 0.5 * n.norm()) nf += n;
       }
       const double A = facing_area(sf, an, i, d);
       if (A > 0.0 && nf.norm() > 0.0) L.node_pressure[i] = -F.dot(nf.normalized()) / A;

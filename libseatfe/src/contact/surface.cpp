@@ -31,9 +31,17 @@ double face_area(const Model& m, const std::array<int, 4>& n) {
 }
 }  // namespace
 
+namespace {
+Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
+                   const std::string& name);
+}
+
+Surface build_surface_of_parts(const Model& model, const std::vector<Id>& parts,
+                               const std::string& name) {
+  return from_faces(model, exterior_faces(model, parts), name);
+}
+
 Surface build_surface(const Model& model, const SurfaceRef& ref, const std::string& name) {
-  Surface s;
-  s.name = name;
   std::vector<ElementFace> faces;
   if (ref.kind == SurfaceRef::Kind::SegmentSet) {
     const SegmentSet* ss = model.find_segment_set(ref.id);
@@ -59,6 +67,14 @@ Surface build_surface(const Model& model, const SurfaceRef& ref, const std::stri
     }
     faces = exterior_faces(model, parts);
   }
+  return from_faces(model, faces, name);
+}
+
+namespace {
+Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
+                   const std::string& name) {
+  Surface s;
+  s.name = name;
   if (faces.empty()) throw InputError("", name + ": the surface has no segments");
   std::map<int, int> local;
   for (const auto& f : faces) {
@@ -101,5 +117,6 @@ Surface build_surface(const Model& model, const SurfaceRef& ref, const std::stri
       s.adj[fill[local[s.segments[k][a]]]++] = static_cast<int>(k);
   return s;
 }
+}  // namespace
 
 }  // namespace seatfe::contact

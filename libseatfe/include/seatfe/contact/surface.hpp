@@ -27,6 +27,10 @@ struct Surface {
 /// segments of a segment set (each must be a face of a solid element). Throws InputError.
 Surface build_surface(const Model& model, const SurfaceRef& ref, const std::string& name);
 
+/// The exterior faces of a group of parts as a surface.
+Surface build_surface_of_parts(const Model& model, const std::vector<Id>& parts,
+                               const std::string& name);
+
 /// Bulk modulus used for the penalty stiffness of a material (CT-1).
 double contact_bulk_modulus(const Material& m);
 
