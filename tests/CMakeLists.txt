@@ -32,6 +32,7 @@ seatfe_test(test_io unit io/test_keyword_reader.cpp io/test_bad_decks.cpp io/tes
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
   contact/test_contact_tangent.cpp)
 seatfe_test(test_contact_problems verification contact/test_contact_problems.cpp)
+seatfe_test(test_hertz verification contact/test_hertz.cpp)
 seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp)
 seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp)
 if(SEATFE_BUILD_HARNESS)

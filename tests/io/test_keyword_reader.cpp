@@ -88,8 +88,49 @@ TEST(KeywordReader, SkipUnsupportedListsEachKeyword) {
   EXPECT_EQ(m.skipped[1].keyword, "DATABASE_GLSTAT");
 }
 
+TEST(KeywordReader, ContactKeywords) {
+  const Model m = io::read_keyword_file(kDecks + "contact.k");
+  ASSERT_EQ(m.part_sets.size(), 1u);
+  EXPECT_EQ(m.part_sets[0].title, "upper parts");
+  EXPECT_EQ(m.part_sets[0].parts, std::vector<Id>{2});
+  ASSERT_EQ(m.segment_sets.size(), 1u);
+  EXPECT_EQ(m.segment_sets[0].segments[0][0], 4);  // node 5 is index 4
+  EXPECT_EQ(m.controls.contact_slsfac, 0.2);
+  ASSERT_EQ(m.contacts.size(), 2u);
+  const ContactInterface& a = m.contacts[0];
+  EXPECT_EQ(a.id, 7);
+  EXPECT_EQ(a.title, "seat to body");
+  EXPECT_EQ(a.slave.kind, SurfaceRef::Kind::PartSet);
+  EXPECT_EQ(a.master.kind, SurfaceRef::Kind::Part);
+  EXPECT_EQ(a.fs, 0.5);
+  EXPECT_EQ(a.fd, 0.4);
+  EXPECT_EQ(a.dc, 0.01);
+  EXPECT_EQ(a.sfm, 2.0);
+  EXPECT_EQ(a.soft, 1);
+  EXPECT_EQ(a.sofscl, 0.3);
+  EXPECT_EQ(a.initial, InitialPenetration::Baseline);
+  const ContactInterface& t = m.contacts[1];
+  EXPECT_TRUE(t.tiebreak);
+  EXPECT_EQ(t.id, 2);
+  EXPECT_EQ(t.slave.kind, SurfaceRef::Kind::Part);
+  EXPECT_EQ(t.master.kind, SurfaceRef::Kind::SegmentSet);
+  EXPECT_EQ(t.master.id, 20);
+  ASSERT_EQ(m.rigid_walls.size(), 3u);
+  EXPECT_EQ(m.rigid_walls[0].shape, RigidWall::Shape::Plane);
+  EXPECT_EQ(m.rigid_walls[0].friction, 0.3);
+  EXPECT_EQ(m.rigid_walls[0].stiffness_scale, 2.0);
+  EXPECT_EQ(m.rigid_walls[0].node_set, 3);
+  EXPECT_EQ(m.rigid_walls[1].shape, RigidWall::Shape::Sphere);
+  EXPECT_EQ(m.rigid_walls[1].radius, 10.0);
+  EXPECT_EQ(m.rigid_walls[1].motion_curve, 5);
+  EXPECT_EQ(m.rigid_walls[1].motion_dir, Vec3(0, 0, -1));
+  EXPECT_EQ(m.rigid_walls[2].shape, RigidWall::Shape::FlatFinite);
+  EXPECT_EQ(m.rigid_walls[2].len_l, 5.0);
+  EXPECT_EQ(m.rigid_walls[2].motion_kind, 0);
+}
+
 TEST(KeywordWriter, RoundTripGivesTheSameModel) {
-  for (const char* deck : {"fixed_format.k", "main_free.k"}) {
+  for (const char* deck : {"fixed_format.k", "main_free.k", "contact.k"}) {
     const Model a = io::read_keyword_file(kDecks + deck);
     const std::string text = io::write_keyword_string(a);
     const Model b = io::read_keyword_string(text, "roundtrip.k");

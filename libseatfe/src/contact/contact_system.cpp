@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "penalty_law.hpp"
@@ -89,7 +90,8 @@ struct Pair {
   std::array<double, 4> w{};
   Vec3 n = Vec3::Zero();
   double k = 0.0, fn = 0.0, dF = 0.0, pen = 0.0, r = 0.0, trial = 0.0;
-  double fade = 1.0;  // edge fade-out factor (CT-2)
+  double fade = 1.0;   // edge fade-out factor (CT-2)
+  bool found = false;  // a closest point within the search radius
   Vec3 ft = Vec3::Zero();
 };
 
@@ -114,6 +116,7 @@ struct Pass {
   std::vector<char> enabled;
   std::vector<Pair> pair;
   std::vector<Vec3> ft_commit;
+  std::vector<double> aug;  // augmented-Lagrangian penetration offsets (CT-11)
   bool friction() const { return fs > 0.0 || fd > 0.0; }
 };
 
@@ -248,6 +251,7 @@ struct ContactSystem::Impl {
       p.enabled.assign(p.nodes.size(), 1);
       p.pair.assign(p.nodes.size(), Pair{});
       p.ft_commit.assign(p.nodes.size(), Vec3::Zero());
+      p.aug.assign(p.nodes.size(), 0.0);
       const ContactInterface* ci = p.interface >= 0 ? &m.contacts[p.interface] : nullptr;
       std::vector<Vec3> ns0;
       if (p.slave_surface >= 0) ns0 = node_normals(surfaces[p.slave_surface], xref.data());
@@ -374,7 +378,9 @@ struct ContactSystem::Impl {
           for (int a = 0; a < 4; ++a)
             if (q.w[a] != 0.0) slip -= q.w[a] * (node_x(x, mn[a]) - node_x(xref.data(), mn[a]));
         }
+        q.found = true;
         q.pen = p.g0[i] - g;
+        const double pen_eff = q.pen + p.aug[i];  // with the multiplier's offset (CT-11)
         // the slave area that faces the master: the stiffness per unit area times it (CT-1)
         double A = p.node_area[i];
         if (p.slave_surface >= 0)
@@ -383,10 +389,10 @@ struct ContactSystem::Impl {
           A = facing_area(surfaces[wall_surface], *an, p.wall_local[i], q.n);
         q.k = contact_stiffness(p, i, q.seg, A);
         if (p.tiebreak) {  // gap held both ways (CT-9)
-          q.fn = q.k * q.pen;
+          q.fn = q.k * pen_eff;
           q.dF = q.k;
         } else {
-          q.fn = detail::penalty_force(q.k, q.pen, p.d0, q.dF);
+          q.fn = detail::penalty_force(q.k, pen_eff, p.d0, q.dF);
           if (q.fn <= 0.0) continue;
           q.fn *= q.fade;
           q.dF *= q.fade;
@@ -453,6 +459,22 @@ struct ContactSystem::Impl {
     }
   }
 
+  double augment() {
+    double worst = 0.0;
+    for (auto& p : passes)
+      for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+        const Pair& q = p.pair[i];
+        if (!q.found) {
+          p.aug[i] = 0.0;
+          continue;
+        }
+        if (q.active) worst = std::max(worst, std::abs(q.pen));
+        // Uzawa: lambda <- max(0, lambda + k delta), kept as a length o = lambda / k (CT-11)
+        p.aug[i] = p.tiebreak ? p.aug[i] + q.pen : std::max(0.0, p.aug[i] + q.pen);
+      }
+    return worst;
+  }
+
   void commit(const double* x) {
     std::copy(x, x + xref.size(), xref.begin());
     wall_off_ref = wall_off;
@@ -492,6 +514,13 @@ void ContactSystem::evaluate(const double* x, double dt, std::vector<double>& f,
   impl_->evaluate(x, dt, f, K);
 }
 void ContactSystem::commit(const double* x) { impl_->commit(x); }
+double ContactSystem::augment() { return impl_->augment(); }
+double ContactSystem::length_scale() const {
+  double h = std::numeric_limits<double>::infinity();
+  for (const auto& s : impl_->surfaces)
+    for (double v : s.seg_size) h = std::min(h, v);
+  return std::isfinite(h) ? h : 1.0;
+}
 double ContactSystem::max_frequency_sq() const { return impl_->max_w2; }
 std::vector<InterfaceResult> ContactSystem::results() const { return impl_->results; }
 const std::vector<InitialPenetration>& ContactSystem::initial_penetrations() const {

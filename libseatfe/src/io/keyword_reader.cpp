@@ -71,6 +71,21 @@ struct Reader {
   };
   std::vector<RawNodalLoad> nodal_loads;
   const Line* damping_where = nullptr;
+  struct RawSegmentSet {
+    Id id;
+    std::string title;
+    std::vector<std::array<Id, 4>> segments;
+    std::vector<const Line*> where;
+    const Line* head;
+  };
+  std::vector<RawSegmentSet> segment_sets;
+  std::map<Id, const Line*> part_set_where;
+  std::vector<std::pair<ContactInterface, const Line*>> contacts;
+  struct RawWall {
+    RigidWall wall;
+    const Line* where;
+  };
+  std::vector<RawWall> walls;
 
   [[noreturn]] static void fail(const Line* l, const std::string& m) {
     throw InputError(l ? l->where() : "", m);
@@ -459,6 +474,179 @@ struct Reader {
   }
 
   // ---- resolution: ids -> indices, every reference checked, with the line that made it ----
+
+  void set_segment(Block& b) {
+    const std::string title = take_title(b);
+    need_cards(b, 1, "a card with SID");
+    Card c(*b.cards[0], b.name, k8x10, {"SID", "DA1", "DA2", "DA3", "DA4", "SOLVER"});
+    RawSegmentSet set{c.integer_required(0), title, {}, {}, b.cards[0]};
+    for (const auto& rs : segment_sets)
+      if (rs.id == set.id)
+        fail(b.cards[0],
+             "duplicate segment set id " + id_str(set.id) + " (first at " + rs.head->where() + ")");
+    for (std::size_t k = 1; k < b.cards.size(); ++k) {
+      Card n(*b.cards[k], b.name, k8x10, {"N1", "N2", "N3", "N4", "A1", "A2", "A3", "A4"});
+      std::array<Id, 4> seg{n.integer_required(0), n.integer_required(1), n.integer_required(2),
+                            n.integer(3)};
+      if (seg[3] == 0) seg[3] = seg[2];  // a triangle
+      set.segments.push_back(seg);
+      set.where.push_back(b.cards[k]);
+    }
+    if (set.segments.empty()) fail(b.head, "*SET_SEGMENT " + id_str(set.id) + " has no segments");
+    segment_sets.push_back(std::move(set));
+  }
+  void set_part(Block& b) {
+    const std::string title = take_title(b);
+    need_cards(b, 1, "a card with SID");
+    Card c(*b.cards[0], b.name, k8x10, {"SID", "DA1", "DA2", "DA3", "DA4", "SOLVER"});
+    PartSet set{c.integer_required(0), title, {}};
+    if (part_set_where.count(set.id))
+      fail(b.cards[0], "duplicate part set id " + id_str(set.id) + " (first at " +
+                           part_set_where[set.id]->where() + ")");
+    part_set_where[set.id] = b.cards[0];
+    for (std::size_t k = 1; k < b.cards.size(); ++k) {
+      Card n(*b.cards[k], b.name, k8x10,
+             {"PID1", "PID2", "PID3", "PID4", "PID5", "PID6", "PID7", "PID8"});
+      for (int q = 0; q < 8; ++q)
+        if (Id id = n.integer(q); id != 0) set.parts.push_back(id);
+    }
+    model.part_sets.push_back(std::move(set));
+  }
+  // *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE[_TIEBREAK][_ID] (contact.md)
+  void contact_surface_to_surface(Block& b, bool tiebreak, bool with_id) {
+    ContactInterface ci;
+    ci.tiebreak = tiebreak;
+    std::size_t k = 0;
+    if (with_id) {
+      need_cards(b, 1, "the ID card (CID, HEADING)");
+      Card c(*b.cards[0], b.name, {10, 70}, {"CID", "HEADING"});
+      ci.id = c.integer_required(0);
+      ci.title = trimmed(c.text(1));
+      k = 1;
+    } else {
+      ci.id = static_cast<Id>(contacts.size() + 1);
+    }
+    need_cards(b, k + 3, "cards 1 to 3 (SSID ..., FS ..., SFS ...)");
+    Card c1(*b.cards[k], b.name, k8x10,
+            {"SSID", "MSID", "SSTYP", "MSTYP", "SBOXID", "MBOXID", "SPR", "MPR"});
+    auto surface = [&](int f, int t) {
+      const Id typ = c1.integer(t);
+      if (typ != 0 && typ != 2 && typ != 3)
+        c1.fail(t, "surface type " + id_str(typ) +
+                       " not supported (0 segment set, 2 part set, 3 part)");
+      return SurfaceRef{static_cast<SurfaceRef::Kind>(typ), c1.integer_required(f)};
+    };
+    ci.slave = surface(0, 2);
+    ci.master = surface(1, 3);
+    if (c1.integer(4) || c1.integer(5))
+      c1.fail(c1.integer(4) ? 4 : 5, "contact boxes not supported");
+    Card c2(*b.cards[k + 1], b.name, k8x10, {"FS", "FD", "DC", "VC", "VDC", "PENCHK", "BT", "DT"});
+    ci.fs = c2.real(0);
+    ci.fd = c2.blank(1) ? ci.fs : c2.real(1);
+    ci.dc = c2.real(2);
+    if (c2.real(3) != 0.0) c2.fail(3, "viscous friction limit VC not supported (must be 0)");
+    if (c2.real(4) != 0.0) c2.fail(4, "contact damping VDC not supported (must be 0)");
+    if (ci.fs < 0 || ci.fd < 0 || ci.dc < 0)
+      c2.fail(ci.fs < 0 ? 0 : ci.fd < 0 ? 1 : 2, "must be >= 0");
+    Card c3(*b.cards[k + 2], b.name, k8x10,
+            {"SFS", "SFM", "SST", "MST", "SFST", "SFMT", "FSF", "VSF"});
+    ci.sfs = c3.real(0, 1.0);
+    ci.sfm = c3.real(1, 1.0);
+    if (ci.sfs == 0.0) ci.sfs = 1.0;
+    if (ci.sfm == 0.0) ci.sfm = 1.0;
+    std::size_t next = k + 3;
+    if (tiebreak) {
+      need_cards(b, next + 1, "the tiebreak card (OPTION ...)");
+      Card t(*b.cards[next], b.name, k8x10,
+             {"OPTION", "NFLS", "SFLS", "PARAM", "ERATEN", "ERATES", "CT2CN", "CN"});
+      if (t.integer(0) != 4)
+        t.fail(0, "tiebreak OPTION " + id_str(t.integer(0)) +
+                      " not supported (only 4: sliding, "
+                      "no separation)");
+      ++next;
+    }
+    if (b.cards.size() > next) {  // optional card A
+      Card a(*b.cards[next], b.name, k8x10,
+             {"SOFT", "SOFSCL", "LCIDAB", "MAXPAR", "SBOPT", "DEPTH", "BSORT", "FRCFRQ"});
+      ci.soft = static_cast<int>(a.integer(0));
+      if (ci.soft != 0 && ci.soft != 1)
+        a.fail(0, "SOFT " + id_str(ci.soft) + " not supported (0 or 1)");
+      ci.sofscl = a.blank(1) || a.real(1) == 0.0 ? 0.1 : a.real(1);
+      ++next;
+    }
+    if (b.cards.size() > next) ++next;  // optional card B: thickness options, not used by solids
+    if (b.cards.size() > next) {        // optional card C
+      Card cc(*b.cards[next], b.name, k8x10,
+              {"IGAP", "IGNORE", "DPRFAC", "DTSTIF", "EDGEK", "UNUSED", "FLANGL", "CID_RCF"});
+      const Id ign = cc.integer(1);
+      if (ign < 0 || ign > 2) cc.fail(1, "IGNORE must be 0, 1 or 2");
+      ci.initial = ign == 0 ? InitialPenetration::PushOut : InitialPenetration::Baseline;
+    }
+    for (const auto& [other, l] : contacts)
+      if (other.id == ci.id)
+        fail(b.head, "duplicate contact id " + id_str(ci.id) + " (first at " + l->where() + ")");
+    contacts.emplace_back(ci, b.head);
+  }
+  void control_contact(Block& b) {
+    need_cards(b, 1, "a card with SLSFAC");
+    Card c(*b.cards[0], b.name, k8x10,
+           {"SLSFAC", "RWPNAL", "ISLCHK", "SHLTHK", "PENOPT", "THKCHG", "ORIEN", "ENMASS"});
+    const double f = c.real(0);
+    if (f < 0.0) c.fail(0, "must be >= 0");
+    model.controls.contact_slsfac = f == 0.0 ? 0.1 : f;
+  }
+  void rigidwall_planar(Block& b) {
+    need_cards(b, 2, "cards 1 and 2 (NSID ..., XT ...)");
+    Card c1(*b.cards[0], b.name, k8x10,
+            {"NSID", "NSIDEX", "BOXID", "OFFSET", "BIRTH", "DEATH", "RWKSF"});
+    RigidWall w;
+    w.id = static_cast<Id>(walls.size() + 1);
+    w.node_set = c1.integer(0);
+    if (c1.integer(1) || c1.integer(2)) c1.fail(c1.integer(1) ? 1 : 2, "not supported (must be 0)");
+    w.stiffness_scale = c1.real(6, 1.0) == 0.0 ? 1.0 : c1.real(6, 1.0);
+    Card c2(*b.cards[1], b.name, k8x10, {"XT", "YT", "ZT", "XH", "YH", "ZH", "FRIC", "WVEL"});
+    w.tail = Vec3(c2.real(0), c2.real(1), c2.real(2));
+    w.head = Vec3(c2.real(3), c2.real(4), c2.real(5));
+    const double fr = c2.real(6);
+    if (fr < 0.0) c2.fail(6, "must be >= 0");
+    w.friction = fr >= 1.0 ? 1e6 : fr;  // FRIC = 1: no sliding
+    walls.push_back({w, b.head});
+  }
+  void rigidwall_geometric(Block& b, RigidWall::Shape shape, bool motion) {
+    need_cards(b, 3 + (motion ? 1 : 0), "the cards of this rigid wall");
+    Card c1(*b.cards[0], b.name, k8x10, {"NSID", "NSIDEX", "BOXID", "BIRTH", "DEATH"});
+    RigidWall w;
+    w.id = static_cast<Id>(walls.size() + 1);
+    w.shape = shape;
+    w.node_set = c1.integer(0);
+    if (c1.integer(1) || c1.integer(2)) c1.fail(c1.integer(1) ? 1 : 2, "not supported (must be 0)");
+    Card c2(*b.cards[1], b.name, k8x10, {"XT", "YT", "ZT", "XH", "YH", "ZH"});
+    w.tail = Vec3(c2.real(0), c2.real(1), c2.real(2));
+    w.head = Vec3(c2.real(3), c2.real(4), c2.real(5));
+    if (shape == RigidWall::Shape::Sphere) {
+      Card c3(*b.cards[2], b.name, k8x10, {"RADSPH"});
+      w.radius = c3.real_required(0);
+      if (!(w.radius > 0.0)) c3.fail(0, "must be > 0");
+    } else {
+      Card c3(*b.cards[2], b.name, k8x10, {"XHEV", "YHEV", "ZHEV", "LENL", "LENM"});
+      w.edge = Vec3(c3.real(0), c3.real(1), c3.real(2));
+      w.len_l = c3.real_required(3);
+      w.len_m = c3.real_required(4);
+      if (w.edge.norm() == 0.0) c3.fail(0, "the edge vector must not be zero");
+      if (!(w.len_l > 0.0 && w.len_m > 0.0)) c3.fail(w.len_l > 0.0 ? 4 : 3, "must be > 0");
+    }
+    if (motion) {
+      Card c4(*b.cards[3], b.name, k8x10, {"LCID", "OPT", "VX", "VY", "VZ"});
+      w.motion_curve = c4.integer_required(0);
+      w.motion_kind = static_cast<int>(c4.integer(1));
+      if (w.motion_kind != 0 && w.motion_kind != 1)
+        c4.fail(1, "must be 0 (velocity) or 1 (displacement)");
+      w.motion_dir = Vec3(c4.real(2), c4.real(3), c4.real(4));
+      if (w.motion_dir.norm() == 0.0) c4.fail(2, "the direction (VX, VY, VZ) must not be zero");
+    }
+    walls.push_back({w, b.head});
+  }
+
   void resolve() {
     std::unordered_map<Id, int> node_index;
     node_index.reserve(node_ids.size());
@@ -553,6 +741,48 @@ struct Reader {
     if (model.controls.damping_curve && !curve_where.count(model.controls.damping_curve))
       fail(damping_where, "*DAMPING_GLOBAL refers to curve " +
                               id_str(model.controls.damping_curve) + ", which is not defined");
+    for (const auto& rs : segment_sets) {
+      SegmentSet ss{rs.id, rs.title, {}};
+      for (std::size_t k = 0; k < rs.segments.size(); ++k) {
+        std::array<int, 4> seg{};
+        for (int a = 0; a < 4; ++a)
+          seg[a] = nidx(rs.segments[k][a], rs.where[k], "segment set " + id_str(rs.id));
+        ss.segments.push_back(seg);
+      }
+      model.segment_sets.push_back(std::move(ss));
+    }
+    for (const auto& ps : model.part_sets)
+      for (Id pid : ps.parts)
+        if (!part_where.count(pid))
+          fail(part_set_where[ps.id], "part set " + id_str(ps.id) + " refers to part " +
+                                          id_str(pid) + ", which is not defined");
+    for (auto& [ci, l] : contacts) {
+      for (const SurfaceRef* r : {&ci.slave, &ci.master}) {
+        const char* side = r == &ci.slave ? "slave" : "master";
+        const bool ok =
+            r->kind == SurfaceRef::Kind::SegmentSet ? model.find_segment_set(r->id) != nullptr
+            : r->kind == SurfaceRef::Kind::PartSet  ? model.find_part_set(r->id) != nullptr
+                                                    : model.find_part(r->id) != nullptr;
+        if (!ok)
+          fail(l, "contact " + id_str(ci.id) + ": " + side + " surface refers to " +
+                      (r->kind == SurfaceRef::Kind::SegmentSet ? "segment set "
+                       : r->kind == SurfaceRef::Kind::PartSet  ? "part set "
+                                                               : "part ") +
+                      id_str(r->id) + ", which is not defined");
+      }
+      model.contacts.push_back(ci);
+    }
+    for (auto& [w, l] : walls) {
+      if (w.node_set && !model.find_node_set(w.node_set))
+        fail(l, "rigid wall " + id_str(w.id) + " refers to node set " + id_str(w.node_set) +
+                    ", which is not defined");
+      if (w.motion_curve && !curve_where.count(w.motion_curve))
+        fail(l, "rigid wall " + id_str(w.id) + " refers to curve " + id_str(w.motion_curve) +
+                    ", which is not defined");
+      if (w.shape != RigidWall::Shape::Sphere && (w.head - w.tail).norm() == 0.0)
+        fail(l, "rigid wall " + id_str(w.id) + ": tail and head coincide, the normal is undefined");
+      model.rigid_walls.push_back(w);
+    }
     for (const auto& c : model.curves)
       if (c.sidr >= 1) model.controls.dynamic_relaxation = true;
     check_geometry(elem_where);
@@ -630,6 +860,29 @@ const std::map<std::string, Handler>& registry() {
        [](Reader& rd, Block& b) { rd.control_dynamic_relaxation(b); }},
       {"CONTROL_IMPLICIT_GENERAL", [](Reader& rd, Block& b) { rd.control_implicit_general(b); }},
       {"DATABASE_BINARY_D3PLOT", [](Reader& rd, Block& b) { rd.database_binary_d3plot(b); }},
+      {"SET_SEGMENT", [](Reader& rd, Block& b) { rd.set_segment(b); }},
+      {"SET_PART", [](Reader& rd, Block& b) { rd.set_part(b); }},
+      {"SET_PART_LIST", [](Reader& rd, Block& b) { rd.set_part(b); }},
+      {"CONTACT_AUTOMATIC_SURFACE_TO_SURFACE",
+       [](Reader& rd, Block& b) { rd.contact_surface_to_surface(b, false, false); }},
+      {"CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_ID",
+       [](Reader& rd, Block& b) { rd.contact_surface_to_surface(b, false, true); }},
+      {"CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_TIEBREAK",
+       [](Reader& rd, Block& b) { rd.contact_surface_to_surface(b, true, false); }},
+      {"CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_TIEBREAK_ID",
+       [](Reader& rd, Block& b) { rd.contact_surface_to_surface(b, true, true); }},
+      {"CONTROL_CONTACT", [](Reader& rd, Block& b) { rd.control_contact(b); }},
+      {"RIGIDWALL_PLANAR", [](Reader& rd, Block& b) { rd.rigidwall_planar(b); }},
+      {"RIGIDWALL_GEOMETRIC_FLAT",
+       [](Reader& rd, Block& b) {
+         rd.rigidwall_geometric(b, RigidWall::Shape::FlatFinite, false);
+       }},
+      {"RIGIDWALL_GEOMETRIC_FLAT_MOTION",
+       [](Reader& rd, Block& b) { rd.rigidwall_geometric(b, RigidWall::Shape::FlatFinite, true); }},
+      {"RIGIDWALL_GEOMETRIC_SPHERE",
+       [](Reader& rd, Block& b) { rd.rigidwall_geometric(b, RigidWall::Shape::Sphere, false); }},
+      {"RIGIDWALL_GEOMETRIC_SPHERE_MOTION",
+       [](Reader& rd, Block& b) { rd.rigidwall_geometric(b, RigidWall::Shape::Sphere, true); }},
   };
   return r;
 }
@@ -637,7 +890,8 @@ const std::map<std::string, Handler>& registry() {
 // Keywords that take a _TITLE option (first card is the title).
 bool takes_title(const std::string& base) {
   return base.rfind("MAT_", 0) == 0 || base == "DEFINE_CURVE" || base == "SET_NODE_LIST" ||
-         base == "SECTION_SOLID";
+         base == "SECTION_SOLID" || base == "SET_SEGMENT" || base == "SET_PART" ||
+         base == "SET_PART_LIST";
 }
 
 Model read(const std::string& name, const std::string* text, const ReadOptions& opt) {

@@ -130,6 +130,64 @@ void write_keyword(const Model& m, std::ostream& out) {
             << "\n";
     }
   }
+  if (c.contact_slsfac != 0.1) out << "*CONTROL_CONTACT\n" << num(c.contact_slsfac) << "\n";
+  for (const auto& ss : m.segment_sets) {
+    out << (ss.title.empty() ? "*SET_SEGMENT\n" : "*SET_SEGMENT_TITLE\n");
+    if (!ss.title.empty()) title_line(ss.title);
+    out << id(ss.id) << "\n";
+    for (const auto& seg : ss.segments)
+      out << id(m.node_ids[seg[0]]) << "," << id(m.node_ids[seg[1]]) << ","
+          << id(m.node_ids[seg[2]]) << "," << id(m.node_ids[seg[3]]) << "\n";
+  }
+  for (const auto& ps : m.part_sets) {
+    out << (ps.title.empty() ? "*SET_PART_LIST\n" : "*SET_PART_LIST_TITLE\n");
+    if (!ps.title.empty()) title_line(ps.title);
+    out << id(ps.id) << "\n";
+    for (std::size_t k = 0; k < ps.parts.size(); ++k)
+      out << id(ps.parts[k]) << ((k % 8 == 7 || k + 1 == ps.parts.size()) ? "\n" : ",");
+  }
+  for (const auto& ci : m.contacts) {
+    out << "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE" << (ci.tiebreak ? "_TIEBREAK" : "") << "_ID\n"
+        << id(ci.id) << "," << ci.title << "\n"
+        << id(ci.slave.id) << "," << id(ci.master.id) << "," << static_cast<int>(ci.slave.kind)
+        << "," << static_cast<int>(ci.master.kind) << "\n"
+        << num(ci.fs) << "," << num(ci.fd) << "," << num(ci.dc) << "\n"
+        << num(ci.sfs) << "," << num(ci.sfm) << "\n";
+    if (ci.tiebreak) out << "4\n";
+    out << ci.soft << "," << num(ci.sofscl) << "\n"
+        << "0\n"  // optional card B (thickness options, unused by solids)
+        << "0," << (ci.initial == InitialPenetration::Baseline ? 1 : 0) << "\n";
+  }
+  for (const auto& w : m.rigid_walls) {
+    const bool moving = w.motion_curve != 0;
+    const auto v3 = [&](const Vec3& v) { return num(v.x()) + "," + num(v.y()) + "," + num(v.z()); };
+    if (w.shape == RigidWall::Shape::Plane) {
+      if (moving)
+        throw InputError("", "rigid wall " + id(w.id) +
+                                 ": a moving infinite plane has no "
+                                 "keyword; use a finite flat wall");
+      out << "*RIGIDWALL_PLANAR\n"
+          << id(w.node_set) << ",0,0,0,0,0," << num(w.stiffness_scale) << "\n"
+          << v3(w.tail) << "," << v3(w.head) << "," << num(w.friction >= 1.0 ? 1.0 : w.friction)
+          << "\n";
+      continue;
+    }
+    if (w.friction != 0.0 || w.stiffness_scale != 1.0)
+      throw InputError("", "rigid wall " + id(w.id) +
+                               ": *RIGIDWALL_GEOMETRIC has no friction or "
+                               "stiffness scale to write them in");
+    const bool sphere = w.shape == RigidWall::Shape::Sphere;
+    out << "*RIGIDWALL_GEOMETRIC_" << (sphere ? "SPHERE" : "FLAT") << (moving ? "_MOTION" : "")
+        << "\n"
+        << id(w.node_set) << "\n"
+        << v3(w.tail) << "," << v3(w.head) << "\n";
+    if (sphere)
+      out << num(w.radius) << "\n";
+    else
+      out << v3(w.edge) << "," << num(w.len_l) << "," << num(w.len_m) << "\n";
+    if (moving)
+      out << id(w.motion_curve) << "," << w.motion_kind << "," << v3(w.motion_dir) << "\n";
+  }
   out << "*END\n";
 }
 

@@ -149,6 +149,7 @@ struct QuasiStaticSolver::Impl {
     if (!model.contacts.empty() || !model.rigid_walls.empty()) {
       contact::ContactOptions co;
       co.scheme = contact::Scheme::Implicit;
+      co.implicit_scale = o.contact_penalty_scale;
       contact = std::make_unique<contact::ContactSystem>(model, mass, co);
       fcontact.assign(3 * nn, 0.0);
     }
@@ -356,14 +357,18 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       react[d] = s.dof_kind[d] == kFree ? 0.0 : s.fint[d] - s.fext[d];  // (EX-7)
   };
   if (obs) obs->output(StateView{0.0, 0, &s.u, &s.u});
-  while (t < s.t_end * (1 - 1e-12)) {
+  bool repeat = false;  // an augmented-Lagrangian round: the same load again (CT-11)
+  int aug_round = 0;
+  while (t < s.t_end * (1 - 1e-12) || repeat) {
     if (step + cut >= s.opt.max_steps) {
       failure = "too many steps";
       break;
     }
     const double step_wall0 = wall();
     dt = std::min(dt, s.t_end - t);
-    const double tn = t + dt;
+    const bool was_repeat = repeat;
+    const double dts = repeat ? 0.0 : dt;  // this step's increment
+    const double tn = t + dts;
     s.external_forces(tn);
     // predictor (QS-4): the linear response to the step's increments from the converged state,
     // u_f = u_conv - K^-1 [R(u_conv) + dR/du_p du_p], with dR/du_p du_p by a directional
@@ -375,7 +380,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.eta = 0.0;
     s.assembled = false;
     s.t_contact = t;
-    s.dt_contact = dt;
+    s.dt_contact = dts;
     if (s.eta0 < 0.0) {  // the automatic regularisation needs the first tangent (QS-6)
       s.residual(uf, R.data(), true);
       s.eta0 = s.automatic_regularization();
@@ -396,7 +401,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     if (pred_ok) {
       const double h = 1e-4;
       for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + h * (u_target[d] - u_conv[d]);
-      s.t_contact = t + h * dt;  // rigid walls move with the prescribed motions
+      s.t_contact = t + h * dts;  // rigid walls move with the prescribed motions
       std::vector<double> Rb(s.neq);
       pred_ok = s.residual(uf, Rb.data(), false);
       for (int k = 0; k < s.neq && pred_ok; ++k) {
@@ -420,6 +425,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     for (int k = 0; k < s.neq; ++k) fref = std::max(fref, std::abs(s.fext[s.free_dofs[k]]));
     bool ok = s.residual(uf, R.data(), false);
     for (double r : react) fref = std::max(fref, std::abs(r));
+    // a load carried by contact alone (a moving rigid wall) sets the scale too (QS-5)
+    for (double f : s.fcontact) fref = std::max(fref, std::abs(f));
     fref = std::max(fref, 1e-30);
     long nit = 0;
     const long lin0 = s.linear_its;
@@ -536,8 +543,21 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     }
     cut = 0;
     s.eta_start = s.eta;
-    if (nit <= s.opt.easy_iterations * passes)
+    if (!was_repeat && nit <= s.opt.easy_iterations * passes)
       dt = std::min(dt_max, dt * s.opt.growth);  // growth (QS-7)
+    // augmented Lagrangian: shift the penalty by the penetration and solve the same load again
+    // until the penetration is within the tolerance (contact.md, CT-11)
+    repeat = false;
+    if (s.contact && s.opt.augmentations > 0) {
+      const double tol =
+          s.opt.gap_tolerance > 0.0 ? s.opt.gap_tolerance : 0.01 * s.contact->length_scale();
+      if (s.contact->augment() > tol && aug_round < s.opt.augmentations) {
+        ++aug_round;
+        repeat = true;
+      } else {
+        aug_round = 0;
+      }
+    }
   }
   res.cycles = step;
   res.time = t;

@@ -83,6 +83,13 @@ class ContactSystem {
   /// converged step) with x as the new reference for slip.
   void commit(const double* x);
 
+  /// Augmented-Lagrangian (Uzawa) update for the implicit scheme: every pair's penetration
+  /// offset grows by its penetration, o <- max(0, o + delta), so the next solve carries the
+  /// same force at a smaller penetration (CT-11). Returns the largest penetration before it.
+  double augment();
+  /// The smallest segment size of any contact surface, mm (a scale for gap tolerances).
+  double length_scale() const;
+
   /// Bound on the squared frequency of the penalty springs of the last evaluation (EX-2).
   double max_frequency_sq() const;
 

@@ -1,0 +1,94 @@
+// Hertz (physics.md): a rigid sphere pressed into a thick Neo-Hookean block, quasi-static with
+// the augmented Lagrangian, force against indentation within 3 %. Measured 2026-12-13: +1.7 %
+// at d = 0.05 mm and +2.6 % at d = 0.1 mm (R = 20 mm, E = 1 MPa, nu = 0.3; the block's finite
+// size and the mesh, 10 elements across the contact radius, make it stiffer).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "seatfe/solve/quasi_static_solver.hpp"
+#include "support/block_model.hpp"
+
+using namespace seatfe;
+
+namespace {
+
+/// x = L (r^(n s) - 1) / (r^n - 1): node spacing growing by r from s = 0.
+double graded(double s, double L, int n, double r) {
+  return L * (std::pow(r, n * s) - 1.0) / (std::pow(r, n) - 1.0);
+}
+
+/// Rigid sphere of radius R pressed by d into a Neo-Hookean block (quarter model, mesh graded
+/// towards the contact point), quasi-static with the augmented Lagrangian. Returns the total
+/// force for each step's indentation.
+std::vector<std::pair<double, double>> hertz_run(double E, double nu, double R, double d) {
+  const double L = 60.0, H = 60.0, r = 1.3;  // 3 % of the contact radius at the centre
+  const int n = 24;
+  BoxSpec s;
+  s.origin = Vec3(0, 0, -1);
+  s.size = Vec3(1, 1, 1);
+  s.divisions = {n, n, n};
+  BoxGrid g;
+  const double mu = E / (2 * (1 + nu)), K = E / (3 * (1 - 2 * nu));
+  Model m = test::box_model(s, NeoHookean::from_moduli(mu, K), 1e-9, 2, &g);
+  for (auto& c : m.coords)  // unit cube -> graded block [0, L] x [0, L] x [-H, 0]
+    c = Vec3(graded(c.x(), L, n, r), graded(c.y(), L, n, r), -graded(-c.z(), H, n, r));
+  m.spcs.push_back({0, g.face(0, 0), {true, false, false}});  // symmetry planes
+  m.spcs.push_back({0, g.face(1, 0), {false, true, false}});
+  m.spcs.push_back({0, g.face(2, 0), {false, false, true}});  // on rollers
+  Curve c;
+  c.id = 1;
+  c.a = {0.0, 1.0};
+  c.o = {0.0, d};
+  m.curves.push_back(c);
+  RigidWall w;
+  w.id = 1;
+  w.shape = RigidWall::Shape::Sphere;
+  w.tail = Vec3(0, 0, R);
+  w.radius = R;
+  w.motion_curve = 1;
+  w.motion_kind = 1;
+  w.motion_dir = -Vec3::UnitZ();
+  m.rigid_walls.push_back(w);
+  m.controls.end_time = 1.0;
+  solve::QuasiStaticOptions o;
+  o.initial_steps = 2;
+  o.augmentations = 10;
+  o.contact_penalty_scale = 10.0;  // fewer augmentation rounds
+  solve::QuasiStaticSolver qs(m, o);
+  struct Record : solve::Observer {
+    const solve::QuasiStaticSolver* qs = nullptr;
+    std::vector<std::pair<double, double>> out;
+    double d = 0.0;
+    void output(const solve::StateView& v) override {
+      if (v.time <= 0.0 || !qs->contact()) return;
+      const auto res = qs->contact()->results();
+      // augmentation rounds repeat a load: the last output of each load is the converged one
+      if (!out.empty() && out.back().first == d * v.time) out.pop_back();
+      out.emplace_back(d * v.time, 4.0 * res[0].force_on_master.z());
+    }
+  } rec;
+  rec.qs = &qs;
+  rec.d = d;
+  const auto res = qs.run(&rec);
+  EXPECT_TRUE(res.ok) << res.error;
+  return rec.out;
+}
+
+TEST(Hertz, RigidSphereOnAThickNeoHookeanBlock) {
+  const double E = 1.0, nu = 0.3, R = 20.0, d = 0.1;
+  const auto fd = hertz_run(E, nu, R, d);
+  ASSERT_FALSE(fd.empty());
+  const double Es = E / (1 - nu * nu);
+  for (const auto& [di, F] : fd) {
+    const double hertz = 4.0 / 3.0 * Es * std::sqrt(R) * std::pow(di, 1.5);  // physics.md
+    std::printf("Hertz: d %.4f mm  F %.6g N  Hertz %.6g N  error %+.2f %%\n", di, F, hertz,
+                100 * (F / hertz - 1));
+    if (di > 0.5 * d) {
+      EXPECT_NEAR(F, hertz, 0.03 * hertz) << "d = " << di;
+    }
+  }
+}
+
+}  // namespace
