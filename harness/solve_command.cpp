@@ -81,10 +81,23 @@ class Sink : public solve::Observer {
         stress.insert(stress.end(), s6, s6 + 6);
       }
     }
+    // contact: nodal forces summed over interfaces, the largest pressure at each node
+    std::vector<double> cf, cp;
+    if (const auto* cs = solver_.contact()) {
+      cf.assign(3 * model_.num_nodes(), 0.0);
+      cp.assign(model_.num_nodes(), 0.0);
+      for (const auto& L : cs->surface_loads())
+        for (std::size_t i = 0; i < L.surface->nodes.size(); ++i) {
+          const auto n = static_cast<std::size_t>(L.surface->nodes[i]);
+          for (int k = 0; k < 3; ++k) cf[3 * n + k] += L.node_force[3 * i + k];
+          cp[n] = std::max(cp[n], L.node_pressure[i]);
+        }
+    }
     char name[64];
     std::snprintf(name, sizeof name, "_%04zu.vtu", pvd_.size());
     const std::string file = name_ + name;
-    io::write_vtu((out_ / file).string(), model_, {&u, &v, &stress});
+    io::write_vtu((out_ / file).string(), model_,
+                  {&u, &v, &stress, cf.empty() ? nullptr : &cf, cp.empty() ? nullptr : &cp});
     pvd_.add(time, file);
     pvd_.write();
   }
@@ -165,6 +178,21 @@ int solve_command(const std::vector<std::string>& args) {
   for (const auto& s : model.skipped)
     std::fprintf(stderr, "seatfe solve: skipped unsupported keyword *%s at %s\n", s.keyword.c_str(),
                  s.where.c_str());
+  // initial penetrations of interfaces with IGNORE = 0: slave nodes moved onto the surface
+  std::vector<contact::InitialPenetration> pushed;
+  try {
+    pushed = contact::push_out_initial_penetrations(model);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "seatfe solve: input error: %s\n", e.what());
+    return kInputError;
+  }
+  for (std::size_t k = 0; k < pushed.size() && k < 10; ++k)
+    std::fprintf(stderr, "seatfe solve: %s: node %lld penetrated %.4g mm, moved onto the surface\n",
+                 pushed[k].where.c_str(), static_cast<long long>(pushed[k].node_id),
+                 pushed[k].depth);
+  if (pushed.size() > 10)
+    std::fprintf(stderr, "seatfe solve: ... %zu initially penetrating nodes moved in all\n",
+                 pushed.size());
   const std::string name = fs::path(deck).stem().string();
   const fs::path out_dir =
       out.empty() ? fs::path(deck).parent_path() / (name + "_out") : fs::path(out);
@@ -187,8 +215,14 @@ int solve_command(const std::vector<std::string>& args) {
     std::vector<double> u_final, v_final;
     auto report = [&](auto& solver, auto& sink) {
       tp.finish();
-      SummaryInfo info{deck, r.ok ? "ok" : "failed", r.error,
-                       0.0,  omp_get_max_threads(),  quasi_static ? "quasi-static" : "explicit"};
+      SummaryInfo info;
+      info.deck = deck;
+      info.status = r.ok ? "ok" : "failed";
+      info.error = r.error;
+      info.threads = omp_get_max_threads();
+      info.solver = quasi_static ? "quasi-static" : "explicit";
+      info.pushed_out = pushed.size();
+      if (const auto* cs = solver.contact()) info.initial_penetrations = cs->initial_penetrations();
       info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       if (!r.ok) sink.write_state(r.time, solver.displacement(), v_final);
       write_summary((out_dir / "summary.json").string(), model, r, info);
@@ -217,6 +251,13 @@ int solve_command(const std::vector<std::string>& args) {
       for (const auto& rr : r.reactions)
         std::printf("  reaction        %s set %lld: (%.6g, %.6g, %.6g) N\n", rr.kind.c_str(),
                     static_cast<long long>(rr.set_id), rr.force.x(), rr.force.y(), rr.force.z());
+      for (const auto& c : r.contacts)
+        std::printf(
+            "  %-15s %lld: force on master (%.6g, %.6g, %.6g) N, %d nodes in contact, "
+            "%d sliding, max penetration %.3g mm\n",
+            c.kind == "contact" ? "contact" : "rigid wall", static_cast<long long>(c.id),
+            c.force_on_master.x(), c.force_on_master.y(), c.force_on_master.z(), c.active_nodes,
+            c.sliding_nodes, c.max_penetration);
       std::printf("  wall time       %.3f s on %d thread(s)\n  output          %s\n", info.wall_s,
                   info.threads, out_dir.string().c_str());
       return r.ok ? kOk : kSolverFailure;

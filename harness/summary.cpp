@@ -1,5 +1,6 @@
 #include "summary.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -49,6 +50,28 @@ void write_summary(const std::string& path, const Model& model, const solve::Run
     j.end_object();
   }
   j.end_array();
+  j.begin_array("contacts");
+  for (const auto& c : r.contacts) {
+    j.begin_object();
+    j.value("kind", c.kind);
+    j.value("id", static_cast<long>(c.id));
+    j.begin_array("force_on_slave_N");
+    for (int k = 0; k < 3; ++k) j.value(c.force_on_slave[k]);
+    j.end_array();
+    j.begin_array("force_on_master_N");
+    for (int k = 0; k < 3; ++k) j.value(c.force_on_master[k]);
+    j.end_array();
+    j.value("active_nodes", static_cast<long>(c.active_nodes));
+    j.value("sliding_nodes", static_cast<long>(c.sliding_nodes));
+    j.value("max_penetration_mm", c.max_penetration);
+    j.end_object();
+  }
+  j.end_array();
+  j.value("initial_penetrations_pushed_out", static_cast<long>(info.pushed_out));
+  double deepest = 0.0;
+  for (const auto& p : info.initial_penetrations) deepest = std::max(deepest, p.depth);
+  j.value("initial_penetrations_remaining", static_cast<long>(info.initial_penetrations.size()));
+  j.value("initial_penetration_max_mm", deepest);
   j.begin_array("skipped_keywords");
   for (const auto& sk : model.skipped) {
     j.begin_object();

@@ -1,7 +1,9 @@
 #pragma once
 // The JSON summary of a solve: final time, energies, reactions per set, wall time.
 #include <string>
+#include <vector>
 
+#include "seatfe/contact/contact_system.hpp"
 #include "seatfe/mesh/model.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 
@@ -14,6 +16,8 @@ struct SummaryInfo {
   double wall_s = 0.0;
   int threads = 1;
   std::string solver = "explicit";
+  std::size_t pushed_out = 0;  ///< slave nodes moved onto their surface before the run
+  std::vector<contact::InitialPenetration> initial_penetrations;  ///< kept as the baseline
 };
 
 /// Writes the summary; throws InputError when the file cannot be written.

@@ -45,14 +45,12 @@ bool wall_gap(const RigidWall& w, const Vec3& off, const Vec3& p, double& g, Vec
 /// Outward unit normal of every node of s: the sum of its segments' area normals.
 std::vector<Vec3> node_normals(const Surface& s, const double* x) {
   std::vector<Vec3> nrm(s.nodes.size(), Vec3::Zero());
-  for (const auto& seg : s.segments) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const auto& seg = s.segments[k];
     const Vec3 a = node_x(x, seg[0]), b = node_x(x, seg[1]), c = node_x(x, seg[2]);
     const bool tri = Surface::is_triangle(seg);
     const Vec3 n = tri ? Vec3((b - a).cross(c - a)) : Vec3((c - a).cross(node_x(x, seg[3]) - b));
-    for (int v = 0; v < (tri ? 3 : 4); ++v) {
-      const auto it = std::lower_bound(s.nodes.begin(), s.nodes.end(), seg[v]);
-      nrm[static_cast<std::size_t>(it - s.nodes.begin())] += n;
-    }
+    for (int v = 0; v < (tri ? 3 : 4); ++v) nrm[s.seg_local[k][v]] += n;
   }
   for (auto& n : nrm) n.normalize();
   return nrm;
@@ -135,6 +133,8 @@ struct ContactSystem::Impl {
   std::vector<InitialPenetration> initial;
   std::vector<Vec3> wall_off, wall_off_ref;
   std::vector<double> wall_t;
+  std::vector<Vec3> wall_force_ref;
+  double wall_work_done = 0.0;
   std::vector<double> xref;
   double max_w2 = 0.0;
 
@@ -240,6 +240,7 @@ struct ContactSystem::Impl {
     wall_off.assign(m.rigid_walls.size(), Vec3::Zero());
     wall_off_ref = wall_off;
     wall_t.assign(m.rigid_walls.size(), 0.0);
+    wall_force_ref.assign(m.rigid_walls.size(), Vec3::Zero());
     // reference configuration: baselines, tied nodes, initial penetrations
     xref.resize(3 * nn);
     for (std::size_t i = 0; i < nn; ++i)
@@ -320,7 +321,9 @@ struct ContactSystem::Impl {
       }
     }
     double k = p.scale * area * per_area;
-    if (opt.scheme == Scheme::Implicit) return opt.implicit_scale * k;  // (CT-4)
+    // implicit: rigid walls are smooth and take a 10 times stiffer penalty than faceted
+    // deformable pairs (fewer augmentation rounds, CT-4)
+    if (opt.scheme == Scheme::Implicit) return opt.implicit_scale * (p.wall >= 0 ? 10.0 : 1.0) * k;
     if ((p.soft == 1 || p.wall >= 0) && opt.dt0 > 0.0)
       k = std::max(k, p.sofscl * 0.5 * mstar / (opt.dt0 * opt.dt0));  // SOFT = 1 (CT-4)
     return k;
@@ -463,6 +466,7 @@ struct ContactSystem::Impl {
     double worst = 0.0;
     for (auto& p : passes)
       for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+        if (p.wall < 0 && !opt.augment_deformable) break;
         const Pair& q = p.pair[i];
         if (!q.found) {
           p.aug[i] = 0.0;
@@ -476,6 +480,15 @@ struct ContactSystem::Impl {
   }
 
   void commit(const double* x) {
+    // work of the walls on the model: trapezoid of the force over the wall's displacement
+    for (std::size_t k = 0; k < passes.size(); ++k) {
+      const Pass& p = passes[k];
+      if (p.wall < 0) continue;
+      const Vec3 F = results[p.result].force_on_slave;
+      wall_work_done +=
+          0.5 * (F + wall_force_ref[p.wall]).dot(wall_off[p.wall] - wall_off_ref[p.wall]);
+      wall_force_ref[p.wall] = F;
+    }
     std::copy(x, x + xref.size(), xref.begin());
     wall_off_ref = wall_off;
     for (auto& p : passes)
@@ -515,6 +528,7 @@ void ContactSystem::evaluate(const double* x, double dt, std::vector<double>& f,
 }
 void ContactSystem::commit(const double* x) { impl_->commit(x); }
 double ContactSystem::augment() { return impl_->augment(); }
+double ContactSystem::wall_work() const { return impl_->wall_work_done; }
 double ContactSystem::length_scale() const {
   double h = std::numeric_limits<double>::infinity();
   for (const auto& s : impl_->surfaces)

@@ -106,6 +106,8 @@ Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
       if (s.node_segment[i] < 0) s.node_segment[i] = static_cast<int>(k);
     }
   }
+  for (const auto& seg : s.segments)
+    s.seg_local.push_back({local[seg[0]], local[seg[1]], local[seg[2]], local[seg[3]]});
   s.adj_start.assign(s.nodes.size() + 1, 0);
   for (const auto& seg : s.segments)
     for (int a = 0; a < (Surface::is_triangle(seg) ? 3 : 4); ++a) ++s.adj_start[local[seg[a]] + 1];

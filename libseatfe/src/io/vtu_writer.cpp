@@ -51,6 +51,12 @@ void write_vtu(const std::string& path, const Model& m, const VtuFields& fl) {
   };
   vec("displacement", fl.displacement);
   vec("velocity", fl.velocity);
+  vec("contact_force", fl.contact_force);
+  if (fl.contact_pressure) {
+    o << "<DataArray type=\"Float64\" Name=\"contact_pressure\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < nn; ++i) o << (*fl.contact_pressure)[i] << "\n";
+    o << "</DataArray>\n";
+  }
   o << "</PointData>\n<CellData>\n<DataArray type=\"Int64\" Name=\"element_id\" "
        "format=\"ascii\">\n";
   for (const auto& b : m.blocks)

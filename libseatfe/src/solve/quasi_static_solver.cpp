@@ -150,6 +150,7 @@ struct QuasiStaticSolver::Impl {
       contact::ContactOptions co;
       co.scheme = contact::Scheme::Implicit;
       co.implicit_scale = o.contact_penalty_scale;
+      co.augment_deformable = o.augment_deformable;
       contact = std::make_unique<contact::ContactSystem>(model, mass, co);
       fcontact.assign(3 * nn, 0.0);
     }
@@ -350,6 +351,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   const double dt_max = s.t_end / std::max(1, s.opt.initial_steps);
   double t = 0.0, dt = dt_max, dt_prev = 0.0;
   Energies E;
+  double W_loads = 0.0;  // work of loads and supports
   int step = 0, cut = 0;
   std::string failure;
   auto reactions = [&] {
@@ -524,7 +526,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     for (std::size_t d = 0; d < ndof; ++d)
       dW += 0.5 * (fext_old[d] + s.fext[d] + react_old[d] + react[d]) * (s.u[d] - u_conv[d]);
     fext_old = s.fext;
-    E.external_work += dW;
+    W_loads += dW;
+    // and the work of moving rigid walls (committed with the contact state above)
+    E.external_work = W_loads + (s.contact ? s.contact->wall_work() : 0.0);
     E.internal = s.strain_energy();
     E.kinetic = 0.0;
     E.balance_error = std::abs(E.internal - E.external_work) /

@@ -24,6 +24,8 @@ struct ContactOptions {
   /// implicit: width of the quadratic start of the penalty law over the segment size (CT-6)
   double smoothing = 0.01;
   bool embree = true;  ///< false: brute-force search (the test oracle)
+  /// augment() also on deformable pairs (off: their faceted surfaces stall Newton, CT-11)
+  bool augment_deformable = false;
 };
 
 /// One stiffness entry d f_contact / d x, negated (a stiffness), on dofs 3 node + k.
@@ -87,6 +89,8 @@ class ContactSystem {
   /// offset grows by its penetration, o <- max(0, o + delta), so the next solve carries the
   /// same force at a smaller penetration (CT-11). Returns the largest penetration before it.
   double augment();
+  /// Work done on the model by the moving rigid walls up to the last commit, N mm (EX-10).
+  double wall_work() const;
   /// The smallest segment size of any contact surface, mm (a scale for gap tolerances).
   double length_scale() const;
 

@@ -10,15 +10,16 @@
 namespace seatfe::contact {
 
 struct Surface {
-  std::string name;                          ///< e.g. "contact 1 slave (part 2)", for messages
-  std::vector<std::array<int, 4>> segments;  ///< node indices, outward; a triangle repeats [2]
-  std::vector<double> seg_stiffness;         ///< K A^2 / V of the owning element (CT-1)
-  std::vector<double> seg_size;              ///< sqrt of the reference area, mm
-  std::vector<int> nodes;                    ///< distinct node indices, ascending
-  std::vector<double> node_stiffness;        ///< share of the adjacent segments' stiffness (CT-1)
-  std::vector<double> node_area;             ///< reference tributary area (CT-8)
-  std::vector<int> node_segment;             ///< one adjacent segment of each node
-  std::vector<int> adj_start, adj;           ///< segments around node i: adj[adj_start[i]..]
+  std::string name;                           ///< e.g. "contact 1 slave (part 2)", for messages
+  std::vector<std::array<int, 4>> segments;   ///< node indices, outward; a triangle repeats [2]
+  std::vector<double> seg_stiffness;          ///< K A^2 / V of the owning element (CT-1)
+  std::vector<double> seg_size;               ///< sqrt of the reference area, mm
+  std::vector<int> nodes;                     ///< distinct node indices, ascending
+  std::vector<double> node_stiffness;         ///< share of the adjacent segments' stiffness (CT-1)
+  std::vector<double> node_area;              ///< reference tributary area (CT-8)
+  std::vector<int> node_segment;              ///< one adjacent segment of each node
+  std::vector<int> adj_start, adj;            ///< segments around node i: adj[adj_start[i]..]
+  std::vector<std::array<int, 4>> seg_local;  ///< the segments' nodes as indices into nodes
   std::size_t size() const { return segments.size(); }
   static bool is_triangle(const std::array<int, 4>& s) { return s[3] == s[2]; }
 };

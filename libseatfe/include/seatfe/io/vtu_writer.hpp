@@ -12,6 +12,8 @@ struct VtuFields {
   const std::vector<double>* displacement = nullptr;  ///< 3 per node
   const std::vector<double>* velocity = nullptr;      ///< 3 per node
   const std::vector<double>* stress = nullptr;  ///< 6 per element (xx yy zz xy yz zx), block order
+  const std::vector<double>* contact_force = nullptr;     ///< 3 per node, N (all interfaces)
+  const std::vector<double>* contact_pressure = nullptr;  ///< 1 per node, MPa
 };
 
 /// Writes the reference mesh with its fields; throws InputError if the file cannot be written.

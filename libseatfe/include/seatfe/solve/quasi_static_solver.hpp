@@ -33,8 +33,10 @@ struct QuasiStaticOptions {
   double regularization = -1.0;
   int threads = 0;
   /// Contact: augmented-Lagrangian rounds per step (0: plain penalty) and the penetration they
-  /// aim at (0: 1 % of the smallest contact segment) (contact.md, CT-11).
-  int augmentations = 0;
+  /// aim at (0: 1 % of the smallest contact segment); rigid walls only unless
+  /// augment_deformable (contact.md, CT-11).
+  int augmentations = 10;
+  bool augment_deformable = false;
   double contact_penalty_scale = 1.0;  ///< multiplies the SOFT = 0 stiffness (CT-4)
   double gap_tolerance = 0.0;
 };
