@@ -1,7 +1,8 @@
 // Hertz (physics.md): a rigid sphere pressed into a thick Neo-Hookean block, quasi-static with
 // the augmented Lagrangian, force against indentation within 3 %. Measured 2026-12-13: +1.7 %
 // at d = 0.05 mm and +2.6 % at d = 0.1 mm (R = 20 mm, E = 1 MPa, nu = 0.3; the block's finite
-// size and the mesh, 10 elements across the contact radius, make it stiffer).
+// size and the mesh, 10 elements across the contact radius, make it stiffer). Bonded layer
+// (h = 5 mm, nu = 0.49, Dimitriadis factor 1.44 at d = 0.1 mm): -1.6 % and -1.7 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,21 +23,29 @@ double graded(double s, double L, int n, double r) {
 /// Rigid sphere of radius R pressed by d into a Neo-Hookean block (quarter model, mesh graded
 /// towards the contact point), quasi-static with the augmented Lagrangian. Returns the total
 /// force for each step's indentation.
-std::vector<std::pair<double, double>> hertz_run(double E, double nu, double R, double d) {
-  const double L = 60.0, H = 60.0, r = 1.3;  // 3 % of the contact radius at the centre
-  const int n = 24;
+struct Block {
+  double L = 60.0, H = 60.0, r = 1.3, rz = 1.3;  // 3 % of the contact radius at the centre
+  int n = 24, nz = 24;
+  int elform = 2;
+  bool bonded = false;  // bottom fixed in all directions (else on rollers)
+};
+
+std::vector<std::pair<double, double>> hertz_run(double E, double nu, double R, double d,
+                                                 const Block& blk = {}) {
+  const double L = blk.L, H = blk.H, r = blk.r;
+  const int n = blk.n, nz = blk.nz;
   BoxSpec s;
   s.origin = Vec3(0, 0, -1);
   s.size = Vec3(1, 1, 1);
-  s.divisions = {n, n, n};
+  s.divisions = {n, n, nz};
   BoxGrid g;
   const double mu = E / (2 * (1 + nu)), K = E / (3 * (1 - 2 * nu));
-  Model m = test::box_model(s, NeoHookean::from_moduli(mu, K), 1e-9, 2, &g);
+  Model m = test::box_model(s, NeoHookean::from_moduli(mu, K), 1e-9, blk.elform, &g);
   for (auto& c : m.coords)  // unit cube -> graded block [0, L] x [0, L] x [-H, 0]
-    c = Vec3(graded(c.x(), L, n, r), graded(c.y(), L, n, r), -graded(-c.z(), H, n, r));
+    c = Vec3(graded(c.x(), L, n, r), graded(c.y(), L, n, r), -graded(-c.z(), H, nz, blk.rz));
   m.spcs.push_back({0, g.face(0, 0), {true, false, false}});  // symmetry planes
   m.spcs.push_back({0, g.face(1, 0), {false, true, false}});
-  m.spcs.push_back({0, g.face(2, 0), {false, false, true}});  // on rollers
+  m.spcs.push_back({0, g.face(2, 0), {blk.bonded, blk.bonded, true}});
   Curve c;
   c.id = 1;
   c.a = {0.0, 1.0};
@@ -91,4 +100,35 @@ TEST(Hertz, RigidSphereOnAThickNeoHookeanBlock) {
   }
 }
 
+}  // namespace
+
+namespace {
+// Sphere on a bonded thin layer, nearly incompressible (nu = 0.49, one-point hexahedra): Hertz
+// times the Dimitriadis (2002) factor 1 + 1.133 x + 1.283 x^2 + 0.769 x^3 + 0.0975 x^4,
+// x = sqrt(R d) / h (physics.md), within 5 %.
+TEST(Hertz, SphereOnABondedLayer) {
+  const double E = 1.0, nu = 0.49, R = 20.0, d = 0.1, h = 5.0;
+  Block b;
+  b.L = 30.0;
+  b.H = h;
+  b.n = 20;
+  b.r = 1.25;
+  b.nz = 10;
+  b.rz = 1.15;
+  b.elform = 1;
+  b.bonded = true;
+  const auto fd = hertz_run(E, nu, R, d, b);
+  ASSERT_FALSE(fd.empty());
+  const double Es = E / (1 - 0.25);  // the layer formula is for nu = 0.5
+  for (const auto& [di, F] : fd) {
+    const double x = std::sqrt(R * di) / h;
+    const double ref = 4.0 / 3.0 * Es * std::sqrt(R) * std::pow(di, 1.5) *
+                       (1 + 1.133 * x + 1.283 * x * x + 0.769 * x * x * x + 0.0975 * x * x * x * x);
+    std::printf("bonded layer: d %.4f mm  F %.6g N  reference %.6g N  error %+.2f %%\n", di, F, ref,
+                100 * (F / ref - 1));
+    if (di > 0.5 * d) {
+      EXPECT_NEAR(F, ref, 0.05 * ref) << "d = " << di;
+    }
+  }
+}
 }  // namespace
