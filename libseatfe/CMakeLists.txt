@@ -14,6 +14,7 @@ add_library(seatfe
   src/material/law.cpp
   src/element/solid_block.cpp
   src/element/colouring.cpp
+  src/rigid/rigid_body.cpp
   src/contact/surface.cpp
   src/contact/segment_geometry.cpp
   src/contact/brute_force_search.cpp

@@ -92,6 +92,10 @@ std::vector<Bad> cases() {
        "bad.k:26", "direction"},
       {"segment_missing_node", kHead + kMesh + "*SET_SEGMENT\n1\n1,2,3,99\n", "bad.k:20",
        "refers to node 99"},
+      {"rigid_cmo", kHead + "*MAT_RIGID\n1,1e-9,1,0.3\n-1,0,0\n", "bad.k:4",
+       "CMO -1 not supported"},
+      {"initial_velocity_styp", kHead + "*INITIAL_VELOCITY_GENERATION\n1,1,1\n0,0,0,0,0,1\n",
+       "bad.k:3", "STYP 1 not supported"},
       {"bad_dof_flag", kHead + "*NODE\n1,0,0,0\n*BOUNDARY_SPC_NODE\n1,0,2,0,0\n", "bad.k:5",
        "must be 0 or 1"},
   };

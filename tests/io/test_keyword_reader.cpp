@@ -129,8 +129,23 @@ TEST(KeywordReader, ContactKeywords) {
   EXPECT_EQ(m.rigid_walls[2].motion_kind, 0);
 }
 
+TEST(KeywordReader, RigidMaterialAndInitialVelocity) {
+  const Model m = io::read_keyword_file(kDecks + "rigid.k");
+  const auto* rm = std::get_if<RigidMaterial>(&m.find_material(1)->law);
+  ASSERT_NE(rm, nullptr);
+  EXPECT_EQ(m.find_material(1)->title, "steel plate");
+  EXPECT_EQ(rm->E, 210000.0);
+  EXPECT_EQ(rm->cmo, 1);
+  EXPECT_EQ(rm->con1, 7);
+  EXPECT_TRUE(m.is_rigid_part(1));
+  EXPECT_FALSE(m.is_rigid_part(2));
+  ASSERT_EQ(m.initial_velocities.size(), 1u);
+  EXPECT_EQ(m.initial_velocities[0].omega, 3.0);
+  EXPECT_EQ(m.initial_velocities[0].centre, Vec3(0.5, 0.5, 0.5));
+}
+
 TEST(KeywordWriter, RoundTripGivesTheSameModel) {
-  for (const char* deck : {"fixed_format.k", "main_free.k", "contact.k"}) {
+  for (const char* deck : {"fixed_format.k", "main_free.k", "contact.k", "rigid.k"}) {
     const Model a = io::read_keyword_file(kDecks + deck);
     const std::string text = io::write_keyword_string(a);
     const Model b = io::read_keyword_string(text, "roundtrip.k");

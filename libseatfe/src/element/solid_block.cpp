@@ -50,7 +50,12 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
     throw InputError("", "part " + std::to_string(part->id) + ": missing section or material");
   b.formulation = eb.type == ElementType::Tet4 ? SolidFormulation::Reduced : sec->formulation();
   b.density = mat->density;
-  b.law = material::make_law(*mat, model);
+  if (const auto* rm = std::get_if<RigidMaterial>(&mat->law)) {
+    b.rigid = true;  // kept for output (zero strain); elastic constants for completeness only
+    b.law = material::LinearElasticLaw(LinearElastic{rm->E, rm->nu});
+  } else {
+    b.law = material::make_law(*mat, model);
+  }
   const bool hex = eb.type == ElementType::Hex8;
   const bool reduced = hex && b.formulation == SolidFormulation::Reduced;
   b.ngp = hex && !reduced ? 8 : 1;

@@ -86,6 +86,7 @@ struct Reader {
     const Line* where;
   };
   std::vector<RawWall> walls;
+  std::vector<std::pair<InitialVelocity, const Line*>> initial_velocities;
 
   [[noreturn]] static void fail(const Line* l, const std::string& m) {
     throw InputError(l ? l->where() : "", m);
@@ -286,6 +287,47 @@ struct Reader {
     add_material({c.integer_required(0), title, c.real_required(1), f}, b.cards[s]);
   }
 
+  void mat_rigid(Block& b) {
+    const std::string title = take_title(b);
+    const std::size_t s = 0;
+    need_cards(b, s + 1, "card 1 (MID, RO, E, PR ...)");
+    Card c(*b.cards[s], b.name, k8x10, {"MID", "RO", "E", "PR", "N", "COUPLE", "M", "ALIAS"});
+    RigidMaterial rm;
+    rm.E = c.real(2);
+    rm.nu = c.real(3);
+    if (rm.E < 0.0) c.fail(2, "must be >= 0");
+    if (rm.nu < 0.0 || rm.nu >= 0.5) c.fail(3, "Poisson's ratio must be in [0, 0.5)");
+    if (b.cards.size() > s + 1) {
+      Card c2(*b.cards[s + 1], b.name, k8x10, {"CMO", "CON1", "CON2"});
+      rm.cmo = static_cast<int>(c2.integer(0));
+      if (rm.cmo != 0 && rm.cmo != 1)
+        c2.fail(0, "CMO " + id_str(rm.cmo) + " not supported (0 free, 1 global constraints)");
+      rm.con1 = static_cast<int>(c2.integer(1));
+      rm.con2 = static_cast<int>(c2.integer(2));
+      if (rm.con1 < 0 || rm.con1 > 7) c2.fail(1, "must be 0..7");
+      if (rm.con2 < 0 || rm.con2 > 7) c2.fail(2, "must be 0..7");
+    }
+    Material m{c.integer_required(0), title, c.real(1), rm};
+    if (!(m.density > 0.0)) c.fail(1, "density RO must be > 0");
+    add_material(m, b.cards[s]);
+  }
+  void initial_velocity_generation(Block& b) {
+    need_cards(b, 2, "cards 1 and 2 (ID, STYP, OMEGA ...; XC ...)");
+    Card c(*b.cards[0], b.name, k8x10, {"ID", "STYP", "OMEGA", "VX", "VY", "VZ", "IVATN", "ICID"});
+    if (c.integer(1) != 2) c.fail(1, "STYP " + id_str(c.integer(1)) + " not supported (2: part)");
+    if (c.integer(7) != 0) c.fail(7, "local coordinate systems not supported");
+    InitialVelocity iv;
+    iv.part_id = c.integer_required(0);
+    iv.omega = c.real(2);
+    iv.v = Vec3(c.real(3), c.real(4), c.real(5));
+    Card c2(*b.cards[1], b.name, k8x10, {"XC", "YC", "ZC", "NX", "NY", "NZ", "PHASE", "IRIGID"});
+    iv.centre = Vec3(c2.real(0), c2.real(1), c2.real(2));
+    iv.axis = Vec3(c2.real(3), c2.real(4), c2.real(5));
+    if (iv.omega != 0.0 && iv.axis.norm() == 0.0)
+      c2.fail(3, "the axis (NX, NY, NZ) must not be zero");
+    if (iv.axis.norm() == 0.0) iv.axis = Vec3::UnitZ();
+    initial_velocities.emplace_back(iv, b.cards[0]);
+  }
   void define_curve(Block& b) {
     const std::string title = take_title(b);
     const std::size_t s = 0;
@@ -783,6 +825,12 @@ struct Reader {
         fail(l, "rigid wall " + id_str(w.id) + ": tail and head coincide, the normal is undefined");
       model.rigid_walls.push_back(w);
     }
+    for (auto& [iv, l] : initial_velocities) {
+      if (!part_where.count(iv.part_id))
+        fail(l, "*INITIAL_VELOCITY_GENERATION refers to part " + id_str(iv.part_id) +
+                    ", which is not defined");
+      model.initial_velocities.push_back(iv);
+    }
     for (const auto& c : model.curves)
       if (c.sidr >= 1) model.controls.dynamic_relaxation = true;
     check_geometry(elem_where);
@@ -861,6 +909,10 @@ const std::map<std::string, Handler>& registry() {
       {"CONTROL_IMPLICIT_GENERAL", [](Reader& rd, Block& b) { rd.control_implicit_general(b); }},
       {"DATABASE_BINARY_D3PLOT", [](Reader& rd, Block& b) { rd.database_binary_d3plot(b); }},
       {"SET_SEGMENT", [](Reader& rd, Block& b) { rd.set_segment(b); }},
+      {"MAT_RIGID", [](Reader& rd, Block& b) { rd.mat_rigid(b); }},
+      {"MAT_020", [](Reader& rd, Block& b) { rd.mat_rigid(b); }},
+      {"INITIAL_VELOCITY_GENERATION",
+       [](Reader& rd, Block& b) { rd.initial_velocity_generation(b); }},
       {"SET_PART", [](Reader& rd, Block& b) { rd.set_part(b); }},
       {"SET_PART_LIST", [](Reader& rd, Block& b) { rd.set_part(b); }},
       {"CONTACT_AUTOMATIC_SURFACE_TO_SURFACE",

@@ -63,6 +63,12 @@ void write_keyword(const Model& m, std::ostream& out) {
       if (t) title_line(mat.title);
       out << id(mat.id) << "," << num(mat.density) << "," << num(nh->pr) << ",0," << num(nh->c10)
           << ",0,0,0\n0,0,0\n";
+    } else if (const auto* rm = std::get_if<RigidMaterial>(&mat.law)) {
+      out << (t ? "*MAT_RIGID_TITLE\n" : "*MAT_RIGID\n");
+      if (t) title_line(mat.title);
+      out << id(mat.id) << "," << num(mat.density) << "," << num(rm->E) << "," << num(rm->nu)
+          << "\n"
+          << rm->cmo << "," << rm->con1 << "," << rm->con2 << "\n";
     } else {
       const auto& f = std::get<LowDensityFoam>(mat.law);
       out << (t ? "*MAT_LOW_DENSITY_FOAM_TITLE\n" : "*MAT_LOW_DENSITY_FOAM\n");
@@ -130,6 +136,12 @@ void write_keyword(const Model& m, std::ostream& out) {
             << "\n";
     }
   }
+  for (const auto& iv : m.initial_velocities)
+    out << "*INITIAL_VELOCITY_GENERATION\n"
+        << id(iv.part_id) << ",2," << num(iv.omega) << "," << num(iv.v.x()) << "," << num(iv.v.y())
+        << "," << num(iv.v.z()) << "\n"
+        << num(iv.centre.x()) << "," << num(iv.centre.y()) << "," << num(iv.centre.z()) << ","
+        << num(iv.axis.x()) << "," << num(iv.axis.y()) << "," << num(iv.axis.z()) << "\n";
   if (c.contact_slsfac != 0.1) out << "*CONTROL_CONTACT\n" << num(c.contact_slsfac) << "\n";
   for (const auto& ss : m.segment_sets) {
     out << (ss.title.empty() ? "*SET_SEGMENT\n" : "*SET_SEGMENT_TITLE\n");

@@ -34,6 +34,11 @@ const Curve* Model::find_curve(Id id) const { return find_by_id(curves, id); }
 const NodeSet* Model::find_node_set(Id id) const { return find_by_id(node_sets, id); }
 const SegmentSet* Model::find_segment_set(Id id) const { return find_by_id(segment_sets, id); }
 const PartSet* Model::find_part_set(Id id) const { return find_by_id(part_sets, id); }
+bool Model::is_rigid_part(Id id) const {
+  const Part* p = find_part(id);
+  const Material* m = p ? find_material(p->material_id) : nullptr;
+  return m && m->rigid();
+}
 
 void Model::validate() const {
   auto fail = [](const std::string& msg) { throw InputError("", msg); };

@@ -1,5 +1,6 @@
 #include "discretisation.hpp"
 
+#include <array>
 #include <sstream>
 
 #include "seatfe/core/error.hpp"
@@ -24,13 +25,67 @@ Discretisation::Discretisation(const Model& model) {
   for (std::size_t i = 0; i < nn; ++i)
     if (mass[i] == 0.0)
       for (int k = 0; k < 3; ++k) dof_kind[3 * i + k] = kFixed;  // node on no element
+  // rigid bodies: the nodes of each *MAT_RIGID part (rigid.md, RB-1)
+  std::vector<int> body_of(nn, -1);
+  for (std::size_t k = 0; k < model.blocks.size(); ++k) {
+    const auto& eb = model.blocks[k];
+    if (!model.is_rigid_part(eb.part_id)) continue;
+    std::size_t bi = 0;
+    while (bi < bodies.size() && bodies[bi].part_id != eb.part_id) ++bi;
+    if (bi == bodies.size()) {
+      bodies.emplace_back();
+      bodies.back().part_id = eb.part_id;
+    }
+    for (int n : eb.connectivity) {
+      if (body_of[n] >= 0 && body_of[n] != static_cast<int>(bi))
+        throw InputError(
+            "", "node " + std::to_string(model.node_ids[n]) + " belongs to rigid parts " +
+                    std::to_string(bodies[body_of[n]].part_id) + " and " +
+                    std::to_string(eb.part_id) + " (merging rigid bodies is not supported yet)");
+      body_of[n] = static_cast<int>(bi);
+    }
+  }
+  for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+    std::vector<int> nodes;
+    for (std::size_t i = 0; i < nn; ++i)
+      if (body_of[i] == static_cast<int>(bi)) nodes.push_back(static_cast<int>(i));
+    const Id pid = bodies[bi].part_id;
+    bodies[bi] = rigid::make_rigid_body(pid, nodes, X, mass);
+    const auto& rm =
+        std::get<RigidMaterial>(model.find_material(model.find_part(pid)->material_id)->law);
+    // CON1 / CON2 codes: 1 x, 2 y, 3 z, 4 xy, 5 yz, 6 zx, 7 all (LS-DYNA MAT_020)
+    static const std::array<std::array<bool, 3>, 8> codes{{{false, false, false},
+                                                           {true, false, false},
+                                                           {false, true, false},
+                                                           {false, false, true},
+                                                           {true, true, false},
+                                                           {false, true, true},
+                                                           {true, false, true},
+                                                           {true, true, true}}};
+    if (rm.cmo == 1) {
+      bodies[bi].fix_translation = codes[static_cast<std::size_t>(rm.con1)];
+      bodies[bi].fix_rotation = codes[static_cast<std::size_t>(rm.con2)];
+    }
+    for (int n : nodes)
+      for (int k = 0; k < 3; ++k) dof_kind[3 * n + k] = kRigid;
+  }
+  auto not_rigid = [&](int n, const std::string& what) {
+    if (body_of[n] >= 0)
+      throw InputError("", what + " on node " + std::to_string(model.node_ids[n]) +
+                               " of rigid part " + std::to_string(bodies[body_of[n]].part_id) +
+                               ": constrain a rigid body with MAT_RIGID CMO/CON1/CON2");
+  };
   for (const auto& s : model.spcs)
-    for (int n : s.nodes)
+    for (int n : s.nodes) {
+      not_rigid(n, "SPC");
       for (int k = 0; k < 3; ++k)
         if (s.dof[k]) dof_kind[3 * n + k] = kFixed;
+    }
   for (std::size_t q = 0; q < model.motions.size(); ++q)
-    for (int n : model.motions[q].nodes)
+    for (int n : model.motions[q].nodes) {
+      not_rigid(n, "prescribed motion");
       dof_kind[3 * n + model.motions[q].dof - 1] = static_cast<int>(q);
+    }
 }
 
 std::string inverted_message(const element::SolidBlock& b, long e, double J) {

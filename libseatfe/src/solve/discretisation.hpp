@@ -8,11 +8,12 @@
 
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/mesh/model.hpp"
+#include "seatfe/rigid/rigid_body.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 
 namespace seatfe::solve::detail {
 
-inline constexpr int kFree = -1, kFixed = -2;
+inline constexpr int kFree = -1, kFixed = -2, kRigid = -3;
 
 struct Discretisation {
   std::vector<element::SolidBlock> blocks;
@@ -20,6 +21,7 @@ struct Discretisation {
   std::vector<double> mass;   ///< lumped mass per node (explicit.md, EX-1)
   std::vector<int> dof_kind;  ///< kFree, kFixed, or the index of the prescribed motion
   std::map<Id, const Curve*> curves;
+  std::vector<rigid::RigidBody> bodies;  ///< one per *MAT_RIGID part
 
   /// Validates the model and builds everything; throws InputError.
   explicit Discretisation(const Model& model);

@@ -18,6 +18,7 @@ namespace seatfe::solve {
 
 using detail::kFixed;
 using detail::kFree;
+using detail::kRigid;
 
 struct ExplicitSolver::Impl {
   const Model& model;
@@ -48,6 +49,7 @@ struct ExplicitSolver::Impl {
     inv_mass.assign(3 * nn, 0.0);
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
+    apply_initial_velocities();
     if (!model.contacts.empty() || !model.rigid_walls.empty()) {
       contact::ContactOptions co;
       co.scheme = contact::Scheme::Explicit;
@@ -55,6 +57,72 @@ struct ExplicitSolver::Impl {
       if (model.controls.dt_init > 0.0) co.dt0 = std::min(co.dt0, model.controls.dt_init);
       contact = std::make_unique<contact::ContactSystem>(model, mass, co);
       fcontact.assign(3 * nn, 0.0);
+    }
+  }
+
+  /// *INITIAL_VELOCITY_GENERATION: v = v0 + omega n x (x - c) on the part's nodes; rigid bodies
+  /// take their momentum from their nodes (rigid.md, RB-1).
+  void apply_initial_velocities() {
+    for (const auto& iv : model.initial_velocities) {
+      const Vec3 n = iv.axis.normalized();
+      for (const auto& eb : model.blocks) {
+        if (eb.part_id != iv.part_id) continue;
+        for (int nd : eb.connectivity) {
+          const Vec3 vel = iv.v + iv.omega * n.cross(model.coords[nd] - iv.centre);
+          for (int k = 0; k < 3; ++k) v[3 * nd + k] = vel[k];
+        }
+      }
+    }
+    std::vector<double> xr(3 * nn);
+    for (std::size_t i = 0; i < 3 * nn; ++i) xr[i] = X[i] + u[i];
+    for (auto& b : disc.bodies) rigid::set_from_node_velocities(b, xr, v, mass);
+  }
+
+  /// The rigid bodies' kick with the nodal out-of-balance forces (rigid.md, RB-4).
+  void rigid_kick(double dtavg, double drf) {
+    for (auto& b : disc.bodies) {
+      Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+      for (std::size_t k = 0; k < b.nodes.size(); ++k) {
+        const auto n = static_cast<std::size_t>(b.nodes[k]);
+        const Vec3 f(fext[3 * n] - fint[3 * n], fext[3 * n + 1] - fint[3 * n + 1],
+                     fext[3 * n + 2] - fint[3 * n + 2]);
+        F += f;
+        M += (Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - b.xc).cross(f);
+      }
+      b.vc = (b.vc + dtavg * F / b.mass) * drf;
+      b.L = (b.L + dtavg * M) * drf;
+      for (int k = 0; k < 3; ++k)
+        if (b.fix_translation[k]) b.vc[k] = 0.0;
+      if (b.fix_rotation[0] || b.fix_rotation[1] || b.fix_rotation[2]) {
+        Vec3 w = b.omega();
+        for (int k = 0; k < 3; ++k)
+          if (b.fix_rotation[k]) w[k] = 0.0;
+        b.L = b.R * b.inertia.cwiseProduct(b.R.transpose() * w);  // L = R I R^T omega
+      }
+    }
+  }
+
+  /// The rigid bodies' drift over dt; their nodes placed exactly, with secant velocities.
+  void rigid_drift(double dt, std::vector<double>& v_new) {
+    for (auto& b : disc.bodies) {
+      b.xc += dt * b.vc;
+      if (b.fix_rotation[0] || b.fix_rotation[1] || b.fix_rotation[2]) {
+        const Vec3 w = b.omega();  // constrained: a rotation about the fixed-direction omega
+        if (w.norm() > 0.0)
+          b.R = Eigen::AngleAxisd(dt * w.norm(), w.normalized()).toRotationMatrix() * b.R;
+      } else {
+        rigid::free_rotation(b, dt);  // (RB-3)
+      }
+      for (std::size_t k = 0; k < b.nodes.size(); ++k) {
+        const auto n = static_cast<std::size_t>(b.nodes[k]);
+        const Vec3 p = b.node_position(k);
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t d = 3 * n + c;
+          u[d] = p[c] - X[d];
+          x[d] = p[c];
+          v_new[d] = (u[d] - u_prev[d]) / dt;
+        }
+      }
     }
   }
 
@@ -80,6 +148,7 @@ struct ExplicitSolver::Impl {
     std::fill(fint.begin(), fint.end(), 0.0);
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const auto& b = blocks[k];
+      if (b.rigid) continue;  // carried by its rigid body (rigid.md, RB-4)
       detail::FirstInversion bad;
       const double* hk = hist[k].data();
       double* hn = with_history ? hist_new[k].data() : nullptr;
@@ -157,6 +226,7 @@ struct ExplicitSolver::Impl {
     double dt = 1e300;
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const auto& b = blocks[k];
+      if (b.rigid) continue;
       const long ne = static_cast<long>(b.size());
       double bdt = 1e300;
       std::visit(
@@ -195,6 +265,9 @@ const std::vector<element::SolidBlock>& ExplicitSolver::blocks() const { return 
 const std::vector<double>& ExplicitSolver::history(std::size_t k) const { return impl_->hist[k]; }
 const Model& ExplicitSolver::model() const { return impl_->model; }
 const contact::ContactSystem* ExplicitSolver::contact() const { return impl_->contact.get(); }
+const std::vector<rigid::RigidBody>& ExplicitSolver::rigid_bodies() const {
+  return impl_->disc.bodies;
+}
 
 RunResult ExplicitSolver::run(Observer* obs) {
   Impl& s = *impl_;
@@ -285,6 +358,8 @@ RunResult ExplicitSolver::run(Observer* obs) {
           vn = (c1 * vn + dtavg * s.a[d]) * c2 * drf;
         } else if (kind == kFixed) {
           vn = 0.0;
+        } else if (kind == kRigid) {
+          vn = s.v[d];  // set by the body's drift below (RB-4)
         } else {
           const auto q = static_cast<std::size_t>(kind);
           const PrescribedMotion::Kind pk = m.motions[q].kind;
@@ -302,7 +377,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
         // kinetic energy at t^n from the mean of the half-step velocities (EX-9)
         const double vv = first ? s.v[d] : 0.5 * (s.v[d] + vn);
         ke += 0.5 * md * vv * vv;
-        pdamp += D * md * vn * vn;
+        if (kind != kRigid) pdamp += D * md * vn * vn;  // bodies are not damped
       }
       E.kinetic = ke;
       if (!dr) {
@@ -322,12 +397,14 @@ RunResult ExplicitSolver::run(Observer* obs) {
           ke_window = 0.0;
         }
       }
+      s.rigid_kick(dtavg, drf);
       s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
 #pragma omp parallel for schedule(static)
       for (long d = 0; d < nd; ++d) {
         s.u[d] = s.u_prev[d] + dt * v_new[d];
         s.x[d] = s.X[d] + s.u[d];
       }
+      s.rigid_drift(dt, v_new);
       fint_old.swap(s.fint);
       fext_old.swap(s.fext);
       react_old.swap(react);

@@ -125,6 +125,10 @@ struct QuasiStaticSolver::Impl {
   Impl(const Model& m, QuasiStaticOptions o) : model(m), opt(o), disc(m), prec(o.linear_solver) {
     const std::size_t nn = model.num_nodes();
     for (const auto& b : blocks) hist.emplace_back(b.size() * b.ngp, 0.0);
+    if (!disc.bodies.empty())
+      throw InputError("", "part " + std::to_string(disc.bodies.front().part_id) +
+                               " is rigid: the quasi-static solver does not take rigid bodies "
+                               "yet (run it explicitly)");
     for (const auto& pm : model.motions)
       if (pm.kind != PrescribedMotion::Kind::Displacement)
         throw InputError("", "prescribed motion on set " + std::to_string(pm.set_id) +

@@ -17,6 +17,7 @@ struct SolidBlock {
   int npe = 8;  ///< nodes per element
   int ngp = 1;  ///< integration points per element
   Id part_id = 0;
+  bool rigid = false;  ///< *MAT_RIGID: carried by a rigid body, no internal forces
   std::vector<Id> ids;
   std::vector<int> conn;       ///< ne * npe node indices
   std::vector<double> B;       ///< ne * ngp * npe * 3: dN_a / dX_j

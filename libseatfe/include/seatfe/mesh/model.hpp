@@ -87,11 +87,20 @@ struct LowDensityFoam {
   bool operator==(const LowDensityFoam&) const = default;
 };
 
+/// *MAT_RIGID: the part is one rigid body (docs/theory/rigid.md). E and PR only matter for
+/// contact stiffness. CON1 / CON2 (with CMO = 1): fixed translations / rotations in global axes.
+struct RigidMaterial {
+  double E = 0.0, nu = 0.0;
+  int cmo = 0, con1 = 0, con2 = 0;
+  bool operator==(const RigidMaterial&) const = default;
+};
+
 struct Material {
   Id id = 0;
   std::string title;
   double density = 0.0;  ///< t/mm^3
-  std::variant<LinearElastic, NeoHookean, LowDensityFoam> law;
+  std::variant<LinearElastic, NeoHookean, LowDensityFoam, RigidMaterial> law;
+  bool rigid() const { return std::holds_alternative<RigidMaterial>(law); }
   bool operator==(const Material&) const = default;
 };
 
@@ -141,6 +150,16 @@ struct NodalLoad {
   bool operator==(const NodalLoad&) const = default;
 };
 
+/// *INITIAL_VELOCITY_GENERATION on a part (STYP 2): v = v0 + omega n x (x - xc).
+struct InitialVelocity {
+  Id part_id = 0;
+  double omega = 0.0;  ///< rad/s about the axis through `centre` along `axis`
+  Vec3 v = Vec3::Zero();
+  Vec3 centre = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();
+  bool operator==(const InitialVelocity&) const = default;
+};
+
 struct Controls {
   double end_time = 0.0;            ///< *CONTROL_TERMINATION ENDTIM
   long end_cycles = 0;              ///< *CONTROL_TERMINATION ENDCYC (0: none)
@@ -186,6 +205,7 @@ struct Model {
   std::vector<PartSet> part_sets;
   std::vector<ContactInterface> contacts;
   std::vector<RigidWall> rigid_walls;
+  std::vector<InitialVelocity> initial_velocities;
   Controls controls;
   std::vector<SkippedKeyword> skipped;
 
@@ -198,6 +218,8 @@ struct Model {
   const NodeSet* find_node_set(Id id) const;
   const SegmentSet* find_segment_set(Id id) const;
   const PartSet* find_part_set(Id id) const;
+  /// True when the part's material is *MAT_RIGID.
+  bool is_rigid_part(Id id) const;
 
   /// Checks every reference (parts, sections, materials, curves, node indices) and throws
   /// InputError naming the entity when one is broken.

@@ -8,6 +8,7 @@
 #include "seatfe/contact/contact_system.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/mesh/model.hpp"
+#include "seatfe/rigid/rigid_body.hpp"
 #include "seatfe/solve/observer.hpp"
 
 namespace seatfe::solve {
@@ -64,6 +65,8 @@ class ExplicitSolver {
   const Model& model() const;
   /// The model's contacts (nullptr when it has none): surface loads, initial penetrations.
   const contact::ContactSystem* contact() const;
+  /// The rigid bodies (one per *MAT_RIGID part), in their current state.
+  const std::vector<rigid::RigidBody>& rigid_bodies() const;
 
  private:
   struct Impl;

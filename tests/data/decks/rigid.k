@@ -1,0 +1,36 @@
+*KEYWORD
+$ a rigid plate (part 1) under a Neo-Hookean cube (part 2) sharing its top nodes, spinning
+*NODE
+1,0,0,0
+2,1,0,0
+3,1,1,0
+4,0,1,0
+5,0,0,1
+6,1,0,1
+7,1,1,1
+8,0,1,1
+9,0,0,2
+10,1,0,2
+11,1,1,2
+12,0,1,2
+*PART
+plate
+1,1,1
+*PART
+cube
+2,1,2
+*SECTION_SOLID
+1,1
+*MAT_RIGID_TITLE
+steel plate
+1,7.8e-9,210000,0.3
+1,7,0
+*MAT_HYPERELASTIC_RUBBER
+2,1e-9,0.45,0,0.05
+*ELEMENT_SOLID
+1,1,1,2,3,4,5,6,7,8
+2,2,5,6,7,8,9,10,11,12
+*INITIAL_VELOCITY_GENERATION
+1,2,3.0,0,0,0
+0.5,0.5,0.5,0,0,1
+*END

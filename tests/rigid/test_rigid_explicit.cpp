@@ -1,0 +1,135 @@
+// Rigid bodies in the explicit solver: a free rigid body spinning about its intermediate axis
+// keeps its angular momentum and energy; a Neo-Hookean block bonded to a rigid plate turns
+// 90 degrees with the plate without spurious stress; the quasi-static solver refuses rigid parts
+// with a clear message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/element/solid_block.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
+#include "support/block_model.hpp"
+
+using namespace seatfe;
+
+namespace {
+
+Model rigid_box(double a, double b, double c) {
+  BoxSpec s;
+  s.origin = Vec3(-a / 2, -b / 2, -c / 2);
+  s.size = Vec3(a, b, c);
+  s.divisions = {2, 2, 2};
+  Model m = test::box_model(s, NeoHookean{0.1, 0.3}, 1e-9);
+  m.materials[0].law = RigidMaterial{1.0, 0.3};
+  return m;
+}
+
+TEST(RigidExplicit, FreeSpinKeepsMomentumAndEnergy) {
+  Model m = rigid_box(10, 20, 30);
+  // about the intermediate (y) axis with a small perturbation about x
+  m.initial_velocities.push_back({1, 10.0, Vec3::Zero(), Vec3::Zero(), Vec3(1e-3, 1.0, 1e-3)});
+  m.controls.dt_init = 1e-4;
+  m.controls.end_time = 1.0;
+  solve::ExplicitOptions o;
+  o.max_cycles = 10000;
+  solve::ExplicitSolver ex(m, o);
+  ASSERT_EQ(ex.rigid_bodies().size(), 1u);
+  const Vec3 L0 = ex.rigid_bodies()[0].L;
+  const double E0 = ex.rigid_bodies()[0].kinetic_energy();
+  const auto r = ex.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.cycles, 10000);
+  const auto& b = ex.rigid_bodies()[0];
+  EXPECT_LT((b.L - L0).norm() / L0.norm(), 1e-6);
+  EXPECT_LT(std::abs(b.kinetic_energy() - E0) / E0, 1e-6);
+  EXPECT_LT(b.vc.norm(), 1e-12);
+  // the nodes stay a rigid box: the first and last corner 10 20 30 apart
+  const auto& u = ex.displacement();
+  const std::size_t last = m.num_nodes() - 1;
+  const Vec3 p0 = m.coords[0] + Vec3(u[0], u[1], u[2]);
+  const Vec3 p1 = m.coords[last] + Vec3(u[3 * last], u[3 * last + 1], u[3 * last + 2]);
+  EXPECT_NEAR((p1 - p0).norm(), std::sqrt(100.0 + 400.0 + 900.0), 1e-9);
+}
+
+TEST(RigidExplicit, BlockBondedToATurningPlateStaysUnstrained) {
+  // a rigid plate (part 1) with a Neo-Hookean block (part 2) on it sharing nodes, both given
+  // the same spin about the symmetry axis z; the plate's translations are fixed (CON1 = 7)
+  Model m;
+  m.sections.push_back({1, 1, 0.1});
+  m.materials.push_back({1, "plate", 1e-9, RigidMaterial{10.0, 0.3, 1, 7, 0}});
+  m.materials.push_back({2, "block", 1e-9, NeoHookean::from_moduli(0.1, 1.0)});
+  m.parts.push_back({1, "plate", 1, 1});
+  m.parts.push_back({2, "block", 1, 2});
+  BoxSpec plate;
+  plate.origin = Vec3(-10, -10, -2);
+  plate.size = Vec3(20, 20, 2);
+  plate.divisions = {4, 4, 1};
+  add_box(m, plate);
+  BoxSpec blk;
+  blk.origin = Vec3(-5, -5, 0);
+  blk.size = Vec3(10, 10, 10);
+  blk.divisions = {2, 2, 2};
+  blk.part_id = 2;
+  blk.first_node_id = 1000;
+  blk.first_element_id = 1000;
+  add_box(m, blk);
+  // bond: merge the block's bottom nodes into the plate's top nodes at the same place
+  std::vector<int> remap(m.num_nodes());
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    remap[i] = static_cast<int>(i);
+    for (std::size_t j = 0; j < i; ++j)
+      if ((m.coords[i] - m.coords[j]).norm() < 1e-9) {
+        remap[i] = static_cast<int>(j);
+        break;
+      }
+  }
+  for (auto& eb : m.blocks)
+    for (int& n : eb.connectivity) n = remap[static_cast<std::size_t>(n)];
+  const double w = M_PI / 2;  // a quarter turn in 1 s
+  m.initial_velocities.push_back({1, w, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ()});
+  m.initial_velocities.push_back({2, w, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ()});
+  m.controls.end_time = 1.0;
+  solve::ExplicitSolver ex(m);
+  const auto r = ex.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  const Mat3 Rz = Eigen::AngleAxisd(w * r.time, Vec3::UnitZ()).toRotationMatrix();
+  const auto& u = ex.displacement();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    bool used = false;
+    for (const auto& eb : m.blocks)
+      for (int n : eb.connectivity) used = used || n == static_cast<int>(i);
+    if (!used) continue;
+    const Vec3 x = m.coords[i] + Vec3(u[3 * i], u[3 * i + 1], u[3 * i + 2]);
+    worst = std::max(worst, (x - Rz * m.coords[i]).norm());
+  }
+  EXPECT_LT(worst, 1e-3);  // mm: rigid rotation of everything by 90 degrees
+  // no spurious stress from the rigid motion: centrifugal stress is rho w^2 r^2 ~ 1e-7 MPa
+  std::vector<double> x(3 * m.num_nodes());
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    for (int k = 0; k < 3; ++k) x[3 * i + k] = m.coords[i][k] + u[3 * i + k];
+  double smax = 0.0;
+  for (std::size_t k = 0; k < ex.blocks().size(); ++k) {
+    const auto& b = ex.blocks()[k];
+    for (std::size_t e = 0; e < b.size(); ++e) {
+      double s6[6];
+      element::element_cauchy(b, e, x.data(), ex.history(k).data(), s6);
+      for (double v : s6) smax = std::max(smax, std::abs(v));
+    }
+  }
+  EXPECT_LT(smax, 1e-5);  // MPa, against a shear modulus of 0.1
+}
+
+TEST(RigidExplicit, QuasiStaticRefusesRigidParts) {
+  Model m = rigid_box(1, 1, 1);
+  try {
+    solve::QuasiStaticSolver qs(m);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rigid"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
