@@ -15,6 +15,7 @@ add_library(seatfe
   src/element/solid_block.cpp
   src/element/colouring.cpp
   src/rigid/rigid_body.cpp
+  src/rigid/joint.cpp
   src/contact/surface.cpp
   src/contact/segment_geometry.cpp
   src/contact/brute_force_search.cpp

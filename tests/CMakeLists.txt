@@ -34,7 +34,7 @@ seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.c
 seatfe_test(test_contact_problems verification contact/test_contact_problems.cpp)
 seatfe_test(test_hertz verification contact/test_hertz.cpp)
 seatfe_test(test_rigid unit rigid/test_rigid_body.cpp)
-seatfe_test(test_rigid_explicit verification rigid/test_rigid_explicit.cpp)
+seatfe_test(test_rigid_explicit verification rigid/test_rigid_explicit.cpp rigid/test_joints.cpp)
 seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp)
 seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp)
 if(SEATFE_BUILD_HARNESS)

@@ -96,6 +96,11 @@ std::vector<Bad> cases() {
        "CMO -1 not supported"},
       {"initial_velocity_styp", kHead + "*INITIAL_VELOCITY_GENERATION\n1,1,1\n0,0,0,0,0,1\n",
        "bad.k:3", "STYP 1 not supported"},
+      {"beam_elform", kHead + "*SECTION_BEAM\n2,1\n", "bad.k:3", "beam ELFORM 1 is not supported"},
+      {"beam_preload", kHead + "*MAT_LINEAR_ELASTIC_DISCRETE_BEAM\n3,0,1\n0\n5\n", "bad.k:5",
+       "preloads are not supported"},
+      {"extra_nodes_not_rigid", kHead + kMesh + "*CONSTRAINED_EXTRA_NODES_NODE\n1,1\n", "bad.k:19",
+       "is not rigid"},
       {"bad_dof_flag", kHead + "*NODE\n1,0,0,0\n*BOUNDARY_SPC_NODE\n1,0,2,0,0\n", "bad.k:5",
        "must be 0 or 1"},
   };

@@ -144,8 +144,22 @@ TEST(KeywordReader, RigidMaterialAndInitialVelocity) {
   EXPECT_EQ(m.initial_velocities[0].centre, Vec3(0.5, 0.5, 0.5));
 }
 
+TEST(KeywordReader, DiscreteBeamJoint) {
+  const Model m = io::read_keyword_file(kDecks + "joint.k");
+  ASSERT_EQ(m.beams.size(), 1u);
+  EXPECT_EQ(m.beams[0].part_id, 3);
+  EXPECT_TRUE(m.find_section(2)->beam);
+  const auto* db = std::get_if<LinearDiscreteBeam>(&m.find_material(3)->law);
+  ASSERT_NE(db, nullptr);
+  EXPECT_EQ(db->tk, Vec3(1000, 1000, 1000));
+  EXPECT_EQ(db->rk, Vec3(0, 10000, 10000));
+  ASSERT_EQ(m.extra_nodes.size(), 2u);
+  EXPECT_EQ(m.extra_nodes[1].part_id, 2);
+  EXPECT_EQ(m.node_ids[m.extra_nodes[1].nodes[0]], 92);
+}
+
 TEST(KeywordWriter, RoundTripGivesTheSameModel) {
-  for (const char* deck : {"fixed_format.k", "main_free.k", "contact.k", "rigid.k"}) {
+  for (const char* deck : {"fixed_format.k", "main_free.k", "contact.k", "rigid.k", "joint.k"}) {
     const Model a = io::read_keyword_file(kDecks + deck);
     const std::string text = io::write_keyword_string(a);
     const Model b = io::read_keyword_string(text, "roundtrip.k");

@@ -16,8 +16,8 @@ rigid::RigidBody box(double a, double b, double c, const Mat3& Q) {
   std::vector<double> X, m;
   std::vector<int> nodes;
   for (int k = 0; k < 8; ++k) {
-    const Vec3 p = Q * Vec3((k & 1 ? 0.5 : -0.5) * a, (k & 2 ? 0.5 : -0.5) * b,
-                            (k & 4 ? 0.5 : -0.5) * c);
+    const Vec3 p =
+        Q * Vec3((k & 1 ? 0.5 : -0.5) * a, (k & 2 ? 0.5 : -0.5) * b, (k & 4 ? 0.5 : -0.5) * c);
     X.insert(X.end(), {p.x() + 1, p.y() + 2, p.z() + 3});
     m.push_back(1.0);
     nodes.push_back(k);
@@ -35,8 +35,8 @@ TEST(RigidBody, PrincipalInertiaOfABox) {
   EXPECT_NEAR(b.inertia[1], 2 * (1 + 9), 1e-12);
   EXPECT_NEAR(b.inertia[2], 2 * (4 + 9), 1e-12);
   for (std::size_t k = 0; k < b.nodes.size(); ++k)  // node positions reproduced
-    EXPECT_LT((b.node_position(k) - (b.xc + Q * Vec3((k & 1 ? 0.5 : -0.5), (k & 2 ? 1 : -1),
-                                                     (k & 4 ? 1.5 : -1.5))))
+    EXPECT_LT((b.node_position(k) -
+               (b.xc + Q * Vec3((k & 1 ? 0.5 : -0.5), (k & 2 ? 1 : -1), (k & 4 ? 1.5 : -1.5))))
                   .norm(),
               1e-12);
 }

@@ -19,6 +19,8 @@ double contact_bulk_modulus(const Material& m) {
           return law.bulk();
         else if constexpr (std::is_same_v<L, RigidMaterial>)
           return law.E / (3.0 * (1.0 - 2.0 * law.nu));  // as LS-DYNA: from E and PR (CT-1)
+        else if constexpr (std::is_same_v<L, LinearDiscreteBeam>)
+          return 0.0;  // beams have no faces
         else
           return law.E / 3.0;  // MAT_57 has no Poisson effect: K = E / 3 (CT-1)
       },

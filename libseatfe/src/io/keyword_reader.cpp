@@ -87,6 +87,17 @@ struct Reader {
   };
   std::vector<RawWall> walls;
   std::vector<std::pair<InitialVelocity, const Line*>> initial_velocities;
+  struct RawBeam {
+    Id id, pid, n1, n2;
+    const Line* where;
+  };
+  std::vector<RawBeam> raw_beams;
+  struct RawExtra {
+    Id pid, id;
+    bool by_set;
+    const Line* where;
+  };
+  std::vector<RawExtra> raw_extra;
 
   [[noreturn]] static void fail(const Line* l, const std::string& m) {
     throw InputError(l ? l->where() : "", m);
@@ -221,7 +232,9 @@ struct Reader {
     if (material_where.count(m.id))
       fail(l, "duplicate material id " + id_str(m.id) + " (first at " +
                   material_where[m.id]->where() + ")");
-    if (!(m.density > 0.0)) fail(l, "material " + id_str(m.id) + ": density RO must be > 0");
+    const bool massless_ok = std::holds_alternative<LinearDiscreteBeam>(m.law);  // joints
+    if (!(m.density > 0.0) && !(massless_ok && m.density == 0.0))
+      fail(l, "material " + id_str(m.id) + ": density RO must be > 0");
     material_where[m.id] = l;
     model.materials.push_back(std::move(m));
   }
@@ -327,6 +340,68 @@ struct Reader {
       c2.fail(3, "the axis (NX, NY, NZ) must not be zero");
     if (iv.axis.norm() == 0.0) iv.axis = Vec3::UnitZ();
     initial_velocities.emplace_back(iv, b.cards[0]);
+  }
+  void section_beam(Block& b) {
+    const std::string title = take_title(b);
+    need_cards(b, 1, "a card with SECID ELFORM");
+    Card c(*b.cards[0], b.name, k10x8,
+           {"SECID", "ELFORM", "SHRF", "QR/IRID", "CST", "SCOOR", "NSM"});
+    Section sec;
+    sec.id = c.integer_required(0);
+    sec.elform = static_cast<int>(c.integer(1, 1));
+    sec.beam = true;
+    if (sec.elform != 6)
+      c.fail(1, "beam ELFORM " + std::to_string(sec.elform) +
+                    " is not supported (6: discrete beam, a 6-DOF joint between rigid bodies)");
+    if (b.cards.size() > 1) {
+      Card c2(*b.cards[1], b.name, k10x8,
+              {"VOL", "INER", "CID", "CA", "OFFSET", "RRCON", "SRCON", "TRCON"});
+      if (c2.integer(2) != 0)
+        c2.fail(2,
+                "local coordinate systems are not supported (the joint frame is the global "
+                "one at t = 0, turning with the first body)");
+    }
+    if (section_where.count(sec.id))
+      fail(b.cards[0], "duplicate section id " + id_str(sec.id) + " (first at " +
+                           section_where[sec.id]->where() + ")");
+    section_where[sec.id] = b.cards[0];
+    model.sections.push_back(sec);
+  }
+  void mat_discrete_beam(Block& b) {
+    const std::string title = take_title(b);
+    need_cards(b, 1, "card 1 (MID, RO, TKR ...)");
+    Card c(*b.cards[0], b.name, k8x10, {"MID", "RO", "TKR", "TKS", "TKT", "RKR", "RKS", "RKT"});
+    LinearDiscreteBeam l;
+    l.tk = Vec3(c.real(2), c.real(3), c.real(4));
+    l.rk = Vec3(c.real(5), c.real(6), c.real(7));
+    if (l.tk.minCoeff() < 0.0 || l.rk.minCoeff() < 0.0) c.fail(2, "stiffnesses must be >= 0");
+    if (b.cards.size() > 1) {
+      Card c2(*b.cards[1], b.name, k8x10, {"TDR", "TDS", "TDT", "RDR", "RDS", "RDT"});
+      l.td = Vec3(c2.real(0), c2.real(1), c2.real(2));
+      l.rd = Vec3(c2.real(3), c2.real(4), c2.real(5));
+      if (l.td.minCoeff() < 0.0 || l.rd.minCoeff() < 0.0) c2.fail(0, "dampings must be >= 0");
+    }
+    if (b.cards.size() > 2) {
+      Card c3(*b.cards[2], b.name, k8x10, {"FOR", "FOS", "FOT", "MOR", "MOS", "MOT"});
+      for (int q = 0; q < 6; ++q)
+        if (c3.real(q) != 0.0) c3.fail(q, "preloads are not supported (must be 0)");
+    }
+    Material m{c.integer_required(0), title, c.real(1), l};
+    if (m.density < 0.0) c.fail(1, "density RO must be >= 0");
+    add_material(m, b.cards[0]);
+  }
+  void element_beam(Block& b) {
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k8x10, {"EID", "PID", "N1", "N2", "N3", "RT1", "RR1", "RT2"});
+      raw_beams.push_back({c.integer_required(0), c.integer_required(1), c.integer_required(2),
+                           c.integer_required(3), l});
+    }
+  }
+  void extra_nodes(Block& b, bool by_set) {
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k8x10, {"PID", by_set ? "NSID" : "NID"});
+      raw_extra.push_back({c.integer_required(0), c.integer_required(1), by_set, l});
+    }
   }
   void define_curve(Block& b) {
     const std::string title = take_title(b);
@@ -825,6 +900,25 @@ struct Reader {
         fail(l, "rigid wall " + id_str(w.id) + ": tail and head coincide, the normal is undefined");
       model.rigid_walls.push_back(w);
     }
+    for (const auto& rb : raw_beams) {
+      if (!part_where.count(rb.pid))
+        fail(rb.where, "beam " + id_str(rb.id) + " refers to part " + id_str(rb.pid) +
+                           ", which is not defined");
+      model.beams.push_back({rb.id, rb.pid, nidx(rb.n1, rb.where, "beam " + id_str(rb.id)),
+                             nidx(rb.n2, rb.where, "beam " + id_str(rb.id))});
+    }
+    for (const auto& re : raw_extra) {
+      if (!part_where.count(re.pid))
+        fail(re.where, "extra nodes refer to part " + id_str(re.pid) + ", which is not defined");
+      if (!model.is_rigid_part(re.pid))
+        fail(re.where, "extra nodes: part " + id_str(re.pid) + " is not rigid (*MAT_RIGID)");
+      ExtraNodes en{re.pid, re.by_set ? re.id : 0, {}};
+      if (re.by_set)
+        en.nodes = set_nodes(re.id, re.where, "*CONSTRAINED_EXTRA_NODES_SET");
+      else
+        en.nodes = {nidx(re.id, re.where, "*CONSTRAINED_EXTRA_NODES_NODE")};
+      model.extra_nodes.push_back(std::move(en));
+    }
     for (auto& [iv, l] : initial_velocities) {
       if (!part_where.count(iv.part_id))
         fail(l, "*INITIAL_VELOCITY_GENERATION refers to part " + id_str(iv.part_id) +
@@ -910,6 +1004,12 @@ const std::map<std::string, Handler>& registry() {
       {"DATABASE_BINARY_D3PLOT", [](Reader& rd, Block& b) { rd.database_binary_d3plot(b); }},
       {"SET_SEGMENT", [](Reader& rd, Block& b) { rd.set_segment(b); }},
       {"MAT_RIGID", [](Reader& rd, Block& b) { rd.mat_rigid(b); }},
+      {"SECTION_BEAM", [](Reader& rd, Block& b) { rd.section_beam(b); }},
+      {"MAT_LINEAR_ELASTIC_DISCRETE_BEAM", [](Reader& rd, Block& b) { rd.mat_discrete_beam(b); }},
+      {"MAT_066", [](Reader& rd, Block& b) { rd.mat_discrete_beam(b); }},
+      {"ELEMENT_BEAM", [](Reader& rd, Block& b) { rd.element_beam(b); }},
+      {"CONSTRAINED_EXTRA_NODES_NODE", [](Reader& rd, Block& b) { rd.extra_nodes(b, false); }},
+      {"CONSTRAINED_EXTRA_NODES_SET", [](Reader& rd, Block& b) { rd.extra_nodes(b, true); }},
       {"MAT_020", [](Reader& rd, Block& b) { rd.mat_rigid(b); }},
       {"INITIAL_VELOCITY_GENERATION",
        [](Reader& rd, Block& b) { rd.initial_velocity_generation(b); }},
@@ -943,7 +1043,7 @@ const std::map<std::string, Handler>& registry() {
 bool takes_title(const std::string& base) {
   return base.rfind("MAT_", 0) == 0 || base == "DEFINE_CURVE" || base == "SET_NODE_LIST" ||
          base == "SECTION_SOLID" || base == "SET_SEGMENT" || base == "SET_PART" ||
-         base == "SET_PART_LIST";
+         base == "SET_PART_LIST" || base == "SECTION_BEAM";
 }
 
 Model read(const std::string& name, const std::string* text, const ReadOptions& opt) {

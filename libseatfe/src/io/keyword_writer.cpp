@@ -63,6 +63,15 @@ void write_keyword(const Model& m, std::ostream& out) {
       if (t) title_line(mat.title);
       out << id(mat.id) << "," << num(mat.density) << "," << num(nh->pr) << ",0," << num(nh->c10)
           << ",0,0,0\n0,0,0\n";
+    } else if (const auto* db = std::get_if<LinearDiscreteBeam>(&mat.law)) {
+      out << (t ? "*MAT_LINEAR_ELASTIC_DISCRETE_BEAM_TITLE\n"
+                : "*MAT_LINEAR_ELASTIC_DISCRETE_BEAM\n");
+      if (t) title_line(mat.title);
+      const auto v = [&](const Vec3& a) {
+        return num(a.x()) + "," + num(a.y()) + "," + num(a.z());
+      };
+      out << id(mat.id) << "," << num(mat.density) << "," << v(db->tk) << "," << v(db->rk) << "\n"
+          << v(db->td) << "," << v(db->rd) << "\n";
     } else if (const auto* rm = std::get_if<RigidMaterial>(&mat.law)) {
       out << (t ? "*MAT_RIGID_TITLE\n" : "*MAT_RIGID\n");
       if (t) title_line(mat.title);
@@ -79,7 +88,8 @@ void write_keyword(const Model& m, std::ostream& out) {
           << num(f.shape) << "\n";
     }
   }
-  for (const auto& s : m.sections) out << "*SECTION_SOLID\n" << id(s.id) << "," << s.elform << "\n";
+  for (const auto& s : m.sections)
+    out << (s.beam ? "*SECTION_BEAM\n" : "*SECTION_SOLID\n") << id(s.id) << "," << s.elform << "\n";
   for (const auto& p : m.parts)
     out << "*PART\n"
         << p.title << "\n"
@@ -134,6 +144,18 @@ void write_keyword(const Model& m, std::ostream& out) {
       for (int n : l.nodes)
         out << id(m.node_ids[n]) << "," << l.dof << "," << id(l.curve_id) << "," << num(l.sf)
             << "\n";
+    }
+  }
+  if (!m.beams.empty()) out << "*ELEMENT_BEAM\n";
+  for (const auto& be : m.beams)
+    out << id(be.id) << "," << id(be.part_id) << "," << id(m.node_ids[be.n1]) << ","
+        << id(m.node_ids[be.n2]) << "\n";
+  for (const auto& en : m.extra_nodes) {
+    if (en.set_id) {
+      out << "*CONSTRAINED_EXTRA_NODES_SET\n" << id(en.part_id) << "," << id(en.set_id) << "\n";
+    } else {
+      out << "*CONSTRAINED_EXTRA_NODES_NODE\n";
+      for (int n : en.nodes) out << id(en.part_id) << "," << id(m.node_ids[n]) << "\n";
     }
   }
   for (const auto& iv : m.initial_velocities)

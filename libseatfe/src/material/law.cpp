@@ -9,9 +9,9 @@ namespace seatfe::material {
 Law make_law(const Material& m, const Model& model) {
   if (const auto* p = std::get_if<LinearElastic>(&m.law)) return LinearElasticLaw(*p);
   if (const auto* p = std::get_if<NeoHookean>(&m.law)) return NeoHookeanLaw(*p);
-  if (m.rigid())
-    throw InputError(
-        "", "material " + std::to_string(m.id) + " is rigid: its elements have no deformation law");
+  if (m.rigid() || std::holds_alternative<LinearDiscreteBeam>(m.law))
+    throw InputError("", "material " + std::to_string(m.id) +
+                             " is not a solid material (rigid or discrete beam)");
   const auto& f = std::get<LowDensityFoam>(m.law);
   const Curve* c = model.find_curve(f.curve_id);
   if (!c)

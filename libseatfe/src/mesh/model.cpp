@@ -59,6 +59,33 @@ void Model::validate() const {
            std::to_string(b.connectivity.size()) + ", expected " + std::to_string(npe * b.size()));
     check_nodes(b.connectivity, "element block of part " + std::to_string(b.part_id));
   }
+  for (const auto& b : blocks) {
+    const Part* p = find_part(b.part_id);
+    const Section* s = p ? find_section(p->section_id) : nullptr;
+    if (s && s->beam)
+      fail("part " + std::to_string(b.part_id) + " has solid elements but a beam section " +
+           std::to_string(s->id));
+  }
+  for (const auto& be : beams) {
+    const Part* p = find_part(be.part_id);
+    if (!p)
+      fail("beam " + std::to_string(be.id) + " refers to missing part " +
+           std::to_string(be.part_id));
+    const Section* s = find_section(p->section_id);
+    const Material* m = find_material(p->material_id);
+    if (s && (!s->beam || s->elform != 6))
+      fail("beam " + std::to_string(be.id) + ": part " + std::to_string(p->id) +
+           " needs a *SECTION_BEAM with ELFORM 6 (discrete beam)");
+    if (m && !std::holds_alternative<LinearDiscreteBeam>(m->law))
+      fail("beam " + std::to_string(be.id) + ": part " + std::to_string(p->id) +
+           " needs a discrete-beam material (*MAT_LINEAR_ELASTIC_DISCRETE_BEAM)");
+    check_nodes({be.n1, be.n2}, "beam " + std::to_string(be.id));
+  }
+  for (const auto& en : extra_nodes) {
+    if (!is_rigid_part(en.part_id))
+      fail("extra nodes: part " + std::to_string(en.part_id) + " is not rigid (*MAT_RIGID)");
+    check_nodes(en.nodes, "extra nodes of part " + std::to_string(en.part_id));
+  }
   for (const auto& p : parts) {
     if (!find_section(p.section_id))
       fail("part " + std::to_string(p.id) + " refers to missing section " +
@@ -67,7 +94,9 @@ void Model::validate() const {
     if (!m)
       fail("part " + std::to_string(p.id) + " refers to missing material " +
            std::to_string(p.material_id));
-    if (m->density <= 0.0) fail("material " + std::to_string(m->id) + ": density must be positive");
+    const bool beam = std::holds_alternative<LinearDiscreteBeam>(m->law);  // massless joints
+    if (beam ? m->density < 0.0 : m->density <= 0.0)
+      fail("material " + std::to_string(m->id) + ": density must be positive");
   }
   for (const auto& m : materials) {
     if (const auto* f = std::get_if<LowDensityFoam>(&m.law)) {

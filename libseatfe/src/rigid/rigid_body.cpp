@@ -52,7 +52,8 @@ RigidBody make_rigid_body(Id part_id, const std::vector<int>& nodes, const std::
   Mat3 J = Mat3::Zero();
   for (int n : nodes) {
     const Vec3 d = at(X, n) - b.xc;
-    J += mass[static_cast<std::size_t>(n)] * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+    J += mass[static_cast<std::size_t>(n)] *
+         (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
   }
   Eigen::SelfAdjointEigenSolver<Mat3> es(J);
   b.inertia = es.eigenvalues();

@@ -45,6 +45,20 @@ Discretisation::Discretisation(const Model& model) {
       body_of[n] = static_cast<int>(bi);
     }
   }
+  for (const auto& en : model.extra_nodes) {  // nodes carried by a body without an element
+    std::size_t bi = 0;
+    while (bi < bodies.size() && bodies[bi].part_id != en.part_id) ++bi;
+    if (bi == bodies.size())
+      throw InputError(
+          "", "extra nodes: rigid part " + std::to_string(en.part_id) + " has no elements");
+    for (int n : en.nodes) {
+      if (body_of[n] >= 0 && body_of[n] != static_cast<int>(bi))
+        throw InputError("", "extra node " + std::to_string(model.node_ids[n]) +
+                                 " is already carried by rigid part " +
+                                 std::to_string(bodies[body_of[n]].part_id));
+      body_of[n] = static_cast<int>(bi);
+    }
+  }
   for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
     std::vector<int> nodes;
     for (std::size_t i = 0; i < nn; ++i)
@@ -68,6 +82,29 @@ Discretisation::Discretisation(const Model& model) {
     }
     for (int n : nodes)
       for (int k = 0; k < 3; ++k) dof_kind[3 * n + k] = kRigid;
+  }
+  for (const auto& be : model.beams) {  // joints: both nodes carried by rigid bodies (RB-5)
+    rigid::Joint j;
+    j.beam_id = be.id;
+    j.n1 = be.n1;
+    j.n2 = be.n2;
+    for (int n : {be.n1, be.n2})
+      if (body_of[n] < 0)
+        throw InputError("", "beam " + std::to_string(be.id) + ": node " +
+                                 std::to_string(model.node_ids[n]) +
+                                 " is not carried by a rigid body (make it an element node of a "
+                                 "*MAT_RIGID part or a *CONSTRAINED_EXTRA_NODES node)");
+    j.body1 = body_of[be.n1];
+    j.body2 = body_of[be.n2];
+    if (j.body1 == j.body2)
+      throw InputError("", "beam " + std::to_string(be.id) + " joins rigid part " +
+                               std::to_string(bodies[j.body1].part_id) + " to itself");
+    j.law = std::get<LinearDiscreteBeam>(
+        model.find_material(model.find_part(be.part_id)->material_id)->law);
+    j.R1_0 = bodies[j.body1].R;
+    j.R2_0 = bodies[j.body2].R;
+    j.d0 = model.coords[be.n2] - model.coords[be.n1];
+    joints.push_back(j);
   }
   auto not_rigid = [&](int n, const std::string& what) {
     if (body_of[n] >= 0)

@@ -8,6 +8,7 @@
 
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/mesh/model.hpp"
+#include "seatfe/rigid/joint.hpp"
 #include "seatfe/rigid/rigid_body.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 
@@ -22,6 +23,7 @@ struct Discretisation {
   std::vector<int> dof_kind;  ///< kFree, kFixed, or the index of the prescribed motion
   std::map<Id, const Curve*> curves;
   std::vector<rigid::RigidBody> bodies;  ///< one per *MAT_RIGID part
+  std::vector<rigid::Joint> joints;      ///< one per discrete beam
 
   /// Validates the model and builds everything; throws InputError.
   explicit Discretisation(const Model& model);

@@ -37,6 +37,7 @@ struct ExplicitSolver::Impl {
   std::size_t nn = disc.num_nodes();
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
+  std::vector<double> v_rigid;  // rigid nodes: the body velocity at the node (RB-4)
 
   Impl(const Model& m, ExplicitOptions o) : model(m), opt(o), disc(m) {
     for (const auto& b : blocks) {
@@ -49,6 +50,7 @@ struct ExplicitSolver::Impl {
     inv_mass.assign(3 * nn, 0.0);
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
+    v_rigid.assign(3 * nn, 0.0);
     apply_initial_velocities();
     if (!model.contacts.empty() || !model.rigid_walls.empty()) {
       contact::ContactOptions co;
@@ -79,9 +81,24 @@ struct ExplicitSolver::Impl {
   }
 
   /// The rigid bodies' kick with the nodal out-of-balance forces (rigid.md, RB-4).
-  void rigid_kick(double dtavg, double drf) {
-    for (auto& b : disc.bodies) {
-      Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+  void rigid_kick(double dtavg, double drf, double D) {
+    // joint loads on the bodies: the force at its nodes, the moment on the bodies (RB-5)
+    std::vector<Vec3> jF(disc.bodies.size(), Vec3::Zero()), jM = jF;
+    for (const auto& j : disc.joints) {
+      auto& b1 = disc.bodies[j.body1];
+      auto& b2 = disc.bodies[j.body2];
+      const Vec3 x1(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]);
+      const Vec3 x2(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]);
+      Vec3 F2, M2;
+      rigid::joint_load(j, b1, b2, x1, x2, F2, M2);
+      jF[j.body2] += F2;
+      jM[j.body2] += M2 + (x2 - b2.xc).cross(F2);
+      jF[j.body1] -= F2;
+      jM[j.body1] += -M2 - (x1 - b1.xc).cross(F2);
+    }
+    for (std::size_t bi = 0; bi < disc.bodies.size(); ++bi) {
+      auto& b = disc.bodies[bi];
+      Vec3 F = jF[bi], M = jM[bi];
       for (std::size_t k = 0; k < b.nodes.size(); ++k) {
         const auto n = static_cast<std::size_t>(b.nodes[k]);
         const Vec3 f(fext[3 * n] - fint[3 * n], fext[3 * n + 1] - fint[3 * n + 1],
@@ -89,8 +106,10 @@ struct ExplicitSolver::Impl {
         F += f;
         M += (Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - b.xc).cross(f);
       }
-      b.vc = (b.vc + dtavg * F / b.mass) * drf;
-      b.L = (b.L + dtavg * M) * drf;
+      // mass-proportional damping as for the nodes (EX-5)
+      const double c1 = 1.0 - 0.5 * D * dtavg, c2 = 1.0 / (1.0 + 0.5 * D * dtavg);
+      b.vc = (c1 * b.vc + dtavg * F / b.mass) * c2 * drf;
+      b.L = (c1 * b.L + dtavg * M) * c2 * drf;
       for (int k = 0; k < 3; ++k)
         if (b.fix_translation[k]) b.vc[k] = 0.0;
       if (b.fix_rotation[0] || b.fix_rotation[1] || b.fix_rotation[2]) {
@@ -99,7 +118,26 @@ struct ExplicitSolver::Impl {
           if (b.fix_rotation[k]) w[k] = 0.0;
         b.L = b.R * b.inertia.cwiseProduct(b.R.transpose() * w);  // L = R I R^T omega
       }
+      const Vec3 w = b.omega();
+      for (int n : b.nodes)  // v = vc + omega x (x - xc) at the half step (RB-4)
+        for (int k = 0; k < 3; ++k) {
+          const Vec3 xn(x[3 * n], x[3 * n + 1], x[3 * n + 2]);
+          v_rigid[3 * static_cast<std::size_t>(n) + k] = (b.vc + w.cross(xn - b.xc))[k];
+        }
     }
+  }
+
+  /// Elastic energy of the joints: sum of k d^2 / 2 and k_r theta^2 / 2 per axis (RB-5).
+  double joint_energy() const {
+    double e = 0.0;
+    for (const auto& j : disc.joints) {
+      Vec3 d, th;
+      const Vec3 x1(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]);
+      const Vec3 x2(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]);
+      rigid::joint_deformation(j, disc.bodies[j.body1], disc.bodies[j.body2], x1, x2, d, th);
+      e += 0.5 * (j.law.tk.dot(d.cwiseProduct(d)) + j.law.rk.dot(th.cwiseProduct(th)));
+    }
+    return e;
   }
 
   /// The rigid bodies' drift over dt; their nodes placed exactly, with secant velocities.
@@ -245,6 +283,10 @@ struct ExplicitSolver::Impl {
           b.law);
       dt = std::min(dt, bdt);
     }
+    for (const auto& j : disc.joints) {  // joint springs (RB-5)
+      const double w2 = rigid::joint_frequency_sq(j, disc.bodies[j.body1], disc.bodies[j.body2]);
+      if (w2 > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2));
+    }
     if (contact && contact->max_frequency_sq() > 0.0)  // penalty springs (CT-4)
       dt = std::min(dt, 2.0 / std::sqrt(contact->max_frequency_sq()));
     return dt;
@@ -292,7 +334,9 @@ RunResult ExplicitSolver::run(Observer* obs) {
   // reactions at constrained dofs: R = f_int - f_ext + m a (explicit.md, EX-7)
   auto reactions = [&](std::vector<double>& R) {
     for (std::size_t d = 0; d < ndof; ++d)
-      R[d] = s.dof_kind[d] == kFree ? 0.0 : s.fint[d] - s.fext[d] + s.mass[d / 3] * a_presc[d];
+      R[d] = s.dof_kind[d] == kFree || s.dof_kind[d] == kRigid
+                 ? 0.0
+                 : s.fint[d] - s.fext[d] + s.mass[d / 3] * a_presc[d];
   };
   auto accelerations = [&] {
     for (std::size_t d = 0; d < ndof; ++d)
@@ -326,6 +370,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
     reactions(react);
     if (obs && !dr) obs->output(StateView{t, cyc, &s.u, &s.v});
     bool first = true;
+    double ej_prev = s.joint_energy();
     while (true) {
       if (dr ? (converged || t >= c.dr_end_time) : t >= t_end * (1 - 1e-12)) break;
       if (s.opt.max_cycles > 0 && res.cycles + cyc >= s.opt.max_cycles) break;
@@ -346,6 +391,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
       }
       const double c1 = 1.0 - 0.5 * D * dtavg, c2 = 1.0 / (1.0 + 0.5 * D * dtavg);
       const double drf = dr ? c.dr_factor : 1.0;
+      s.rigid_kick(dtavg, drf, D);  // bodies first: their node velocities enter the KE below
       const long nd = static_cast<long>(ndof);
       double ke = 0.0, pdamp = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : ke, pdamp)
@@ -359,7 +405,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
         } else if (kind == kFixed) {
           vn = 0.0;
         } else if (kind == kRigid) {
-          vn = s.v[d];  // set by the body's drift below (RB-4)
+          vn = s.v_rigid[d];  // the body's velocity at the node; exact secant set below (RB-4)
         } else {
           const auto q = static_cast<std::size_t>(kind);
           const PrescribedMotion::Kind pk = m.motions[q].kind;
@@ -397,7 +443,8 @@ RunResult ExplicitSolver::run(Observer* obs) {
           ke_window = 0.0;
         }
       }
-      s.rigid_kick(dtavg, drf);
+      for (const auto& b : s.disc.bodies)  // the bodies' damping power (EX-10)
+        pdamp += D * (b.mass * b.vc.squaredNorm() + b.omega().dot(b.L));
       s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
 #pragma omp parallel for schedule(static)
       for (long d = 0; d < nd; ++d) {
@@ -429,7 +476,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
       double dEi = 0.0, dW = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : dEi, dW)
       for (long d = 0; d < nd; ++d) {
-        const bool free = s.dof_kind[d] == kFree;
+        const bool free = s.dof_kind[d] == kFree || s.dof_kind[d] == kRigid;  // no support
         const double r = s.fext[d] - s.fint[d];
         s.a[d] = r * s.inv_mass[d];
         react[d] = free ? 0.0 : s.mass[d / 3] * a_presc[d] - r;
@@ -437,7 +484,10 @@ RunResult ExplicitSolver::run(Observer* obs) {
         dEi += 0.5 * (fint_old[d] + s.fint[d]) * du;
         dW += 0.5 * (fext_old[d] + s.fext[d] + react_old[d] + react[d]) * du;
       }
-      E.internal += dEi;
+      // joint springs store energy outside f_int (RB-5)
+      const double ej = s.joint_energy();
+      E.internal += dEi + ej - ej_prev;
+      ej_prev = ej;
       E.external_work += dW;
       E.damping += pdamp * dt;
       first = false;

@@ -46,6 +46,7 @@ struct Section {
   Id id = 0;
   int elform = 1;
   double hourglass_coefficient = 0.1;  ///< QM, stiffness-form hourglass (docs/theory/elements.md)
+  bool beam = false;                   ///< *SECTION_BEAM (ELFORM 6: discrete beam, a 6-DOF joint)
   SolidFormulation formulation() const;
   bool operator==(const Section&) const = default;
 };
@@ -95,11 +96,19 @@ struct RigidMaterial {
   bool operator==(const RigidMaterial&) const = default;
 };
 
+/// *MAT_LINEAR_ELASTIC_DISCRETE_BEAM (MAT_066): stiffness and damping per local axis r, s, t,
+/// translational (N/mm, N s/mm) and rotational (N mm/rad, N mm s/rad). A joint (rigid.md, RB-5).
+struct LinearDiscreteBeam {
+  Vec3 tk = Vec3::Zero(), rk = Vec3::Zero();
+  Vec3 td = Vec3::Zero(), rd = Vec3::Zero();
+  bool operator==(const LinearDiscreteBeam&) const = default;
+};
+
 struct Material {
   Id id = 0;
   std::string title;
   double density = 0.0;  ///< t/mm^3
-  std::variant<LinearElastic, NeoHookean, LowDensityFoam, RigidMaterial> law;
+  std::variant<LinearElastic, NeoHookean, LowDensityFoam, RigidMaterial, LinearDiscreteBeam> law;
   bool rigid() const { return std::holds_alternative<RigidMaterial>(law); }
   bool operator==(const Material&) const = default;
 };
@@ -148,6 +157,23 @@ struct NodalLoad {
   Id curve_id = 0;
   double sf = 1.0;
   bool operator==(const NodalLoad&) const = default;
+};
+
+/// *ELEMENT_BEAM of a discrete-beam part: a joint between two nodes, each carried by a rigid
+/// body (as an element node or an extra node).
+struct BeamElement {
+  Id id = 0;
+  Id part_id = 0;
+  int n1 = 0, n2 = 0;  ///< node indices
+  bool operator==(const BeamElement&) const = default;
+};
+
+/// *CONSTRAINED_EXTRA_NODES_NODE / _SET: nodes carried by the rigid body of a part.
+struct ExtraNodes {
+  Id part_id = 0;
+  Id set_id = 0;  ///< 0 when given per node
+  std::vector<int> nodes;
+  bool operator==(const ExtraNodes&) const = default;
 };
 
 /// *INITIAL_VELOCITY_GENERATION on a part (STYP 2): v = v0 + omega n x (x - xc).
@@ -206,6 +232,8 @@ struct Model {
   std::vector<ContactInterface> contacts;
   std::vector<RigidWall> rigid_walls;
   std::vector<InitialVelocity> initial_velocities;
+  std::vector<BeamElement> beams;
+  std::vector<ExtraNodes> extra_nodes;
   Controls controls;
   std::vector<SkippedKeyword> skipped;
 

@@ -12,13 +12,13 @@ namespace seatfe::rigid {
 struct RigidBody {
   Id part_id = 0;
   double mass = 0.0;
-  Vec3 inertia = Vec3::Zero();  ///< principal moments (body frame)
-  Vec3 xc = Vec3::Zero();       ///< centre of mass
-  Vec3 vc = Vec3::Zero();       ///< its velocity (explicit: at the half step)
-  Mat3 R = Mat3::Identity();    ///< body (principal) frame to global
-  Vec3 L = Vec3::Zero();        ///< spatial angular momentum about the centre of mass
-  std::vector<int> nodes;       ///< node indices carried by the body
-  std::vector<Vec3> r;          ///< their positions in the body frame
+  Vec3 inertia = Vec3::Zero();            ///< principal moments (body frame)
+  Vec3 xc = Vec3::Zero();                 ///< centre of mass
+  Vec3 vc = Vec3::Zero();                 ///< its velocity (explicit: at the half step)
+  Mat3 R = Mat3::Identity();              ///< body (principal) frame to global
+  Vec3 L = Vec3::Zero();                  ///< spatial angular momentum about the centre of mass
+  std::vector<int> nodes;                 ///< node indices carried by the body
+  std::vector<Vec3> r;                    ///< their positions in the body frame
   std::array<bool, 3> fix_translation{};  ///< MAT_RIGID CON1, global axes
   std::array<bool, 3> fix_rotation{};     ///< MAT_RIGID CON2, global axes
 
