@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "machine.hpp"
 #include "seatfe/contact/closest_point_search.hpp"
 #include "seatfe/mesh/box_mesh.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
@@ -19,13 +20,7 @@
 using namespace seatfe;
 
 namespace {
-std::string cpu_name() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown cpu";
-}
+using bench::cpu_name;
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }

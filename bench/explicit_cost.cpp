@@ -12,19 +12,14 @@
 #include <fstream>
 #include <string>
 
+#include "machine.hpp"
 #include "seatfe/mesh/box_mesh.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 
 using namespace seatfe;
 
 namespace {
-std::string cpu_name() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown cpu";
-}
+using bench::cpu_name;
 
 double run(ElementType type, int law, int elform, long cycles, int min_elems, int threads,
            std::size_t& ne) {

@@ -1,11 +1,13 @@
-// Joints (discrete beams between rigid bodies, rigid.md RB-5) in the explicit solver: a compound
-// pendulum on a revolute joint swings with the closed-form small-angle period, and a rotational
-// spring under a couple settles at the closed-form angle.
+// Joints (discrete beams between rigid bodies, rigid.md RB-5): a compound pendulum on a
+// revolute joint swings with the closed-form small-angle period (explicit); a rotational spring
+// under a couple settles at the closed-form angle (explicit and quasi-static); a rigid bar on a
+// rotational spring sags under gravity to the closed-form angle (quasi-static).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
 #include "support/block_model.hpp"
 
 using namespace seatfe;
@@ -92,7 +94,14 @@ TEST(Joints, CompoundPendulumHasTheSmallAnglePeriod) {
   EXPECT_NEAR(measured, T, 0.005 * T);
 }
 
-TEST(Joints, RotationalSpringUnderACoupleReachesTheClosedFormAngle) {
+/// The couple problem: a box on a soft-in-z rotational spring, +-F y at x = +-a.
+struct Couple {
+  Model m;
+  int np = -1;
+  double F = 10.0, a = 5.0, k = 1e3;
+};
+Couple couple_model() {
+  Couple c;
   BoxSpec ground;
   ground.origin = Vec3(-5, -5, -12);
   ground.size = Vec3(10, 10, 2);
@@ -102,38 +111,88 @@ TEST(Joints, RotationalSpringUnderACoupleReachesTheClosedFormAngle) {
   box.divisions = {2, 2, 2};
   LinearDiscreteBeam spring;
   spring.tk = Vec3(1e4, 1e4, 1e4);
-  spring.rk = Vec3(1e5, 1e5, 1e3);  // soft about z
-  Model m = two_bodies(ground, box, Vec3(0, 0, -5), spring, 1e-6);
-  // a couple about z: +F y at x = +5, -F y at x = -5 (mid-side nodes of the box's middle layer)
-  int np = -1, nm = -1;
-  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
-    if (m.node_ids[i] < 1000 || m.node_ids[i] > 9000) continue;
-    const Vec3& c = m.coords[i];
-    if (std::abs(c.y()) < 1e-9 && std::abs(c.z()) < 1e-9) {
-      if (std::abs(c.x() - 5) < 1e-9) np = static_cast<int>(i);
-      if (std::abs(c.x() + 5) < 1e-9) nm = static_cast<int>(i);
+  spring.rk = Vec3(1e5, 1e5, c.k);  // soft about z
+  c.m = two_bodies(ground, box, Vec3(0, 0, -5), spring, 1e-6);
+  int nm = -1;
+  for (std::size_t i = 0; i < c.m.num_nodes(); ++i) {
+    if (c.m.node_ids[i] < 1000 || c.m.node_ids[i] > 9000) continue;
+    const Vec3& p = c.m.coords[i];
+    if (std::abs(p.y()) < 1e-9 && std::abs(p.z()) < 1e-9) {
+      if (std::abs(p.x() - 5) < 1e-9) c.np = static_cast<int>(i);
+      if (std::abs(p.x() + 5) < 1e-9) nm = static_cast<int>(i);
     }
   }
-  ASSERT_GE(np, 0);
-  ASSERT_GE(nm, 0);
-  const double F = 10.0, a = 5.0, k = 1e3;
-  test::add_constant_curve(m, 1);
-  m.nodal_loads.push_back({0, {np}, 2, 1, F});
-  m.nodal_loads.push_back({0, {nm}, 2, 1, -F});
-  m.controls.damping = 300.0;  // near critical for the soft mode
-  m.controls.end_time = 0.5;
-  solve::ExplicitSolver ex(m);
+  EXPECT_GE(c.np, 0);
+  EXPECT_GE(nm, 0);
+  test::add_constant_curve(c.m, 1);
+  c.m.nodal_loads.push_back({0, {c.np}, 2, 1, c.F});
+  c.m.nodal_loads.push_back({0, {nm}, 2, 1, -c.F});
+  return c;
+}
+
+double couple_angle(const Couple& c) {  // k theta = 2 F a cos(theta): the arms turn
+  double th = 0.1;
+  for (int it = 0; it < 50; ++it)
+    th -= (c.k * th - 2 * c.F * c.a * std::cos(th)) / (c.k + 2 * c.F * c.a * std::sin(th));
+  return th;
+}
+
+double turned(const Model& m, const std::vector<double>& u, int n) {
+  const Vec3 p = m.coords[n] + Vec3(u[3 * n], u[3 * n + 1], u[3 * n + 2]);
+  return std::atan2(p.y(), p.x());
+}
+
+TEST(Joints, RotationalSpringUnderACoupleReachesTheClosedFormAngle) {
+  Couple c = couple_model();
+  c.m.controls.damping = 300.0;  // near critical for the soft mode
+  c.m.controls.end_time = 0.5;
+  solve::ExplicitSolver ex(c.m);
   const auto r = ex.run();
   ASSERT_TRUE(r.ok) << r.error;
-  // k theta = 2 F a cos(theta): the loads keep their direction while the arms turn
-  double th = 0.1;
-  for (int it = 0; it < 50; ++it) th -= (k * th - 2 * F * a * std::cos(th)) / (k + 2 * F * a * std::sin(th));
-  // the body's rotation since the start: from a node's turn about the pivot
-  const auto& u = ex.displacement();
-  const Vec3 p = m.coords[np] + Vec3(u[3 * np], u[3 * np + 1], u[3 * np + 2]);
-  const double angle = std::atan2(p.y(), p.x());
-  std::printf("rotational spring: angle %.6f rad, closed form %.6f rad\n", angle, th);
+  const double th = couple_angle(c), angle = turned(c.m, ex.displacement(), c.np);
+  std::printf("rotational spring, explicit: angle %.6f rad, closed form %.6f rad\n", angle, th);
   EXPECT_NEAR(angle, th, 2e-3 * th);
+}
+
+TEST(Joints, QuasiStaticRotationalSpringUnderACouple) {
+  Couple c = couple_model();
+  c.m.controls.end_time = 1.0;
+  solve::QuasiStaticSolver qs(c.m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  const double th = couple_angle(c), angle = turned(c.m, qs.displacement(), c.np);
+  std::printf("rotational spring, quasi-static: angle %.8f rad, closed form %.8f rad\n", angle, th);
+  EXPECT_NEAR(angle, th, 1e-5 * th);
+}
+
+// A horizontal rigid bar (length L along x from the hinge) on a rotational spring about y sags
+// under gravity: k theta = m g d cos(theta), d the hinge-to-centre distance.
+TEST(Joints, QuasiStaticBarSagsToTheClosedFormAngle) {
+  BoxSpec ground;
+  ground.origin = Vec3(-2, -1, -1);
+  ground.size = Vec3(2, 2, 2);
+  BoxSpec bar;
+  bar.origin = Vec3(0, -1, -1);
+  bar.size = Vec3(40, 2, 2);
+  bar.divisions = {4, 1, 1};
+  LinearDiscreteBeam spring;
+  spring.tk = Vec3(1e4, 1e4, 1e4);
+  spring.rk = Vec3(1e7, 50.0, 1e7);  // soft about y
+  Model m = two_bodies(ground, bar, Vec3::Zero(), spring, 1e-6);
+  test::add_constant_curve(m, 1);
+  m.body_loads.push_back({2, 1, 9810.0});
+  m.controls.end_time = 1.0;
+  solve::QuasiStaticSolver qs(m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto& b = qs.rigid_bodies()[1];
+  const double d = 20.0, mg = b.mass * 9810.0;
+  double th = 0.1;
+  for (int it = 0; it < 50; ++it)
+    th -= (spring.rk.y() * th - mg * d * std::cos(th)) / (spring.rk.y() + mg * d * std::sin(th));
+  const double sag = std::atan2(-(b.xc.z()), b.xc.x());  // the centre went down by d sin(theta)
+  std::printf("bar: sag %.8f rad, closed form %.8f rad\n", sag, th);
+  EXPECT_NEAR(sag, th, 2e-3 * th);  // the hinge's translational springs give a little
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // Rigid bodies in the explicit solver: a free rigid body spinning about its intermediate axis
 // keeps its angular momentum and energy; a Neo-Hookean block bonded to a rigid plate turns
-// 90 degrees with the plate without spurious stress; the quasi-static solver refuses rigid parts
-// with a clear message.
+// 90 degrees with the plate without spurious stress.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +8,6 @@
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
-#include "seatfe/solve/quasi_static_solver.hpp"
 #include "support/block_model.hpp"
 
 using namespace seatfe;
@@ -120,16 +118,6 @@ TEST(RigidExplicit, BlockBondedToATurningPlateStaysUnstrained) {
     }
   }
   EXPECT_LT(smax, 1e-5);  // MPa, against a shear modulus of 0.1
-}
-
-TEST(RigidExplicit, QuasiStaticRefusesRigidParts) {
-  Model m = rigid_box(1, 1, 1);
-  try {
-    solve::QuasiStaticSolver qs(m);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("rigid"), std::string::npos) << e.what();
-  }
 }
 
 }  // namespace

@@ -99,7 +99,18 @@ struct QuasiStaticSolver::Impl {
   std::vector<double> u, x, fint, fext;
   std::vector<int> eq;
   std::vector<int> free_dofs;
-  int neq = 0;
+  int neq = 0;    // equations: the free dofs, then the rigid bodies' unconstrained dofs
+  int nfree = 0;  // free deformable dofs (equations 0..nfree-1)
+  // rigid bodies (rigid.md, RB-6): extended numbering of free and rigid-node dofs for the
+  // element and contact tangents, and the map P from the equations to it
+  std::vector<int> eq_ext;
+  int next = 0;
+  std::vector<std::array<int, 6>> body_eq;  // equation of each body dof, -1 when constrained
+  std::vector<Vec3> xc0;                    // bodies' reference centres
+  std::vector<Mat3> R_step;                 // bodies' orientation at the step start
+  std::vector<Vec3> conv_xc;
+  std::vector<Mat3> conv_R;
+  std::vector<Vec3> joint_moment;  // per body, from the joints at the last residual
   std::unique_ptr<detail::TangentAssembly> asmb;
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
@@ -111,6 +122,8 @@ struct QuasiStaticSolver::Impl {
   // state of the current nonlinear solve
   double eta = 0.0;
   std::vector<double> u_reg;  // regularisation reference
+  std::vector<Vec3> reg_xc;   // and the bodies' centres and rotations
+  std::vector<Vec3> reg_phi;
   std::vector<double> last_assembled;
   bool assembled = false;
   bool factor_valid = false;
@@ -125,10 +138,6 @@ struct QuasiStaticSolver::Impl {
   Impl(const Model& m, QuasiStaticOptions o) : model(m), opt(o), disc(m), prec(o.linear_solver) {
     const std::size_t nn = model.num_nodes();
     for (const auto& b : blocks) hist.emplace_back(b.size() * b.ngp, 0.0);
-    if (!disc.bodies.empty())
-      throw InputError("", "part " + std::to_string(disc.bodies.front().part_id) +
-                               " is rigid: the quasi-static solver does not take rigid bodies "
-                               "yet (run it explicitly)");
     for (const auto& pm : model.motions)
       if (pm.kind != PrescribedMotion::Kind::Displacement)
         throw InputError("", "prescribed motion on set " + std::to_string(pm.set_id) +
@@ -139,9 +148,25 @@ struct QuasiStaticSolver::Impl {
         eq[d] = neq++;
         free_dofs.push_back(static_cast<int>(d));
       }
+    nfree = neq;
+    eq_ext = eq;
+    next = neq;
+    for (std::size_t d = 0; d < 3 * nn; ++d)
+      if (dof_kind[d] == detail::kRigid) eq_ext[d] = next++;
+    for (auto& b : disc.bodies) {
+      std::array<int, 6> e{};
+      for (int k = 0; k < 3; ++k) e[k] = b.fix_translation[k] ? -1 : neq++;
+      for (int k = 0; k < 3; ++k) e[3 + k] = b.fix_rotation[k] ? -1 : neq++;
+      body_eq.push_back(e);
+      xc0.push_back(b.xc);
+      R_step.push_back(b.R);
+    }
+    conv_xc = xc0;
+    conv_R = R_step;
+    joint_moment.assign(disc.bodies.size(), Vec3::Zero());
     u.assign(3 * nn, 0.0);
     x = fint = fext = u;
-    asmb = std::make_unique<detail::TangentAssembly>(blocks, nn, eq, neq);
+    asmb = std::make_unique<detail::TangentAssembly>(blocks, nn, eq_ext, next);
     by_factor = model.controls.end_time <= 0.0;
     t_end = by_factor ? 1.0 : model.controls.end_time;
     Vec3 lo = model.coords.front(), hi = lo;
@@ -160,18 +185,28 @@ struct QuasiStaticSolver::Impl {
     }
   }
 
-  const SpMat& tangent() const { return contact ? K_total : asmb->matrix(); }
+  const SpMat& tangent() const {
+    return contact || !disc.bodies.empty() ? K_total : asmb->matrix();
+  }
+
+  /// Body b's displacement unknowns (translation of the centre, rotation since the step start).
+  Vec3 body_part(const double* uf, std::size_t b, int off) const {
+    Vec3 v = Vec3::Zero();
+    for (int k = 0; k < 3; ++k)
+      if (body_eq[b][off + k] >= 0) v[k] = uf[body_eq[b][off + k]];
+    return v;
+  }
 
   /// eta M a tenth of the mean diagonal stiffness per dof, when there is contact (QS-6).
   double eta0 = -1.0, eta_start = -1.0;
   double automatic_regularization() const {
     if (opt.regularization >= 0.0) return opt.regularization;
-    if (!contact || neq == 0) return 0.0;
+    if (!contact || nfree == 0) return 0.0;
     const SpMat& K = asmb->matrix();
     double kd = 0.0, md = 0.0;
-    for (int k = 0; k < neq; ++k) {
-      kd += K.coeff(k, k) / neq;
-      md += mass[free_dofs[k] / 3] / neq;
+    for (int k = 0; k < nfree; ++k) {
+      kd += K.coeff(k, k) / nfree;
+      md += mass[free_dofs[k] / 3] / nfree;
     }
     return md > 0.0 ? 0.1 * kd / md : 0.0;
   }
@@ -209,8 +244,92 @@ struct QuasiStaticSolver::Impl {
   }
 
   void set_free(const double* uf) {
-    for (int k = 0; k < neq; ++k) u[free_dofs[k]] = uf[k];
+    for (int k = 0; k < nfree; ++k) u[free_dofs[k]] = uf[k];
+    // rigid bodies: x_c = x_c0 + u_c, R = exp(phi) R_step, nodes placed exactly (RB-6)
+    for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+      auto& body = disc.bodies[b];
+      const Vec3 phi = body_part(uf, b, 3);
+      body.xc = xc0[b] + body_part(uf, b, 0);
+      body.R =
+          phi.norm() > 0.0
+              ? Mat3(Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix() * R_step[b])
+              : R_step[b];
+      for (std::size_t k = 0; k < body.nodes.size(); ++k) {
+        const auto n = static_cast<std::size_t>(body.nodes[k]);
+        const Vec3 p = body.node_position(k);
+        for (int c = 0; c < 3; ++c) u[3 * n + c] = p[c] - X[3 * n + c];
+      }
+    }
     for (std::size_t d = 0; d < u.size(); ++d) x[d] = X[d] + u[d];
+  }
+
+  /// Step start: the bodies' unknowns from their converged state, rotations measured from it.
+  void start_bodies(double* uf) {
+    for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+      R_step[b] = conv_R[b];
+      disc.bodies[b].xc = conv_xc[b];
+      disc.bodies[b].R = conv_R[b];
+      for (int k = 0; k < 3; ++k) {
+        if (body_eq[b][k] >= 0) uf[body_eq[b][k]] = conv_xc[b][k] - xc0[b][k];
+        if (body_eq[b][3 + k] >= 0) uf[body_eq[b][3 + k]] = 0.0;
+      }
+    }
+  }
+  void keep_body_centres() {
+    reg_xc.resize(disc.bodies.size());
+    reg_phi.resize(disc.bodies.size());
+    for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+      reg_xc[b] = disc.bodies[b].xc;
+      reg_phi[b] = cur_phi(b);
+    }
+  }
+  /// Rotation of body b since the step start, as a rotation vector.
+  Vec3 cur_phi(std::size_t b) const {
+    const Eigen::AngleAxisd aa(Mat3(disc.bodies[b].R * R_step[b].transpose()));
+    return aa.angle() * aa.axis();
+  }
+
+  /// Joint loads as internal forces at their nodes and moments on the bodies (RB-5, RB-6).
+  void joint_forces() {
+    std::fill(joint_moment.begin(), joint_moment.end(), Vec3::Zero());
+    for (const auto& j : disc.joints) {
+      const Vec3 x1(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]);
+      const Vec3 x2(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]);
+      Vec3 F2, M2;
+      rigid::joint_load(j, disc.bodies[j.body1], disc.bodies[j.body2], x1, x2, F2, M2);
+      for (int k = 0; k < 3; ++k) {  // a load on the node is a negative internal force
+        fint[3 * j.n2 + k] -= F2[k];
+        fint[3 * j.n1 + k] += F2[k];
+      }
+      joint_moment[j.body2] += M2;
+      joint_moment[j.body1] -= M2;
+    }
+  }
+
+  /// The equations' map to the extended dofs: identity on free dofs, x_i = x_c + R r_i
+  /// linearised on rigid nodes, dx_i = du_c - [x_i - x_c]x dphi (RB-6).
+  SpMat body_map() const {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int k = 0; k < nfree; ++k) t.emplace_back(k, k, 1.0);
+    for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+      const auto& body = disc.bodies[b];
+      for (int n : body.nodes) {
+        const Vec3 r = Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - body.xc;
+        Mat3 rx;  // [r]x
+        rx << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+        for (int i = 0; i < 3; ++i) {
+          const int row = eq_ext[3 * static_cast<std::size_t>(n) + i];
+          for (int k = 0; k < 3; ++k) {
+            if (body_eq[b][k] >= 0 && i == k) t.emplace_back(row, body_eq[b][k], 1.0);
+            if (body_eq[b][3 + k] >= 0 && rx(i, k) != 0.0)
+              t.emplace_back(row, body_eq[b][3 + k], -rx(i, k));
+          }
+        }
+      }
+    }
+    SpMat P(next, neq);
+    P.setFromTriplets(t.begin(), t.end());
+    return P;
   }
 
   /// R = f_int - f_ext (+ eta M (u - u_reg)) on the free equations (QS-2).
@@ -225,6 +344,7 @@ struct QuasiStaticSolver::Impl {
       t_asm += std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
     }
     if (!okk) return false;
+    joint_forces();
     if (contact) {  // contact resists like the elements: f_int - f_contact (CT-10)
       contact->set_time(t_contact, [&](Id id, double tt) { return load_value(id, tt); });
       std::fill(fcontact.begin(), fcontact.end(), 0.0);
@@ -232,23 +352,91 @@ struct QuasiStaticSolver::Impl {
       contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr);
       for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
     }
-    for (int k = 0; k < neq; ++k) {
+    for (int k = 0; k < nfree; ++k) {
       const int d = free_dofs[k];
       R[k] = fint[d] - fext[d];
       if (eta > 0.0) R[k] += eta * mass[d / 3] * (u[d] - u_reg[d]);
     }
+    // rigid bodies: the force and moment of their nodes' out-of-balance (RB-6)
+    for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+      const auto& body = disc.bodies[b];
+      Vec3 F = Vec3::Zero(), M = -joint_moment[b];
+      for (int n : body.nodes) {
+        const Vec3 r(fint[3 * n] - fext[3 * n], fint[3 * n + 1] - fext[3 * n + 1],
+                     fint[3 * n + 2] - fext[3 * n + 2]);
+        F += r;
+        M += (Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - body.xc).cross(r);
+      }
+      for (int k = 0; k < 3; ++k) {
+        if (body_eq[b][k] >= 0)
+          R[body_eq[b][k]] = F[k] + (eta > 0.0 ? eta * body.mass * (body.xc - reg_xc[b])[k] : 0.0);
+        if (body_eq[b][3 + k] >= 0) {
+          const Mat3 J = body.R * body.inertia.asDiagonal() * body.R.transpose();
+          R[body_eq[b][3 + k]] =
+              M[k] + (eta > 0.0 ? eta * (J * (cur_phi(b) - reg_phi[b]))[k] : 0.0);
+        }
+      }
+    }
     if (tangent && eta > 0.0) {
       SpMat& K = asmb->matrix();
-      for (int k = 0; k < neq; ++k) K.coeffRef(k, k) += eta * mass[free_dofs[k] / 3];
+      for (int k = 0; k < nfree; ++k) K.coeffRef(k, k) += eta * mass[free_dofs[k] / 3];
     }
-    if (tangent && contact) {
+    if (tangent && (contact || !disc.bodies.empty())) {
       std::vector<Eigen::Triplet<double>> trip;
       trip.reserve(kc_entries.size());
       for (const auto& e : kc_entries)
-        if (eq[e.row] >= 0 && eq[e.col] >= 0) trip.emplace_back(eq[e.row], eq[e.col], e.value);
-      SpMat Kc(neq, neq);
+        if (eq_ext[e.row] >= 0 && eq_ext[e.col] >= 0)
+          trip.emplace_back(eq_ext[e.row], eq_ext[e.col], e.value);
+      for (const auto& j : disc.joints) {  // joint translation springs on their nodes (RB-6)
+        const Mat3 Q1 = disc.bodies[j.body1].R * j.R1_0.transpose();
+        const Mat3 Kt = Q1 * j.law.tk.asDiagonal() * Q1.transpose();
+        for (int a = 0; a < 2; ++a)
+          for (int b2 = 0; b2 < 2; ++b2)
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c) {
+                const int na = a == 0 ? j.n1 : j.n2, nb = b2 == 0 ? j.n1 : j.n2;
+                const double sgn = a == b2 ? 1.0 : -1.0;
+                trip.emplace_back(eq_ext[3 * na + r], eq_ext[3 * nb + c], sgn * Kt(r, c));
+              }
+      }
+      SpMat Kc(next, next);
       Kc.setFromTriplets(trip.begin(), trip.end());
-      K_total = asmb->matrix() + Kc;
+      if (disc.bodies.empty()) {
+        K_total = asmb->matrix() + Kc;
+      } else {
+        const SpMat P = body_map();
+        SpMat Kext = asmb->matrix() + Kc;
+        K_total = SpMat(P.transpose() * Kext * P);
+        std::vector<Eigen::Triplet<double>> tb;
+        for (const auto& j : disc.joints) {  // joint rotation springs on the bodies' rotations
+          const Mat3 Q1 = disc.bodies[j.body1].R * j.R1_0.transpose();
+          const Mat3 Kr = Q1 * j.law.rk.asDiagonal() * Q1.transpose();
+          for (int a = 0; a < 2; ++a)
+            for (int b2 = 0; b2 < 2; ++b2)
+              for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c) {
+                  const int ea = body_eq[a == 0 ? j.body1 : j.body2][3 + r];
+                  const int eb = body_eq[b2 == 0 ? j.body1 : j.body2][3 + c];
+                  if (ea >= 0 && eb >= 0)
+                    tb.emplace_back(ea, eb, (a == b2 ? 1.0 : -1.0) * Kr(r, c));
+                }
+        }
+        if (eta > 0.0)
+          for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+            const auto& body = disc.bodies[b];
+            const Mat3 J = body.R * body.inertia.asDiagonal() * body.R.transpose();
+            for (int k = 0; k < 3; ++k) {
+              if (body_eq[b][k] >= 0)
+                tb.emplace_back(body_eq[b][k], body_eq[b][k], eta * body.mass);
+              for (int c = 0; c < 3; ++c)
+                if (body_eq[b][3 + k] >= 0 && body_eq[b][3 + c] >= 0)
+                  tb.emplace_back(body_eq[b][3 + k], body_eq[b][3 + c], eta * J(k, c));
+            }
+          }
+        SpMat Kb(neq, neq);
+        Kb.setFromTriplets(tb.begin(), tb.end());
+        K_total += Kb;
+      }
     }
     if (tangent) {
       last_assembled.assign(uf, uf + neq);
@@ -297,6 +485,13 @@ struct QuasiStaticSolver::Impl {
 
   double strain_energy() const {
     double W = 0.0;
+    for (const auto& j : disc.joints) {  // joint springs (RB-5)
+      Vec3 d, th;
+      const Vec3 x1(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]);
+      const Vec3 x2(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]);
+      rigid::joint_deformation(j, disc.bodies[j.body1], disc.bodies[j.body2], x1, x2, d, th);
+      W += 0.5 * (j.law.tk.dot(d.cwiseProduct(d)) + j.law.rk.dot(th.cwiseProduct(th)));
+    }
     for (std::size_t k = 0; k < blocks.size(); ++k)
       for (std::size_t e = 0; e < blocks[k].size(); ++e)
         W += element::element_energy(blocks[k], e, X.data(), x.data(), hist[k].data());
@@ -317,6 +512,9 @@ const std::vector<double>& QuasiStaticSolver::history(std::size_t k) const {
 }
 const Model& QuasiStaticSolver::model() const { return impl_->model; }
 const contact::ContactSystem* QuasiStaticSolver::contact() const { return impl_->contact.get(); }
+const std::vector<rigid::RigidBody>& QuasiStaticSolver::rigid_bodies() const {
+  return impl_->disc.bodies;
+}
 
 RunResult QuasiStaticSolver::run(Observer* obs) {
   Impl& s = *impl_;
@@ -382,7 +580,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     // thin layers next to the prescribed nodes)
     double* uf = N_VGetArrayPointer(uv);
     s.u = u_conv;
-    for (int k = 0; k < s.neq; ++k) uf[k] = u_conv[s.free_dofs[k]];
+    for (int k = 0; k < s.nfree; ++k) uf[k] = u_conv[s.free_dofs[k]];
+    s.start_bodies(uf);
     s.eta = 0.0;
     s.assembled = false;
     s.t_contact = t;
@@ -395,6 +594,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     // an unsupported body makes the predictor's tangent singular: regularise it too (QS-6)
     s.eta = s.eta0;
     s.u_reg = u_conv;
+    s.reg_xc = s.conv_xc;
+    s.reg_phi.assign(s.disc.bodies.size(), Vec3::Zero());
     // the step's factorisation: the tangent at the converged state; Newton iterations of the
     // step reuse it as GMRES preconditioner while it works (QS-3)
     bool pred_ok = s.residual(uf, R.data(), true);
@@ -428,7 +629,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.eta = 0.0;
     s.assembled = false;
     double fref = r_pred;
-    for (int k = 0; k < s.neq; ++k) fref = std::max(fref, std::abs(s.fext[s.free_dofs[k]]));
+    for (int k = 0; k < s.nfree; ++k) fref = std::max(fref, std::abs(s.fext[s.free_dofs[k]]));
+    for (const auto& b : s.disc.bodies)  // loads on rigid bodies (RB-6)
+      for (int n : b.nodes)
+        for (int k = 0; k < 3; ++k) fref = std::max(fref, std::abs(s.fext[3 * n + k]));
     bool ok = s.residual(uf, R.data(), false);
     for (double r : react) fref = std::max(fref, std::abs(r));
     // a load carried by contact alone (a moving rigid wall) sets the scale too (QS-5)
@@ -443,6 +647,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       // from the initial one after a cut-back (QS-6)
       s.eta = s.eta_start < 0.0 ? s.eta0 : s.eta_start;
       s.u_reg = s.u;
+      s.keep_body_centres();
       for (int pass = 0; pass < (s.eta > 0.0 ? 30 : 1); ++pass) {
         passes = pass + 1;
         KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
@@ -467,6 +672,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         ok = ok && (flag >= 0 || rnorm <= s.opt.tolerance);
         if (!ok || s.eta == 0.0 || rnorm <= s.opt.tolerance) break;
         s.u_reg = s.u;  // continuation: move the regularisation reference to the new state
+        s.keep_body_centres();
         s.eta *= 0.3;
       }
       ok = ok && rnorm <= s.opt.tolerance;
@@ -486,11 +692,13 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         // name the node with the largest residual at the failed iterate
         std::size_t worst = 0;
         double rmax = -1.0;
+        int worst_eq = 0;
         for (int k = 0; k < s.neq; ++k)
           if (std::abs(R[k]) > rmax) {
             rmax = std::abs(R[k]);
-            worst = static_cast<std::size_t>(s.free_dofs[k]);
+            worst_eq = k;
           }
+        if (worst_eq < s.nfree) worst = static_cast<std::size_t>(s.free_dofs[worst_eq]);
         std::ostringstream o;
         o << "step " << step + 1 << " (time " << tn << ") did not converge after " << cut - 1
           << " cut-backs";
@@ -498,8 +706,17 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         if (s.contact && !s.contact->sliding_summary().empty())
           o << "; " << s.contact->sliding_summary()
             << ": friction may not hold the load (no static equilibrium)";
-        o << "; largest residual " << rmax << " N at node " << s.model.node_ids[worst / 3] << " ("
-          << "xyz"[worst % 3] << ")";
+        if (worst_eq < s.nfree) {
+          o << "; largest residual " << rmax << " N at node " << s.model.node_ids[worst / 3] << " ("
+            << "xyz"[worst % 3] << ")";
+        } else {
+          for (std::size_t b = 0; b < s.body_eq.size(); ++b)
+            for (int k = 0; k < 6; ++k)
+              if (s.body_eq[b][k] == worst_eq)
+                o << "; largest residual " << rmax << (k < 3 ? " N" : " N mm") << " on rigid part "
+                  << s.disc.bodies[b].part_id << " (" << (k < 3 ? "force " : "moment ")
+                  << "xyz"[k % 3] << ")";
+        }
         failure = o.str();
         break;
       }
@@ -523,7 +740,11 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           },
           b.law);
     }
-    if (s.contact) s.contact->commit(s.x.data());  // friction slip is measured from here
+    if (s.contact) s.contact->commit(s.x.data());             // friction slip is measured from here
+    for (std::size_t b = 0; b < s.disc.bodies.size(); ++b) {  // the bodies' converged state
+      s.conv_xc[b] = s.disc.bodies[b].xc;
+      s.conv_R[b] = s.disc.bodies[b].R;
+    }
     react_old = react;
     reactions();
     double dW = 0.0;
@@ -576,6 +797,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     res.error = failure;
     s.u = u_conv;  // the last converged state
     for (std::size_t d = 0; d < ndof; ++d) s.x[d] = s.X[d] + s.u[d];
+    for (std::size_t b = 0; b < s.disc.bodies.size(); ++b) {
+      s.disc.bodies[b].xc = s.conv_xc[b];
+      s.disc.bodies[b].R = s.conv_R[b];
+    }
   }
   res.reactions = detail::set_reactions(s.model, react);
   if (s.contact) res.contacts = s.contact->results();

@@ -14,6 +14,7 @@ TangentAssembly::TangentAssembly(const std::vector<element::SolidBlock>& blocks,
   std::vector<Eigen::Triplet<double>> trip;
   for (const auto& b : blocks) {
     colours_.push_back(element::colour_chunks(b, nn_));
+    if (b.rigid) continue;  // carried by its rigid body: no element stiffness (RB-6)
     for (std::size_t e = 0; e < b.size(); ++e)
       for (int a = 0; a < b.npe; ++a)
         for (int i = 0; i < 3; ++i) {
@@ -32,6 +33,10 @@ TangentAssembly::TangentAssembly(const std::vector<element::SolidBlock>& blocks,
   // value position of every element entry (binary search in its column, once)
   for (const auto& b : blocks) {
     const int n3 = 3 * b.npe;
+    if (b.rigid) {
+      pos_.emplace_back();
+      continue;
+    }
     std::vector<int> p(b.size() * static_cast<std::size_t>(n3 * n3), -1);
     for (std::size_t e = 0; e < b.size(); ++e)
       for (int cc = 0; cc < n3; ++cc) {
@@ -59,6 +64,7 @@ bool TangentAssembly::evaluate(const double* X, const double* x,
   double* val = K_.valuePtr();
   for (std::size_t k = 0; k < blocks_.size(); ++k) {
     const auto& b = blocks_[k];
+    if (b.rigid) continue;
     const int n3 = 3 * b.npe;
     const std::size_t chunk = static_cast<std::size_t>(colours_[k].chunk);
     FirstInversion bad;

@@ -72,6 +72,8 @@ class QuasiStaticSolver {
   const Model& model() const;
   /// The model's contacts (nullptr when it has none).
   const contact::ContactSystem* contact() const;
+  /// The rigid bodies (one per *MAT_RIGID part), in their current state.
+  const std::vector<rigid::RigidBody>& rigid_bodies() const;
 
  private:
   struct Impl;
