@@ -196,3 +196,101 @@ TEST(Joints, QuasiStaticBarSagsToTheClosedFormAngle) {
 }
 
 }  // namespace
+
+namespace {
+// Two rigid segments on a rigid floor with friction, hinged by a rotational spring: the first lies
+// on the floor, the second sticks out over its end and bends down under gravity, k theta =
+// W2 d cos(theta). The explicit solver (damped to rest) and the quasi-static solver agree on the
+// bend within 1 %, and the floor carries both weights.
+Model articulated() {
+  Model m;
+  m.sections.push_back({1, 1, 0.1});
+  Section beam;
+  beam.id = 2;
+  beam.elform = 6;
+  beam.beam = true;
+  m.sections.push_back(beam);
+  m.materials.push_back({1, "segment", 1e-6, RigidMaterial{1.0, 0.3}});
+  m.materials.push_back({2, "segment", 1e-6, RigidMaterial{1.0, 0.3}});
+  LinearDiscreteBeam hinge;
+  hinge.tk = Vec3(1e3, 1e3, 1e3);
+  hinge.rk = Vec3(1e5, 2000.0, 1e5);  // soft about y
+  m.materials.push_back({3, "hinge", 0.0, hinge});
+  m.parts.push_back({1, "thigh", 1, 1});
+  m.parts.push_back({2, "shank", 1, 2});
+  m.parts.push_back({3, "hinge", 2, 3});
+  BoxSpec a;
+  a.origin = Vec3(0, -5, 0);
+  a.size = Vec3(40, 10, 10);
+  a.divisions = {4, 1, 1};
+  add_box(m, a);
+  BoxSpec b;
+  b.origin = Vec3(40.5, -5, 3);  // over the end, clear of the floor
+  b.size = Vec3(20, 10, 7);
+  b.divisions = {2, 1, 1};
+  b.part_id = 2;
+  b.first_node_id = 1000;
+  b.first_element_id = 1000;
+  add_box(m, b);
+  for (Id id : {9001, 9002}) {
+    m.node_ids.push_back(id);
+    m.coords.push_back(Vec3(40.25, 0, 6.5));
+  }
+  const int n1 = static_cast<int>(m.num_nodes()) - 2;
+  m.extra_nodes.push_back({1, 0, {n1}});
+  m.extra_nodes.push_back({2, 0, {n1 + 1}});
+  m.beams.push_back({1, 3, n1, n1 + 1});
+  RigidWall floor;
+  floor.id = 1;
+  floor.tail = Vec3(0, 0, 0);
+  floor.head = Vec3(0, 0, 1);
+  floor.friction = 0.8;
+  m.rigid_walls.push_back(floor);
+  Curve g;
+  g.id = 1;
+  g.a = {0.0, 0.02, 1e6};  // ramped: no drop
+  g.o = {0.0, 1.0, 1.0};
+  m.curves.push_back(g);
+  m.body_loads.push_back({2, 1, 9810.0});
+  return m;
+}
+
+/// The shank's bend relative to the thigh: the angle between their bottom edges (nodes 0-4 of
+/// the thigh, 20-22 of the shank).
+double sag(const Model& m, const std::vector<double>& u) {
+  auto at = [&](int n) { return Vec3(m.coords[n] + Vec3(u[3 * n], u[3 * n + 1], u[3 * n + 2])); };
+  const Vec3 a = at(4) - at(0), b = at(22) - at(20);
+  return std::atan2(a.cross(b).y(), a.dot(b));
+}
+
+TEST(Joints, ArticulatedBodyOnAFloorAgreesBetweenSolvers) {
+  Model mq = articulated();
+  mq.controls.end_time = 1.0;
+  solve::QuasiStaticSolver qs(mq);
+  const auto rq = qs.run();
+  ASSERT_TRUE(rq.ok) << rq.error;
+  Model me = articulated();
+  me.controls.end_time = 0.4;
+  me.controls.damping = 200.0;
+  solve::ExplicitSolver ex(me);
+  const auto re = ex.run();
+  ASSERT_TRUE(re.ok) << re.error;
+  const double s_q = sag(mq, qs.displacement()), s_e = sag(me, ex.displacement());
+  const double W = (qs.rigid_bodies()[0].mass + qs.rigid_bodies()[1].mass) * 9810.0;
+  std::printf(
+      "articulated: sag quasi-static %.6f rad, explicit %.6f rad (%+.3f %%); floor force "
+      "%.6g / %.6g N of %.6g N\n",
+      s_q, s_e, 100 * (s_e / s_q - 1), rq.contacts[0].force_on_master.z(),
+      re.contacts[0].force_on_master.z(), W);
+  const auto& shank = qs.rigid_bodies()[1];
+  const double W2 = shank.mass * 9810.0, d = 50.5 - 40.25, k = 2000.0;
+  double th = 0.1;
+  for (int it = 0; it < 50; ++it)
+    th -= (k * th - W2 * d * std::cos(th)) / (k + W2 * d * std::sin(th));
+  std::printf("articulated: closed form %.6f rad\n", th);
+  EXPECT_NEAR(s_q, th, 0.01 * th);
+  EXPECT_NEAR(s_e, s_q, 0.01 * s_q);
+  EXPECT_NEAR(rq.contacts[0].force_on_master.z(), -W, 1e-4 * W);
+  EXPECT_NEAR(re.contacts[0].force_on_master.z(), -W, 0.01 * W);
+}
+}  // namespace

@@ -529,6 +529,14 @@ void ContactSystem::evaluate(const double* x, double dt, std::vector<double>& f,
 void ContactSystem::commit(const double* x) { impl_->commit(x); }
 double ContactSystem::augment() { return impl_->augment(); }
 double ContactSystem::wall_work() const { return impl_->wall_work_done; }
+double ContactSystem::typical_stiffness() const {
+  double k = 0.0;
+  long n = 0;
+  for (const auto& p : impl_->passes)
+    for (std::size_t i = 0; i < p.nodes.size(); ++i, ++n)
+      k += impl_->contact_stiffness(p, i, -1, p.node_area[i]);
+  return n ? k / static_cast<double>(n) : 0.0;
+}
 double ContactSystem::length_scale() const {
   double h = std::numeric_limits<double>::infinity();
   for (const auto& s : impl_->surfaces)

@@ -26,17 +26,24 @@ void joint_load(const Joint& j, const RigidBody& b1, const RigidBody& b2, const 
   M2 = Q1 * Vec3(-(j.law.rk.cwiseProduct(theta) + j.law.rd.cwiseProduct(dth)));
 }
 
-double joint_frequency_sq(const Joint& j, const RigidBody& b1, const RigidBody& b2) {
-  auto inv_m = [](const RigidBody& b) {
-    const bool fixed = b.fix_translation[0] && b.fix_translation[1] && b.fix_translation[2];
-    return fixed ? 0.0 : 1.0 / b.mass;
+double joint_frequency_sq(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
+                          const Vec3& x2) {
+  // inverse effective mass at the joint node: 1/m + |r|^2 / I_min, r its arm from the centre
+  // (a translational spring off the centre also turns the body) (RB-5)
+  auto inv_m = [](const RigidBody& b, const Vec3& xn) {
+    const bool fixed_t = b.fix_translation[0] && b.fix_translation[1] && b.fix_translation[2];
+    const bool fixed_r = b.fix_rotation[0] && b.fix_rotation[1] && b.fix_rotation[2];
+    const double imin = b.inertia.minCoeff();
+    double w = fixed_t ? 0.0 : 1.0 / b.mass;
+    if (!fixed_r && imin > 0.0) w += (xn - b.xc).squaredNorm() / imin;
+    return w;
   };
   auto inv_i = [](const RigidBody& b) {
     const bool fixed = b.fix_rotation[0] && b.fix_rotation[1] && b.fix_rotation[2];
     const double imin = b.inertia.minCoeff();
     return fixed || !(imin > 0.0) ? 0.0 : 1.0 / imin;
   };
-  return std::max(j.law.tk.maxCoeff() * (inv_m(b1) + inv_m(b2)),
+  return std::max(j.law.tk.maxCoeff() * (inv_m(b1, x1) + inv_m(b2, x2)),
                   j.law.rk.maxCoeff() * (inv_i(b1) + inv_i(b2)));
 }
 

@@ -284,7 +284,12 @@ struct ExplicitSolver::Impl {
       dt = std::min(dt, bdt);
     }
     for (const auto& j : disc.joints) {  // joint springs (RB-5)
-      const double w2 = rigid::joint_frequency_sq(j, disc.bodies[j.body1], disc.bodies[j.body2]);
+      const Vec3 x1(X[3 * j.n1] + u[3 * j.n1], X[3 * j.n1 + 1] + u[3 * j.n1 + 1],
+                    X[3 * j.n1 + 2] + u[3 * j.n1 + 2]);
+      const Vec3 x2(X[3 * j.n2] + u[3 * j.n2], X[3 * j.n2 + 1] + u[3 * j.n2 + 1],
+                    X[3 * j.n2 + 2] + u[3 * j.n2 + 2]);
+      const double w2 =
+          rigid::joint_frequency_sq(j, disc.bodies[j.body1], disc.bodies[j.body2], x1, x2);
       if (w2 > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2));
     }
     if (contact && contact->max_frequency_sq() > 0.0)  // penalty springs (CT-4)

@@ -201,7 +201,14 @@ struct QuasiStaticSolver::Impl {
   double eta0 = -1.0, eta_start = -1.0;
   double automatic_regularization() const {
     if (opt.regularization >= 0.0) return opt.regularization;
-    if (!contact || nfree == 0) return 0.0;
+    if (!contact) return 0.0;
+    if (nfree == 0) {  // rigid bodies only: the contact stiffness over a typical nodal mass
+      double mt = 0.0;
+      int nm = 0;
+      for (double mi : mass)
+        if (mi > 0.0) mt += mi, ++nm;
+      return nm && mt > 0.0 ? 0.1 * contact->typical_stiffness() / (mt / nm) : 0.0;
+    }
     const SpMat& K = asmb->matrix();
     double kd = 0.0, md = 0.0;
     for (int k = 0; k < nfree; ++k) {

@@ -91,6 +91,8 @@ class ContactSystem {
   double augment();
   /// Work done on the model by the moving rigid walls up to the last commit, N mm (EX-10).
   double wall_work() const;
+  /// Mean penalty stiffness of a slave node with its full area, N/mm (a scale, QS-6).
+  double typical_stiffness() const;
   /// The smallest segment size of any contact surface, mm (a scale for gap tolerances).
   double length_scale() const;
 

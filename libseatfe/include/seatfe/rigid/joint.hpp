@@ -26,8 +26,10 @@ void joint_deformation(const Joint& j, const RigidBody& b1, const RigidBody& b2,
 void joint_load(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
                 const Vec3& x2, Vec3& F2, Vec3& M2);
 
-/// Bound on the joint's squared frequency (EX-2): stiffness over the bodies' mass and least
-/// principal inertia; a body with fixed translations (rotations) counts as infinitely heavy.
-double joint_frequency_sq(const Joint& j, const RigidBody& b1, const RigidBody& b2);
+/// Bound on the joint's squared frequency (EX-2): stiffness over the effective mass at the
+/// joint nodes x1, x2 (1/m + r^2/I_min) and over the least principal inertia; a body with fixed
+/// translations (rotations) counts as infinitely heavy (inert).
+double joint_frequency_sq(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
+                          const Vec3& x2);
 
 }  // namespace seatfe::rigid
