@@ -101,6 +101,8 @@ std::vector<Bad> cases() {
        "preloads are not supported"},
       {"extra_nodes_not_rigid", kHead + kMesh + "*CONSTRAINED_EXTRA_NODES_NODE\n1,1\n", "bad.k:19",
        "is not rigid"},
+      {"merge_not_rigid", kHead + kMesh + "*CONSTRAINED_RIGID_BODIES\n1,1\n", "bad.k:19",
+       "is not rigid"},
       {"bad_dof_flag", kHead + "*NODE\n1,0,0,0\n*BOUNDARY_SPC_NODE\n1,0,2,0,0\n", "bad.k:5",
        "must be 0 or 1"},
   };

@@ -138,6 +138,8 @@ TEST(KeywordReader, RigidMaterialAndInitialVelocity) {
   EXPECT_EQ(rm->cmo, 1);
   EXPECT_EQ(rm->con1, 7);
   EXPECT_TRUE(m.is_rigid_part(1));
+  ASSERT_EQ(m.merged_rigid_bodies.size(), 1u);
+  EXPECT_EQ(m.merged_rigid_bodies[0].slave, 3);
   EXPECT_FALSE(m.is_rigid_part(2));
   ASSERT_EQ(m.initial_velocities.size(), 1u);
   EXPECT_EQ(m.initial_velocities[0].omega, 3.0);

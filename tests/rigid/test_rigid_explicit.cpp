@@ -120,4 +120,52 @@ TEST(RigidExplicit, BlockBondedToATurningPlateStaysUnstrained) {
   EXPECT_LT(smax, 1e-5);  // MPa, against a shear modulus of 0.1
 }
 
+// Two rigid halves sharing a face: refused until merged (*CONSTRAINED_RIGID_BODIES), then one
+// body whose mass and inertia are those of the whole box.
+TEST(RigidExplicit, MergedRigidPartsAreOneBody) {
+  Model m;
+  m.sections.push_back({1, 1, 0.1});
+  m.materials.push_back({1, "a", 1e-9, RigidMaterial{1.0, 0.3}});
+  m.materials.push_back({2, "b", 2e-9, RigidMaterial{1.0, 0.3}});
+  m.parts.push_back({1, "a", 1, 1});
+  m.parts.push_back({2, "b", 1, 2});
+  BoxSpec a;
+  a.size = Vec3(10, 10, 10);
+  add_box(m, a);
+  BoxSpec b;
+  b.origin = Vec3(10, 0, 0);
+  b.size = Vec3(10, 10, 10);
+  b.part_id = 2;
+  b.first_node_id = 100;
+  b.first_element_id = 100;
+  add_box(m, b);
+  std::vector<int> remap(m.num_nodes());  // share the face x = 10
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    remap[i] = static_cast<int>(i);
+    for (std::size_t j = 0; j < i; ++j)
+      if ((m.coords[i] - m.coords[j]).norm() < 1e-9) {
+        remap[i] = static_cast<int>(j);
+        break;
+      }
+  }
+  for (auto& eb : m.blocks)
+    for (int& n : eb.connectivity) n = remap[static_cast<std::size_t>(n)];
+  m.controls.end_time = 1e-3;
+  m.controls.dt_init = 1e-4;
+  try {
+    solve::ExplicitSolver bad(m);
+    FAIL() << "two rigid parts sharing nodes must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("CONSTRAINED_RIGID_BODIES"), std::string::npos)
+        << e.what();
+  }
+  m.merged_rigid_bodies.push_back({1, 2});
+  solve::ExplicitSolver ex(m);
+  ASSERT_EQ(ex.rigid_bodies().size(), 1u);
+  const auto& body = ex.rigid_bodies()[0];
+  EXPECT_NEAR(body.mass, 1e-9 * 1000 + 2e-9 * 1000, 1e-18);
+  // the centre of mass lies towards the denser half: x = (5 * 1 + 15 * 2) / 3
+  EXPECT_NEAR(body.xc.x(), 35.0 / 3.0, 1e-9);
+}
+
 }  // namespace

@@ -98,6 +98,7 @@ struct Reader {
     const Line* where;
   };
   std::vector<RawExtra> raw_extra;
+  std::vector<std::pair<MergedRigidBodies, const Line*>> raw_merges;
 
   [[noreturn]] static void fail(const Line* l, const std::string& m) {
     throw InputError(l ? l->where() : "", m);
@@ -401,6 +402,13 @@ struct Reader {
     for (const Line* l : b.cards) {
       Card c(*l, b.name, k8x10, {"PID", by_set ? "NSID" : "NID"});
       raw_extra.push_back({c.integer_required(0), c.integer_required(1), by_set, l});
+    }
+  }
+  void constrained_rigid_bodies(Block& b) {
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k8x10, {"PIDM", "PIDS", "IFLAG"});
+      if (c.integer(2) != 0) c.fail(2, "IFLAG 1 (merged inertia given) is not supported");
+      raw_merges.push_back({{c.integer_required(0), c.integer_required(1)}, l});
     }
   }
   void define_curve(Block& b) {
@@ -907,6 +915,16 @@ struct Reader {
       model.beams.push_back({rb.id, rb.pid, nidx(rb.n1, rb.where, "beam " + id_str(rb.id)),
                              nidx(rb.n2, rb.where, "beam " + id_str(rb.id))});
     }
+    for (const auto& [mr, l] : raw_merges) {
+      for (Id p : {mr.master, mr.slave}) {
+        if (!part_where.count(p))
+          fail(l,
+               "*CONSTRAINED_RIGID_BODIES refers to part " + id_str(p) + ", which is not defined");
+        if (!model.is_rigid_part(p))
+          fail(l, "*CONSTRAINED_RIGID_BODIES: part " + id_str(p) + " is not rigid (*MAT_RIGID)");
+      }
+      model.merged_rigid_bodies.push_back(mr);
+    }
     for (const auto& re : raw_extra) {
       if (!part_where.count(re.pid))
         fail(re.where, "extra nodes refer to part " + id_str(re.pid) + ", which is not defined");
@@ -1009,6 +1027,7 @@ const std::map<std::string, Handler>& registry() {
       {"MAT_066", [](Reader& rd, Block& b) { rd.mat_discrete_beam(b); }},
       {"ELEMENT_BEAM", [](Reader& rd, Block& b) { rd.element_beam(b); }},
       {"CONSTRAINED_EXTRA_NODES_NODE", [](Reader& rd, Block& b) { rd.extra_nodes(b, false); }},
+      {"CONSTRAINED_RIGID_BODIES", [](Reader& rd, Block& b) { rd.constrained_rigid_bodies(b); }},
       {"CONSTRAINED_EXTRA_NODES_SET", [](Reader& rd, Block& b) { rd.extra_nodes(b, true); }},
       {"MAT_020", [](Reader& rd, Block& b) { rd.mat_rigid(b); }},
       {"INITIAL_VELOCITY_GENERATION",

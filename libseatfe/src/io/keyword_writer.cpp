@@ -150,6 +150,8 @@ void write_keyword(const Model& m, std::ostream& out) {
   for (const auto& be : m.beams)
     out << id(be.id) << "," << id(be.part_id) << "," << id(m.node_ids[be.n1]) << ","
         << id(m.node_ids[be.n2]) << "\n";
+  if (!m.merged_rigid_bodies.empty()) out << "*CONSTRAINED_RIGID_BODIES\n";
+  for (const auto& mr : m.merged_rigid_bodies) out << id(mr.master) << "," << id(mr.slave) << "\n";
   for (const auto& en : m.extra_nodes) {
     if (en.set_id) {
       out << "*CONSTRAINED_EXTRA_NODES_SET\n" << id(en.part_id) << "," << id(en.set_id) << "\n";

@@ -81,6 +81,10 @@ void Model::validate() const {
            " needs a discrete-beam material (*MAT_LINEAR_ELASTIC_DISCRETE_BEAM)");
     check_nodes({be.n1, be.n2}, "beam " + std::to_string(be.id));
   }
+  for (const auto& mr : merged_rigid_bodies)
+    for (Id p : {mr.master, mr.slave})
+      if (!is_rigid_part(p))
+        fail("*CONSTRAINED_RIGID_BODIES: part " + std::to_string(p) + " is not rigid (*MAT_RIGID)");
   for (const auto& en : extra_nodes) {
     if (!is_rigid_part(en.part_id))
       fail("extra nodes: part " + std::to_string(en.part_id) + " is not rigid (*MAT_RIGID)");

@@ -27,27 +27,43 @@ Discretisation::Discretisation(const Model& model) {
       for (int k = 0; k < 3; ++k) dof_kind[3 * i + k] = kFixed;  // node on no element
   // rigid bodies: the nodes of each *MAT_RIGID part (rigid.md, RB-1)
   std::vector<int> body_of(nn, -1);
+  // merged bodies (*CONSTRAINED_RIGID_BODIES): a slave part's elements join its master's body
+  auto body_part = [&](Id pid) {
+    for (int guard = 0; guard < 100; ++guard) {
+      bool moved = false;
+      for (const auto& mr : model.merged_rigid_bodies)
+        if (mr.slave == pid) {
+          pid = mr.master;
+          moved = true;
+        }
+      if (!moved) return pid;
+    }
+    throw InputError("", "*CONSTRAINED_RIGID_BODIES: the merges of part " + std::to_string(pid) +
+                             " form a cycle");
+  };
   for (std::size_t k = 0; k < model.blocks.size(); ++k) {
     const auto& eb = model.blocks[k];
     if (!model.is_rigid_part(eb.part_id)) continue;
+    const Id owner = body_part(eb.part_id);
     std::size_t bi = 0;
-    while (bi < bodies.size() && bodies[bi].part_id != eb.part_id) ++bi;
+    while (bi < bodies.size() && bodies[bi].part_id != owner) ++bi;
     if (bi == bodies.size()) {
       bodies.emplace_back();
-      bodies.back().part_id = eb.part_id;
+      bodies.back().part_id = owner;
     }
     for (int n : eb.connectivity) {
       if (body_of[n] >= 0 && body_of[n] != static_cast<int>(bi))
         throw InputError(
             "", "node " + std::to_string(model.node_ids[n]) + " belongs to rigid parts " +
                     std::to_string(bodies[body_of[n]].part_id) + " and " +
-                    std::to_string(eb.part_id) + " (merging rigid bodies is not supported yet)");
+                    std::to_string(eb.part_id) + " (merge them with *CONSTRAINED_RIGID_BODIES)");
       body_of[n] = static_cast<int>(bi);
     }
   }
   for (const auto& en : model.extra_nodes) {  // nodes carried by a body without an element
+    const Id owner = body_part(en.part_id);
     std::size_t bi = 0;
-    while (bi < bodies.size() && bodies[bi].part_id != en.part_id) ++bi;
+    while (bi < bodies.size() && bodies[bi].part_id != owner) ++bi;
     if (bi == bodies.size())
       throw InputError(
           "", "extra nodes: rigid part " + std::to_string(en.part_id) + " has no elements");

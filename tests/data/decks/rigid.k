@@ -13,12 +13,23 @@ $ a rigid plate (part 1) under a Neo-Hookean cube (part 2) sharing its top nodes
 10,1,0,2
 11,1,1,2
 12,0,1,2
+21,3,0,0
+22,4,0,0
+23,4,1,0
+24,3,1,0
+25,3,0,1
+26,4,0,1
+27,4,1,1
+28,3,1,1
 *PART
 plate
 1,1,1
 *PART
 cube
 2,1,2
+*PART
+second plate, merged into the first
+3,1,1
 *SECTION_SOLID
 1,1
 *MAT_RIGID_TITLE
@@ -30,6 +41,9 @@ steel plate
 *ELEMENT_SOLID
 1,1,1,2,3,4,5,6,7,8
 2,2,5,6,7,8,9,10,11,12
+3,3,21,22,23,24,25,26,27,28
+*CONSTRAINED_RIGID_BODIES
+1,3
 *INITIAL_VELOCITY_GENERATION
 1,2,3.0,0,0,0
 0.5,0.5,0.5,0,0,1

@@ -176,6 +176,12 @@ struct ExtraNodes {
   bool operator==(const ExtraNodes&) const = default;
 };
 
+/// *CONSTRAINED_RIGID_BODIES: rigid part `slave` becomes part of the body of rigid part `master`.
+struct MergedRigidBodies {
+  Id master = 0, slave = 0;
+  bool operator==(const MergedRigidBodies&) const = default;
+};
+
 /// *INITIAL_VELOCITY_GENERATION on a part (STYP 2): v = v0 + omega n x (x - xc).
 struct InitialVelocity {
   Id part_id = 0;
@@ -234,6 +240,7 @@ struct Model {
   std::vector<InitialVelocity> initial_velocities;
   std::vector<BeamElement> beams;
   std::vector<ExtraNodes> extra_nodes;
+  std::vector<MergedRigidBodies> merged_rigid_bodies;
   Controls controls;
   std::vector<SkippedKeyword> skipped;
 
