@@ -14,6 +14,7 @@ add_library(seatfe
   src/material/law.cpp
   src/element/solid_block.cpp
   src/element/colouring.cpp
+  src/element/cavity_load.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp

@@ -26,7 +26,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 seatfe_test(test_material unit
   material/test_neo_hookean.cpp material/test_linear_elastic.cpp material/test_foam.cpp)
-seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_tangent.cpp)
+seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_tangent.cpp
+  element/test_cavity_load.cpp)
 seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)
 seatfe_test(test_io unit io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
@@ -36,7 +37,7 @@ seatfe_test(test_hertz verification contact/test_hertz.cpp)
 seatfe_test(test_rigid unit rigid/test_rigid_body.cpp)
 seatfe_test(test_rigid_explicit verification rigid/test_rigid_explicit.cpp rigid/test_joints.cpp)
 seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp)
-seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp)
+seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp solve/test_cavity.cpp)
 if(SEATFE_BUILD_HARNESS)
   seatfe_test(test_cli harness harness/test_cli.cpp)
   add_dependencies(test_cli seatfe_cli)

@@ -103,6 +103,10 @@ std::vector<Bad> cases() {
        "is not rigid"},
       {"merge_not_rigid", kHead + kMesh + "*CONSTRAINED_RIGID_BODIES\n1,1\n", "bad.k:19",
        "is not rigid"},
+      {"cavity_mass_flow", kHead + "*AIRBAG_LINEAR_FLUID\n5,0\n2.5,1e-9,7\n", "bad.k:4",
+       "mass flow"},
+      {"cavity_missing_set", kHead + "*AIRBAG_LINEAR_FLUID\n5,0\n2.5\n", "bad.k:2",
+       "refers to segment set 5"},
       {"bad_dof_flag", kHead + "*NODE\n1,0,0,0\n*BOUNDARY_SPC_NODE\n1,0,2,0,0\n", "bad.k:5",
        "must be 0 or 1"},
   };

@@ -160,8 +160,17 @@ TEST(KeywordReader, DiscreteBeamJoint) {
   EXPECT_EQ(m.node_ids[m.extra_nodes[1].nodes[0]], 92);
 }
 
+TEST(KeywordReader, FluidCavity) {
+  const Model m = io::read_keyword_file(kDecks + "cavity.k");
+  ASSERT_EQ(m.cavities.size(), 1u);
+  EXPECT_EQ(m.cavities[0].id, 3);
+  EXPECT_EQ(m.cavities[0].segment_set, 5);
+  EXPECT_EQ(m.cavities[0].bulk, 2.5);
+}
+
 TEST(KeywordWriter, RoundTripGivesTheSameModel) {
-  for (const char* deck : {"fixed_format.k", "main_free.k", "contact.k", "rigid.k", "joint.k"}) {
+  for (const char* deck :
+       {"fixed_format.k", "main_free.k", "contact.k", "rigid.k", "joint.k", "cavity.k"}) {
     const Model a = io::read_keyword_file(kDecks + deck);
     const std::string text = io::write_keyword_string(a);
     const Model b = io::read_keyword_string(text, "roundtrip.k");

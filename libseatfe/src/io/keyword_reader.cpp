@@ -99,6 +99,7 @@ struct Reader {
   };
   std::vector<RawExtra> raw_extra;
   std::vector<std::pair<MergedRigidBodies, const Line*>> raw_merges;
+  std::vector<std::pair<Cavity, const Line*>> cavities;
 
   [[noreturn]] static void fail(const Line* l, const std::string& m) {
     throw InputError(l ? l->where() : "", m);
@@ -403,6 +404,32 @@ struct Reader {
       Card c(*l, b.name, k8x10, {"PID", by_set ? "NSID" : "NID"});
       raw_extra.push_back({c.integer_required(0), c.integer_required(1), by_set, l});
     }
+  }
+  // *AIRBAG_LINEAR_FLUID[_ID]: card 1 SID SIDTYP ...; card 2 BULK RO LCINT LCOUTT LCOUTP ...
+  void airbag_linear_fluid(Block& b, bool with_id) {
+    std::size_t k = 0;
+    Cavity cv;
+    cv.id = static_cast<Id>(cavities.size() + 1);
+    if (with_id) {
+      need_cards(b, 1, "the ID card");
+      Card c(*b.cards[0], b.name, {10, 70}, {"ID", "TITLE"});
+      cv.id = c.integer_required(0);
+      k = 1;
+    }
+    need_cards(b, k + 2, "cards 1 and 2 (SID ...; BULK ...)");
+    Card c1(*b.cards[k], b.name, k10x8,
+            {"SID", "SIDTYP", "RBID", "VSCA", "PSCA", "VINI", "MWD", "SPSF"});
+    cv.segment_set = c1.integer_required(0);
+    if (c1.integer(1) != 0)
+      c1.fail(1, "SIDTYP " + id_str(c1.integer(1)) + " not supported (0: segment set)");
+    if (c1.integer(2) != 0) c1.fail(2, "user-defined control (RBID) not supported");
+    Card c2(*b.cards[k + 1], b.name, k10x8,
+            {"BULK", "RO", "LCINT", "LCOUTT", "LCOUTP", "LCFIT", "LCBULK", "LCID"});
+    cv.bulk = c2.real_required(0);
+    if (!(cv.bulk > 0.0)) c2.fail(0, "must be > 0");
+    for (int q = 2; q <= 6; ++q)
+      if (c2.integer(q) != 0) c2.fail(q, "mass flow and bulk curves are not supported (must be 0)");
+    cavities.emplace_back(cv, b.head);
   }
   void constrained_rigid_bodies(Block& b) {
     for (const Line* l : b.cards) {
@@ -915,6 +942,12 @@ struct Reader {
       model.beams.push_back({rb.id, rb.pid, nidx(rb.n1, rb.where, "beam " + id_str(rb.id)),
                              nidx(rb.n2, rb.where, "beam " + id_str(rb.id))});
     }
+    for (const auto& [cv, l] : cavities) {
+      if (!model.find_segment_set(cv.segment_set))
+        fail(l, "cavity " + id_str(cv.id) + " refers to segment set " + id_str(cv.segment_set) +
+                    ", which is not defined");
+      model.cavities.push_back(cv);
+    }
     for (const auto& [mr, l] : raw_merges) {
       for (Id p : {mr.master, mr.slave}) {
         if (!part_where.count(p))
@@ -1028,6 +1061,8 @@ const std::map<std::string, Handler>& registry() {
       {"ELEMENT_BEAM", [](Reader& rd, Block& b) { rd.element_beam(b); }},
       {"CONSTRAINED_EXTRA_NODES_NODE", [](Reader& rd, Block& b) { rd.extra_nodes(b, false); }},
       {"CONSTRAINED_RIGID_BODIES", [](Reader& rd, Block& b) { rd.constrained_rigid_bodies(b); }},
+      {"AIRBAG_LINEAR_FLUID", [](Reader& rd, Block& b) { rd.airbag_linear_fluid(b, false); }},
+      {"AIRBAG_LINEAR_FLUID_ID", [](Reader& rd, Block& b) { rd.airbag_linear_fluid(b, true); }},
       {"CONSTRAINED_EXTRA_NODES_SET", [](Reader& rd, Block& b) { rd.extra_nodes(b, true); }},
       {"MAT_020", [](Reader& rd, Block& b) { rd.mat_rigid(b); }},
       {"INITIAL_VELOCITY_GENERATION",
@@ -1045,9 +1080,8 @@ const std::map<std::string, Handler>& registry() {
       {"CONTROL_CONTACT", [](Reader& rd, Block& b) { rd.control_contact(b); }},
       {"RIGIDWALL_PLANAR", [](Reader& rd, Block& b) { rd.rigidwall_planar(b); }},
       {"RIGIDWALL_GEOMETRIC_FLAT",
-       [](Reader& rd, Block& b) {
-         rd.rigidwall_geometric(b, RigidWall::Shape::FlatFinite, false);
-       }},
+       [](Reader& rd,
+          Block& b) { rd.rigidwall_geometric(b, RigidWall::Shape::FlatFinite, false); }},
       {"RIGIDWALL_GEOMETRIC_FLAT_MOTION",
        [](Reader& rd, Block& b) { rd.rigidwall_geometric(b, RigidWall::Shape::FlatFinite, true); }},
       {"RIGIDWALL_GEOMETRIC_SPHERE",

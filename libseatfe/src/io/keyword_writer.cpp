@@ -150,6 +150,11 @@ void write_keyword(const Model& m, std::ostream& out) {
   for (const auto& be : m.beams)
     out << id(be.id) << "," << id(be.part_id) << "," << id(m.node_ids[be.n1]) << ","
         << id(m.node_ids[be.n2]) << "\n";
+  for (const auto& cv : m.cavities)
+    out << "*AIRBAG_LINEAR_FLUID_ID\n"
+        << id(cv.id) << "\n"
+        << id(cv.segment_set) << ",0\n"
+        << num(cv.bulk) << "\n";
   if (!m.merged_rigid_bodies.empty()) out << "*CONSTRAINED_RIGID_BODIES\n";
   for (const auto& mr : m.merged_rigid_bodies) out << id(mr.master) << "," << id(mr.slave) << "\n";
   for (const auto& en : m.extra_nodes) {

@@ -81,6 +81,12 @@ void Model::validate() const {
            " needs a discrete-beam material (*MAT_LINEAR_ELASTIC_DISCRETE_BEAM)");
     check_nodes({be.n1, be.n2}, "beam " + std::to_string(be.id));
   }
+  for (const auto& cv : cavities) {
+    if (!find_segment_set(cv.segment_set))
+      fail("cavity " + std::to_string(cv.id) + " refers to missing segment set " +
+           std::to_string(cv.segment_set));
+    if (!(cv.bulk > 0.0)) fail("cavity " + std::to_string(cv.id) + ": BULK must be positive");
+  }
   for (const auto& mr : merged_rigid_bodies)
     for (Id p : {mr.master, mr.slave})
       if (!is_rigid_part(p))

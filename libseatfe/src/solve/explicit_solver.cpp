@@ -12,6 +12,7 @@
 #include "../element/solid_kernel.hpp"
 #include "discretisation.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/element/cavity_load.hpp"
 #include "seatfe/element/colouring.hpp"
 
 namespace seatfe::solve {
@@ -38,6 +39,8 @@ struct ExplicitSolver::Impl {
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
   std::vector<double> v_rigid;  // rigid nodes: the body velocity at the node (RB-4)
+  std::vector<element::CavityLoad> cavities;
+  std::vector<double> gcav;
 
   Impl(const Model& m, ExplicitOptions o) : model(m), opt(o), disc(m) {
     for (const auto& b : blocks) {
@@ -51,6 +54,8 @@ struct ExplicitSolver::Impl {
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
     v_rigid.assign(3 * nn, 0.0);
+    for (const auto& cv : model.cavities) cavities.emplace_back(model, cv);
+    if (!cavities.empty()) gcav.assign(3 * nn, 0.0);
     apply_initial_velocities();
     if (!model.contacts.empty() || !model.rigid_walls.empty()) {
       contact::ContactOptions co;
@@ -164,8 +169,14 @@ struct ExplicitSolver::Impl {
     }
   }
 
-  /// Contact forces at x (time t, step dt) taken off f_int: contact resists like the elements.
+  /// Contact and cavity forces at x (time t, step dt) taken off f_int: they resist like the
+  /// elements. Cavity: f = p dV/dx (cavity.md, CV-3).
   void contact_forces(double t, double dt) {
+    for (const auto& cv : cavities) {
+      const double p = cv.pressure(cv.volume(x.data()));
+      cv.volume_gradient(x.data(), gcav);
+      for (std::size_t i = 0; i < fint.size(); ++i) fint[i] -= p * gcav[i];
+    }
     if (!contact) return;
     contact->set_time(t, [&](Id id, double tt) { return curve(id, tt); });
     std::fill(fcontact.begin(), fcontact.end(), 0.0);
@@ -282,6 +293,15 @@ struct ExplicitSolver::Impl {
           },
           b.law);
       dt = std::min(dt, bdt);
+    }
+    for (const auto& cv : cavities) {  // the fluid's rank-one stiffness (K / V) g g^T (CV-6)
+      std::vector<double> g(3 * nn);
+      cv.volume_gradient(xc.data(), g);
+      double s = 0.0;
+      for (std::size_t d = 0; d < g.size(); ++d)
+        if (mass[d / 3] > 0.0) s += g[d] * g[d] / mass[d / 3];
+      const double w2 = cv.bulk() / cv.volume(xc.data()) * s;
+      if (w2 > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2));
     }
     for (const auto& j : disc.joints) {  // joint springs (RB-5)
       const Vec3 x1(X[3 * j.n1] + u[3 * j.n1], X[3 * j.n1 + 1] + u[3 * j.n1 + 1],

@@ -19,6 +19,7 @@
 
 #include "discretisation.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/element/cavity_load.hpp"
 #include "tangent_assembly.hpp"
 
 namespace seatfe::solve {
@@ -111,6 +112,11 @@ struct QuasiStaticSolver::Impl {
   std::vector<Vec3> conv_xc;
   std::vector<Mat3> conv_R;
   std::vector<Vec3> joint_moment;  // per body, from the joints at the last residual
+  // cavities (cavity.md): the loads, and their rank-one stiffness (K / V) g g^T kept apart from
+  // the factorised tangent and added in the Jacobian products (CV-6)
+  std::vector<element::CavityLoad> cavities;
+  std::vector<double> gcav;
+  std::vector<std::pair<double, Eigen::VectorXd>> cav_rank1;
   std::unique_ptr<detail::TangentAssembly> asmb;
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
@@ -164,6 +170,8 @@ struct QuasiStaticSolver::Impl {
     conv_xc = xc0;
     conv_R = R_step;
     joint_moment.assign(disc.bodies.size(), Vec3::Zero());
+    for (const auto& cv : model.cavities) cavities.emplace_back(model, cv);
+    gcav.assign(3 * nn, 0.0);
     u.assign(3 * nn, 0.0);
     x = fint = fext = u;
     asmb = std::make_unique<detail::TangentAssembly>(blocks, nn, eq_ext, next);
@@ -185,9 +193,8 @@ struct QuasiStaticSolver::Impl {
     }
   }
 
-  const SpMat& tangent() const {
-    return contact || !disc.bodies.empty() ? K_total : asmb->matrix();
-  }
+  bool extended() const { return contact || !disc.bodies.empty() || !cavities.empty(); }
+  const SpMat& tangent() const { return extended() ? K_total : asmb->matrix(); }
 
   /// Body b's displacement unknowns (translation of the centre, rotation since the step start).
   Vec3 body_part(const double* uf, std::size_t b, int off) const {
@@ -352,12 +359,31 @@ struct QuasiStaticSolver::Impl {
     }
     if (!okk) return false;
     joint_forces();
+    kc_entries.clear();
     if (contact) {  // contact resists like the elements: f_int - f_contact (CT-10)
       contact->set_time(t_contact, [&](Id id, double tt) { return load_value(id, tt); });
       std::fill(fcontact.begin(), fcontact.end(), 0.0);
-      kc_entries.clear();
       contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr);
       for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
+    }
+    if (tangent) cav_rank1.clear();
+    for (const auto& cv : cavities) {  // f_int - p dV/dx; K += (K/V) g g^T - p d2V/dx2 (CV-6)
+      const double V = cv.volume(x.data()), p = cv.pressure(V);
+      cv.volume_gradient(x.data(), gcav);
+      for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= p * gcav[d];
+      if (!tangent) continue;
+      std::vector<element::CavityEntry> h;
+      cv.volume_hessian(x.data(), -p, h);
+      for (const auto& e : h) kc_entries.push_back({e.row, e.col, e.value});
+      Eigen::VectorXd gr = Eigen::VectorXd::Zero(neq);
+      for (int k = 0; k < nfree; ++k) gr[k] = gcav[free_dofs[k]];
+      if (!disc.bodies.empty()) {  // through the bodies' map (RB-6)
+        Eigen::VectorXd ge = Eigen::VectorXd::Zero(next);
+        for (std::size_t d = 0; d < gcav.size(); ++d)
+          if (eq_ext[d] >= 0) ge[eq_ext[d]] = gcav[d];
+        gr = body_map().transpose() * ge;
+      }
+      cav_rank1.emplace_back(cv.bulk() / V, gr);
     }
     for (int k = 0; k < nfree; ++k) {
       const int d = free_dofs[k];
@@ -388,7 +414,7 @@ struct QuasiStaticSolver::Impl {
       SpMat& K = asmb->matrix();
       for (int k = 0; k < nfree; ++k) K.coeffRef(k, k) += eta * mass[free_dofs[k] / 3];
     }
-    if (tangent && (contact || !disc.bodies.empty())) {
+    if (tangent && extended()) {
       std::vector<Eigen::Triplet<double>> trip;
       trip.reserve(kc_entries.size());
       for (const auto& e : kc_entries)
@@ -469,7 +495,8 @@ struct QuasiStaticSolver::Impl {
     *new_uu = SUNFALSE;
     Eigen::Map<const Eigen::VectorXd> vv(N_VGetArrayPointer(v), s->neq);
     Eigen::Map<Eigen::VectorXd> out(N_VGetArrayPointer(Jv), s->neq);
-    out = s->tangent().selfadjointView<Eigen::Lower>() * vv;  // K v, K symmetric (QS-3)
+    out = s->tangent().selfadjointView<Eigen::Lower>() * vv;           // K v, K symmetric (QS-3)
+    for (const auto& [c, g] : s->cav_rank1) out += c * g.dot(vv) * g;  // cavities (CV-6)
     ++s->linear_its;
     return 0;
   }
@@ -492,7 +519,8 @@ struct QuasiStaticSolver::Impl {
 
   double strain_energy() const {
     double W = 0.0;
-    for (const auto& j : disc.joints) {  // joint springs (RB-5)
+    for (const auto& cv : cavities) W += cv.energy(cv.volume(x.data()));  // (CV-5)
+    for (const auto& j : disc.joints) {                                   // joint springs (RB-5)
       Vec3 d, th;
       const Vec3 x1(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]);
       const Vec3 x2(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]);

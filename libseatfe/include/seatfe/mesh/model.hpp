@@ -176,6 +176,15 @@ struct ExtraNodes {
   bool operator==(const ExtraNodes&) const = default;
 };
 
+/// *AIRBAG_LINEAR_FLUID without mass flow: a closed surface (a segment set, normals out of the
+/// cavity) filled with a nearly incompressible fluid, p = K ln(V0 / V) (docs/theory/cavity.md).
+struct Cavity {
+  Id id = 0;
+  Id segment_set = 0;
+  double bulk = 0.0;  ///< K, MPa
+  bool operator==(const Cavity&) const = default;
+};
+
 /// *CONSTRAINED_RIGID_BODIES: rigid part `slave` becomes part of the body of rigid part `master`.
 struct MergedRigidBodies {
   Id master = 0, slave = 0;
@@ -241,6 +250,7 @@ struct Model {
   std::vector<BeamElement> beams;
   std::vector<ExtraNodes> extra_nodes;
   std::vector<MergedRigidBodies> merged_rigid_bodies;
+  std::vector<Cavity> cavities;
   Controls controls;
   std::vector<SkippedKeyword> skipped;
 
