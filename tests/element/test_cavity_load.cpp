@@ -66,7 +66,8 @@ TEST(CavityLoad, GradientAndHessianMatchDifferences) {
     std::vector<double> xp = x, xm = x;
     xp[d] += h;
     xm[d] -= h;
-    worst_g = std::max(worst_g, std::abs((c.volume(xp.data()) - c.volume(xm.data())) / (2 * h) - g[d]));
+    worst_g =
+        std::max(worst_g, std::abs((c.volume(xp.data()) - c.volume(xm.data())) / (2 * h) - g[d]));
     c.volume_gradient(xp.data(), gp);
     c.volume_gradient(xm.data(), gm);
     for (std::size_t k = 0; k < x.size(); ++k)

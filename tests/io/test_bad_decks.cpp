@@ -107,6 +107,8 @@ std::vector<Bad> cases() {
        "mass flow"},
       {"cavity_missing_set", kHead + "*AIRBAG_LINEAR_FLUID\n5,0\n2.5\n", "bad.k:2",
        "refers to segment set 5"},
+      {"rigid_motion_dof", kHead + "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n1,4,2,5\n", "bad.k:3",
+       "DOF 4 not supported"},
       {"bad_dof_flag", kHead + "*NODE\n1,0,0,0\n*BOUNDARY_SPC_NODE\n1,0,2,0,0\n", "bad.k:5",
        "must be 0 or 1"},
   };

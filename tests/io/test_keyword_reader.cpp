@@ -138,6 +138,9 @@ TEST(KeywordReader, RigidMaterialAndInitialVelocity) {
   EXPECT_EQ(rm->cmo, 1);
   EXPECT_EQ(rm->con1, 7);
   EXPECT_TRUE(m.is_rigid_part(1));
+  ASSERT_EQ(m.rigid_motions.size(), 1u);
+  EXPECT_EQ(m.rigid_motions[0].dof, 7);
+  EXPECT_EQ(m.rigid_motions[0].curve_id, 5);
   ASSERT_EQ(m.merged_rigid_bodies.size(), 1u);
   EXPECT_EQ(m.merged_rigid_bodies[0].slave, 3);
   EXPECT_FALSE(m.is_rigid_part(2));

@@ -294,3 +294,97 @@ TEST(Joints, ArticulatedBodyOnAFloorAgreesBetweenSolvers) {
   EXPECT_NEAR(re.contacts[0].force_on_master.z(), -W, 0.01 * W);
 }
 }  // namespace
+
+namespace {
+// A Neo-Hookean block bonded to a rigid plate that is turned a quarter turn about z by a
+// prescribed rotation (*BOUNDARY_PRESCRIBED_MOTION_RIGID, DOF 7, VAD 2): no spurious stress, and
+// the block follows the rotation, in both solvers (the quasi-static turn is exact).
+Model turning_plate() {
+  Model m;
+  m.sections.push_back({1, 1, 0.1});
+  m.materials.push_back({1, "plate", 1e-9, RigidMaterial{10.0, 0.3, 1, 7, 4}});
+  m.materials.push_back({2, "block", 1e-9, NeoHookean::from_moduli(0.1, 1.0)});
+  m.parts.push_back({1, "plate", 1, 1});
+  m.parts.push_back({2, "block", 1, 2});
+  BoxSpec plate;
+  plate.origin = Vec3(-10, -10, -2);
+  plate.size = Vec3(20, 20, 2);
+  plate.divisions = {4, 4, 1};
+  add_box(m, plate);
+  BoxSpec blk;
+  blk.origin = Vec3(0, -5, 0);  // off the axis: it is carried round
+  blk.size = Vec3(10, 10, 10);
+  blk.divisions = {2, 2, 2};
+  blk.part_id = 2;
+  blk.first_node_id = 1000;
+  blk.first_element_id = 1000;
+  add_box(m, blk);
+  std::vector<int> remap(m.num_nodes());
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    remap[i] = static_cast<int>(i);
+    for (std::size_t j = 0; j < i; ++j)
+      if ((m.coords[i] - m.coords[j]).norm() < 1e-9) {
+        remap[i] = static_cast<int>(j);
+        break;
+      }
+  }
+  for (auto& eb : m.blocks)
+    for (int& n : eb.connectivity) n = remap[static_cast<std::size_t>(n)];
+  Curve c;  // a smooth quarter turn over 1 s
+  c.id = 1;
+  for (int k = 0; k <= 40; ++k) {
+    const double t = k / 40.0;
+    c.a.push_back(t);
+    c.o.push_back(0.5 * M_PI * (t - std::sin(2 * M_PI * t) / (2 * M_PI)));
+  }
+  m.curves.push_back(c);
+  m.rigid_motions.push_back({1, 7, 2, 1, 1.0});
+  m.controls.end_time = 1.0;
+  return m;
+}
+
+template <class Solver>
+void check_turned(const Model& m, const Solver& s, double pos_tol, double stress_tol) {
+  const Mat3 Rz = Eigen::AngleAxisd(0.5 * M_PI, Vec3::UnitZ()).toRotationMatrix();
+  const Vec3 c = s.rigid_bodies()[0].xc;  // the turn is about the body's centre (held)
+  const auto& u = s.displacement();
+  std::vector<double> x(3 * m.num_nodes());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    for (int k = 0; k < 3; ++k) x[3 * i + k] = m.coords[i][k] + u[3 * i + k];
+    bool used = false;
+    for (const auto& eb : m.blocks)
+      for (int n : eb.connectivity) used = used || n == static_cast<int>(i);
+    if (used)
+      worst = std::max(
+          worst,
+          (Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]) - (c + Rz * (m.coords[i] - c))).norm());
+  }
+  double smax = 0.0;
+  for (std::size_t k = 0; k < s.blocks().size(); ++k)
+    for (std::size_t e = 0; e < s.blocks()[k].size(); ++e) {
+      double s6[6];
+      element::element_cauchy(s.blocks()[k], e, x.data(), s.history(k).data(), s6);
+      for (double v : s6) smax = std::max(smax, std::abs(v));
+    }
+  std::printf("turned plate: position error %.3g mm, largest stress %.3g MPa\n", worst, smax);
+  EXPECT_LT(worst, pos_tol);
+  EXPECT_LT(smax, stress_tol);
+}
+
+TEST(RigidExplicit, PrescribedQuarterTurnCarriesTheBlockUnstrained) {
+  const Model m = turning_plate();
+  solve::ExplicitSolver ex(m);
+  const auto r = ex.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  check_turned(m, ex, 1e-2, 1e-4);  // inertia of the carried block: a small transient strain
+}
+
+TEST(RigidQuasiStatic, PrescribedQuarterTurnCarriesTheBlockUnstrained) {
+  const Model m = turning_plate();
+  solve::QuasiStaticSolver qs(m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  check_turned(m, qs, 1e-8, 1e-9);
+}
+}  // namespace

@@ -100,6 +100,7 @@ struct Reader {
   std::vector<RawExtra> raw_extra;
   std::vector<std::pair<MergedRigidBodies, const Line*>> raw_merges;
   std::vector<std::pair<Cavity, const Line*>> cavities;
+  std::vector<std::pair<RigidMotion, const Line*>> raw_rigid_motions;
 
   [[noreturn]] static void fail(const Line* l, const std::string& m) {
     throw InputError(l ? l->where() : "", m);
@@ -430,6 +431,24 @@ struct Reader {
     for (int q = 2; q <= 6; ++q)
       if (c2.integer(q) != 0) c2.fail(q, "mass flow and bulk curves are not supported (must be 0)");
     cavities.emplace_back(cv, b.head);
+  }
+  void prescribed_motion_rigid(Block& b) {
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k8x10, {"PID", "DOF", "VAD", "LCID", "SF", "VID", "DEATH", "BIRTH"});
+      RigidMotion rm;
+      rm.part_id = c.integer_required(0);
+      rm.dof = static_cast<int>(c.integer_required(1));
+      rm.vad = static_cast<int>(c.integer(2));
+      rm.curve_id = c.integer_required(3);
+      rm.sf = c.blank(4) || c.real(4) == 0.0 ? 1.0 : c.real(4);
+      if (rm.dof < 1 || rm.dof > 7 || rm.dof == 4)
+        c.fail(1, "DOF " + id_str(rm.dof) + " not supported (1-3 translations, 5-7 rotations)");
+      if (rm.vad != 0 && rm.vad != 2) c.fail(2, "VAD must be 0 (velocity) or 2 (displacement)");
+      if (c.integer(5) != 0) c.fail(5, "direction vectors (VID) are not supported");
+      if (!c.blank(6) && c.real(6) < 1e27) c.fail(6, "DEATH is not supported for rigid motions");
+      if (c.real(7) != 0.0) c.fail(7, "BIRTH is not supported for rigid motions");
+      raw_rigid_motions.emplace_back(rm, l);
+    }
   }
   void constrained_rigid_bodies(Block& b) {
     for (const Line* l : b.cards) {
@@ -942,6 +961,18 @@ struct Reader {
       model.beams.push_back({rb.id, rb.pid, nidx(rb.n1, rb.where, "beam " + id_str(rb.id)),
                              nidx(rb.n2, rb.where, "beam " + id_str(rb.id))});
     }
+    for (const auto& [rm, l] : raw_rigid_motions) {
+      if (!part_where.count(rm.part_id))
+        fail(l, "*BOUNDARY_PRESCRIBED_MOTION_RIGID refers to part " + id_str(rm.part_id) +
+                    ", which is not defined");
+      if (!model.is_rigid_part(rm.part_id))
+        fail(l, "*BOUNDARY_PRESCRIBED_MOTION_RIGID: part " + id_str(rm.part_id) +
+                    " is not rigid (*MAT_RIGID)");
+      if (!curve_where.count(rm.curve_id))
+        fail(l, "*BOUNDARY_PRESCRIBED_MOTION_RIGID refers to curve " + id_str(rm.curve_id) +
+                    ", which is not defined");
+      model.rigid_motions.push_back(rm);
+    }
     for (const auto& [cv, l] : cavities) {
       if (!model.find_segment_set(cv.segment_set))
         fail(l, "cavity " + id_str(cv.id) + " refers to segment set " + id_str(cv.segment_set) +
@@ -1061,6 +1092,8 @@ const std::map<std::string, Handler>& registry() {
       {"ELEMENT_BEAM", [](Reader& rd, Block& b) { rd.element_beam(b); }},
       {"CONSTRAINED_EXTRA_NODES_NODE", [](Reader& rd, Block& b) { rd.extra_nodes(b, false); }},
       {"CONSTRAINED_RIGID_BODIES", [](Reader& rd, Block& b) { rd.constrained_rigid_bodies(b); }},
+      {"BOUNDARY_PRESCRIBED_MOTION_RIGID",
+       [](Reader& rd, Block& b) { rd.prescribed_motion_rigid(b); }},
       {"AIRBAG_LINEAR_FLUID", [](Reader& rd, Block& b) { rd.airbag_linear_fluid(b, false); }},
       {"AIRBAG_LINEAR_FLUID_ID", [](Reader& rd, Block& b) { rd.airbag_linear_fluid(b, true); }},
       {"CONSTRAINED_EXTRA_NODES_SET", [](Reader& rd, Block& b) { rd.extra_nodes(b, true); }},

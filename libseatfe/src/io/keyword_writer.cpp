@@ -150,6 +150,10 @@ void write_keyword(const Model& m, std::ostream& out) {
   for (const auto& be : m.beams)
     out << id(be.id) << "," << id(be.part_id) << "," << id(m.node_ids[be.n1]) << ","
         << id(m.node_ids[be.n2]) << "\n";
+  if (!m.rigid_motions.empty()) out << "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n";
+  for (const auto& rm : m.rigid_motions)
+    out << id(rm.part_id) << "," << rm.dof << "," << rm.vad << "," << id(rm.curve_id) << ","
+        << num(rm.sf) << "\n";
   for (const auto& cv : m.cavities)
     out << "*AIRBAG_LINEAR_FLUID_ID\n"
         << id(cv.id) << "\n"

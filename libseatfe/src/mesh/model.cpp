@@ -81,6 +81,15 @@ void Model::validate() const {
            " needs a discrete-beam material (*MAT_LINEAR_ELASTIC_DISCRETE_BEAM)");
     check_nodes({be.n1, be.n2}, "beam " + std::to_string(be.id));
   }
+  for (const auto& rm : rigid_motions) {
+    const std::string who = "prescribed rigid motion of part " + std::to_string(rm.part_id);
+    if (!is_rigid_part(rm.part_id)) fail(who + ": the part is not rigid (*MAT_RIGID)");
+    if (rm.dof < 1 || rm.dof > 7 || rm.dof == 4)
+      fail(who + ": DOF " + std::to_string(rm.dof) + " not supported (1-3, 5-7)");
+    if (rm.vad != 0 && rm.vad != 2) fail(who + ": VAD must be 0 (velocity) or 2 (displacement)");
+    if (!find_curve(rm.curve_id))
+      fail(who + " refers to missing curve " + std::to_string(rm.curve_id));
+  }
   for (const auto& cv : cavities) {
     if (!find_segment_set(cv.segment_set))
       fail("cavity " + std::to_string(cv.id) + " refers to missing segment set " +

@@ -38,7 +38,9 @@ struct ExplicitSolver::Impl {
   std::size_t nn = disc.num_nodes();
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
-  std::vector<double> v_rigid;  // rigid nodes: the body velocity at the node (RB-4)
+  std::vector<double> v_rigid;    // rigid nodes: the body velocity at the node (RB-4)
+  std::vector<Vec3> xc0, turned;  // bodies' first centres and prescribed turns (RB-7)
+  std::vector<char> kinematic;    // bodies with a prescribed rotation
   std::vector<element::CavityLoad> cavities;
   std::vector<double> gcav;
 
@@ -57,6 +59,9 @@ struct ExplicitSolver::Impl {
     for (const auto& cv : model.cavities) cavities.emplace_back(model, cv);
     if (!cavities.empty()) gcav.assign(3 * nn, 0.0);
     apply_initial_velocities();
+    for (const auto& b : disc.bodies) xc0.push_back(b.xc);
+    turned.assign(disc.bodies.size(), Vec3::Zero());
+    kinematic.assign(disc.bodies.size(), 0);
     if (!model.contacts.empty() || !model.rigid_walls.empty()) {
       contact::ContactOptions co;
       co.scheme = contact::Scheme::Explicit;
@@ -86,7 +91,7 @@ struct ExplicitSolver::Impl {
   }
 
   /// The rigid bodies' kick with the nodal out-of-balance forces (rigid.md, RB-4).
-  void rigid_kick(double dtavg, double drf, double D) {
+  void rigid_kick(double dtavg, double drf, double D, double t, double dt) {
     // joint loads on the bodies: the force at its nodes, the moment on the bodies (RB-5)
     std::vector<Vec3> jF(disc.bodies.size(), Vec3::Zero()), jM = jF;
     for (const auto& j : disc.joints) {
@@ -123,6 +128,26 @@ struct ExplicitSolver::Impl {
           if (b.fix_rotation[k]) w[k] = 0.0;
         b.L = b.R * b.inertia.cwiseProduct(b.R.transpose() * w);  // L = R I R^T omega
       }
+      // prescribed motions (RB-7): the centre's velocity and omega components follow the curves
+      bool rot = false;
+      Vec3 wp = b.omega();
+      for (const auto& rm : model.rigid_motions) {
+        if (rm.part_id != b.part_id) continue;
+        const int k = rm.dof <= 3 ? rm.dof - 1 : rm.dof - 5;
+        const double target = rm.vad == 0 ? rm.sf * curve(rm.curve_id, t + 0.5 * dt)
+                                          : rm.sf * curve(rm.curve_id, t + dt);
+        if (rm.dof <= 3) {
+          b.vc[k] = rm.vad == 0 ? target : (target - (b.xc - xc0[bi])[k]) / dt;
+        } else {
+          wp[k] = rm.vad == 0 ? target : (target - turned[bi][k]) / dt;
+          rot = true;
+        }
+      }
+      if (rot) {
+        b.L = b.R * b.inertia.cwiseProduct(b.R.transpose() * wp);
+        kinematic[bi] = true;
+        for (int k = 0; k < 3; ++k) turned[bi][k] += dt * wp[k];
+      }
       const Vec3 w = b.omega();
       for (int n : b.nodes)  // v = vc + omega x (x - xc) at the half step (RB-4)
         for (int k = 0; k < 3; ++k) {
@@ -147,9 +172,10 @@ struct ExplicitSolver::Impl {
 
   /// The rigid bodies' drift over dt; their nodes placed exactly, with secant velocities.
   void rigid_drift(double dt, std::vector<double>& v_new) {
-    for (auto& b : disc.bodies) {
+    for (std::size_t bi = 0; bi < disc.bodies.size(); ++bi) {
+      auto& b = disc.bodies[bi];
       b.xc += dt * b.vc;
-      if (b.fix_rotation[0] || b.fix_rotation[1] || b.fix_rotation[2]) {
+      if (kinematic[bi] || b.fix_rotation[0] || b.fix_rotation[1] || b.fix_rotation[2]) {
         const Vec3 w = b.omega();  // constrained: a rotation about the fixed-direction omega
         if (w.norm() > 0.0)
           b.R = Eigen::AngleAxisd(dt * w.norm(), w.normalized()).toRotationMatrix() * b.R;
@@ -416,7 +442,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
       }
       const double c1 = 1.0 - 0.5 * D * dtavg, c2 = 1.0 / (1.0 + 0.5 * D * dtavg);
       const double drf = dr ? c.dr_factor : 1.0;
-      s.rigid_kick(dtavg, drf, D);  // bodies first: their node velocities enter the KE below
+      s.rigid_kick(dtavg, drf, D, t, dt);  // bodies first: their node velocities enter the KE
       const long nd = static_cast<long>(ndof);
       double ke = 0.0, pdamp = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : ke, pdamp)

@@ -109,6 +109,7 @@ struct QuasiStaticSolver::Impl {
   std::vector<std::array<int, 6>> body_eq;  // equation of each body dof, -1 when constrained
   std::vector<Vec3> xc0;                    // bodies' reference centres
   std::vector<Mat3> R_step;                 // bodies' orientation at the step start
+  std::vector<Mat3> R0;                     // and at the start
   std::vector<Vec3> conv_xc;
   std::vector<Mat3> conv_R;
   std::vector<Vec3> joint_moment;  // per body, from the joints at the last residual
@@ -161,11 +162,28 @@ struct QuasiStaticSolver::Impl {
       if (dof_kind[d] == detail::kRigid) eq_ext[d] = next++;
     for (auto& b : disc.bodies) {
       std::array<int, 6> e{};
-      for (int k = 0; k < 3; ++k) e[k] = b.fix_translation[k] ? -1 : neq++;
-      for (int k = 0; k < 3; ++k) e[3 + k] = b.fix_rotation[k] ? -1 : neq++;
+      std::array<bool, 6> presc{};  // prescribed dofs are no unknowns (RB-7)
+      int nrot = 0;
+      for (const auto& rm : model.rigid_motions)
+        if (rm.part_id == b.part_id) {
+          if (rm.vad != 2)
+            throw InputError("", "prescribed rigid motion of part " + std::to_string(b.part_id) +
+                                     ": the quasi-static solver takes displacements only (VAD 2)");
+          presc[rm.dof <= 3 ? rm.dof - 1 : rm.dof - 2] = true;
+          nrot += rm.dof >= 5;
+        }
+      if (nrot > 1 ||
+          (nrot == 1 && !((presc[3] || b.fix_rotation[0]) && (presc[4] || b.fix_rotation[1]) &&
+                          (presc[5] || b.fix_rotation[2]))))
+        throw InputError("", "prescribed rigid motion of part " + std::to_string(b.part_id) +
+                                 ": the quasi-static solver takes a rotation about one axis with "
+                                 "the other two fixed (CON2)");
+      for (int k = 0; k < 3; ++k) e[k] = b.fix_translation[k] || presc[k] ? -1 : neq++;
+      for (int k = 0; k < 3; ++k) e[3 + k] = b.fix_rotation[k] || presc[3 + k] ? -1 : neq++;
       body_eq.push_back(e);
       xc0.push_back(b.xc);
       R_step.push_back(b.R);
+      R0.push_back(b.R);
     }
     conv_xc = xc0;
     conv_R = R_step;
@@ -268,6 +286,16 @@ struct QuasiStaticSolver::Impl {
           phi.norm() > 0.0
               ? Mat3(Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix() * R_step[b])
               : R_step[b];
+      for (const auto& rm : model.rigid_motions) {  // prescribed on the load path (RB-7)
+        if (rm.part_id != body.part_id) continue;
+        const double v = rm.sf * load_value(rm.curve_id, t_contact);
+        if (rm.dof <= 3) {
+          body.xc[rm.dof - 1] = xc0[b][rm.dof - 1] + v;
+        } else {
+          const Vec3 axis = Vec3::Unit(rm.dof - 5);
+          body.R = Eigen::AngleAxisd(v, axis).toRotationMatrix() * R0[b];
+        }
+      }
       for (std::size_t k = 0; k < body.nodes.size(); ++k) {
         const auto n = static_cast<std::size_t>(body.nodes[k]);
         const Vec3 p = body.node_position(k);

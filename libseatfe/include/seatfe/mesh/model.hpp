@@ -185,6 +185,18 @@ struct Cavity {
   bool operator==(const Cavity&) const = default;
 };
 
+/// *BOUNDARY_PRESCRIBED_MOTION_RIGID: one dof of a rigid body follows sf * curve(t): DOF 1-3
+/// translations of its centre, 5-7 rotations about the global axes through it; VAD 0 velocity,
+/// 2 displacement (angle in rad) (docs/theory/rigid.md, RB-7).
+struct RigidMotion {
+  Id part_id = 0;
+  int dof = 1;
+  int vad = 2;
+  Id curve_id = 0;
+  double sf = 1.0;
+  bool operator==(const RigidMotion&) const = default;
+};
+
 /// *CONSTRAINED_RIGID_BODIES: rigid part `slave` becomes part of the body of rigid part `master`.
 struct MergedRigidBodies {
   Id master = 0, slave = 0;
@@ -251,6 +263,7 @@ struct Model {
   std::vector<ExtraNodes> extra_nodes;
   std::vector<MergedRigidBodies> merged_rigid_bodies;
   std::vector<Cavity> cavities;
+  std::vector<RigidMotion> rigid_motions;
   Controls controls;
   std::vector<SkippedKeyword> skipped;
 
