@@ -1,10 +1,12 @@
-# Command-line tools on top of libseatfe (the LCM harness joins here in its issue).
+# Command-line tools on top of libseatfe; LCM (the live publisher) is linked here only.
 add_executable(seatfe_cli
   main.cpp
   solve_command.cpp
   terminal_progress.cpp
-  summary.cpp)
+  summary.cpp
+  lcm_publisher.cpp)
 set_target_properties(seatfe_cli PROPERTIES OUTPUT_NAME seatfe)
-target_link_libraries(seatfe_cli PRIVATE seatfe::seatfe OpenMP::OpenMP_CXX seatfe_warnings)
+target_link_libraries(seatfe_cli PRIVATE seatfe::seatfe seatfe_lcmtypes OpenMP::OpenMP_CXX
+  seatfe_warnings)
 target_include_directories(seatfe_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS seatfe_cli EXPORT seatfeTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

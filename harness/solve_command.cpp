@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "lcm_publisher.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/io/keyword_reader.hpp"
@@ -46,6 +47,11 @@ void help() {
       "  --iterative           quasi-static: incomplete-Cholesky preconditioned GMRES instead\n"
       "                        of the sparse Cholesky (for models too large to factor)\n"
       "  --no-vtu              write only the summary\n"
+      "  --lcm URL             publish solver status and support forces live over LCM\n"
+      "                        (loopback only: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT)\n"
+      "  --lcm-rate HZ         status messages per second at most (default 10)\n"
+      "  --config NAME         configuration name in the messages (default: the deck's name)\n"
+      "  --trial ID            trial id in the messages (default: run)\n"
       "  --quiet               no progress on the terminal\n"
       "  --help                this text\n\n"
       "exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure (the last good state is\n"
@@ -120,6 +126,8 @@ int solve_command(const std::vector<std::string>& args) {
   int threads = 0;
   bool quiet = false, vtu = true, force_qs = false, force_ex = false, iterative = false;
   int steps = 0;
+  std::string lcm_url, lcm_config, lcm_trial = "run";
+  double lcm_rate = 10.0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto next = [&](const char* what) -> std::string {
@@ -148,6 +156,17 @@ int solve_command(const std::vector<std::string>& args) {
       } else if (a == "--steps") {
         steps = std::stoi(next("a number"));
         if (steps < 1) throw std::invalid_argument("--steps needs a positive number");
+      } else if (a == "--lcm") {
+        lcm_url = next("a URL");
+        const std::string why = check_lcm_url(lcm_url);
+        if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
+      } else if (a == "--lcm-rate") {
+        lcm_rate = std::stod(next("a rate in Hz"));
+        if (!(lcm_rate > 0.0)) throw std::invalid_argument("--lcm-rate needs a positive rate");
+      } else if (a == "--config") {
+        lcm_config = next("a name");
+      } else if (a == "--trial") {
+        lcm_trial = next("an id");
       } else if (a == "--no-vtu") {
         vtu = false;
       } else if (!a.empty() && a[0] == '-') {
@@ -213,6 +232,23 @@ int solve_command(const std::vector<std::string>& args) {
   try {
     solve::RunResult r;
     std::vector<double> u_final, v_final;
+    // the live publisher, when asked for, beside the VTU sink
+    auto run_with_lcm = [&](auto& solver, auto& sink) {
+      if (lcm_url.empty()) return solver.run(&sink);
+      LcmPublisher pub(lcm_url, lcm_config.empty() ? name : lcm_config, lcm_trial, lcm_rate,
+                       model.controls.end_time, [&solver] {
+                         return solver.contact() ? solver.contact()->results()
+                                                 : std::vector<contact::InterfaceResult>{};
+                       });
+      TeeObserver tee({&sink, &pub});
+      solve::RunResult rr = solver.run(&tee);
+      pub.finish(solve::Progress{quasi_static ? "quasi-static" : "transient", rr.time,
+                                 model.controls.end_time, rr.cycles, rr.dt, rr.energy, 0.0},
+                 rr.ok);
+      std::fprintf(stderr, "seatfe solve: published %ld status and %ld force messages on %s\n",
+                   pub.status_sent(), pub.forces_sent(), lcm_url.c_str());
+      return rr;
+    };
     auto report = [&](auto& solver, auto& sink) {
       tp.finish();
       SummaryInfo info;
@@ -277,7 +313,7 @@ int solve_command(const std::vector<std::string>& args) {
       if (!quiet)
         std::fprintf(stderr, "seatfe solve: %s: %zu nodes, %zu elements, quasi-static, %d steps\n",
                      deck.c_str(), model.num_nodes(), model.num_elements(), qo.initial_steps);
-      r = solver.run(&sink);
+      r = run_with_lcm(solver, sink);
       v_final.assign(solver.displacement().size(), 0.0);
       return report(solver, sink);
     }
@@ -291,7 +327,7 @@ int solve_command(const std::vector<std::string>& args) {
                    "seatfe solve: %s: %zu nodes, %zu elements, explicit, stable dt %.4g s\n",
                    deck.c_str(), model.num_nodes(), model.num_elements(),
                    model.controls.tssfac * solver.stable_dt());
-    r = solver.run(&sink);
+    r = run_with_lcm(solver, sink);
     v_final = solver.velocity();
     return report(solver, sink);
   } catch (const InputError& e) {

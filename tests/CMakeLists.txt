@@ -41,6 +41,7 @@ seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp solve/tes
 if(SEATFE_BUILD_HARNESS)
   seatfe_test(test_cli harness harness/test_cli.cpp)
   add_dependencies(test_cli seatfe_cli)
+  target_link_libraries(test_cli PRIVATE seatfe_lcmtypes)
   seatfe_test(test_lcm_types harness harness/test_lcm_types.cpp)
   target_link_libraries(test_lcm_types PRIVATE seatfe_lcmtypes)
 endif()

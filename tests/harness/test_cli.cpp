@@ -1,12 +1,18 @@
 // The seatfe command: help, usage errors, input errors (exit 2, message with file:line),
-// a solver failure (exit 3, last good state written), and a successful solve with its outputs.
+// a solver failure (exit 3, last good state written), a successful solve with its outputs, and
+// the live LCM publisher (into a log file: loopback only).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <lcm/lcm-cpp.hpp>
 #include <sstream>
+
+#include "seatfe_lcm/force_frame.hpp"
+#include "seatfe_lcm/solver_status.hpp"
 
 namespace fs = std::filesystem;
 
@@ -111,4 +117,51 @@ TEST(Cli, SolverFailureExitsThreeAndWritesLastGoodState) {
   EXPECT_NE(r.out.find("element 77 (part 1) inverted"), std::string::npos) << r.out;
   EXPECT_NE(slurp(out + "/summary.json").find("\"status\": \"failed\""), std::string::npos);
   EXPECT_TRUE(fs::exists(out + "/cli_invert_0001.vtu")) << "last good state after the initial one";
+}
+
+// --lcm: a solve publishes its status and support forces into an LCM log (loopback file
+// transport); every message decodes, sequence numbers run without gaps, the last status says
+// done, and the last force frame equals the summary's wall force. Multicast is refused.
+TEST(Cli, PublishesStatusAndForcesOverLcm) {
+  const std::string deck = std::string(SEATFE_SOURCE_DIR) + "/data/examples/sphere_on_foam.k";
+  const std::string log = tmp("cli_lcm.log"), out = tmp("cli_lcm_out");
+  std::filesystem::remove(log);
+  const CliRun r = run("solve " + deck + " --quiet --no-vtu --out " + out + " --config SPA10" +
+                       " --lcm 'file://" + log + "?mode=w'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  lcm::LogFile file(log, "r");
+  ASSERT_TRUE(file.good());
+  long n_status = 0, n_forces = 0;
+  seatfe_lcm::solver_status last_status;
+  seatfe_lcm::force_frame last_forces;
+  for (const lcm::LogEvent* e = file.readNextEvent(); e; e = file.readNextEvent()) {
+    if (e->channel == "SEATFE_STATUS") {
+      ASSERT_EQ(last_status.decode(e->data, 0, e->datalen), e->datalen);
+      EXPECT_EQ(last_status.header.sequence, n_status++);
+      EXPECT_EQ(last_status.header.configuration, "SPA10");
+    } else if (e->channel == "SEATFE_FORCES_SIM") {
+      ASSERT_EQ(last_forces.decode(e->data, 0, e->datalen), e->datalen);
+      EXPECT_EQ(last_forces.header.sequence, n_forces++);
+    }
+  }
+  EXPECT_GE(n_status, 2);
+  EXPECT_GE(n_forces, 2);
+  EXPECT_EQ(last_status.progress, 1.0);
+  ASSERT_EQ(last_forces.n, 1);
+  EXPECT_EQ(last_forces.support[0], "rigid wall 1");
+  // the summary's wall force, third component of force_on_master_N
+  const std::string js = slurp(out + "/summary.json");
+  const auto at = js.find("\"force_on_master_N\"");
+  ASSERT_NE(at, std::string::npos);
+  std::string nums = js.substr(js.find('[', at) + 1);
+  nums = nums.substr(0, nums.find(']'));
+  std::replace(nums.begin(), nums.end(), ',', ' ');
+  std::istringstream is(nums);
+  double fx, fy, fz;
+  is >> fx >> fy >> fz;
+  EXPECT_NEAR(last_forces.fz_global_n[0], fz, 1e-9 * std::abs(fz));
+  EXPECT_GT(fz, 1.0);
+  const CliRun bad = run("solve " + deck + " --lcm udpm://239.255.76.67:7667");
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.out.find("not a loopback transport"), std::string::npos) << bad.out;
 }

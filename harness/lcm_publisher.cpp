@@ -1,0 +1,98 @@
+#include "lcm_publisher.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+#include <stdexcept>
+
+#include "seatfe_lcm/force_frame.hpp"
+#include "seatfe_lcm/solver_status.hpp"
+
+namespace seatfe::cli {
+
+std::string check_lcm_url(const std::string& url) {
+  auto starts = [&](const char* p) { return url.rfind(p, 0) == 0; };
+  if (starts("memq://") || starts("file://")) return "";
+  if (starts("tcpq://")) {
+    const std::string host = url.substr(7, url.find_first_of(":/?", 7) - 7);
+    if (host == "127.0.0.1" || host == "localhost") return "";
+    return "tcpq:// must connect to 127.0.0.1 (loopback only), not '" + host + "'";
+  }
+  return "'" + url + "' is not a loopback transport (use memq://, file://PATH?mode=w or "
+         "tcpq://127.0.0.1:PORT; seatfe never uses the multicast default)";
+}
+
+struct LcmPublisher::Impl {
+  lcm::LCM lcm;
+  explicit Impl(const std::string& url) : lcm(url) {}
+};
+
+LcmPublisher::LcmPublisher(const std::string& url, std::string configuration, std::string trial,
+                           double rate_hz, double end_time, Contacts contacts)
+    : config_(std::move(configuration)),
+      trial_(std::move(trial)),
+      min_interval_s_(rate_hz > 0.0 ? 1.0 / rate_hz : 0.0),
+      end_time_(end_time),
+      contacts_(std::move(contacts)) {
+  const std::string why = check_lcm_url(url);
+  if (!why.empty()) throw std::runtime_error(why);
+  impl_ = std::make_unique<Impl>(url);
+  if (!impl_->lcm.good()) throw std::runtime_error("LCM cannot open '" + url + "'");
+}
+
+LcmPublisher::~LcmPublisher() = default;
+
+void LcmPublisher::send_status(const solve::Progress& p, double progress) {
+  seatfe_lcm::solver_status m;
+  m.header.source = "simulation";
+  m.header.configuration = config_;
+  m.header.trial_id = trial_;
+  m.header.sequence = status_seq_++;
+  m.header.time = p.time;
+  m.phase = p.phase;
+  m.iteration = p.cycle;
+  m.residual = p.dr_ratio;
+  m.kinetic_energy = p.energy.kinetic;
+  m.internal_energy = p.energy.internal;
+  m.external_work = p.energy.external_work;
+  m.progress = progress;
+  impl_->lcm.publish("SEATFE_STATUS", &m);
+}
+
+void LcmPublisher::progress(const solve::Progress& p) {
+  const auto now = std::chrono::steady_clock::now();
+  if (status_seq_ > 0 && std::chrono::duration<double>(now - last_).count() < min_interval_s_) return;
+  last_ = now;
+  const double end = p.end_time > 0.0 ? p.end_time : end_time_;
+  send_status(p, end > 0.0 ? std::min(1.0, p.time / end) : 0.0);
+}
+
+void LcmPublisher::output(const solve::StateView& s) {
+  if (!contacts_) return;
+  const auto cs = contacts_();
+  seatfe_lcm::force_frame f;
+  f.header.source = "simulation";
+  f.header.configuration = config_;
+  f.header.trial_id = trial_;
+  f.header.sequence = force_seq_++;
+  f.header.time = s.time;
+  f.n = static_cast<int32_t>(cs.size());
+  f.sum_fx_n = f.sum_fz_n = 0.0;
+  for (const auto& c : cs) {
+    // the force the model exerts on the support: on the master side (the wall for walls)
+    f.support.push_back((c.kind == "contact" ? "contact " : "rigid wall ") + std::to_string(c.id));
+    f.fx_global_n.push_back(c.force_on_master.x());
+    f.fz_global_n.push_back(c.force_on_master.z());
+    f.fx_local_n.push_back(c.force_on_master.x());  // support frames come with the seat
+    f.fz_local_n.push_back(c.force_on_master.z());
+    f.tilt_deg.push_back(0.0);
+    f.sum_fx_n += c.force_on_master.x();
+    f.sum_fz_n += c.force_on_master.z();
+  }
+  f.body_weight_n = 0.0;
+  impl_->lcm.publish("SEATFE_FORCES_SIM", &f);
+}
+
+void LcmPublisher::finish(const solve::Progress& last, bool ok) {
+  send_status(last, ok ? 1.0 : (last.end_time > 0.0 ? last.time / last.end_time : 0.0));
+}
+
+}  // namespace seatfe::cli

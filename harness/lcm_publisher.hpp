@@ -1,0 +1,60 @@
+#pragma once
+// Publishes a running solve over LCM: solver_status (rate-limited, and the last one) on
+// SEATFE_STATUS and, at every output state, a force_frame of the contact interfaces and rigid
+// walls (the force the model exerts on each) on SEATFE_FORCES_SIM. LCM stays in the harness.
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seatfe/contact/contact_system.hpp"
+#include "seatfe/solve/observer.hpp"
+
+namespace seatfe::cli {
+
+/// Loopback only: memq://, file://, or tcpq:// to 127.0.0.1 / localhost (never the multicast
+/// default). Returns an empty string when the URL is acceptable, else why not.
+std::string check_lcm_url(const std::string& url);
+
+class LcmPublisher : public solve::Observer {
+ public:
+  using Contacts = std::function<std::vector<contact::InterfaceResult>()>;
+  /// Throws std::runtime_error when LCM cannot open the URL.
+  LcmPublisher(const std::string& url, std::string configuration, std::string trial,
+               double rate_hz, double end_time, Contacts contacts);
+  ~LcmPublisher() override;
+  void progress(const solve::Progress& p) override;
+  void output(const solve::StateView& s) override;
+  /// Publishes the last status (progress 1 when ok).
+  void finish(const solve::Progress& last, bool ok);
+  long status_sent() const { return status_seq_; }
+  long forces_sent() const { return force_seq_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string config_, trial_;
+  double min_interval_s_, end_time_;
+  Contacts contacts_;
+  long status_seq_ = 0, force_seq_ = 0;
+  std::chrono::steady_clock::time_point last_{};
+  void send_status(const solve::Progress& p, double progress);
+};
+
+/// Forwards to several observers (the VTU sink and the publisher).
+class TeeObserver : public solve::Observer {
+ public:
+  explicit TeeObserver(std::vector<solve::Observer*> to) : to_(std::move(to)) {}
+  void progress(const solve::Progress& p) override {
+    for (auto* o : to_) o->progress(p);
+  }
+  void output(const solve::StateView& s) override {
+    for (auto* o : to_) o->output(s);
+  }
+
+ private:
+  std::vector<solve::Observer*> to_;
+};
+
+}  // namespace seatfe::cli
