@@ -16,7 +16,8 @@ std::string check_lcm_url(const std::string& url) {
     if (host == "127.0.0.1" || host == "localhost") return "";
     return "tcpq:// must connect to 127.0.0.1 (loopback only), not '" + host + "'";
   }
-  return "'" + url + "' is not a loopback transport (use memq://, file://PATH?mode=w or "
+  return "'" + url +
+         "' is not a loopback transport (use memq://, file://PATH?mode=w or "
          "tcpq://127.0.0.1:PORT; seatfe never uses the multicast default)";
 }
 
@@ -59,7 +60,8 @@ void LcmPublisher::send_status(const solve::Progress& p, double progress) {
 
 void LcmPublisher::progress(const solve::Progress& p) {
   const auto now = std::chrono::steady_clock::now();
-  if (status_seq_ > 0 && std::chrono::duration<double>(now - last_).count() < min_interval_s_) return;
+  if (status_seq_ > 0 && std::chrono::duration<double>(now - last_).count() < min_interval_s_)
+    return;
   last_ = now;
   const double end = p.end_time > 0.0 ? p.end_time : end_time_;
   send_status(p, end > 0.0 ? std::min(1.0, p.time / end) : 0.0);

@@ -21,8 +21,8 @@ class LcmPublisher : public solve::Observer {
  public:
   using Contacts = std::function<std::vector<contact::InterfaceResult>()>;
   /// Throws std::runtime_error when LCM cannot open the URL.
-  LcmPublisher(const std::string& url, std::string configuration, std::string trial,
-               double rate_hz, double end_time, Contacts contacts);
+  LcmPublisher(const std::string& url, std::string configuration, std::string trial, double rate_hz,
+               double end_time, Contacts contacts);
   ~LcmPublisher() override;
   void progress(const solve::Progress& p) override;
   void output(const solve::StateView& s) override;

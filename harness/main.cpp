@@ -15,7 +15,8 @@ void usage(std::FILE* f) {
                "seatfe %s: finite elements for seating comfort\n\n"
                "usage: seatfe COMMAND [options]\n\n"
                "commands:\n"
-               "  solve DECK     run an LS-DYNA keyword deck (seatfe solve --help)\n\n"
+               "  solve DECK     run an LS-DYNA keyword deck (seatfe solve --help)\n"
+               "  replay         publish the measured tables over LCM (seatfe replay --help)\n\n"
                "options:\n"
                "  --help         this text\n"
                "  --version      the version\n\n"
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
     return seatfe::cli::kOk;
   }
   static const std::map<std::string, std::function<int(const std::vector<std::string>&)>> cmds = {
-      {"solve", seatfe::cli::solve_command}};
+      {"solve", seatfe::cli::solve_command}, {"replay", seatfe::cli::replay_command}};
   auto it = cmds.find(args[0]);
   if (it == cmds.end()) {
     std::fprintf(stderr, "seatfe: unknown command '%s' (seatfe --help lists them)\n",

@@ -15,6 +15,7 @@ add_library(seatfe
   src/element/solid_block.cpp
   src/element/colouring.cpp
   src/element/cavity_load.cpp
+  src/measure/support_frame.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "seatfe_lcm/force_frame.hpp"
+#include "seatfe_lcm/metrics_frame.hpp"
 #include "seatfe_lcm/solver_status.hpp"
 
 namespace fs = std::filesystem;
@@ -164,4 +165,56 @@ TEST(Cli, PublishesStatusAndForcesOverLcm) {
   const CliRun bad = run("solve " + deck + " --lcm udpm://239.255.76.67:7667");
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.out.find("not a loopback transport"), std::string::npos) << bad.out;
+}
+
+// seatfe replay: the measured tables as experimental frames; a looped replay keeps counting;
+// a malformed table is an input error naming the file, line and column.
+TEST(Cli, ReplaysTheMeasuredTables) {
+  const std::string data = std::string(SEATFE_SOURCE_DIR) + "/data/experiments/";
+  const std::string log = tmp("cli_replay.log");
+  std::filesystem::remove(log);
+  const CliRun r = run("replay --forces " + data + "experiment_forces.csv --pressure " + data +
+                       "experiment_pressure.csv --loop 3 --lcm 'file://" + log + "?mode=w'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  lcm::LogFile file(log, "r");
+  ASSERT_TRUE(file.good());
+  long nf = 0, nm = 0;
+  for (const lcm::LogEvent* e = file.readNextEvent(); e; e = file.readNextEvent()) {
+    if (e->channel == "SEATFE_FORCES_EXP") {
+      seatfe_lcm::force_frame f;
+      ASSERT_EQ(f.decode(e->data, 0, e->datalen), e->datalen);
+      EXPECT_EQ(f.header.sequence, nf++);
+      EXPECT_EQ(f.header.source, "experiment");
+      ASSERT_EQ(f.n, 3);
+      if (f.header.configuration == "SPA10") {  // experiment.md's check value
+        EXPECT_EQ(f.support[0], "SB");
+        EXPECT_DOUBLE_EQ(f.fx_global_n[0], -126.2);
+        EXPECT_DOUBLE_EQ(f.fx_local_n[0], -143.5);
+        EXPECT_DOUBLE_EQ(f.tilt_deg[0], 20.0);
+        // Sum_Fz = sum of Fz + body weight (experiment.md); the table's rounding leaves 0.2 N
+        EXPECT_NEAR(f.fz_global_n[0] + f.fz_global_n[1] + f.fz_global_n[2] + f.body_weight_n,
+                    f.sum_fz_n, 0.25);
+      }
+    } else if (e->channel == "SEATFE_METRICS_EXP") {
+      seatfe_lcm::metrics_frame m;
+      ASSERT_EQ(m.decode(e->data, 0, e->datalen), e->datalen);
+      EXPECT_EQ(m.header.sequence, nm++);
+      if (m.header.configuration == "SPA10") {
+        for (int k = 0; k < m.n; ++k) {
+          if (m.name[k] == "PP_SP_kPa") {
+            EXPECT_DOUBLE_EQ(m.value[k], 14.7);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(nf, 6);
+  EXPECT_EQ(nm, 6);
+  write(tmp("bad_forces.csv"), "config,SPA_deg\nSPA0,zero\n");
+  const CliRun bad = run("replay --forces " + tmp("bad_forces.csv") + " --lcm memq://");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("bad_forces.csv:2: column SPA_deg: 'zero' is not a number"),
+            std::string::npos)
+      << bad.out;
+  EXPECT_EQ(run("replay --lcm udpm://239.255.76.67:7667").code, 1);
 }
