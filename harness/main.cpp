@@ -16,7 +16,8 @@ void usage(std::FILE* f) {
                "usage: seatfe COMMAND [options]\n\n"
                "commands:\n"
                "  solve DECK     run an LS-DYNA keyword deck (seatfe solve --help)\n"
-               "  replay         publish the measured tables over LCM (seatfe replay --help)\n\n"
+               "  replay         publish the measured tables over LCM (seatfe replay --help)\n"
+               "  compare        simulation against experiment, live (seatfe compare --help)\n\n"
                "options:\n"
                "  --help         this text\n"
                "  --version      the version\n\n"
@@ -40,7 +41,9 @@ int main(int argc, char** argv) {
     return seatfe::cli::kOk;
   }
   static const std::map<std::string, std::function<int(const std::vector<std::string>&)>> cmds = {
-      {"solve", seatfe::cli::solve_command}, {"replay", seatfe::cli::replay_command}};
+      {"solve", seatfe::cli::solve_command},
+      {"replay", seatfe::cli::replay_command},
+      {"compare", seatfe::cli::compare_command}};
   auto it = cmds.find(args[0]);
   if (it == cmds.end()) {
     std::fprintf(stderr, "seatfe: unknown command '%s' (seatfe --help lists them)\n",

@@ -57,7 +57,8 @@ Table read_table(const std::string& path) {
     auto cells = split(line);
     if (t.columns.empty()) {
       if (cells.empty() || cells[0] != "config")
-        throw std::runtime_error(path + ":" + std::to_string(ln) + ": expected a header starting "
+        throw std::runtime_error(path + ":" + std::to_string(ln) +
+                                 ": expected a header starting "
                                  "with 'config'");
       t.columns = cells;
       continue;
@@ -171,7 +172,8 @@ int replay_command(const std::vector<std::string>& args) {
         for (const S& s : {S{"SB", measure::backrest_tilt(spa, ba)},
                            S{"SP", measure::seat_pan_tilt(spa)}, S{"FS", 0.0}}) {
           const std::string n = s.name;
-          const double fx = F.get(r, "Fx_" + n + "_G", forces), fz = F.get(r, "Fz_" + n + "_G", forces);
+          const double fx = F.get(r, "Fx_" + n + "_G", forces),
+                       fz = F.get(r, "Fz_" + n + "_G", forces);
           // local columns as measured where the table has them, else from the tilt (MS-1)
           const auto l = measure::to_local({fx, fz}, s.tilt);
           const bool has_local = n != "FS";

@@ -11,6 +11,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <sstream>
 
+#include "seatfe_lcm/comparison_result.hpp"
 #include "seatfe_lcm/force_frame.hpp"
 #include "seatfe_lcm/metrics_frame.hpp"
 #include "seatfe_lcm/solver_status.hpp"
@@ -217,4 +218,81 @@ TEST(Cli, ReplaysTheMeasuredTables) {
             std::string::npos)
       << bad.out;
   EXPECT_EQ(run("replay --lcm udpm://239.255.76.67:7667").code, 1);
+}
+
+// seatfe compare: a log with an experimental and a simulated force frame of SPA10 (the latter
+// 10 N more on the seat pan), a duplicate, an out-of-order frame, a gap and a garbage message;
+// the comparator publishes D = 10 N and D % = 100 * 10 / 643 and counts each fault.
+TEST(Cli, ComparesSimulationWithExperimentAndCountsFaults) {
+  const std::string in = tmp("cmp_in.log"), out = tmp("cmp_out.log");
+  std::filesystem::remove(in);
+  std::filesystem::remove(out);
+  {
+    lcm::LogFile log(in, "w");
+    ASSERT_TRUE(log.good());
+    int64_t ts = 0;
+    auto put = [&](const std::string& ch, const auto& msg) {
+      std::vector<uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
+      msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+      lcm::LogEvent e;
+      e.eventnum = 0;
+      e.timestamp = ts += 10;
+      e.channel = ch;
+      e.datalen = static_cast<int32_t>(buf.size());
+      e.data = buf.data();
+      log.writeEvent(&e);
+    };
+    auto frame = [](const char* src, int64_t seq, double fz_sp) {
+      seatfe_lcm::force_frame f;
+      f.header = {src, "SPA10", src, seq, 0.0};
+      f.n = 1;
+      f.support = {"SP"};
+      f.fx_global_n = {113.9};
+      f.fz_global_n = {fz_sp};
+      f.fx_local_n = {0.5};
+      f.fz_local_n = {-653.0};
+      f.tilt_deg = {10.0};
+      f.sum_fx_n = -2.5;
+      f.sum_fz_n = -4.3;
+      f.body_weight_n = 784.8;
+      return f;
+    };
+    put("SEATFE_FORCES_EXP", frame("experiment", 0, -643.0));
+    put("SEATFE_FORCES_SIM", frame("simulation", 0, -633.0));
+    put("SEATFE_FORCES_SIM", frame("simulation", 0, -633.0));  // duplicate
+    put("SEATFE_FORCES_SIM", frame("simulation", 2, -633.0));  // one missing (sequence 1)
+    put("SEATFE_FORCES_SIM", frame("simulation", 1, -633.0));  // out of order
+    std::vector<uint8_t> junk(7, 0xAB);
+    lcm::LogEvent e;
+    e.eventnum = 0;
+    e.timestamp = ts += 10;
+    e.channel = "SEATFE_FORCES_SIM";
+    e.datalen = 7;
+    e.data = junk.data();
+    log.writeEvent(&e);  // malformed
+  }
+  const CliRun r =
+      run("compare --quiet --lcm 'file://" + in + "?mode=r' --out 'file://" + out + "?mode=w'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("malformed 1, duplicated 1, out of order 1, missing 1"), std::string::npos)
+      << r.out;
+  lcm::LogFile res(out, "r");
+  ASSERT_TRUE(res.good());
+  seatfe_lcm::comparison_result c;
+  int n = 0;
+  for (const lcm::LogEvent* ev = res.readNextEvent(); ev; ev = res.readNextEvent())
+    if (ev->channel == "SEATFE_COMPARISON") {
+      ASSERT_EQ(c.decode(ev->data, 0, ev->datalen), ev->datalen);
+      ++n;
+    }
+  ASSERT_GE(n, 2);  // after the first simulated frame and after the gap
+  bool seen = false;
+  for (int k = 0; k < c.n; ++k)
+    if (c.quantity[k] == "Fz_SP_G") {
+      seen = true;
+      EXPECT_DOUBLE_EQ(c.d[k], 10.0);
+      EXPECT_NEAR(c.d_pct[k], 100.0 * 10.0 / 643.0, 1e-12);
+    }
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(c.header.configuration, "SPA10");
 }

@@ -1,0 +1,199 @@
+// seatfe compare: subscribes to simulated and experimental force and metrics frames, pairs them
+// by configuration and prints and publishes D = Sim - Exp and D % = 100 D / |Exp| for every
+// quantity both carry (comparison_result on SEATFE_COMPARISON). Malformed, duplicated,
+// out-of-order and missing (by sequence number) messages are counted, never fatal.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <lcm/lcm-cpp.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "lcm_publisher.hpp"
+#include "seatfe_lcm/comparison_result.hpp"
+#include "seatfe_lcm/force_frame.hpp"
+#include "seatfe_lcm/metrics_frame.hpp"
+
+namespace seatfe::cli {
+
+namespace {
+
+using Quantities = std::map<std::string, double>;
+
+struct Counters {
+  long received = 0, malformed = 0, duplicated = 0, out_of_order = 0, missing = 0;
+};
+
+/// D = Sim - Exp, D % = 100 D / |Exp| (the reference tables) for the quantities both have.
+seatfe_lcm::comparison_result compare(const std::string& cfg, const Quantities& sim,
+                                      const Quantities& exp, const std::string& sim_trial,
+                                      const std::string& exp_trial, int64_t seq) {
+  seatfe_lcm::comparison_result c;
+  c.header = {"comparison", cfg, sim_trial + " vs " + exp_trial, seq, 0.0};
+  c.simulation_trial = sim_trial;
+  c.experiment_trial = exp_trial;
+  for (const auto& [q, e] : exp) {
+    auto it = sim.find(q);
+    if (it == sim.end()) continue;
+    c.quantity.push_back(q);
+    c.experiment.push_back(e);
+    c.simulation.push_back(it->second);
+    c.d.push_back(it->second - e);
+    c.d_pct.push_back(e != 0.0 ? 100.0 * (it->second - e) / std::abs(e) : 0.0);
+  }
+  c.n = static_cast<int32_t>(c.quantity.size());
+  return c;
+}
+
+class Comparator {
+ public:
+  Comparator(lcm::LCM& lcm, bool quiet) : lcm_(lcm), quiet_(quiet) {}
+  void on_message(const lcm::ReceiveBuffer* rb, const std::string& channel) {
+    ++n_.received;
+    const bool sim = channel.find("_SIM") != std::string::npos;
+    const bool forces = channel.rfind("SEATFE_FORCES", 0) == 0;
+    seatfe_lcm::frame_header h;
+    Quantities q;
+    if (forces) {
+      seatfe_lcm::force_frame f;
+      if (f.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) return bad();
+      h = f.header;
+      for (int k = 0; k < f.n; ++k) {  // names of experiment_forces.csv
+        q["Fx_" + f.support[k] + "_G"] = f.fx_global_n[k];
+        q["Fz_" + f.support[k] + "_G"] = f.fz_global_n[k];
+        q["Fx_" + f.support[k] + "_L"] = f.fx_local_n[k];
+        q["Fz_" + f.support[k] + "_L"] = f.fz_local_n[k];
+      }
+      q["Sum_Fx"] = f.sum_fx_n;
+      q["Sum_Fz"] = f.sum_fz_n;
+    } else {
+      seatfe_lcm::metrics_frame m;
+      if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) return bad();
+      h = m.header;
+      for (int k = 0; k < m.n; ++k) q[m.name[k]] = m.value[k];
+    }
+    // sequence bookkeeping per channel and trial
+    auto& last = last_seq_[channel + "/" + h.trial_id];
+    if (last.has && h.sequence == last.seq) {
+      ++n_.duplicated;
+      return;
+    }
+    if (last.has && h.sequence < last.seq) {
+      ++n_.out_of_order;
+      return;
+    }
+    if (last.has && h.sequence > last.seq + 1) n_.missing += h.sequence - last.seq - 1;
+    last = {true, h.sequence};
+    auto& side = (sim ? sim_ : exp_)[h.configuration];
+    for (const auto& [k, v] : q) side.q[k] = v;
+    side.trial = h.trial_id;
+    auto s = sim_.find(h.configuration), e = exp_.find(h.configuration);
+    if (s == sim_.end() || e == exp_.end()) return;
+    const auto c = compare(h.configuration, s->second.q, e->second.q, s->second.trial,
+                           e->second.trial, seq_++);
+    lcm_.publish("SEATFE_COMPARISON", &c);
+    last_ = c;
+    if (!quiet_) print(c);
+  }
+  const Counters& counters() const { return n_; }
+  long comparisons() const { return seq_; }
+  const seatfe_lcm::comparison_result& last() const { return last_; }
+
+ private:
+  void bad() { ++n_.malformed; }
+  static void print(const seatfe_lcm::comparison_result& c) {
+    std::printf("%s (%s):\n  %-14s %12s %12s %10s %8s\n", c.header.configuration.c_str(),
+                c.header.trial_id.c_str(), "quantity", "Exp", "Sim", "D", "D %");
+    for (int k = 0; k < c.n; ++k)
+      std::printf("  %-14s %12.4g %12.4g %10.4g %7.1f%%\n", c.quantity[k].c_str(),
+                  c.experiment[k], c.simulation[k], c.d[k], c.d_pct[k]);
+  }
+  struct Side {
+    Quantities q;
+    std::string trial;
+  };
+  struct Seq {
+    bool has = false;
+    int64_t seq = 0;
+  };
+  lcm::LCM& lcm_;
+  bool quiet_;
+  std::map<std::string, Side> sim_, exp_;
+  std::map<std::string, Seq> last_seq_;
+  Counters n_;
+  int64_t seq_ = 0;
+  seatfe_lcm::comparison_result last_;
+};
+
+}  // namespace
+
+int compare_command(const std::vector<std::string>& args) {
+  std::string url, out;
+  double seconds = 10.0;
+  bool quiet = false;
+  try {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      auto next = [&](const char* what) -> std::string {
+        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs " + what);
+        return args[++i];
+      };
+      if (a == "--help" || a == "-h") {
+        std::printf(
+            "usage: seatfe compare --lcm URL [--out URL] [--for SECONDS] [--quiet]\n\n"
+            "Pairs SEATFE_FORCES_SIM / _EXP and SEATFE_METRICS_SIM / _EXP by configuration and\n"
+            "prints and publishes D and D %% (SEATFE_COMPARISON, on --out, default the input).\n"
+            "A file:// input is read to its end; otherwise it listens for SECONDS (default 10).\n");
+        return kOk;
+      } else if (a == "--lcm") {
+        url = next("a URL");
+      } else if (a == "--out") {
+        out = next("a URL");
+      } else if (a == "--for") {
+        seconds = std::stod(next("seconds"));
+      } else if (a == "--quiet") {
+        quiet = true;
+      } else {
+        throw std::invalid_argument("unknown option " + a);
+      }
+    }
+    if (url.empty()) throw std::invalid_argument("--lcm URL is required");
+    for (const std::string& u : {url, out.empty() ? url : out}) {
+      const std::string why = check_lcm_url(u);
+      if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seatfe compare: %s (seatfe compare --help)\n", e.what());
+    return kUsage;
+  }
+  lcm::LCM in(url);
+  lcm::LCM pub(out.empty() ? url : out);
+  if (!in.good() || !pub.good()) {
+    std::fprintf(stderr, "seatfe compare: LCM cannot open '%s'\n", url.c_str());
+    return kOutputError;
+  }
+  Comparator cmp(pub, quiet);
+  for (const char* ch :
+       {"SEATFE_FORCES_SIM", "SEATFE_FORCES_EXP", "SEATFE_METRICS_SIM", "SEATFE_METRICS_EXP"})
+    in.subscribe(ch, &Comparator::on_message, &cmp);
+  const bool from_log = url.rfind("file://", 0) == 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (true) {
+    const int r = from_log ? in.handle() : in.handleTimeout(100);
+    if (r < 0) break;  // end of the log, or an error
+    if (!from_log &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds)
+      break;
+  }
+  const Counters& n = cmp.counters();
+  std::printf(
+      "seatfe compare: %ld messages, %ld comparisons; malformed %ld, duplicated %ld, "
+      "out of order %ld, missing %ld\n",
+      n.received, cmp.comparisons(), n.malformed, n.duplicated, n.out_of_order, n.missing);
+  return kOk;
+}
+
+}  // namespace seatfe::cli
