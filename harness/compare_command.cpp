@@ -108,8 +108,8 @@ class Comparator {
     std::printf("%s (%s):\n  %-14s %12s %12s %10s %8s\n", c.header.configuration.c_str(),
                 c.header.trial_id.c_str(), "quantity", "Exp", "Sim", "D", "D %");
     for (int k = 0; k < c.n; ++k)
-      std::printf("  %-14s %12.4g %12.4g %10.4g %7.1f%%\n", c.quantity[k].c_str(),
-                  c.experiment[k], c.simulation[k], c.d[k], c.d_pct[k]);
+      std::printf("  %-14s %12.4g %12.4g %10.4g %7.1f%%\n", c.quantity[k].c_str(), c.experiment[k],
+                  c.simulation[k], c.d[k], c.d_pct[k]);
   }
   struct Side {
     Quantities q;

@@ -319,18 +319,8 @@ Model turning_plate() {
   blk.first_node_id = 1000;
   blk.first_element_id = 1000;
   add_box(m, blk);
-  std::vector<int> remap(m.num_nodes());
-  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
-    remap[i] = static_cast<int>(i);
-    for (std::size_t j = 0; j < i; ++j)
-      if ((m.coords[i] - m.coords[j]).norm() < 1e-9) {
-        remap[i] = static_cast<int>(j);
-        break;
-      }
-  }
-  for (auto& eb : m.blocks)
-    for (int& n : eb.connectivity) n = remap[static_cast<std::size_t>(n)];
-  Curve c;  // a smooth quarter turn over 1 s
+  test::merge_coincident_nodes(m);  // bond the parts where they touch
+  Curve c;                          // a smooth quarter turn over 1 s
   c.id = 1;
   for (int k = 0; k <= 40; ++k) {
     const double t = k / 40.0;

@@ -73,19 +73,8 @@ TEST(RigidExplicit, BlockBondedToATurningPlateStaysUnstrained) {
   blk.first_node_id = 1000;
   blk.first_element_id = 1000;
   add_box(m, blk);
-  // bond: merge the block's bottom nodes into the plate's top nodes at the same place
-  std::vector<int> remap(m.num_nodes());
-  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
-    remap[i] = static_cast<int>(i);
-    for (std::size_t j = 0; j < i; ++j)
-      if ((m.coords[i] - m.coords[j]).norm() < 1e-9) {
-        remap[i] = static_cast<int>(j);
-        break;
-      }
-  }
-  for (auto& eb : m.blocks)
-    for (int& n : eb.connectivity) n = remap[static_cast<std::size_t>(n)];
-  const double w = M_PI / 2;  // a quarter turn in 1 s
+  test::merge_coincident_nodes(m);  // bond the parts where they touch
+  const double w = M_PI / 2;        // a quarter turn in 1 s
   m.initial_velocities.push_back({1, w, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ()});
   m.initial_velocities.push_back({2, w, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ()});
   m.controls.end_time = 1.0;
@@ -139,17 +128,7 @@ TEST(RigidExplicit, MergedRigidPartsAreOneBody) {
   b.first_node_id = 100;
   b.first_element_id = 100;
   add_box(m, b);
-  std::vector<int> remap(m.num_nodes());  // share the face x = 10
-  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
-    remap[i] = static_cast<int>(i);
-    for (std::size_t j = 0; j < i; ++j)
-      if ((m.coords[i] - m.coords[j]).norm() < 1e-9) {
-        remap[i] = static_cast<int>(j);
-        break;
-      }
-  }
-  for (auto& eb : m.blocks)
-    for (int& n : eb.connectivity) n = remap[static_cast<std::size_t>(n)];
+  test::merge_coincident_nodes(m);  // bond the parts where they touch
   m.controls.end_time = 1e-3;
   m.controls.dt_init = 1e-4;
   try {

@@ -35,6 +35,22 @@ inline Id add_constant_curve(Model& m, Id id, double value = 1.0, int sidr = 0) 
   return id;
 }
 
+/// Bonds parts that touch: every node the same as an earlier one (within 1e-9 mm) is replaced by
+/// it in the element connectivity (the later node stays, unused).
+inline void merge_coincident_nodes(Model& m) {
+  std::vector<int> remap(m.num_nodes());
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    remap[i] = static_cast<int>(i);
+    for (std::size_t j = 0; j < i; ++j)
+      if ((m.coords[i] - m.coords[j]).norm() < 1e-9) {
+        remap[i] = static_cast<int>(j);
+        break;
+      }
+  }
+  for (auto& eb : m.blocks)
+    for (int& n : eb.connectivity) n = remap[static_cast<std::size_t>(n)];
+}
+
 /// Random rotation matrix from a seed.
 inline Mat3 random_rotation(unsigned seed) {
   std::mt19937 r(seed);

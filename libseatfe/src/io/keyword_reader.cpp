@@ -137,15 +137,7 @@ struct Reader {
       const Id tc = c.integer(4);
       if (tc < 0 || tc > 7) c.fail(4, "translational constraint code must be 0..7");
       if (tc) {
-        static const std::array<std::array<bool, 3>, 8> codes{{{false, false, false},
-                                                               {true, false, false},
-                                                               {false, true, false},
-                                                               {false, false, true},
-                                                               {true, true, false},
-                                                               {false, true, true},
-                                                               {true, false, true},
-                                                               {true, true, true}}};
-        spcs.push_back({0, id, codes[static_cast<std::size_t>(tc)], l});
+        spcs.push_back({0, id, constraint_code(static_cast<int>(tc)), l});
       }
     }
   }

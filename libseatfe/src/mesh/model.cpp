@@ -7,6 +7,18 @@
 
 namespace seatfe {
 
+std::array<bool, 3> constraint_code(int code) {
+  static const std::array<std::array<bool, 3>, 8> codes{{{false, false, false},
+                                                         {true, false, false},
+                                                         {false, true, false},
+                                                         {false, false, true},
+                                                         {true, true, false},
+                                                         {false, true, true},
+                                                         {true, false, true},
+                                                         {true, true, true}}};
+  return code >= 0 && code < 8 ? codes[static_cast<std::size_t>(code)] : codes[0];
+}
+
 const char* to_string(ElementType t) { return t == ElementType::Tet4 ? "tet4" : "hex8"; }
 
 SolidFormulation Section::formulation() const {

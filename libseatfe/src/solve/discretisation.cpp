@@ -83,18 +83,9 @@ Discretisation::Discretisation(const Model& model) {
     bodies[bi] = rigid::make_rigid_body(pid, nodes, X, mass);
     const auto& rm =
         std::get<RigidMaterial>(model.find_material(model.find_part(pid)->material_id)->law);
-    // CON1 / CON2 codes: 1 x, 2 y, 3 z, 4 xy, 5 yz, 6 zx, 7 all (LS-DYNA MAT_020)
-    static const std::array<std::array<bool, 3>, 8> codes{{{false, false, false},
-                                                           {true, false, false},
-                                                           {false, true, false},
-                                                           {false, false, true},
-                                                           {true, true, false},
-                                                           {false, true, true},
-                                                           {true, false, true},
-                                                           {true, true, true}}};
     if (rm.cmo == 1) {
-      bodies[bi].fix_translation = codes[static_cast<std::size_t>(rm.con1)];
-      bodies[bi].fix_rotation = codes[static_cast<std::size_t>(rm.con2)];
+      bodies[bi].fix_translation = constraint_code(rm.con1);  // CON1 / CON2 (MAT_020)
+      bodies[bi].fix_rotation = constraint_code(rm.con2);
     }
     for (int n : nodes)
       for (int k = 0; k < 3; ++k) dof_kind[3 * n + k] = kRigid;

@@ -240,6 +240,10 @@ struct SkippedKeyword {
   bool operator==(const SkippedKeyword&) const = default;
 };
 
+/// LS-DYNA's constraint codes (NODE TC, MAT_RIGID CON1 / CON2): 0 none, 1 x, 2 y, 3 z, 4 x and
+/// y, 5 y and z, 6 z and x, 7 all; the fixed global axes. Codes outside 0..7 give none.
+std::array<bool, 3> constraint_code(int code);
+
 struct Model {
   std::string title;
   std::vector<Id> node_ids;
