@@ -43,8 +43,13 @@ if(SEATFE_BUILD_HARNESS)
   seatfe_test(test_cli harness harness/test_cli.cpp)
   add_dependencies(test_cli seatfe_cli)
   target_link_libraries(test_cli PRIVATE seatfe_lcmtypes)
-  seatfe_test(test_lcm_types harness harness/test_lcm_types.cpp)
+  seatfe_test(test_lcm_types harness harness/test_lcm_types.cpp harness/test_python_decode.cpp)
   target_link_libraries(test_lcm_types PRIVATE seatfe_lcmtypes)
+  # the Python types generated beside the C++ ones, decoded by the system python3
+  find_program(SEATFE_PYTHON3 python3 REQUIRED)
+  add_dependencies(test_lcm_types seatfe_lcm_types)
+  target_compile_definitions(test_lcm_types PRIVATE SEATFE_PYTHON="${SEATFE_PYTHON3}"
+    SEATFE_LCM_PYTHON="${PROJECT_BINARY_DIR}/lcmtypes/python")
 endif()
 
 # An outside CMake project finds the installed library with find_package(seatfe).
