@@ -123,7 +123,7 @@ TEST(Cli, SolverFailureExitsThreeAndWritesLastGoodState) {
 
 // --lcm: a solve publishes its status and support forces into an LCM log (loopback file
 // transport); every message decodes, sequence numbers run without gaps, the last status says
-// done, and the last force frame equals the summary's wall force. Multicast is refused.
+// done, and the last force frame equals the summary's wall force. Non-loopback URLs are refused.
 TEST(Cli, PublishesStatusAndForcesOverLcm) {
   const std::string deck = std::string(SEATFE_SOURCE_DIR) + "/data/examples/sphere_on_foam.k";
   const std::string log = tmp("cli_lcm.log"), out = tmp("cli_lcm_out");
@@ -163,7 +163,7 @@ TEST(Cli, PublishesStatusAndForcesOverLcm) {
   is >> fx >> fy >> fz;
   EXPECT_NEAR(last_forces.fz_global_n[0], fz, 1e-9 * std::abs(fz));
   EXPECT_GT(fz, 1.0);
-  const CliRun bad = run("solve " + deck + " --lcm udpm://239.255.76.67:7667");
+  const CliRun bad = run("solve " + deck + " --lcm tcp://192.0.2.1:7700");  // not loopback
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.out.find("not a loopback transport"), std::string::npos) << bad.out;
 }
@@ -217,7 +217,7 @@ TEST(Cli, ReplaysTheMeasuredTables) {
   EXPECT_NE(bad.out.find("bad_forces.csv:2: column SPA_deg: 'zero' is not a number"),
             std::string::npos)
       << bad.out;
-  EXPECT_EQ(run("replay --lcm udpm://239.255.76.67:7667").code, 1);
+  EXPECT_EQ(run("replay --lcm tcp://192.0.2.1:7700").code, 1);
 }
 
 // seatfe compare: a log with an experimental and a simulated force frame of SPA10 (the latter

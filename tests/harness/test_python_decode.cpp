@@ -20,8 +20,8 @@ template <class T>
 void write(const std::string& path, const T& m) {
   std::vector<uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
   m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(buf.data()),
-                                              static_cast<std::streamsize>(buf.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
 }
 
 TEST(LcmPython, CppMessagesDecodeInPythonToTheSameValues) {
@@ -88,7 +88,8 @@ TEST(LcmPython, CppMessagesDecodeInPythonToTheSameValues) {
     is >> v;
     return std::strtod(v.c_str(), nullptr);
   };
-  for (const auto* arr : {&f.fx_global_n, &f.fz_global_n, &f.fx_local_n, &f.fz_local_n, &f.tilt_deg})
+  for (const auto* arr :
+       {&f.fx_global_n, &f.fz_global_n, &f.fx_local_n, &f.fz_local_n, &f.tilt_deg})
     for (double v : *arr) EXPECT_EQ(next_double(), v);  // bit for bit
   EXPECT_EQ(next_double(), f.sum_fx_n);
   EXPECT_EQ(next_double(), f.sum_fz_n);

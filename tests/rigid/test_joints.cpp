@@ -14,6 +14,14 @@ using namespace seatfe;
 
 namespace {
 
+/// The angle where a rotational spring k balances a moment M cos(theta) (the load keeps its
+/// direction while the arm turns): k theta = M cos(theta), by Newton.
+double spring_angle(double k, double M) {
+  double th = 0.1;
+  for (int it = 0; it < 50; ++it) th -= (k * th - M * std::cos(th)) / (k + M * std::sin(th));
+  return th;
+}
+
 /// A fixed rigid box (part 1) and a free rigid box (part 2) with one extra node each at `pivot`,
 /// joined by a discrete beam of the given law.
 Model two_bodies(const BoxSpec& fixed, BoxSpec free_box, const Vec3& pivot,
@@ -130,12 +138,7 @@ Couple couple_model() {
   return c;
 }
 
-double couple_angle(const Couple& c) {  // k theta = 2 F a cos(theta): the arms turn
-  double th = 0.1;
-  for (int it = 0; it < 50; ++it)
-    th -= (c.k * th - 2 * c.F * c.a * std::cos(th)) / (c.k + 2 * c.F * c.a * std::sin(th));
-  return th;
-}
+double couple_angle(const Couple& c) { return spring_angle(c.k, 2 * c.F * c.a); }
 
 double turned(const Model& m, const std::vector<double>& u, int n) {
   const Vec3 p = m.coords[n] + Vec3(u[3 * n], u[3 * n + 1], u[3 * n + 2]);
@@ -187,9 +190,7 @@ TEST(Joints, QuasiStaticBarSagsToTheClosedFormAngle) {
   ASSERT_TRUE(r.ok) << r.error;
   const auto& b = qs.rigid_bodies()[1];
   const double d = 20.0, mg = b.mass * 9810.0;
-  double th = 0.1;
-  for (int it = 0; it < 50; ++it)
-    th -= (spring.rk.y() * th - mg * d * std::cos(th)) / (spring.rk.y() + mg * d * std::sin(th));
+  const double th = spring_angle(spring.rk.y(), mg * d);
   const double sag = std::atan2(-(b.xc.z()), b.xc.x());  // the centre went down by d sin(theta)
   std::printf("bar: sag %.8f rad, closed form %.8f rad\n", sag, th);
   EXPECT_NEAR(sag, th, 2e-3 * th);  // the hinge's translational springs give a little
@@ -284,9 +285,7 @@ TEST(Joints, ArticulatedBodyOnAFloorAgreesBetweenSolvers) {
       re.contacts[0].force_on_master.z(), W);
   const auto& shank = qs.rigid_bodies()[1];
   const double W2 = shank.mass * 9810.0, d = 50.5 - 40.25, k = 2000.0;
-  double th = 0.1;
-  for (int it = 0; it < 50; ++it)
-    th -= (k * th - W2 * d * std::cos(th)) / (k + W2 * d * std::sin(th));
+  const double th = spring_angle(k, W2 * d);
   std::printf("articulated: closed form %.6f rad\n", th);
   EXPECT_NEAR(s_q, th, 0.01 * th);
   EXPECT_NEAR(s_e, s_q, 0.01 * s_q);
