@@ -99,7 +99,6 @@ Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
   }
   s.node_stiffness.assign(s.nodes.size(), 0.0);
   s.node_area.assign(s.nodes.size(), 0.0);
-  s.node_segment.assign(s.nodes.size(), -1);
   for (std::size_t k = 0; k < s.segments.size(); ++k) {
     const int nn = Surface::is_triangle(s.segments[k]) ? 3 : 4;
     const double A = s.seg_size[k] * s.seg_size[k];
@@ -107,7 +106,6 @@ Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
       const int i = local[s.segments[k][a]];
       s.node_stiffness[i] += s.seg_stiffness[k] / nn;  // nodal share (CT-1)
       s.node_area[i] += A / nn;                        // tributary area (CT-8)
-      if (s.node_segment[i] < 0) s.node_segment[i] = static_cast<int>(k);
     }
   }
   for (const auto& seg : s.segments)

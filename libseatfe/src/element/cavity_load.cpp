@@ -1,5 +1,6 @@
 #include "seatfe/element/cavity_load.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "seatfe/core/error.hpp"
@@ -19,21 +20,27 @@ Mat3 cross_matrix(const Vec3& v) {
 struct Tri {
   std::array<std::array<double, 4>, 3> w{};
 };
-std::vector<Tri> triangles(const std::array<int, 4>& s) {
-  std::vector<Tri> out;
+/// At most four triangles, without allocating: the cavity is evaluated every explicit cycle.
+struct Tris {
+  std::array<Tri, 4> t{};
+  int n = 0;
+  const Tri* begin() const { return t.data(); }
+  const Tri* end() const { return t.data() + n; }
+};
+Tris triangles(const std::array<int, 4>& s) {
+  Tris out;
   if (s[3] == s[2]) {
-    Tri t;
-    for (int c = 0; c < 3; ++c) t.w[c][c] = 1.0;
-    out.push_back(t);
+    for (int c = 0; c < 3; ++c) out.t[0].w[c][c] = 1.0;
+    out.n = 1;
     return out;
   }
   for (int i = 0; i < 4; ++i) {
-    Tri t;
+    Tri& t = out.t[i];
     t.w[0][i] = 1.0;
     t.w[1][(i + 1) % 4] = 1.0;
     for (int k = 0; k < 4; ++k) t.w[2][k] = 0.25;
-    out.push_back(t);
   }
+  out.n = 4;
   return out;
 }
 Vec3 corner(const Tri& t, int c, const std::array<int, 4>& s, const double* x) {

@@ -13,6 +13,13 @@ void joint_deformation(const Joint& j, const RigidBody& b1, const RigidBody& b2,
   theta = aa.angle() * aa.axis();
 }
 
+double joint_energy(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
+                    const Vec3& x2) {
+  Vec3 d, theta;
+  joint_deformation(j, b1, b2, x1, x2, d, theta);
+  return 0.5 * (j.law.tk.dot(d.cwiseProduct(d)) + j.law.rk.dot(theta.cwiseProduct(theta)));
+}
+
 void joint_load(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
                 const Vec3& x2, Vec3& F2, Vec3& M2) {
   Vec3 d, theta;

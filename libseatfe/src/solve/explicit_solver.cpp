@@ -160,13 +160,10 @@ struct ExplicitSolver::Impl {
   /// Elastic energy of the joints: sum of k d^2 / 2 and k_r theta^2 / 2 per axis (RB-5).
   double joint_energy() const {
     double e = 0.0;
-    for (const auto& j : disc.joints) {
-      Vec3 d, th;
-      const Vec3 x1(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]);
-      const Vec3 x2(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]);
-      rigid::joint_deformation(j, disc.bodies[j.body1], disc.bodies[j.body2], x1, x2, d, th);
-      e += 0.5 * (j.law.tk.dot(d.cwiseProduct(d)) + j.law.rk.dot(th.cwiseProduct(th)));
-    }
+    for (const auto& j : disc.joints)
+      e += rigid::joint_energy(j, disc.bodies[j.body1], disc.bodies[j.body2],
+                               Vec3(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]),
+                               Vec3(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]));
     return e;
   }
 

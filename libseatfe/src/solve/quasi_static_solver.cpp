@@ -395,6 +395,8 @@ struct QuasiStaticSolver::Impl {
       for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
     }
     if (tangent) cav_rank1.clear();
+    // the bodies' map at this configuration, for the cavities and the tangent below (RB-6)
+    const SpMat P = tangent && !disc.bodies.empty() ? body_map() : SpMat();
     for (const auto& cv : cavities) {  // f_int - p dV/dx; K += (K/V) g g^T - p d2V/dx2 (CV-6)
       const double V = cv.volume(x.data()), p = cv.pressure(V);
       cv.volume_gradient(x.data(), gcav);
@@ -409,7 +411,7 @@ struct QuasiStaticSolver::Impl {
         Eigen::VectorXd ge = Eigen::VectorXd::Zero(next);
         for (std::size_t d = 0; d < gcav.size(); ++d)
           if (eq_ext[d] >= 0) ge[eq_ext[d]] = gcav[d];
-        gr = body_map().transpose() * ge;
+        gr = P.transpose() * ge;
       }
       cav_rank1.emplace_back(cv.bulk() / V, gr);
     }
@@ -465,7 +467,6 @@ struct QuasiStaticSolver::Impl {
       if (disc.bodies.empty()) {
         K_total = asmb->matrix() + Kc;
       } else {
-        const SpMat P = body_map();
         SpMat Kext = asmb->matrix() + Kc;
         K_total = SpMat(P.transpose() * Kext * P);
         std::vector<Eigen::Triplet<double>> tb;
@@ -548,13 +549,10 @@ struct QuasiStaticSolver::Impl {
   double strain_energy() const {
     double W = 0.0;
     for (const auto& cv : cavities) W += cv.energy(cv.volume(x.data()));  // (CV-5)
-    for (const auto& j : disc.joints) {                                   // joint springs (RB-5)
-      Vec3 d, th;
-      const Vec3 x1(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]);
-      const Vec3 x2(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]);
-      rigid::joint_deformation(j, disc.bodies[j.body1], disc.bodies[j.body2], x1, x2, d, th);
-      W += 0.5 * (j.law.tk.dot(d.cwiseProduct(d)) + j.law.rk.dot(th.cwiseProduct(th)));
-    }
+    for (const auto& j : disc.joints)                                     // joint springs (RB-5)
+      W += rigid::joint_energy(j, disc.bodies[j.body1], disc.bodies[j.body2],
+                               Vec3(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]),
+                               Vec3(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]));
     for (std::size_t k = 0; k < blocks.size(); ++k)
       for (std::size_t e = 0; e < blocks[k].size(); ++e)
         W += element::element_energy(blocks[k], e, X.data(), x.data(), hist[k].data());

@@ -17,7 +17,6 @@ struct Surface {
   std::vector<int> nodes;                     ///< distinct node indices, ascending
   std::vector<double> node_stiffness;         ///< share of the adjacent segments' stiffness (CT-1)
   std::vector<double> node_area;              ///< reference tributary area (CT-8)
-  std::vector<int> node_segment;              ///< one adjacent segment of each node
   std::vector<int> adj_start, adj;            ///< segments around node i: adj[adj_start[i]..]
   std::vector<std::array<int, 4>> seg_local;  ///< the segments' nodes as indices into nodes
   std::size_t size() const { return segments.size(); }

@@ -21,6 +21,10 @@ struct Joint {
 void joint_deformation(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
                        const Vec3& x2, Vec3& d, Vec3& theta);
 
+/// Elastic energy of the joint: sum over the local axes of k d^2 / 2 and k_r theta^2 / 2 (RB-5).
+double joint_energy(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
+                    const Vec3& x2);
+
 /// Force on node 2 and moment on body 2 (global; node 1 and body 1 take the opposite), with the
 /// bodies' velocities for the damping (RB-5).
 void joint_load(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
