@@ -299,27 +299,9 @@ namespace {
 // prescribed rotation (*BOUNDARY_PRESCRIBED_MOTION_RIGID, DOF 7, VAD 2): no spurious stress, and
 // the block follows the rotation, in both solvers (the quasi-static turn is exact).
 Model turning_plate() {
-  Model m;
-  m.sections.push_back({1, 1, 0.1});
-  m.materials.push_back({1, "plate", 1e-9, RigidMaterial{10.0, 0.3, 1, 7, 4}});
-  m.materials.push_back({2, "block", 1e-9, NeoHookean::from_moduli(0.1, 1.0)});
-  m.parts.push_back({1, "plate", 1, 1});
-  m.parts.push_back({2, "block", 1, 2});
-  BoxSpec plate;
-  plate.origin = Vec3(-10, -10, -2);
-  plate.size = Vec3(20, 20, 2);
-  plate.divisions = {4, 4, 1};
-  add_box(m, plate);
-  BoxSpec blk;
-  blk.origin = Vec3(0, -5, 0);  // off the axis: it is carried round
-  blk.size = Vec3(10, 10, 10);
-  blk.divisions = {2, 2, 2};
-  blk.part_id = 2;
-  blk.first_node_id = 1000;
-  blk.first_element_id = 1000;
-  add_box(m, blk);
-  test::merge_coincident_nodes(m);  // bond the parts where they touch
-  Curve c;                          // a smooth quarter turn over 1 s
+  // the block off the axis: it is carried round
+  Model m = test::plate_with_block(RigidMaterial{10.0, 0.3, 1, 7, 4}, Vec3(0, -5, 0));
+  Curve c;  // a smooth quarter turn over 1 s
   c.id = 1;
   for (int k = 0; k <= 40; ++k) {
     const double t = k / 40.0;

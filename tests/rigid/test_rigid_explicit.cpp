@@ -54,27 +54,8 @@ TEST(RigidExplicit, FreeSpinKeepsMomentumAndEnergy) {
 TEST(RigidExplicit, BlockBondedToATurningPlateStaysUnstrained) {
   // a rigid plate (part 1) with a Neo-Hookean block (part 2) on it sharing nodes, both given
   // the same spin about the symmetry axis z; the plate's translations are fixed (CON1 = 7)
-  Model m;
-  m.sections.push_back({1, 1, 0.1});
-  m.materials.push_back({1, "plate", 1e-9, RigidMaterial{10.0, 0.3, 1, 7, 0}});
-  m.materials.push_back({2, "block", 1e-9, NeoHookean::from_moduli(0.1, 1.0)});
-  m.parts.push_back({1, "plate", 1, 1});
-  m.parts.push_back({2, "block", 1, 2});
-  BoxSpec plate;
-  plate.origin = Vec3(-10, -10, -2);
-  plate.size = Vec3(20, 20, 2);
-  plate.divisions = {4, 4, 1};
-  add_box(m, plate);
-  BoxSpec blk;
-  blk.origin = Vec3(-5, -5, 0);
-  blk.size = Vec3(10, 10, 10);
-  blk.divisions = {2, 2, 2};
-  blk.part_id = 2;
-  blk.first_node_id = 1000;
-  blk.first_element_id = 1000;
-  add_box(m, blk);
-  test::merge_coincident_nodes(m);  // bond the parts where they touch
-  const double w = M_PI / 2;        // a quarter turn in 1 s
+  Model m = test::plate_with_block(RigidMaterial{10.0, 0.3, 1, 7, 0}, Vec3(-5, -5, 0));
+  const double w = M_PI / 2;  // a quarter turn in 1 s
   m.initial_velocities.push_back({1, w, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ()});
   m.initial_velocities.push_back({2, w, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ()});
   m.controls.end_time = 1.0;

@@ -51,6 +51,32 @@ inline void merge_coincident_nodes(Model& m) {
     for (int& n : eb.connectivity) n = remap[static_cast<std::size_t>(n)];
 }
 
+/// A 20 x 20 x 2 rigid plate (part 1, z in [-2, 0]) with a bonded 10 x 10 x 10 Neo-Hookean block
+/// (part 2) standing on it at `block_origin` (its bottom face shares the plate's nodes).
+inline Model plate_with_block(const RigidMaterial& plate, const Vec3& block_origin) {
+  Model m;
+  m.sections.push_back({1, 1, 0.1});
+  m.materials.push_back({1, "plate", 1e-9, plate});
+  m.materials.push_back({2, "block", 1e-9, NeoHookean::from_moduli(0.1, 1.0)});
+  m.parts.push_back({1, "plate", 1, 1});
+  m.parts.push_back({2, "block", 1, 2});
+  BoxSpec p;
+  p.origin = Vec3(-10, -10, -2);
+  p.size = Vec3(20, 20, 2);
+  p.divisions = {4, 4, 1};
+  add_box(m, p);
+  BoxSpec b;
+  b.origin = block_origin;
+  b.size = Vec3(10, 10, 10);
+  b.divisions = {2, 2, 2};
+  b.part_id = 2;
+  b.first_node_id = 1000;
+  b.first_element_id = 1000;
+  add_box(m, b);
+  merge_coincident_nodes(m);  // bond the parts where they touch
+  return m;
+}
+
 /// Random rotation matrix from a seed.
 inline Mat3 random_rotation(unsigned seed) {
   std::mt19937 r(seed);
