@@ -16,6 +16,12 @@ add_library(seatfe
   src/element/colouring.cpp
   src/element/cavity_load.cpp
   src/measure/support_frame.cpp
+  src/measure/support_forces.cpp
+  src/measure/pressure_map.cpp
+  src/measure/pressure_metrics.cpp
+  src/measure/tissue_roi.cpp
+  src/measure/frame.cpp
+  src/build/seat.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp
@@ -32,6 +38,9 @@ add_library(seatfe
   src/io/keyword_writer.cpp
   src/io/vtu_writer.cpp
   src/io/json_writer.cpp
+  src/io/json_reader.cpp
+  src/io/frame_json.cpp
+  src/io/foam_curve_file.cpp
 )
 add_library(seatfe::seatfe ALIAS seatfe)
 target_include_directories(seatfe

@@ -29,8 +29,11 @@ seatfe_test(test_material unit
 seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_tangent.cpp
   element/test_cavity_load.cpp)
 seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)
-seatfe_test(test_measure unit measure/test_support_frame.cpp)
-seatfe_test(test_io unit io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp)
+seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_support_forces.cpp
+  measure/test_pressure_metrics.cpp measure/test_pressure_map.cpp measure/test_tissue_roi.cpp)
+seatfe_test(test_io unit io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp
+  io/test_frame_json.cpp)
+seatfe_test(test_build unit build/test_seat.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
   contact/test_contact_tangent.cpp)
 seatfe_test(test_contact_problems verification contact/test_contact_problems.cpp)

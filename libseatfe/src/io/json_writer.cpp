@@ -100,4 +100,10 @@ JsonWriter& JsonWriter::value(const std::string& key, const std::string& v) {
   return *this;
 }
 
+JsonWriter& JsonWriter::raw(const std::string& json) {
+  prefix("");
+  out_ << json;
+  return *this;
+}
+
 }  // namespace seatfe::io

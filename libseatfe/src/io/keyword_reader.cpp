@@ -758,8 +758,10 @@ struct Reader {
     if (f < 0.0) c.fail(0, "must be >= 0");
     model.controls.contact_slsfac = f == 0.0 ? 0.1 : f;
   }
-  void rigidwall_planar(Block& b) {
-    need_cards(b, 2, "cards 1 and 2 (NSID ..., XT ...)");
+  void rigidwall_planar(Block& b, bool finite = false) {
+    need_cards(
+        b, finite ? 3 : 2,
+        finite ? "cards 1 to 3 (NSID ..., XT ..., XHEV ...)" : "cards 1 and 2 (NSID ..., XT ...)");
     Card c1(*b.cards[0], b.name, k8x10,
             {"NSID", "NSIDEX", "BOXID", "OFFSET", "BIRTH", "DEATH", "RWKSF"});
     RigidWall w;
@@ -773,6 +775,15 @@ struct Reader {
     const double fr = c2.real(6);
     if (fr < 0.0) c2.fail(6, "must be >= 0");
     w.friction = fr >= 1.0 ? 1e6 : fr;  // FRIC = 1: no sliding
+    if (finite) {  // _FINITE: the plane from the tail along L and M = n x L (contact.md, CT-7)
+      w.shape = RigidWall::Shape::FlatFinite;
+      Card c3(*b.cards[2], b.name, k8x10, {"XHEV", "YHEV", "ZHEV", "LENL", "LENM"});
+      w.edge = Vec3(c3.real(0), c3.real(1), c3.real(2));
+      w.len_l = c3.real_required(3);
+      w.len_m = c3.real_required(4);
+      if (w.edge.norm() == 0.0) c3.fail(0, "the edge vector must not be zero");
+      if (!(w.len_l > 0.0 && w.len_m > 0.0)) c3.fail(w.len_l > 0.0 ? 4 : 3, "must be > 0");
+    }
     walls.push_back({w, b.head});
   }
   void rigidwall_geometric(Block& b, RigidWall::Shape shape, bool motion) {
@@ -1104,6 +1115,7 @@ const std::map<std::string, Handler>& registry() {
        [](Reader& rd, Block& b) { rd.contact_surface_to_surface(b, true, true); }},
       {"CONTROL_CONTACT", [](Reader& rd, Block& b) { rd.control_contact(b); }},
       {"RIGIDWALL_PLANAR", [](Reader& rd, Block& b) { rd.rigidwall_planar(b); }},
+      {"RIGIDWALL_PLANAR_FINITE", [](Reader& rd, Block& b) { rd.rigidwall_planar(b, true); }},
       {"RIGIDWALL_GEOMETRIC_FLAT",
        [](Reader& rd,
           Block& b) { rd.rigidwall_geometric(b, RigidWall::Shape::FlatFinite, false); }},

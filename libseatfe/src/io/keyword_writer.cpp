@@ -217,6 +217,15 @@ void write_keyword(const Model& m, std::ostream& out) {
           << "\n";
       continue;
     }
+    if (w.shape == RigidWall::Shape::FlatFinite && !moving &&
+        (w.friction != 0.0 || w.stiffness_scale != 1.0)) {  // the finite plane with friction
+      out << "*RIGIDWALL_PLANAR_FINITE\n"
+          << id(w.node_set) << ",0,0,0,0,0," << num(w.stiffness_scale) << "\n"
+          << v3(w.tail) << "," << v3(w.head) << "," << num(w.friction >= 1.0 ? 1.0 : w.friction)
+          << "\n"
+          << v3(w.edge) << "," << num(w.len_l) << "," << num(w.len_m) << "\n";
+      continue;
+    }
     if (w.friction != 0.0 || w.stiffness_scale != 1.0)
       throw InputError("", "rigid wall " + id(w.id) +
                                ": *RIGIDWALL_GEOMETRIC has no friction or "

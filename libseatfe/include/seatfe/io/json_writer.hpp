@@ -20,6 +20,8 @@ class JsonWriter {
   JsonWriter& value(const std::string& key, const std::string& v);
   JsonWriter& value(const std::string& key, const char* v) { return value(key, std::string(v)); }
   JsonWriter& value(double v) { return value("", v); }
+  /// An array element written as given (already valid JSON, e.g. "1, 2, 3" inside an array).
+  JsonWriter& raw(const std::string& json);
   static std::string escape(const std::string& s);
 
  private:

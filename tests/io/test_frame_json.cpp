@@ -1,0 +1,120 @@
+// Frames and the JSON reader: a frame written and read back is the same, field names are the
+// experiment's, and malformed files give errors with the file, line and column.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/io/foam_curve_file.hpp"
+#include "seatfe/io/frame_json.hpp"
+
+using namespace seatfe;
+
+namespace {
+
+measure::Frame sample_frame() {
+  measure::Frame f;
+  f.configuration = "SPA10";
+  f.source = measure::Source::Experiment;
+  f.trial_id = "trial \"3\"";
+  f.time = 0.5;
+  f.spa_deg = 10;
+  f.sp2ba_deg = 100;
+  f.forces = measure::seat_forces(Vec3(-126.2, 0.5, -72.8), Vec3(113.9, 0, -643.0),
+                                  Vec3(9.8, 0, -73.5), {20, 10, 0}, 784.8);
+  measure::PressureMap m(3, 2, 12.7);
+  m.kpa = {0, 1.5, 2.25, 13.4, 0.125, 1e-3};
+  f.maps["SP"] = m;
+  measure::add_pressure_metrics(f, "SP", measure::pressure_metrics(m));
+  f.set("fcorr_SP", 1.54);
+  return f;
+}
+
+TEST(FrameJson, RoundTrip) {
+  const measure::Frame f = sample_frame();
+  std::ostringstream out;
+  io::write_frame_json(f, out);
+  const std::string text = out.str();
+  for (const char* key : {"\"Fx_SB_G\"", "\"Fz_SP_L\"", "\"Sum_Fz\"", "\"CA_SP_mm2\"",
+                          "\"PP_SP_kPa\"", "\"P_IV_pct\"", "\"fcorr_SP\""})
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+  const measure::Frame g = io::frame_from_json(io::parse_json(text, "frame.json"));
+  EXPECT_EQ(g.configuration, "SPA10");
+  EXPECT_EQ(g.source, measure::Source::Experiment);
+  EXPECT_EQ(g.trial_id, f.trial_id);
+  ASSERT_TRUE(g.forces);
+  EXPECT_NEAR(g.forces->sb.l.fx, -143.5, 0.05);  // recomputed from the global forces
+  EXPECT_NEAR(g.forces->sum_fz, f.forces->sum_fz, 1e-9);
+  EXPECT_EQ(g.forces->sb.global.y(), 0.5);
+  EXPECT_EQ(g.metrics.size(), f.metrics.size());
+  for (const auto& [k, v] : f.metrics) EXPECT_NEAR(*g.get(k), v, 1e-9 * std::abs(v)) << k;
+  EXPECT_NEAR(*g.get("Fz_SB_L"), f.forces->sb.l.fz, 1e-9);
+  ASSERT_EQ(g.maps.count("SP"), 1u);
+  EXPECT_EQ(g.maps.at("SP").kpa, f.maps.at("SP").kpa);
+}
+
+TEST(FrameJson, MalformedFilesNameTheLineAndField) {
+  auto message = [](const std::string& text) {
+    try {
+      io::frame_from_json(io::parse_json(text, "f.json"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("{\n  \"configuration\": \"SPA0\",\n  \"source\": 3\n}"),
+            "f.json:3:13: source: expected a string, found a number");
+  EXPECT_EQ(message("{\"configuration\": \"SPA0\"}"),
+            "f.json:1:1: frame: missing field \"source\"");
+  EXPECT_EQ(message("{\"configuration\": \"SPA0\",\n \"source\": \"exp\"}"),
+            "f.json:2:12: source: expected \"simulation\" or \"experiment\", found \"exp\"");
+  EXPECT_EQ(message("{\"a\": [1, 2,, 3]}"), "f.json:1:13: unexpected character ',', expected a JSON value");
+  EXPECT_EQ(message("{\"a\": 1"), "f.json:1:8: unexpected end of the file, expected a JSON value");
+  EXPECT_EQ(message("{\"configuration\": \"x\", \"source\": \"simulation\", \"maps\": {\"SP\": "
+                    "{\"rows\": 2, \"cols\": 2, \"pitch_mm\": 12.7, \"kPa\": [1, 2, 3]}}}"),
+            "f.json:1:63: maps.SP: expected rows x cols = 2 x 2 values in kPa, found 3");
+}
+
+TEST(JsonReader, ValuesAndEscapes) {
+  const auto v = io::parse_json(R"({"s": "a\"b\\c\u00e9\n", "n": -1.5e3, "t": true,
+    "z": null, "a": [], "o": {}})", "x");
+  EXPECT_EQ(v.find("s")->string("s"), "a\"b\\c\xc3\xa9\n");
+  EXPECT_EQ(v.find("n")->number("n"), -1500.0);
+  EXPECT_TRUE(v.find("z")->is_null());
+  EXPECT_TRUE(v.find("a")->array("a").empty());
+  EXPECT_TRUE(v.find("o")->object("o").empty());
+  EXPECT_EQ(v.find("missing"), nullptr);
+  EXPECT_THROW(io::parse_json("[1] 2", "x"), InputError);
+  EXPECT_THROW(io::read_json_file("/nonexistent/frame.json"), InputError);
+}
+
+TEST(FoamCurveFile, ShippedCurveAndBadRows) {
+  const auto f = io::read_foam_curve(std::string(SEATFE_SOURCE_DIR) +
+                                     "/data/foam/seat_foam_estimated.csv");
+  EXPECT_EQ(f.status, "estimated");
+  EXPECT_FALSE(f.source.empty());
+  ASSERT_EQ(f.curve.a.size(), 12u);  // physics.md: 12 points, 0.02..0.80
+  EXPECT_DOUBLE_EQ(f.curve.a.back(), 0.80);
+  EXPECT_DOUBLE_EQ(f.curve.o.back(), 9.31e-3);  // MPa
+  const std::string path = std::string(SEATFE_TEST_TMP) + "/bad_foam.csv";
+  auto message = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      io::read_foam_curve(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("# status: estimated\nstrain,stress_kPa\n0.1,2\n0.1,3\n"),
+            path + ":4: strain 0.1 does not increase");
+  EXPECT_EQ(message("# status: estimated\nstrain,stress_kPa\n0.1;2\n"),
+            path + ":3: expected 'strain,stress_kPa' as two numbers, found '0.1;2'");
+  EXPECT_EQ(message("strain,stress\n"),
+            path + ":1: expected the column header 'strain,stress_kPa', found 'strain,stress'");
+  EXPECT_EQ(message("strain,stress_kPa\n0.1,2\n0.2,3\n"),
+            path + ": header line '# status: measured' or '# status: estimated' missing");
+}
+
+}  // namespace
