@@ -34,6 +34,7 @@ seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_suppor
 seatfe_test(test_io unit io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp
   io/test_frame_json.cpp)
 seatfe_test(test_build unit build/test_seat.cpp)
+seatfe_test(test_seat_problems verification build/test_seat_problems.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
   contact/test_contact_tangent.cpp)
 seatfe_test(test_contact_problems verification contact/test_contact_problems.cpp)

@@ -69,7 +69,8 @@ TEST(FrameJson, MalformedFilesNameTheLineAndField) {
             "f.json:1:1: frame: missing field \"source\"");
   EXPECT_EQ(message("{\"configuration\": \"SPA0\",\n \"source\": \"exp\"}"),
             "f.json:2:12: source: expected \"simulation\" or \"experiment\", found \"exp\"");
-  EXPECT_EQ(message("{\"a\": [1, 2,, 3]}"), "f.json:1:13: unexpected character ',', expected a JSON value");
+  EXPECT_EQ(message("{\"a\": [1, 2,, 3]}"),
+            "f.json:1:13: unexpected character ',', expected a JSON value");
   EXPECT_EQ(message("{\"a\": 1"), "f.json:1:8: unexpected end of the file, expected a JSON value");
   EXPECT_EQ(message("{\"configuration\": \"x\", \"source\": \"simulation\", \"maps\": {\"SP\": "
                     "{\"rows\": 2, \"cols\": 2, \"pitch_mm\": 12.7, \"kPa\": [1, 2, 3]}}}"),
@@ -78,7 +79,8 @@ TEST(FrameJson, MalformedFilesNameTheLineAndField) {
 
 TEST(JsonReader, ValuesAndEscapes) {
   const auto v = io::parse_json(R"({"s": "a\"b\\c\u00e9\n", "n": -1.5e3, "t": true,
-    "z": null, "a": [], "o": {}})", "x");
+    "z": null, "a": [], "o": {}})",
+                                "x");
   EXPECT_EQ(v.find("s")->string("s"), "a\"b\\c\xc3\xa9\n");
   EXPECT_EQ(v.find("n")->number("n"), -1500.0);
   EXPECT_TRUE(v.find("z")->is_null());
@@ -90,8 +92,8 @@ TEST(JsonReader, ValuesAndEscapes) {
 }
 
 TEST(FoamCurveFile, ShippedCurveAndBadRows) {
-  const auto f = io::read_foam_curve(std::string(SEATFE_SOURCE_DIR) +
-                                     "/data/foam/seat_foam_estimated.csv");
+  const auto f =
+      io::read_foam_curve(std::string(SEATFE_SOURCE_DIR) + "/data/foam/seat_foam_estimated.csv");
   EXPECT_EQ(f.status, "estimated");
   EXPECT_FALSE(f.source.empty());
   ASSERT_EQ(f.curve.a.size(), 12u);  // physics.md: 12 points, 0.02..0.80

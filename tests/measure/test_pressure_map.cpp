@@ -30,8 +30,8 @@ Plate plate(double lx, double ly, int nx, int ny, const Vec3& origin = Vec3::Zer
   const auto top = g.face(2, 1);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      ss.segments.push_back({g.node(i, j, 1), g.node(i + 1, j, 1), g.node(i + 1, j + 1, 1),
-                             g.node(i, j + 1, 1)});
+      ss.segments.push_back(
+          {g.node(i, j, 1), g.node(i + 1, j, 1), g.node(i + 1, j + 1, 1), g.node(i, j + 1, 1)});
   p.model.segment_sets.push_back(ss);
   p.surface = contact::build_surface(p.model, {SurfaceRef::Kind::SegmentSet, 1}, "top");
   return p;

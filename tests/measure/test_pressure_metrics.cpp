@@ -21,10 +21,10 @@ TEST(PressureMetrics, ContactAreaPeakAndMeanWithTheThreshold) {
   m.at(3, 4) = 0.5;
   const auto r = measure::pressure_metrics(m, 0.7);
   EXPECT_EQ(r.loaded, 3);
-  EXPECT_DOUBLE_EQ(r.ca_mm2, 300.0);      // 3 sensors x 100 mm^2
-  EXPECT_DOUBLE_EQ(r.pp_kpa, 6.0);        // the largest
-  EXPECT_DOUBLE_EQ(r.mp_kpa, 4.0);        // (2 + 4 + 6) x 100 / 300
-  EXPECT_DOUBLE_EQ(r.force_n, 1.2);       // 12 kPa x 100 mm^2 = 1200 kPa mm^2 = 1.2 N
+  EXPECT_DOUBLE_EQ(r.ca_mm2, 300.0);  // 3 sensors x 100 mm^2
+  EXPECT_DOUBLE_EQ(r.pp_kpa, 6.0);    // the largest
+  EXPECT_DOUBLE_EQ(r.mp_kpa, 4.0);    // (2 + 4 + 6) x 100 / 300
+  EXPECT_DOUBLE_EQ(r.force_n, 1.2);   // 12 kPa x 100 mm^2 = 1200 kPa mm^2 = 1.2 N
   // SOC sums each row over the columns; SOR each column over the rows; the 0.5 is excluded
   EXPECT_EQ(r.soc, (std::vector<double>{0, 6, 6, 0}));
   EXPECT_EQ(r.sor, (std::vector<double>{0, 2, 10, 0, 0}));

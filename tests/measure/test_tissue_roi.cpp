@@ -67,10 +67,10 @@ TEST(TissueRoi, UniformCompressionHalvesThicknessAndVolume) {
   std::vector<double> u(3 * m.num_nodes(), 0.0);
   for (std::size_t i = 0; i < m.num_nodes(); ++i) u[3 * i + 2] = -0.5 * m.coords[i].z();
   const measure::Cylinder roi{3.0, -2.0, 20.0};
-  const auto before = measure::measure_tissue(measure::boundary_triangles(m, {1}),
-                                              bone_plane(0.0), roi);
-  const auto after = measure::measure_tissue(measure::boundary_triangles(m, {1}, &u),
-                                             bone_plane(0.0, -20.0), roi);
+  const auto before =
+      measure::measure_tissue(measure::boundary_triangles(m, {1}), bone_plane(0.0), roi);
+  const auto after =
+      measure::measure_tissue(measure::boundary_triangles(m, {1}, &u), bone_plane(0.0, -20.0), roi);
   EXPECT_NEAR(after.mean_thickness_mm, 20.0, 1e-9);
   const auto c = measure::tissue_change(before, after);
   EXPECT_NEAR(c.r_volume_pct, 50.0, 1e-6);

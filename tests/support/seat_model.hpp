@@ -34,8 +34,8 @@ inline build::SeatSpec seat_pan_only(double spa, double length, double width, do
 /// plane through `origin` spanned by ex and ey (size along ex, ey, ez). con1/con2: MAT_RIGID
 /// translation/rotation constraint codes (CMO = 1).
 inline BoxGrid add_rigid_box(Model& m, Id part, double mass_t, const Vec3& origin, const Vec3& ex,
-                             const Vec3& ez, const Vec3& size, std::array<int, 3> div,
-                             int con1 = 0, int con2 = 0) {
+                             const Vec3& ez, const Vec3& size, std::array<int, 3> div, int con1 = 0,
+                             int con2 = 0) {
   const double density = mass_t / (size.x() * size.y() * size.z());
   m.sections.push_back({part, 1, 0.1});
   m.materials.push_back(

@@ -137,6 +137,7 @@ struct ContactSystem::Impl {
   double wall_work_done = 0.0;
   std::vector<double> xref;
   double max_w2 = 0.0;
+  std::vector<double> node_k;  ///< Gershgorin row sums of the penalty springs per node (CT-4)
 
   Impl(const Model& m, const std::vector<double>& ms, ContactOptions o)
       : model(m), mass(ms), opt(o) {
@@ -338,6 +339,7 @@ struct ContactSystem::Impl {
       r = InterfaceResult{kind, id};
     }
     max_w2 = 0.0;
+    node_k.assign(model.num_nodes(), 0.0);
     for (auto& p : passes) {
       const long np = static_cast<long>(p.nodes.size());
       // slave node normals: only master facets facing them are candidates (CT-2)
@@ -418,7 +420,6 @@ struct ContactSystem::Impl {
         const int sn = p.nodes[i];
         const Vec3 F = q.fn * q.n + q.ft;  // on the slave node
         for (int k = 0; k < 3; ++k) f[3 * sn + k] += F[k];
-        double inv_m = mass.empty() ? 0.0 : 1.0 / mass[sn];
         int nodes[5] = {sn, -1, -1, -1, -1};
         double coef[5] = {1.0, 0, 0, 0, 0};
         int nl = 1;
@@ -429,10 +430,13 @@ struct ContactSystem::Impl {
             for (int k = 0; k < 3; ++k) f[3 * mn[a] + k] -= q.w[a] * F[k];
             nodes[nl] = mn[a];
             coef[nl++] = -q.w[a];
-            if (!mass.empty()) inv_m += q.w[a] * q.w[a] / mass[mn[a]];
           }
         }
-        max_w2 = std::max(max_w2, q.k * inv_m);  // penalty spring frequency (CT-4)
+        // the spring k b b^T: node a's Gershgorin row sum is k |b_a| sum_b |b_b| (CT-4)
+        double bsum = 0.0;
+        for (int a = 0; a < nl; ++a) bsum += std::abs(coef[a]);
+        for (int a = 0; a < nl; ++a)
+          node_k[std::size_t(nodes[a])] += q.k * std::abs(coef[a]) * bsum;
         const bool slave_side = !p.reverse;
         res.force_on_slave += slave_side ? F : Vec3(-F);
         res.force_on_master += slave_side ? Vec3(-F) : F;
@@ -460,6 +464,10 @@ struct ContactSystem::Impl {
                 K->push_back({3 * nodes[a] + r, 3 * nodes[b] + c, coef[a] * coef[b] * M(r, c)});
       }
     }
+    // the springs' frequency bound: the largest Gershgorin row sum over the nodal mass (CT-4)
+    if (!mass.empty())
+      for (std::size_t n = 0; n < node_k.size(); ++n)
+        if (node_k[n] > 0.0 && mass[n] > 0.0) max_w2 = std::max(max_w2, node_k[n] / mass[n]);
   }
 
   double augment() {

@@ -9,9 +9,22 @@
 
 namespace seatfe::contact {
 
-double contact_bulk_modulus(const Material& m) {
+namespace {
+/// Largest slope of a curve's scaled points, from (0, 0) (the MAT_57 KCON default, CT-1).
+double max_slope(const Curve& c) {
+  double a0 = 0.0, o0 = 0.0, s = 0.0;
+  for (std::size_t k = 0; k < c.a.size(); ++k) {
+    const double a = c.sfa * (c.a[k] + c.offa), o = c.sfo * (c.o[k] + c.offo);
+    if (a > a0) s = std::max(s, (o - o0) / (a - a0));
+    a0 = a, o0 = o;
+  }
+  return s;
+}
+}  // namespace
+
+double contact_bulk_modulus(const Material& m, const Curve* curve) {
   return std::visit(
-      [](const auto& law) -> double {
+      [&](const auto& law) -> double {
         using L = std::decay_t<decltype(law)>;
         if constexpr (std::is_same_v<L, LinearElastic>)
           return law.E / (3.0 * (1.0 - 2.0 * law.nu));  // K = E / 3(1 - 2 nu) (CT-1)
@@ -20,7 +33,9 @@ double contact_bulk_modulus(const Material& m) {
         else if constexpr (std::is_same_v<L, RigidMaterial>)
           return law.E / (3.0 * (1.0 - 2.0 * law.nu));  // as LS-DYNA: from E and PR (CT-1)
         else if constexpr (std::is_same_v<L, LinearDiscreteBeam>)
-          return 0.0;  // beams have no faces
+          return 0.0;    // beams have no faces
+        else if (curve)  // MAT_57 without KCON: the curve's largest slope (CT-1)
+          return std::max(law.E / 3.0, max_slope(*curve));
         else
           return law.E / 3.0;  // MAT_57 has no Poisson effect: K = E / 3 (CT-1)
       },
@@ -85,7 +100,11 @@ Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
     const ElementBlock& b = model.blocks[f.block];
     const Part* p = model.find_part(b.part_id);
     const Material* mat = p ? model.find_material(p->material_id) : nullptr;
-    const double K = mat ? contact_bulk_modulus(*mat) : 0.0;
+    const Curve* curve = nullptr;
+    if (mat)
+      if (const auto* f = std::get_if<LowDensityFoam>(&mat->law))
+        curve = model.find_curve(f->curve_id);
+    const double K = mat ? contact_bulk_modulus(*mat, curve) : 0.0;
     const double A = face_area(model, f.nodes);
     const double V = reference_volume(model, f.block, f.element);
     s.segments.push_back(f.nodes);

@@ -41,7 +41,8 @@ FoamCurveFile read_foam_curve(const std::string& path, Id curve_id) {
     }
     if (!header) {
       if (t != "strain,stress_kPa")
-        throw InputError(where, "expected the column header 'strain,stress_kPa', found '" + t + "'");
+        throw InputError(where,
+                         "expected the column header 'strain,stress_kPa', found '" + t + "'");
       header = true;
       continue;
     }

@@ -87,8 +87,8 @@ Frame frame_from_json(const JsonValue& doc) {
   doc.object("frame");
   Frame f;
   if (const JsonValue* fmt = doc.find("format"); fmt && fmt->string("format") != "seatfe-frame-1")
-    throw InputError(fmt->where, "format: expected \"seatfe-frame-1\", found \"" +
-                                     fmt->string("format") + "\"");
+    throw InputError(
+        fmt->where, "format: expected \"seatfe-frame-1\", found \"" + fmt->string("format") + "\"");
   f.configuration = member(doc, "configuration", "frame").string("configuration");
   const std::string src = member(doc, "source", "frame").string("source");
   if (src == "simulation")
@@ -141,6 +141,8 @@ Frame frame_from_json(const JsonValue& doc) {
   return f;
 }
 
-Frame read_frame_json_file(const std::string& path) { return frame_from_json(read_json_file(path)); }
+Frame read_frame_json_file(const std::string& path) {
+  return frame_from_json(read_json_file(path));
+}
 
 }  // namespace seatfe::io

@@ -52,8 +52,7 @@ class Parser {
 
   void expect(const char* word) {
     for (const char* c = word; *c; ++c, ++pos_)
-      if (pos_ >= text_.size() || text_[pos_] != *c)
-        fail(std::string("expected '") + word + "'");
+      if (pos_ >= text_.size() || text_[pos_] != *c) fail(std::string("expected '") + word + "'");
   }
 
   JsonValue value(int depth) {

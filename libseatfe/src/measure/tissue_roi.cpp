@@ -15,8 +15,9 @@ std::vector<Triangle> boundary_triangles(const Model& model, const std::vector<I
                                          const std::vector<double>* u) {
   auto x = [&](int n) {
     Vec3 p = model.coords[std::size_t(n)];
-    if (u) p += Vec3((*u)[3 * std::size_t(n)], (*u)[3 * std::size_t(n) + 1],
-                     (*u)[3 * std::size_t(n) + 2]);
+    if (u)
+      p += Vec3((*u)[3 * std::size_t(n)], (*u)[3 * std::size_t(n) + 1],
+                (*u)[3 * std::size_t(n) + 2]);
     return p;
   };
   std::vector<Triangle> out;
@@ -67,8 +68,7 @@ std::vector<const Triangle*> near(const std::vector<Triangle>& tris, const Cylin
       x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
       y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
     }
-    if (x1 >= roi.x - r && x0 <= roi.x + r && y1 >= roi.y - r && y0 <= roi.y + r)
-      out.push_back(&t);
+    if (x1 >= roi.x - r && x0 <= roi.x + r && y1 >= roi.y - r && y0 <= roi.y + r) out.push_back(&t);
   }
   return out;
 }

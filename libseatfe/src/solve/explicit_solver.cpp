@@ -295,7 +295,7 @@ struct ExplicitSolver::Impl {
   double stable_dt() const {
     std::vector<double> xc(3 * nn);
     for (std::size_t i = 0; i < 3 * nn; ++i) xc[i] = X[i] + u[i];
-    double dt = 1e300;
+    double dt = 1e300, dt_elements = 1e300;
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const auto& b = blocks[k];
       if (b.rigid) continue;
@@ -315,8 +315,9 @@ struct ExplicitSolver::Impl {
             }
           },
           b.law);
-      dt = std::min(dt, bdt);
+      dt_elements = std::min(dt_elements, bdt);
     }
+    dt = std::min(dt, dt_elements);
     for (const auto& cv : cavities) {  // the fluid's rank-one stiffness (K / V) g g^T (CV-6)
       std::vector<double> g(3 * nn);
       cv.volume_gradient(xc.data(), g);
@@ -335,8 +336,12 @@ struct ExplicitSolver::Impl {
           rigid::joint_frequency_sq(j, disc.bodies[j.body1], disc.bodies[j.body2], x1, x2);
       if (w2 > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2));
     }
-    if (contact && contact->max_frequency_sq() > 0.0)  // penalty springs (CT-4)
-      dt = std::min(dt, 2.0 / std::sqrt(contact->max_frequency_sq()));
+    // penalty springs act on the same nodes as the elements: their bounds add (Gershgorin),
+    // omega^2 <= omega_el^2 + omega_contact^2 (CT-4, EX-2)
+    if (contact && contact->max_frequency_sq() > 0.0) {
+      const double w2e = dt_elements < 1e299 ? 4.0 / (dt_elements * dt_elements) : 0.0;
+      dt = std::min(dt, 2.0 / std::sqrt(w2e + contact->max_frequency_sq()));
+    }
     return dt;
   }
 };

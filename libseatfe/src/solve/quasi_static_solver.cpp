@@ -130,6 +130,10 @@ struct QuasiStaticSolver::Impl {
   double eta = 0.0;
   std::vector<double> u_reg;  // regularisation reference
   std::vector<Vec3> reg_xc;   // and the bodies' centres and rotations
+  /// Regularisation weight of each rigid body over its mass: the mass its nodes would have as
+  /// ordinary nodes of the model's mean nodal mass, so a heavy body on light foam is not held
+  /// 1e5 times harder than the foam it rests on (QS-6).
+  std::vector<double> body_reg_scale;
   std::vector<Vec3> reg_phi;
   std::vector<double> last_assembled;
   bool assembled = false;
@@ -138,6 +142,10 @@ struct QuasiStaticSolver::Impl {
   long reuse_limit = 10;
   std::string err;
   long linear_its = 0;
+  /// Residual evaluations in the current KINSol call and their limit: KINSOL's line search
+  /// was seen to evaluate the same point without end on a rigid plate pressed into foam from
+  /// a zero gap; past the limit the call fails and the step is cut back (QS-7).
+  long func_calls = 0, func_limit = 0;
   bool by_factor = false;  // no ENDTIM: the load factor is the pseudo-time
   double size = 1.0;       // diagonal of the model's bounding box, mm
   double t_end = 1.0;
@@ -317,6 +325,20 @@ struct QuasiStaticSolver::Impl {
       }
     }
   }
+  void set_body_reg_scale() {  // (QS-6)
+    body_reg_scale.assign(disc.bodies.size(), 1.0);
+    std::vector<char> in_body(mass.size(), 0);
+    for (const auto& b : disc.bodies)
+      for (int n : b.nodes) in_body[std::size_t(n)] = 1;
+    double mt = 0.0;
+    int nm = 0;
+    for (std::size_t i = 0; i < mass.size(); ++i)
+      if (!in_body[i] && mass[i] > 0.0) mt += mass[i], ++nm;
+    if (nm == 0) return;
+    for (std::size_t b = 0; b < disc.bodies.size(); ++b)
+      if (disc.bodies[b].mass > 0.0)
+        body_reg_scale[b] = double(disc.bodies[b].nodes.size()) * (mt / nm) / disc.bodies[b].mass;
+  }
   void keep_body_centres() {
     reg_xc.resize(disc.bodies.size());
     reg_phi.resize(disc.bodies.size());
@@ -432,14 +454,28 @@ struct QuasiStaticSolver::Impl {
       }
       for (int k = 0; k < 3; ++k) {
         if (body_eq[b][k] >= 0)
-          R[body_eq[b][k]] = F[k] + (eta > 0.0 ? eta * body.mass * (body.xc - reg_xc[b])[k] : 0.0);
+          R[body_eq[b][k]] =
+              F[k] +
+              (eta > 0.0 ? eta * body_reg_scale[b] * body.mass * (body.xc - reg_xc[b])[k] : 0.0);
         if (body_eq[b][3 + k] >= 0) {
           const Mat3 J = body.R * body.inertia.asDiagonal() * body.R.transpose();
           R[body_eq[b][3 + k]] =
-              M[k] + (eta > 0.0 ? eta * (J * (cur_phi(b) - reg_phi[b]))[k] : 0.0);
+              M[k] +
+              (eta > 0.0 ? eta * body_reg_scale[b] * (J * (cur_phi(b) - reg_phi[b]))[k] : 0.0);
         }
       }
     }
+    for (int k = 0; k < neq; ++k)  // a non-finite residual is a failed evaluation (QS-7)
+      if (!std::isfinite(R[k])) {
+        err = "the residual is not finite (equation " + std::to_string(k) + ")";
+        if (std::getenv("SEATFE_QS_DEBUG")) {
+          int nf = 0, nc = 0;
+          for (double v : fint) nf += !std::isfinite(v);
+          for (double v : fcontact) nc += !std::isfinite(v);
+          std::fprintf(stderr, "non-finite: fint %d fcontact %d\n", nf, nc);
+        }
+        return false;
+      }
     if (tangent && eta > 0.0) {
       SpMat& K = asmb->matrix();
       for (int k = 0; k < nfree; ++k) K.coeffRef(k, k) += eta * mass[free_dofs[k] / 3];
@@ -489,10 +525,11 @@ struct QuasiStaticSolver::Impl {
             const Mat3 J = body.R * body.inertia.asDiagonal() * body.R.transpose();
             for (int k = 0; k < 3; ++k) {
               if (body_eq[b][k] >= 0)
-                tb.emplace_back(body_eq[b][k], body_eq[b][k], eta * body.mass);
+                tb.emplace_back(body_eq[b][k], body_eq[b][k], eta * body_reg_scale[b] * body.mass);
               for (int c = 0; c < 3; ++c)
                 if (body_eq[b][3 + k] >= 0 && body_eq[b][3 + c] >= 0)
-                  tb.emplace_back(body_eq[b][3 + k], body_eq[b][3 + c], eta * J(k, c));
+                  tb.emplace_back(body_eq[b][3 + k], body_eq[b][3 + c],
+                                  eta * body_reg_scale[b] * J(k, c));
             }
           }
         SpMat Kb(neq, neq);
@@ -516,6 +553,11 @@ struct QuasiStaticSolver::Impl {
   // ---- KINSOL callbacks ----
   static int func(N_Vector uu, N_Vector fval, void* data) {
     auto* s = static_cast<Impl*>(data);
+    if (s->func_limit > 0 && ++s->func_calls > s->func_limit) {
+      s->err = "the line search did not end (" + std::to_string(s->func_limit) +
+               " residual evaluations)";
+      return -1;  // unrecoverable: KINSol returns and the step is cut back
+    }
     return s->residual(N_VGetArrayPointer(uu), N_VGetArrayPointer(fval), false) ? 0 : 1;
   }
   static int jtimes(N_Vector v, N_Vector Jv, N_Vector uu, sunbooleantype* new_uu, void* data) {
@@ -648,6 +690,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.t_contact = t;
     s.dt_contact = dts;
     if (s.eta0 < 0.0) {  // the automatic regularisation needs the first tangent (QS-6)
+      s.set_body_reg_scale();
       s.residual(uf, R.data(), true);
       s.eta0 = s.automatic_regularization();
       s.assembled = false;
@@ -715,6 +758,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         KINSetMaxNewtonStep(
             kmem,
             1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
+        s.func_calls = 0;
+        s.func_limit = 20L * (s.opt.max_iterations + 1);
         const int flag = KINSol(kmem, uv, KIN_LINESEARCH, scale, scale);
         long it = 0;
         KINGetNumNonlinSolvIters(kmem, &it);

@@ -31,7 +31,8 @@ Surface build_surface(const Model& model, const SurfaceRef& ref, const std::stri
 Surface build_surface_of_parts(const Model& model, const std::vector<Id>& parts,
                                const std::string& name);
 
-/// Bulk modulus used for the penalty stiffness of a material (CT-1).
-double contact_bulk_modulus(const Material& m);
+/// Bulk modulus used for the penalty stiffness of a material (CT-1); for MAT_57 the largest
+/// slope of its curve when the curve is given (LS-DYNA's KCON default), at least E / 3.
+double contact_bulk_modulus(const Material& m, const Curve* curve = nullptr);
 
 }  // namespace seatfe::contact

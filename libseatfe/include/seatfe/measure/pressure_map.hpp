@@ -37,10 +37,11 @@ struct PressureMap {
 
 /// Builds the map of a loaded cushion surface (MS-2). Each node's normal force (into the
 /// cushion) is shared among its segments by their quarter areas, each segment's force spread
-/// over the cells by its exact overlap with each (projected on the mat) in the reference configuration (the mat moves with the foam), and
-/// each cell's force divided by the cell area. Tensile (pulling) normal forces count as zero.
-/// `coords`: the model's reference coordinates. Total force is conserved for segments inside
-/// the mat; `outside` returns the force that fell off the mat, N.
+/// over the cells by its exact overlap with each (projected on the mat) in the reference
+/// configuration (the mat moves with the foam), and each cell's force divided by the cell area.
+/// Tensile (pulling) normal forces count as zero. `coords`: the model's reference coordinates.
+/// Total force is conserved for segments inside the mat; `outside` returns the force that fell off
+/// the mat, N.
 PressureMap pressure_map(const MatPlacement& mat, const contact::SurfaceLoad& load,
                          const std::vector<Vec3>& coords, double* outside = nullptr);
 
