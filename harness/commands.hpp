@@ -6,4 +6,5 @@ namespace seatfe::cli {
 int solve_command(const std::vector<std::string>& args);
 int replay_command(const std::vector<std::string>& args);
 int compare_command(const std::vector<std::string>& args);
+int seat_command(const std::vector<std::string>& args);
 }  // namespace seatfe::cli

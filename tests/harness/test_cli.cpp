@@ -11,6 +11,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <sstream>
 
+#include "seatfe/io/keyword_reader.hpp"
 #include "seatfe_lcm/comparison_result.hpp"
 #include "seatfe_lcm/force_frame.hpp"
 #include "seatfe_lcm/metrics_frame.hpp"
@@ -295,4 +296,25 @@ TEST(Cli, ComparesSimulationWithExperimentAndCountsFaults) {
     }
   EXPECT_TRUE(seen);
   EXPECT_EQ(c.header.configuration, "SPA10");
+}
+
+TEST(Cli, SeatIsWrittenAsADeckThatReadsBack) {
+  const std::string deck = tmp("seat_spa10.k");
+  const std::string foam = std::string(SEATFE_SOURCE_DIR) + "/data/foam/seat_foam_estimated.csv";
+  const auto r = run("seat --spa 10 --out " + deck + " --foam " + foam);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("SB: part"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("tilt 20.00 deg"), std::string::npos) << r.out;  // backrest at SPA10
+  const seatfe::Model m = seatfe::io::read_keyword_file(deck);
+  EXPECT_EQ(m.num_elements(), 2u * 48 * 48 * 4);
+  EXPECT_EQ(m.rigid_walls.size(), 1u);
+  const auto bad = run("seat --spa 75 --out " + deck + " --foam " + foam);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("seat: SPA: expected -45 < SPA < 60 degrees"), std::string::npos)
+      << bad.out;
+  EXPECT_EQ(run("seat --spa 10").code, 1);  // no --out
+  const auto nofoam = run("seat --out " + deck + " --foam /nonexistent.csv");
+  EXPECT_EQ(nofoam.code, 2);
+  EXPECT_NE(nofoam.out.find("/nonexistent.csv: cannot open the foam curve file"),
+            std::string::npos);
 }
