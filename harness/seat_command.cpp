@@ -98,13 +98,15 @@ int seat_command(const std::vector<std::string>& args) {
     return kInputError;
   }
   for (const auto& c : seat.cushions)
-    std::printf("  %s: part %lld, tilt %.2f deg, normal (%.4f, %.4f, %.4f), mat origin "
-                "(%.2f, %.2f, %.2f) mm\n",
-                measure::support_code(c.support), static_cast<long long>(c.part_id), c.tilt_deg,
-                c.normal.x(), c.normal.y(), c.normal.z(), c.mat.origin.x(), c.mat.origin.y(),
-                c.mat.origin.z());
-  if (seat.foot_wall) std::printf("  FS: rigid wall %lld, tilt %.2f deg\n",
-                                  static_cast<long long>(*seat.foot_wall), seat.foot_tilt_deg);
+    std::printf(
+        "  %s: part %lld, tilt %.2f deg, normal (%.4f, %.4f, %.4f), mat origin "
+        "(%.2f, %.2f, %.2f) mm\n",
+        measure::support_code(c.support), static_cast<long long>(c.part_id), c.tilt_deg,
+        c.normal.x(), c.normal.y(), c.normal.z(), c.mat.origin.x(), c.mat.origin.y(),
+        c.mat.origin.z());
+  if (seat.foot_wall)
+    std::printf("  FS: rigid wall %lld, tilt %.2f deg\n", static_cast<long long>(*seat.foot_wall),
+                seat.foot_tilt_deg);
   try {
     io::write_keyword_file(m, out);
   } catch (const InputError& e) {

@@ -22,6 +22,7 @@ add_library(seatfe
   src/measure/tissue_roi.cpp
   src/measure/frame.cpp
   src/build/seat.cpp
+  src/build/seat_frame.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp
