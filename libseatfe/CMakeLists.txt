@@ -42,6 +42,7 @@ add_library(seatfe
   src/io/json_reader.cpp
   src/io/frame_json.cpp
   src/io/foam_curve_file.cpp
+  src/io/xsensor_reader.cpp
 )
 add_library(seatfe::seatfe ALIAS seatfe)
 target_include_directories(seatfe

@@ -1,0 +1,170 @@
+// XSENSOR text exports (physics.md "Pressure-mat data").
+#include "seatfe/io/xsensor_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+
+#include "seatfe/core/error.hpp"
+
+namespace seatfe::io {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\"");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r\"") - a + 1);
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+/// Splits a line into fields: by commas outside quotes when the line is CSV-like (has a quote
+/// or a comma), else by tabs and spaces. A field's decimal comma becomes a point.
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  const bool quoted = line.find('"') != std::string::npos;
+  if (quoted) {
+    std::string cur;
+    bool in = false;
+    for (char c : line) {
+      if (c == '"') {
+        in = !in;
+      } else if (c == ',' && !in) {
+        out.push_back(trim(cur));
+        cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    out.push_back(trim(cur));
+    for (auto& f : out) std::replace(f.begin(), f.end(), ',', '.');  // decimal commas
+  } else {
+    std::string cur;
+    for (char c : line) {
+      if (c == ',' || c == '\t' || c == ' ' || c == ';') {
+        if (!cur.empty()) out.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    if (!cur.empty()) out.push_back(cur);
+  }
+  out.erase(std::remove_if(out.begin(), out.end(), [](const std::string& s) { return s.empty(); }),
+            out.end());
+  return out;
+}
+
+bool number(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end && *end == '\0';
+}
+
+/// kPa per unit of the export (1 N/cm^2 = 10 kPa, physics.md).
+bool unit_factor(const std::string& u, double& f) {
+  const std::string l = lower(u);
+  if (l == "n/cm2" || l == "n/cm^2") return f = 10.0, true;
+  if (l == "kpa") return f = 1.0, true;
+  if (l == "mmhg") return f = 0.1333224, true;
+  if (l == "psi") return f = 6.894757, true;
+  if (l == "n/m2" || l == "pa") return f = 1e-3, true;
+  return false;
+}
+
+}  // namespace
+
+XsensorFile read_xsensor(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the pressure-mat export");
+  XsensorFile f;
+  std::string line;
+  int n = 0;
+  RecordedMap cur;
+  int rows = 0, cols = 0;
+  double width_cm = 0.0;
+  bool have_frame = false;
+  double raw_threshold = 0.0;
+  auto where = [&] { return path + ":" + std::to_string(n); };
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string t = trim(line);
+    if (t.empty()) continue;
+    const auto colon = t.find(':');
+    const std::string key = colon == std::string::npos ? "" : lower(trim(t.substr(0, colon)));
+    std::string value = colon == std::string::npos ? "" : trim(t.substr(colon + 1));
+    if (!value.empty() && value.front() == ',') value = trim(value.substr(1));  // CSV "Key:,v"
+    const auto vf = fields(value);
+    const std::string v0 = vf.empty() ? "" : vf[0];
+    double x = 0.0;
+    if (key == "units") {
+      f.units = v0;
+      if (!unit_factor(v0, f.to_kpa))
+        throw InputError(where(), "Units: expected N/cm2, kPa, mmHg, PSI or Pa, found '" + v0 + "'");
+    } else if (key == "threshold") {
+      if (!number(v0, raw_threshold))
+        throw InputError(where(), "Threshold: expected a number, found '" + v0 + "'");
+    } else if (key == "frame") {
+      cur = RecordedMap{};
+      cur.frame = number(v0, x) ? static_cast<int>(x) : static_cast<int>(f.frames.size() + 1);
+      rows = cols = 0;
+      width_cm = 0.0;
+      have_frame = true;
+    } else if (key == "date") {
+      cur.date = value;
+    } else if (key == "time") {
+      cur.time = value;
+    } else if (key == "sensor") {
+      cur.sensor = value;
+    } else if (key == "rows") {
+      if (!number(v0, x) || x < 1) throw InputError(where(), "Rows: expected a count, found '" + v0 + "'");
+      rows = static_cast<int>(x);
+    } else if (key == "columns") {
+      if (!number(v0, x) || x < 1)
+        throw InputError(where(), "Columns: expected a count, found '" + v0 + "'");
+      cols = static_cast<int>(x);
+    } else if (key.rfind("sensel width", 0) == 0) {
+      if (!number(v0, width_cm) || width_cm <= 0)
+        throw InputError(where(), "Sensel Width (cm): expected a number > 0, found '" + v0 + "'");
+    } else if (key.rfind("contact area", 0) == 0) {
+      if (number(v0, x)) cur.declared_contact_area_mm2 = x * 100.0;  // cm^2 -> mm^2
+    } else if (key.rfind("peak pressure", 0) == 0) {
+      if (number(v0, x)) cur.declared_peak_kpa = x * f.to_kpa;
+    } else if (key == "sensels") {
+      if (!have_frame) have_frame = true, cur.frame = static_cast<int>(f.frames.size() + 1);
+      if (rows < 1 || cols < 1)
+        throw InputError(where(), "Sensels: the frame has no Rows and Columns lines before it");
+      const double pitch = width_cm > 0 ? 10.0 * width_cm : 12.7;  // cm -> mm
+      cur.map = measure::PressureMap(rows, cols, pitch);
+      for (int r = 0; r < rows; ++r) {
+        if (!std::getline(in, line))
+          throw InputError(path + ":" + std::to_string(n + 1),
+                           "expected " + std::to_string(rows) + " sensel rows, the file ends after " +
+                               std::to_string(r));
+        ++n;
+        const auto vals = fields(line);
+        if (static_cast<int>(vals.size()) != cols)
+          throw InputError(where(), "expected " + std::to_string(cols) + " sensel values, found " +
+                                        std::to_string(vals.size()));
+        for (int c = 0; c < cols; ++c) {
+          if (!number(vals[std::size_t(c)], x))
+            throw InputError(where(), "sensel " + std::to_string(c + 1) + ": '" +
+                                          vals[std::size_t(c)] + "' is not a number");
+          cur.map.at(r, c) = x * f.to_kpa;
+        }
+      }
+      f.frames.push_back(cur);
+      have_frame = false;
+    }
+  }
+  f.threshold_kpa = raw_threshold * f.to_kpa;
+  if (f.frames.empty()) throw InputError(path, "no frame with 'Sensels:' found");
+  return f;
+}
+
+}  // namespace seatfe::io
