@@ -65,7 +65,9 @@ TEST(Seat, DefaultSeatHasTheExperimentsCushions) {
   EXPECT_DOUBLE_EQ(foam.hu, 0.65);
   EXPECT_DOUBLE_EQ(foam.shape, 8.0);
   EXPECT_DOUBLE_EQ(m.find_curve(foam.curve_id)->sfo, 1.15);
-  EXPECT_DOUBLE_EQ(std::get<LowDensityFoam>(m.find_material(m.find_part(sb.part_id)->material_id)->law).shape, 5.0);
+  EXPECT_DOUBLE_EQ(
+      std::get<LowDensityFoam>(m.find_material(m.find_part(sb.part_id)->material_id)->law).shape,
+      5.0);
   // bottoms fixed in every direction
   EXPECT_EQ(sp.bottom_nodes.size(), 49u * 49u);
   // the foot support: a finite rigid wall with friction 0.4

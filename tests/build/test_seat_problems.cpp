@@ -26,8 +26,9 @@ constexpr double kG = 9810.0;  // mm/s^2
 /// with a rigid plate of `kg` on it, free to move only vertically. The plate overhangs the
 /// 200 x 200 mm loaded area by 10 mm on every side (220 x 220 x 10 mm, 5 x 5 elements, its nodes
 /// off the foam's): flush edges put the foam's edge nodes on the plate's edge, where the
-/// quasi-static solve cut back to a standstill (edge nodes slipping in and out of contact). Its weight comes as a
-/// nodal load on the plate (the foam itself weightless, so the closed form is exact).
+/// quasi-static solve cut back to a standstill (edge nodes slipping in and out of contact). Its
+/// weight comes as a nodal load on the plate (the foam itself weightless, so the closed form is
+/// exact).
 struct ThreeMass {
   Model model;
   build::Seat seat;
@@ -159,9 +160,10 @@ TEST(SeatProblems, RigidBoxOnTheSeatPanReadThroughTheMat) {
   // the footprint covers 17 x 21 cells in part (16 x 20 in whole): CA within one row of
   // sensors around it
   const double ring = 2.0 * (17 + 21) * a + 4.0 * a;
-  std::printf("box: Sum_Fz %.3f N (W %.2f N), CA %.0f mm^2 (footprint %.0f), PP %.2f kPa, "
-              "MP %.2f kPa (W / A %.2f kPa), map force %.2f N\n",
-              f.sum_fz, W, pm.ca_mm2, A, pm.pp_kpa, pm.mp_kpa, W / A * 1e3, pm.force_n);
+  std::printf(
+      "box: Sum_Fz %.3f N (W %.2f N), CA %.0f mm^2 (footprint %.0f), PP %.2f kPa, "
+      "MP %.2f kPa (W / A %.2f kPa), map force %.2f N\n",
+      f.sum_fz, W, pm.ca_mm2, A, pm.pp_kpa, pm.mp_kpa, W / A * 1e3, pm.force_n);
   EXPECT_GE(pm.ca_mm2, A - ring);
   EXPECT_LE(pm.ca_mm2, 17 * 21 * a + ring);
   // the map carries the weight: all of it over every sensor, nearly all above the threshold
@@ -175,13 +177,13 @@ TEST(SeatProblems, RigidBoxOnTheSeatPanReadThroughTheMat) {
   EXPECT_GT(pm.pp_kpa, pm.mp_kpa);
   EXPECT_LT(pm.pp_kpa, 3.0 * W / A * 1e3);
   // the same through the seat's frame, with the experiment's field names
-  const auto frame = build::seat_frame({&seat, &links, ex.contact(), &m.coords, W, "box", "t1",
-                                        r.time});
+  const auto frame =
+      build::seat_frame({&seat, &links, ex.contact(), &m.coords, W, "box", "t1", r.time});
   EXPECT_DOUBLE_EQ(*frame.get("CA_SP_mm2"), pm.ca_mm2);
   EXPECT_DOUBLE_EQ(*frame.get("PP_SP_kPa"), pm.pp_kpa);
   EXPECT_NEAR(*frame.get("P_I_pct") + *frame.get("P_II_pct") + *frame.get("P_III_pct") +
-                       *frame.get("P_IV_pct"),
-                  100.0, 1e-9);
+                  *frame.get("P_IV_pct"),
+              100.0, 1e-9);
   EXPECT_DOUBLE_EQ(*frame.get("Sum_Fz"), f.sum_fz);
   EXPECT_EQ(frame.maps.at("SP").kpa, map.kpa);
 }
@@ -205,7 +207,6 @@ TiltedSeat tilted(double mu) {
   p.links = build::attach_body(p.model, p.seat, {{SurfaceRef::Kind::Part, 1}, 0});
   return p;
 }
-
 
 /// Gravity on the tilted seat in two parts: the part normal to the pan settles by dynamic
 /// relaxation (base accelerations a = -g: g cos t e_z,L), then the part along the pan (g sin t
@@ -245,8 +246,8 @@ TEST(SeatProblems, TiltedSeatPanBlockSticksWhenTanBelowMu) {
   ASSERT_TRUE(r.ok) << r.error;
   const auto f = measure::seat_forces(r.contacts, p.links, p.seat.tilts(), p.W);
   const double t = 15.0 * M_PI / 180.0;
-  std::printf("stick: G (%.4f, %.4f) N, L (%.4f, %.4f) N, -W(sin, cos) = (%.4f, %.4f)\n",
-              f.sp.g.fx, f.sp.g.fz, f.sp.l.fx, f.sp.l.fz, -p.W * std::sin(t), -p.W * std::cos(t));
+  std::printf("stick: G (%.4f, %.4f) N, L (%.4f, %.4f) N, -W(sin, cos) = (%.4f, %.4f)\n", f.sp.g.fx,
+              f.sp.g.fz, f.sp.l.fx, f.sp.l.fz, -p.W * std::sin(t), -p.W * std::cos(t));
   EXPECT_NEAR(f.sp.g.fx, 0.0, 0.01 * p.W);
   EXPECT_NEAR(f.sp.g.fz, -p.W, 0.01 * p.W);
   EXPECT_NEAR(f.sp.l.fx, -p.W * std::sin(t), 0.01 * p.W);

@@ -47,8 +47,8 @@ struct Ids {
   Id take() { return next++; }
 };
 
-Cushion add_cushion(Model& m, const CushionSpec& c, measure::Support which, double tilt,
-                    Ids& ids, Id& node_id, Id& elem_id) {
+Cushion add_cushion(Model& m, const CushionSpec& c, measure::Support which, double tilt, Ids& ids,
+                    Id& node_id, Id& elem_id) {
   Cushion out;
   out.support = which;
   out.tilt_deg = tilt;
@@ -108,8 +108,8 @@ Cushion add_cushion(Model& m, const CushionSpec& c, measure::Support which, doub
   out.normal = pan ? ez : ex;
   // bottom on its fixed rigid plate: every degree of freedom held (SE-1)
   const Id bottom_set = ids.take();
-  m.node_sets.push_back({bottom_set, std::string(pan ? "seat pan" : "backrest") + " bottom",
-                         out.bottom_nodes});
+  m.node_sets.push_back(
+      {bottom_set, std::string(pan ? "seat pan" : "backrest") + " bottom", out.bottom_nodes});
   m.spcs.push_back({bottom_set, out.bottom_nodes, {true, true, true}});
   // top faces as a segment set (outward)
   const std::set<int> top_set(top.begin(), top.end());
@@ -186,8 +186,8 @@ Seat add_seat(Model& model, const SeatSpec& spec) {
                                         elem_id));
   if (spec.backrest)
     seat.cushions.push_back(add_cushion(model, *spec.backrest, measure::Support::SeatBack,
-                                        measure::backrest_tilt(spec.spa_deg, spec.sp2ba_deg),
-                                        ids, node_id, elem_id));
+                                        measure::backrest_tilt(spec.spa_deg, spec.sp2ba_deg), ids,
+                                        node_id, elem_id));
   if (spec.foot_support) {
     const auto& f = *spec.foot_support;
     const auto [ex, ez] = frame(f.angle_deg);
@@ -229,8 +229,8 @@ std::vector<measure::SupportLink> attach_body(Model& model, const Seat& seat,
   for (const auto& c : seat.cushions) {
     ContactInterface ci;
     ci.id = next++;
-    ci.title = std::string("body on ") + (c.support == measure::Support::SeatPan ? "seat pan"
-                                                                                 : "backrest");
+    ci.title = std::string("body on ") +
+               (c.support == measure::Support::SeatPan ? "seat pan" : "backrest");
     ci.slave = body.surface;
     ci.master = {SurfaceRef::Kind::SegmentSet, c.top_segment_set};
     ci.fs = ci.fd = c.friction;  // Coulomb, one coefficient (experiment.md)

@@ -16,8 +16,8 @@ measure::Frame seat_frame(const SeatFrameInput& in) {
   f.spa_deg = in.seat->spec.spa_deg;
   f.sp2ba_deg = in.seat->spec.sp2ba_deg;
   f.threshold_kpa = in.threshold_kpa;
-  f.forces = measure::seat_forces(in.contact->results(), *in.links, in.seat->tilts(),
-                                  in.body_weight_n);
+  f.forces =
+      measure::seat_forces(in.contact->results(), *in.links, in.seat->tilts(), in.body_weight_n);
   const auto loads = in.contact->surface_loads();
   for (const auto& link : *in.links) {
     if (link.kind != "contact") continue;

@@ -95,17 +95,29 @@ XsensorFile read_xsensor(const std::string& path) {
     ++n;
     const std::string t = trim(line);
     if (t.empty()) continue;
-    const auto colon = t.find(':');
-    const std::string key = colon == std::string::npos ? "" : lower(trim(t.substr(0, colon)));
-    std::string value = colon == std::string::npos ? "" : trim(t.substr(colon + 1));
-    if (!value.empty() && value.front() == ',') value = trim(value.substr(1));  // CSV "Key:,v"
-    const auto vf = fields(value);
+    std::string key, value;
+    std::vector<std::string> vf;
+    if (line.find('"') != std::string::npos) {  // the CSV variant: "Key:","value"
+      auto fs = fields(line);
+      const auto colon = fs.empty() ? std::string::npos : fs[0].find(':');
+      if (colon != std::string::npos) {
+        key = lower(trim(fs[0].substr(0, colon)));
+        vf.assign(fs.begin() + 1, fs.end());
+        value = vf.empty() ? "" : vf[0];
+      }
+    } else {
+      const auto colon = t.find(':');
+      key = colon == std::string::npos ? "" : lower(trim(t.substr(0, colon)));
+      value = colon == std::string::npos ? "" : trim(t.substr(colon + 1));
+      vf = fields(value);
+    }
     const std::string v0 = vf.empty() ? "" : vf[0];
     double x = 0.0;
     if (key == "units") {
       f.units = v0;
       if (!unit_factor(v0, f.to_kpa))
-        throw InputError(where(), "Units: expected N/cm2, kPa, mmHg, PSI or Pa, found '" + v0 + "'");
+        throw InputError(where(),
+                         "Units: expected N/cm2, kPa, mmHg, PSI or Pa, found '" + v0 + "'");
     } else if (key == "threshold") {
       if (!number(v0, raw_threshold))
         throw InputError(where(), "Threshold: expected a number, found '" + v0 + "'");
@@ -122,7 +134,8 @@ XsensorFile read_xsensor(const std::string& path) {
     } else if (key == "sensor") {
       cur.sensor = value;
     } else if (key == "rows") {
-      if (!number(v0, x) || x < 1) throw InputError(where(), "Rows: expected a count, found '" + v0 + "'");
+      if (!number(v0, x) || x < 1)
+        throw InputError(where(), "Rows: expected a count, found '" + v0 + "'");
       rows = static_cast<int>(x);
     } else if (key == "columns") {
       if (!number(v0, x) || x < 1)
@@ -144,8 +157,8 @@ XsensorFile read_xsensor(const std::string& path) {
       for (int r = 0; r < rows; ++r) {
         if (!std::getline(in, line))
           throw InputError(path + ":" + std::to_string(n + 1),
-                           "expected " + std::to_string(rows) + " sensel rows, the file ends after " +
-                               std::to_string(r));
+                           "expected " + std::to_string(rows) +
+                               " sensel rows, the file ends after " + std::to_string(r));
         ++n;
         const auto vals = fields(line);
         if (static_cast<int>(vals.size()) != cols)

@@ -79,4 +79,11 @@ PressureMap scaled(const PressureMap& map, double f) {
   return out;
 }
 
+PressureMap corrected(const PressureMap& map, double normal_force_n, double threshold_kpa) {
+  const double f = correction_factor(map, normal_force_n, threshold_kpa);
+  PressureMap out = map;
+  for (double& p : out.kpa) p = (p >= threshold_kpa && p > 0.0) ? p * f : 0.0;  // (MS-5)
+  return out;
+}
+
 }  // namespace seatfe::measure

@@ -36,9 +36,9 @@ struct CushionSpec {
 
 /// The rigid, fixed foot support: a finite plane.
 struct FootSupportSpec {
-  double x = 800.0;   ///< centre, forward of the seat reference point O, mm
-  double z = -450.0;  ///< centre, height above O (negative: below), mm
-  double angle_deg = 0.0;  ///< tilt: front edge raised by this angle
+  double x = 800.0;                      ///< centre, forward of the seat reference point O, mm
+  double z = -450.0;                     ///< centre, height above O (negative: below), mm
+  double angle_deg = 0.0;                ///< tilt: front edge raised by this angle
   double length = 400.0, width = 600.0;  ///< mm
   double friction = 0.4;                 ///< foot-foot support (experiment.md)
 };
@@ -46,8 +46,8 @@ struct FootSupportSpec {
 /// Seat reference point O = (0, 0, 0): the rear edge of the seat pan's top surface, where the
 /// backrest's front surface meets it. Global x forward, y left, z up.
 struct SeatSpec {
-  double spa_deg = 0.0;     ///< seat pan angle, front edge raised
-  double sp2ba_deg = 100.0; ///< seat pan to backrest angle
+  double spa_deg = 0.0;      ///< seat pan angle, front edge raised
+  double sp2ba_deg = 100.0;  ///< seat pan to backrest angle
   std::optional<CushionSpec> seat_pan = CushionSpec{};
   std::optional<CushionSpec> backrest = CushionSpec{};
   std::optional<FootSupportSpec> foot_support = FootSupportSpec{};
@@ -59,10 +59,10 @@ struct SeatSpec {
 struct Cushion {
   measure::Support support = measure::Support::SeatPan;
   Id part_id = 0;
-  Id top_segment_set = 0;    ///< the cushion's top (body-side) faces
-  double tilt_deg = 0.0;     ///< local frame angle (MS-1)
-  Vec3 ex = Vec3::UnitX();   ///< local x (seat pan: forward; backrest: its normal)
-  Vec3 ez = Vec3::UnitZ();   ///< local z
+  Id top_segment_set = 0;       ///< the cushion's top (body-side) faces
+  double tilt_deg = 0.0;        ///< local frame angle (MS-1)
+  Vec3 ex = Vec3::UnitX();      ///< local x (seat pan: forward; backrest: its normal)
+  Vec3 ez = Vec3::UnitZ();      ///< local z
   Vec3 normal = Vec3::UnitZ();  ///< outward normal of the top surface
   measure::MatPlacement mat;
   std::vector<int> bottom_nodes;  ///< fixed (the rigid plate)
@@ -89,7 +89,7 @@ Model build_seat_model(const SeatSpec& spec, Seat* seat = nullptr);
 
 /// What touches the seat: the body's surface, and the nodes the foot support stops.
 struct BodyContact {
-  SurfaceRef surface;  ///< the body's skin (slave side of the cushion contacts)
+  SurfaceRef surface;    ///< the body's skin (slave side of the cushion contacts)
   Id foot_node_set = 0;  ///< 0: no foot support contact
   /// SFS = SFM of the cushion contacts: 10 makes SLSFAC x SFS = 1, so the body sinks into
   /// the foam by about p h / K (2 mm under 10 kPa), not ten times that (seat.md, SE-3)

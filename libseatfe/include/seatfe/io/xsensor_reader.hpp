@@ -13,15 +13,15 @@ namespace seatfe::io {
 struct RecordedMap {
   int frame = 0;
   std::string date, time, sensor;
-  measure::PressureMap map;              ///< kPa, rows x columns as exported
+  measure::PressureMap map;               ///< kPa, rows x columns as exported
   double declared_contact_area_mm2 = -1;  ///< the file's "Contact Area (cm^2)", -1 if absent
   double declared_peak_kpa = -1;          ///< the file's peak pressure, -1 if absent
 };
 
 struct XsensorFile {
-  std::string units;          ///< as written, e.g. "N/cm2"
-  double to_kpa = 1.0;        ///< factor applied to every value
-  double threshold_kpa = 0.0; ///< the file's Threshold, converted (0 if absent)
+  std::string units;           ///< as written, e.g. "N/cm2"
+  double to_kpa = 1.0;         ///< factor applied to every value
+  double threshold_kpa = 0.0;  ///< the file's Threshold, converted (0 if absent)
   std::vector<RecordedMap> frames;
 };
 

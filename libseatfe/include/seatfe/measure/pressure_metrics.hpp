@@ -41,7 +41,13 @@ std::array<double, 4> regional_shares(const std::vector<double>& profile,
 double correction_factor(const PressureMap& map, double normal_force_n,
                          double threshold_kpa = kDefaultThresholdKpa);
 
-/// The map multiplied by f (a recorded map corrected by f_corr) (MS-5).
+/// The map multiplied by f (MS-5).
 PressureMap scaled(const PressureMap& map, double f);
+
+/// A recorded map corrected to the load cells' normal force: sensors below the threshold read
+/// zero (as the mat reports them), the rest multiplied by f_corr; its loaded force is then
+/// `normal_force_n` exactly (MS-5).
+PressureMap corrected(const PressureMap& map, double normal_force_n,
+                      double threshold_kpa = kDefaultThresholdKpa);
 
 }  // namespace seatfe::measure
