@@ -15,9 +15,12 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
+#include "seatfe/io/xsensor_reader.hpp"
+#include "seatfe/measure/frame.hpp"
 #include "seatfe/measure/support_frame.hpp"
 #include "seatfe_lcm/force_frame.hpp"
 #include "seatfe_lcm/metrics_frame.hpp"
+#include "seatfe_lcm/pressure_frame.hpp"
 
 namespace seatfe::cli {
 
@@ -100,7 +103,82 @@ void help() {
       "  --pressure CSV    default data/experiments/experiment_pressure.csv\n"
       "  --rate HZ         configurations per second (default 0: as fast as possible)\n"
       "  --loop N          publish the tables N times (default 1)\n"
-      "  --trial ID        trial id in the messages (default: measured)\n");
+      "  --trial ID        trial id in the messages (default: measured)\n\n"
+      "recorded pressure maps (instead of the tables):\n"
+      "  --map FILE        an XSENSOR export (text or PRO 7 CSV): every frame is published as a\n"
+      "                    pressure_frame on SEATFE_PRESSURE_EXP with its metrics (CA, PP, MP,\n"
+      "                    P_I..P_IV for the seat pan) on SEATFE_METRICS_EXP\n"
+      "  --support SB|SP   which cushion the mat lay on (default SP)\n"
+      "  --normal-force N  the load cells' normal force on that support: each map is corrected\n"
+      "                    by f_corr = N / integrated pressure (Zemp et al. 2016), reported as\n"
+      "                    fcorr_SB / fcorr_SP\n"
+      "  --config NAME     configuration name of the map frames (default: recorded)\n");
+}
+
+}  // namespace
+
+namespace {
+
+/// Publishes the frames of an XSENSOR export, corrected by f_corr when the load cells' normal
+/// force is given (docs/theory/measures.md, MS-5).
+int replay_maps(const std::string& url, const std::string& path, const std::string& support,
+                double normal_force, const std::string& config, const std::string& trial,
+                double rate, int loops) {
+  io::XsensorFile xs;
+  try {
+    xs = io::read_xsensor(path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seatfe replay: input error: %s\n", e.what());
+    return kInputError;
+  }
+  const double threshold =
+      xs.threshold_kpa > 0.0 ? xs.threshold_kpa : measure::kDefaultThresholdKpa;
+  lcm::LCM lcm(url);
+  if (!lcm.good()) {
+    std::fprintf(stderr, "seatfe replay: LCM cannot open '%s'\n", url.c_str());
+    return kOutputError;
+  }
+  long seq_p = 0, seq_m = 0;
+  try {
+    for (int loop = 0; loop < loops; ++loop)
+      for (const auto& rec : xs.frames) {
+        measure::PressureMap map = rec.map;
+        double fcorr = 1.0;
+        if (normal_force > 0.0) {
+          fcorr = measure::correction_factor(map, normal_force, threshold);
+          map = measure::corrected(map, normal_force, threshold);
+        }
+        const double t = rec.frame;  // the export's frame number stands for its time stamp
+        seatfe_lcm::pressure_frame pf;
+        pf.header = {"experiment", config, trial, seq_p++, t};
+        pf.support = support;
+        pf.rows = map.rows;
+        pf.cols = map.cols;
+        pf.pitch_mm = map.pitch;
+        pf.threshold_kpa = threshold;
+        pf.kpa.assign(map.kpa.begin(), map.kpa.end());
+        pf.n = static_cast<int32_t>(pf.kpa.size());
+        lcm.publish("SEATFE_PRESSURE_EXP", &pf);
+        measure::Frame fr;
+        measure::add_pressure_metrics(fr, support, measure::pressure_metrics(map, threshold));
+        if (normal_force > 0.0) fr.set("fcorr_" + support, fcorr);
+        seatfe_lcm::metrics_frame m;
+        m.header = {"experiment", config, trial, seq_m++, t};
+        for (const auto& [k, v] : fr.metrics) {
+          m.name.push_back(k);
+          m.value.push_back(v);
+        }
+        m.n = static_cast<int32_t>(m.name.size());
+        lcm.publish("SEATFE_METRICS_EXP", &m);
+        if (rate > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / rate));
+      }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seatfe replay: input error: %s: %s\n", path.c_str(), e.what());
+    return kInputError;
+  }
+  std::printf("seatfe replay: published %ld pressure and %ld metrics frames from %s on %s\n", seq_p,
+              seq_m, path.c_str(), url.c_str());
+  return kOk;
 }
 
 }  // namespace
@@ -110,6 +188,8 @@ int replay_command(const std::vector<std::string>& args) {
                    pressure = "data/experiments/experiment_pressure.csv", trial = "measured";
   double rate = 0.0;
   int loops = 1;
+  std::string map_file, support = "SP", config = "recorded";
+  double normal_force = 0.0;
   try {
     for (std::size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
@@ -132,6 +212,16 @@ int replay_command(const std::vector<std::string>& args) {
         loops = std::stoi(next("a count"));
       } else if (a == "--trial") {
         trial = next("an id");
+      } else if (a == "--map") {
+        map_file = next("an XSENSOR export");
+      } else if (a == "--support") {
+        support = next("SB or SP");
+        if (support != "SB" && support != "SP") throw std::invalid_argument("--support SB or SP");
+      } else if (a == "--normal-force") {
+        normal_force = std::stod(next("a force in N"));
+        if (!(normal_force > 0.0)) throw std::invalid_argument("--normal-force must be > 0 N");
+      } else if (a == "--config") {
+        config = next("a name");
       } else {
         throw std::invalid_argument("unknown option " + a);
       }
@@ -144,6 +234,8 @@ int replay_command(const std::vector<std::string>& args) {
     std::fprintf(stderr, "seatfe replay: %s (seatfe replay --help)\n", e.what());
     return kUsage;
   }
+  if (!map_file.empty())
+    return replay_maps(url, map_file, support, normal_force, config, trial, rate, loops);
   Table F, P;
   try {
     F = read_table(forces);

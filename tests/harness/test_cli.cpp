@@ -15,6 +15,7 @@
 #include "seatfe_lcm/comparison_result.hpp"
 #include "seatfe_lcm/force_frame.hpp"
 #include "seatfe_lcm/metrics_frame.hpp"
+#include "seatfe_lcm/pressure_frame.hpp"
 #include "seatfe_lcm/solver_status.hpp"
 
 namespace fs = std::filesystem;
@@ -316,5 +317,52 @@ TEST(Cli, SeatIsWrittenAsADeckThatReadsBack) {
   const auto nofoam = run("seat --out " + deck + " --foam /nonexistent.csv");
   EXPECT_EQ(nofoam.code, 2);
   EXPECT_NE(nofoam.out.find("/nonexistent.csv: cannot open the foam curve file"),
+            std::string::npos);
+}
+
+TEST(Cli, ReplaysARecordedMapCorrectedByTheLoadCells) {
+  // a 2 x 3 export in N/cm^2: loaded sensors 1, 2, 3 kPa (0.3 kPa below the 0.7 kPa threshold)
+  // integrate to 6 kPa x 161.29 mm^2 = 0.96774 N; load cells 1.93548 N: f_corr = 2
+  const std::string map = tmp("recorded.txt");
+  write(map,
+        "Units:\tN/cm2\nThreshold:\t0.07\nFrame:\t7\nRows:\t2\nColumns:\t3\n"
+        "Sensel Width (cm):\t1.27\nSensels:\n0.1\t0.2\t0.03\n0\t0.3\t0\n");
+  const std::string log = tmp("cli_replay_map.log");
+  std::filesystem::remove(log);
+  const CliRun r = run("replay --map " + map +
+                       " --support SP --normal-force 1.93548 --config SPA0"
+                       " --lcm 'file://" +
+                       log + "?mode=w'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  lcm::LogFile file(log, "r");
+  ASSERT_TRUE(file.good());
+  int np = 0, nm = 0;
+  for (const lcm::LogEvent* e = file.readNextEvent(); e; e = file.readNextEvent()) {
+    if (e->channel == "SEATFE_PRESSURE_EXP") {
+      seatfe_lcm::pressure_frame p;
+      ASSERT_EQ(p.decode(e->data, 0, e->datalen), e->datalen);
+      ++np;
+      EXPECT_EQ(p.header.configuration, "SPA0");
+      EXPECT_EQ(p.support, "SP");
+      ASSERT_EQ(p.n, 6);
+      EXPECT_NEAR(p.kpa[1], 4.0, 1e-5);  // 2 kPa x f_corr 2
+      EXPECT_EQ(p.kpa[2], 0.0f);         // below the threshold: zero, as the mat reports it
+      EXPECT_NEAR(p.threshold_kpa, 0.7, 1e-12);
+    } else if (e->channel == "SEATFE_METRICS_EXP") {
+      seatfe_lcm::metrics_frame m;
+      ASSERT_EQ(m.decode(e->data, 0, e->datalen), e->datalen);
+      ++nm;
+      for (int k = 0; k < m.n; ++k) {
+        if (m.name[k] == "fcorr_SP") EXPECT_NEAR(m.value[k], 2.0, 1e-5);
+        if (m.name[k] == "CA_SP_mm2") EXPECT_NEAR(m.value[k], 3 * 161.29, 1e-9);
+        if (m.name[k] == "PP_SP_kPa") EXPECT_NEAR(m.value[k], 6.0, 1e-5);
+      }
+    }
+  }
+  EXPECT_EQ(np, 1);
+  EXPECT_EQ(nm, 1);
+  const CliRun bad = run("replay --map /nonexistent.txt --lcm 'file://" + log + "?mode=w'");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("/nonexistent.txt: cannot open the pressure-mat export"),
             std::string::npos);
 }

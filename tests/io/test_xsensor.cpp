@@ -97,7 +97,8 @@ TEST(Xsensor, BadFilesNameTheLine) {
     return std::string("no error");
   };
   const std::string p = std::string(SEATFE_TEST_TMP) + "/bad.txt";
-  EXPECT_EQ(message("Units:\tbar\n"), p + ":1: Units: expected N/cm2, kPa, mmHg, PSI or Pa, found 'bar'");
+  EXPECT_EQ(message("Units:\tbar\n"),
+            p + ":1: Units: expected N/cm2, kPa, mmHg, PSI or Pa, found 'bar'");
   EXPECT_EQ(message("Units:\tkPa\nFrame:\t1\nSensels:\n1 2\n"),
             p + ":3: Sensels: the frame has no Rows and Columns lines before it");
   EXPECT_EQ(message("Units:\tkPa\nRows:\t2\nColumns:\t2\nSensels:\n1 2\n3\n"),
