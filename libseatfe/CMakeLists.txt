@@ -23,6 +23,7 @@ add_library(seatfe
   src/measure/frame.cpp
   src/build/seat.cpp
   src/build/seat_frame.cpp
+  src/build/anthropometry.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp
