@@ -44,6 +44,8 @@ add_library(seatfe
   src/io/frame_json.cpp
   src/io/foam_curve_file.cpp
   src/io/xsensor_reader.cpp
+  src/io/toml_reader.cpp
+  src/io/scenario.cpp
 )
 add_library(seatfe::seatfe ALIAS seatfe)
 target_include_directories(seatfe

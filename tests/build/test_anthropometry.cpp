@@ -39,7 +39,8 @@ TEST(Anthropometry, SegmentMassesAddToTheBodyMass) {
   // each share within 0.5 % of the paper's (normalising 100.1 % moves them by 0.1 %)
   const double paper[6] = {7.4, 51.5, 4.4, 4.4, 16.2, 16.2};
   for (int k = 0; k < 6; ++k)
-    EXPECT_NEAR(s[std::size_t(k)].share_pct, paper[k], 0.005 * paper[k]) << s[std::size_t(k)].segment;
+    EXPECT_NEAR(s[std::size_t(k)].share_pct, paper[k], 0.005 * paper[k])
+        << s[std::size_t(k)].segment;
 }
 
 TEST(Anthropometry, OutOfRangeBodiesAreRefused) {

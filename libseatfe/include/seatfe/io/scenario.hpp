@@ -1,0 +1,25 @@
+#pragma once
+// Scenario files (data/scenarios/*.toml, docs/user-guide.md "Scenario files"): the seat, the
+// subject, the solver and where results go, for one seating configuration.
+#include <string>
+
+#include "seatfe/build/seat.hpp"
+
+namespace seatfe::io {
+
+struct Scenario {
+  std::string name;  ///< the configuration name, e.g. "SPA10" (compared with that measurement)
+  std::string path;
+  build::SeatSpec seat;  ///< with both cushions' foam curves loaded
+  std::string foam_path, foam_status;
+  double stature_m = 1.74, mass_kg = 80.0;
+  std::string method = "quasi-static";  ///< or "explicit"
+  std::string out_dir;                  ///< default out/NAME
+};
+
+/// Reads a scenario; the foam path is relative to the scenario file's folder. Throws
+/// InputError naming the file, line and key: unknown keys, wrong types, an unknown solver
+/// method, a foam file that cannot be read, seat parameters the builder refuses.
+Scenario read_scenario(const std::string& path);
+
+}  // namespace seatfe::io

@@ -1,0 +1,59 @@
+// Scenario files (docs/user-guide.md "Scenario files").
+#include "seatfe/io/scenario.hpp"
+
+#include <filesystem>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/io/foam_curve_file.hpp"
+#include "seatfe/io/toml_reader.hpp"
+
+namespace seatfe::io {
+
+Scenario read_scenario(const std::string& path) {
+  const TomlDocument d = read_toml_file(path);
+  d.only({"name", "seat.spa_deg", "seat.sp2ba_deg", "seat.foam", "seat.pan_length_mm",
+          "seat.pan_friction", "seat.back_friction", "seat.foot_support.x_mm",
+          "seat.foot_support.z_mm", "seat.foot_support.angle_deg", "seat.foot_support.friction",
+          "subject.stature_m", "subject.mass_kg", "solver.method", "output.dir"});
+  Scenario s;
+  s.path = path;
+  s.name = d.string("name", std::filesystem::path(path).stem().string());
+  s.seat.spa_deg = d.number("seat.spa_deg");
+  s.seat.sp2ba_deg = d.number("seat.sp2ba_deg", 100.0);
+  s.seat.seat_pan->length = d.number("seat.pan_length_mm", 609.6);
+  s.seat.seat_pan->friction = d.number("seat.pan_friction", 0.1);
+  s.seat.backrest->friction = d.number("seat.back_friction", 0.1);
+  auto& fs = *s.seat.foot_support;
+  fs.x = d.number("seat.foot_support.x_mm", fs.x);
+  fs.z = d.number("seat.foot_support.z_mm", fs.z);
+  fs.angle_deg = d.number("seat.foot_support.angle_deg", fs.angle_deg);
+  fs.friction = d.number("seat.foot_support.friction", fs.friction);
+  s.stature_m = d.number("subject.stature_m", 1.74);
+  s.mass_kg = d.number("subject.mass_kg", 80.0);
+  s.method = d.string("solver.method", "quasi-static");
+  if (s.method != "quasi-static" && s.method != "explicit")
+    throw InputError(path + ":" + std::to_string(d.values.at("solver.method").line),
+                     "solver.method: expected \"quasi-static\" or \"explicit\", found \"" +
+                         s.method + "\"");
+  s.out_dir = d.string("output.dir", "out/" + s.name);
+  const std::string foam = d.string("seat.foam", "../foam/seat_foam_estimated.csv");
+  s.foam_path = (std::filesystem::path(path).parent_path() / foam).lexically_normal().string();
+  const FoamCurveFile curve = read_foam_curve(s.foam_path);
+  s.foam_status = curve.status;
+  s.seat.seat_pan->foam.curve = curve.curve;
+  s.seat.backrest->foam.curve = curve.curve;
+  s.seat.backrest->foam.shape = 5.0;  // experiment.md: backrest SHAPE 5
+  // the builder's checks, named after the scenario file
+  try {
+    Model probe;
+    build::SeatSpec light = s.seat;  // a coarse copy: the checks, not the mesh
+    light.seat_pan->element_size = light.seat_pan->length;
+    light.backrest->element_size = light.backrest->length;
+    build::add_seat(probe, light);
+  } catch (const InputError& e) {
+    throw InputError(path, e.what());
+  }
+  return s;
+}
+
+}  // namespace seatfe::io

@@ -1,0 +1,81 @@
+// Scenario files and the TOML subset behind them: the four shipped configurations read, and
+// bad files are named with their line and key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/io/scenario.hpp"
+#include "seatfe/io/toml_reader.hpp"
+
+using namespace seatfe;
+
+namespace {
+
+TEST(Toml, SubsetValuesTablesAndComments) {
+  const auto d = io::parse_toml(
+      "# c\nname = \"a # not a comment\"  # a comment\n[seat]\nspa_deg = 1_0.5\n"
+      "[seat.foot_support]\nangle = -3e1\nflag = true\nv = [1, 2.5, 3]\n",
+      "t.toml");
+  EXPECT_EQ(d.string("name", ""), "a # not a comment");
+  EXPECT_DOUBLE_EQ(d.number("seat.spa_deg"), 10.5);
+  EXPECT_DOUBLE_EQ(d.number("seat.foot_support.angle"), -30.0);
+  EXPECT_TRUE(d.boolean("seat.foot_support.flag", false));
+  EXPECT_EQ(std::get<std::vector<double>>(d.values.at("seat.foot_support.v").v),
+            (std::vector<double>{1, 2.5, 3}));
+  auto message = [](const std::string& text) {
+    try {
+      io::parse_toml(text, "t.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("a = 1\na = 2\n"), "t.toml:2: key 'a' is defined twice (first on line 1)");
+  EXPECT_EQ(message("[seat\n"), "t.toml:1: expected a table header [name] or [name.sub], found '[seat'");
+  EXPECT_EQ(message("x = abc\n"),
+            "t.toml:1: x: expected a number, a \"string\", true/false or an array, found 'abc'");
+  EXPECT_EQ(message("just words\n"), "t.toml:1: expected key = value, found 'just words'");
+}
+
+TEST(Scenario, TheFourShippedConfigurations) {
+  for (int spa : {0, 5, 10, 15}) {
+    const std::string name = "SPA" + std::to_string(spa);
+    const auto s = io::read_scenario(std::string(SEATFE_SOURCE_DIR) + "/data/scenarios/" + name +
+                                     ".toml");
+    EXPECT_EQ(s.name, name);
+    EXPECT_DOUBLE_EQ(s.seat.spa_deg, spa);
+    EXPECT_DOUBLE_EQ(s.seat.sp2ba_deg, 100.0);
+    EXPECT_EQ(s.foam_status, "estimated");
+    EXPECT_EQ(s.seat.seat_pan->foam.curve.a.size(), 12u);
+    EXPECT_DOUBLE_EQ(s.seat.backrest->foam.shape, 5.0);
+    EXPECT_DOUBLE_EQ(s.stature_m, 1.74);
+    EXPECT_DOUBLE_EQ(s.mass_kg, 80.0);
+    EXPECT_EQ(s.method, "quasi-static");
+    EXPECT_EQ(s.out_dir, "out/" + name);
+  }
+}
+
+TEST(Scenario, BadScenariosAreNamed) {
+  const std::string dir = std::string(SEATFE_TEST_TMP);
+  const std::string foam = std::string(SEATFE_SOURCE_DIR) + "/data/foam/seat_foam_estimated.csv";
+  auto message = [&](const std::string& text) {
+    std::ofstream(dir + "/bad.toml") << text;
+    try {
+      io::read_scenario(dir + "/bad.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string p = dir + "/bad.toml";
+  EXPECT_EQ(message("[seat]\nspa_deg = 10\nfoam = \"" + foam + "\"\nspa = 3\n").substr(0, p.size() + 22),
+            p + ":4: unknown key 'seat.");
+  EXPECT_EQ(message("[seat]\nspa_deg = 10\nfoam = \"" + foam + "\"\n[solver]\nmethod = \"implicit\"\n"),
+            p + ":5: solver.method: expected \"quasi-static\" or \"explicit\", found \"implicit\"");
+  EXPECT_EQ(message("[seat]\nspa_deg = \"ten\"\n"), p + ":2: seat.spa_deg: expected a number");
+  EXPECT_EQ(message("[seat]\nspa_deg = 75\nfoam = \"" + foam + "\"\n"),
+            p + ": seat: SPA: expected -45 < SPA < 60 degrees");
+}
+
+}  // namespace
