@@ -10,6 +10,7 @@
 #include "seatfe/build/seat_frame.hpp"
 #include "seatfe/measure/pressure_metrics.hpp"
 #include "seatfe/measure/support_forces.hpp"
+#include "seatfe/measure/tissue_roi.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "support/block_model.hpp"
@@ -300,6 +301,68 @@ TEST(SeatProblems, TiltedSeatPanBlockSlidesWhenTanAboveMu) {
   const double a = 9810.0 * (std::sin(t) - mu * std::cos(t));  // physics.md, block on incline
   std::printf("slide: acceleration %.1f mm/s^2, closed form %.1f\n", (v[1] - v[0]) / 0.05, a);
   EXPECT_NEAR((v[1] - v[0]) / 0.05, a, 0.1 * a);
+}
+
+TEST(SeatProblems, TissueUnderAFlatBonePressedOntoTheSeat) {
+  // a 100 x 100 x 40 mm Neo-Hookean flesh slab bonded under a rigid flat "bone" plate, the bone
+  // pushed 10 mm down onto a frictionless rigid floor (quasi-static): inside the 20 and 50 mm
+  // cylinders the tissue is 40 mm before and 40 - 10 mm after loading (less the floor's
+  // penalty penetration); with a flat bone the volume figure R equals the thickness figure
+  Model m;
+  m.sections.push_back({1, 2, 0.1});
+  m.materials.push_back({1, "flesh", 1e-9, NeoHookean::from_moduli(0.003, 0.05)});
+  m.materials.push_back({2, "bone", 1e-9, RigidMaterial{1.0, 0.3, 1, 4, 7}});
+  m.parts.push_back({1, "flesh", 1, 1});
+  m.parts.push_back({2, "bone", 1, 2});
+  BoxSpec f;
+  f.origin = Vec3(-50, -50, 0);
+  f.size = Vec3(100, 100, 40);
+  f.divisions = {10, 10, 4};
+  add_box(m, f);
+  BoxSpec b = f;
+  b.origin = Vec3(-50, -50, 40);
+  b.size = Vec3(100, 100, 10);
+  b.divisions = {10, 10, 1};
+  b.part_id = 2;
+  b.first_node_id = 10000;
+  b.first_element_id = 10000;
+  add_box(m, b);
+  test::merge_coincident_nodes(m);
+  RigidWall w;
+  w.id = 1;
+  w.tail = Vec3::Zero();
+  w.head = Vec3::UnitZ();
+  m.rigid_walls.push_back(w);
+  Curve c;
+  c.id = 1;
+  c.a = {0.0, 1.0};
+  c.o = {0.0, -10.0};
+  m.curves.push_back(c);
+  m.rigid_motions.push_back({2, 3, 2, 1, 1.0});  // bone centre z follows the curve
+  m.controls.end_time = 1.0;
+  solve::QuasiStaticSolver qs(m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  const std::vector<double> zero(3 * m.num_nodes(), 0.0);
+  const auto& u = qs.displacement();
+  const double pen = r.contacts.at(0).max_penetration;
+  for (double d : {20.0, 50.0}) {
+    const measure::Cylinder roi{0.0, 0.0, d};
+    const auto before = measure::measure_tissue(measure::boundary_triangles(m, {1}, &zero),
+                                                measure::boundary_triangles(m, {2}, &zero), roi);
+    const auto after = measure::measure_tissue(measure::boundary_triangles(m, {1}, &u),
+                                               measure::boundary_triangles(m, {2}, &u), roi);
+    const auto ch = measure::tissue_change(before, after);
+    std::printf(
+        "tissue ROI %.0f: T %.3f -> %.3f mm, R %.2f %%, R_t %.2f %% (floor penetration "
+        "%.3f mm)\n",
+        d, before.mean_thickness_mm, after.mean_thickness_mm, ch.r_volume_pct, ch.r_thickness_pct,
+        pen);
+    EXPECT_NEAR(before.mean_thickness_mm, 40.0, 1e-9);
+    EXPECT_NEAR(after.mean_thickness_mm, 30.0, pen + 1e-6);
+    EXPECT_NEAR(ch.r_volume_pct, ch.r_thickness_pct, 1e-6);
+    EXPECT_NEAR(ch.r_thickness_pct, 25.0, 100.0 * (pen + 1e-6) / 40.0);
+  }
 }
 
 }  // namespace

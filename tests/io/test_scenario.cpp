@@ -32,7 +32,8 @@ TEST(Toml, SubsetValuesTablesAndComments) {
     return std::string("no error");
   };
   EXPECT_EQ(message("a = 1\na = 2\n"), "t.toml:2: key 'a' is defined twice (first on line 1)");
-  EXPECT_EQ(message("[seat\n"), "t.toml:1: expected a table header [name] or [name.sub], found '[seat'");
+  EXPECT_EQ(message("[seat\n"),
+            "t.toml:1: expected a table header [name] or [name.sub], found '[seat'");
   EXPECT_EQ(message("x = abc\n"),
             "t.toml:1: x: expected a number, a \"string\", true/false or an array, found 'abc'");
   EXPECT_EQ(message("just words\n"), "t.toml:1: expected key = value, found 'just words'");
@@ -41,8 +42,8 @@ TEST(Toml, SubsetValuesTablesAndComments) {
 TEST(Scenario, TheFourShippedConfigurations) {
   for (int spa : {0, 5, 10, 15}) {
     const std::string name = "SPA" + std::to_string(spa);
-    const auto s = io::read_scenario(std::string(SEATFE_SOURCE_DIR) + "/data/scenarios/" + name +
-                                     ".toml");
+    const auto s =
+        io::read_scenario(std::string(SEATFE_SOURCE_DIR) + "/data/scenarios/" + name + ".toml");
     EXPECT_EQ(s.name, name);
     EXPECT_DOUBLE_EQ(s.seat.spa_deg, spa);
     EXPECT_DOUBLE_EQ(s.seat.sp2ba_deg, 100.0);
@@ -69,10 +70,12 @@ TEST(Scenario, BadScenariosAreNamed) {
     return std::string("no error");
   };
   const std::string p = dir + "/bad.toml";
-  EXPECT_EQ(message("[seat]\nspa_deg = 10\nfoam = \"" + foam + "\"\nspa = 3\n").substr(0, p.size() + 22),
-            p + ":4: unknown key 'seat.");
-  EXPECT_EQ(message("[seat]\nspa_deg = 10\nfoam = \"" + foam + "\"\n[solver]\nmethod = \"implicit\"\n"),
-            p + ":5: solver.method: expected \"quasi-static\" or \"explicit\", found \"implicit\"");
+  EXPECT_EQ(
+      message("[seat]\nspa_deg = 10\nfoam = \"" + foam + "\"\nspa = 3\n").substr(0, p.size() + 22),
+      p + ":4: unknown key 'seat.");
+  EXPECT_EQ(
+      message("[seat]\nspa_deg = 10\nfoam = \"" + foam + "\"\n[solver]\nmethod = \"implicit\"\n"),
+      p + ":5: solver.method: expected \"quasi-static\" or \"explicit\", found \"implicit\"");
   EXPECT_EQ(message("[seat]\nspa_deg = \"ten\"\n"), p + ":2: seat.spa_deg: expected a number");
   EXPECT_EQ(message("[seat]\nspa_deg = 75\nfoam = \"" + foam + "\"\n"),
             p + ": seat: SPA: expected -45 < SPA < 60 degrees");

@@ -32,9 +32,9 @@ Scenario read_scenario(const std::string& path) {
   s.mass_kg = d.number("subject.mass_kg", 80.0);
   s.method = d.string("solver.method", "quasi-static");
   if (s.method != "quasi-static" && s.method != "explicit")
-    throw InputError(path + ":" + std::to_string(d.values.at("solver.method").line),
-                     "solver.method: expected \"quasi-static\" or \"explicit\", found \"" +
-                         s.method + "\"");
+    throw InputError(
+        path + ":" + std::to_string(d.values.at("solver.method").line),
+        "solver.method: expected \"quasi-static\" or \"explicit\", found \"" + s.method + "\"");
   s.out_dir = d.string("output.dir", "out/" + s.name);
   const std::string foam = d.string("seat.foam", "../foam/seat_foam_estimated.csv");
   s.foam_path = (std::filesystem::path(path).parent_path() / foam).lexically_normal().string();

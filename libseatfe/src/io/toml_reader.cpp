@@ -60,7 +60,8 @@ TomlDocument parse_toml(const std::string& text, const std::string& source) {
     if (line.empty()) continue;
     if (line.front() == '[') {
       if (line.back() != ']' || line.size() < 3 || line[1] == '[')
-        throw InputError(where, "expected a table header [name] or [name.sub], found '" + line + "'");
+        throw InputError(where,
+                         "expected a table header [name] or [name.sub], found '" + line + "'");
       table = trim(line.substr(1, line.size() - 2));
       std::size_t pos = 0;
       while (pos <= table.size()) {
@@ -73,7 +74,8 @@ TomlDocument parse_toml(const std::string& text, const std::string& source) {
       continue;
     }
     const auto eq = line.find('=');
-    if (eq == std::string::npos) throw InputError(where, "expected key = value, found '" + line + "'");
+    if (eq == std::string::npos)
+      throw InputError(where, "expected key = value, found '" + line + "'");
     const std::string key = trim(line.substr(0, eq));
     const std::string val = trim(line.substr(eq + 1));
     if (!bare_key(key)) throw InputError(where, "bad key '" + key + "' (letters, digits, _ and -)");
@@ -112,8 +114,10 @@ TomlDocument parse_toml(const std::string& text, const std::string& source) {
     } else if (parse_number(val, x)) {
       v.v = x;
     } else {
-      throw InputError(where, full + ": expected a number, a \"string\", true/false or an array, "
-                                     "found '" + val + "'");
+      throw InputError(where, full +
+                                  ": expected a number, a \"string\", true/false or an array, "
+                                  "found '" +
+                                  val + "'");
     }
     doc.values[full] = v;
   }
