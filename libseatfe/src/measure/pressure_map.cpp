@@ -16,12 +16,20 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 
+/// A small polygon on the stack: a quadrilateral clipped by four half-planes has at most 8
+/// vertices.
+struct Poly {
+  std::array<Vec2, 12> v;
+  int n = 0;
+  void push(const Vec2& p) { v[std::size_t(n++)] = p; }
+};
+
 /// Signed area of a polygon (shoelace formula).
-double polygon_area(const std::vector<Vec2>& p) {
+double polygon_area(const Poly& p) {
   double a = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2& u = p[i];
-    const Vec2& w = p[(i + 1) % p.size()];
+  for (int i = 0; i < p.n; ++i) {
+    const Vec2& u = p.v[std::size_t(i)];
+    const Vec2& w = p.v[std::size_t((i + 1) % p.n)];
     a += u.x() * w.y() - w.x() * u.y();
   }
   return 0.5 * a;
@@ -29,24 +37,24 @@ double polygon_area(const std::vector<Vec2>& p) {
 
 /// Area of the polygon inside the unit cell [r, r + 1] x [q, q + 1] (Sutherland-Hodgman
 /// clipping against the cell's four sides).
-double clipped_area(std::vector<Vec2> p, int r, int q) {
+double clipped_area(const Poly& poly, int r, int q) {
   const double lo[2] = {double(r), double(q)}, hi[2] = {r + 1.0, q + 1.0};
-  std::vector<Vec2> out;
+  Poly a = poly, b;
   for (int axis = 0; axis < 2; ++axis)
     for (int side = 0; side < 2; ++side) {
-      const double b = side ? hi[axis] : lo[axis];
-      auto in = [&](const Vec2& v) { return side ? v[axis] <= b : v[axis] >= b; };
-      out.clear();
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        const Vec2& a = p[i];
-        const Vec2& c = p[(i + 1) % p.size()];
-        if (in(a)) out.push_back(a);
-        if (in(a) != in(c)) out.push_back(a + (c - a) * ((b - a[axis]) / (c[axis] - a[axis])));
+      const double bound = side ? hi[axis] : lo[axis];
+      auto in = [&](const Vec2& x) { return side ? x[axis] <= bound : x[axis] >= bound; };
+      b.n = 0;
+      for (int i = 0; i < a.n; ++i) {
+        const Vec2& p = a.v[std::size_t(i)];
+        const Vec2& c = a.v[std::size_t((i + 1) % a.n)];
+        if (in(p)) b.push(p);
+        if (in(p) != in(c)) b.push(p + (c - p) * ((bound - p[axis]) / (c[axis] - p[axis])));
       }
-      p.swap(out);
-      if (p.size() < 3) return 0.0;
+      std::swap(a, b);
+      if (a.n < 3) return 0.0;
     }
-  return std::abs(polygon_area(p));
+  return std::abs(polygon_area(a));
 }
 
 }  // namespace
@@ -64,7 +72,7 @@ PressureMap pressure_map(const MatPlacement& mat, const contact::SurfaceLoad& lo
   }
   double lost = 0.0;
   std::vector<double> cell_force(map.kpa.size(), 0.0);
-  std::vector<Vec2> poly;
+  Poly poly;
   for (std::size_t k = 0; k < s.size(); ++k) {
     const auto& seg = s.seg_local[k];
     const int nn = contact::Surface::is_triangle(s.segments[k]) ? 3 : 4;
@@ -76,15 +84,15 @@ PressureMap pressure_map(const MatPlacement& mat, const contact::SurfaceLoad& lo
     }
     if (f == 0.0) continue;
     // the segment in the mat's cell coordinates (rows along u, columns along v)
-    poly.clear();
+    poly.n = 0;
     for (int a = 0; a < nn; ++a) {
       const Vec3 d = coords[static_cast<std::size_t>(s.segments[k][a])] - mat.origin;
-      poly.emplace_back(d.dot(mat.u) / mat.pitch, d.dot(mat.v) / mat.pitch);
+      poly.push(Vec2(d.dot(mat.u) / mat.pitch, d.dot(mat.v) / mat.pitch));
     }
     const double Ap = std::abs(polygon_area(poly));
     if (Ap < 1e-12) {  // edge-on to the mat: its force goes to the cell of its centroid
       Vec2 c = Vec2::Zero();
-      for (const auto& p : poly) c += p / double(poly.size());
+      for (int i = 0; i < poly.n; ++i) c += poly.v[std::size_t(i)] / double(poly.n);
       const int r = int(std::floor(c.x())), q = int(std::floor(c.y()));
       if (r >= 0 && r < mat.rows && q >= 0 && q < mat.cols)
         cell_force[std::size_t(r * mat.cols + q)] += f;
@@ -93,8 +101,9 @@ PressureMap pressure_map(const MatPlacement& mat, const contact::SurfaceLoad& lo
       continue;
     }
     // the force spread uniformly over the segment: each cell gets its overlap area's share
-    double lo_r = poly[0].x(), hi_r = lo_r, lo_c = poly[0].y(), hi_c = lo_c;
-    for (const auto& p : poly) {
+    double lo_r = poly.v[0].x(), hi_r = lo_r, lo_c = poly.v[0].y(), hi_c = lo_c;
+    for (int i = 0; i < poly.n; ++i) {
+      const Vec2& p = poly.v[std::size_t(i)];
       lo_r = std::min(lo_r, p.x()), hi_r = std::max(hi_r, p.x());
       lo_c = std::min(lo_c, p.y()), hi_c = std::max(hi_c, p.y());
     }
