@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> U(0.0, 0.5);  // N per node: about 1.5 kPa mean
   for (const auto& cu : seat.cushions)
-    surfaces.push_back(contact::build_surface(m, {SurfaceRef::Kind::SegmentSet, cu.top_segment_set},
-                                              "top"));
+    surfaces.push_back(
+        contact::build_surface(m, {SurfaceRef::Kind::SegmentSet, cu.top_segment_set}, "top"));
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
     contact::SurfaceLoad L;
     L.surface = &surfaces[k];

@@ -120,3 +120,31 @@ TEST(FoamCurveFile, ShippedCurveAndBadRows) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FrameMetrics, TissueFieldsAverageTheTwoSides) {
+  // left and right IT, 20 mm ROI: thicknesses 39 -> 15 and 38.6 -> 16 mm, R 60 and 58 %
+  measure::TissueChange l, r;
+  l.preload.mean_thickness_mm = 39.0, l.loaded.mean_thickness_mm = 15.0;
+  r.preload.mean_thickness_mm = 38.6, r.loaded.mean_thickness_mm = 16.0;
+  l.r_volume_pct = 60.0, r.r_volume_pct = 58.0;
+  l.r_thickness_pct = 100.0 * (1 - 15.0 / 39.0), r.r_thickness_pct = 100.0 * (1 - 16.0 / 38.6);
+  measure::Frame f;
+  measure::add_tissue_metrics(f, 20.0, {l, r});
+  // reference_model_tissue.csv's field names
+  EXPECT_DOUBLE_EQ(*f.get("ROI20_T_preload_mm"), 38.8);
+  EXPECT_DOUBLE_EQ(*f.get("ROI20_T_loaded_mm"), 15.5);
+  EXPECT_DOUBLE_EQ(*f.get("ROI20_R_pct"), 59.0);
+  EXPECT_NEAR(*f.get("ROI20_Rt_pct"), 0.5 * (l.r_thickness_pct + r.r_thickness_pct), 1e-12);
+  EXPECT_FALSE(f.get("ROI50_R_pct"));
+  // the seat pan's shares go with SP only
+  measure::PressureMetrics pm;
+  pm.shares_pct = {10, 20, 30, 40};
+  measure::add_pressure_metrics(f, "SB", pm);
+  EXPECT_FALSE(f.get("P_I_pct"));
+  measure::add_pressure_metrics(f, "SP", pm);
+  EXPECT_DOUBLE_EQ(*f.get("P_IV_pct"), 40.0);
+}
+
+}  // namespace
