@@ -5,15 +5,13 @@
 #include <fstream>
 
 #include "seatfe/core/error.hpp"
+#include "text.hpp"
 
 namespace seatfe::io {
 
 namespace {
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
+
+using detail::trim;
 }  // namespace
 
 FoamCurveFile read_foam_curve(const std::string& path, Id curve_id) {

@@ -758,6 +758,15 @@ struct Reader {
     if (f < 0.0) c.fail(0, "must be >= 0");
     model.controls.contact_slsfac = f == 0.0 ? 0.1 : f;
   }
+  /// Card 3 of a finite flat wall: the L edge and the two lengths (contact.md, CT-7).
+  static void flat_extent(Block& b, RigidWall& w) {
+    Card c3(*b.cards[2], b.name, k8x10, {"XHEV", "YHEV", "ZHEV", "LENL", "LENM"});
+    w.edge = Vec3(c3.real(0), c3.real(1), c3.real(2));
+    w.len_l = c3.real_required(3);
+    w.len_m = c3.real_required(4);
+    if (w.edge.norm() == 0.0) c3.fail(0, "the edge vector must not be zero");
+    if (!(w.len_l > 0.0 && w.len_m > 0.0)) c3.fail(w.len_l > 0.0 ? 4 : 3, "must be > 0");
+  }
   void rigidwall_planar(Block& b, bool finite = false) {
     need_cards(
         b, finite ? 3 : 2,
@@ -777,12 +786,7 @@ struct Reader {
     w.friction = fr >= 1.0 ? 1e6 : fr;  // FRIC = 1: no sliding
     if (finite) {  // _FINITE: the plane from the tail along L and M = n x L (contact.md, CT-7)
       w.shape = RigidWall::Shape::FlatFinite;
-      Card c3(*b.cards[2], b.name, k8x10, {"XHEV", "YHEV", "ZHEV", "LENL", "LENM"});
-      w.edge = Vec3(c3.real(0), c3.real(1), c3.real(2));
-      w.len_l = c3.real_required(3);
-      w.len_m = c3.real_required(4);
-      if (w.edge.norm() == 0.0) c3.fail(0, "the edge vector must not be zero");
-      if (!(w.len_l > 0.0 && w.len_m > 0.0)) c3.fail(w.len_l > 0.0 ? 4 : 3, "must be > 0");
+      flat_extent(b, w);
     }
     walls.push_back({w, b.head});
   }
@@ -802,12 +806,7 @@ struct Reader {
       w.radius = c3.real_required(0);
       if (!(w.radius > 0.0)) c3.fail(0, "must be > 0");
     } else {
-      Card c3(*b.cards[2], b.name, k8x10, {"XHEV", "YHEV", "ZHEV", "LENL", "LENM"});
-      w.edge = Vec3(c3.real(0), c3.real(1), c3.real(2));
-      w.len_l = c3.real_required(3);
-      w.len_m = c3.real_required(4);
-      if (w.edge.norm() == 0.0) c3.fail(0, "the edge vector must not be zero");
-      if (!(w.len_l > 0.0 && w.len_m > 0.0)) c3.fail(w.len_l > 0.0 ? 4 : 3, "must be > 0");
+      flat_extent(b, w);
     }
     if (motion) {
       Card c4(*b.cards[3], b.name, k8x10, {"LCID", "OPT", "VX", "VY", "VZ"});

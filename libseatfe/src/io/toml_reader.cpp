@@ -7,16 +7,13 @@
 #include <sstream>
 
 #include "seatfe/core/error.hpp"
+#include "text.hpp"
 
 namespace seatfe::io {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
+using detail::trim;
 
 bool bare_key(const std::string& k) {
   if (k.empty()) return false;

@@ -7,16 +7,13 @@
 #include <fstream>
 
 #include "seatfe/core/error.hpp"
+#include "text.hpp"
 
 namespace seatfe::io {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r\"");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r\"") - a + 1);
-}
+std::string trim_q(const std::string& s) { return detail::trim(s, " \t\r\""); }
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -35,13 +32,13 @@ std::vector<std::string> fields(const std::string& line) {
       if (c == '"') {
         in = !in;
       } else if (c == ',' && !in) {
-        out.push_back(trim(cur));
+        out.push_back(trim_q(cur));
         cur.clear();
       } else {
         cur += c;
       }
     }
-    out.push_back(trim(cur));
+    out.push_back(trim_q(cur));
     for (auto& f : out) std::replace(f.begin(), f.end(), ',', '.');  // decimal commas
   } else {
     std::string cur;
@@ -93,7 +90,7 @@ XsensorFile read_xsensor(const std::string& path) {
   auto where = [&] { return path + ":" + std::to_string(n); };
   while (std::getline(in, line)) {
     ++n;
-    const std::string t = trim(line);
+    const std::string t = trim_q(line);
     if (t.empty()) continue;
     std::string key, value;
     std::vector<std::string> vf;
@@ -101,14 +98,14 @@ XsensorFile read_xsensor(const std::string& path) {
       auto fs = fields(line);
       const auto colon = fs.empty() ? std::string::npos : fs[0].find(':');
       if (colon != std::string::npos) {
-        key = lower(trim(fs[0].substr(0, colon)));
+        key = lower(trim_q(fs[0].substr(0, colon)));
         vf.assign(fs.begin() + 1, fs.end());
         value = vf.empty() ? "" : vf[0];
       }
     } else {
       const auto colon = t.find(':');
-      key = colon == std::string::npos ? "" : lower(trim(t.substr(0, colon)));
-      value = colon == std::string::npos ? "" : trim(t.substr(colon + 1));
+      key = colon == std::string::npos ? "" : lower(trim_q(t.substr(0, colon)));
+      value = colon == std::string::npos ? "" : trim_q(t.substr(colon + 1));
       vf = fields(value);
     }
     const std::string v0 = vf.empty() ? "" : vf[0];
