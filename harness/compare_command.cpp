@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
@@ -135,12 +136,8 @@ int compare_command(const std::vector<std::string>& args) {
   double seconds = 10.0;
   bool quiet = false;
   try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto next = [&](const char* what) -> std::string {
-        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs " + what);
-        return args[++i];
-      };
+    for (Args in(args); in.more();) {
+      const std::string& a = in.take();
       if (a == "--help" || a == "-h") {
         std::printf(
             "usage: seatfe compare --lcm URL [--out URL] [--for SECONDS] [--quiet]\n\n"
@@ -149,11 +146,11 @@ int compare_command(const std::vector<std::string>& args) {
             "A file:// input is read to its end; otherwise it listens for SECONDS (default 10).\n");
         return kOk;
       } else if (a == "--lcm") {
-        url = next("a URL");
+        url = in.value("a URL");
       } else if (a == "--out") {
-        out = next("a URL");
+        out = in.value("a URL");
       } else if (a == "--for") {
-        seconds = std::stod(next("seconds"));
+        seconds = std::stod(in.value("seconds"));
       } else if (a == "--quiet") {
         quiet = true;
       } else {

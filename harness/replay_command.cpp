@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
@@ -191,37 +192,33 @@ int replay_command(const std::vector<std::string>& args) {
   std::string map_file, support = "SP", config = "recorded";
   double normal_force = 0.0;
   try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto next = [&](const char* what) -> std::string {
-        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs " + what);
-        return args[++i];
-      };
+    for (Args in(args); in.more();) {
+      const std::string& a = in.take();
       if (a == "--help" || a == "-h") {
         help();
         return kOk;
       } else if (a == "--lcm") {
-        url = next("a URL");
+        url = in.value("a URL");
       } else if (a == "--forces") {
-        forces = next("a CSV file");
+        forces = in.value("a CSV file");
       } else if (a == "--pressure") {
-        pressure = next("a CSV file");
+        pressure = in.value("a CSV file");
       } else if (a == "--rate") {
-        rate = std::stod(next("a rate"));
+        rate = std::stod(in.value("a rate"));
       } else if (a == "--loop") {
-        loops = std::stoi(next("a count"));
+        loops = std::stoi(in.value("a count"));
       } else if (a == "--trial") {
-        trial = next("an id");
+        trial = in.value("an id");
       } else if (a == "--map") {
-        map_file = next("an XSENSOR export");
+        map_file = in.value("an XSENSOR export");
       } else if (a == "--support") {
-        support = next("SB or SP");
+        support = in.value("SB or SP");
         if (support != "SB" && support != "SP") throw std::invalid_argument("--support SB or SP");
       } else if (a == "--normal-force") {
-        normal_force = std::stod(next("a force in N"));
+        normal_force = std::stod(in.value("a force in N"));
         if (!(normal_force > 0.0)) throw std::invalid_argument("--normal-force must be > 0 N");
       } else if (a == "--config") {
-        config = next("a name");
+        config = in.value("a name");
       } else {
         throw std::invalid_argument("unknown option " + a);
       }

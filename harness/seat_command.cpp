@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "seatfe/build/seat.hpp"
@@ -51,27 +52,23 @@ int seat_command(const std::vector<std::string>& args) {
   std::string out, foam = "data/foam/seat_foam_estimated.csv";
   build::SeatSpec spec;
   try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto next = [&](const char* what) -> std::string {
-        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs " + what);
-        return args[++i];
-      };
+    for (Args in(args); in.more();) {
+      const std::string& a = in.take();
       if (a == "--help" || a == "-h") {
         help();
         return kOk;
       } else if (a == "--out") {
-        out = next("a file");
+        out = in.value("a file");
       } else if (a == "--spa") {
-        spec.spa_deg = std::stod(next("an angle"));
+        spec.spa_deg = std::stod(in.value("an angle"));
       } else if (a == "--sp2ba") {
-        spec.sp2ba_deg = std::stod(next("an angle"));
+        spec.sp2ba_deg = std::stod(in.value("an angle"));
       } else if (a == "--foam") {
-        foam = next("a CSV file");
+        foam = in.value("a CSV file");
       } else if (a == "--pan-length") {
-        spec.seat_pan->length = std::stod(next("a length"));
+        spec.seat_pan->length = std::stod(in.value("a length"));
       } else if (a == "--foot") {
-        const auto v = numbers(next("X,Z,DEG"), 3, a);
+        const auto v = numbers(in.value("X,Z,DEG"), 3, a);
         spec.foot_support->x = v[0];
         spec.foot_support->z = v[1];
         spec.foot_support->angle_deg = v[2];

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
@@ -128,22 +129,18 @@ int solve_command(const std::vector<std::string>& args) {
   int steps = 0;
   std::string lcm_url, lcm_config, lcm_trial = "run";
   double lcm_rate = 10.0;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto next = [&](const char* what) -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs " + what);
-      return args[++i];
-    };
+  for (Args in(args); in.more();) {
+    const std::string& a = in.take();
     try {
       if (a == "--help" || a == "-h") {
         help();
         return kOk;
       } else if (a == "--out") {
-        out = next("a folder");
+        out = in.value("a folder");
       } else if (a == "--skip-unsupported") {
         ro.skip_unsupported = true;
       } else if (a == "--threads") {
-        threads = std::stoi(next("a number"));
+        threads = std::stoi(in.value("a number"));
         if (threads < 1) throw std::invalid_argument("--threads needs a positive number");
       } else if (a == "--quiet") {
         quiet = true;
@@ -154,19 +151,19 @@ int solve_command(const std::vector<std::string>& args) {
       } else if (a == "--iterative") {
         iterative = true;
       } else if (a == "--steps") {
-        steps = std::stoi(next("a number"));
+        steps = std::stoi(in.value("a number"));
         if (steps < 1) throw std::invalid_argument("--steps needs a positive number");
       } else if (a == "--lcm") {
-        lcm_url = next("a URL");
+        lcm_url = in.value("a URL");
         const std::string why = check_lcm_url(lcm_url);
         if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
       } else if (a == "--lcm-rate") {
-        lcm_rate = std::stod(next("a rate in Hz"));
+        lcm_rate = std::stod(in.value("a rate in Hz"));
         if (!(lcm_rate > 0.0)) throw std::invalid_argument("--lcm-rate needs a positive rate");
       } else if (a == "--config") {
-        lcm_config = next("a name");
+        lcm_config = in.value("a name");
       } else if (a == "--trial") {
-        lcm_trial = next("an id");
+        lcm_trial = in.value("an id");
       } else if (a == "--no-vtu") {
         vtu = false;
       } else if (!a.empty() && a[0] == '-') {
