@@ -137,7 +137,8 @@ struct ContactSystem::Impl {
   double wall_work_done = 0.0;
   std::vector<double> xref;
   double max_w2 = 0.0;
-  std::vector<double> node_k;  ///< Gershgorin row sums of the penalty springs per node (CT-4)
+  std::vector<double> spring_k;   ///< Gershgorin row sums of the penalty springs per node (CT-4)
+  std::vector<int> spring_nodes;  ///< the nodes with a non-zero row sum this evaluation
 
   Impl(const Model& m, const std::vector<double>& ms, ContactOptions o)
       : model(m), mass(ms), opt(o) {
@@ -339,7 +340,9 @@ struct ContactSystem::Impl {
       r = InterfaceResult{kind, id};
     }
     max_w2 = 0.0;
-    node_k.assign(model.num_nodes(), 0.0);
+    if (spring_k.size() != model.num_nodes()) spring_k.assign(model.num_nodes(), 0.0);
+    for (int n : spring_nodes) spring_k[std::size_t(n)] = 0.0;  // only what the last one set
+    spring_nodes.clear();
     for (auto& p : passes) {
       const long np = static_cast<long>(p.nodes.size());
       // slave node normals: only master facets facing them are candidates (CT-2)
@@ -435,8 +438,11 @@ struct ContactSystem::Impl {
         // the spring k b b^T: node a's Gershgorin row sum is k |b_a| sum_b |b_b| (CT-4)
         double bsum = 0.0;
         for (int a = 0; a < nl; ++a) bsum += std::abs(coef[a]);
-        for (int a = 0; a < nl; ++a)
-          node_k[std::size_t(nodes[a])] += q.k * std::abs(coef[a]) * bsum;
+        for (int a = 0; a < nl; ++a) {
+          double& row = spring_k[std::size_t(nodes[a])];
+          if (row == 0.0) spring_nodes.push_back(nodes[a]);
+          row += q.k * std::abs(coef[a]) * bsum;
+        }
         const bool slave_side = !p.reverse;
         res.force_on_slave += slave_side ? F : Vec3(-F);
         res.force_on_master += slave_side ? Vec3(-F) : F;
@@ -466,8 +472,9 @@ struct ContactSystem::Impl {
     }
     // the springs' frequency bound: the largest Gershgorin row sum over the nodal mass (CT-4)
     if (!mass.empty())
-      for (std::size_t n = 0; n < node_k.size(); ++n)
-        if (node_k[n] > 0.0 && mass[n] > 0.0) max_w2 = std::max(max_w2, node_k[n] / mass[n]);
+      for (int n : spring_nodes)
+        if (mass[std::size_t(n)] > 0.0)
+          max_w2 = std::max(max_w2, spring_k[std::size_t(n)] / mass[std::size_t(n)]);
   }
 
   double augment() {
