@@ -21,6 +21,7 @@ add_library(seatfe
   src/measure/pressure_metrics.cpp
   src/measure/tissue_roi.cpp
   src/measure/frame.cpp
+  src/measure/frame_comparison.cpp
   src/build/seat.cpp
   src/build/seat_frame.cpp
   src/build/anthropometry.cpp
