@@ -47,6 +47,7 @@ add_library(seatfe
   src/io/xsensor_reader.cpp
   src/io/toml_reader.cpp
   src/io/scenario.cpp
+  src/io/experiment_tables.cpp
 )
 add_library(seatfe::seatfe ALIAS seatfe)
 target_include_directories(seatfe
