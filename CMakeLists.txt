@@ -27,6 +27,8 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 # Embree (contact search) stays behind the contact module
 find_package(embree 3 REQUIRED)
+# CGAL (Mesh_3, header-only) stays behind the build module, in one translation unit
+find_package(CGAL REQUIRED)
 
 add_library(seatfe_warnings INTERFACE)
 target_compile_options(seatfe_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

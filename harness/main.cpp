@@ -18,7 +18,8 @@ void usage(std::FILE* f) {
                "  solve DECK     run an LS-DYNA keyword deck (seatfe solve --help)\n"
                "  replay         publish the measured tables over LCM (seatfe replay --help)\n"
                "  compare        simulation against experiment, live (seatfe compare --help)\n"
-               "  seat           build the seat and write it as a deck (seatfe seat --help)\n\n"
+               "  seat           build the seat and write it as a deck (seatfe seat --help)\n"
+               "  run            the seating study of one configuration (seatfe run --help)\n\n"
                "options:\n"
                "  --help         this text\n"
                "  --version      the version\n\n"
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
       {"solve", seatfe::cli::solve_command},
       {"replay", seatfe::cli::replay_command},
       {"compare", seatfe::cli::compare_command},
-      {"seat", seatfe::cli::seat_command}};
+      {"seat", seatfe::cli::seat_command},
+      {"run", seatfe::cli::run_command}};
   auto it = cmds.find(args[0]);
   if (it == cmds.end()) {
     std::fprintf(stderr, "seatfe: unknown command '%s' (seatfe --help lists them)\n",

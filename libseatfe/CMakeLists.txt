@@ -25,6 +25,10 @@ add_library(seatfe
   src/build/seat.cpp
   src/build/seat_frame.cpp
   src/build/anthropometry.cpp
+  src/build/tet_mesher.cpp
+  src/build/body_shape.cpp
+  src/build/body.cpp
+  src/study/seating.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp
@@ -48,6 +52,7 @@ add_library(seatfe
   src/io/toml_reader.cpp
   src/io/scenario.cpp
   src/io/experiment_tables.cpp
+  src/io/png_writer.cpp
 )
 add_library(seatfe::seatfe ALIAS seatfe)
 target_include_directories(seatfe
@@ -55,7 +60,7 @@ target_include_directories(seatfe
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated src)
 target_link_libraries(seatfe PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX
-  embree SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspgmr ${CHOLMOD_LIBRARY}
+  embree CGAL::CGAL SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspgmr ${CHOLMOD_LIBRARY}
   $<BUILD_INTERFACE:seatfe_warnings>)
 target_include_directories(seatfe PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_compile_features(seatfe PUBLIC cxx_std_20)

@@ -29,7 +29,9 @@ void write_keyword(const Model& m, std::ostream& out) {
   if (!m.title.empty()) out << "*TITLE\n" << m.title << "\n";
   const Controls& c = m.controls;
   out << "*CONTROL_TERMINATION\n" << num(c.end_time) << "," << c.end_cycles << "\n";
-  out << "*CONTROL_TIMESTEP\n" << num(c.dt_init) << "," << num(c.tssfac) << "\n";
+  out << "*CONTROL_TIMESTEP\n" << num(c.dt_init) << "," << num(c.tssfac);
+  if (c.dt2ms != 0.0) out << ",0,0," << num(c.dt2ms);
+  out << "\n";
   if (c.damping != 0.0 || c.damping_curve != 0)
     out << "*DAMPING_GLOBAL\n" << id(c.damping_curve) << "," << num(c.damping) << "\n";
   if (c.dynamic_relaxation)

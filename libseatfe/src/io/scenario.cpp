@@ -24,6 +24,9 @@ Scenario read_scenario(const std::string& path) {
   s.seat.seat_pan->friction = d.number("seat.pan_friction", 0.1);
   s.seat.backrest->friction = d.number("seat.back_friction", 0.1);
   auto& fs = *s.seat.foot_support;
+  // without a position the foot support goes under the body's soles (the subject chose it)
+  s.foot_support_from_body = !d.has("seat.foot_support.x_mm") && !d.has("seat.foot_support.z_mm");
+  s.pan_length_from_body = !d.has("seat.pan_length_mm");
   fs.x = d.number("seat.foot_support.x_mm", fs.x);
   fs.z = d.number("seat.foot_support.z_mm", fs.z);
   fs.angle_deg = d.number("seat.foot_support.angle_deg", fs.angle_deg);

@@ -1,5 +1,6 @@
 #include "seatfe/rigid/joint.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 
@@ -35,15 +36,22 @@ void joint_load(const Joint& j, const RigidBody& b1, const RigidBody& b2, const 
 
 double joint_frequency_sq(const Joint& j, const RigidBody& b1, const RigidBody& b2, const Vec3& x1,
                           const Vec3& x2) {
-  // inverse effective mass at the joint node: 1/m + |r|^2 / I_min, r its arm from the centre
-  // (a translational spring off the centre also turns the body) (RB-5)
+  // largest inverse effective mass at the joint node over all directions d: the largest
+  // eigenvalue of W = I/m + [r]x^T J^-1 [r]x, J the body's inertia tensor in global axes and
+  // r the node's arm from the centre (a translational spring off the centre also turns the
+  // body) (RB-5)
   auto inv_m = [](const RigidBody& b, const Vec3& xn) {
     const bool fixed_t = b.fix_translation[0] && b.fix_translation[1] && b.fix_translation[2];
     const bool fixed_r = b.fix_rotation[0] && b.fix_rotation[1] && b.fix_rotation[2];
-    const double imin = b.inertia.minCoeff();
-    double w = fixed_t ? 0.0 : 1.0 / b.mass;
-    if (!fixed_r && imin > 0.0) w += (xn - b.xc).squaredNorm() / imin;
-    return w;
+    Mat3 W = fixed_t ? Mat3::Zero() : Mat3(Mat3::Identity() / b.mass);
+    if (!fixed_r && b.inertia.minCoeff() > 0.0) {
+      const Vec3 r = xn - b.xc;
+      Mat3 rx;
+      rx << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+      const Mat3 Jinv = b.R * b.inertia.cwiseInverse().asDiagonal() * b.R.transpose();
+      W += rx.transpose() * Jinv * rx;
+    }
+    return Eigen::SelfAdjointEigenSolver<Mat3>(W, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
   };
   auto inv_i = [](const RigidBody& b) {
     const bool fixed = b.fix_rotation[0] && b.fix_rotation[1] && b.fix_rotation[2];

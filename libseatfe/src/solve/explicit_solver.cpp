@@ -35,6 +35,8 @@ struct ExplicitSolver::Impl {
   std::vector<element::ChunkColouring> colours;
   std::vector<double> x, u, v, a, fint, fext, u_prev;
   std::vector<double> inv_mass;  // per dof, 0 on constrained and massless dofs
+  std::vector<double> weight_mass;  // the physical nodal mass: what gravity acts on (EX-7)
+  double added_mass = 0.0;
   std::size_t nn = disc.num_nodes();
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
@@ -52,6 +54,8 @@ struct ExplicitSolver::Impl {
     hist_new = hist;
     u.assign(3 * nn, 0.0);
     v = a = fint = fext = u_prev = x = u;
+    weight_mass = mass;
+    if (model.controls.dt2ms < 0.0) scale_masses(-model.controls.dt2ms);
     inv_mass.assign(3 * nn, 0.0);
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
@@ -280,7 +284,7 @@ struct ExplicitSolver::Impl {
       }
       const long n = static_cast<long>(nn);
 #pragma omp parallel for schedule(static)
-      for (long i = 0; i < n; ++i) fext[3 * i + l.direction] -= mass[i] * s;
+      for (long i = 0; i < n; ++i) fext[3 * i + l.direction] -= weight_mass[i] * s;
     }
     for (const auto& l : model.nodal_loads) {  // f = sf curve(t) (explicit.md, EX-6)
       double s = l.sf;
@@ -289,6 +293,26 @@ struct ExplicitSolver::Impl {
         s *= dr ? (c.sidr >= 1 ? c(t) : c(0.0)) : (c.sidr == 1 ? c(0.0) : c(t));
       }
       for (int n : l.nodes) fext[3 * static_cast<std::size_t>(n) + l.dof - 1] += s;
+    }
+  }
+
+  /// Selective mass scaling (explicit.md, EX-7, after LS-DYNA's DT2MS < 0): an element whose
+  /// stable step dt_e is below `target` gets its mass times (target / dt_e)^2, spread to its
+  /// nodes as the lumped mass is; the added mass has inertia but no weight.
+  void scale_masses(double target) {
+    for (auto& b : blocks) {
+      if (b.rigid) continue;
+      b.mass_scale.assign(b.size(), 1.0);
+      for (std::size_t e = 0; e < b.size(); ++e) {
+        const double w2 = element::max_frequency_sq(b, e, X.data());
+        const double dte = 2.0 / std::sqrt(w2);
+        if (!(dte < target)) continue;
+        const double f = (target / dte) * (target / dte);
+        b.mass_scale[e] = f;
+        const double dm = (f - 1.0) * b.density * b.volume[e] / b.npe;
+        for (int q = 0; q < b.npe; ++q) mass[b.conn[e * b.npe + q]] += dm;
+        added_mass += dm * b.npe;
+      }
     }
   }
 
@@ -353,6 +377,7 @@ ExplicitSolver::ExplicitSolver(const Model& model, ExplicitOptions options)
 ExplicitSolver::~ExplicitSolver() = default;
 
 double ExplicitSolver::stable_dt() const { return impl_->stable_dt(); }
+double ExplicitSolver::added_mass() const { return impl_->added_mass; }
 const std::vector<double>& ExplicitSolver::displacement() const { return impl_->u; }
 const std::vector<double>& ExplicitSolver::velocity() const { return impl_->v; }
 const std::vector<double>& ExplicitSolver::lumped_mass() const { return impl_->mass; }

@@ -13,6 +13,9 @@ struct Scenario {
   build::SeatSpec seat;  ///< with both cushions' foam curves loaded
   std::string foam_path, foam_status;
   double stature_m = 1.74, mass_kg = 80.0;
+  /// No seat.foot_support.x_mm / z_mm: placed under the body's soles; no seat.pan_length_mm:
+  /// the front edge 40 mm behind the knee hollow (build::seat_for_body).
+  bool foot_support_from_body = true, pan_length_from_body = true;
   std::string method = "quasi-static";  ///< or "explicit"
   std::string out_dir;                  ///< default out/NAME
 };

@@ -219,6 +219,9 @@ struct Controls {
   double dt_init = 0.0;             ///< *CONTROL_TIMESTEP DTINIT (0: computed)
   double tssfac = 0.9;              ///< time-step scale factor
   double dt_max = 0.0;              ///< 0: no limit (from LCTM curve not supported)
+  /// DT2MS < 0: explicit mass scaling of only the elements whose step is below |DT2MS|, the
+  /// added mass without weight (explicit.md, EX-7); 0: none (DT2MS > 0 is not supported)
+  double dt2ms = 0.0;
   double damping = 0.0;             ///< *DAMPING_GLOBAL VALDMP (1/s)
   Id damping_curve = 0;             ///< *DAMPING_GLOBAL LCID (0: constant)
   bool dynamic_relaxation = false;  ///< *CONTROL_DYNAMIC_RELAXATION IDRFLG != 0

@@ -55,6 +55,8 @@ class ExplicitSolver {
 
   /// Stable time step of the current configuration.
   double stable_dt() const;
+  /// Mass added by selective mass scaling (Controls::dt2ms), tonne; 0 without it.
+  double added_mass() const;
 
   const std::vector<double>& displacement() const;
   const std::vector<double>& velocity() const;

@@ -1,0 +1,310 @@
+// seatfe run: the seating study for one configuration (docs/theory/study.md): build the body
+// and the seat, let the body settle under gravity, measure what the experiment measured, write
+// JSON, ParaView and PNG outputs and print the comparison with the measurement when one exists.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "seatfe/core/error.hpp"
+#include "seatfe/io/experiment_tables.hpp"
+#include "seatfe/io/foam_curve_file.hpp"
+#include "seatfe/io/frame_json.hpp"
+#include "seatfe/io/keyword_writer.hpp"
+#include "seatfe/io/png_writer.hpp"
+#include "seatfe/io/scenario.hpp"
+#include "seatfe/io/toml_reader.hpp"
+#include "seatfe/measure/frame_comparison.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
+#include "seatfe/study/seating.hpp"
+#include "state_sink.hpp"
+#include "terminal_progress.hpp"
+
+namespace seatfe::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void help() {
+  std::printf(
+      "usage: seatfe run SCENARIO [options]\n"
+      "       seatfe run --spa DEG [--sp2ba DEG] [--stature M] [--mass KG] [options]\n\n"
+      "Builds the seated body (from stature and mass) and the seat of one configuration, lets\n"
+      "the body settle under gravity, measures support forces, pressure maps and tissue under\n"
+      "the ischial tuberosities, writes the outputs and compares them with the measurement of\n"
+      "the same configuration when data/experiments/ has one.\n\n"
+      "options:\n"
+      "  --out DIR            output folder (default out/NAME)\n"
+      "  --explicit           settle dynamically, explicit (the default)\n"
+      "  --quasi-static       static equilibrium by Newton's method (KINSOL)\n"
+      "  --coarse             the coarse body (about 15k elements, for quick checks)\n"
+      "  --calibration FILE   tuned parameters (default data/calibration/seatfe_calibration.toml)\n"
+      "  --experiments DIR    measured tables (default data/experiments)\n"
+      "  --settle S           settling time, s (default 0.6)\n"
+      "  --threads N          OpenMP threads\n"
+      "  --deck FILE          also write the built model as a keyword deck\n"
+      "  --no-vtu             no ParaView files\n\n"
+      "outputs in DIR: NAME.json (the frame: forces, pressure metrics and maps, tissue),\n"
+      "NAME.pvd + NAME_NNNN.vtu, NAME_SP.png and NAME_SB.png (simulated pressure maps).\n");
+}
+
+struct Timer {
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  double lap() {
+    const auto t = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(t - t0).count();
+    t0 = t;
+    return s;
+  }
+};
+
+/// The calibrated parameters (data/calibration/seatfe_calibration.toml).
+void apply_calibration(const std::string& path, build::BodySpec& b) {
+  const io::TomlDocument d = io::read_toml_file(path);
+  d.only({"flesh.c10_mpa", "flesh.pr"});
+  b.flesh_c10 = d.number("flesh.c10_mpa", b.flesh_c10);
+  b.flesh_pr = d.number("flesh.pr", b.flesh_pr);
+}
+
+void print_table(const measure::Frame& sim, const measure::Frame& exp) {
+  const auto rows = measure::compare_frames(sim, exp);
+  std::printf("\n%s, simulation against experiment (Liu et al. 2023):\n", sim.configuration.c_str());
+  std::printf("  %-18s %10s %10s %10s %8s\n", "quantity", "Exp", "Sim", "D", "D %");
+  for (const auto& r : rows)
+    std::printf("  %-18s %10.1f %10.1f %10.1f %7.1f%%\n", r.quantity.c_str(), r.experiment,
+                r.simulation, r.d, r.d_pct);
+  const double h = measure::mean_abs_d(rows, {"Fx_SB_G", "Fx_SP_G", "Fx_FS_G"});
+  const double v = measure::mean_abs_d(rows, {"Fz_SB_G", "Fz_SP_G", "Fz_FS_G"});
+  std::printf("  mean |D| global forces: horizontal %.1f N, vertical %.1f N "
+              "(reference model: 22.3 N, 15.5 N)\n", h, v);
+}
+
+}  // namespace
+
+int run_command(const std::vector<std::string>& args) {
+  std::string scenario_path, out, calibration = "data/calibration/seatfe_calibration.toml";
+  std::string experiments = "data/experiments", deck;
+  study::SeatingCase sc;
+  bool have_spa = false, quasi_static = false, coarse = false, vtu = true;
+  double stature = 1.74, mass = 80.0;
+  int threads = 0;
+  try {
+    for (Args in(args); in.more();) {
+      const std::string& a = in.take();
+      if (a == "--help" || a == "-h") {
+        help();
+        return kOk;
+      } else if (a == "--out") {
+        out = in.value("a folder");
+      } else if (a == "--spa") {
+        sc.seat.spa_deg = std::stod(in.value("an angle"));
+        have_spa = true;
+      } else if (a == "--sp2ba") {
+        sc.seat.sp2ba_deg = std::stod(in.value("an angle"));
+      } else if (a == "--stature") {
+        stature = std::stod(in.value("metres"));
+      } else if (a == "--mass") {
+        mass = std::stod(in.value("kilograms"));
+      } else if (a == "--explicit") {
+        quasi_static = false;
+      } else if (a == "--quasi-static") {
+        quasi_static = true;
+      } else if (a == "--coarse") {
+        coarse = true;
+      } else if (a == "--calibration") {
+        calibration = in.value("a file");
+      } else if (a == "--experiments") {
+        experiments = in.value("a folder");
+      } else if (a == "--settle") {
+        sc.settle_time_s = std::stod(in.value("seconds"));
+      } else if (a == "--threads") {
+        threads = std::stoi(in.value("a count"));
+      } else if (a == "--deck") {
+        deck = in.value("a file");
+      } else if (a == "--no-vtu") {
+        vtu = false;
+      } else if (!a.empty() && a[0] != '-' && scenario_path.empty()) {
+        scenario_path = a;
+      } else {
+        throw std::invalid_argument("unknown option " + a);
+      }
+    }
+    if (scenario_path.empty() == !have_spa)
+      throw std::invalid_argument("give a SCENARIO file or --spa DEG (not both)");
+    if (!(sc.settle_time_s > 0)) throw std::invalid_argument("--settle must be > 0");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seatfe run: %s (seatfe run --help)\n", e.what());
+    return kUsage;
+  }
+  if (threads > 0) omp_set_num_threads(threads);
+  Timer timer;
+  study::SeatingModel s;
+  try {
+    if (!scenario_path.empty()) {
+      const io::Scenario scn = io::read_scenario(scenario_path);
+      sc.name = scn.name;
+      sc.seat = scn.seat;
+      sc.pan_length_from_body = scn.pan_length_from_body;
+      sc.foot_support_from_body = scn.foot_support_from_body;
+      stature = scn.stature_m;
+      mass = scn.mass_kg;
+      if (scn.method == "quasi-static") quasi_static = true;
+      if (out.empty()) out = scn.out_dir;
+      std::printf("seatfe run: scenario %s (foam: %s)\n", scenario_path.c_str(),
+                  scn.foam_status.c_str());
+    } else {
+      char name[64];
+      std::snprintf(name, sizeof name, "SPA%g_SP2BA%g", sc.seat.spa_deg, sc.seat.sp2ba_deg);
+      sc.name = name;
+      const auto curve = io::read_foam_curve("data/foam/seat_foam_estimated.csv");
+      sc.seat.seat_pan->foam.curve = curve.curve;
+      sc.seat.backrest->foam.curve = curve.curve;
+      sc.seat.backrest->foam.shape = 5.0;  // experiment.md: backrest SHAPE 5
+    }
+    // an explicit "quasi-static" flag on the command line wins over the scenario
+    for (const auto& a : args)
+      if (a == "--explicit") quasi_static = false;
+    if (out.empty()) out = "out/" + sc.name;
+    sc.body.dims = build::scaled_anthropometry(stature, mass);
+    if (coarse) {
+      sc.body.fine_size = 16.0;
+      sc.body.coarse_size = 36.0;
+      sc.body.limb_size = 48.0;
+      sc.body.facet_distance = 2.5;
+      for (auto* c : {&sc.seat.seat_pan, &sc.seat.backrest})
+        if (*c) (*c)->element_size = 25.4, (*c)->thickness_divisions = 2;
+    }
+    apply_calibration(calibration, sc.body);
+    std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
+                sc.seat.spa_deg, sc.seat.sp2ba_deg,
+                quasi_static ? "quasi-static" : "explicit settling");
+    s = study::build_seating_model(sc);
+    if (quasi_static) {
+      s.model.controls.implicit = true;
+      s.model.curves.back().o = {0.0, 1.0};  // gravity ramped over the load path
+      s.model.curves.back().a = {0.0, 1.0};
+      s.model.controls.end_time = 1.0;
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "seatfe run: input error: %s\n", e.what());
+    return kInputError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seatfe run: model error: %s\n", e.what());
+    return kInputError;
+  }
+  const double t_build = timer.lap();
+  const auto& B = s.body;
+  std::printf("  body: %zu tetrahedra (%zu nodes), %zu segments, %zu joints, %.3f kg; meshed in "
+              "%.1f s; worst flesh tetrahedron quality %.3f\n",
+              B.elements, B.nodes, B.segments.size(), B.joints.size(), B.mass_kg, B.mesh_seconds,
+              B.min_quality);
+  std::printf("  seat pan length %.1f mm; foot support at x %.1f, z %.1f mm; IT apexes %.1f mm "
+              "apart, %.1f mm of tissue below\n",
+              s.seat.spec.seat_pan ? s.seat.spec.seat_pan->length : 0.0,
+              s.seat.spec.foot_support ? s.seat.spec.foot_support->x : 0.0,
+              s.seat.spec.foot_support ? s.seat.spec.foot_support->z : 0.0,
+              (B.it_apex[0] - B.it_apex[1]).norm(), B.tissue_under_it_mm);
+  std::printf("  model: %zu elements, %zu nodes\n", s.model.num_elements(), s.model.num_nodes());
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) {
+    std::fprintf(stderr, "seatfe run: output error: cannot create %s\n", out.c_str());
+    return kOutputError;
+  }
+  if (!deck.empty()) {
+    try {
+      io::write_keyword_file(s.model, deck);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
+      return kOutputError;
+    }
+  }
+  // solve
+  TerminalProgress tp(false);
+  std::vector<double> u;
+  const contact::ContactSystem* cs = nullptr;
+  solve::RunResult rr;
+  std::unique_ptr<solve::ExplicitSolver> ex;
+  std::unique_ptr<solve::QuasiStaticSolver> qs;
+  try {
+    if (quasi_static) {
+      qs = std::make_unique<solve::QuasiStaticSolver>(s.model);
+      Sink<solve::QuasiStaticSolver> sink(s.model, *qs, out, sc.name, vtu, tp);
+      rr = qs->run(&sink);
+      u = qs->displacement();
+      cs = qs->contact();
+    } else {
+      ex = std::make_unique<solve::ExplicitSolver>(s.model);
+      std::printf("  explicit: step %.3g s, mass added by scaling %.4f kg (%.3f %%)\n",
+                  ex->stable_dt() * s.model.controls.tssfac, ex->added_mass() * 1e3,
+                  100.0 * ex->added_mass() * 1e3 / B.mass_kg);
+      Sink<solve::ExplicitSolver> sink(s.model, *ex, out, sc.name, vtu, tp);
+      rr = ex->run(&sink);
+      u = ex->displacement();
+      cs = ex->contact();
+    }
+  } catch (const InputError& e) {
+    tp.finish();
+    std::fprintf(stderr, "seatfe run: input error: %s\n", e.what());
+    return kInputError;
+  }
+  tp.finish();
+  const double t_solve = timer.lap();
+  if (!rr.ok) std::fprintf(stderr, "seatfe run: solver failure: %s\n", rr.error.c_str());
+  std::printf("  solve: %ld %s, %.1f s\n", rr.cycles, quasi_static ? "steps" : "cycles", t_solve);
+  // measure
+  measure::Frame frame;
+  try {
+    const auto tissue = study::measure_tissue_under_its(s, u);
+    frame = study::seating_frame(s, *cs, u, tissue);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seatfe run: measuring failed: %s\n", e.what());
+    return kSolverFailure;
+  }
+  const double t_measure = timer.lap();
+  // write
+  const std::string base = (fs::path(out) / sc.name).string();
+  try {
+    io::write_frame_json_file(frame, base + ".json");
+    for (const auto& [code, map] : frame.maps)
+      io::write_pressure_png(base + "_" + code + ".png", map, 8, 0.0, frame.threshold_kpa);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
+    return kOutputError;
+  }
+  const double t_write = timer.lap();
+  const auto& f = *frame.forces;
+  std::printf("\n  forces on the supports (N, global): SB (%.1f, %.1f)  SP (%.1f, %.1f)  FS "
+              "(%.1f, %.1f);  Sum_Fx %.1f, Sum_Fz %.1f (weight %.1f N)\n",
+              f.sb.global.x(), f.sb.global.z(), f.sp.global.x(), f.sp.global.z(), f.fs.global.x(),
+              f.fs.global.z(), f.sum_fx, f.sum_fz, s.weight_n);
+  for (const auto& [k, v] : frame.metrics) std::printf("  %s = %.2f\n", k.c_str(), v);
+  // compare with the measurement of the same configuration
+  try {
+    const auto exps = io::read_experiment_frames(experiments + "/experiment_forces.csv",
+                                                 experiments + "/experiment_pressure.csv");
+    bool found = false;
+    for (const auto& e : exps)
+      if (e.configuration == frame.configuration) print_table(frame, e), found = true;
+    if (!found)
+      std::printf("\n  no measurement of %s: nothing to compare (a blind prediction)\n",
+                  frame.configuration.c_str());
+  } catch (const InputError& e) {
+    std::printf("\n  measured tables not read (%s): no comparison\n", e.what());
+  }
+  std::printf("\n  time: build and mesh %.1f s, solve %.1f s, measure %.1f s, write %.1f s; "
+              "outputs in %s\n",
+              t_build, t_solve, t_measure, t_write, out.c_str());
+  return rr.ok ? kOk : kSolverFailure;
+}
+
+}  // namespace seatfe::cli

@@ -1,0 +1,99 @@
+#pragma once
+// The seated adult body (docs/theory/body.md, BD-4..8): rigid bones (pelvis with the ischial
+// tuberosities, femurs, shanks with feet, lumbar spine, ribcage with the scapula region, head
+// and neck, upper arms, forearms with hands) inside Neo-Hookean flesh meshed with tetrahedra,
+// joined by 6-DOF joints, built from body dimensions in the seated posture of a seat.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "seatfe/build/anthropometry.hpp"
+#include "seatfe/build/seat.hpp"
+#include "seatfe/mesh/model.hpp"
+
+namespace seatfe::build {
+
+/// One joint's spring and damper (a MAT_066 discrete beam, rigid.md RB-5): the same value on
+/// the three axes, translational N/mm and N s/mm, rotational N mm/rad and N mm s/rad.
+struct JointSpec {
+  double k_trans = 5000.0, c_trans = 2.0;
+  double k_rot = 6.0e4, c_rot = 2000.0;
+};
+
+/// Every default is documented with its reason in docs/theory/body.md (BD-6, BD-7); the values
+/// calibrated on SPA0 / SPA10 come from data/calibration/seatfe_calibration.toml.
+struct BodySpec {
+  Anthropometry dims;
+  double flesh_c10 = 0.002;  ///< MPa (mu = 4 kPa; physics.md: 1-4 kPa)
+  double flesh_pr = 0.49;
+  NeoHookean::Form flesh_form = NeoHookean::Form::Decoupled;
+  double fine_size = 10.0;    ///< mm: under the ITs, buttocks, thighs, back against the backrest
+  double coarse_size = 24.0;  ///< mm: the rest of the trunk and thighs
+  double limb_size = 32.0;    ///< mm: head, arms, shanks and feet
+  double facet_distance = 1.0;
+  double release_gap = 3.0;   ///< mm: the skin's clearance from cushions and foot support
+  double knee_angle_deg = 20.0;  ///< the shank forward of the seat-pan normal (one posture)
+  JointSpec spine, neck, hip, knee, shoulder, elbow;
+  Id first_id = 100;  ///< parts, materials and sets from here
+  Id first_node_id = 1, first_element_id = 1;
+  unsigned seed = 1;
+  BodySpec();
+};
+
+/// The body segments: a rigid bone and the flesh around it.
+enum class Segment {
+  Pelvis, Lumbar, Thorax, HeadNeck,
+  FemurL, FemurR, ShankL, ShankR,
+  UpperArmL, UpperArmR, ForearmL, ForearmR
+};
+inline constexpr int kSegments = 12;
+const char* to_string(Segment s);
+
+struct BodySegment {
+  Segment segment = Segment::Pelvis;
+  std::string group;  ///< the mass-share group: "head", "trunk", "left upper limb", ...
+  Id bone_part = 0, flesh_part = 0;
+  double mass_kg = 0.0;  ///< bone and flesh
+  double density = 0.0;  ///< t/mm^3, the same for its bone and flesh
+  std::size_t bone_elements = 0, flesh_elements = 0;
+};
+
+struct BodyJoint {
+  std::string name;  ///< "L5-S1", "left hip", ...
+  Segment a = Segment::Pelvis, b = Segment::Pelvis;
+  Vec3 position = Vec3::Zero();
+  Id beam_id = 0, beam_part = 0;
+};
+
+/// Where the body sits: the seat's angles and the foot support's tilt (the one posture).
+struct BodyPosture {
+  double spa_deg = 0.0, sp2ba_deg = 100.0;
+  double foot_angle_deg = 0.0;
+};
+
+struct Body {
+  std::vector<BodySegment> segments;  ///< in Segment order
+  std::vector<BodyJoint> joints;
+  std::vector<Id> flesh_parts, bone_parts;
+  Id part_set = 0;           ///< every body part: the skin is its exterior
+  Id foot_node_set = 0;      ///< skin nodes of the soles
+  std::array<Vec3, 2> it_apex{};  ///< lowest points of the left and right ITs, global, mm
+  double tissue_under_it_mm = 0.0;  ///< vertical, skin to IT apex, before loading
+  double pan_length_mm = 0.0;  ///< the seat pan's front edge 40 mm behind the knee hollow
+  FootSupportSpec foot_support;  ///< placed under the soles at the release gap
+  double mass_kg = 0.0;
+  std::size_t nodes = 0, elements = 0;
+  double min_quality = 0.0;  ///< the worst tetrahedron (tet_quality)
+  double mesh_seconds = 0.0;
+};
+
+/// Builds the body in the posture, meshes it and appends it to `model` (which must not yet
+/// hold the body's ids). Throws InputError for impossible specs (sizes, angles) and
+/// std::runtime_error when a bone got no element (a mesh too coarse for it).
+Body add_body(Model& model, const BodySpec& spec, const BodyPosture& posture);
+
+/// The seat that goes with the body: the spec's angles, seat pan length and foot support set
+/// from the body (front edge 40 mm behind the knee hollow, the soles at the release gap).
+SeatSpec seat_for_body(const SeatSpec& base, const Body& body);
+
+}  // namespace seatfe::build

@@ -1,0 +1,25 @@
+#pragma once
+// PNG images of pressure maps (PNG 1.2: 8-bit RGB, zlib stored blocks, no compression
+// library needed). docs/user-guide.md "Outputs".
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "seatfe/measure/pressure_map.hpp"
+
+namespace seatfe::io {
+
+/// Writes an 8-bit RGB image (rgb: 3 bytes per pixel, rows top to bottom). Throws InputError
+/// naming the file when it cannot be written.
+void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+
+/// A pressure map as an image: `scale` pixels per sensor, row 0 at the top, columns left to
+/// right as the map stores them; colour from 0 (white) through blue, green, yellow to red at
+/// `max_kpa` (0: the map's peak); cells below `threshold_kpa` white.
+void write_pressure_png(const std::string& path, const measure::PressureMap& map, int scale = 8,
+                        double max_kpa = 0.0, double threshold_kpa = 0.0);
+
+/// CRC-32 of PNG chunks (ISO 3309 polynomial), exposed for tests.
+std::uint32_t crc32(const std::uint8_t* data, std::size_t n, std::uint32_t crc = 0);
+
+}  // namespace seatfe::io

@@ -1,0 +1,55 @@
+#pragma once
+// One seating configuration end to end (docs/theory/study.md, ST-1..4): the body built in the
+// seat's posture, the seat fitted to it, gravity, the settling run's controls, and the Frame of
+// everything the experiment measures at the solver's final state.
+#include <string>
+#include <vector>
+
+#include "seatfe/build/body.hpp"
+#include "seatfe/build/seat.hpp"
+#include "seatfe/contact/contact_system.hpp"
+#include "seatfe/measure/frame.hpp"
+#include "seatfe/measure/tissue_roi.hpp"
+
+namespace seatfe::study {
+
+struct SeatingCase {
+  std::string name = "custom";  ///< the configuration (compared with a measurement of that name)
+  build::SeatSpec seat;         ///< angles, cushions (foam loaded), foot support angle, friction
+  bool pan_length_from_body = true;    ///< front edge 40 mm behind the knee hollow
+  bool foot_support_from_body = true;  ///< under the soles at the release gap
+  build::BodySpec body;
+  double gravity = 9810.0;      ///< mm/s^2
+  double settle_time_s = 0.6;   ///< explicit: simulated settling time
+  double damping = 0.0;         ///< explicit: mass damping, 1/s (0: ST-2's choice)
+  double dt2ms = -1.0e-4;       ///< explicit: selective mass scaling below this step (EX-7)
+};
+
+struct SeatingModel {
+  std::string name;
+  Model model;
+  build::Seat seat;
+  build::Body body;
+  std::vector<measure::SupportLink> links;
+  double weight_n = 0.0;  ///< the body's weight, N
+  double build_seconds = 0.0;
+};
+
+/// Builds body, seat, contacts, gravity and controls (ST-1, ST-2). Throws InputError for
+/// impossible parameters (naming them).
+SeatingModel build_seating_model(const SeatingCase& c);
+
+/// Tissue under both ITs in both ROIs (20 and 50 mm): before loading at the reference
+/// coordinates, loaded at X + u with the cylinders under the moved ITs (MS-7, MS-8).
+struct TissueResult {
+  double diameter_mm = 20.0;
+  std::vector<measure::TissueChange> sides;  ///< left, right
+};
+std::vector<TissueResult> measure_tissue_under_its(const SeatingModel& s,
+                                                   const std::vector<double>& u);
+
+/// The simulated Frame: forces, both maps with their metrics, tissue (ST-3).
+measure::Frame seating_frame(const SeatingModel& s, const contact::ContactSystem& contact,
+                             const std::vector<double>& u, const std::vector<TissueResult>& tissue);
+
+}  // namespace seatfe::study

@@ -1,0 +1,304 @@
+// The seated body as a model: mesh, parts, segment masses, joints, skin and soles
+// (docs/theory/body.md, BD-4..8).
+#include "seatfe/build/body.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <cmath>
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "body_shape.hpp"
+#include "seatfe/build/tet_mesher.hpp"
+#include "seatfe/core/error.hpp"
+#include "seatfe/mesh/exterior_faces.hpp"
+
+namespace seatfe::build {
+
+namespace {
+
+void require(bool ok, const std::string& param, const std::string& what) {
+  if (!ok) throw InputError("body", param + ": " + what);
+}
+
+/// Segment -> its mass-share group and its share of the group (de Leva 1996 male segment
+/// masses within each of Huang's groups; BD-3).
+struct Share {
+  const char* group;
+  double of_group;
+};
+Share share(Segment s) {
+  // de Leva (1996), male, % body mass: upper trunk 15.96, middle 16.33, lower 11.17; head 6.94;
+  // upper arm 2.71, forearm 1.62, hand 0.61; thigh 14.16, shank 4.33, foot 1.37
+  constexpr double trunk = 15.96 + 16.33 + 11.17, arm = 2.71 + 1.62 + 0.61,
+                   leg = 14.16 + 4.33 + 1.37;
+  switch (s) {
+    case Segment::Pelvis: return {"trunk", 11.17 / trunk};
+    case Segment::Lumbar: return {"trunk", 16.33 / trunk};
+    case Segment::Thorax: return {"trunk", 15.96 / trunk};
+    case Segment::HeadNeck: return {"head", 1.0};
+    case Segment::FemurL: return {"left lower limb", 14.16 / leg};
+    case Segment::FemurR: return {"right lower limb", 14.16 / leg};
+    case Segment::ShankL: return {"left lower limb", (4.33 + 1.37) / leg};
+    case Segment::ShankR: return {"right lower limb", (4.33 + 1.37) / leg};
+    case Segment::UpperArmL: return {"left upper limb", 2.71 / arm};
+    case Segment::UpperArmR: return {"right upper limb", 2.71 / arm};
+    case Segment::ForearmL: return {"left upper limb", (1.62 + 0.61) / arm};
+    default: return {"right upper limb", (1.62 + 0.61) / arm};
+  }
+}
+
+double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return (b - a).cross(c - a).dot(d - a) / 6.0;
+}
+
+}  // namespace
+
+const char* to_string(Segment s) {
+  static const char* names[kSegments] = {"pelvis",       "lumbar spine",  "thorax",
+                                         "head and neck", "left femur",   "right femur",
+                                         "left shank",   "right shank",   "left upper arm",
+                                         "right upper arm", "left forearm", "right forearm"};
+  return names[static_cast<int>(s)];
+}
+
+BodySpec::BodySpec() {
+  // joint springs and dampers (BD-6): estimates, see docs/theory/body.md
+  spine = {5000.0, 2.0, 1.0e5, 3000.0};
+  neck = {5000.0, 2.0, 6.0e4, 1000.0};
+  hip = {5000.0, 2.0, 6.0e4, 2000.0};
+  knee = {5000.0, 2.0, 4.0e4, 1000.0};
+  shoulder = {5000.0, 2.0, 3.0e4, 500.0};
+  elbow = {5000.0, 2.0, 2.0e4, 300.0};
+}
+
+Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
+  require(spec.fine_size > 0 && spec.coarse_size >= spec.fine_size &&
+              spec.limb_size >= spec.fine_size,
+          "mesh sizes", "need 0 < fine_size <= coarse_size, limb_size");
+  require(spec.flesh_c10 > 0, "flesh_c10", "must be > 0 MPa");
+  require(spec.flesh_pr > 0 && spec.flesh_pr < 0.5, "flesh_pr", "must be in (0, 0.5)");
+  require(spec.release_gap >= 0, "release_gap", "must be >= 0 mm");
+  require(posture.spa_deg >= -5 && posture.spa_deg <= 30, "spa_deg", "expected -5 to 30 degrees");
+  require(posture.sp2ba_deg >= 90 && posture.sp2ba_deg <= 130, "sp2ba_deg",
+          "expected 90 to 130 degrees");
+  require(std::abs(posture.foot_angle_deg) <= 45, "foot_angle_deg", "expected -45 to 45 degrees");
+  for (const auto& p : m.parts)
+    require(p.id < spec.first_id || p.id >= spec.first_id + 100, "first_id",
+            "part " + std::to_string(p.id) + " is already in the model");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const detail::BodyShape shape = detail::body_shape(spec, posture);
+  LabelledDomain dom;
+  dom.label = [&shape](const Vec3& p) { return shape.label(p); };
+  dom.size = [&shape](const Vec3& p) { return shape.size(p); };
+  dom.lo = shape.lo;
+  dom.hi = shape.hi;
+  dom.facet_distance = spec.facet_distance;
+  dom.seed = spec.seed;
+  if (const char* e = std::getenv("SEATFE_ODT")) dom.odt_time_s = std::atof(e);
+  for (int s = 0; s < kSegments; ++s) dom.free_labels.push_back(2 + s);
+  for (const auto* group : {&shape.bones, &shape.flesh})
+    for (const auto& solid : *group) dom.seeds.push_back(solid.inside_point());
+  const TetMesh mesh = mesh_labelled_domain(dom);
+
+  Body body;
+  body.mesh_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // the segment of each tetrahedron: its bone's, or the flesh solid it lies deepest in
+  std::vector<Segment> seg(mesh.tets.size());
+  std::vector<bool> bone(mesh.tets.size());
+  std::array<double, kSegments> volume{};
+  for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
+    const auto& t = mesh.tets[e];
+    const Vec3 c = 0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] +
+                           mesh.points[t[3]]);
+    bone[e] = mesh.labels[e] >= 2;
+    seg[e] = bone[e] ? static_cast<Segment>(mesh.labels[e] - 2) : shape.flesh_segment(c);
+    volume[static_cast<int>(seg[e])] += tet_volume(mesh.points[t[0]], mesh.points[t[1]],
+                                                   mesh.points[t[2]], mesh.points[t[3]]);
+  }
+  // flesh cells whose four nodes all lie on one bone move with it: they join the bone
+  std::vector<int> bone_of(mesh.points.size(), -1);
+  for (std::size_t e = 0; e < mesh.tets.size(); ++e)
+    if (bone[e])
+      for (int q : mesh.tets[e]) bone_of[q] = static_cast<int>(seg[e]);
+  for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
+    if (bone[e]) continue;
+    const auto& t = mesh.tets[e];
+    const int b0 = bone_of[t[0]];
+    if (b0 >= 0 && bone_of[t[1]] == b0 && bone_of[t[2]] == b0 && bone_of[t[3]] == b0) {
+      const double v = tet_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]],
+                                  mesh.points[t[3]]);
+      volume[static_cast<int>(seg[e])] -= v;
+      seg[e] = static_cast<Segment>(b0);
+      volume[b0] += v;
+      bone[e] = true;
+    }
+  }
+  // segment masses: Huang's group shares normalised to the body mass (BD-3), split within a
+  // group after de Leva; one density per segment gives it exactly
+  std::map<std::string, double> group_kg;
+  for (const auto& sm : segment_masses(spec.dims.mass_kg)) {
+    std::string g = sm.segment;
+    group_kg[g] = sm.mass_kg;
+  }
+  const Id first_node = spec.first_node_id;
+  const std::size_t n0 = m.num_nodes();
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+    m.node_ids.push_back(first_node + static_cast<Id>(i));
+    m.coords.push_back(mesh.points[i]);
+  }
+  const Id sec_tet = spec.first_id + 98, sec_beam = spec.first_id + 99;
+  m.sections.push_back({sec_tet, 10, 0.1});
+  {
+    Section s;
+    s.id = sec_beam;
+    s.elform = 6;
+    s.beam = true;
+    m.sections.push_back(s);
+  }
+  std::array<std::size_t, 2 * kSegments> block_of{};
+  for (int s = 0; s < kSegments; ++s) {
+    const Segment sg = static_cast<Segment>(s);
+    const Share sh = share(sg);
+    const auto it = group_kg.find(sh.group);
+    if (it == group_kg.end()) throw std::logic_error("body: no mass group " + std::string(sh.group));
+    BodySegment bs;
+    bs.segment = sg;
+    bs.group = sh.group;
+    bs.mass_kg = it->second * sh.of_group;
+    if (volume[s] <= 0.0)
+      throw std::runtime_error(std::string("body: segment ") + to_string(sg) +
+                               " got no elements (mesh sizes too coarse)");
+    bs.density = bs.mass_kg * 1e-3 / volume[s];  // t/mm^3
+    bs.bone_part = spec.first_id + 2 * s;
+    bs.flesh_part = spec.first_id + 2 * s + 1;
+    m.materials.push_back({bs.bone_part, std::string(to_string(sg)) + " bone", bs.density,
+                           RigidMaterial{1.0, 0.3, 0, 0, 0}});
+    NeoHookean nh{spec.flesh_c10, spec.flesh_pr, spec.flesh_form};
+    m.materials.push_back({bs.flesh_part, std::string(to_string(sg)) + " flesh", bs.density, nh});
+    m.parts.push_back({bs.bone_part, std::string(to_string(sg)) + " bone", sec_tet, bs.bone_part});
+    m.parts.push_back({bs.flesh_part, std::string(to_string(sg)) + " flesh", sec_tet,
+                       bs.flesh_part});
+    for (int k = 0; k < 2; ++k) {
+      ElementBlock eb;
+      eb.type = ElementType::Tet4;
+      eb.part_id = k == 0 ? bs.bone_part : bs.flesh_part;
+      block_of[2 * s + k] = m.blocks.size();
+      m.blocks.push_back(eb);
+    }
+    body.bone_parts.push_back(bs.bone_part);
+    body.flesh_parts.push_back(bs.flesh_part);
+    body.mass_kg += bs.mass_kg;
+    body.segments.push_back(bs);
+  }
+  // elements in Morton order of their centroids (5 mm cells): neighbours in the mesh are
+  // neighbours in memory, which the solvers' chunk colouring and caches need
+  std::vector<std::pair<std::uint64_t, std::size_t>> order(mesh.tets.size());
+  for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
+    const auto& t = mesh.tets[e];
+    const Vec3 c = 0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] +
+                           mesh.points[t[3]]);
+    std::uint64_t key = 0;
+    std::array<std::uint64_t, 3> q{};
+    for (int k = 0; k < 3; ++k)
+      q[k] = static_cast<std::uint64_t>(std::max(0.0, (c[k] - shape.lo[k]) / 5.0)) & 0x1fffff;
+    for (int bit = 20; bit >= 0; --bit)
+      for (int k = 0; k < 3; ++k) key = (key << 1) | ((q[k] >> bit) & 1u);
+    order[e] = {key, e};
+  }
+  std::sort(order.begin(), order.end());
+  Id eid = spec.first_element_id;
+  body.min_quality = 1.0;
+  for (const auto& [key, e] : order) {
+    const int s = static_cast<int>(seg[e]);
+    ElementBlock& eb = m.blocks[block_of[2 * s + (bone[e] ? 0 : 1)]];
+    eb.element_ids.push_back(eid++);
+    const auto& t = mesh.tets[e];
+    for (int q = 0; q < 4; ++q) eb.connectivity.push_back(static_cast<int>(n0) + t[q]);
+    (bone[e] ? body.segments[s].bone_elements : body.segments[s].flesh_elements)++;
+    if (!bone[e])
+      body.min_quality = std::min(body.min_quality,
+                                tet_quality(mesh.points[t[0]], mesh.points[t[1]],
+                                            mesh.points[t[2]], mesh.points[t[3]]));
+  }
+  for (const auto& bs : body.segments)
+    if (bs.bone_elements == 0)
+      throw std::runtime_error(std::string("body: the ") + to_string(bs.segment) +
+                               " bone got no elements (fine_size too coarse for it)");
+  // drop empty blocks (a segment without flesh elements)
+  std::erase_if(m.blocks, [](const ElementBlock& eb) { return eb.element_ids.empty(); });
+
+  // joints: two coincident nodes, each carried by one bone, joined by a discrete beam (BD-6)
+  Id nid = first_node + static_cast<Id>(mesh.points.size());
+  Id beam_id = spec.first_element_id + static_cast<Id>(mesh.tets.size());
+  std::map<const JointSpec*, Id> beam_part;
+  for (const auto& jp : shape.joints) {
+    auto [it, fresh] = beam_part.try_emplace(jp.spec, spec.first_id + 40 +
+                                                          static_cast<Id>(beam_part.size()));
+    if (fresh) {
+      const JointSpec& js = *jp.spec;
+      LinearDiscreteBeam law;
+      law.tk = Vec3::Constant(js.k_trans);
+      law.td = Vec3::Constant(js.c_trans);
+      law.rk = Vec3::Constant(js.k_rot);
+      law.rd = Vec3::Constant(js.c_rot);
+      m.materials.push_back({it->second, "joint " + jp.name, 0.0, law});
+      m.parts.push_back({it->second, "joints like " + jp.name, sec_beam, it->second});
+    }
+    const int na = static_cast<int>(m.num_nodes());
+    for (int k = 0; k < 2; ++k) {
+      m.node_ids.push_back(nid++);
+      m.coords.push_back(jp.position);
+    }
+    m.extra_nodes.push_back({body.segments[static_cast<int>(jp.a)].bone_part, 0, {na}});
+    m.extra_nodes.push_back({body.segments[static_cast<int>(jp.b)].bone_part, 0, {na + 1}});
+    m.beams.push_back({beam_id, it->second, na, na + 1});
+    body.joints.push_back({jp.name, jp.a, jp.b, jp.position, beam_id, it->second});
+    ++beam_id;
+  }
+
+  // the skin: the exterior of every body part; the soles: its nodes near the foot support
+  std::vector<Id> all = body.flesh_parts;
+  all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
+  body.part_set = spec.first_id + 90;
+  m.part_sets.push_back({body.part_set, "body", all});
+  std::set<int> sole;
+  std::vector<Id> feet{body.segments[6].flesh_part, body.segments[6].bone_part,
+                       body.segments[7].flesh_part, body.segments[7].bone_part};
+  for (const auto& f : exterior_faces(m, feet))
+    for (int q = 0; q < f.num_nodes; ++q) {
+      const int nd = f.nodes[q];
+      if ((m.coords[nd] - shape.sole_centre).dot(shape.foot_normal) < spec.release_gap + 12.0)
+        sole.insert(nd);
+    }
+  body.foot_node_set = spec.first_id + 91;
+  m.node_sets.push_back({body.foot_node_set, "soles", {sole.begin(), sole.end()}});
+
+  body.it_apex = shape.it_apex;
+  body.tissue_under_it_mm = shape.tissue_under_it;
+  body.pan_length_mm = shape.knee_hollow_x - 40.0;
+  body.foot_support.x = shape.sole_centre.x();
+  body.foot_support.z = shape.sole_centre.z();
+  body.foot_support.angle_deg = posture.foot_angle_deg;
+  body.nodes = mesh.points.size();
+  body.elements = mesh.tets.size();
+  return body;
+}
+
+SeatSpec seat_for_body(const SeatSpec& base, const Body& body) {
+  SeatSpec s = base;
+  if (s.seat_pan) s.seat_pan->length = body.pan_length_mm;
+  if (s.foot_support) {
+    s.foot_support->x = body.foot_support.x;
+    s.foot_support->z = body.foot_support.z;
+    s.foot_support->angle_deg = body.foot_support.angle_deg;
+  }
+  return s;
+}
+
+}  // namespace seatfe::build

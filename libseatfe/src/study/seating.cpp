@@ -1,0 +1,101 @@
+// One seating configuration: build, measure (docs/theory/study.md, ST-1..3).
+#include "seatfe/study/seating.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "seatfe/build/seat_frame.hpp"
+#include "seatfe/core/error.hpp"
+
+namespace seatfe::study {
+
+SeatingModel build_seating_model(const SeatingCase& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SeatingModel s;
+  s.name = c.name;
+  build::BodyPosture posture;
+  posture.spa_deg = c.seat.spa_deg;
+  posture.sp2ba_deg = c.seat.sp2ba_deg;
+  posture.foot_angle_deg = c.seat.foot_support ? c.seat.foot_support->angle_deg : 0.0;
+  s.body = build::add_body(s.model, c.body, posture);
+  build::SeatSpec seat = c.seat;
+  const build::SeatSpec fitted = build::seat_for_body(c.seat, s.body);
+  if (c.pan_length_from_body && seat.seat_pan) seat.seat_pan->length = fitted.seat_pan->length;
+  if (c.foot_support_from_body && seat.foot_support) seat.foot_support = fitted.foot_support;
+  s.seat = build::add_seat(s.model, seat);
+  build::BodyContact bc;
+  bc.surface = {SurfaceRef::Kind::PartSet, s.body.part_set};
+  bc.foot_node_set = seat.foot_support ? s.body.foot_node_set : 0;
+  s.links = build::attach_body(s.model, s.seat, bc);
+  // gravity on everything (the seat's foam too; its bottom is fixed) (ST-1)
+  Curve g;
+  g.id = c.body.first_id + 95;
+  g.a = {0.0, 1e6};
+  g.o = {1.0, 1.0};
+  s.model.curves.push_back(g);
+  s.model.body_loads.push_back({2, g.id, c.gravity});
+  s.weight_n = s.body.mass_kg * 1e-3 * c.gravity;
+  // the settling run (ST-2): critical mass damping of the body on its supports, c = 2 omega
+  // with omega^2 = k / m, k the support stiffness the body's weight meets (about W / 25 mm)
+  Controls& k = s.model.controls;
+  k.end_time = c.settle_time_s;
+  const double stiffness = s.weight_n / 25.0;  // N/mm
+  k.damping = c.damping > 0 ? c.damping : 2.0 * std::sqrt(stiffness / (s.body.mass_kg * 1e-3));
+  k.dt2ms = c.dt2ms;
+  k.output_interval = c.settle_time_s / 10.0;
+  s.model.title = "seatfe seating " + c.name;
+  s.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+std::vector<TissueResult> measure_tissue_under_its(const SeatingModel& s,
+                                                   const std::vector<double>& u) {
+  const Id pelvis = s.body.segments[static_cast<int>(build::Segment::Pelvis)].bone_part;
+  const auto flesh0 = measure::boundary_triangles(s.model, s.body.flesh_parts);
+  const auto bone0 = measure::boundary_triangles(s.model, {pelvis});
+  const auto flesh1 = measure::boundary_triangles(s.model, s.body.flesh_parts, &u);
+  const auto bone1 = measure::boundary_triangles(s.model, {pelvis}, &u);
+  // the ITs' apexes move with the pelvis: follow the bone node nearest each apex
+  std::vector<TissueResult> out;
+  for (double d : {20.0, 50.0}) {
+    TissueResult r;
+    r.diameter_mm = d;
+    for (const Vec3& apex : s.body.it_apex) {
+      std::size_t best = 0;
+      double bd = 1e300;
+      for (const auto& eb : s.model.blocks) {
+        if (eb.part_id != pelvis) continue;
+        for (int n : eb.connectivity) {
+          const double dd = (s.model.coords[n] - apex).squaredNorm();
+          if (dd < bd) bd = dd, best = static_cast<std::size_t>(n);
+        }
+      }
+      const Vec3 moved = s.model.coords[best] + Vec3(u[3 * best], u[3 * best + 1], u[3 * best + 2]) +
+                         (apex - s.model.coords[best]);
+      const auto pre = measure::measure_tissue(flesh0, bone0, {apex.x(), apex.y(), d});
+      const auto post = measure::measure_tissue(flesh1, bone1, {moved.x(), moved.y(), d});
+      r.sides.push_back(measure::tissue_change(pre, post));
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+measure::Frame seating_frame(const SeatingModel& s, const contact::ContactSystem& contact,
+                             const std::vector<double>& /*u*/,
+                             const std::vector<TissueResult>& tissue) {
+  build::SeatFrameInput in;
+  in.seat = &s.seat;
+  in.links = &s.links;
+  in.contact = &contact;
+  in.coords = &s.model.coords;
+  in.body_weight_n = s.weight_n;
+  in.configuration = s.name;
+  in.trial_id = "seatfe";
+  in.time = s.model.controls.end_time;
+  measure::Frame f = build::seat_frame(in);
+  for (const auto& t : tissue) measure::add_tissue_metrics(f, t.diameter_mm, t.sides);
+  return f;
+}
+
+}  // namespace seatfe::study
