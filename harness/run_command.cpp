@@ -22,6 +22,7 @@
 #include "seatfe/io/scenario.hpp"
 #include "seatfe/io/toml_reader.hpp"
 #include "seatfe/measure/frame_comparison.hpp"
+#include "seatfe/measure/support_forces.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "seatfe/study/seating.hpp"
@@ -49,7 +50,9 @@ void help() {
       "  --coarse             the coarse body (about 15k elements, for quick checks)\n"
       "  --calibration FILE   tuned parameters (default data/calibration/seatfe_calibration.toml)\n"
       "  --experiments DIR    measured tables (default data/experiments)\n"
-      "  --settle S           settling time, s (default 0.6)\n"
+      "  --settle S           settling time, s (default 1.0)\n"
+      "  --mass-scaling DT    explicit: elements below this step get mass without weight\n"
+      "                       (default 2e-4 s; 0: none)\n"
       "  --threads N          OpenMP threads\n"
       "  --deck FILE          also write the built model as a keyword deck\n"
       "  --no-vtu             no ParaView files\n\n"
@@ -87,6 +90,29 @@ void print_table(const measure::Frame& sim, const measure::Frame& exp) {
   std::printf("  mean |D| global forces: horizontal %.1f N, vertical %.1f N "
               "(reference model: 22.3 N, 15.5 N)\n", h, v);
 }
+
+/// The state sink plus a line per output state with the support sums: how far the body is
+/// from equilibrium while it settles (ST-2).
+template <class Solver>
+class SettleSink : public Sink<Solver> {
+ public:
+  SettleSink(const study::SeatingModel& s, const Solver& solver, const std::string& out,
+             const std::string& name, bool vtu, TerminalProgress& tp)
+      : Sink<Solver>(s.model, solver, out, name, vtu, tp), s_(s), solver_(solver) {}
+  void output(const solve::StateView& sv) override {
+    Sink<Solver>::output(sv);
+    if (const auto* cs = solver_.contact()) {
+      const auto f = measure::seat_forces(cs->results(), s_.links, s_.seat.tilts(), s_.weight_n);
+      std::printf("  t %.3f s: Fz SP %.1f SB %.1f FS %.1f N; Sum_Fx %.1f, Sum_Fz %.1f N\n",
+                  sv.time, f.sp.global.z(), f.sb.global.z(), f.fs.global.z(), f.sum_fx, f.sum_fz);
+      std::fflush(stdout);
+    }
+  }
+
+ private:
+  const study::SeatingModel& s_;
+  const Solver& solver_;
+};
 
 }  // namespace
 
@@ -126,6 +152,8 @@ int run_command(const std::vector<std::string>& args) {
         experiments = in.value("a folder");
       } else if (a == "--settle") {
         sc.settle_time_s = std::stod(in.value("seconds"));
+      } else if (a == "--mass-scaling") {
+        sc.dt2ms = -std::abs(std::stod(in.value("a time step")));
       } else if (a == "--threads") {
         threads = std::stoi(in.value("a count"));
       } else if (a == "--deck") {
@@ -238,7 +266,7 @@ int run_command(const std::vector<std::string>& args) {
   try {
     if (quasi_static) {
       qs = std::make_unique<solve::QuasiStaticSolver>(s.model);
-      Sink<solve::QuasiStaticSolver> sink(s.model, *qs, out, sc.name, vtu, tp);
+      SettleSink<solve::QuasiStaticSolver> sink(s, *qs, out, sc.name, vtu, tp);
       rr = qs->run(&sink);
       u = qs->displacement();
       cs = qs->contact();
@@ -247,7 +275,7 @@ int run_command(const std::vector<std::string>& args) {
       std::printf("  explicit: step %.3g s, mass added by scaling %.4f kg (%.3f %%)\n",
                   ex->stable_dt() * s.model.controls.tssfac, ex->added_mass() * 1e3,
                   100.0 * ex->added_mass() * 1e3 / B.mass_kg);
-      Sink<solve::ExplicitSolver> sink(s.model, *ex, out, sc.name, vtu, tp);
+      SettleSink<solve::ExplicitSolver> sink(s, *ex, out, sc.name, vtu, tp);
       rr = ex->run(&sink);
       u = ex->displacement();
       cs = ex->contact();

@@ -66,13 +66,15 @@ const char* to_string(Segment s) {
 }
 
 BodySpec::BodySpec() {
-  // joint springs and dampers (BD-6): estimates, see docs/theory/body.md
-  spine = {5000.0, 2.0, 1.0e5, 3000.0};
-  neck = {5000.0, 2.0, 6.0e4, 1000.0};
-  hip = {5000.0, 2.0, 6.0e4, 2000.0};
-  knee = {5000.0, 2.0, 4.0e4, 1000.0};
-  shoulder = {5000.0, 2.0, 3.0e4, 500.0};
-  elbow = {5000.0, 2.0, 2.0e4, 300.0};
+  // joint springs (BD-6): estimates, see docs/theory/body.md. No joint dampers: the light
+  // bones (a lumbar segment is a few hundred grams) would need a step below c / I to stay
+  // stable; the settling run's mass damping does their work (study.md, ST-2)
+  spine = {5000.0, 0.0, 1.0e5, 0.0};
+  neck = {5000.0, 0.0, 6.0e4, 0.0};
+  hip = {5000.0, 0.0, 6.0e4, 0.0};
+  knee = {5000.0, 0.0, 4.0e4, 0.0};
+  shoulder = {5000.0, 0.0, 1.0e5, 0.0};
+  elbow = {5000.0, 0.0, 1.0e5, 0.0};
 }
 
 Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
@@ -103,7 +105,29 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   for (int s = 0; s < kSegments; ++s) dom.free_labels.push_back(2 + s);
   for (const auto* group : {&shape.bones, &shape.flesh})
     for (const auto& solid : *group) dom.seeds.push_back(solid.inside_point());
-  const TetMesh mesh = mesh_labelled_domain(dom);
+  TetMesh mesh = mesh_labelled_domain(dom);
+  // the smooth blends bulge the skin past the solids it was placed with: move the body (in
+  // the sagittal plane) until its lowest point is the release gap above the seat pan and its
+  // rearmost the gap in front of the backrest (BD-8)
+  Vec3 shift = Vec3::Zero();
+  {
+    const Mat3& R = shape.pan_to_global;
+    const Vec3 ez = R.col(2), nb = R * shape.n_back;
+    for (int it = 0; it < 20; ++it) {
+      double zmin = 1e300, tmin = 1e300;
+      for (const Vec3& p : mesh.points) {
+        // the part of the body over the seat pan counts for the seat (not the legs beyond it)
+        if ((p + shift).dot(R.col(0)) < shape.knee_hollow_x - 40.0)
+          zmin = std::min(zmin, (p + shift).dot(ez));
+        // only the part of the body at the backrest's height counts for the back
+        if ((p + shift).dot(R * shape.u_back) > 60.0) tmin = std::min(tmin, (p + shift).dot(nb));
+      }
+      const double dz = spec.release_gap - zmin, dt = spec.release_gap - tmin;
+      if (std::abs(dz) < 1e-3 && std::abs(dt) < 1e-3) break;
+      shift += dz * ez + dt * nb;
+    }
+    for (Vec3& p : mesh.points) p += shift;
+  }
 
   Body body;
   body.mesh_seconds =
@@ -179,7 +203,11 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     bs.flesh_part = spec.first_id + 2 * s + 1;
     m.materials.push_back({bs.bone_part, std::string(to_string(sg)) + " bone", bs.density,
                            RigidMaterial{1.0, 0.3, 0, 0, 0}});
-    NeoHookean nh{spec.flesh_c10, spec.flesh_pr, spec.flesh_form};
+    const bool limb = sg == Segment::HeadNeck || sg == Segment::UpperArmL ||
+                      sg == Segment::UpperArmR || sg == Segment::ForearmL ||
+                      sg == Segment::ForearmR;
+    NeoHookean nh{spec.flesh_c10 * (limb ? spec.limb_flesh_scale : 1.0), spec.flesh_pr,
+                  spec.flesh_form};
     m.materials.push_back({bs.flesh_part, std::string(to_string(sg)) + " flesh", bs.density, nh});
     m.parts.push_back({bs.bone_part, std::string(to_string(sg)) + " bone", sec_tet, bs.bone_part});
     m.parts.push_back({bs.flesh_part, std::string(to_string(sg)) + " flesh", sec_tet,
@@ -253,12 +281,12 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     const int na = static_cast<int>(m.num_nodes());
     for (int k = 0; k < 2; ++k) {
       m.node_ids.push_back(nid++);
-      m.coords.push_back(jp.position);
+      m.coords.push_back(jp.position + shift);
     }
     m.extra_nodes.push_back({body.segments[static_cast<int>(jp.a)].bone_part, 0, {na}});
     m.extra_nodes.push_back({body.segments[static_cast<int>(jp.b)].bone_part, 0, {na + 1}});
     m.beams.push_back({beam_id, it->second, na, na + 1});
-    body.joints.push_back({jp.name, jp.a, jp.b, jp.position, beam_id, it->second});
+    body.joints.push_back({jp.name, jp.a, jp.b, jp.position + shift, beam_id, it->second});
     ++beam_id;
   }
 
@@ -267,23 +295,32 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
   body.part_set = spec.first_id + 90;
   m.part_sets.push_back({body.part_set, "body", all});
+  // the foot support plane: the release gap below the lowest sole node
+  Vec3 sole_centre = shape.sole_centre + shift;
+  {
+    double lowest = 1e300;
+    for (const auto& f : exterior_faces(m, {body.segments[6].flesh_part, body.segments[7].flesh_part}))
+      for (int q = 0; q < f.num_nodes; ++q)
+        lowest = std::min(lowest, (m.coords[f.nodes[q]] - sole_centre).dot(shape.foot_normal));
+    sole_centre += (lowest - spec.release_gap) * shape.foot_normal;
+  }
   std::set<int> sole;
   std::vector<Id> feet{body.segments[6].flesh_part, body.segments[6].bone_part,
                        body.segments[7].flesh_part, body.segments[7].bone_part};
   for (const auto& f : exterior_faces(m, feet))
     for (int q = 0; q < f.num_nodes; ++q) {
       const int nd = f.nodes[q];
-      if ((m.coords[nd] - shape.sole_centre).dot(shape.foot_normal) < spec.release_gap + 12.0)
+      if ((m.coords[nd] - sole_centre).dot(shape.foot_normal) < spec.release_gap + 12.0)
         sole.insert(nd);
     }
   body.foot_node_set = spec.first_id + 91;
   m.node_sets.push_back({body.foot_node_set, "soles", {sole.begin(), sole.end()}});
 
-  body.it_apex = shape.it_apex;
+  body.it_apex = {shape.it_apex[0] + shift, shape.it_apex[1] + shift};
   body.tissue_under_it_mm = shape.tissue_under_it;
   body.pan_length_mm = shape.knee_hollow_x - 40.0;
-  body.foot_support.x = shape.sole_centre.x();
-  body.foot_support.z = shape.sole_centre.z();
+  body.foot_support.x = sole_centre.x();
+  body.foot_support.z = sole_centre.z();
   body.foot_support.angle_deg = posture.foot_angle_deg;
   body.nodes = mesh.points.size();
   body.elements = mesh.tets.size();

@@ -271,7 +271,7 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   for (int side = 0; side < 2; ++side) {
     const Segment shank = side == 0 ? Segment::ShankL : Segment::ShankR;
     const Vec3 ag = R * ankle[side];
-    const Vec3 c = ag + 0.3 * Lf * f - (h_ankle - 35.0 * sl) * n;
+    const Vec3 c = ag + 0.3 * Lf * f - (h_ankle - 40.0 * sl) * n;  // the sole h_ankle below
     fl.push_back(round_box(shank, c, foot_axes, Vec3(0.5 * Lf, 50 * gl, 40 * sl), 25 * sl));
     bn.push_back(round_box(shank, c + 10 * sl * n, foot_axes,
                            Vec3(0.5 * Lf - 35 * sl, 30 * gl, 22 * sl), 10 * sl));

@@ -314,6 +314,19 @@ struct ExplicitSolver::Impl {
         added_mass += dm * b.npe;
       }
     }
+    // the rigid bodies carry their nodes' added mass too, or a light bone under scaled flesh
+    // would be the fastest part of the system; the joints keep their reference frames
+    for (std::size_t bi = 0; bi < disc.bodies.size(); ++bi) {
+      rigid::RigidBody& old = disc.bodies[bi];
+      rigid::RigidBody nb = rigid::make_rigid_body(old.part_id, old.nodes, X, mass);
+      nb.fix_translation = old.fix_translation;
+      nb.fix_rotation = old.fix_rotation;
+      for (auto& j : disc.joints) {
+        if (j.body1 == static_cast<int>(bi)) j.R1_0 = nb.R;
+        if (j.body2 == static_cast<int>(bi)) j.R2_0 = nb.R;
+      }
+      old = std::move(nb);
+    }
   }
 
   double stable_dt() const {

@@ -16,8 +16,8 @@ namespace seatfe::build {
 /// One joint's spring and damper (a MAT_066 discrete beam, rigid.md RB-5): the same value on
 /// the three axes, translational N/mm and N s/mm, rotational N mm/rad and N mm s/rad.
 struct JointSpec {
-  double k_trans = 5000.0, c_trans = 2.0;
-  double k_rot = 6.0e4, c_rot = 2000.0;
+  double k_trans = 5000.0, c_trans = 0.0;
+  double k_rot = 6.0e4, c_rot = 0.0;
 };
 
 /// Every default is documented with its reason in docs/theory/body.md (BD-6, BD-7); the values
@@ -27,6 +27,9 @@ struct BodySpec {
   double flesh_c10 = 0.002;  ///< MPa (mu = 4 kPa; physics.md: 1-4 kPa)
   double flesh_pr = 0.49;
   NeoHookean::Form flesh_form = NeoHookean::Form::Decoupled;
+  /// On the flesh of the head, neck and arms (no seat contact, nothing measured there): the
+  /// skin and fascia that hold a limb's shape, lumped (BD-7)
+  double limb_flesh_scale = 5.0;
   double fine_size = 10.0;    ///< mm: under the ITs, buttocks, thighs, back against the backrest
   double coarse_size = 24.0;  ///< mm: the rest of the trunk and thighs
   double limb_size = 32.0;    ///< mm: head, arms, shanks and feet
