@@ -32,9 +32,10 @@ seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)
 seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_support_forces.cpp
   measure/test_pressure_metrics.cpp measure/test_pressure_map.cpp measure/test_tissue_roi.cpp
   measure/test_frame_comparison.cpp)
-seatfe_test(test_io unit io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp
+seatfe_test(test_io unit io/test_png.cpp io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp
   io/test_frame_json.cpp io/test_xsensor.cpp io/test_scenario.cpp io/test_experiment_tables.cpp)
-seatfe_test(test_build unit build/test_seat.cpp build/test_anthropometry.cpp)
+seatfe_test(test_build unit build/test_seat.cpp build/test_anthropometry.cpp
+  build/test_tet_mesher.cpp build/test_body.cpp)
 seatfe_test(test_seat_problems verification build/test_seat_problems.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
   contact/test_contact_tangent.cpp)
@@ -42,7 +43,8 @@ seatfe_test(test_contact_problems verification contact/test_contact_problems.cpp
 seatfe_test(test_hertz verification contact/test_hertz.cpp)
 seatfe_test(test_rigid unit rigid/test_rigid_body.cpp)
 seatfe_test(test_rigid_explicit verification rigid/test_rigid_explicit.cpp rigid/test_joints.cpp)
-seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp)
+seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp
+  solve/test_mass_scaling.cpp)
 seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp solve/test_cavity.cpp)
 if(SEATFE_BUILD_HARNESS)
   seatfe_test(test_cli harness harness/test_cli.cpp)

@@ -308,7 +308,7 @@ double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x) {
     lmax = std::max(lmax, std::abs(G(r, 0)) + std::abs(G(r, 1)) + std::abs(G(r, 2)));
   // omega^2 <= npe c_max lambda_max(sum_g w_g sum_a b_a b_a^T) / (rho V) (explicit.md, EX-2)
   double w2 = b.npe * M * lmax / b.density;
-  const double ms = b.mass_scale.empty() ? 1.0 : b.mass_scale[e];  // scaled mass (EX-7)
+  const double ms = b.mass_scale.empty() ? 1.0 : b.mass_scale[e];  // scaled mass (EX-12)
   if (b.has_hourglass()) {
     const double* gm = &b.gamma[e * 32];
     double gmax = 0.0;

@@ -35,7 +35,7 @@ struct ExplicitSolver::Impl {
   std::vector<element::ChunkColouring> colours;
   std::vector<double> x, u, v, a, fint, fext, u_prev;
   std::vector<double> inv_mass;  // per dof, 0 on constrained and massless dofs
-  std::vector<double> weight_mass;  // the physical nodal mass: what gravity acts on (EX-7)
+  std::vector<double> weight_mass;  // the physical nodal mass: what gravity acts on (EX-12)
   double added_mass = 0.0;
   std::size_t nn = disc.num_nodes();
   std::unique_ptr<contact::ContactSystem> contact;
@@ -296,7 +296,7 @@ struct ExplicitSolver::Impl {
     }
   }
 
-  /// Selective mass scaling (explicit.md, EX-7, after LS-DYNA's DT2MS < 0): an element whose
+  /// Selective mass scaling (explicit.md, EX-12, after LS-DYNA's DT2MS < 0): an element whose
   /// stable step dt_e is below `target` gets its mass times (target / dt_e)^2, spread to its
   /// nodes as the lumped mass is; the added mass has inertia but no weight.
   void scale_masses(double target) {
@@ -326,6 +326,32 @@ struct ExplicitSolver::Impl {
         if (j.body2 == static_cast<int>(bi)) j.R2_0 = nb.R;
       }
       old = std::move(nb);
+    }
+  }
+
+  /// During the run (EX-12): an element whose step at the current configuration fell below
+  /// `target` gets more mass, on its free nodes only (the rigid bodies keep theirs).
+  void rescale_masses(double target) {
+    std::vector<double> xc(3 * nn);
+    for (std::size_t i = 0; i < 3 * nn; ++i) xc[i] = X[i] + u[i];
+    for (auto& b : blocks) {
+      if (b.rigid || b.mass_scale.empty()) continue;
+      for (std::size_t e = 0; e < b.size(); ++e) {
+        const double w2 = element::max_frequency_sq(b, e, xc.data());  // includes the scale
+        const double dte = 2.0 / std::sqrt(w2);
+        if (!(dte < 0.98 * target)) continue;
+        const double f_old = b.mass_scale[e], f = f_old * (target / dte) * (target / dte);
+        b.mass_scale[e] = f;
+        const double dm = (f - f_old) * b.density * b.volume[e] / b.npe;
+        for (int q = 0; q < b.npe; ++q) {
+          const int n = b.conn[e * b.npe + q];
+          if (dof_kind[3 * n] == kRigid) continue;
+          mass[n] += dm;
+          added_mass += dm;
+          for (int k = 0; k < 3; ++k)
+            if (dof_kind[3 * n + k] == kFree) inv_mass[3 * n + k] = 1.0 / mass[n];
+        }
+      }
     }
   }
 
@@ -444,6 +470,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
     long cyc = 0;
     const double tss = dr && c.dr_tssfac > 0 ? c.dr_tssfac : c.tssfac;
     auto new_dt = [&] {
+      if (c.dt2ms < 0.0 && s.stable_dt() < 0.98 * -c.dt2ms) s.rescale_masses(-c.dt2ms);
       double d = tss * s.stable_dt();
       if (c.dt_init > 0.0 && !dr) d = std::min(d, c.dt_init);
       return d;

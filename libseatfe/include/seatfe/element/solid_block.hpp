@@ -28,7 +28,7 @@ struct SolidBlock {
   std::vector<double> G0;      ///< ne * 6: sum_g w_g sum_a B_a B_a^T / V (xx yy zz xy yz zx)
   std::vector<double> volume;  ///< ne exact reference volumes (for lumped mass)
   double density = 0.0;
-  /// Explicit mass scaling: per element, the factor on its mass (empty: none; explicit.md EX-7).
+  /// Explicit mass scaling: per element, the factor on its mass (empty: none; explicit.md EX-12).
   std::vector<double> mass_scale;
   material::Law law = material::LinearElasticLaw(LinearElastic{});
 

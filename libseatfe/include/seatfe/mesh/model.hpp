@@ -220,7 +220,7 @@ struct Controls {
   double tssfac = 0.9;              ///< time-step scale factor
   double dt_max = 0.0;              ///< 0: no limit (from LCTM curve not supported)
   /// DT2MS < 0: explicit mass scaling of only the elements whose step is below |DT2MS|, the
-  /// added mass without weight (explicit.md, EX-7); 0: none (DT2MS > 0 is not supported)
+  /// added mass without weight (explicit.md, EX-12); 0: none (DT2MS > 0 is not supported)
   double dt2ms = 0.0;
   double damping = 0.0;             ///< *DAMPING_GLOBAL VALDMP (1/s)
   Id damping_curve = 0;             ///< *DAMPING_GLOBAL LCID (0: constant)

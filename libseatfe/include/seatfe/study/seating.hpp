@@ -22,7 +22,7 @@ struct SeatingCase {
   double gravity = 9810.0;      ///< mm/s^2
   double settle_time_s = 1.0;   ///< explicit: simulated settling time
   double damping = 0.0;         ///< explicit: mass damping, 1/s (0: ST-2's choice)
-  double dt2ms = -2.0e-4;       ///< explicit: selective mass scaling below this step (EX-7)
+  double dt2ms = -2.0e-4;       ///< explicit: selective mass scaling below this step (EX-12)
 };
 
 struct SeatingModel {

@@ -1,0 +1,141 @@
+// The seated body (body.md, BD-3..8) on a coarse mesh: segment masses, IT geometry, tissue
+// under the ITs, clearance from the seat, the fitted seat, joints the solvers accept.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "seatfe/build/body.hpp"
+#include "seatfe/core/error.hpp"
+#include "seatfe/io/keyword_reader.hpp"
+#include "seatfe/io/keyword_writer.hpp"
+#include "seatfe/measure/tissue_roi.hpp"
+#include "seatfe/mesh/exterior_faces.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
+
+using namespace seatfe;
+
+namespace {
+
+build::BodySpec coarse_spec() {
+  build::BodySpec s;
+  s.fine_size = 16.0;
+  s.coarse_size = 36.0;
+  s.limb_size = 48.0;
+  s.facet_distance = 2.5;
+  return s;
+}
+
+struct Built {
+  Model model;
+  build::Body body;
+};
+
+const Built& spa10() {
+  static const Built b = [] {
+    Built o;
+    build::BodyPosture p;
+    p.spa_deg = 10.0;
+    o.body = build::add_body(o.model, coarse_spec(), p);
+    return o;
+  }();
+  return b;
+}
+
+/// Mass of every element of the parts, from density and volume (independent of the builder).
+std::map<Id, double> part_masses(const Model& m) {
+  std::map<Id, double> out;
+  for (std::size_t k = 0; k < m.blocks.size(); ++k) {
+    const auto& eb = m.blocks[k];
+    const double rho = m.find_material(m.find_part(eb.part_id)->material_id)->density;
+    for (std::size_t e = 0; e < eb.size(); ++e) out[eb.part_id] += rho * reference_volume(m, k, e);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Body, TotalMassExactAndGroupSharesAsHuang) {
+  const auto& b = spa10();
+  const auto pm = part_masses(b.model);
+  std::map<std::string, double> group;
+  double total = 0.0;
+  for (const auto& s : b.body.segments) {
+    const double kg = (pm.at(s.bone_part) + (pm.count(s.flesh_part) ? pm.at(s.flesh_part) : 0.0)) * 1e3;
+    EXPECT_NEAR(kg, s.mass_kg, 1e-9 * 80.0) << build::to_string(s.segment);
+    group[s.group] += kg;
+    total += kg;
+  }
+  EXPECT_NEAR(total, 80.0, 1e-9);
+  // experiment.md: head 7.4, each upper limb 4.4, trunk 51.5, each lower limb 16.2 %
+  const std::map<std::string, double> share{{"head", 7.4},           {"trunk", 51.5},
+                                            {"left upper limb", 4.4}, {"right upper limb", 4.4},
+                                            {"left lower limb", 16.2}, {"right lower limb", 16.2}};
+  for (const auto& [g, pct] : share) EXPECT_NEAR(100.0 * group.at(g) / total, pct, 0.5 * pct / 100.0) << g;
+}
+
+TEST(Body, IschialTuberositiesAndTissueBelowThem) {
+  const auto& b = spa10();
+  EXPECT_NEAR((b.body.it_apex[0] - b.body.it_apex[1]).norm(), 112.0, 1e-6);
+  // the tissue straight below an IT, measured on the mesh (MS-7 with a thin ROI): 40 mm, within
+  // the facet approximation (2.5 mm here) of the skin and of the bone
+  const Id pelvis = b.body.segments[0].bone_part;
+  const auto flesh = measure::boundary_triangles(b.model, b.body.flesh_parts);
+  const auto bone = measure::boundary_triangles(b.model, {pelvis});
+  for (const Vec3& a : b.body.it_apex) {
+    const auto t = measure::measure_tissue(flesh, bone, {a.x(), a.y(), 4.0}, 3);
+    EXPECT_NEAR(t.mean_thickness_mm, 40.0 / std::cos(10.0 * std::acos(-1.0) / 180.0), 3.0);
+  }
+}
+
+TEST(Body, ReleasedTheGapAboveTheSeatAndFittedSeat) {
+  const auto& b = spa10();
+  const double a = 10.0 * std::acos(-1.0) / 180.0;
+  const Vec3 ez(-std::sin(a), 0, std::cos(a)), ex(std::cos(a), 0, std::sin(a));
+  double zmin = 1e300;
+  for (std::size_t i = 0; i < b.body.nodes; ++i)
+    if (b.model.coords[i].dot(ex) < b.body.pan_length_mm) zmin = std::min(zmin, b.model.coords[i].dot(ez));
+  EXPECT_NEAR(zmin, 3.0, 1e-2);
+  // the foot support the gap under the lowest sole node, its plane at the scenario's angle (0)
+  double sole = 1e300;
+  for (int n : b.model.find_node_set(b.body.foot_node_set)->nodes) sole = std::min(sole, b.model.coords[n].z());
+  EXPECT_NEAR(sole - b.body.foot_support.z, 3.0, 1e-6);
+  EXPECT_GT(b.model.find_node_set(b.body.foot_node_set)->nodes.size(), 20u);
+  // front edge 40 mm behind the knee hollow: the pan is shorter than buttock-popliteal length
+  EXPECT_GT(b.body.pan_length_mm, 497.0 - 40.0 - 60.0);
+  EXPECT_LT(b.body.pan_length_mm, 497.0 - 40.0);
+  build::SeatSpec seat = build::seat_for_body(build::SeatSpec{}, b.body);
+  EXPECT_DOUBLE_EQ(seat.seat_pan->length, b.body.pan_length_mm);
+  EXPECT_DOUBLE_EQ(seat.foot_support->z, b.body.foot_support.z);
+}
+
+TEST(Body, JointsAndBonesAreAcceptedByTheSolverAndTheDeckRoundTrips) {
+  const auto& b = spa10();
+  EXPECT_EQ(b.body.joints.size(), 11u);
+  for (const auto& s : b.body.segments) EXPECT_GT(s.bone_elements, 0u) << build::to_string(s.segment);
+  Model m = b.model;
+  m.controls.end_time = 1e-3;
+  solve::ExplicitSolver ex(m);  // validates bodies, extra nodes and beams
+  EXPECT_EQ(ex.rigid_bodies().size(), 12u);
+  EXPECT_GT(ex.stable_dt(), 0.0);
+  const std::string path = ::testing::TempDir() + "/body.k";
+  io::write_keyword_file(m, path);
+  const Model r = io::read_keyword_file(path);
+  EXPECT_EQ(r.num_nodes(), m.num_nodes());
+  EXPECT_EQ(r.num_elements(), m.num_elements());
+  EXPECT_EQ(r.beams.size(), m.beams.size());
+  EXPECT_EQ(r.extra_nodes.size(), m.extra_nodes.size());
+  const auto pm0 = part_masses(m), pm1 = part_masses(r);
+  for (const auto& [pid, kg] : pm0) EXPECT_NEAR(pm1.at(pid), kg, 1e-6 * kg) << pid;
+}
+
+TEST(Body, RefusesImpossibleSpecs) {
+  Model m;
+  build::BodySpec s = coarse_spec();
+  s.fine_size = -1.0;
+  EXPECT_THROW(build::add_body(m, s, {}), InputError);
+  s = coarse_spec();
+  build::BodyPosture p;
+  p.sp2ba_deg = 60.0;
+  EXPECT_THROW(build::add_body(m, s, p), InputError);
+}
