@@ -48,8 +48,9 @@ void help() {
       "  --explicit           settle dynamically, explicit (the default)\n"
       "  --quasi-static       static equilibrium by Newton's method (KINSOL)\n"
       "  --coarse             the coarse body (about 15k elements, for quick checks)\n"
-      "  --calibration FILE   tuned parameters (default data/calibration/seatfe_calibration.toml)\n"
-      "  --experiments DIR    measured tables (default data/experiments)\n"
+      "  --data DIR           the data folder (default data: run from the repository root)\n"
+      "  --calibration FILE   tuned parameters (default DIR/calibration/seatfe_calibration.toml)\n"
+      "  --experiments DIR    measured tables (default DIR/experiments)\n"
       "  --settle S           settling time, s (default 1.0)\n"
       "  --mass-scaling DT    explicit: elements below this step get mass without weight\n"
       "                       (default 2e-4 s; 0: none)\n"
@@ -117,8 +118,7 @@ class SettleSink : public Sink<Solver> {
 }  // namespace
 
 int run_command(const std::vector<std::string>& args) {
-  std::string scenario_path, out, calibration = "data/calibration/seatfe_calibration.toml";
-  std::string experiments = "data/experiments", deck;
+  std::string scenario_path, out, calibration, experiments, deck, data = "data";
   study::SeatingCase sc;
   bool have_spa = false, quasi_static = false, coarse = false, vtu = true;
   double stature = 1.74, mass = 80.0;
@@ -146,6 +146,8 @@ int run_command(const std::vector<std::string>& args) {
         quasi_static = true;
       } else if (a == "--coarse") {
         coarse = true;
+      } else if (a == "--data") {
+        data = in.value("a folder");
       } else if (a == "--calibration") {
         calibration = in.value("a file");
       } else if (a == "--experiments") {
@@ -169,6 +171,8 @@ int run_command(const std::vector<std::string>& args) {
     if (scenario_path.empty() == !have_spa)
       throw std::invalid_argument("give a SCENARIO file or --spa DEG (not both)");
     if (!(sc.settle_time_s > 0)) throw std::invalid_argument("--settle must be > 0");
+    if (calibration.empty()) calibration = data + "/calibration/seatfe_calibration.toml";
+    if (experiments.empty()) experiments = data + "/experiments";
   } catch (const std::exception& e) {
     std::fprintf(stderr, "seatfe run: %s (seatfe run --help)\n", e.what());
     return kUsage;
@@ -193,7 +197,7 @@ int run_command(const std::vector<std::string>& args) {
       char name[64];
       std::snprintf(name, sizeof name, "SPA%g_SP2BA%g", sc.seat.spa_deg, sc.seat.sp2ba_deg);
       sc.name = name;
-      const auto curve = io::read_foam_curve("data/foam/seat_foam_estimated.csv");
+      const auto curve = io::read_foam_curve(data + "/foam/seat_foam_estimated.csv");
       sc.seat.seat_pan->foam.curve = curve.curve;
       sc.seat.backrest->foam.curve = curve.curve;
       sc.seat.backrest->foam.shape = 5.0;  // experiment.md: backrest SHAPE 5

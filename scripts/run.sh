@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# The main job: installs the dependencies, builds, and solves the shipped example deck
-# (a seat-foam block settling under a 4 kg dead load by dynamic relaxation), then prints the
-# summary. Outputs (VTU/PVD for ParaView, summary.json) go to out/foam_block_dead_load/.
+# The main job: installs the dependencies, builds, and runs the seating study of the default
+# configuration (SPA0: seat pan flat, backrest at 100 degrees, the 1.74 m / 80 kg subject):
+# the body is built and meshed, settles under gravity on the seat, and the measures are
+# printed beside the experiment's. Outputs (frame JSON, PNG pressure maps, VTU/PVD for
+# ParaView) go to out/SPA0/. Extra arguments go to `seatfe run` (e.g. --coarse).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/harness/seatfe solve data/examples/foam_block_dead_load.k --out out/foam_block_dead_load "$@"
+./build/harness/seatfe run data/scenarios/SPA0.toml "$@"

@@ -11,6 +11,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <sstream>
 
+#include "seatfe/io/frame_json.hpp"
 #include "seatfe/io/keyword_reader.hpp"
 #include "seatfe_lcm/comparison_result.hpp"
 #include "seatfe_lcm/force_frame.hpp"
@@ -365,4 +366,28 @@ TEST(Cli, ReplaysARecordedMapCorrectedByTheLoadCells) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("/nonexistent.txt: cannot open the pressure-mat export"),
             std::string::npos);
+}
+
+TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
+  const std::string data = std::string(SEATFE_SOURCE_DIR) + "/data";
+  const std::string out = tmp("run_spa5");
+  // a configuration without a measurement, briefly (not settled): outputs and no comparison
+  const auto r = run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("12 segments, 11 joints, 80.000 kg"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no measurement of SPA5_SP2BA100"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("time: build and mesh"), std::string::npos) << r.out;
+  const auto f = seatfe::io::read_frame_json_file(out + "/SPA5_SP2BA100.json");
+  EXPECT_EQ(f.configuration, "SPA5_SP2BA100");
+  EXPECT_TRUE(f.forces.has_value());
+  EXPECT_TRUE(fs::exists(out + "/SPA5_SP2BA100_SP.png"));
+  // usage and input errors
+  EXPECT_EQ(run("run").code, 1);
+  EXPECT_EQ(run("run --spa 5 " + data + "/scenarios/SPA0.toml").code, 1);  // both
+  const auto missing = run("run /nonexistent/SPA7.toml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("/nonexistent/SPA7.toml"), std::string::npos) << missing.out;
+  const auto person = run("run --spa 5 --stature 3.0 --data " + data + " --out " + out);
+  EXPECT_EQ(person.code, 2);
+  EXPECT_NE(person.out.find("stature: expected 1.40 to 2.10 m"), std::string::npos) << person.out;
 }

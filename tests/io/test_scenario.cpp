@@ -52,8 +52,11 @@ TEST(Scenario, TheFourShippedConfigurations) {
     EXPECT_DOUBLE_EQ(s.seat.backrest->foam.shape, 5.0);
     EXPECT_DOUBLE_EQ(s.stature_m, 1.74);
     EXPECT_DOUBLE_EQ(s.mass_kg, 80.0);
-    EXPECT_EQ(s.method, "quasi-static");
+    EXPECT_EQ(s.method, "explicit");
     EXPECT_EQ(s.out_dir, "out/" + name);
+    // no foot support position and no pan length: both from the body (BD-8)
+    EXPECT_TRUE(s.foot_support_from_body);
+    EXPECT_TRUE(s.pan_length_from_body);
   }
 }
 

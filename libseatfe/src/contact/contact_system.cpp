@@ -559,6 +559,22 @@ double ContactSystem::length_scale() const {
   return std::isfinite(h) ? h : 1.0;
 }
 double ContactSystem::max_frequency_sq() const { return impl_->max_w2; }
+
+std::vector<std::pair<int, double>> ContactSystem::spring_rows() const {
+  std::vector<std::pair<int, double>> out;
+  out.reserve(impl_->spring_nodes.size());
+  for (int n : impl_->spring_nodes) out.emplace_back(n, impl_->spring_k[std::size_t(n)]);
+  return out;
+}
+
+void ContactSystem::set_masses(const std::vector<double>& mass) {
+  impl_->mass = mass;
+  double w2 = 0.0;  // the bound again with the new masses
+  for (int n : impl_->spring_nodes)
+    if (mass[std::size_t(n)] > 0.0)
+      w2 = std::max(w2, impl_->spring_k[std::size_t(n)] / mass[std::size_t(n)]);
+  impl_->max_w2 = w2;
+}
 std::vector<InterfaceResult> ContactSystem::results() const { return impl_->results; }
 const std::vector<InitialPenetration>& ContactSystem::initial_penetrations() const {
   return impl_->initial;

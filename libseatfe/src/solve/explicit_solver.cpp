@@ -55,7 +55,12 @@ struct ExplicitSolver::Impl {
     u.assign(3 * nn, 0.0);
     v = a = fint = fext = u_prev = x = u;
     weight_mass = mass;
-    if (model.controls.dt2ms < 0.0) scale_masses(-model.controls.dt2ms);
+    // elements get their share of the step's frequency budget when contact may take the rest
+    if (model.controls.dt2ms < 0.0)
+      scale_masses(-model.controls.dt2ms /
+                   ((model.contacts.empty() && model.rigid_walls.empty())
+                        ? 1.0
+                        : std::sqrt(1.0 - kContactShare)));
     inv_mass.assign(3 * nn, 0.0);
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
@@ -329,9 +334,29 @@ struct ExplicitSolver::Impl {
     }
   }
 
+  /// The share of the squared frequency budget (2 / target)^2 left to the contact springs when
+  /// mass scaling is on: elements are scaled to the rest (EX-12).
+  static constexpr double kContactShare = 0.2;
+
   /// During the run (EX-12): an element whose step at the current configuration fell below
-  /// `target` gets more mass, on its free nodes only (the rigid bodies keep theirs).
+  /// `target` gets more mass, on its free nodes only (the rigid bodies keep theirs); so does a
+  /// contact node whose springs' k / m exceed the contact share of the budget.
   void rescale_masses(double target) {
+    if (contact) {
+      const double w2c = kContactShare * 4.0 / (target * target);
+      bool changed = false;
+      for (const auto& [n, k] : contact->spring_rows()) {
+        if (dof_kind[3 * std::size_t(n)] == kRigid || mass[n] <= 0.0 || k / mass[n] <= w2c) continue;
+        const double dm = k / w2c - mass[n];
+        mass[n] += dm;
+        added_mass += dm;
+        changed = true;
+        for (int q = 0; q < 3; ++q)
+          if (dof_kind[3 * n + q] == kFree) inv_mass[3 * n + q] = 1.0 / mass[n];
+      }
+      if (changed) contact->set_masses(mass);
+    }
+    target /= std::sqrt(1.0 - kContactShare);  // the elements' share
     std::vector<double> xc(3 * nn);
     for (std::size_t i = 0; i < 3 * nn; ++i) xc[i] = X[i] + u[i];
     for (auto& b : blocks) {
@@ -470,7 +495,10 @@ RunResult ExplicitSolver::run(Observer* obs) {
     long cyc = 0;
     const double tss = dr && c.dr_tssfac > 0 ? c.dr_tssfac : c.tssfac;
     auto new_dt = [&] {
-      if (c.dt2ms < 0.0 && s.stable_dt() < 0.98 * -c.dt2ms) s.rescale_masses(-c.dt2ms);
+      if (c.dt2ms < 0.0 && s.stable_dt() < 0.98 * -c.dt2ms) {
+        s.rescale_masses(-c.dt2ms);
+        if (s.contact) s.contact->set_masses(s.mass);
+      }
       double d = tss * s.stable_dt();
       if (c.dt_init > 0.0 && !dr) d = std::min(d, c.dt_init);
       return d;

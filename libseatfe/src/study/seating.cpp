@@ -35,13 +35,12 @@ SeatingModel build_seating_model(const SeatingCase& c) {
   s.model.curves.push_back(g);
   s.model.body_loads.push_back({2, g.id, c.gravity});
   s.weight_n = s.body.mass_kg * 1e-3 * c.gravity;
-  // the settling run (ST-2): critical mass damping of the body on its supports, c = 2 omega
-  // with omega^2 = k / m, k the support stiffness the body's weight meets (about W / 50 mm:
-  // the slowest settling mode measured on the coarse body, study.md ST-2)
+  // the settling run (ST-2): mass damping near critical for the slowest settling mode, the
+  // body sinking into flesh and foam: D = 2 omega, omega^2 = g / delta with delta = 100 mm
+  // (the coarse body's sums decayed as that mode, omega about 10 /s, study.md)
   Controls& k = s.model.controls;
   k.end_time = c.settle_time_s;
-  const double stiffness = s.weight_n / 50.0;  // N/mm
-  k.damping = c.damping > 0 ? c.damping : 2.0 * std::sqrt(stiffness / (s.body.mass_kg * 1e-3));
+  k.damping = c.damping > 0 ? c.damping : 2.0 * std::sqrt(c.gravity / 100.0);
   k.dt2ms = c.dt2ms;
   k.output_interval = c.settle_time_s / 10.0;
   s.model.title = "seatfe seating " + c.name;

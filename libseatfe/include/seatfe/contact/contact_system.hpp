@@ -98,6 +98,10 @@ class ContactSystem {
 
   /// Bound on the squared frequency of the penalty springs of the last evaluation (EX-2).
   double max_frequency_sq() const;
+  /// Per node, the Gershgorin row sum of the penalty springs of the last evaluation, N/mm.
+  std::vector<std::pair<int, double>> spring_rows() const;
+  /// New nodal masses for the frequency bound (explicit mass scaling, explicit.md EX-12).
+  void set_masses(const std::vector<double>& mass);
 
   std::vector<InterfaceResult> results() const;
   /// Nodal forces and pressures per surface for the last evaluation (deformable interfaces).

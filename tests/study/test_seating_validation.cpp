@@ -1,0 +1,79 @@
+// Validation of the seating study on the coarse body (study.md, ST-1..3) against the measured
+// SPA0 and SPA10 (data/experiments, Liu et al. 2023): the settled body is in equilibrium
+// (|Sum_Fx|, |Sum_Fz| within 1 % of its weight), the seat pan carries the measured vertical
+// force within 5 %, and the backrest's horizontal force is more negative at SPA10 than at SPA0
+// as measured. Label `validation`; a few minutes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "seatfe/io/experiment_tables.hpp"
+#include "seatfe/io/scenario.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/study/seating.hpp"
+
+using namespace seatfe;
+
+namespace {
+
+measure::Frame settle(const std::string& name) {
+  const auto scn =
+      io::read_scenario(std::string(SEATFE_SOURCE_DIR) + "/data/scenarios/" + name + ".toml");
+  study::SeatingCase c;
+  c.name = scn.name;
+  c.seat = scn.seat;
+  c.body.dims = build::scaled_anthropometry(scn.stature_m, scn.mass_kg);
+  // the coarse body of `seatfe run --coarse`
+  c.body.fine_size = 16.0;
+  c.body.coarse_size = 36.0;
+  c.body.limb_size = 48.0;
+  c.body.facet_distance = 2.5;
+  for (auto* k : {&c.seat.seat_pan, &c.seat.backrest}) (*k)->element_size = 25.4, (*k)->thickness_divisions = 2;
+  study::SeatingModel s = study::build_seating_model(c);
+  solve::ExplicitSolver ex(s.model);
+  const auto r = ex.run();
+  EXPECT_TRUE(r.ok) << r.error;
+  const auto tissue = study::measure_tissue_under_its(s, ex.displacement());
+  return study::seating_frame(s, *ex.contact(), ex.displacement(), tissue);
+}
+
+const std::map<std::string, measure::Frame>& frames() {
+  static const auto f = [] {
+    std::map<std::string, measure::Frame> out;
+    for (const char* n : {"SPA0", "SPA10"}) out[n] = settle(n);
+    return out;
+  }();
+  return f;
+}
+
+const measure::Frame& measured(const std::string& name) {
+  static const auto e = io::read_experiment_frames(
+      std::string(SEATFE_SOURCE_DIR) + "/data/experiments/experiment_forces.csv",
+      std::string(SEATFE_SOURCE_DIR) + "/data/experiments/experiment_pressure.csv");
+  for (const auto& f : e)
+    if (f.configuration == name) return f;
+  throw std::runtime_error("no measurement " + name);
+}
+
+}  // namespace
+
+// One test (ctest runs each test in its own process: the two settling runs are done once)
+TEST(SeatingValidation, CoarseBodyOnSpa0AndSpa10AgainstTheMeasurements) {
+  for (const auto& [name, f] : frames()) {
+    const double w = f.forces->body_weight_n;
+    std::printf("%s: Sum_Fx %.2f N, Sum_Fz %.2f N (weight %.1f N)\n", name.c_str(),
+                f.forces->sum_fx, f.forces->sum_fz, w);
+    EXPECT_LT(std::abs(f.forces->sum_fx), 0.01 * w) << name;
+    EXPECT_LT(std::abs(f.forces->sum_fz), 0.01 * w) << name;
+    const double sim = f.forces->sp.g.fz, exp = measured(name).forces->sp.g.fz;
+    std::printf("%s: Fz_SP_G sim %.1f N, exp %.1f N (%.1f %%)\n", name.c_str(), sim, exp,
+                100.0 * (sim - exp) / std::abs(exp));
+    EXPECT_NEAR(sim, exp, 0.05 * std::abs(exp)) << name;
+  }
+  const double f0 = frames().at("SPA0").forces->sb.g.fx, f10 = frames().at("SPA10").forces->sb.g.fx;
+  std::printf("Fx_SB_G: SPA0 %.1f N, SPA10 %.1f N (measured %.1f, %.1f)\n", f0, f10,
+              measured("SPA0").forces->sb.g.fx, measured("SPA10").forces->sb.g.fx);
+  EXPECT_LT(f10, f0);
+}
