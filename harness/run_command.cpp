@@ -275,10 +275,14 @@ int run_command(const std::vector<std::string>& args) {
       u = qs->displacement();
       cs = qs->contact();
     } else {
-      ex = std::make_unique<solve::ExplicitSolver>(s.model);
-      std::printf("  explicit: step %.3g s, mass added by scaling %.4f kg (%.3f %%)\n",
+      solve::ExplicitOptions eo;
+      eo.damping_follows_added_mass = true;  // ST-2
+      ex = std::make_unique<solve::ExplicitSolver>(s.model, eo);
+      std::printf("  explicit: step %.3g s, mass added by scaling %.3f kg (%.1f %% of the body's, "
+                  "seat included), mass damping %.1f /s on the scaled mass\n",
                   ex->stable_dt() * s.model.controls.tssfac, ex->added_mass() * 1e3,
-                  100.0 * ex->added_mass() * 1e3 / B.mass_kg);
+                  100.0 * ex->added_mass() * 1e3 / B.mass_kg,
+                  s.model.controls.damping * std::sqrt(B.mass_kg / (B.mass_kg + ex->added_mass() * 1e3)));
       SettleSink<solve::ExplicitSolver> sink(s, *ex, out, sc.name, vtu, tp);
       rr = ex->run(&sink);
       u = ex->displacement();

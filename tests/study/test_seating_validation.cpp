@@ -32,7 +32,9 @@ measure::Frame settle(const std::string& name) {
   c.body.facet_distance = 2.5;
   for (auto* k : {&c.seat.seat_pan, &c.seat.backrest}) (*k)->element_size = 25.4, (*k)->thickness_divisions = 2;
   study::SeatingModel s = study::build_seating_model(c);
-  solve::ExplicitSolver ex(s.model);
+  solve::ExplicitOptions eo;
+  eo.damping_follows_added_mass = true;  // as seatfe run (study.md, ST-2)
+  solve::ExplicitSolver ex(s.model, eo);
   const auto r = ex.run();
   EXPECT_TRUE(r.ok) << r.error;
   const auto tissue = study::measure_tissue_under_its(s, ex.displacement());

@@ -37,6 +37,7 @@ struct ExplicitSolver::Impl {
   std::vector<double> inv_mass;  // per dof, 0 on constrained and massless dofs
   std::vector<double> weight_mass;  // the physical nodal mass: what gravity acts on (EX-12)
   double added_mass = 0.0;
+  double damping_factor = 1.0;  // sqrt(m / (m + added)) with damping_follows_added_mass (EX-12)
   std::size_t nn = disc.num_nodes();
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
@@ -61,6 +62,11 @@ struct ExplicitSolver::Impl {
                    ((model.contacts.empty() && model.rigid_walls.empty())
                         ? 1.0
                         : std::sqrt(1.0 - kContactShare)));
+    if (opt.damping_follows_added_mass && added_mass > 0.0) {
+      double m0 = 0.0;
+      for (double w : weight_mass) m0 += w;
+      damping_factor = std::sqrt(m0 / (m0 + added_mass));
+    }
     inv_mass.assign(3 * nn, 0.0);
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
@@ -523,7 +529,9 @@ RunResult ExplicitSolver::run(Observer* obs) {
       if (!dr && t + dt > t_end) dt = t_end - t;
       const double dtavg = first ? 0.5 * dt : 0.5 * (dt + dt_prev);
       const double D =
-          dr ? 0.0 : (c.damping_curve ? c.damping * s.curve(c.damping_curve, t) : c.damping);
+          dr ? 0.0
+             : s.damping_factor *
+                   (c.damping_curve ? c.damping * s.curve(c.damping_curve, t) : c.damping);
       const double tn = t + dt;
       // prescribed values of this step, once per motion
       for (std::size_t q = 0; q < m.motions.size(); ++q) {

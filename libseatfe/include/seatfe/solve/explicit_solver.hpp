@@ -18,6 +18,9 @@ struct ExplicitOptions {
   double progress_interval_s = 0.5;  ///< wall seconds between progress reports
   int dt_update_cycles = 10;         ///< stable step re-estimated every N cycles
   long max_cycles = 0;               ///< 0: unlimited (ENDCYC)
+  /// Mass damping D x sqrt(m / (m + added)), m the model's mass: with selective mass scaling
+  /// a mode's damping ratio stays what D was chosen for (explicit.md, EX-12)
+  bool damping_follows_added_mass = false;
 };
 
 /// Force on the model from the supports of one set (global frame), N.
