@@ -81,15 +81,18 @@ void apply_calibration(const std::string& path, build::BodySpec& b) {
 
 void print_table(const measure::Frame& sim, const measure::Frame& exp) {
   const auto rows = measure::compare_frames(sim, exp);
-  std::printf("\n%s, simulation against experiment (Liu et al. 2023):\n", sim.configuration.c_str());
+  std::printf("\n%s, simulation against experiment (Liu et al. 2023):\n",
+              sim.configuration.c_str());
   std::printf("  %-18s %10s %10s %10s %8s\n", "quantity", "Exp", "Sim", "D", "D %");
   for (const auto& r : rows)
     std::printf("  %-18s %10.1f %10.1f %10.1f %7.1f%%\n", r.quantity.c_str(), r.experiment,
                 r.simulation, r.d, r.d_pct);
   const double h = measure::mean_abs_d(rows, {"Fx_SB_G", "Fx_SP_G", "Fx_FS_G"});
   const double v = measure::mean_abs_d(rows, {"Fz_SB_G", "Fz_SP_G", "Fz_FS_G"});
-  std::printf("  mean |D| global forces: horizontal %.1f N, vertical %.1f N "
-              "(reference model: 22.3 N, 15.5 N)\n", h, v);
+  std::printf(
+      "  mean |D| global forces: horizontal %.1f N, vertical %.1f N "
+      "(reference model: 22.3 N, 15.5 N)\n",
+      h, v);
 }
 
 /// The state sink plus a line per output state with the support sums: how far the body is
@@ -104,8 +107,8 @@ class SettleSink : public Sink<Solver> {
     Sink<Solver>::output(sv);
     if (const auto* cs = solver_.contact()) {
       const auto f = measure::seat_forces(cs->results(), s_.links, s_.seat.tilts(), s_.weight_n);
-      std::printf("  t %.3f s: Fz SP %.1f SB %.1f FS %.1f N; Sum_Fx %.1f, Sum_Fz %.1f N\n",
-                  sv.time, f.sp.global.z(), f.sb.global.z(), f.fs.global.z(), f.sum_fx, f.sum_fz);
+      std::printf("  t %.3f s: Fz SP %.1f SB %.1f FS %.1f N; Sum_Fx %.1f, Sum_Fz %.1f N\n", sv.time,
+                  f.sp.global.z(), f.sb.global.z(), f.fs.global.z(), f.sum_fx, f.sum_fz);
       std::fflush(stdout);
     }
   }
@@ -235,16 +238,18 @@ int run_command(const std::vector<std::string>& args) {
   }
   const double t_build = timer.lap();
   const auto& B = s.body;
-  std::printf("  body: %zu tetrahedra (%zu nodes), %zu segments, %zu joints, %.3f kg; meshed in "
-              "%.1f s; worst flesh tetrahedron quality %.3f\n",
-              B.elements, B.nodes, B.segments.size(), B.joints.size(), B.mass_kg, B.mesh_seconds,
-              B.min_quality);
-  std::printf("  seat pan length %.1f mm; foot support at x %.1f, z %.1f mm; IT apexes %.1f mm "
-              "apart, %.1f mm of tissue below\n",
-              s.seat.spec.seat_pan ? s.seat.spec.seat_pan->length : 0.0,
-              s.seat.spec.foot_support ? s.seat.spec.foot_support->x : 0.0,
-              s.seat.spec.foot_support ? s.seat.spec.foot_support->z : 0.0,
-              (B.it_apex[0] - B.it_apex[1]).norm(), B.tissue_under_it_mm);
+  std::printf(
+      "  body: %zu tetrahedra (%zu nodes), %zu segments, %zu joints, %.3f kg; meshed in "
+      "%.1f s; worst flesh tetrahedron quality %.3f\n",
+      B.elements, B.nodes, B.segments.size(), B.joints.size(), B.mass_kg, B.mesh_seconds,
+      B.min_quality);
+  std::printf(
+      "  seat pan length %.1f mm; foot support at x %.1f, z %.1f mm; IT apexes %.1f mm "
+      "apart, %.1f mm of tissue below\n",
+      s.seat.spec.seat_pan ? s.seat.spec.seat_pan->length : 0.0,
+      s.seat.spec.foot_support ? s.seat.spec.foot_support->x : 0.0,
+      s.seat.spec.foot_support ? s.seat.spec.foot_support->z : 0.0,
+      (B.it_apex[0] - B.it_apex[1]).norm(), B.tissue_under_it_mm);
   std::printf("  model: %zu elements, %zu nodes\n", s.model.num_elements(), s.model.num_nodes());
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -278,11 +283,12 @@ int run_command(const std::vector<std::string>& args) {
       solve::ExplicitOptions eo;
       eo.damping_follows_added_mass = true;  // ST-2
       ex = std::make_unique<solve::ExplicitSolver>(s.model, eo);
-      std::printf("  explicit: step %.3g s, mass added by scaling %.3f kg (%.1f %% of the body's, "
-                  "seat included), mass damping %.1f /s on the scaled mass\n",
-                  ex->stable_dt() * s.model.controls.tssfac, ex->added_mass() * 1e3,
-                  100.0 * ex->added_mass() * 1e3 / B.mass_kg,
-                  s.model.controls.damping * std::sqrt(B.mass_kg / (B.mass_kg + ex->added_mass() * 1e3)));
+      std::printf(
+          "  explicit: step %.3g s, mass added by scaling %.3f kg (%.1f %% of the body's, "
+          "seat included), mass damping %.1f /s on the scaled mass\n",
+          ex->stable_dt() * s.model.controls.tssfac, ex->added_mass() * 1e3,
+          100.0 * ex->added_mass() * 1e3 / B.mass_kg,
+          s.model.controls.damping * std::sqrt(B.mass_kg / (B.mass_kg + ex->added_mass() * 1e3)));
       SettleSink<solve::ExplicitSolver> sink(s, *ex, out, sc.name, vtu, tp);
       rr = ex->run(&sink);
       u = ex->displacement();
@@ -319,10 +325,11 @@ int run_command(const std::vector<std::string>& args) {
   }
   const double t_write = timer.lap();
   const auto& f = *frame.forces;
-  std::printf("\n  forces on the supports (N, global): SB (%.1f, %.1f)  SP (%.1f, %.1f)  FS "
-              "(%.1f, %.1f);  Sum_Fx %.1f, Sum_Fz %.1f (weight %.1f N)\n",
-              f.sb.global.x(), f.sb.global.z(), f.sp.global.x(), f.sp.global.z(), f.fs.global.x(),
-              f.fs.global.z(), f.sum_fx, f.sum_fz, s.weight_n);
+  std::printf(
+      "\n  forces on the supports (N, global): SB (%.1f, %.1f)  SP (%.1f, %.1f)  FS "
+      "(%.1f, %.1f);  Sum_Fx %.1f, Sum_Fz %.1f (weight %.1f N)\n",
+      f.sb.global.x(), f.sb.global.z(), f.sp.global.x(), f.sp.global.z(), f.fs.global.x(),
+      f.fs.global.z(), f.sum_fx, f.sum_fz, s.weight_n);
   for (const auto& [k, v] : frame.metrics) std::printf("  %s = %.2f\n", k.c_str(), v);
   // compare with the measurement of the same configuration
   try {
@@ -337,9 +344,10 @@ int run_command(const std::vector<std::string>& args) {
   } catch (const InputError& e) {
     std::printf("\n  measured tables not read (%s): no comparison\n", e.what());
   }
-  std::printf("\n  time: build and mesh %.1f s, solve %.1f s, measure %.1f s, write %.1f s; "
-              "outputs in %s\n",
-              t_build, t_solve, t_measure, t_write, out.c_str());
+  std::printf(
+      "\n  time: build and mesh %.1f s, solve %.1f s, measure %.1f s, write %.1f s; "
+      "outputs in %s\n",
+      t_build, t_solve, t_measure, t_write, out.c_str());
   return rr.ok ? kOk : kSolverFailure;
 }
 

@@ -19,8 +19,8 @@
 #include "seatfe/io/vtu_writer.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
-#include "summary.hpp"
 #include "state_sink.hpp"
+#include "summary.hpp"
 #include "terminal_progress.hpp"
 
 namespace seatfe::cli {

@@ -74,5 +74,4 @@ class Sink : public solve::Observer {
   TerminalProgress& tp_;
 };
 
-
 }  // namespace seatfe::cli

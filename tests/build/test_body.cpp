@@ -61,17 +61,22 @@ TEST(Body, TotalMassExactAndGroupSharesAsHuang) {
   std::map<std::string, double> group;
   double total = 0.0;
   for (const auto& s : b.body.segments) {
-    const double kg = (pm.at(s.bone_part) + (pm.count(s.flesh_part) ? pm.at(s.flesh_part) : 0.0)) * 1e3;
+    const double kg =
+        (pm.at(s.bone_part) + (pm.count(s.flesh_part) ? pm.at(s.flesh_part) : 0.0)) * 1e3;
     EXPECT_NEAR(kg, s.mass_kg, 1e-9 * 80.0) << build::to_string(s.segment);
     group[s.group] += kg;
     total += kg;
   }
   EXPECT_NEAR(total, 80.0, 1e-9);
   // experiment.md: head 7.4, each upper limb 4.4, trunk 51.5, each lower limb 16.2 %
-  const std::map<std::string, double> share{{"head", 7.4},           {"trunk", 51.5},
-                                            {"left upper limb", 4.4}, {"right upper limb", 4.4},
-                                            {"left lower limb", 16.2}, {"right lower limb", 16.2}};
-  for (const auto& [g, pct] : share) EXPECT_NEAR(100.0 * group.at(g) / total, pct, 0.5 * pct / 100.0) << g;
+  const std::map<std::string, double> share{{"head", 7.4},
+                                            {"trunk", 51.5},
+                                            {"left upper limb", 4.4},
+                                            {"right upper limb", 4.4},
+                                            {"left lower limb", 16.2},
+                                            {"right lower limb", 16.2}};
+  for (const auto& [g, pct] : share)
+    EXPECT_NEAR(100.0 * group.at(g) / total, pct, 0.5 * pct / 100.0) << g;
 }
 
 TEST(Body, IschialTuberositiesAndTissueBelowThem) {
@@ -94,11 +99,13 @@ TEST(Body, ReleasedTheGapAboveTheSeatAndFittedSeat) {
   const Vec3 ez(-std::sin(a), 0, std::cos(a)), ex(std::cos(a), 0, std::sin(a));
   double zmin = 1e300;
   for (std::size_t i = 0; i < b.body.nodes; ++i)
-    if (b.model.coords[i].dot(ex) < b.body.pan_length_mm) zmin = std::min(zmin, b.model.coords[i].dot(ez));
+    if (b.model.coords[i].dot(ex) < b.body.pan_length_mm)
+      zmin = std::min(zmin, b.model.coords[i].dot(ez));
   EXPECT_NEAR(zmin, 3.0, 1e-2);
   // the foot support the gap under the lowest sole node, its plane at the scenario's angle (0)
   double sole = 1e300;
-  for (int n : b.model.find_node_set(b.body.foot_node_set)->nodes) sole = std::min(sole, b.model.coords[n].z());
+  for (int n : b.model.find_node_set(b.body.foot_node_set)->nodes)
+    sole = std::min(sole, b.model.coords[n].z());
   EXPECT_NEAR(sole - b.body.foot_support.z, 3.0, 1e-6);
   EXPECT_GT(b.model.find_node_set(b.body.foot_node_set)->nodes.size(), 20u);
   // front edge 40 mm behind the knee hollow: the pan is shorter than buttock-popliteal length
@@ -112,7 +119,8 @@ TEST(Body, ReleasedTheGapAboveTheSeatAndFittedSeat) {
 TEST(Body, JointsAndBonesAreAcceptedByTheSolverAndTheDeckRoundTrips) {
   const auto& b = spa10();
   EXPECT_EQ(b.body.joints.size(), 11u);
-  for (const auto& s : b.body.segments) EXPECT_GT(s.bone_elements, 0u) << build::to_string(s.segment);
+  for (const auto& s : b.body.segments)
+    EXPECT_GT(s.bone_elements, 0u) << build::to_string(s.segment);
   Model m = b.model;
   m.controls.end_time = 1e-3;
   solve::ExplicitSolver ex(m);  // validates bodies, extra nodes and beams

@@ -34,7 +34,8 @@ TEST(TetMesher, BallWithASmallInnerBallKeepsBothVolumes) {
     const auto& t = m.tets[e];
     const double v = (m.points[t[1]] - m.points[t[0]])
                          .cross(m.points[t[2]] - m.points[t[0]])
-                         .dot(m.points[t[3]] - m.points[t[0]]) / 6.0;
+                         .dot(m.points[t[3]] - m.points[t[0]]) /
+                     6.0;
     ASSERT_GT(v, 0.0);
     (m.labels[e] == 2 ? v2 : v1) += v;
   }

@@ -372,7 +372,8 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   const std::string data = std::string(SEATFE_SOURCE_DIR) + "/data";
   const std::string out = tmp("run_spa5");
   // a configuration without a measurement, briefly (not settled): outputs and no comparison
-  const auto r = run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " + out);
+  const auto r =
+      run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " + out);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("12 segments, 11 joints, 80.000 kg"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no measurement of SPA5_SP2BA100"), std::string::npos) << r.out;

@@ -15,8 +15,8 @@ namespace {
 const std::string kDir = std::string(SEATFE_SOURCE_DIR) + "/data/experiments/";
 
 TEST(ExperimentTables, ShippedTablesAsFrames) {
-  const auto frames = io::read_experiment_frames(kDir + "experiment_forces.csv",
-                                                 kDir + "experiment_pressure.csv");
+  const auto frames =
+      io::read_experiment_frames(kDir + "experiment_forces.csv", kDir + "experiment_pressure.csv");
   ASSERT_EQ(frames.size(), 2u);
   const auto& f = frames[1];
   EXPECT_EQ(f.configuration, "SPA10");

@@ -48,7 +48,8 @@ TEST(Png, PressureMapDecodesToItsPixels) {
       EXPECT_EQ(b[p + 16], 8);
       EXPECT_EQ(b[p + 17], 2);
     }
-    if (type == "IDAT") idat.assign(b.begin() + std::ptrdiff_t(p + 8), b.begin() + std::ptrdiff_t(p + 8 + n));
+    if (type == "IDAT")
+      idat.assign(b.begin() + std::ptrdiff_t(p + 8), b.begin() + std::ptrdiff_t(p + 8 + n));
     p += 12 + n;
   }
   EXPECT_EQ(p, b.size());

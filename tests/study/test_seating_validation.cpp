@@ -30,7 +30,8 @@ measure::Frame settle(const std::string& name) {
   c.body.coarse_size = 36.0;
   c.body.limb_size = 48.0;
   c.body.facet_distance = 2.5;
-  for (auto* k : {&c.seat.seat_pan, &c.seat.backrest}) (*k)->element_size = 25.4, (*k)->thickness_divisions = 2;
+  for (auto* k : {&c.seat.seat_pan, &c.seat.backrest})
+    (*k)->element_size = 25.4, (*k)->thickness_divisions = 2;
   study::SeatingModel s = study::build_seating_model(c);
   solve::ExplicitOptions eo;
   eo.damping_follows_added_mass = true;  // as seatfe run (study.md, ST-2)

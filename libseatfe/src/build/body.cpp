@@ -2,11 +2,11 @@
 // (docs/theory/body.md, BD-4..8).
 #include "seatfe/build/body.hpp"
 
-#include <chrono>
-#include <cstdlib>
-#include <cmath>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -36,18 +36,30 @@ Share share(Segment s) {
   constexpr double trunk = 15.96 + 16.33 + 11.17, arm = 2.71 + 1.62 + 0.61,
                    leg = 14.16 + 4.33 + 1.37;
   switch (s) {
-    case Segment::Pelvis: return {"trunk", 11.17 / trunk};
-    case Segment::Lumbar: return {"trunk", 16.33 / trunk};
-    case Segment::Thorax: return {"trunk", 15.96 / trunk};
-    case Segment::HeadNeck: return {"head", 1.0};
-    case Segment::FemurL: return {"left lower limb", 14.16 / leg};
-    case Segment::FemurR: return {"right lower limb", 14.16 / leg};
-    case Segment::ShankL: return {"left lower limb", (4.33 + 1.37) / leg};
-    case Segment::ShankR: return {"right lower limb", (4.33 + 1.37) / leg};
-    case Segment::UpperArmL: return {"left upper limb", 2.71 / arm};
-    case Segment::UpperArmR: return {"right upper limb", 2.71 / arm};
-    case Segment::ForearmL: return {"left upper limb", (1.62 + 0.61) / arm};
-    default: return {"right upper limb", (1.62 + 0.61) / arm};
+    case Segment::Pelvis:
+      return {"trunk", 11.17 / trunk};
+    case Segment::Lumbar:
+      return {"trunk", 16.33 / trunk};
+    case Segment::Thorax:
+      return {"trunk", 15.96 / trunk};
+    case Segment::HeadNeck:
+      return {"head", 1.0};
+    case Segment::FemurL:
+      return {"left lower limb", 14.16 / leg};
+    case Segment::FemurR:
+      return {"right lower limb", 14.16 / leg};
+    case Segment::ShankL:
+      return {"left lower limb", (4.33 + 1.37) / leg};
+    case Segment::ShankR:
+      return {"right lower limb", (4.33 + 1.37) / leg};
+    case Segment::UpperArmL:
+      return {"left upper limb", 2.71 / arm};
+    case Segment::UpperArmR:
+      return {"right upper limb", 2.71 / arm};
+    case Segment::ForearmL:
+      return {"left upper limb", (1.62 + 0.61) / arm};
+    default:
+      return {"right upper limb", (1.62 + 0.61) / arm};
   }
 }
 
@@ -58,9 +70,9 @@ double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 }  // namespace
 
 const char* to_string(Segment s) {
-  static const char* names[kSegments] = {"pelvis",       "lumbar spine",  "thorax",
-                                         "head and neck", "left femur",   "right femur",
-                                         "left shank",   "right shank",   "left upper arm",
+  static const char* names[kSegments] = {"pelvis",          "lumbar spine", "thorax",
+                                         "head and neck",   "left femur",   "right femur",
+                                         "left shank",      "right shank",  "left upper arm",
                                          "right upper arm", "left forearm", "right forearm"};
   return names[static_cast<int>(s)];
 }
@@ -78,9 +90,9 @@ BodySpec::BodySpec() {
 }
 
 Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
-  require(spec.fine_size > 0 && spec.coarse_size >= spec.fine_size &&
-              spec.limb_size >= spec.fine_size,
-          "mesh sizes", "need 0 < fine_size <= coarse_size, limb_size");
+  require(
+      spec.fine_size > 0 && spec.coarse_size >= spec.fine_size && spec.limb_size >= spec.fine_size,
+      "mesh sizes", "need 0 < fine_size <= coarse_size, limb_size");
   require(spec.flesh_c10 > 0, "flesh_c10", "must be > 0 MPa");
   require(spec.flesh_pr > 0 && spec.flesh_pr < 0.5, "flesh_pr", "must be in (0, 0.5)");
   require(spec.release_gap >= 0, "release_gap", "must be >= 0 mm");
@@ -130,20 +142,19 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   }
 
   Body body;
-  body.mesh_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  body.mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // the segment of each tetrahedron: its bone's, or the flesh solid it lies deepest in
   std::vector<Segment> seg(mesh.tets.size());
   std::vector<bool> bone(mesh.tets.size());
   std::array<double, kSegments> volume{};
   for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
     const auto& t = mesh.tets[e];
-    const Vec3 c = 0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] +
-                           mesh.points[t[3]]);
+    const Vec3 c =
+        0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]);
     bone[e] = mesh.labels[e] >= 2;
     seg[e] = bone[e] ? static_cast<Segment>(mesh.labels[e] - 2) : shape.flesh_segment(c);
-    volume[static_cast<int>(seg[e])] += tet_volume(mesh.points[t[0]], mesh.points[t[1]],
-                                                   mesh.points[t[2]], mesh.points[t[3]]);
+    volume[static_cast<int>(seg[e])] +=
+        tet_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
   }
   // flesh cells whose four nodes all lie on one bone move with it: they join the bone
   std::vector<int> bone_of(mesh.points.size(), -1);
@@ -155,8 +166,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     const auto& t = mesh.tets[e];
     const int b0 = bone_of[t[0]];
     if (b0 >= 0 && bone_of[t[1]] == b0 && bone_of[t[2]] == b0 && bone_of[t[3]] == b0) {
-      const double v = tet_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]],
-                                  mesh.points[t[3]]);
+      const double v =
+          tet_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
       volume[static_cast<int>(seg[e])] -= v;
       seg[e] = static_cast<Segment>(b0);
       volume[b0] += v;
@@ -190,7 +201,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     const Segment sg = static_cast<Segment>(s);
     const Share sh = share(sg);
     const auto it = group_kg.find(sh.group);
-    if (it == group_kg.end()) throw std::logic_error("body: no mass group " + std::string(sh.group));
+    if (it == group_kg.end())
+      throw std::logic_error("body: no mass group " + std::string(sh.group));
     BodySegment bs;
     bs.segment = sg;
     bs.group = sh.group;
@@ -210,8 +222,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
                   spec.flesh_form};
     m.materials.push_back({bs.flesh_part, std::string(to_string(sg)) + " flesh", bs.density, nh});
     m.parts.push_back({bs.bone_part, std::string(to_string(sg)) + " bone", sec_tet, bs.bone_part});
-    m.parts.push_back({bs.flesh_part, std::string(to_string(sg)) + " flesh", sec_tet,
-                       bs.flesh_part});
+    m.parts.push_back(
+        {bs.flesh_part, std::string(to_string(sg)) + " flesh", sec_tet, bs.flesh_part});
     for (int k = 0; k < 2; ++k) {
       ElementBlock eb;
       eb.type = ElementType::Tet4;
@@ -229,8 +241,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   std::vector<std::pair<std::uint64_t, std::size_t>> order(mesh.tets.size());
   for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
     const auto& t = mesh.tets[e];
-    const Vec3 c = 0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] +
-                           mesh.points[t[3]]);
+    const Vec3 c =
+        0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]);
     std::uint64_t key = 0;
     std::array<std::uint64_t, 3> q{};
     for (int k = 0; k < 3; ++k)
@@ -250,9 +262,9 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     for (int q = 0; q < 4; ++q) eb.connectivity.push_back(static_cast<int>(n0) + t[q]);
     (bone[e] ? body.segments[s].bone_elements : body.segments[s].flesh_elements)++;
     if (!bone[e])
-      body.min_quality = std::min(body.min_quality,
-                                tet_quality(mesh.points[t[0]], mesh.points[t[1]],
-                                            mesh.points[t[2]], mesh.points[t[3]]));
+      body.min_quality = std::min(
+          body.min_quality,
+          tet_quality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]));
   }
   for (const auto& bs : body.segments)
     if (bs.bone_elements == 0)
@@ -266,8 +278,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   Id beam_id = spec.first_element_id + static_cast<Id>(mesh.tets.size());
   std::map<const JointSpec*, Id> beam_part;
   for (const auto& jp : shape.joints) {
-    auto [it, fresh] = beam_part.try_emplace(jp.spec, spec.first_id + 40 +
-                                                          static_cast<Id>(beam_part.size()));
+    auto [it, fresh] =
+        beam_part.try_emplace(jp.spec, spec.first_id + 40 + static_cast<Id>(beam_part.size()));
     if (fresh) {
       const JointSpec& js = *jp.spec;
       LinearDiscreteBeam law;
@@ -299,7 +311,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   Vec3 sole_centre = shape.sole_centre + shift;
   {
     double lowest = 1e300;
-    for (const auto& f : exterior_faces(m, {body.segments[6].flesh_part, body.segments[7].flesh_part}))
+    for (const auto& f :
+         exterior_faces(m, {body.segments[6].flesh_part, body.segments[7].flesh_part}))
       for (int q = 0; q < f.num_nodes; ++q)
         lowest = std::min(lowest, (m.coords[f.nodes[q]] - sole_centre).dot(shape.foot_normal));
     sole_centre += (lowest - spec.release_gap) * shape.foot_normal;

@@ -87,7 +87,7 @@ double BodyShape::size(const Vec3& p) const {
 BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   const Anthropometry& A = spec.dims;
   const Anthropometry ref;
-  const double sl = A.stature_mm / ref.stature_mm;               // lengths
+  const double sl = A.stature_mm / ref.stature_mm;                    // lengths
   const double gl = A.hip_breadth_sitting / ref.hip_breadth_sitting;  // breadths and girths
   const double g = spec.release_gap;
   BodyShape b;
@@ -121,20 +121,21 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
 
   // --- thighs: elliptic sections, the underside along the pan (thigh clearance, girth)
   const double rz_h = 0.5 * A.thigh_clearance;
-  const double ry_h = A.thigh_circumference / std::numbers::pi - rz_h;  // perimeter ~ pi (a + b)
+  const double ry_h = A.thigh_circumference / std::numbers::pi - rz_h;     // perimeter ~ pi (a + b)
   const double rk = 0.5 * A.calf_circumference / std::numbers::pi * 0.95;  // knee radius
   const double x_hjc = x_it + 25.0 * sl;
   const double x_knee = x_hjc + A.thigh_length;
   const double yk = 100.0 * gl;
-  const Vec3 d_shank(std::sin(spec.knee_angle_deg * kDeg), 0, -std::cos(spec.knee_angle_deg * kDeg));
+  const Vec3 d_shank(std::sin(spec.knee_angle_deg * kDeg), 0,
+                     -std::cos(spec.knee_angle_deg * kDeg));
   std::array<Vec3, 2> knee, ankle;
   for (int side = 0; side < 2; ++side) {
     const double sy = side == 0 ? 1.0 : -1.0;
     const Segment femur = side == 0 ? Segment::FemurL : Segment::FemurR;
     const Segment shank = side == 0 ? Segment::ShankL : Segment::ShankR;
     knee[side] = Vec3(x_knee, sy * yk, g + rk);
-    fl.push_back(capsule(femur, Vec3(x_it + 10.0 * sl, sy * 0.5 * hipw, g + rz_h), knee[side],
-                         rz_h, rk, ry_h, rk));
+    fl.push_back(capsule(femur, Vec3(x_it + 10.0 * sl, sy * 0.5 * hipw, g + rz_h), knee[side], rz_h,
+                         rk, ry_h, rk));
     ankle[side] = knee[side] + A.shank_length * d_shank;
     fl.push_back(capsule(shank, knee[side], ankle[side],
                          0.5 * A.calf_circumference / std::numbers::pi, 35.0 * gl));
@@ -185,7 +186,8 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   const double z_it = z_skin + A.tissue_under_it;
   b.tissue_under_it = A.tissue_under_it;
   const Vec3 pc(pelvis_c.x(), 0, z_it + 75 * sl);
-  bn.push_back(ellipsoid(Segment::Pelvis, pc, Mat3::Identity(), Vec3(48 * sl, 0.62 * hipw, 48 * sl)));
+  bn.push_back(
+      ellipsoid(Segment::Pelvis, pc, Mat3::Identity(), Vec3(48 * sl, 0.62 * hipw, 48 * sl)));
   const double r_it = 11.0 * gl;
   for (double sy : {1.0, -1.0})
     bn.push_back(capsule(Segment::Pelvis, Vec3(x_it + 8 * sl, sy * ity, z_it + 55 * sl),
@@ -196,7 +198,8 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
     const Segment femur = side == 0 ? Segment::FemurL : Segment::FemurR;
     const Segment shank = side == 0 ? Segment::ShankL : Segment::ShankR;
     const Vec3 e = (knee[side] - hjc[side]).normalized();
-    bn.push_back(capsule(femur, hjc[side] + 45 * sl * e, knee[side] - 30 * sl * e, 15 * gl, 15 * gl));
+    bn.push_back(
+        capsule(femur, hjc[side] + 45 * sl * e, knee[side] - 30 * sl * e, 15 * gl, 15 * gl));
     bn.push_back(capsule(shank, knee[side] + 30 * sl * d_shank, ankle[side], 14 * gl, 14 * gl));
   }
   bn.push_back(capsule(Segment::Lumbar, st(0.36 * T, g + 50 * gl, 0), st(0.52 * T, g + 50 * gl, 0),
@@ -204,13 +207,14 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   bn.push_back(ellipsoid(Segment::Thorax, st(0.84 * T, g + 130 * gl, 0), back_axes,
                          Vec3(100 * gl, 140 * gl, 145 * sl)));
   bn.push_back(ellipsoid(Segment::HeadNeck, head, back_axes, Vec3(80 * sl, 62 * sl, 95 * sl)));
-  bn.push_back(capsule(Segment::HeadNeck, st(1.15 * T, g + 85 * gl, 0), st(1.30 * T, g + 85 * gl, 0),
-                       14 * gl, 14 * gl));
+  bn.push_back(capsule(Segment::HeadNeck, st(1.15 * T, g + 85 * gl, 0),
+                       st(1.30 * T, g + 85 * gl, 0), 14 * gl, 14 * gl));
   for (int side = 0; side < 2; ++side) {
     const Vec3 ea = (elbow[side] - shoulder[side]).normalized();
     const Vec3 ef = (wrist[side] - elbow[side]).normalized();
     bn.push_back(capsule(side == 0 ? Segment::UpperArmL : Segment::UpperArmR,
-                         shoulder[side] + 30 * sl * ea, elbow[side] - 25 * sl * ea, 14 * gl, 14 * gl));
+                         shoulder[side] + 30 * sl * ea, elbow[side] - 25 * sl * ea, 14 * gl,
+                         14 * gl));
     bn.push_back(capsule(side == 0 ? Segment::ForearmL : Segment::ForearmR,
                          elbow[side] + 25 * sl * ef, wrist[side] - 40 * sl * ef, 13 * gl, 13 * gl));
   }
@@ -228,8 +232,8 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
     J(sn + "hip", Segment::Pelvis, L ? Segment::FemurL : Segment::FemurR, hjc[side], spec.hip);
     J(sn + "knee", L ? Segment::FemurL : Segment::FemurR, L ? Segment::ShankL : Segment::ShankR,
       knee[side], spec.knee);
-    J(sn + "shoulder", Segment::Thorax, L ? Segment::UpperArmL : Segment::UpperArmR,
-      shoulder[side], spec.shoulder);
+    J(sn + "shoulder", Segment::Thorax, L ? Segment::UpperArmL : Segment::UpperArmR, shoulder[side],
+      spec.shoulder);
     J(sn + "elbow", L ? Segment::UpperArmL : Segment::UpperArmR,
       L ? Segment::ForearmL : Segment::ForearmR, elbow[side], spec.elbow);
   }
@@ -291,9 +295,9 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   b.fine_s = 1.15 * T;
   Vec3 lo3 = Vec3::Constant(1e300), hi3 = Vec3::Constant(-1e300);
   // a generous box from the key points
-  const std::array<Vec3, 9> key{R * Vec3(x_rear, 0, 0), R * head,         R * knee[0],
-                                R * knee[1],             b.sole_centre,    R * wrist[0],
-                                R * wrist[1],            R * shoulder[0],  R * shoulder[1]};
+  const std::array<Vec3, 9> key{R * Vec3(x_rear, 0, 0), R * head,     R * knee[0],  R * knee[1],
+                                b.sole_centre,          R * wrist[0], R * wrist[1], R * shoulder[0],
+                                R * shoulder[1]};
   for (const Vec3& p : key) {
     lo3 = lo3.cwiseMin(p);
     hi3 = hi3.cwiseMax(p);

@@ -18,16 +18,22 @@ struct Solid {
   /// A point inside the solid (its centre or axis midpoint).
   Vec3 inside_point() const {
     switch (kind) {
-      case Kind::Capsule: return 0.5 * (capsule.a + capsule.b);
-      case Kind::Ellipsoid: return ellipsoid.centre;
-      default: return box.centre;
+      case Kind::Capsule:
+        return 0.5 * (capsule.a + capsule.b);
+      case Kind::Ellipsoid:
+        return ellipsoid.centre;
+      default:
+        return box.centre;
     }
   }
   double eval(const Vec3& p) const {
     switch (kind) {
-      case Kind::Capsule: return capsule.eval(p);
-      case Kind::Ellipsoid: return ellipsoid.eval(p);
-      default: return box.eval(p);
+      case Kind::Capsule:
+        return capsule.eval(p);
+      case Kind::Ellipsoid:
+        return ellipsoid.eval(p);
+      default:
+        return box.eval(p);
     }
   }
 };
@@ -45,7 +51,7 @@ struct BodyShape {
   std::vector<JointPoint> joints;
   std::array<Vec3, 2> it_apex{};
   double tissue_under_it = 0.0;
-  double knee_hollow_x = 0.0;  ///< along the seat pan from O
+  double knee_hollow_x = 0.0;       ///< along the seat pan from O
   Vec3 sole_centre = Vec3::Zero();  ///< on the foot support plane (release gap below the soles)
   Vec3 foot_normal = Vec3::UnitZ();
   Vec3 lo, hi;  ///< bounding box

@@ -70,7 +70,8 @@ TetMesh mesh_labelled_domain(const LabelledDomain& d) {
   const auto& fl = d.label;
   const LabelFunction f = [&fl](const Point& p) { return fl(Vec3(p.x(), p.y(), p.z())); };
   CGAL::Random rng(d.seed);
-  const K::Iso_cuboid_3 box(Point(d.lo.x(), d.lo.y(), d.lo.z()), Point(d.hi.x(), d.hi.y(), d.hi.z()));
+  const K::Iso_cuboid_3 box(Point(d.lo.x(), d.lo.y(), d.lo.z()),
+                            Point(d.hi.x(), d.hi.y(), d.hi.z()));
   namespace p = CGAL::parameters;
   Domain domain(p::function = f, p::bounding_object = box,
                 p::relative_error_bound = d.relative_error, p::p_rng = &rng);
@@ -111,12 +112,13 @@ TetMesh mesh_labelled_domain(const LabelledDomain& d) {
   }
   if (tr.dimension() != 3) CGAL::Mesh_3::internal::init_c3t3(c3t3, domain, criteria, 20);
   CGAL::refine_mesh_3(
-      c3t3, domain, criteria,
-      d.odt_time_s > 0 ? p::odt(p::time_limit = d.odt_time_s) : p::no_odt(),
-      d.perturb_time_s > 0 ? p::perturb(p::time_limit = d.perturb_time_s, p::sliver_bound = d.sliver_bound_deg)
-                           : p::no_perturb(),
-      d.exude_time_s > 0 ? p::exude(p::time_limit = d.exude_time_s, p::sliver_bound = d.sliver_bound_deg)
-                         : p::no_exude());
+      c3t3, domain, criteria, d.odt_time_s > 0 ? p::odt(p::time_limit = d.odt_time_s) : p::no_odt(),
+      d.perturb_time_s > 0
+          ? p::perturb(p::time_limit = d.perturb_time_s, p::sliver_bound = d.sliver_bound_deg)
+          : p::no_perturb(),
+      d.exude_time_s > 0
+          ? p::exude(p::time_limit = d.exude_time_s, p::sliver_bound = d.sliver_bound_deg)
+          : p::no_exude());
   TetMesh m;
   std::unordered_map<Tr::Vertex_handle, int> index;
   for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {

@@ -39,7 +39,8 @@ Csv read_csv(const std::string& path) {
     if (c.columns.empty()) {
       c.columns = cells;
       if (c.columns.empty() || c.columns[0] != "config")
-        throw InputError(path + ":" + std::to_string(n), "expected a header starting with 'config'");
+        throw InputError(path + ":" + std::to_string(n),
+                         "expected a header starting with 'config'");
       continue;
     }
     if (cells.size() != c.columns.size())

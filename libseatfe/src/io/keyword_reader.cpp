@@ -584,8 +584,10 @@ struct Reader {
     model.controls.dt_init = c.real(0);
     model.controls.tssfac = c.real(1) == 0.0 ? 0.9 : c.real(1);
     if (model.controls.tssfac < 0.0 || model.controls.tssfac > 1.0) c.fail(1, "must be in (0, 1]");
-    if (c.real(4) > 0.0) c.fail(4, "uniform mass scaling (DT2MS > 0) is not supported; a "
-                                   "negative DT2MS scales only the elements below |DT2MS|");
+    if (c.real(4) > 0.0)
+      c.fail(4,
+             "uniform mass scaling (DT2MS > 0) is not supported; a "
+             "negative DT2MS scales only the elements below |DT2MS|");
     model.controls.dt2ms = c.real(4);
     if (c.integer(5) != 0) c.fail(5, "a time-step limit curve (LCTM) is not supported");
   }

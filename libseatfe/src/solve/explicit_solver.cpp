@@ -34,7 +34,7 @@ struct ExplicitSolver::Impl {
   // per block, coloured chunks of elements: race-free, deterministic assembly (colouring.hpp)
   std::vector<element::ChunkColouring> colours;
   std::vector<double> x, u, v, a, fint, fext, u_prev;
-  std::vector<double> inv_mass;  // per dof, 0 on constrained and massless dofs
+  std::vector<double> inv_mass;     // per dof, 0 on constrained and massless dofs
   std::vector<double> weight_mass;  // the physical nodal mass: what gravity acts on (EX-12)
   double added_mass = 0.0;
   double damping_factor = 1.0;  // sqrt(m / (m + added)) with damping_follows_added_mass (EX-12)
@@ -58,10 +58,9 @@ struct ExplicitSolver::Impl {
     weight_mass = mass;
     // elements get their share of the step's frequency budget when contact may take the rest
     if (model.controls.dt2ms < 0.0)
-      scale_masses(-model.controls.dt2ms /
-                   ((model.contacts.empty() && model.rigid_walls.empty())
-                        ? 1.0
-                        : std::sqrt(1.0 - kContactShare)));
+      scale_masses(-model.controls.dt2ms / ((model.contacts.empty() && model.rigid_walls.empty())
+                                                ? 1.0
+                                                : std::sqrt(1.0 - kContactShare)));
     if (opt.damping_follows_added_mass && added_mass > 0.0) {
       double m0 = 0.0;
       for (double w : weight_mass) m0 += w;
@@ -352,7 +351,8 @@ struct ExplicitSolver::Impl {
       const double w2c = kContactShare * 4.0 / (target * target);
       bool changed = false;
       for (const auto& [n, k] : contact->spring_rows()) {
-        if (dof_kind[3 * std::size_t(n)] == kRigid || mass[n] <= 0.0 || k / mass[n] <= w2c) continue;
+        if (dof_kind[3 * std::size_t(n)] == kRigid || mass[n] <= 0.0 || k / mass[n] <= w2c)
+          continue;
         const double dm = k / w2c - mass[n];
         mass[n] += dm;
         added_mass += dm;

@@ -70,7 +70,8 @@ std::vector<TissueResult> measure_tissue_under_its(const SeatingModel& s,
           if (dd < bd) bd = dd, best = static_cast<std::size_t>(n);
         }
       }
-      const Vec3 moved = s.model.coords[best] + Vec3(u[3 * best], u[3 * best + 1], u[3 * best + 2]) +
+      const Vec3 moved = s.model.coords[best] +
+                         Vec3(u[3 * best], u[3 * best + 1], u[3 * best + 2]) +
                          (apex - s.model.coords[best]);
       const auto pre = measure::measure_tissue(flesh0, bone0, {apex.x(), apex.y(), d});
       const auto post = measure::measure_tissue(flesh1, bone1, {moved.x(), moved.y(), d});

@@ -34,7 +34,7 @@ struct BodySpec {
   double coarse_size = 24.0;  ///< mm: the rest of the trunk and thighs
   double limb_size = 32.0;    ///< mm: head, arms, shanks and feet
   double facet_distance = 1.0;
-  double release_gap = 3.0;   ///< mm: the skin's clearance from cushions and foot support
+  double release_gap = 3.0;      ///< mm: the skin's clearance from cushions and foot support
   double knee_angle_deg = 20.0;  ///< the shank forward of the seat-pan normal (one posture)
   JointSpec spine, neck, hip, knee, shoulder, elbow;
   Id first_id = 100;  ///< parts, materials and sets from here
@@ -45,9 +45,18 @@ struct BodySpec {
 
 /// The body segments: a rigid bone and the flesh around it.
 enum class Segment {
-  Pelvis, Lumbar, Thorax, HeadNeck,
-  FemurL, FemurR, ShankL, ShankR,
-  UpperArmL, UpperArmR, ForearmL, ForearmR
+  Pelvis,
+  Lumbar,
+  Thorax,
+  HeadNeck,
+  FemurL,
+  FemurR,
+  ShankL,
+  ShankR,
+  UpperArmL,
+  UpperArmR,
+  ForearmL,
+  ForearmR
 };
 inline constexpr int kSegments = 12;
 const char* to_string(Segment s);
@@ -78,12 +87,12 @@ struct Body {
   std::vector<BodySegment> segments;  ///< in Segment order
   std::vector<BodyJoint> joints;
   std::vector<Id> flesh_parts, bone_parts;
-  Id part_set = 0;           ///< every body part: the skin is its exterior
-  Id foot_node_set = 0;      ///< skin nodes of the soles
-  std::array<Vec3, 2> it_apex{};  ///< lowest points of the left and right ITs, global, mm
+  Id part_set = 0;                  ///< every body part: the skin is its exterior
+  Id foot_node_set = 0;             ///< skin nodes of the soles
+  std::array<Vec3, 2> it_apex{};    ///< lowest points of the left and right ITs, global, mm
   double tissue_under_it_mm = 0.0;  ///< vertical, skin to IT apex, before loading
-  double pan_length_mm = 0.0;  ///< the seat pan's front edge 40 mm behind the knee hollow
-  FootSupportSpec foot_support;  ///< placed under the soles at the release gap
+  double pan_length_mm = 0.0;       ///< the seat pan's front edge 40 mm behind the knee hollow
+  FootSupportSpec foot_support;     ///< placed under the soles at the release gap
   double mass_kg = 0.0;
   std::size_t nodes = 0, elements = 0;
   double min_quality = 0.0;  ///< the worst tetrahedron (tet_quality)

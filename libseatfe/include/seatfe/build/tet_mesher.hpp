@@ -12,7 +12,7 @@
 namespace seatfe::build {
 
 struct LabelledDomain {
-  std::function<int(const Vec3&)> label;  ///< 0 outside; subdomain labels > 0
+  std::function<int(const Vec3&)> label;      ///< 0 outside; subdomain labels > 0
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< a box that holds every labelled point, mm
   std::function<double(const Vec3&)> size;    ///< target edge length at a point, mm
   /// Cells of these labels may be as large as `free_cell_size` (rigid parts: only their
@@ -22,12 +22,12 @@ struct LabelledDomain {
   double facet_distance = 1.0;  ///< largest distance of a surface facet from the surface, mm
   double facet_angle_deg = 25.0;
   double radius_edge_ratio = 3.0;
-  double relative_error = 1e-5;  ///< of the surface point search, over the box diagonal
-  double exude_time_s = 20.0;    ///< sliver exudation time limit (0: none)
-  double perturb_time_s = 10.0;  ///< sliver perturbation time limit (0: none)
-  double odt_time_s = 0.0;       ///< optimal Delaunay smoothing time limit (0: none)
+  double relative_error = 1e-5;    ///< of the surface point search, over the box diagonal
+  double exude_time_s = 20.0;      ///< sliver exudation time limit (0: none)
+  double perturb_time_s = 10.0;    ///< sliver perturbation time limit (0: none)
+  double odt_time_s = 0.0;         ///< optimal Delaunay smoothing time limit (0: none)
   double sliver_bound_deg = 15.0;  ///< dihedral angle the sliver passes aim above
-  unsigned seed = 1;             ///< the same seed gives the same mesh
+  unsigned seed = 1;               ///< the same seed gives the same mesh
   /// Points inside the subdomains (at least one per connected component, above all small
   /// ones): the surfaces around them are found by rays from each before refinement, so no
   /// subdomain is missed however small it is.

@@ -11,7 +11,8 @@ namespace seatfe::io {
 
 /// Writes an 8-bit RGB image (rgb: 3 bytes per pixel, rows top to bottom). Throws InputError
 /// naming the file when it cannot be written.
-void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+void write_png(const std::string& path, int width, int height,
+               const std::vector<std::uint8_t>& rgb);
 
 /// A pressure map as an image: `scale` pixels per sensor, row 0 at the top, columns left to
 /// right as the map stores them; colour from 0 (white) through blue, green, yellow to red at

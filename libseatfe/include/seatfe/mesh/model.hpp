@@ -214,11 +214,11 @@ struct InitialVelocity {
 };
 
 struct Controls {
-  double end_time = 0.0;            ///< *CONTROL_TERMINATION ENDTIM
-  long end_cycles = 0;              ///< *CONTROL_TERMINATION ENDCYC (0: none)
-  double dt_init = 0.0;             ///< *CONTROL_TIMESTEP DTINIT (0: computed)
-  double tssfac = 0.9;              ///< time-step scale factor
-  double dt_max = 0.0;              ///< 0: no limit (from LCTM curve not supported)
+  double end_time = 0.0;  ///< *CONTROL_TERMINATION ENDTIM
+  long end_cycles = 0;    ///< *CONTROL_TERMINATION ENDCYC (0: none)
+  double dt_init = 0.0;   ///< *CONTROL_TIMESTEP DTINIT (0: computed)
+  double tssfac = 0.9;    ///< time-step scale factor
+  double dt_max = 0.0;    ///< 0: no limit (from LCTM curve not supported)
   /// DT2MS < 0: explicit mass scaling of only the elements whose step is below |DT2MS|, the
   /// added mass without weight (explicit.md, EX-12); 0: none (DT2MS > 0 is not supported)
   double dt2ms = 0.0;

@@ -19,10 +19,10 @@ struct SeatingCase {
   bool pan_length_from_body = true;    ///< front edge 40 mm behind the knee hollow
   bool foot_support_from_body = true;  ///< under the soles at the release gap
   build::BodySpec body;
-  double gravity = 9810.0;      ///< mm/s^2
-  double settle_time_s = 1.0;   ///< explicit: simulated settling time
-  double damping = 0.0;         ///< explicit: mass damping, 1/s (0: ST-2's choice)
-  double dt2ms = -2.0e-4;       ///< explicit: selective mass scaling below this step (EX-12)
+  double gravity = 9810.0;     ///< mm/s^2
+  double settle_time_s = 1.0;  ///< explicit: simulated settling time
+  double damping = 0.0;        ///< explicit: mass damping, 1/s (0: ST-2's choice)
+  double dt2ms = -2.0e-4;      ///< explicit: selective mass scaling below this step (EX-12)
 };
 
 struct SeatingModel {
