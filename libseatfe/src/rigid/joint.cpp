@@ -58,8 +58,10 @@ double joint_frequency_sq(const Joint& j, const RigidBody& b1, const RigidBody& 
     const double imin = b.inertia.minCoeff();
     return fixed || !(imin > 0.0) ? 0.0 : 1.0 / imin;
   };
-  return std::max(j.law.tk.maxCoeff() * (inv_m(b1, x1) + inv_m(b2, x2)),
-                  j.law.rk.maxCoeff() * (inv_i(b1) + inv_i(b2)));
+  // the translational and rotational springs act on the same bodies: their bounds add
+  // (Gershgorin, as elements and contact springs do, EX-2)
+  return j.law.tk.maxCoeff() * (inv_m(b1, x1) + inv_m(b2, x2)) +
+         j.law.rk.maxCoeff() * (inv_i(b1) + inv_i(b2));
 }
 
 }  // namespace seatfe::rigid

@@ -421,21 +421,24 @@ struct ExplicitSolver::Impl {
       const double w2 = cv.bulk() / cv.volume(xc.data()) * s;
       if (w2 > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2));
     }
+    double w2_joints = 0.0;
     for (const auto& j : disc.joints) {  // joint springs (RB-5)
       const Vec3 x1(X[3 * j.n1] + u[3 * j.n1], X[3 * j.n1 + 1] + u[3 * j.n1 + 1],
                     X[3 * j.n1 + 2] + u[3 * j.n1 + 2]);
       const Vec3 x2(X[3 * j.n2] + u[3 * j.n2], X[3 * j.n2 + 1] + u[3 * j.n2 + 1],
                     X[3 * j.n2 + 2] + u[3 * j.n2 + 2]);
-      const double w2 =
-          rigid::joint_frequency_sq(j, disc.bodies[j.body1], disc.bodies[j.body2], x1, x2);
-      if (w2 > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2));
+      w2_joints = std::max(w2_joints, rigid::joint_frequency_sq(j, disc.bodies[j.body1],
+                                                                disc.bodies[j.body2], x1, x2));
     }
     // penalty springs act on the same nodes as the elements: their bounds add (Gershgorin),
     // omega^2 <= omega_el^2 + omega_contact^2 (CT-4, EX-2)
-    if (contact && contact->max_frequency_sq() > 0.0) {
+    const double w2c = contact ? contact->max_frequency_sq() : 0.0;
+    if (w2c > 0.0) {
       const double w2e = dt_elements < 1e299 ? 4.0 / (dt_elements * dt_elements) : 0.0;
-      dt = std::min(dt, 2.0 / std::sqrt(w2e + contact->max_frequency_sq()));
+      dt = std::min(dt, 2.0 / std::sqrt(w2e + w2c));
     }
+    // joints load the same bodies as the contact springs on their nodes: the bounds add (RB-5)
+    if (w2_joints > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2_joints + w2c));
     return dt;
   }
 };
@@ -500,12 +503,18 @@ RunResult ExplicitSolver::run(Observer* obs) {
     double t = 0.0;
     long cyc = 0;
     const double tss = dr && c.dr_tssfac > 0 ? c.dr_tssfac : c.tssfac;
+    long last_rescale = -1000000;
     auto new_dt = [&] {
-      if (c.dt2ms < 0.0 && s.stable_dt() < 0.98 * -c.dt2ms) {
+      double stable = s.stable_dt();
+      // mass scaling during the run (EX-12): at most every 100 cycles, the pass costs about
+      // one element force evaluation
+      if (c.dt2ms < 0.0 && stable < 0.98 * -c.dt2ms && cyc - last_rescale >= 100) {
         s.rescale_masses(-c.dt2ms);
         if (s.contact) s.contact->set_masses(s.mass);
+        last_rescale = cyc;
+        stable = s.stable_dt();
       }
-      double d = tss * s.stable_dt();
+      double d = tss * stable;
       if (c.dt_init > 0.0 && !dr) d = std::min(d, c.dt_init);
       return d;
     };
