@@ -20,7 +20,6 @@
 #include "seatfe/io/keyword_writer.hpp"
 #include "seatfe/io/png_writer.hpp"
 #include "seatfe/io/scenario.hpp"
-#include "seatfe/io/toml_reader.hpp"
 #include "seatfe/measure/frame_comparison.hpp"
 #include "seatfe/measure/support_forces.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
@@ -70,14 +69,6 @@ struct Timer {
     return s;
   }
 };
-
-/// The calibrated parameters (data/calibration/seatfe_calibration.toml).
-void apply_calibration(const std::string& path, build::BodySpec& b) {
-  const io::TomlDocument d = io::read_toml_file(path);
-  d.only({"flesh.c10_mpa", "flesh.pr"});
-  b.flesh_c10 = d.number("flesh.c10_mpa", b.flesh_c10);
-  b.flesh_pr = d.number("flesh.pr", b.flesh_pr);
-}
 
 void print_table(const measure::Frame& sim, const measure::Frame& exp) {
   const auto rows = measure::compare_frames(sim, exp);
@@ -218,7 +209,7 @@ int run_command(const std::vector<std::string>& args) {
       for (auto* c : {&sc.seat.seat_pan, &sc.seat.backrest})
         if (*c) (*c)->element_size = 25.4, (*c)->thickness_divisions = 2;
     }
-    apply_calibration(calibration, sc.body);
+    study::apply_calibration(calibration, sc.body);
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
                 quasi_static ? "quasi-static" : "explicit settling");

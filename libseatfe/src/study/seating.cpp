@@ -6,8 +6,16 @@
 
 #include "seatfe/build/seat_frame.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/io/toml_reader.hpp"
 
 namespace seatfe::study {
+
+void apply_calibration(const std::string& path, build::BodySpec& b) {
+  const io::TomlDocument d = io::read_toml_file(path);
+  d.only({"flesh.c10_mpa", "flesh.pr"});
+  b.flesh_c10 = d.number("flesh.c10_mpa", b.flesh_c10);
+  b.flesh_pr = d.number("flesh.pr", b.flesh_pr);
+}
 
 SeatingModel build_seating_model(const SeatingCase& c) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -35,6 +35,10 @@ struct SeatingModel {
   double build_seconds = 0.0;
 };
 
+/// Applies the tuned parameters of a calibration file (data/calibration/seatfe_calibration.toml,
+/// ST-4) to the body spec. Throws InputError naming the file, line and key.
+void apply_calibration(const std::string& path, build::BodySpec& body);
+
 /// Builds body, seat, contacts, gravity and controls (ST-1, ST-2). Throws InputError for
 /// impossible parameters (naming them).
 SeatingModel build_seating_model(const SeatingCase& c);
