@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -113,7 +112,6 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   dom.hi = shape.hi;
   dom.facet_distance = spec.facet_distance;
   dom.seed = spec.seed;
-  if (const char* e = std::getenv("SEATFE_ODT")) dom.odt_time_s = std::atof(e);
   for (int s = 0; s < kSegments; ++s) dom.free_labels.push_back(2 + s);
   for (const auto* group : {&shape.bones, &shape.flesh})
     for (const auto& solid : *group) dom.seeds.push_back(solid.inside_point());

@@ -24,7 +24,7 @@ struct JointSpec {
 /// calibrated on SPA0 / SPA10 come from data/calibration/seatfe_calibration.toml.
 struct BodySpec {
   Anthropometry dims;
-  double flesh_c10 = 0.002;  ///< MPa (mu = 4 kPa; physics.md: 1-4 kPa)
+  double flesh_c10 = 0.0012;  ///< MPa (mu = 2.4 kPa; the calibrated value, data/calibration)
   double flesh_pr = 0.49;
   NeoHookean::Form flesh_form = NeoHookean::Form::Decoupled;
   /// On the flesh of the head, neck and arms (no seat contact, nothing measured there): the
