@@ -298,7 +298,7 @@ int run_command(const std::vector<std::string>& args) {
   measure::Frame frame;
   try {
     const auto tissue = study::measure_tissue_under_its(s, u);
-    frame = study::seating_frame(s, *cs, u, tissue);
+    frame = study::seating_frame(s, *cs, tissue);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "seatfe run: measuring failed: %s\n", e.what());
     return kSolverFailure;

@@ -41,7 +41,7 @@ measure::Frame settle(const std::string& name) {
   const auto r = ex.run();
   EXPECT_TRUE(r.ok) << r.error;
   const auto tissue = study::measure_tissue_under_its(s, ex.displacement());
-  return study::seating_frame(s, *ex.contact(), ex.displacement(), tissue);
+  return study::seating_frame(s, *ex.contact(), tissue);
 }
 
 const std::map<std::string, measure::Frame>& frames() {

@@ -91,7 +91,6 @@ std::vector<TissueResult> measure_tissue_under_its(const SeatingModel& s,
 }
 
 measure::Frame seating_frame(const SeatingModel& s, const contact::ContactSystem& contact,
-                             const std::vector<double>& /*u*/,
                              const std::vector<TissueResult>& tissue) {
   build::SeatFrameInput in;
   in.seat = &s.seat;

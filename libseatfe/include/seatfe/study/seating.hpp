@@ -52,8 +52,9 @@ struct TissueResult {
 std::vector<TissueResult> measure_tissue_under_its(const SeatingModel& s,
                                                    const std::vector<double>& u);
 
-/// The simulated Frame: forces, both maps with their metrics, tissue (ST-3).
+/// The simulated Frame: forces and both maps with their metrics from the contact's last
+/// evaluation, and the tissue measures (ST-3).
 measure::Frame seating_frame(const SeatingModel& s, const contact::ContactSystem& contact,
-                             const std::vector<double>& u, const std::vector<TissueResult>& tissue);
+                             const std::vector<TissueResult>& tissue);
 
 }  // namespace seatfe::study
