@@ -13,8 +13,11 @@ using namespace seatfe;
 
 namespace {
 
+/// A file named after the running test: ctest runs the tests of this file side by side.
 std::string write(const std::string& name, const std::string& text) {
-  const std::string p = std::string(SEATFE_TEST_TMP) + "/" + name;
+  const std::string p = std::string(SEATFE_TEST_TMP) + "/" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                        name;
   std::ofstream(p) << text;
   return p;
 }
@@ -96,7 +99,9 @@ TEST(Xsensor, BadFilesNameTheLine) {
     }
     return std::string("no error");
   };
-  const std::string p = std::string(SEATFE_TEST_TMP) + "/bad.txt";
+  const std::string p = std::string(SEATFE_TEST_TMP) + "/" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                        "_bad.txt";
   EXPECT_EQ(message("Units:\tbar\n"),
             p + ":1: Units: expected N/cm2, kPa, mmHg, PSI or Pa, found 'bar'");
   EXPECT_EQ(message("Units:\tkPa\nFrame:\t1\nSensels:\n1 2\n"),
