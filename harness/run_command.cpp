@@ -115,6 +115,7 @@ int run_command(const std::vector<std::string>& args) {
   std::string scenario_path, out, calibration, experiments, deck, data = "data";
   study::SeatingCase sc;
   bool have_spa = false, quasi_static = false, coarse = false, vtu = true;
+  std::string method;  // from the command line; empty: the scenario's (explicit without one)
   double stature = 1.74, mass = 80.0;
   int threads = 0;
   try {
@@ -135,9 +136,9 @@ int run_command(const std::vector<std::string>& args) {
       } else if (a == "--mass") {
         mass = std::stod(in.value("kilograms"));
       } else if (a == "--explicit") {
-        quasi_static = false;
+        method = "explicit";
       } else if (a == "--quasi-static") {
-        quasi_static = true;
+        method = "quasi-static";
       } else if (a == "--coarse") {
         coarse = true;
       } else if (a == "--data") {
@@ -183,7 +184,7 @@ int run_command(const std::vector<std::string>& args) {
       sc.foot_support_from_body = scn.foot_support_from_body;
       stature = scn.stature_m;
       mass = scn.mass_kg;
-      if (scn.method == "quasi-static") quasi_static = true;
+      if (method.empty()) method = scn.method;
       if (out.empty()) out = scn.out_dir;
       std::printf("seatfe run: scenario %s (foam: %s)\n", scenario_path.c_str(),
                   scn.foam_status.c_str());
@@ -196,9 +197,7 @@ int run_command(const std::vector<std::string>& args) {
       sc.seat.backrest->foam.curve = curve.curve;
       sc.seat.backrest->foam.shape = 5.0;  // experiment.md: backrest SHAPE 5
     }
-    // an explicit "quasi-static" flag on the command line wins over the scenario
-    for (const auto& a : args)
-      if (a == "--explicit") quasi_static = false;
+    quasi_static = method == "quasi-static";  // the command line wins over the scenario
     if (out.empty()) out = "out/" + sc.name;
     sc.body.dims = build::scaled_anthropometry(stature, mass);
     if (coarse) {

@@ -345,22 +345,20 @@ struct ExplicitSolver::Impl {
 
   /// During the run (EX-12): an element whose step at the current configuration fell below
   /// `target` gets more mass, on its free nodes only (the rigid bodies keep theirs); so does a
-  /// contact node whose springs' k / m exceed the contact share of the budget.
+  /// contact node whose springs' k / m exceed the contact share of the budget. The caller
+  /// hands the new masses to the contact system.
   void rescale_masses(double target) {
     if (contact) {
       const double w2c = kContactShare * 4.0 / (target * target);
-      bool changed = false;
       for (const auto& [n, k] : contact->spring_rows()) {
         if (dof_kind[3 * std::size_t(n)] == kRigid || mass[n] <= 0.0 || k / mass[n] <= w2c)
           continue;
         const double dm = k / w2c - mass[n];
         mass[n] += dm;
         added_mass += dm;
-        changed = true;
         for (int q = 0; q < 3; ++q)
           if (dof_kind[3 * n + q] == kFree) inv_mass[3 * n + q] = 1.0 / mass[n];
       }
-      if (changed) contact->set_masses(mass);
     }
     target /= std::sqrt(1.0 - kContactShare);  // the elements' share
     std::vector<double> xc(3 * nn);

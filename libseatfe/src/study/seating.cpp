@@ -64,25 +64,27 @@ std::vector<TissueResult> measure_tissue_under_its(const SeatingModel& s,
   const auto flesh1 = measure::boundary_triangles(s.model, s.body.flesh_parts, &u);
   const auto bone1 = measure::boundary_triangles(s.model, {pelvis}, &u);
   // the ITs' apexes move with the pelvis: follow the bone node nearest each apex
+  std::vector<Vec3> moved;
+  for (const Vec3& apex : s.body.it_apex) {
+    std::size_t best = 0;
+    double bd = 1e300;
+    for (const auto& eb : s.model.blocks) {
+      if (eb.part_id != pelvis) continue;
+      for (int n : eb.connectivity) {
+        const double dd = (s.model.coords[n] - apex).squaredNorm();
+        if (dd < bd) bd = dd, best = static_cast<std::size_t>(n);
+      }
+    }
+    moved.push_back(apex + Vec3(u[3 * best], u[3 * best + 1], u[3 * best + 2]));
+  }
   std::vector<TissueResult> out;
   for (double d : {20.0, 50.0}) {
     TissueResult r;
     r.diameter_mm = d;
-    for (const Vec3& apex : s.body.it_apex) {
-      std::size_t best = 0;
-      double bd = 1e300;
-      for (const auto& eb : s.model.blocks) {
-        if (eb.part_id != pelvis) continue;
-        for (int n : eb.connectivity) {
-          const double dd = (s.model.coords[n] - apex).squaredNorm();
-          if (dd < bd) bd = dd, best = static_cast<std::size_t>(n);
-        }
-      }
-      const Vec3 moved = s.model.coords[best] +
-                         Vec3(u[3 * best], u[3 * best + 1], u[3 * best + 2]) +
-                         (apex - s.model.coords[best]);
+    for (std::size_t k = 0; k < moved.size(); ++k) {
+      const Vec3& apex = s.body.it_apex[k];
       const auto pre = measure::measure_tissue(flesh0, bone0, {apex.x(), apex.y(), d});
-      const auto post = measure::measure_tissue(flesh1, bone1, {moved.x(), moved.y(), d});
+      const auto post = measure::measure_tissue(flesh1, bone1, {moved[k].x(), moved[k].y(), d});
       r.sides.push_back(measure::tissue_change(pre, post));
     }
     out.push_back(r);
