@@ -52,6 +52,11 @@ class TeeObserver : public solve::Observer {
   void output(const solve::StateView& s) override {
     for (auto* o : to_) o->output(s);
   }
+  bool stop_requested() override {
+    for (auto* o : to_)
+      if (o->stop_requested()) return true;
+    return false;
+  }
 
  private:
   std::vector<solve::Observer*> to_;

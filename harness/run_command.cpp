@@ -24,6 +24,7 @@
 #include "seatfe/measure/support_forces.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
+#include "seatfe/study/case_setup.hpp"
 #include "seatfe/study/seating.hpp"
 #include "state_sink.hpp"
 #include "terminal_progress.hpp"
@@ -116,7 +117,8 @@ int run_command(const std::vector<std::string>& args) {
   study::SeatingCase sc;
   bool have_spa = false, quasi_static = false, coarse = false, vtu = true;
   std::string method;  // from the command line; empty: the scenario's (explicit without one)
-  double stature = 1.74, mass = 80.0;
+  double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
+  double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
   int threads = 0;
   try {
     for (Args in(args); in.more();) {
@@ -127,10 +129,10 @@ int run_command(const std::vector<std::string>& args) {
       } else if (a == "--out") {
         out = in.value("a folder");
       } else if (a == "--spa") {
-        sc.seat.spa_deg = std::stod(in.value("an angle"));
+        spa = std::stod(in.value("an angle"));
         have_spa = true;
       } else if (a == "--sp2ba") {
-        sc.seat.sp2ba_deg = std::stod(in.value("an angle"));
+        sp2ba = std::stod(in.value("an angle"));
       } else if (a == "--stature") {
         stature = std::stod(in.value("metres"));
       } else if (a == "--mass") {
@@ -148,9 +150,9 @@ int run_command(const std::vector<std::string>& args) {
       } else if (a == "--experiments") {
         experiments = in.value("a folder");
       } else if (a == "--settle") {
-        sc.settle_time_s = std::stod(in.value("seconds"));
+        settle = std::stod(in.value("seconds"));
       } else if (a == "--mass-scaling") {
-        sc.dt2ms = -std::abs(std::stod(in.value("a time step")));
+        dt2ms = -std::abs(std::stod(in.value("a time step")));
       } else if (a == "--threads") {
         threads = std::stoi(in.value("a count"));
       } else if (a == "--deck") {
@@ -165,7 +167,7 @@ int run_command(const std::vector<std::string>& args) {
     }
     if (scenario_path.empty() == !have_spa)
       throw std::invalid_argument("give a SCENARIO file or --spa DEG (not both)");
-    if (!(sc.settle_time_s > 0)) throw std::invalid_argument("--settle must be > 0");
+    if (!(settle > 0)) throw std::invalid_argument("--settle must be > 0");
     if (calibration.empty()) calibration = data + "/calibration/seatfe_calibration.toml";
     if (experiments.empty()) experiments = data + "/experiments";
   } catch (const std::exception& e) {
@@ -178,10 +180,7 @@ int run_command(const std::vector<std::string>& args) {
   try {
     if (!scenario_path.empty()) {
       const io::Scenario scn = io::read_scenario(scenario_path);
-      sc.name = scn.name;
-      sc.seat = scn.seat;
-      sc.pan_length_from_body = scn.pan_length_from_body;
-      sc.foot_support_from_body = scn.foot_support_from_body;
+      sc = study::case_from_scenario(scn);
       stature = scn.stature_m;
       mass = scn.mass_kg;
       if (method.empty()) method = scn.method;
@@ -189,36 +188,20 @@ int run_command(const std::vector<std::string>& args) {
       std::printf("seatfe run: scenario %s (foam: %s)\n", scenario_path.c_str(),
                   scn.foam_status.c_str());
     } else {
-      char name[64];
-      std::snprintf(name, sizeof name, "SPA%g_SP2BA%g", sc.seat.spa_deg, sc.seat.sp2ba_deg);
-      sc.name = name;
-      const auto curve = io::read_foam_curve(data + "/foam/seat_foam_estimated.csv");
-      sc.seat.seat_pan->foam.curve = curve.curve;
-      sc.seat.backrest->foam.curve = curve.curve;
-      sc.seat.backrest->foam.shape = 5.0;  // experiment.md: backrest SHAPE 5
+      sc = study::case_from_angles(spa, sp2ba, stature, mass,
+                                   data + "/foam/seat_foam_estimated.csv");
     }
+    sc.settle_time_s = settle;
+    sc.dt2ms = dt2ms;
     quasi_static = method == "quasi-static";  // the command line wins over the scenario
     if (out.empty()) out = "out/" + sc.name;
-    sc.body.dims = build::scaled_anthropometry(stature, mass);
-    if (coarse) {
-      sc.body.fine_size = 16.0;
-      sc.body.coarse_size = 36.0;
-      sc.body.limb_size = 48.0;
-      sc.body.facet_distance = 2.5;
-      for (auto* c : {&sc.seat.seat_pan, &sc.seat.backrest})
-        if (*c) (*c)->element_size = 25.4, (*c)->thickness_divisions = 2;
-    }
+    if (coarse) study::use_coarse_body(sc);
     study::apply_calibration(calibration, sc.body);
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
                 quasi_static ? "quasi-static" : "explicit settling");
     s = study::build_seating_model(sc);
-    if (quasi_static) {
-      s.model.controls.implicit = true;
-      s.model.curves.back().o = {0.0, 1.0};  // gravity ramped over the load path
-      s.model.curves.back().a = {0.0, 1.0};
-      s.model.controls.end_time = 1.0;
-    }
+    if (quasi_static) study::use_quasi_static(s);
   } catch (const InputError& e) {
     std::fprintf(stderr, "seatfe run: input error: %s\n", e.what());
     return kInputError;

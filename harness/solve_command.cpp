@@ -241,11 +241,7 @@ int solve_command(const std::vector<std::string>& args) {
       qo.threads = threads;
       qo.linear_solver =
           iterative ? solve::LinearSolverKind::Iterative : solve::LinearSolverKind::Direct;
-      if (steps > 0)
-        qo.initial_steps = steps;
-      else if (model.controls.implicit_dt0 > 0.0 && model.controls.end_time > 0.0)
-        qo.initial_steps = static_cast<int>(
-            std::ceil(model.controls.end_time / model.controls.implicit_dt0 - 1e-9));
+      qo.initial_steps = steps > 0 ? steps : solve::initial_steps_of(model);
       solve::QuasiStaticSolver solver(model, qo);
       Sink<solve::QuasiStaticSolver> sink(model, solver, out_dir, name, vtu, tp);
       if (!quiet)

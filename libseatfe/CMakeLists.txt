@@ -29,6 +29,7 @@ add_library(seatfe
   src/build/body_shape.cpp
   src/build/body.cpp
   src/study/seating.cpp
+  src/study/case_setup.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp
@@ -67,7 +68,26 @@ target_compile_features(seatfe PUBLIC cxx_std_20)
 set_target_properties(seatfe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON EXPORT_NAME seatfe)
 
-install(TARGETS seatfe EXPORT seatfeTargets
+# The C API (include/seatfe/seatfe.h, docs/c-api.md): its own library, exporting only the
+# seatfe_* functions; everything C++ stays inside libseatfe.
+add_library(seatfe_c src/capi/registry.cpp src/capi/model_api.cpp src/capi/results_api.cpp)
+add_library(seatfe::seatfe_c ALIAS seatfe_c)
+target_include_directories(seatfe_c
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(seatfe_c PRIVATE seatfe $<BUILD_INTERFACE:seatfe_warnings>)
+target_compile_definitions(seatfe_c PRIVATE SEATFE_C_BUILDING
+  SEATFE_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/seatfe")
+set_target_properties(seatfe_c PROPERTIES VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR} CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  POSITION_INDEPENDENT_CODE ON EXPORT_NAME seatfe_c INSTALL_RPATH "$ORIGIN"
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/capi/seatfe_c.map)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(seatfe_c PRIVATE
+    "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/capi/seatfe_c.map")
+endif()
+
+install(TARGETS seatfe seatfe_c EXPORT seatfeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

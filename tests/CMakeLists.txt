@@ -60,6 +60,38 @@ if(SEATFE_BUILD_HARNESS)
     SEATFE_LCM_PYTHON="${PROJECT_BINARY_DIR}/lcmtypes/python")
 endif()
 
+# The C API (docs/c-api.md): two programs written in C (compiled as C99, not C++) and the
+# comparison of what the first read back with the same decks solved through the C++ API.
+find_package(Threads REQUIRED)
+foreach(prog c_api_drive c_api_misuse)
+  add_executable(${prog} capi/${prog}.c)
+  set_target_properties(${prog} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_link_libraries(${prog} PRIVATE seatfe::seatfe_c Threads::Threads m seatfe_warnings)
+endforeach()
+set(SEATFE_CAPI_OUT ${CMAKE_CURRENT_BINARY_DIR}/tmp/c_api_results.txt)
+add_test(NAME c_api_drive
+  COMMAND c_api_drive ${PROJECT_SOURCE_DIR}/data ${SEATFE_CAPI_OUT} ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+set_tests_properties(c_api_drive PROPERTIES LABELS verification FIXTURES_SETUP capi_results
+  ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)
+add_test(NAME c_api_misuse
+  COMMAND c_api_misuse ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+set_tests_properties(c_api_misuse PROPERTIES LABELS unit ENVIRONMENT "OMP_NUM_THREADS=1")
+add_executable(test_c_api capi/test_c_api.cpp)
+target_link_libraries(test_c_api PRIVATE seatfe_test_support)
+target_compile_definitions(test_c_api PRIVATE SEATFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SEATFE_CAPI_OUT="${SEATFE_CAPI_OUT}")
+gtest_discover_tests(test_c_api DISCOVERY_TIMEOUT 60 PROPERTIES LABELS verification
+  FIXTURES_REQUIRED capi_results ENVIRONMENT "OMP_NUM_THREADS=1")
+find_program(SEATFE_PYTHON3_FOR_EXAMPLES python3)
+if(SEATFE_PYTHON3_FOR_EXAMPLES)
+# The Python ctypes example runs a deck through libseatfe_c and checks its own forces.
+add_test(NAME python_ctypes_example
+  COMMAND ${SEATFE_PYTHON3_FOR_EXAMPLES} ${PROJECT_SOURCE_DIR}/examples/python/ctypes_forces.py
+    --lib $<TARGET_FILE:seatfe_c> ${PROJECT_SOURCE_DIR}/data/examples/sphere_on_foam.k)
+set_tests_properties(python_ctypes_example PROPERTIES LABELS harness
+  ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()
+
 # An outside CMake project finds the installed library with find_package(seatfe).
 add_test(NAME consumer_find_package
   COMMAND ${CMAKE_COMMAND}

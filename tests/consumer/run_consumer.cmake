@@ -18,3 +18,8 @@ execute_process(COMMAND ${WORK}/build/consumer RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "consumer returned ${rc}")
 endif()
+execute_process(COMMAND ${WORK}/build/consumer_c ${WORK}/prefix/share/seatfe/examples/foam_block_dead_load.k
+  RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "consumer_c returned ${rc}")
+endif()

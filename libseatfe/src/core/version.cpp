@@ -4,4 +4,7 @@
 
 namespace seatfe {
 const char* version() { return SEATFE_VERSION_STRING; }
+int version_major() { return SEATFE_VERSION_MAJOR; }
+int version_minor() { return SEATFE_VERSION_MINOR; }
+int version_patch() { return SEATFE_VERSION_PATCH; }
 }  // namespace seatfe

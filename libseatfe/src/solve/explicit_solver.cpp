@@ -533,6 +533,15 @@ RunResult ExplicitSolver::run(Observer* obs) {
     while (true) {
       if (dr ? (converged || t >= c.dr_end_time) : t >= t_end * (1 - 1e-12)) break;
       if (s.opt.max_cycles > 0 && res.cycles + cyc >= s.opt.max_cycles) break;
+      if (obs && obs->stop_requested()) {  // the state of time t is complete: keep it
+        std::ostringstream o;
+        o << "cancelled by the caller at time " << t << " (" << name << ", cycle " << cyc << ")";
+        err = o.str();
+        res.cancelled = true;
+        res.time = t;
+        res.cycles += cyc;
+        return false;
+      }
       if (!dr && t + dt > t_end) dt = t_end - t;
       const double dtavg = first ? 0.5 * dt : 0.5 * (dt + dt_prev);
       const double D =

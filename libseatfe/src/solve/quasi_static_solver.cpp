@@ -602,6 +602,13 @@ struct QuasiStaticSolver::Impl {
   }
 };
 
+int initial_steps_of(const Model& model, int fallback) {
+  const Controls& c = model.controls;
+  if (c.implicit_dt0 > 0.0 && c.end_time > 0.0)
+    return static_cast<int>(std::ceil(c.end_time / c.implicit_dt0 - 1e-9));
+  return fallback;
+}
+
 QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticOptions options)
     : impl_(std::make_unique<Impl>(model, options)) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
@@ -669,6 +676,12 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   while (t < s.t_end * (1 - 1e-12) || repeat) {
     if (step + cut >= s.opt.max_steps) {
       failure = "too many steps";
+      break;
+    }
+    if (obs && obs->stop_requested()) {  // the converged state of time t is kept
+      failure = "cancelled by the caller at time " + std::to_string(t) + " (after step " +
+                std::to_string(step) + ")";
+      res.cancelled = true;
       break;
     }
     const double step_wall0 = wall();

@@ -32,8 +32,9 @@ struct SetReaction {
 
 struct RunResult {
   bool ok = true;
-  std::string error;  ///< solver failure message (element, part, time)
-  double time = 0.0;  ///< final simulation time
+  bool cancelled = false;  ///< stopped because the observer asked (ok is false)
+  std::string error;       ///< solver failure message (element, part, time)
+  double time = 0.0;       ///< final simulation time
   long cycles = 0;
   double dt = 0.0;  ///< last time step
   Energies energy;

@@ -40,6 +40,9 @@ class Observer {
   virtual ~Observer() = default;
   virtual void progress(const Progress&) {}
   virtual void output(const StateView&) {}
+  /// Polled by the solvers once per cycle (explicit) or load step (quasi-static): true stops the
+  /// run with ok = false, cancelled = true and the last good state kept.
+  virtual bool stop_requested() { return false; }
 };
 
 }  // namespace seatfe::solve

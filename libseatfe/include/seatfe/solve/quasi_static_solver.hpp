@@ -41,6 +41,10 @@ struct QuasiStaticOptions {
   double gap_tolerance = 0.0;
 };
 
+/// The initial step count a deck asks for: ENDTIM / DT0 of *CONTROL_IMPLICIT_GENERAL when
+/// both are set, `fallback` otherwise.
+int initial_steps_of(const Model& model, int fallback = 10);
+
 /// One converged (or failed) load step, as reported to the observer.
 struct StepReport {
   int step = 0;

@@ -1,0 +1,30 @@
+#pragma once
+// Ways to a SeatingCase and the switches every front end offers (docs/theory/study.md, ST-5):
+// from a scenario file or from seat angles, the coarse body, the quasi-static load path. The
+// command line and the C API share them so both build the same model from the same input.
+#include <string>
+
+#include "seatfe/io/scenario.hpp"
+#include "seatfe/study/seating.hpp"
+
+namespace seatfe::study {
+
+/// The case of a scenario file: its seat (foams loaded), subject (stature and mass turned into
+/// body dimensions, BD-1) and placement rules.
+SeatingCase case_from_scenario(const io::Scenario& scenario);
+
+/// A case named SPA<spa>_SP2BA<sp2ba> with both cushions of the given foam curve file (the
+/// backrest with SHAPE 5, experiment.md) and the body of that stature (m) and mass (kg).
+/// Throws InputError for a foam file that cannot be read.
+SeatingCase case_from_angles(double spa_deg, double sp2ba_deg, double stature_m, double mass_kg,
+                             const std::string& foam_csv);
+
+/// The quick body: 16 mm flesh elements under the seat, 36/48 mm elsewhere, one-inch cushion
+/// elements, two through the thickness (about 15k body elements).
+void use_coarse_body(SeatingCase& c);
+
+/// Turns a built seating model into a quasi-static one: *CONTROL_IMPLICIT_GENERAL on, gravity
+/// ramped linearly over the pseudo-time 0..1 (QS-1).
+void use_quasi_static(SeatingModel& s);
+
+}  // namespace seatfe::study

@@ -1,0 +1,56 @@
+#include "seatfe/study/case_setup.hpp"
+
+#include <cstdio>
+
+#include "seatfe/build/anthropometry.hpp"
+#include "seatfe/io/foam_curve_file.hpp"
+
+namespace seatfe::study {
+
+SeatingCase case_from_scenario(const io::Scenario& scn) {
+  SeatingCase c;
+  c.name = scn.name;
+  c.seat = scn.seat;
+  c.pan_length_from_body = scn.pan_length_from_body;
+  c.foot_support_from_body = scn.foot_support_from_body;
+  c.body.dims = build::scaled_anthropometry(scn.stature_m, scn.mass_kg);  // BD-1
+  return c;
+}
+
+SeatingCase case_from_angles(double spa_deg, double sp2ba_deg, double stature_m, double mass_kg,
+                             const std::string& foam_csv) {
+  SeatingCase c;
+  char name[64];
+  std::snprintf(name, sizeof name, "SPA%g_SP2BA%g", spa_deg, sp2ba_deg);
+  c.name = name;
+  c.seat.spa_deg = spa_deg;
+  c.seat.sp2ba_deg = sp2ba_deg;
+  const auto curve = io::read_foam_curve(foam_csv);
+  c.seat.seat_pan->foam.curve = curve.curve;
+  c.seat.backrest->foam.curve = curve.curve;
+  c.seat.backrest->foam.shape = 5.0;                              // experiment.md: backrest SHAPE 5
+  c.body.dims = build::scaled_anthropometry(stature_m, mass_kg);  // BD-1
+  return c;
+}
+
+void use_coarse_body(SeatingCase& c) {
+  c.body.fine_size = 16.0;
+  c.body.coarse_size = 36.0;
+  c.body.limb_size = 48.0;
+  c.body.facet_distance = 2.5;
+  for (auto* cushion : {&c.seat.seat_pan, &c.seat.backrest})
+    if (*cushion) (*cushion)->element_size = 25.4, (*cushion)->thickness_divisions = 2;
+}
+
+void use_quasi_static(SeatingModel& s) {
+  s.model.controls.implicit = true;
+  s.model.controls.end_time = 1.0;
+  for (const BodyLoad& bl : s.model.body_loads)
+    for (Curve& g : s.model.curves)
+      if (g.id == bl.curve_id) {
+        g.a = {0.0, 1.0};  // gravity ramped over the load path (QS-1)
+        g.o = {0.0, 1.0};
+      }
+}
+
+}  // namespace seatfe::study
