@@ -76,8 +76,13 @@ set_tests_properties(c_api_drive PROPERTIES LABELS verification FIXTURES_SETUP c
 add_test(NAME c_api_misuse
   COMMAND c_api_misuse ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 set_tests_properties(c_api_misuse PROPERTIES LABELS unit ENVIRONMENT "OMP_NUM_THREADS=1")
+find_program(SEATFE_NM nm REQUIRED)
+add_test(NAME c_api_exports COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:seatfe_c>
+  -DHEADER=${PROJECT_SOURCE_DIR}/libseatfe/include/seatfe/seatfe.h -DNM=${SEATFE_NM}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
+set_tests_properties(c_api_exports PROPERTIES LABELS unit)
 add_executable(test_c_api capi/test_c_api.cpp)
-target_link_libraries(test_c_api PRIVATE seatfe_test_support)
+target_link_libraries(test_c_api PRIVATE seatfe_test_support seatfe::seatfe_c)
 target_compile_definitions(test_c_api PRIVATE SEATFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SEATFE_CAPI_OUT="${SEATFE_CAPI_OUT}")
 gtest_discover_tests(test_c_api DISCOVERY_TIMEOUT 60 PROPERTIES LABELS verification

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "seatfe/contact/contact_system.hpp"
+#include "seatfe/core/version.hpp"
 #include "seatfe/io/keyword_reader.hpp"
+#include "seatfe/seatfe.h"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 
@@ -103,4 +105,18 @@ TEST(CApi, SphereOnFoamMatchesTheCppApi) {
   seatfe::solve::QuasiStaticOptions o;
   o.initial_steps = seatfe::solve::initial_steps_of(seatfe::io::read_keyword_file(deck));
   compare<seatfe::solve::QuasiStaticSolver>("sphere", deck, o, rows);
+}
+
+// The header is C and C++: here compiled as C++, calling into libseatfe_c.
+TEST(CApi, HeaderWorksFromCpp) {
+  EXPECT_STREQ(seatfe_version_string(), seatfe::version());
+  int major = -1, minor = -1, patch = -1;
+  seatfe_version(&major, &minor, &patch);
+  EXPECT_EQ(std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch),
+            seatfe::version());
+  EXPECT_EQ(seatfe_api_version(), SEATFE_C_API_VERSION);
+  seatfe_model* m = nullptr;
+  EXPECT_EQ(seatfe_load_deck("/nonexistent.k", &m), SEATFE_ERROR_INPUT);
+  EXPECT_EQ(m, nullptr);
+  EXPECT_NE(std::string(seatfe_last_error()).find("nonexistent.k"), std::string::npos);
 }
