@@ -5,6 +5,7 @@ add_executable(seatfe_cli
   terminal_progress.cpp
   summary.cpp
   lcm_publisher.cpp
+  frame_messages.cpp
   replay_command.cpp
   compare_command.cpp
   seat_command.cpp

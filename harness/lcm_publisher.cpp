@@ -3,6 +3,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 
+#include "frame_messages.hpp"
 #include "seatfe_lcm/force_frame.hpp"
 #include "seatfe_lcm/solver_status.hpp"
 
@@ -68,6 +69,15 @@ void LcmPublisher::progress(const solve::Progress& p) {
 }
 
 void LcmPublisher::output(const solve::StateView& s) {
+  if (seat_forces_) {
+    measure::Frame fr;
+    fr.configuration = config_;
+    fr.trial_id = trial_;
+    fr.time = s.time;
+    const auto m = force_message(seat_forces_(), frame_header(fr, force_seq_++));
+    impl_->lcm.publish("SEATFE_FORCES_SIM", &m);
+    return;
+  }
   if (!contacts_) return;
   const auto cs = contacts_();
   seatfe_lcm::force_frame f;
@@ -91,6 +101,14 @@ void LcmPublisher::output(const solve::StateView& s) {
   }
   f.body_weight_n = 0.0;
   impl_->lcm.publish("SEATFE_FORCES_SIM", &f);
+}
+
+void LcmPublisher::publish(const measure::Frame& frame) {
+  FrameSequences seq{force_seq_, metrics_seq_, pressure_seq_};
+  publish_frame(impl_->lcm, frame, seq);
+  force_seq_ = seq.forces;
+  metrics_seq_ = seq.metrics;
+  pressure_seq_ = seq.pressure;
 }
 
 void LcmPublisher::finish(const solve::Progress& last, bool ok) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "seatfe/contact/contact_system.hpp"
+#include "seatfe/measure/frame.hpp"
 #include "seatfe/solve/observer.hpp"
 
 namespace seatfe::cli {
@@ -20,16 +21,23 @@ std::string check_lcm_url(const std::string& url);
 class LcmPublisher : public solve::Observer {
  public:
   using Contacts = std::function<std::vector<contact::InterfaceResult>()>;
+  using SeatForcesFn = std::function<measure::SeatForces()>;
   /// Throws std::runtime_error when LCM cannot open the URL.
   LcmPublisher(const std::string& url, std::string configuration, std::string trial, double rate_hz,
                double end_time, Contacts contacts);
   ~LcmPublisher() override;
   void progress(const solve::Progress& p) override;
   void output(const solve::StateView& s) override;
+  /// Output states publish the supports' forces (SB, SP, FS) instead of per interface.
+  void set_seat_forces(SeatForcesFn f) { seat_forces_ = std::move(f); }
   /// Publishes the last status (progress 1 when ok).
   void finish(const solve::Progress& last, bool ok);
+  /// Publishes a measured frame: forces, metrics and maps (frame_messages.hpp).
+  void publish(const measure::Frame& frame);
   long status_sent() const { return status_seq_; }
   long forces_sent() const { return force_seq_; }
+  long metrics_sent() const { return metrics_seq_; }
+  long maps_sent() const { return pressure_seq_; }
 
  private:
   struct Impl;
@@ -37,7 +45,8 @@ class LcmPublisher : public solve::Observer {
   std::string config_, trial_;
   double min_interval_s_, end_time_;
   Contacts contacts_;
-  long status_seq_ = 0, force_seq_ = 0;
+  SeatForcesFn seat_forces_;
+  long status_seq_ = 0, force_seq_ = 0, metrics_seq_ = 0, pressure_seq_ = 0;
   std::chrono::steady_clock::time_point last_{};
   void send_status(const solve::Progress& p, double progress);
 };

@@ -13,6 +13,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "lcm_publisher.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/io/experiment_tables.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
@@ -56,7 +57,14 @@ void help() {
       "                       (default 2e-4 s; 0: none)\n"
       "  --threads N          OpenMP threads\n"
       "  --deck FILE          also write the built model as a keyword deck\n"
-      "  --no-vtu             no ParaView files\n\n"
+      "  --no-vtu             no ParaView files\n"
+      "  --lcm URL            publish live over LCM (loopback: memq://, file://LOG?mode=w,\n"
+      "                       tcpq://127.0.0.1:PORT with seatfe hub): solver_status on\n"
+      "                       SEATFE_STATUS, the supports' forces at every output state on\n"
+      "                       SEATFE_FORCES_SIM, and at the end the frame (forces, metrics on\n"
+      "                       SEATFE_METRICS_SIM, both maps on SEATFE_PRESSURE_SIM)\n"
+      "  --lcm-rate HZ        status messages per second at most (default 10)\n"
+      "  --trial ID           trial id in the messages (default: run)\n\n"
       "outputs in DIR: NAME.json (the frame: forces, pressure metrics and maps, tissue),\n"
       "NAME.pvd + NAME_NNNN.vtu, NAME_SP.png and NAME_SB.png (simulated pressure maps).\n");
 }
@@ -120,6 +128,8 @@ int run_command(const std::vector<std::string>& args) {
   double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
   double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
   int threads = 0;
+  std::string lcm_url, trial = "run";
+  double lcm_rate = 10.0;
   try {
     for (Args in(args); in.more();) {
       const std::string& a = in.take();
@@ -159,6 +169,15 @@ int run_command(const std::vector<std::string>& args) {
         deck = in.value("a file");
       } else if (a == "--no-vtu") {
         vtu = false;
+      } else if (a == "--lcm") {
+        lcm_url = in.value("a URL");
+        const std::string why = check_lcm_url(lcm_url);
+        if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
+      } else if (a == "--lcm-rate") {
+        lcm_rate = std::stod(in.value("a rate in Hz"));
+        if (!(lcm_rate > 0.0)) throw std::invalid_argument("--lcm-rate needs a positive rate");
+      } else if (a == "--trial") {
+        trial = in.value("an id");
       } else if (!a.empty() && a[0] != '-' && scenario_path.empty()) {
         scenario_path = a;
       } else {
@@ -238,18 +257,40 @@ int run_command(const std::vector<std::string>& args) {
       return kOutputError;
     }
   }
-  // solve
+  // solve, with the live publisher beside the state sink when asked for
   TerminalProgress tp(false);
   std::vector<double> u;
   const contact::ContactSystem* cs = nullptr;
   solve::RunResult rr;
   std::unique_ptr<solve::ExplicitSolver> ex;
   std::unique_ptr<solve::QuasiStaticSolver> qs;
+  std::unique_ptr<LcmPublisher> pub;
+  auto run_solver = [&](auto& solver, auto& sink) {
+    if (!pub) return solver.run(&sink);
+    pub->set_seat_forces([&] {
+      return measure::seat_forces(solver.contact()->results(), s.links, s.seat.tilts(), s.weight_n);
+    });
+    TeeObserver tee({&sink, pub.get()});
+    solve::RunResult r = solver.run(&tee);
+    pub->finish(solve::Progress{quasi_static ? "quasi-static" : "transient", r.time,
+                                s.model.controls.end_time, r.cycles, r.dt, r.energy, 0.0},
+                r.ok);
+    return r;
+  };
+  if (!lcm_url.empty()) {
+    try {
+      pub = std::make_unique<LcmPublisher>(lcm_url, sc.name, trial, lcm_rate,
+                                           s.model.controls.end_time, nullptr);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
+      return kOutputError;
+    }
+  }
   try {
     if (quasi_static) {
       qs = std::make_unique<solve::QuasiStaticSolver>(s.model);
       SettleSink<solve::QuasiStaticSolver> sink(s, *qs, out, sc.name, vtu, tp);
-      rr = qs->run(&sink);
+      rr = run_solver(*qs, sink);
       u = qs->displacement();
       cs = qs->contact();
     } else {
@@ -263,7 +304,7 @@ int run_command(const std::vector<std::string>& args) {
           100.0 * ex->added_mass() * 1e3 / B.mass_kg,
           s.model.controls.damping * std::sqrt(B.mass_kg / (B.mass_kg + ex->added_mass() * 1e3)));
       SettleSink<solve::ExplicitSolver> sink(s, *ex, out, sc.name, vtu, tp);
-      rr = ex->run(&sink);
+      rr = run_solver(*ex, sink);
       u = ex->displacement();
       cs = ex->contact();
     }
@@ -281,6 +322,8 @@ int run_command(const std::vector<std::string>& args) {
   try {
     const auto tissue = study::measure_tissue_under_its(s, u);
     frame = study::seating_frame(s, *cs, tissue);
+    frame.trial_id = trial;
+    frame.time = rr.time;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "seatfe run: measuring failed: %s\n", e.what());
     return kSolverFailure;
@@ -295,6 +338,12 @@ int run_command(const std::vector<std::string>& args) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
     return kOutputError;
+  }
+  if (pub) {
+    pub->publish(frame);
+    std::printf("  published on %s: %ld status, %ld force, %ld metrics and %ld map messages\n",
+                lcm_url.c_str(), pub->status_sent(), pub->forces_sent(), pub->metrics_sent(),
+                pub->maps_sent());
   }
   const double t_write = timer.lap();
   const auto& f = *frame.forces;

@@ -1,0 +1,83 @@
+#include "frame_messages.hpp"
+
+namespace seatfe::cli {
+
+std::string channel_suffix(measure::Source source) {
+  return source == measure::Source::Simulation ? "_SIM" : "_EXP";
+}
+
+seatfe_lcm::frame_header frame_header(const measure::Frame& f, int64_t sequence) {
+  seatfe_lcm::frame_header h;
+  h.source = measure::source_name(f.source);
+  h.configuration = f.configuration;
+  h.trial_id = f.trial_id;
+  h.sequence = sequence;
+  h.time = f.time;
+  return h;
+}
+
+seatfe_lcm::force_frame force_message(const measure::SeatForces& forces,
+                                      const seatfe_lcm::frame_header& header) {
+  seatfe_lcm::force_frame m;
+  m.header = header;
+  for (const measure::Support s :
+       {measure::Support::SeatBack, measure::Support::SeatPan, measure::Support::FootSupport}) {
+    const measure::SupportForce& f = forces[s];
+    m.support.push_back(measure::support_code(s));
+    m.fx_global_n.push_back(f.g.fx);
+    m.fz_global_n.push_back(f.g.fz);
+    m.fx_local_n.push_back(f.l.fx);
+    m.fz_local_n.push_back(f.l.fz);
+    m.tilt_deg.push_back(f.tilt_deg);
+  }
+  m.n = static_cast<int32_t>(m.support.size());
+  m.sum_fx_n = forces.sum_fx;
+  m.sum_fz_n = forces.sum_fz;
+  m.body_weight_n = forces.body_weight_n;
+  return m;
+}
+
+seatfe_lcm::metrics_frame metrics_message(const measure::Frame& f,
+                                          const seatfe_lcm::frame_header& header) {
+  seatfe_lcm::metrics_frame m;
+  m.header = header;
+  for (const auto& [k, v] : f.metrics) {
+    m.name.push_back(k);
+    m.value.push_back(v);
+  }
+  m.n = static_cast<int32_t>(m.name.size());
+  return m;
+}
+
+seatfe_lcm::pressure_frame pressure_message(const std::string& support,
+                                            const measure::PressureMap& map, double threshold_kpa,
+                                            const seatfe_lcm::frame_header& header) {
+  seatfe_lcm::pressure_frame m;
+  m.header = header;
+  m.support = support;
+  m.rows = map.rows;
+  m.cols = map.cols;
+  m.pitch_mm = map.pitch;
+  m.threshold_kpa = threshold_kpa;
+  m.kpa.assign(map.kpa.begin(), map.kpa.end());
+  m.n = static_cast<int32_t>(m.kpa.size());
+  return m;
+}
+
+void publish_frame(lcm::LCM& lcm, const measure::Frame& f, FrameSequences& seq) {
+  const std::string sfx = channel_suffix(f.source);
+  if (f.forces) {
+    const auto m = force_message(*f.forces, frame_header(f, seq.forces++));
+    lcm.publish("SEATFE_FORCES" + sfx, &m);
+  }
+  if (!f.metrics.empty()) {
+    const auto m = metrics_message(f, frame_header(f, seq.metrics++));
+    lcm.publish("SEATFE_METRICS" + sfx, &m);
+  }
+  for (const auto& [code, map] : f.maps) {
+    const auto m = pressure_message(code, map, f.threshold_kpa, frame_header(f, seq.pressure++));
+    lcm.publish("SEATFE_PRESSURE" + sfx, &m);
+  }
+}
+
+}  // namespace seatfe::cli
