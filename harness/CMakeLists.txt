@@ -9,7 +9,9 @@ add_executable(seatfe_cli
   replay_command.cpp
   compare_command.cpp
   seat_command.cpp
-  run_command.cpp)
+  run_command.cpp
+  tcpq_hub.cpp
+  hub_command.cpp)
 set_target_properties(seatfe_cli PROPERTIES OUTPUT_NAME seatfe)
 target_link_libraries(seatfe_cli PRIVATE seatfe::seatfe seatfe_lcmtypes OpenMP::OpenMP_CXX
   seatfe_warnings)

@@ -8,4 +8,5 @@ int replay_command(const std::vector<std::string>& args);
 int compare_command(const std::vector<std::string>& args);
 int seat_command(const std::vector<std::string>& args);
 int run_command(const std::vector<std::string>& args);
+int hub_command(const std::vector<std::string>& args);
 }  // namespace seatfe::cli

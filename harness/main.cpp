@@ -11,20 +11,22 @@
 
 namespace {
 void usage(std::FILE* f) {
-  std::fprintf(f,
-               "seatfe %s: finite elements for seating comfort\n\n"
-               "usage: seatfe COMMAND [options]\n\n"
-               "commands:\n"
-               "  solve DECK     run an LS-DYNA keyword deck (seatfe solve --help)\n"
-               "  replay         publish the measured tables over LCM (seatfe replay --help)\n"
-               "  compare        simulation against experiment, live (seatfe compare --help)\n"
-               "  seat           build the seat and write it as a deck (seatfe seat --help)\n"
-               "  run            the seating study of one configuration (seatfe run --help)\n\n"
-               "options:\n"
-               "  --help         this text\n"
-               "  --version      the version\n\n"
-               "exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure, 4 output error\n",
-               seatfe::version());
+  std::fprintf(
+      f,
+      "seatfe %s: finite elements for seating comfort\n\n"
+      "usage: seatfe COMMAND [options]\n\n"
+      "commands:\n"
+      "  solve DECK     run an LS-DYNA keyword deck (seatfe solve --help)\n"
+      "  replay         publish measured tables, XSENSOR maps or LCM logs (replay --help)\n"
+      "  compare        simulation against experiment, live (seatfe compare --help)\n"
+      "  seat           build the seat and write it as a deck (seatfe seat --help)\n"
+      "  run            the seating study of one configuration (seatfe run --help)\n"
+      "  hub            relay LCM between processes on 127.0.0.1 (seatfe hub --help)\n\n"
+      "options:\n"
+      "  --help         this text\n"
+      "  --version      the version\n\n"
+      "exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure, 4 output error\n",
+      seatfe::version());
 }
 }  // namespace
 
@@ -43,11 +45,9 @@ int main(int argc, char** argv) {
     return seatfe::cli::kOk;
   }
   static const std::map<std::string, std::function<int(const std::vector<std::string>&)>> cmds = {
-      {"solve", seatfe::cli::solve_command},
-      {"replay", seatfe::cli::replay_command},
-      {"compare", seatfe::cli::compare_command},
-      {"seat", seatfe::cli::seat_command},
-      {"run", seatfe::cli::run_command}};
+      {"solve", seatfe::cli::solve_command},     {"replay", seatfe::cli::replay_command},
+      {"compare", seatfe::cli::compare_command}, {"seat", seatfe::cli::seat_command},
+      {"run", seatfe::cli::run_command},         {"hub", seatfe::cli::hub_command}};
   auto it = cmds.find(args[0]);
   if (it == cmds.end()) {
     std::fprintf(stderr, "seatfe: unknown command '%s' (seatfe --help lists them)\n",

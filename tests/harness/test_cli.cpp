@@ -215,9 +215,10 @@ TEST(Cli, ReplaysTheMeasuredTables) {
   EXPECT_EQ(nf, 6);
   EXPECT_EQ(nm, 6);
   write(tmp("bad_forces.csv"), "config,SPA_deg\nSPA0,zero\n");
-  const CliRun bad = run("replay --forces " + tmp("bad_forces.csv") + " --lcm memq://");
+  const CliRun bad = run("replay --forces " + tmp("bad_forces.csv") + " --pressure " + data +
+                         "experiment_pressure.csv --lcm memq://");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.out.find("bad_forces.csv:2: column SPA_deg: 'zero' is not a number"),
+  EXPECT_NE(bad.out.find("bad_forces.csv:2: SPA_deg: expected a number, found 'zero'"),
             std::string::npos)
       << bad.out;
   EXPECT_EQ(run("replay --lcm tcp://192.0.2.1:7700").code, 1);
@@ -354,9 +355,15 @@ TEST(Cli, ReplaysARecordedMapCorrectedByTheLoadCells) {
       ASSERT_EQ(m.decode(e->data, 0, e->datalen), e->datalen);
       ++nm;
       for (int k = 0; k < m.n; ++k) {
-        if (m.name[k] == "fcorr_SP") EXPECT_NEAR(m.value[k], 2.0, 1e-5);
-        if (m.name[k] == "CA_SP_mm2") EXPECT_NEAR(m.value[k], 3 * 161.29, 1e-9);
-        if (m.name[k] == "PP_SP_kPa") EXPECT_NEAR(m.value[k], 6.0, 1e-5);
+        if (m.name[k] == "fcorr_SP") {
+          EXPECT_NEAR(m.value[k], 2.0, 1e-5);
+        }
+        if (m.name[k] == "CA_SP_mm2") {
+          EXPECT_NEAR(m.value[k], 3 * 161.29, 1e-9);
+        }
+        if (m.name[k] == "PP_SP_kPa") {
+          EXPECT_NEAR(m.value[k], 6.0, 1e-5);
+        }
       }
     }
   }

@@ -102,8 +102,8 @@ Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
     const Material* mat = p ? model.find_material(p->material_id) : nullptr;
     const Curve* curve = nullptr;
     if (mat)
-      if (const auto* f = std::get_if<LowDensityFoam>(&mat->law))
-        curve = model.find_curve(f->curve_id);
+      if (const auto* foam = std::get_if<LowDensityFoam>(&mat->law))
+        curve = model.find_curve(foam->curve_id);
     const double K = mat ? contact_bulk_modulus(*mat, curve) : 0.0;
     const double A = face_area(model, f.nodes);
     const double V = reference_volume(model, f.block, f.element);

@@ -19,6 +19,7 @@ using Vec2 = Eigen::Vector2d;
 /// A small polygon on the stack: a quadrilateral clipped by four half-planes has at most 8
 /// vertices.
 struct Poly {
+  Poly() { v.fill(Vec2::Zero()); }  // every vertex defined (GCC 12 cannot see the count guard)
   std::array<Vec2, 12> v;
   int n = 0;
   void push(const Vec2& p) { v[std::size_t(n++)] = p; }

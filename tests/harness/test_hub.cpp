@@ -1,0 +1,263 @@
+// seatfe hub: LCM's tcpq:// between processes through our own hub on 127.0.0.1. A hub process
+// per test suite (a free port); LCM clients in this process and in child processes; raw sockets
+// for the protocol violations.
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <lcm/lcm-cpp.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "seatfe/io/experiment_tables.hpp"
+#include "seatfe_lcm/force_frame.hpp"
+#include "seatfe_lcm/solver_status.hpp"
+
+extern char** environ;
+
+namespace {
+
+std::string tmp(const std::string& name) { return std::string(SEATFE_TEST_TMP) + "/" + name; }
+
+std::string slurp(const std::string& path) {
+  std::stringstream s;
+  s << std::ifstream(path).rdbuf();
+  return s.str();
+}
+
+/// Starts `seatfe ARGS...` with stdout and stderr into `log`; returns its pid.
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> all{SEATFE_CLI};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+int wait_exit(pid_t pid) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/// A raw TCP connection to the hub.
+int connect_raw(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(fd);
+    return -1;
+  }
+  timeval tv{5, 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  return fd;
+}
+
+void send_u32(int fd, uint32_t v) {
+  const uint32_t n = htonl(v);
+  ASSERT_EQ(send(fd, &n, 4, MSG_NOSIGNAL), 4);
+}
+
+/// Until the hub closes fd: true if it did (recv returns 0) within the timeout.
+bool closed_by_peer(int fd) {
+  char buf[256];
+  for (;;) {
+    const ssize_t n = recv(fd, buf, sizeof buf, 0);
+    if (n == 0) return true;
+    if (n < 0) return false;  // timeout
+  }
+}
+
+/// A hub process on a free port, for one test (ctest runs each test in its own process).
+class Hub : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    port_file_ = tmp("hub_" + name + ".port");
+    out_ = tmp("hub_" + name + ".out");
+    std::filesystem::remove(port_file_);
+    pid_ = spawn({"hub", "--port", "0", "--port-file", port_file_}, out_);
+    ASSERT_GT(pid_, 0);
+    for (int i = 0; i < 100 && !std::filesystem::exists(port_file_); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    port_ = std::stoi(slurp(port_file_));
+    url_ = "tcpq://127.0.0.1:" + std::to_string(port_);
+  }
+  void TearDown() override {
+    if (pid_ > 0) stop();
+  }
+  /// Stops the hub (SIGTERM) and returns what it printed.
+  std::string stop() {
+    kill(pid_, SIGTERM);
+    EXPECT_EQ(wait_exit(pid_), 0) << slurp(out_);
+    pid_ = -1;
+    return slurp(out_);
+  }
+  /// Subscribes and waits until the hub has the subscription: a message published on the
+  /// client's own connection comes back once the hub has read the subscription before it.
+  static void ready(lcm::LCM& lcm, const std::string& channel) {
+    bool back = false;
+    struct H {
+      bool* b;
+      void on(const lcm::ReceiveBuffer*, const std::string&) { *b = true; }
+    } h{&back};
+    auto* sub = lcm.subscribe(channel + "_READY", &H::on, &h);
+    lcm.publish(channel + "_READY", "x", 1);
+    for (int i = 0; i < 100 && !back; ++i) lcm.handleTimeout(50);
+    lcm.unsubscribe(sub);
+    ASSERT_TRUE(back) << "no round trip through the hub";
+  }
+  pid_t pid_ = -1;
+  int port_ = 0;
+  std::string url_, port_file_, out_;
+};
+
+struct Counter {
+  long n = 0, gaps = 0, malformed = 0;
+  int64_t next = 0;
+  void on(const lcm::ReceiveBuffer* rb, const std::string&) {
+    seatfe_lcm::solver_status s;
+    if (s.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) {
+      ++malformed;
+      return;
+    }
+    if (s.header.sequence != next) ++gaps;
+    next = s.header.sequence + 1;
+    if (s.iteration != s.header.sequence) ++malformed;  // the payload survived
+    ++n;
+  }
+};
+
+}  // namespace
+
+// 10,000 status messages published at full speed from one connection reach a subscriber on
+// another, every one, in order (sequence numbers without a gap).
+TEST_F(Hub, RelaysTenThousandMessagesWithoutLoss) {
+  lcm::LCM sub(url_), pub(url_);
+  ASSERT_TRUE(sub.good() && pub.good());
+  Counter c;
+  sub.subscribe("SEATFE_STATUS_LOAD", &Counter::on, &c);
+  ready(sub, "SEATFE_STATUS_LOAD");
+  constexpr long kN = 10000;
+  std::thread t([&] {
+    for (long i = 0; i < kN; ++i) {
+      seatfe_lcm::solver_status s;
+      s.header = {"simulation", "SPA0", "load", i, 1e-4 * static_cast<double>(i)};
+      s.phase = "transient";
+      s.iteration = i;
+      s.residual = s.kinetic_energy = s.internal_energy = s.external_work = 0.0;
+      s.progress = static_cast<double>(i) / kN;
+      pub.publish("SEATFE_STATUS_LOAD", &s);
+    }
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  while (c.n < kN && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    sub.handleTimeout(100);
+  t.join();
+  EXPECT_EQ(c.n, kN);
+  EXPECT_EQ(c.gaps, 0);
+  EXPECT_EQ(c.malformed, 0);
+}
+
+// Another process (seatfe replay) publishes the measured tables through the hub; this process
+// receives both configurations' force frames with the tables' numbers.
+TEST_F(Hub, CarriesReplayedFramesAcrossProcesses) {
+  lcm::LCM sub(url_);
+  std::vector<seatfe_lcm::force_frame> got;
+  struct H {
+    std::vector<seatfe_lcm::force_frame>* v;
+    void on(const lcm::ReceiveBuffer*, const std::string&, const seatfe_lcm::force_frame* f) {
+      v->push_back(*f);
+    }
+  } h{&got};
+  sub.subscribe("SEATFE_FORCES_EXP", &H::on, &h);
+  ready(sub, "SEATFE_FORCES_EXP");
+  const std::string data = std::string(SEATFE_SOURCE_DIR) + "/data/experiments/";
+  const pid_t p = spawn({"replay", "--lcm", url_, "--forces", data + "experiment_forces.csv",
+                         "--pressure", data + "experiment_pressure.csv", "--trial", "hub"},
+                        tmp("hub_replay.out"));
+  ASSERT_GT(p, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (got.size() < 2 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
+    sub.handleTimeout(100);
+  EXPECT_EQ(wait_exit(p), 0) << slurp(tmp("hub_replay.out"));
+  const auto frames = seatfe::io::read_experiment_frames(data + "experiment_forces.csv",
+                                                         data + "experiment_pressure.csv");
+  ASSERT_EQ(got.size(), frames.size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k].header.configuration, frames[k].configuration);
+    EXPECT_EQ(got[k].header.trial_id, "hub");
+    EXPECT_EQ(got[k].header.sequence, static_cast<int64_t>(k));
+    ASSERT_EQ(got[k].n, 3);
+    EXPECT_EQ(got[k].support[1], "SP");
+    EXPECT_DOUBLE_EQ(got[k].fz_global_n[1], frames[k].forces->sp.global.z());
+    EXPECT_DOUBLE_EQ(got[k].sum_fz_n, frames[k].forces->sum_fz);
+  }
+}
+
+// A wrong handshake and a malformed message close that connection only; the hub goes on
+// relaying for everyone else. Other hosts cannot be asked for.
+TEST_F(Hub, DropsBadClientsAndKeepsServing) {
+  const int bad = connect_raw(port_);
+  ASSERT_GE(bad, 0);
+  send_u32(bad, 0x12345678);  // not LCM's client magic
+  send_u32(bad, 0x0100);
+  EXPECT_TRUE(closed_by_peer(bad));
+  close(bad);
+  const int odd = connect_raw(port_);
+  ASSERT_GE(odd, 0);
+  send_u32(odd, 0x287617fb);  // a proper greeting ...
+  send_u32(odd, 0x0100);
+  uint32_t reply[2] = {0, 0};
+  ASSERT_EQ(recv(odd, reply, 8, MSG_WAITALL), 8);
+  EXPECT_EQ(ntohl(reply[0]), 0x287617fau);
+  send_u32(odd, 99);  // ... then a message type LCM does not have
+  send_u32(odd, 0);
+  EXPECT_TRUE(closed_by_peer(odd));
+  close(odd);
+  const int cut = connect_raw(port_);  // and one that stops in the middle of a message
+  ASSERT_GE(cut, 0);
+  send_u32(cut, 0x287617fb);
+  send_u32(cut, 0x0100);
+  send_u32(cut, 1);
+  send_u32(cut, 1000);
+  close(cut);
+  // still relaying
+  lcm::LCM a(url_);
+  Counter c;
+  a.subscribe("SEATFE_STATUS_AFTER", &Counter::on, &c);
+  ready(a, "SEATFE_STATUS_AFTER");
+  seatfe_lcm::solver_status s{};
+  s.header = {"simulation", "x", "y", 0, 0.0};
+  a.publish("SEATFE_STATUS_AFTER", &s);
+  for (int i = 0; i < 100 && c.n == 0; ++i) a.handleTimeout(50);
+  EXPECT_EQ(c.n, 1);
+  const std::string said = stop();
+  EXPECT_NE(said.find(" 2 clients refused"), std::string::npos) << said;
+  const pid_t p = spawn({"hub", "--bind", "0.0.0.0"}, tmp("hub_bind.out"));
+  EXPECT_EQ(wait_exit(p), 1);
+  EXPECT_NE(slurp(tmp("hub_bind.out")).find("127.0.0.1 only"), std::string::npos);
+}
