@@ -54,6 +54,17 @@ if(SEATFE_BUILD_HARNESS)
   seatfe_test(test_hub harness harness/test_hub.cpp)
   add_dependencies(test_hub seatfe_cli)
   target_link_libraries(test_hub PRIVATE seatfe_lcmtypes)
+  add_dependencies(test_hub seatfe_lcm_types)
+  target_compile_definitions(test_hub PRIVATE
+    SEATFE_DASHBOARD_PYTHON="${PROJECT_SOURCE_DIR}/.venv/bin/python3"
+    SEATFE_LCM_PYTHON="${PROJECT_BINARY_DIR}/lcmtypes/python")
+  # the dashboard runs in the .venv that scripts/setup.sh makes
+  seatfe_test(test_dashboard harness harness/test_dashboard.cpp)
+  target_link_libraries(test_dashboard PRIVATE seatfe_lcmtypes)
+  add_dependencies(test_dashboard seatfe_lcm_types)
+  target_compile_definitions(test_dashboard PRIVATE
+    SEATFE_DASHBOARD_PYTHON="${PROJECT_SOURCE_DIR}/.venv/bin/python3"
+    SEATFE_LCM_PYTHON="${PROJECT_BINARY_DIR}/lcmtypes/python")
   seatfe_test(test_lcm_types harness harness/test_lcm_types.cpp harness/test_python_decode.cpp)
   target_link_libraries(test_lcm_types PRIVATE seatfe_lcmtypes)
   # the Python types generated beside the C++ ones, decoded by the system python3

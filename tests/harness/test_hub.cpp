@@ -261,3 +261,62 @@ TEST_F(Hub, DropsBadClientsAndKeepsServing) {
   EXPECT_EQ(wait_exit(p), 1);
   EXPECT_NE(slurp(tmp("hub_bind.out")).find("127.0.0.1 only"), std::string::npos);
 }
+
+// The live dashboard (Python, .venv) subscribed through the hub: a replayed simulation log
+// and the measured tables published by other processes reach it; it draws and counts them.
+TEST_F(Hub, FeedsTheLiveDashboard) {
+  ASSERT_TRUE(std::filesystem::exists(SEATFE_DASHBOARD_PYTHON))
+      << SEATFE_DASHBOARD_PYTHON << " is missing: bash scripts/setup.sh makes it";
+  // a simulation log: status, forces and maps of a solve with contact
+  const std::string log = tmp("hub_sim.lcmlog"), png = tmp("hub_dashboard.png");
+  std::filesystem::remove(log);
+  std::filesystem::remove(png);
+  const pid_t solve =
+      spawn({"solve", std::string(SEATFE_SOURCE_DIR) + "/data/examples/sphere_on_foam.k", "--quiet",
+             "--no-vtu", "--out", tmp("hub_sim_out"), "--lcm", "file://" + log + "?mode=w"},
+            tmp("hub_sim.out"));
+  ASSERT_EQ(wait_exit(solve), 0) << slurp(tmp("hub_sim.out"));
+  const std::string dash_out = tmp("hub_dashboard.out");
+  std::vector<std::string> dargs{
+      SEATFE_DASHBOARD_PYTHON,
+      std::string(SEATFE_SOURCE_DIR) + "/harness/dashboard/seatfe_dashboard.py",
+      "--lcm",
+      url_,
+      "--duration",
+      "4",
+      "--png",
+      png,
+      "--types",
+      SEATFE_LCM_PYTHON};
+  std::vector<char*> argv;
+  for (auto& a : dargs) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, dash_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t dash = -1;
+  ASSERT_EQ(posix_spawn(&dash, argv[0], &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  for (int i = 0; i < 200 && slurp(dash_out).find("listening on") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_NE(slurp(dash_out).find("listening on"), std::string::npos) << slurp(dash_out);
+  const pid_t r1 = spawn({"replay", "--lcm", url_, "--log", log}, tmp("hub_r1.out"));
+  EXPECT_EQ(wait_exit(r1), 0) << slurp(tmp("hub_r1.out"));
+  const std::string data = std::string(SEATFE_SOURCE_DIR) + "/data/experiments/";
+  const pid_t r2 = spawn({"replay", "--lcm", url_, "--forces", data + "experiment_forces.csv",
+                          "--pressure", data + "experiment_pressure.csv"},
+                         tmp("hub_r2.out"));
+  EXPECT_EQ(wait_exit(r2), 0) << slurp(tmp("hub_r2.out"));
+  EXPECT_EQ(wait_exit(dash), 0) << slurp(dash_out);
+  const std::string said = slurp(dash_out);
+  lcm::LogFile in(log, "r");
+  long events = 0;
+  while (in.readNextEvent()) ++events;
+  EXPECT_GT(events, 2);
+  EXPECT_NE(said.find("\"received\": " + std::to_string(events + 4) + ","), std::string::npos)
+      << said;  // the log's events and 2 force + 2 metrics frames of the tables
+  EXPECT_NE(said.find("\"malformed\": 0,"), std::string::npos) << said;
+  EXPECT_NE(said.find("\"forces\": [\"experiment\", \"simulation\"]"), std::string::npos) << said;
+  EXPECT_GT(std::filesystem::file_size(png), 20000u);
+}

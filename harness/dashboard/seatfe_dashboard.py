@@ -1,0 +1,262 @@
+#!/usr/bin/env python3
+"""seatfe dashboard: simulated and measured pressure maps side by side, force bars per
+support, and the solver's convergence, live over LCM or from a recorded log.
+
+    .venv/bin/python3 harness/dashboard/seatfe_dashboard.py --lcm tcpq://127.0.0.1:7700
+    .venv/bin/python3 harness/dashboard/seatfe_dashboard.py --log run.lcmlog --png run.png
+
+Channels (lcmtypes/README.md): SEATFE_PRESSURE_SIM/_EXP (pressure_frame), SEATFE_FORCES_SIM/_EXP
+(force_frame), SEATFE_METRICS_SIM/_EXP (metrics_frame), SEATFE_STATUS (solver_status),
+SEATFE_COMPARISON (comparison_result). Malformed messages (wrong type, truncated), duplicates,
+out-of-order ones and gaps in the sequence numbers are counted per stream, never fatal; the
+counts are printed as one JSON line at the end (and drawn in the figure).
+
+Loopback transports only (memq://, file://, tcpq://127.0.0.1): never LCM's multicast default.
+Needs the lcm, numpy and matplotlib packages (scripts/setup.sh puts them into .venv) and the
+Python types lcm-gen wrote at build time (--types, default build/lcmtypes/python).
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEFAULT_TYPES = os.path.join(HERE, "..", "..", "build", "lcmtypes", "python")
+SUPPORTS = ("SB", "SP", "FS")
+
+
+def loopback_problem(url):
+    """Why the URL is not a loopback transport ("" when it is one)."""
+    if url.startswith("memq://") or url.startswith("file://"):
+        return ""
+    if url.startswith("tcpq://"):
+        host = url[7:].split(":")[0].split("/")[0].split("?")[0]
+        if host in ("127.0.0.1", "localhost"):
+            return ""
+        return "tcpq:// must connect to 127.0.0.1 (loopback only), not '%s'" % host
+    return ("'%s' is not a loopback transport (memq://, file://LOG, tcpq://127.0.0.1:PORT; "
+            "seatfe never uses the multicast default)" % url)
+
+
+class Stream:
+    """Sequence bookkeeping of one (channel, source, configuration, trial) stream."""
+
+    def __init__(self):
+        self.next = None
+        self.seen = set()
+
+    def take(self, seq, counts):
+        """Counts the message; False for a duplicate (nothing to draw)."""
+        if seq in self.seen:
+            counts["duplicated"] += 1
+            return False
+        self.seen.add(seq)
+        if self.next is not None:
+            if seq < self.next:
+                counts["out_of_order"] += 1
+                counts["missing"] = max(0, counts["missing"] - 1)  # a gap filled late
+            elif seq > self.next:
+                counts["missing"] += seq - self.next
+        self.next = max(self.next or 0, seq + 1)
+        return True
+
+
+class State:
+    """What the dashboard draws: the latest of each kind, the status history, the counts."""
+
+    def __init__(self, types):
+        self.T = types
+        self.maps = {}        # (source, support) -> pressure_frame
+        self.forces = {}      # source -> force_frame
+        self.metrics = {}     # source -> {name: value}
+        self.status = []      # (iteration, residual, kinetic, progress)
+        self.comparison = None
+        self.streams = {}
+        self.counts = {"received": 0, "malformed": 0, "duplicated": 0, "out_of_order": 0,
+                       "missing": 0, "unknown_channel": 0}
+        self.kinds = {"SEATFE_PRESSURE": types.pressure_frame, "SEATFE_FORCES": types.force_frame,
+                      "SEATFE_METRICS": types.metrics_frame, "SEATFE_STATUS": types.solver_status,
+                      "SEATFE_COMPARISON": types.comparison_result}
+
+    def on_message(self, channel, data):
+        self.counts["received"] += 1
+        base = channel[:-4] if channel.endswith(("_SIM", "_EXP")) else channel
+        kind = self.kinds.get(base)
+        if kind is None:
+            self.counts["unknown_channel"] += 1
+            return
+        try:
+            msg = kind.decode(data)
+        except Exception:  # wrong fingerprint, truncated: counted, never fatal
+            self.counts["malformed"] += 1
+            return
+        h = msg.header
+        key = (channel, h.source, h.configuration, h.trial_id)
+        if not self.streams.setdefault(key, Stream()).take(h.sequence, self.counts):
+            return
+        src = "simulation" if h.source == "simulation" else "experiment"
+        if base == "SEATFE_PRESSURE":
+            if msg.n != msg.rows * msg.cols or msg.rows <= 0:
+                self.counts["malformed"] += 1
+                return
+            self.maps[(src, msg.support)] = msg
+        elif base == "SEATFE_FORCES":
+            self.forces[src] = msg
+        elif base == "SEATFE_METRICS":
+            self.metrics[src] = dict(zip(msg.name, msg.value))
+        elif base == "SEATFE_STATUS":
+            self.status.append((msg.iteration, msg.residual, msg.kinetic_energy, msg.progress))
+        else:
+            self.comparison = msg
+
+
+def load_types(path):
+    sys.path.insert(0, path)
+    try:
+        import seatfe_lcm  # noqa: F401
+        from seatfe_lcm.comparison_result import comparison_result
+        from seatfe_lcm.force_frame import force_frame
+        from seatfe_lcm.metrics_frame import metrics_frame
+        from seatfe_lcm.pressure_frame import pressure_frame
+        from seatfe_lcm.solver_status import solver_status
+    except ImportError as e:
+        sys.exit("seatfe dashboard: the LCM Python types are not in %s (%s); build first or give "
+                 "--types" % (path, e))
+
+    class T:
+        pass
+
+    for c in (comparison_result, force_frame, metrics_frame, pressure_frame, solver_status):
+        setattr(T, c.__name__, c)
+    return T
+
+
+def draw(fig, st):
+    """Redraws the whole figure from the state."""
+    import numpy as np
+    fig.clf()
+    gs = fig.add_gridspec(2, 3)
+    vmax = max([max(m.kpa) for m in st.maps.values() if m.kpa] + [1.0])
+    for row, support in enumerate(("SP", "SB")):
+        for col, src in enumerate(("simulation", "experiment")):
+            ax = fig.add_subplot(gs[row, col])
+            m = st.maps.get((src, support))
+            if m is None:
+                ax.text(0.5, 0.5, "no %s %s map yet" % (src, support), ha="center",
+                        va="center", transform=ax.transAxes)
+                ax.set_axis_off()
+                continue
+            a = np.asarray(m.kpa, dtype=float).reshape(m.rows, m.cols)
+            im = ax.imshow(a, cmap="jet", vmin=0.0, vmax=vmax, origin="lower")
+            ax.set_title("%s %s, %s (peak %.1f kPa)" % (support, src, m.header.configuration,
+                                                        a.max()), fontsize=9)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            fig.colorbar(im, ax=ax, fraction=0.046, label="kPa")
+    ax = fig.add_subplot(gs[0, 2])
+    x = np.arange(len(SUPPORTS))
+    for k, src in enumerate(("simulation", "experiment")):
+        f = st.forces.get(src)
+        if f is None:
+            continue
+        fz = [dict(zip(f.support, f.fz_global_n)).get(s, 0.0) for s in SUPPORTS]
+        fx = [dict(zip(f.support, f.fx_global_n)).get(s, 0.0) for s in SUPPORTS]
+        ax.bar(x + (k - 0.5) * 0.35, fz, 0.35, label="%s Fz" % src[:3])
+        ax.bar(x + (k - 0.5) * 0.35, fx, 0.35, label="%s Fx" % src[:3], alpha=0.5, hatch="//")
+    ax.set_xticks(x)
+    ax.set_xticklabels(SUPPORTS)
+    ax.set_ylabel("force on the support, N (global)")
+    ax.axhline(0.0, color="k", lw=0.5)
+    if st.forces:
+        ax.legend(fontsize=7)
+    ax.set_title("forces per support", fontsize=9)
+    ax = fig.add_subplot(gs[1, 2])
+    if st.status:
+        hist = sorted(st.status)  # by iteration: late messages in their place
+        it = [s[0] for s in hist]
+        res = [max(abs(s[1]), 1e-16) for s in hist]
+        ke = [max(abs(s[2]), 1e-16) for s in hist]
+        ax.semilogy(it, res, ".-", label="residual / DR ratio")
+        ax.semilogy(it, ke, ".-", label="kinetic energy, mJ")
+        ax.set_xlabel("cycle or load step")
+        ax.legend(fontsize=7)
+        ax.set_title("convergence (progress %.0f %%)" % (100.0 * hist[-1][3]), fontsize=9)
+    else:
+        ax.text(0.5, 0.5, "no solver status yet", ha="center", va="center",
+                transform=ax.transAxes)
+        ax.set_axis_off()
+    c = st.counts
+    fig.suptitle("seatfe dashboard: %d messages, %d malformed, %d duplicated, %d out of order, "
+                 "%d missing" % (c["received"], c["malformed"], c["duplicated"],
+                                 c["out_of_order"], c["missing"]), fontsize=10)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    src = ap.add_mutually_exclusive_group(required=True)
+    src.add_argument("--lcm", help="live: a loopback LCM URL")
+    src.add_argument("--log", help="an LCM log file (seatfe ... --lcm file://LOG?mode=w)")
+    ap.add_argument("--png", help="headless: write the figure to this PNG")
+    ap.add_argument("--duration", type=float, default=0.0,
+                    help="live: stop after this many seconds (0: until interrupted)")
+    ap.add_argument("--types", default=DEFAULT_TYPES, help="lcm-gen's Python output folder")
+    a = ap.parse_args()
+    if a.lcm and loopback_problem(a.lcm):
+        sys.exit("seatfe dashboard: " + loopback_problem(a.lcm))
+    T = load_types(a.types)
+    import matplotlib
+    if a.png or not os.environ.get("DISPLAY"):
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    st = State(T)
+    fig = plt.figure(figsize=(14, 8), dpi=80, layout="constrained")
+    if a.log:
+        import lcm
+        try:
+            log = lcm.EventLog(a.log, "r")
+        except (IOError, OSError) as e:
+            sys.exit("seatfe dashboard: cannot read %s: %s" % (a.log, e))
+        for ev in log:
+            st.on_message(ev.channel, ev.data)
+    else:
+        import lcm
+        lc = lcm.LCM(a.lcm)
+        lc.subscribe("SEATFE_.*", lambda ch, data: st.on_message(ch, data))
+        # a round trip on our own channel: once it is back, the hub (tcpq) has our subscription
+        back = []
+        ready = lc.subscribe("seatfe_dashboard_ready", lambda ch, data: back.append(1))
+        lc.publish("seatfe_dashboard_ready", b"?")
+        t_ready = time.time()
+        while not back and time.time() - t_ready < 5.0:
+            lc.handle_timeout(50)
+        lc.unsubscribe(ready)
+        print("seatfe dashboard: listening on %s" % a.lcm, flush=True)
+        interactive = not a.png and os.environ.get("DISPLAY")
+        if interactive:
+            plt.ion()
+            plt.show()
+        t0 = last = time.time()
+        try:
+            while a.duration <= 0 or time.time() - t0 < a.duration:
+                lc.handle_timeout(100)
+                if time.time() - last > 0.5:
+                    last = time.time()
+                    draw(fig, st)
+                    if interactive:
+                        plt.pause(0.01)
+                    elif a.png:
+                        fig.savefig(a.png)
+        except KeyboardInterrupt:
+            pass
+    draw(fig, st)
+    if a.png:
+        fig.savefig(a.png)
+    print(json.dumps(dict(st.counts, maps=sorted("%s %s" % k for k in st.maps),
+                          forces=sorted(st.forces), status=len(st.status),
+                          png=a.png or "")))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
