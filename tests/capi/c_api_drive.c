@@ -269,6 +269,27 @@ int main(int argc, char** argv) {
     CHECK(fabs(value - pp) < 1e-9, "PP_SP_kPa %.4f = the map's peak %.4f", value, pp);
     fprintf(out, "seating map_force %.17g peak %.17g\n", force, pp);
   }
+  /* wrong values on a seating model */
+  CHECK(seatfe_support_force(seat, (seatfe_support)7, SEATFE_GLOBAL, f) ==
+                SEATFE_ERROR_INVALID_ARGUMENT &&
+            strstr(seatfe_last_error(), "unknown support"),
+        "support 7");
+  CHECK(seatfe_support_force(seat, SEATFE_SEAT_PAN, (seatfe_axes)5, f) ==
+            SEATFE_ERROR_INVALID_ARGUMENT,
+        "axes 5");
+  CHECK(seatfe_pressure_map(seat, SEATFE_FOOT_SUPPORT, NULL, 0, &rows, &cols, &pitch) ==
+                SEATFE_ERROR_INVALID_ARGUMENT &&
+            strstr(seatfe_last_error(), "no pressure mat"),
+        "the foot support has no mat");
+  {
+    double v = 0;
+    CHECK(seatfe_metric(seat, "PP_XX_kPa", &v) == SEATFE_ERROR_INVALID_ARGUMENT &&
+              strstr(seatfe_last_error(), "PP_XX_kPa"),
+          "unknown metric");
+    CHECK(seatfe_pressure_map(seat, SEATFE_SEAT_PAN, &v, 1, &rows, &cols, &pitch) ==
+              SEATFE_ERROR_BUFFER_TOO_SMALL,
+          "a one-value array for the map");
+  }
   OK(seatfe_metric_count(seat, &nm));
   CHECK(nm >= 10, "metrics (%zu)", nm);
   for (k = 0; k < (int)nm; ++k) {

@@ -113,6 +113,8 @@ int main(int argc, char** argv) {
   /* seating results of a deck */
   EXPECT(seatfe_support_force(m, SEATFE_SEAT_PAN, SEATFE_GLOBAL, f), SEATFE_ERROR_NOT_AVAILABLE,
          "not a seating model");
+  EXPECT(seatfe_support_force(m, (seatfe_support)-1, SEATFE_GLOBAL, f), SEATFE_ERROR_NOT_AVAILABLE,
+         "not a seating model");
   EXPECT(seatfe_pressure_map(m, SEATFE_SEAT_PAN, NULL, 0, &rows, NULL, NULL),
          SEATFE_ERROR_NOT_AVAILABLE, "not a seating model");
   EXPECT(seatfe_metric(m, "PP_SP_kPa", u), SEATFE_ERROR_NOT_AVAILABLE, "not a seating model");
@@ -131,6 +133,7 @@ int main(int argc, char** argv) {
   /* a successful call clears the last error */
   OK(seatfe_free(NULL));
   if (strcmp(seatfe_status_name(SEATFE_ERROR_BUSY), "SEATFE_ERROR_BUSY") != 0) ++failures;
+  if (strcmp(seatfe_status_name((seatfe_status)1234), "unknown seatfe_status") != 0) ++failures;
   if (failures)
     fprintf(stderr, "c_api_misuse: %d check(s) failed\n", failures);
   else

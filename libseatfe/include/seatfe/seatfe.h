@@ -10,6 +10,10 @@
  * large enough; *needed (when given) always says how many values the full answer has.
  *
  * Units: mm, t, s, N, MPa (pressure maps in kPa). Frames: experiment.md (x forward, z up).
+ *
+ * Every enum ends with a *_MAX_ENUM of 0x7fffffff: it is not a value to pass, it makes the
+ * enums int-sized with every int value valid, so a wrong value is refused with
+ * SEATFE_ERROR_INVALID_ARGUMENT in C and C++ alike.
  */
 #ifndef SEATFE_SEATFE_H
 #define SEATFE_SEATFE_H
@@ -36,17 +40,18 @@ extern "C" {
 
 typedef enum seatfe_status {
   SEATFE_OK = 0,
-  SEATFE_ERROR_NULL_ARGUMENT = 1,    /**< a required pointer was NULL */
-  SEATFE_ERROR_INVALID_HANDLE = 2,   /**< not a live handle: NULL, never made or freed */
-  SEATFE_ERROR_INVALID_ARGUMENT = 3, /**< a value out of range or an unknown name */
-  SEATFE_ERROR_BUFFER_TOO_SMALL = 4, /**< the array is shorter than *needed */
-  SEATFE_ERROR_INPUT = 5,            /**< a deck, scenario or data file is wrong */
-  SEATFE_ERROR_SOLVER = 6,           /**< the solver failed; the last good state is kept */
-  SEATFE_ERROR_CANCELLED = 7,        /**< seatfe_cancel or the progress callback stopped it */
-  SEATFE_ERROR_OUTPUT = 8,           /**< a file could not be written */
-  SEATFE_ERROR_NOT_AVAILABLE = 9,    /**< no results yet, or not a seating model */
-  SEATFE_ERROR_BUSY = 10,            /**< the model is running (in another thread) */
-  SEATFE_ERROR_INTERNAL = 11         /**< an unexpected failure; the message says which */
+  SEATFE_ERROR_NULL_ARGUMENT = 1,     /**< a required pointer was NULL */
+  SEATFE_ERROR_INVALID_HANDLE = 2,    /**< not a live handle: NULL, never made or freed */
+  SEATFE_ERROR_INVALID_ARGUMENT = 3,  /**< a value out of range or an unknown name */
+  SEATFE_ERROR_BUFFER_TOO_SMALL = 4,  /**< the array is shorter than *needed */
+  SEATFE_ERROR_INPUT = 5,             /**< a deck, scenario or data file is wrong */
+  SEATFE_ERROR_SOLVER = 6,            /**< the solver failed; the last good state is kept */
+  SEATFE_ERROR_CANCELLED = 7,         /**< seatfe_cancel or the progress callback stopped it */
+  SEATFE_ERROR_OUTPUT = 8,            /**< a file could not be written */
+  SEATFE_ERROR_NOT_AVAILABLE = 9,     /**< no results yet, or not a seating model */
+  SEATFE_ERROR_BUSY = 10,             /**< the model is running (in another thread) */
+  SEATFE_ERROR_INTERNAL = 11,         /**< an unexpected failure; the message says which */
+  SEATFE_STATUS_MAX_ENUM = 0x7fffffff /**< not a status: makes every int a valid value */
 } seatfe_status;
 
 /* ---- version and errors ------------------------------------------------------------------ */
@@ -107,9 +112,10 @@ SEATFE_API seatfe_status seatfe_node_ids(const seatfe_model* model, long long* i
 /* ---- solving ----------------------------------------------------------------------------- */
 
 typedef enum seatfe_solver {
-  SEATFE_SOLVER_DEFAULT = 0,     /**< what the deck says; explicit settling for seating models */
-  SEATFE_SOLVER_EXPLICIT = 1,    /**< explicit dynamics (dynamic relaxation when the deck asks) */
-  SEATFE_SOLVER_QUASI_STATIC = 2 /**< static equilibrium by Newton's method (KINSOL) */
+  SEATFE_SOLVER_DEFAULT = 0,      /**< what the deck says; explicit settling for seating models */
+  SEATFE_SOLVER_EXPLICIT = 1,     /**< explicit dynamics (dynamic relaxation when the deck asks) */
+  SEATFE_SOLVER_QUASI_STATIC = 2, /**< static equilibrium by Newton's method (KINSOL) */
+  SEATFE_SOLVER_MAX_ENUM = 0x7fffffff
 } seatfe_solver;
 
 SEATFE_API seatfe_status seatfe_set_solver(seatfe_model* model, seatfe_solver solver);
@@ -170,14 +176,16 @@ SEATFE_API seatfe_status seatfe_reaction(const seatfe_model* model, size_t index
 /* ---- seating results (models from seatfe_load_scenario / seatfe_build_seating) ---------- */
 
 typedef enum seatfe_support {
-  SEATFE_SEAT_BACK = 0,   /**< SB */
-  SEATFE_SEAT_PAN = 1,    /**< SP */
-  SEATFE_FOOT_SUPPORT = 2 /**< FS */
+  SEATFE_SEAT_BACK = 0,    /**< SB */
+  SEATFE_SEAT_PAN = 1,     /**< SP */
+  SEATFE_FOOT_SUPPORT = 2, /**< FS */
+  SEATFE_SUPPORT_MAX_ENUM = 0x7fffffff
 } seatfe_support;
 
 typedef enum seatfe_axes {
   SEATFE_GLOBAL = 0, /**< x forward, y left, z up */
-  SEATFE_LOCAL = 1   /**< the support's own axes: x along it, z normal to it (experiment.md) */
+  SEATFE_LOCAL = 1,  /**< the support's own axes: x along it, z normal to it (experiment.md) */
+  SEATFE_AXES_MAX_ENUM = 0x7fffffff
 } seatfe_axes;
 
 /** The force the body exerts on a support, N: global (x, y, z) or local (x, y, z). */

@@ -133,6 +133,8 @@ const char* seatfe_status_name(seatfe_status s) {
       return "SEATFE_ERROR_BUSY";
     case SEATFE_ERROR_INTERNAL:
       return "SEATFE_ERROR_INTERNAL";
+    case SEATFE_STATUS_MAX_ENUM:
+      break;
   }
   return "unknown seatfe_status";
 }

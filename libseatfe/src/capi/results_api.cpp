@@ -53,6 +53,8 @@ seatfe_status support_of(seatfe_support s, const char* fn, measure::Support& out
     case SEATFE_FOOT_SUPPORT:
       out = measure::Support::FootSupport;
       return SEATFE_OK;
+    case SEATFE_SUPPORT_MAX_ENUM:
+      break;
   }
   return fail(SEATFE_ERROR_INVALID_ARGUMENT,
               std::string(fn) + ": unknown support " + std::to_string(static_cast<int>(s)) +
