@@ -16,13 +16,17 @@
 #include <filesystem>
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "seatfe/io/experiment_tables.hpp"
+#include "seatfe_lcm/comparison_result.hpp"
 #include "seatfe_lcm/force_frame.hpp"
+#include "seatfe_lcm/metrics_frame.hpp"
+#include "seatfe_lcm/pressure_frame.hpp"
 #include "seatfe_lcm/solver_status.hpp"
 
 extern char** environ;
@@ -319,4 +323,86 @@ TEST_F(Hub, FeedsTheLiveDashboard) {
   EXPECT_NE(said.find("\"malformed\": 0,"), std::string::npos) << said;
   EXPECT_NE(said.find("\"forces\": [\"experiment\", \"simulation\"]"), std::string::npos) << said;
   EXPECT_GT(std::filesystem::file_size(png), 20000u);
+}
+
+// Every message type crosses the hub unchanged: the bytes received are the bytes sent, and
+// they decode to the values sent.
+TEST_F(Hub, CarriesEveryMessageType) {
+  lcm::LCM sub(url_), pub(url_);
+  std::map<std::string, std::vector<uint8_t>> got;
+  struct H {
+    std::map<std::string, std::vector<uint8_t>>* got;
+    void on(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+      const auto* b = static_cast<const uint8_t*>(rb->data);
+      (*got)[ch].assign(b, b + rb->data_size);
+    }
+  } h{&got};
+  sub.subscribe("SEATFE_TYPE_.*", &H::on, &h);
+  ready(sub, "SEATFE_READY_FOR_TYPES");  // outside the pattern above
+  std::map<std::string, std::vector<uint8_t>> sent;
+  auto send = [&](const std::string& ch, const auto& m) {
+    std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(b.data(), 0, static_cast<int>(b.size()));
+    sent[ch] = b;
+    pub.publish(ch, &m);
+  };
+  const seatfe_lcm::frame_header hd{"simulation", "SPA10", "types", 7, 0.25};
+  seatfe_lcm::pressure_frame p;
+  p.header = hd;
+  p.support = "SP";
+  p.rows = 48;
+  p.cols = 48;
+  p.pitch_mm = 10.16;
+  p.threshold_kpa = 0.1;
+  p.n = 48 * 48;
+  for (int k = 0; k < p.n; ++k) p.kpa.push_back(0.01f * static_cast<float>(k));
+  send("SEATFE_TYPE_PRESSURE", p);
+  seatfe_lcm::force_frame f;
+  f.header = hd;
+  f.n = 1;
+  f.support = {"SP"};
+  f.fx_global_n = {1.5};
+  f.fz_global_n = {-600.25};
+  f.fx_local_n = {1.5};
+  f.fz_local_n = {-600.25};
+  f.tilt_deg = {10.0};
+  f.sum_fx_n = 0.5;
+  f.sum_fz_n = 3.0;
+  f.body_weight_n = 784.8;
+  send("SEATFE_TYPE_FORCES", f);
+  seatfe_lcm::metrics_frame m;
+  m.header = hd;
+  m.n = 2;
+  m.name = {"PP_SP_kPa", "ROI20_R_pct"};
+  m.value = {13.4, 66.0};
+  send("SEATFE_TYPE_METRICS", m);
+  seatfe_lcm::solver_status s;
+  s.header = hd;
+  s.phase = "quasi-static";
+  s.iteration = 12;
+  s.residual = 1e-7;
+  s.kinetic_energy = 0.0;
+  s.internal_energy = 420.0;
+  s.external_work = 421.0;
+  s.progress = 0.5;
+  send("SEATFE_TYPE_STATUS", s);
+  seatfe_lcm::comparison_result c;
+  c.header = hd;
+  c.simulation_trial = "run";
+  c.experiment_trial = "measured";
+  c.n = 1;
+  c.quantity = {"Fz_SP_G"};
+  c.experiment = {-643.0};
+  c.simulation = {-633.0};
+  c.d = {10.0};
+  c.d_pct = {100.0 * 10.0 / 643.0};
+  send("SEATFE_TYPE_COMPARISON", c);
+  for (int i = 0; i < 100 && got.size() < sent.size(); ++i) sub.handleTimeout(50);
+  ASSERT_EQ(got.size(), sent.size());
+  for (const auto& [ch, bytes] : sent) EXPECT_EQ(got[ch], bytes) << ch;
+  seatfe_lcm::pressure_frame back;
+  const auto& pb = got["SEATFE_TYPE_PRESSURE"];
+  ASSERT_EQ(back.decode(pb.data(), 0, static_cast<int>(pb.size())), static_cast<int>(pb.size()));
+  EXPECT_EQ(back.kpa, p.kpa);
+  EXPECT_EQ(back.header.configuration, "SPA10");
 }
