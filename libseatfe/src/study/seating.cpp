@@ -12,9 +12,26 @@ namespace seatfe::study {
 
 void apply_calibration(const std::string& path, build::BodySpec& b) {
   const io::TomlDocument d = io::read_toml_file(path);
-  d.only({"flesh.c10_mpa", "flesh.pr"});
-  b.flesh_c10 = d.number("flesh.c10_mpa", b.flesh_c10);
+  struct J {
+    const char* name;
+    build::JointSpec* spec;
+  };
+  const J joints[] = {{"spine", &b.spine}, {"neck", &b.neck},         {"hip", &b.hip},
+                      {"knee", &b.knee},   {"shoulder", &b.shoulder}, {"elbow", &b.elbow}};
+  std::vector<std::string> keys{"flesh.c10_mpa", "flesh.pr"};
+  for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
+  d.only(keys);
+  auto positive = [&](const std::string& key, double fallback) {
+    const double v = d.number(key, fallback);
+    if (!(v > 0.0))
+      throw InputError(d.source + ":" + std::to_string(d.values.at(key).line),
+                       key + ": expected a positive number, got " + std::to_string(v));
+    return v;
+  };
+  b.flesh_c10 = positive("flesh.c10_mpa", b.flesh_c10);
   b.flesh_pr = d.number("flesh.pr", b.flesh_pr);
+  for (const J& j : joints)  // rotational joint stiffness, N mm/rad (BD-6)
+    j.spec->k_rot = positive(std::string("joints.") + j.name + "_k_rot_nmm", j.spec->k_rot);
 }
 
 SeatingModel build_seating_model(const SeatingCase& c) {

@@ -1,0 +1,90 @@
+// The study's front-end helpers (docs/theory/study.md, ST-4, ST-5): the calibration file's keys
+// and errors, cases from seat angles, the coarse body and the quasi-static load path.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/study/case_setup.hpp"
+#include "seatfe/study/seating.hpp"
+
+namespace {
+std::string write_tmp(const std::string& name, const std::string& text) {
+  const std::string path = std::string(SEATFE_TEST_TMP) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST(Calibration, AppliesFleshAndJointKeys) {
+  const std::string p = write_tmp("cal_ok.toml",
+                                  "[flesh]\nc10_mpa = 0.0015\npr = 0.495\n"
+                                  "[joints]\nhip_k_rot_nmm = 12000\nspine_k_rot_nmm = 3e4\n");
+  seatfe::build::BodySpec b;
+  const double knee = b.knee.k_rot;
+  seatfe::study::apply_calibration(p, b);
+  EXPECT_DOUBLE_EQ(b.flesh_c10, 0.0015);
+  EXPECT_DOUBLE_EQ(b.flesh_pr, 0.495);
+  EXPECT_DOUBLE_EQ(b.hip.k_rot, 12000.0);
+  EXPECT_DOUBLE_EQ(b.spine.k_rot, 3e4);
+  EXPECT_DOUBLE_EQ(b.knee.k_rot, knee);  // not in the file: the default stays
+}
+
+TEST(Calibration, RefusesUnknownKeysAndNonPositiveValues) {
+  seatfe::build::BodySpec b;
+  const std::string unknown = write_tmp("cal_unknown.toml", "[joints]\nankle_k_rot_nmm = 1\n");
+  try {
+    seatfe::study::apply_calibration(unknown, b);
+    FAIL() << "an unknown key was accepted";
+  } catch (const seatfe::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cal_unknown.toml:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joints.ankle_k_rot_nmm"), std::string::npos) << e.what();
+  }
+  const std::string negative = write_tmp("cal_negative.toml", "[joints]\n\nhip_k_rot_nmm = -5\n");
+  try {
+    seatfe::study::apply_calibration(negative, b);
+    FAIL() << "a negative stiffness was accepted";
+  } catch (const seatfe::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cal_negative.toml:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected a positive number"), std::string::npos);
+  }
+}
+
+TEST(CaseSetup, FromAnglesLoadsTheFoamAndNamesTheCase) {
+  const auto c = seatfe::study::case_from_angles(
+      10.0, 95.0, 1.80, 90.0,
+      std::string(SEATFE_SOURCE_DIR) + "/data/foam/seat_foam_estimated.csv");
+  EXPECT_EQ(c.name, "SPA10_SP2BA95");
+  EXPECT_DOUBLE_EQ(c.seat.spa_deg, 10.0);
+  EXPECT_DOUBLE_EQ(c.seat.sp2ba_deg, 95.0);
+  ASSERT_TRUE(c.seat.seat_pan && c.seat.backrest);
+  EXPECT_FALSE(c.seat.seat_pan->foam.curve.a.empty());
+  EXPECT_DOUBLE_EQ(c.seat.backrest->foam.shape, 5.0);  // experiment.md
+  EXPECT_THROW(seatfe::study::case_from_angles(0, 100, 1.74, 80, "/nonexistent/foam.csv"),
+               seatfe::InputError);
+  auto coarse = c;
+  seatfe::study::use_coarse_body(coarse);
+  EXPECT_GT(coarse.body.fine_size, c.body.fine_size);
+  EXPECT_DOUBLE_EQ(coarse.seat.seat_pan->element_size, 25.4);
+}
+
+TEST(CaseSetup, QuasiStaticRampsGravityOverTheLoadPath) {
+  seatfe::study::SeatingModel s;
+  seatfe::Curve other, g;
+  other.id = 7;
+  other.a = {0.0, 1.0};
+  other.o = {2.0, 2.0};
+  g.id = 195;
+  g.a = {0.0, 1e6};
+  g.o = {1.0, 1.0};
+  s.model.curves = {g, other};  // gravity's curve need not be the last one
+  s.model.body_loads.push_back({2, 195, 9810.0});
+  s.model.controls.end_time = 1.5;
+  seatfe::study::use_quasi_static(s);
+  EXPECT_TRUE(s.model.controls.implicit);
+  EXPECT_DOUBLE_EQ(s.model.controls.end_time, 1.0);
+  EXPECT_EQ(s.model.curves[0].a, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(s.model.curves[0].o, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(s.model.curves[1].o, (std::vector<double>{2.0, 2.0}));  // untouched
+}
