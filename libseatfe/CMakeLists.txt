@@ -15,6 +15,7 @@ add_library(seatfe
   src/element/solid_block.cpp
   src/element/colouring.cpp
   src/element/cavity_load.cpp
+  src/element/membrane.cpp
   src/measure/support_frame.cpp
   src/measure/support_forces.cpp
   src/measure/pressure_map.cpp

@@ -27,7 +27,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 seatfe_test(test_material unit
   material/test_neo_hookean.cpp material/test_linear_elastic.cpp material/test_foam.cpp)
 seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_tangent.cpp
-  element/test_cavity_load.cpp)
+  element/test_cavity_load.cpp element/test_membrane.cpp)
 seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)
 seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_support_forces.cpp
   measure/test_pressure_metrics.cpp measure/test_pressure_map.cpp measure/test_tissue_roi.cpp

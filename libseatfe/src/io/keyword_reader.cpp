@@ -92,6 +92,12 @@ struct Reader {
     const Line* where;
   };
   std::vector<RawBeam> raw_beams;
+  struct RawShell {
+    Id id, pid;
+    std::array<Id, 4> n;
+    const Line* where;
+  };
+  std::vector<RawShell> raw_shells;
   struct RawExtra {
     Id pid, id;
     bool by_set;
@@ -361,6 +367,50 @@ struct Reader {
                            section_where[sec.id]->where() + ")");
     section_where[sec.id] = b.cards[0];
     model.sections.push_back(sec);
+  }
+  // *SECTION_SHELL: card 1 SECID ELFORM ...; card 2 T1 T2 T3 T4 ... (membranes, EL-M1)
+  void section_shell(Block& b) {
+    const std::string title = take_title(b);
+    need_cards(b, 2, "card 1 (SECID ELFORM ...) and card 2 (T1 T2 T3 T4 ...)");
+    for (std::size_t k = 0; k + 1 < b.cards.size(); k += 2) {
+      Card c(*b.cards[k], b.name, k10x8,
+             {"SECID", "ELFORM", "SHRF", "NIP", "PROPT", "QR/IRID", "ICOMP", "SETYP"});
+      Section sec;
+      sec.id = c.integer_required(0);
+      sec.elform = static_cast<int>(c.integer(1, 9));
+      sec.shell = true;
+      if (sec.elform != 5 && sec.elform != 9)
+        c.fail(1, "shell ELFORM " + std::to_string(sec.elform) +
+                      " is not supported (5 or 9: membrane, no bending stiffness)");
+      if (c.integer(6) != 0) c.fail(6, "composite layers (ICOMP 1) are not supported");
+      Card c2(*b.cards[k + 1], b.name, k10x8,
+              {"T1", "T2", "T3", "T4", "NLOC", "MAREA", "IDOF", "EDGSET"});
+      sec.thickness = c2.real(0);
+      if (!(sec.thickness > 0.0)) c2.fail(0, "thickness T1 must be > 0 mm");
+      for (int q = 1; q < 4; ++q)
+        if (c2.real(q) != 0.0 && c2.real(q) != sec.thickness)
+          c2.fail(q, "nodal thicknesses must equal T1 (or be 0): one thickness per element");
+      if (section_where.count(sec.id))
+        fail(b.cards[k], "duplicate section id " + id_str(sec.id) + " (first at " +
+                             section_where[sec.id]->where() + ")");
+      section_where[sec.id] = b.cards[k];
+      model.sections.push_back(sec);
+    }
+    if (b.cards.size() % 2 != 0)
+      fail(b.cards.back(), "*SECTION_SHELL: card 2 (T1 T2 T3 T4) missing (truncated keyword)");
+  }
+  // *ELEMENT_SHELL: EID PID N1 N2 N3 N4 (N4 = 0 or N3: a triangle)
+  void element_shell(Block& b) {
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k10x8, {"EID", "PID", "N1", "N2", "N3", "N4", "N5", "N6"});
+      RawShell r{c.integer_required(0), c.integer_required(1), {}, l};
+      for (int q = 0; q < 4; ++q) r.n[q] = c.integer(2 + q);
+      for (int q = 0; q < 3; ++q)
+        if (r.n[q] == 0) c.fail(2 + q, "missing node (a shell needs at least 3 nodes)");
+      if (c.integer(6) != 0 || c.integer(7) != 0)
+        c.fail(6, "higher-order shells (N5..N8) are not supported");
+      raw_shells.push_back(r);
+    }
   }
   void mat_discrete_beam(Block& b) {
     const std::string title = take_title(b);
@@ -967,6 +1017,18 @@ struct Reader {
       model.beams.push_back({rb.id, rb.pid, nidx(rb.n1, rb.where, "beam " + id_str(rb.id)),
                              nidx(rb.n2, rb.where, "beam " + id_str(rb.id))});
     }
+    for (const auto& rs : raw_shells) {
+      if (!part_where.count(rs.pid))
+        fail(rs.where, "shell " + id_str(rs.id) + " refers to part " + id_str(rs.pid) +
+                           ", which is not defined");
+      ShellElement se;
+      se.id = rs.id;
+      se.part_id = rs.pid;
+      se.nn = (rs.n[3] == 0 || rs.n[3] == rs.n[2]) ? 3 : 4;
+      for (int q = 0; q < se.nn; ++q)
+        se.nodes[q] = nidx(rs.n[q], rs.where, "shell " + id_str(rs.id));
+      model.shells.push_back(se);
+    }
     for (const auto& [rm, l] : raw_rigid_motions) {
       if (!part_where.count(rm.part_id))
         fail(l, "*BOUNDARY_PRESCRIBED_MOTION_RIGID refers to part " + id_str(rm.part_id) +
@@ -1093,6 +1155,8 @@ const std::map<std::string, Handler>& registry() {
       {"SET_SEGMENT", [](Reader& rd, Block& b) { rd.set_segment(b); }},
       {"MAT_RIGID", [](Reader& rd, Block& b) { rd.mat_rigid(b); }},
       {"SECTION_BEAM", [](Reader& rd, Block& b) { rd.section_beam(b); }},
+      {"SECTION_SHELL", [](Reader& rd, Block& b) { rd.section_shell(b); }},
+      {"ELEMENT_SHELL", [](Reader& rd, Block& b) { rd.element_shell(b); }},
       {"MAT_LINEAR_ELASTIC_DISCRETE_BEAM", [](Reader& rd, Block& b) { rd.mat_discrete_beam(b); }},
       {"MAT_066", [](Reader& rd, Block& b) { rd.mat_discrete_beam(b); }},
       {"ELEMENT_BEAM", [](Reader& rd, Block& b) { rd.element_beam(b); }},
@@ -1136,7 +1200,7 @@ const std::map<std::string, Handler>& registry() {
 bool takes_title(const std::string& base) {
   return base.rfind("MAT_", 0) == 0 || base == "DEFINE_CURVE" || base == "SET_NODE_LIST" ||
          base == "SECTION_SOLID" || base == "SET_SEGMENT" || base == "SET_PART" ||
-         base == "SET_PART_LIST" || base == "SECTION_BEAM";
+         base == "SET_PART_LIST" || base == "SECTION_BEAM" || base == "SECTION_SHELL";
 }
 
 Model read(const std::string& name, const std::string* text, const ReadOptions& opt) {

@@ -90,8 +90,13 @@ void write_keyword(const Model& m, std::ostream& out) {
           << num(f.shape) << "\n";
     }
   }
-  for (const auto& s : m.sections)
+  for (const auto& s : m.sections) {
+    if (s.shell) {
+      out << "*SECTION_SHELL\n" << id(s.id) << "," << s.elform << "\n" << num(s.thickness) << "\n";
+      continue;
+    }
     out << (s.beam ? "*SECTION_BEAM\n" : "*SECTION_SOLID\n") << id(s.id) << "," << s.elform << "\n";
+  }
   for (const auto& p : m.parts)
     out << "*PART\n"
         << p.title << "\n"
@@ -147,6 +152,12 @@ void write_keyword(const Model& m, std::ostream& out) {
         out << id(m.node_ids[n]) << "," << l.dof << "," << id(l.curve_id) << "," << num(l.sf)
             << "\n";
     }
+  }
+  if (!m.shells.empty()) out << "*ELEMENT_SHELL\n";
+  for (const auto& se : m.shells) {
+    out << id(se.id) << "," << id(se.part_id);
+    for (int q = 0; q < 4; ++q) out << "," << id(q < se.nn ? m.node_ids[se.nodes[q]] : 0);
+    out << "\n";
   }
   if (!m.beams.empty()) out << "*ELEMENT_BEAM\n";
   for (const auto& be : m.beams)

@@ -77,6 +77,26 @@ void Model::validate() const {
     if (s && s->beam)
       fail("part " + std::to_string(b.part_id) + " has solid elements but a beam section " +
            std::to_string(s->id));
+    if (s && s->shell)
+      fail("part " + std::to_string(b.part_id) + " has solid elements but a shell section " +
+           std::to_string(s->id));
+  }
+  for (const auto& se : shells) {  // membranes (elements.md, EL-M1)
+    const std::string who = "shell " + std::to_string(se.id);
+    const Part* p = find_part(se.part_id);
+    if (!p) fail(who + " refers to missing part " + std::to_string(se.part_id));
+    const Section* s = find_section(p->section_id);
+    if (!s || !s->shell)
+      fail(who + ": part " + std::to_string(se.part_id) + " needs a *SECTION_SHELL");
+    if (!(s->thickness > 0.0))
+      fail(who + ": section " + std::to_string(s->id) + " has no thickness (T1 > 0 mm)");
+    const Material* m = find_material(p->material_id);
+    if (!m || !(std::holds_alternative<NeoHookean>(m->law) ||
+                std::holds_alternative<LinearElastic>(m->law)))
+      fail(who + ": membranes take *MAT_ELASTIC or *MAT_HYPERELASTIC_RUBBER (part " +
+           std::to_string(se.part_id) + ")");
+    if (se.nn != 3 && se.nn != 4) fail(who + ": 3 or 4 nodes");
+    check_nodes(std::vector<int>(se.nodes.begin(), se.nodes.begin() + se.nn), who);
   }
   for (const auto& be : beams) {
     const Part* p = find_part(be.part_id);

@@ -9,7 +9,7 @@ namespace seatfe::solve::detail {
 
 Discretisation::Discretisation(const Model& model) {
   model.validate();
-  if (model.blocks.empty()) throw InputError("", "model has no elements");
+  if (model.blocks.empty() && model.shells.empty()) throw InputError("", "model has no elements");
   const std::size_t nn = model.num_nodes();
   for (const auto& c : model.curves) curves[c.id] = &c;
   X.resize(3 * nn);
@@ -21,6 +21,8 @@ Discretisation::Discretisation(const Model& model) {
     for (std::size_t e = 0; e < b.size(); ++e)
       for (int q = 0; q < b.npe; ++q)  // row-sum lumping (explicit.md, EX-1)
         mass[b.conn[e * b.npe + q]] += b.density * b.volume[e] / b.npe;
+  membranes = element::Membranes(model);
+  membranes.lump_mass(mass);
   dof_kind.assign(3 * nn, kFree);
   for (std::size_t i = 0; i < nn; ++i)
     if (mass[i] == 0.0)

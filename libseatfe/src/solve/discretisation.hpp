@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "seatfe/element/membrane.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/mesh/model.hpp"
 #include "seatfe/rigid/joint.hpp"
@@ -18,9 +19,10 @@ inline constexpr int kFree = -1, kFixed = -2, kRigid = -3;
 
 struct Discretisation {
   std::vector<element::SolidBlock> blocks;
-  std::vector<double> X;      ///< reference coordinates, 3 per node
-  std::vector<double> mass;   ///< lumped mass per node (explicit.md, EX-1)
-  std::vector<int> dof_kind;  ///< kFree, kFixed, or the index of the prescribed motion
+  element::Membranes membranes;  ///< the shells (elements.md, EL-M1)
+  std::vector<double> X;         ///< reference coordinates, 3 per node
+  std::vector<double> mass;      ///< lumped mass per node (explicit.md, EX-1)
+  std::vector<int> dof_kind;     ///< kFree, kFixed, or the index of the prescribed motion
   std::map<Id, const Curve*> curves;
   std::vector<rigid::RigidBody> bodies;  ///< one per *MAT_RIGID part
   std::vector<rigid::Joint> joints;      ///< one per discrete beam

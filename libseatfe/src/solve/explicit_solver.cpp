@@ -274,6 +274,8 @@ struct ExplicitSolver::Impl {
         return false;
       }
     }
+    if (!disc.membranes.empty() && !disc.membranes.add_forces(x.data(), fint.data(), err))
+      return false;  // a collapsed membrane (EL-M4)
     return true;
   }
 
@@ -408,6 +410,10 @@ struct ExplicitSolver::Impl {
           },
           b.law);
       dt_elements = std::min(dt_elements, bdt);
+    }
+    if (!disc.membranes.empty()) {  // membranes, with their own lumped masses (EL-M6)
+      const double w2 = disc.membranes.max_frequency_sq(xc.data());
+      if (w2 > 0.0) dt_elements = std::min(dt_elements, 2.0 / std::sqrt(w2));
     }
     dt = std::min(dt, dt_elements);
     for (const auto& cv : cavities) {  // the fluid's rank-one stiffness (K / V) g g^T (CV-6)

@@ -122,6 +122,7 @@ struct QuasiStaticSolver::Impl {
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
   std::vector<contact::StiffnessEntry> kc_entries;
+  std::vector<element::MembraneEntry> mem_entries;
   SpMat K_total;  // element tangent plus contact stiffness (when there is contact)
   double t_contact = 0.0, dt_contact = 0.0;
   Preconditioner prec;
@@ -219,7 +220,9 @@ struct QuasiStaticSolver::Impl {
     }
   }
 
-  bool extended() const { return contact || !disc.bodies.empty() || !cavities.empty(); }
+  bool extended() const {
+    return contact || !disc.bodies.empty() || !cavities.empty() || !disc.membranes.empty();
+  }
   const SpMat& tangent() const { return extended() ? K_total : asmb->matrix(); }
 
   /// Body b's displacement unknowns (translation of the centre, rotation since the step start).
@@ -410,6 +413,14 @@ struct QuasiStaticSolver::Impl {
     if (!okk) return false;
     joint_forces();
     kc_entries.clear();
+    if (!disc.membranes.empty()) {  // membranes beside the solids (EL-M4, EL-M5)
+      if (!disc.membranes.add_forces(x.data(), fint.data(), err)) return false;
+      if (tangent) {
+        mem_entries.clear();
+        disc.membranes.tangent(x.data(), mem_entries);
+        for (const auto& e : mem_entries) kc_entries.push_back({e.row, e.col, e.value});
+      }
+    }
     if (contact) {  // contact resists like the elements: f_int - f_contact (CT-10)
       contact->set_time(t_contact, [&](Id id, double tt) { return load_value(id, tt); });
       std::fill(fcontact.begin(), fcontact.end(), 0.0);
@@ -591,6 +602,7 @@ struct QuasiStaticSolver::Impl {
   double strain_energy() const {
     double W = 0.0;
     for (const auto& cv : cavities) W += cv.energy(cv.volume(x.data()));  // (CV-5)
+    W += disc.membranes.energy(x.data());                                 // (EL-M2, EL-M3)
     for (const auto& j : disc.joints)                                     // joint springs (RB-5)
       W += rigid::joint_energy(j, disc.bodies[j.body1], disc.bodies[j.body2],
                                Vec3(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]),

@@ -34,6 +34,16 @@ struct ElementBlock {
   bool operator==(const ElementBlock&) const = default;
 };
 
+/// *ELEMENT_SHELL: a membrane triangle (nn 3) or quadrilateral (nn 4, two triangles 1-2-3 and
+/// 1-3-4) of a part with a *SECTION_SHELL; node indices (docs/theory/elements.md, EL-M1).
+struct ShellElement {
+  Id id = 0;
+  Id part_id = 0;
+  std::array<int, 4> nodes{};
+  int nn = 3;
+  bool operator==(const ShellElement&) const = default;
+};
+
 struct Part {
   Id id = 0;
   std::string title;
@@ -47,6 +57,8 @@ struct Section {
   int elform = 1;
   double hourglass_coefficient = 0.1;  ///< QM, stiffness-form hourglass (docs/theory/elements.md)
   bool beam = false;                   ///< *SECTION_BEAM (ELFORM 6: discrete beam, a 6-DOF joint)
+  bool shell = false;                  ///< *SECTION_SHELL: membrane elements (no bending)
+  double thickness = 0.0;              ///< shells: T1, mm
   SolidFormulation formulation() const;
   bool operator==(const Section&) const = default;
 };
@@ -267,6 +279,7 @@ struct Model {
   std::vector<RigidWall> rigid_walls;
   std::vector<InitialVelocity> initial_velocities;
   std::vector<BeamElement> beams;
+  std::vector<ShellElement> shells;
   std::vector<ExtraNodes> extra_nodes;
   std::vector<MergedRigidBodies> merged_rigid_bodies;
   std::vector<Cavity> cavities;

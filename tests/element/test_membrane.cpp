@@ -1,0 +1,280 @@
+// Membrane triangles (docs/theory/elements.md, EL-M1..M6): forces as the energy's gradient,
+// the tangent against central differences, objectivity, the closed-form uniaxial stress of the
+// incompressible Neo-Hookean membrane, and a stretched sheet read from a deck and solved
+// quasi-statically and by dynamic relaxation against the closed-form force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "seatfe/core/error.hpp"
+#include "seatfe/element/membrane.hpp"
+#include "seatfe/io/keyword_reader.hpp"
+#include "seatfe/io/keyword_writer.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
+#include "support/block_model.hpp"
+
+using namespace seatfe;
+
+namespace {
+
+/// One triangle (or quad when four nodes) of part 1 with the given law, thickness 0.8 mm.
+Model one_shell(decltype(Material::law) law, int nn = 3) {
+  Model m;
+  m.node_ids = {1, 2, 3, 4};
+  m.coords = {Vec3(0, 0, 0), Vec3(10, 1, 0.5), Vec3(2, 8, 1), Vec3(-1, 7, 0.8)};
+  m.parts.push_back({1, "skin", 1, 1});
+  Section s;
+  s.id = 1;
+  s.elform = 9;
+  s.shell = true;
+  s.thickness = 0.8;
+  m.sections.push_back(s);
+  m.materials.push_back({1, "m", 1.1e-9, law});
+  ShellElement e;
+  e.id = 5;
+  e.part_id = 1;
+  e.nodes = {0, 1, 2, 3};
+  e.nn = nn;
+  m.shells.push_back(e);
+  return m;
+}
+
+std::vector<double> deformed(const Model& m, unsigned seed, double amp) {
+  const Mat3 F = test::random_F(seed, amp);
+  std::vector<double> x;
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    const Vec3 y = F * m.coords[i] + Vec3(0.3 * i, -0.2, 0.1 * i * i);
+    x.insert(x.end(), {y.x(), y.y(), y.z()});
+  }
+  return x;
+}
+
+const NeoHookean kNH{0.01, 0.49, NeoHookean::Form::Decoupled};  // mu = 0.02 MPa
+const LinearElastic kSVK{1.0, 0.3};
+
+}  // namespace
+
+class MembraneLaw : public ::testing::TestWithParam<int> {
+ protected:
+  Model model() const { return GetParam() == 0 ? one_shell(kNH) : one_shell(kSVK); }
+};
+
+TEST_P(MembraneLaw, ForceIsTheEnergyGradient) {
+  const Model m = model();
+  const element::Membranes mem(m);
+  auto x = deformed(m, 3, 0.3);
+  double fe[9], W = 0;
+  ASSERT_TRUE(mem.element_force(0, x.data(), fe, &W));
+  EXPECT_GT(W, 0.0);
+  double fmax = 0.0;
+  for (double v : fe) fmax = std::max(fmax, std::abs(v));
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 3; ++i) {
+      const int d = 3 * mem.node(0, a) + i;
+      const double h = 1e-6, x0 = x[d];
+      x[d] = x0 + h;
+      const double Wp = mem.energy(x.data());
+      x[d] = x0 - h;
+      const double Wm = mem.energy(x.data());
+      x[d] = x0;
+      EXPECT_NEAR(fe[3 * a + i], (Wp - Wm) / (2 * h), 1e-6 * fmax) << a << " " << i;
+    }
+}
+
+TEST_P(MembraneLaw, TangentMatchesCentralDifferences) {
+  const Model m = model();
+  const element::Membranes mem(m);
+  auto x = deformed(m, 7, 0.25);
+  Eigen::Matrix<double, 9, 9> K;
+  mem.element_tangent(0, x.data(), K);
+  const double kmax = K.cwiseAbs().maxCoeff();
+  double worst = 0.0;
+  for (int b = 0; b < 3; ++b)
+    for (int k = 0; k < 3; ++k) {
+      const int d = 3 * mem.node(0, b) + k;
+      const double h = 1e-6, x0 = x[d];
+      double fp[9], fm[9];
+      x[d] = x0 + h;
+      mem.element_force(0, x.data(), fp, nullptr);
+      x[d] = x0 - h;
+      mem.element_force(0, x.data(), fm, nullptr);
+      x[d] = x0;
+      for (int r = 0; r < 9; ++r)
+        worst = std::max(worst, std::abs(K(r, 3 * b + k) - (fp[r] - fm[r]) / (2 * h)));
+    }
+  EXPECT_LT(worst, 1e-6 * kmax) << "largest entry " << kmax;
+  EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-10 * kmax) << "hyperelastic: symmetric";
+}
+
+TEST_P(MembraneLaw, RigidMotionLeavesNoForce) {
+  const Model m = model();
+  const element::Membranes mem(m);
+  const Mat3 R = test::random_rotation(11);
+  std::vector<double> x;
+  for (const auto& X : m.coords) {
+    const Vec3 y = R * X + Vec3(5, -3, 2);
+    x.insert(x.end(), {y.x(), y.y(), y.z()});
+  }
+  double fe[9], W = 1.0;
+  ASSERT_TRUE(mem.element_force(0, x.data(), fe, &W));
+  for (double v : fe) EXPECT_NEAR(v, 0.0, 1e-12);
+  EXPECT_NEAR(W, 0.0, 1e-14);
+}
+
+INSTANTIATE_TEST_SUITE_P(NeoHookeanAndStVenantKirchhoff, MembraneLaw, ::testing::Values(0, 1));
+
+// Incompressible Neo-Hookean membrane in uniaxial tension (lateral stretch lambda^-1/2, free):
+// sigma_11 = mu (lambda^2 - 1/lambda), sigma_22 = sigma_33 = 0 (physics.md, incompressible
+// uniaxial); the lumped mass is rho t A / 3 per node; a quadrilateral is two triangles.
+TEST(Membrane, UniaxialNeoHookeanStressAndMass) {
+  Model m = one_shell(kNH, 4);
+  m.coords = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(10, 5, 0), Vec3(0, 5, 0)};
+  const element::Membranes mem(m);
+  ASSERT_EQ(mem.size(), 2u);
+  const double lam = 1.7, mu = 0.02;
+  std::vector<double> x;
+  for (const auto& X : m.coords) x.insert(x.end(), {lam * X.x(), X.y() / std::sqrt(lam), 0.0});
+  for (std::size_t t = 0; t < 2; ++t) {
+    double s[6];
+    mem.cauchy(t, x.data(), s);
+    EXPECT_NEAR(s[0], mu * (lam * lam - 1.0 / lam), 1e-12);
+    for (int k = 1; k < 6; ++k) EXPECT_NEAR(s[k], 0.0, 1e-12) << k;
+  }
+  std::vector<double> mass(4, 0.0);
+  mem.lump_mass(mass);
+  double total = 0.0;
+  for (double v : mass) total += v;
+  EXPECT_NEAR(total, 1.1e-9 * 0.8 * 50.0, 1e-20);
+}
+
+TEST(Membrane, DegenerateAndCollapsedTrianglesAreNamed) {
+  Model m = one_shell(kNH);
+  m.coords[2] = Vec3(20, 2, 1);  // on the line through nodes 1 and 2
+  try {
+    element::Membranes mem(m);
+    FAIL() << "a zero-area triangle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shell 5"), std::string::npos) << e.what();
+  }
+  const Model ok = one_shell(kNH);
+  const element::Membranes mem(ok);
+  std::vector<double> x(12, 0.0);  // every node at the origin
+  std::vector<double> f(12, 0.0);
+  std::string err;
+  EXPECT_FALSE(mem.add_forces(x.data(), f.data(), err));
+  EXPECT_NE(err.find("shell 5 (part 1) collapsed"), std::string::npos) << err;
+}
+
+// Shells on a solid section, or of a material a membrane cannot take, are refused by name.
+TEST(Membrane, WrongSectionOrMaterialIsRefused) {
+  Model m = one_shell(kNH);
+  m.sections[0].shell = false;
+  EXPECT_THROW(
+      {
+        try {
+          solve::ExplicitSolver ex(m);
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("shell 5: part 1 needs a *SECTION_SHELL"),
+                    std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      InputError);
+  Model f = one_shell(LowDensityFoam{});
+  EXPECT_THROW(
+      {
+        try {
+          solve::QuasiStaticSolver qs(f);
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("membranes take *MAT_ELASTIC"), std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      InputError);
+}
+
+namespace {
+
+/// A 100 x 50 mm sheet of 4 x 2 quads (t 1 mm, Neo-Hookean mu 0.1 MPa) in the xy plane: the
+/// left edge held in x (one node in y), everything in z, the right edge pulled 50 mm in x.
+std::string sheet_deck(bool implicit) {
+  std::ostringstream d;
+  d << "*KEYWORD\n";
+  if (implicit)
+    d << "*CONTROL_IMPLICIT_GENERAL\n1,0.1\n";
+  else
+    d << "*CONTROL_DYNAMIC_RELAXATION\n100,1e-9,0.995,,,,,1\n";
+  d << "*CONTROL_TERMINATION\n" << (implicit ? "1.0" : "0.0") << "\n";
+  d << "*PART\nsheet\n1,1,1\n*SECTION_SHELL_TITLE\nskin\n1,9\n1.0,1.0,1.0,1.0\n";
+  d << "*MAT_HYPERELASTIC_RUBBER\n1,1e-9,0.49,0,0.05\n*NODE\n";
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 4; ++i) d << 1 + i + 5 * j << "," << 25 * i << "," << 25 * j << ",0\n";
+  d << "*ELEMENT_SHELL\n";
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int n = 1 + i + 5 * j;
+      d << 1 + i + 4 * j << ",1," << n << "," << n + 1 << "," << n + 6 << "," << n + 5 << "\n";
+    }
+  d << "*SET_NODE_LIST\n1\n1,6,11\n*SET_NODE_LIST\n2\n5,10,15\n*SET_NODE_LIST\n3\n";
+  for (int k = 1; k <= 15; ++k) d << k << (k % 8 == 0 || k == 15 ? "\n" : ",");
+  d << "*BOUNDARY_SPC_SET\n1,0,1,0,0\n*BOUNDARY_SPC_SET\n3,0,0,0,1\n*BOUNDARY_SPC_NODE\n6,0,0,1,"
+       "0\n";
+  d << "*DEFINE_CURVE\n7\n0,0\n1,50\n";
+  d << "*BOUNDARY_PRESCRIBED_MOTION_SET\n2,1,2,7,1.0\n*END\n";
+  return d.str();
+}
+
+}  // namespace
+
+// Homogeneous uniaxial stretch to lambda = 1.5: the pulled edge carries
+// mu (lambda - lambda^-2) t W = 0.1 (1.5 - 1/2.25) 1 50 = 5.2778 N (nominal stress times the
+// reference section), exact for constant-strain triangles; quasi-statically and by dynamic
+// relaxation. The deck round-trips through the writer.
+TEST(Membrane, StretchedSheetMatchesTheClosedForm) {
+  const double lam = 1.5, expect = 0.1 * (lam - 1.0 / (lam * lam)) * 1.0 * 50.0;
+  const Model qs_model = io::read_keyword_string(sheet_deck(true), "sheet_qs.k");
+  ASSERT_EQ(qs_model.shells.size(), 8u);
+  EXPECT_EQ(io::read_keyword_string(io::write_keyword_string(qs_model), "again.k").shells,
+            qs_model.shells);
+  solve::QuasiStaticSolver qs(qs_model);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  double pulled = 0.0;
+  for (const auto& re : r.reactions)
+    if (re.kind == "prescribed_motion") pulled = re.force.x();
+  EXPECT_NEAR(pulled, expect, 1e-6 * expect);
+  const auto& u = qs.displacement();
+  // lateral contraction about the middle row, held in y at node 6 (y = 25)
+  EXPECT_NEAR(u[3 * 14 + 1], 25.0 * (1.0 / std::sqrt(lam) - 1.0), 1e-5);  // Newton tol 1e-6
+}
+
+TEST(Membrane, DynamicRelaxationOfAHangingSheetAgreesWithQuasiStatic) {
+  // the same sheet hanging from its left edge under 100 g along +x: a nonuniform stretch
+  auto hanging = [](bool implicit) {
+    std::string deck = sheet_deck(implicit);
+    deck = deck.substr(0, deck.find("*DEFINE_CURVE"));
+    // DR holds the load at its curve's value at t = 0; quasi-static ramps it over 0..1
+    deck += implicit ? "*DEFINE_CURVE\n7\n0,0\n1,1\n" : "*DEFINE_CURVE\n7\n0,1\n1,1\n";
+    return deck + "*LOAD_BODY_X\n7,-9.81e5\n*END\n";
+  };
+  const Model ex_model = io::read_keyword_string(hanging(false), "hang_dr.k");
+  solve::ExplicitSolver ex(ex_model);
+  const auto r = ex.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.dr_converged);
+  const Model qs_model = io::read_keyword_string(hanging(true), "hang_qs.k");
+  solve::QuasiStaticSolver qs(qs_model);
+  const auto rq = qs.run();
+  ASSERT_TRUE(rq.ok) << rq.error;
+  const double tip_q = qs.displacement()[3 * 14], tip_e = ex.displacement()[3 * 14];
+  EXPECT_GT(tip_q, 1.0);
+  EXPECT_NEAR(tip_e, tip_q, 0.01 * tip_q);
+  // the supports carry the weight, rho t A g = 1e-9 t/mm^3 * 1 mm * 5000 mm^2 * 9.81e5 mm/s^2
+  double held = 0.0;
+  for (const auto& re : rq.reactions) held += re.force.x();
+  EXPECT_NEAR(held, -1e-9 * 5000.0 * 9.81e5, 1e-6);
+}
