@@ -16,6 +16,7 @@ add_library(seatfe
   src/element/colouring.cpp
   src/element/cavity_load.cpp
   src/element/membrane.cpp
+  src/element/pressure_load.cpp
   src/measure/support_frame.cpp
   src/measure/support_forces.cpp
   src/measure/pressure_map.cpp

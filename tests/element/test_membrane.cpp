@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "seatfe/core/error.hpp"
@@ -277,4 +279,100 @@ TEST(Membrane, DynamicRelaxationOfAHangingSheetAgreesWithQuasiStatic) {
   double held = 0.0;
   for (const auto& re : rq.reactions) held += re.force.x();
   EXPECT_NEAR(held, -1e-9 * 5000.0 * 9.81e5, 1e-6);
+}
+
+namespace {
+
+/// An icosphere of radius R: 12 vertices subdivided `levels` times, outward-numbered triangles.
+void icosphere(double R, int levels, std::vector<Vec3>& v, std::vector<std::array<int, 3>>& f) {
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  v = {Vec3(-1, g, 0), Vec3(1, g, 0), Vec3(-1, -g, 0), Vec3(1, -g, 0),
+       Vec3(0, -1, g), Vec3(0, 1, g), Vec3(0, -1, -g), Vec3(0, 1, -g),
+       Vec3(g, 0, -1), Vec3(g, 0, 1), Vec3(-g, 0, -1), Vec3(-g, 0, 1)};
+  f = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+       {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+       {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto middle = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      v.push_back(0.5 * (v[a] + v[b]));
+      return mid[key] = static_cast<int>(v.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> next;
+    for (const auto& t : f) {
+      const int a = middle(t[0], t[1]), b = middle(t[1], t[2]), c = middle(t[2], t[0]);
+      next.push_back({t[0], a, c});
+      next.push_back({t[1], b, a});
+      next.push_back({t[2], c, b});
+      next.push_back({a, b, c});
+    }
+    f = next;
+  }
+  for (auto& p : v) p = R * p.normalized();
+}
+
+double enclosed_volume(const std::vector<Vec3>& x, const std::vector<std::array<int, 3>>& f) {
+  double V = 0.0;  // divergence theorem over outward triangles
+  for (const auto& t : f) V += x[t[0]].dot(x[t[1]].cross(x[t[2]])) / 6.0;
+  return V;
+}
+
+}  // namespace
+
+// A thin incompressible Neo-Hookean sphere (R0 100 mm, t 1 mm, mu 0.1 MPa) under internal
+// pressure: p = 2 mu t / R0 (1/lambda - 1/lambda^7) (the classical balloon, e.g. Holzapfel
+// 2000, §6.5 / Treloar), lambda = R/R0, on a 1,280-triangle icosphere loaded by
+// *LOAD_SEGMENT_SET (inward-numbered segments: the pressure pushes outward), quasi-static.
+// The radius from the enclosed volume against the mesh's own reference volume: within 0.5 %.
+TEST(Membrane, PressurisedSphereMatchesTheBalloonClosedForm) {
+  std::vector<Vec3> v;
+  std::vector<std::array<int, 3>> f;
+  icosphere(100.0, 3, v, f);
+  const double mu = 0.1, t = 1.0, R0 = 100.0, lam = 1.25;
+  const double p = 2.0 * mu * t / R0 * (1.0 / lam - std::pow(lam, -7.0));
+  std::ostringstream d;
+  d << "*KEYWORD\n*CONTROL_IMPLICIT_GENERAL\n1,0.05\n*CONTROL_TERMINATION\n1.0\n"
+    << "*PART\nballoon\n1,1,1\n*SECTION_SHELL\n1,9\n1.0\n*MAT_HYPERELASTIC_RUBBER\n1,1e-9,0.49,0,"
+    << 0.5 * mu << "\n*NODE\n";
+  d.precision(17);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    d << i + 1 << "," << v[i].x() << "," << v[i].y() << "," << v[i].z() << "\n";
+  d << "*ELEMENT_SHELL\n";
+  for (std::size_t k = 0; k < f.size(); ++k)
+    d << k + 1 << ",1," << f[k][0] + 1 << "," << f[k][1] + 1 << "," << f[k][2] + 1 << "\n";
+  d << "*SET_SEGMENT\n1\n";
+  for (const auto& tr : f) d << tr[0] + 1 << "," << tr[2] + 1 << "," << tr[1] + 1 << "\n";
+  d << "*DEFINE_CURVE\n3\n0,0\n1," << p << "\n*LOAD_SEGMENT_SET\n1,3,1.0\n";
+  // radial expansion only: the nodes on the axes keep to their axes (no rigid-body motion)
+  int top = -1, xn = -1, yn = -1;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (std::abs(v[i].x()) < 1e-9 && std::abs(v[i].y()) < 1e-9 && v[i].z() > 0) top = int(i);
+    if (std::abs(v[i].y()) < 1e-9 && std::abs(v[i].z()) < 1e-9 && v[i].x() > 0) xn = int(i);
+    if (std::abs(v[i].x()) < 1e-9 && std::abs(v[i].z()) < 1e-9 && v[i].y() > 0) yn = int(i);
+  }
+  ASSERT_TRUE(top >= 0 && xn >= 0 && yn >= 0) << "the icosphere has vertices on the axes";
+  d << "*BOUNDARY_SPC_NODE\n"
+    << top + 1 << ",0,1,1,0\n"
+    << xn + 1 << ",0,0,1,1\n"
+    << yn + 1 << ",0,1,0,1\n*END\n";
+  const Model m = io::read_keyword_string(d.str(), "balloon.k");
+  solve::QuasiStaticSolver qs(m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  std::vector<Vec3> x(v.size());
+  const auto& u = qs.displacement();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    x[i] = v[i] + Vec3(u[3 * i], u[3 * i + 1], u[3 * i + 2]);
+  const double lam_fe = std::cbrt(enclosed_volume(x, f) / enclosed_volume(v, f));
+  std::printf("balloon at p = %.6g MPa: lambda %.5f, closed form %.5f\n", p, lam_fe, lam);
+  EXPECT_NEAR(lam_fe, lam, 0.005 * lam) << "p = " << p << " MPa";
+  // every node on the sphere of that radius (a uniform expansion)
+  double rmin = 1e300, rmax = 0.0;
+  for (const auto& xi : x) rmin = std::min(rmin, xi.norm()), rmax = std::max(rmax, xi.norm());
+  EXPECT_LT((rmax - rmin) / rmax, 0.01);
+  // the supports carry nothing: the pressure's resultant on a closed surface is zero
+  for (const auto& re : r.reactions) EXPECT_LT(re.force.norm(), 1e-6 * p * R0 * R0);
 }

@@ -70,6 +70,7 @@ struct Reader {
     const Line* where;
   };
   std::vector<RawNodalLoad> nodal_loads;
+  std::vector<std::pair<PressureLoad, const Line*>> pressure_loads;
   const Line* damping_where = nullptr;
   struct RawSegmentSet {
     Id id;
@@ -619,6 +620,20 @@ struct Reader {
     }
   }
 
+  // *LOAD_SEGMENT_SET: SSID LCID SF AT (a follower pressure, loads.md LD-1)
+  void load_segment_set(Block& b) {
+    need_cards(b, 1, "a card with SSID, LCID, SF");
+    for (const Line* l : b.cards) {
+      Card c(*l, b.name, k10x8, {"SSID", "LCID", "SF", "AT", "DT"});
+      PressureLoad pl;
+      pl.segment_set = c.integer_required(0);
+      pl.curve_id = c.integer_required(1);
+      pl.sf = c.blank(2) ? 1.0 : c.real(2);
+      if (c.real(3) != 0.0) c.fail(3, "arrival times are not supported (AT = 0)");
+      pressure_loads.push_back({pl, l});
+    }
+  }
+
   void control_termination(Block& b) {
     need_cards(b, 1, "a card with ENDTIM");
     Card c(*b.cards[0], b.name, k8x10, {"ENDTIM", "ENDCYC", "DTMIN", "ENDENG", "ENDMAS"});
@@ -965,6 +980,17 @@ struct Reader {
         fail(l, "*LOAD_NODE refers to curve " + id_str(nl.curve_id) + ", which is not defined");
       model.nodal_loads.push_back(nl);
     }
+    for (const auto& [pl, l] : pressure_loads) {
+      if (!curve_where.count(pl.curve_id))
+        fail(l,
+             "*LOAD_SEGMENT_SET refers to curve " + id_str(pl.curve_id) + ", which is not defined");
+      bool found = false;
+      for (const auto& ss : segment_sets) found = found || ss.id == pl.segment_set;
+      if (!found)
+        fail(l, "*LOAD_SEGMENT_SET refers to segment set " + id_str(pl.segment_set) +
+                    ", which is not defined");
+      model.pressure_loads.push_back(pl);
+    }
     if (model.controls.damping_curve && !curve_where.count(model.controls.damping_curve))
       fail(damping_where, "*DAMPING_GLOBAL refers to curve " +
                               id_str(model.controls.damping_curve) + ", which is not defined");
@@ -1144,6 +1170,7 @@ const std::map<std::string, Handler>& registry() {
       {"LOAD_BODY_Y", [](Reader& rd, Block& b) { rd.load_body(b, 1); }},
       {"LOAD_BODY_Z", [](Reader& rd, Block& b) { rd.load_body(b, 2); }},
       {"LOAD_NODE_SET", [](Reader& rd, Block& b) { rd.load_node(b, true); }},
+      {"LOAD_SEGMENT_SET", [](Reader& rd, Block& b) { rd.load_segment_set(b); }},
       {"LOAD_NODE_POINT", [](Reader& rd, Block& b) { rd.load_node(b, false); }},
       {"CONTROL_TERMINATION", [](Reader& rd, Block& b) { rd.control_termination(b); }},
       {"CONTROL_TIMESTEP", [](Reader& rd, Block& b) { rd.control_timestep(b); }},

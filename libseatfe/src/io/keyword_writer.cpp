@@ -142,6 +142,9 @@ void write_keyword(const Model& m, std::ostream& out) {
   static const char* dirs[3] = {"X", "Y", "Z"};
   for (const auto& l : m.body_loads)
     out << "*LOAD_BODY_" << dirs[l.direction] << "\n" << id(l.curve_id) << "," << num(l.sf) << "\n";
+  for (const auto& l : m.pressure_loads)
+    out << "*LOAD_SEGMENT_SET\n"
+        << id(l.segment_set) << "," << id(l.curve_id) << "," << num(l.sf) << "\n";
   for (const auto& l : m.nodal_loads) {
     if (l.set_id) {
       out << "*LOAD_NODE_SET\n"

@@ -185,6 +185,12 @@ void Model::validate() const {
       fail("nodal load refers to missing curve " + std::to_string(l.curve_id));
     if (l.dof < 1 || l.dof > 3) fail("nodal load: DOF must be 1, 2 or 3");
   }
+  for (const auto& l : pressure_loads) {
+    if (!find_segment_set(l.segment_set))
+      fail("*LOAD_SEGMENT_SET refers to missing segment set " + std::to_string(l.segment_set));
+    if (l.curve_id != 0 && !find_curve(l.curve_id))
+      fail("*LOAD_SEGMENT_SET refers to missing curve " + std::to_string(l.curve_id));
+  }
   if (controls.damping_curve != 0 && !find_curve(controls.damping_curve))
     fail("*DAMPING_GLOBAL refers to missing curve " + std::to_string(controls.damping_curve));
   for (const auto& s : segment_sets)

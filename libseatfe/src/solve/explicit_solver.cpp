@@ -14,6 +14,7 @@
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
 #include "seatfe/element/colouring.hpp"
+#include "seatfe/element/pressure_load.hpp"
 
 namespace seatfe::solve {
 
@@ -45,6 +46,8 @@ struct ExplicitSolver::Impl {
   std::vector<Vec3> xc0, turned;  // bodies' first centres and prescribed turns (RB-7)
   std::vector<char> kinematic;    // bodies with a prescribed rotation
   std::vector<element::CavityLoad> cavities;
+  element::PressureLoads pressures;  ///< *LOAD_SEGMENT_SET (loads.md, LD-1)
+  bool in_dr = false;                ///< the running phase is dynamic relaxation
   std::vector<double> gcav;
 
   Impl(const Model& m, ExplicitOptions o) : model(m), opt(o), disc(m) {
@@ -71,7 +74,8 @@ struct ExplicitSolver::Impl {
       if (dof_kind[d] == kFree) inv_mass[d] = 1.0 / mass[d / 3];
     v_rigid.assign(3 * nn, 0.0);
     for (const auto& cv : model.cavities) cavities.emplace_back(model, cv);
-    if (!cavities.empty()) gcav.assign(3 * nn, 0.0);
+    pressures = element::PressureLoads(model);
+    if (!cavities.empty() || !pressures.empty()) gcav.assign(3 * nn, 0.0);
     apply_initial_velocities();
     for (const auto& b : disc.bodies) xc0.push_back(b.xc);
     turned.assign(disc.bodies.size(), Vec3::Zero());
@@ -213,6 +217,16 @@ struct ExplicitSolver::Impl {
       const double p = cv.pressure(cv.volume(x.data()));
       cv.volume_gradient(x.data(), gcav);
       for (std::size_t i = 0; i < fint.size(); ++i) fint[i] -= p * gcav[i];
+    }
+    for (std::size_t k = 0; k < pressures.size(); ++k) {  // follower pressure (LD-1)
+      double p = pressures.scale(k);
+      if (pressures.curve(k)) {  // the body loads' curve semantics in relaxation (EX-6)
+        const Curve& c = *curves.at(pressures.curve(k));
+        p *= in_dr ? (c.sidr >= 1 ? c(t) : c(0.0)) : (c.sidr == 1 ? c(0.0) : c(t));
+      }
+      std::fill(gcav.begin(), gcav.end(), 0.0);
+      pressures.add_forces(k, p, x.data(), gcav.data());
+      for (std::size_t i = 0; i < fint.size(); ++i) fint[i] -= gcav[i];
     }
     if (!contact) return;
     contact->set_time(t, [&](Id id, double tt) { return curve(id, tt); });
@@ -504,6 +518,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
 
   // One phase (dynamic relaxation or transient); false on a solver failure.
   auto phase = [&](const std::string& name, bool dr, double t_end) -> bool {
+    s.in_dr = dr;
     double t = 0.0;
     long cyc = 0;
     const double tss = dr && c.dr_tssfac > 0 ? c.dr_tssfac : c.tssfac;

@@ -20,6 +20,7 @@
 #include "discretisation.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
+#include "seatfe/element/pressure_load.hpp"
 #include "tangent_assembly.hpp"
 
 namespace seatfe::solve {
@@ -116,6 +117,8 @@ struct QuasiStaticSolver::Impl {
   // cavities (cavity.md): the loads, and their rank-one stiffness (K / V) g g^T kept apart from
   // the factorised tangent and added in the Jacobian products (CV-6)
   std::vector<element::CavityLoad> cavities;
+  element::PressureLoads pressures;  ///< *LOAD_SEGMENT_SET (loads.md, LD-1)
+  std::vector<double> fpress;        ///< their nodal forces at the last evaluation
   std::vector<double> gcav;
   std::vector<std::pair<double, Eigen::VectorXd>> cav_rank1;
   std::unique_ptr<detail::TangentAssembly> asmb;
@@ -125,6 +128,7 @@ struct QuasiStaticSolver::Impl {
   std::vector<element::MembraneEntry> mem_entries;
   SpMat K_total;  // element tangent plus contact stiffness (when there is contact)
   double t_contact = 0.0, dt_contact = 0.0;
+  double t_load = 0.0;  ///< the pseudo-time of the current loads
   Preconditioner prec;
   std::vector<StepReport> reports;
   // state of the current nonlinear solve
@@ -198,6 +202,8 @@ struct QuasiStaticSolver::Impl {
     conv_R = R_step;
     joint_moment.assign(disc.bodies.size(), Vec3::Zero());
     for (const auto& cv : model.cavities) cavities.emplace_back(model, cv);
+    pressures = element::PressureLoads(model);
+    fpress.assign(3 * model.num_nodes(), 0.0);
     gcav.assign(3 * nn, 0.0);
     u.assign(3 * nn, 0.0);
     x = fint = fext = u;
@@ -221,7 +227,8 @@ struct QuasiStaticSolver::Impl {
   }
 
   bool extended() const {
-    return contact || !disc.bodies.empty() || !cavities.empty() || !disc.membranes.empty();
+    return contact || !disc.bodies.empty() || !cavities.empty() || !disc.membranes.empty() ||
+           !pressures.empty();
   }
   const SpMat& tangent() const { return extended() ? K_total : asmb->matrix(); }
 
@@ -265,6 +272,7 @@ struct QuasiStaticSolver::Impl {
   }
 
   void external_forces(double t) {
+    t_load = t;  // the follower pressures take the same load (LD-1)
     std::fill(fext.begin(), fext.end(), 0.0);
     for (const auto& l : model.body_loads) {
       const double a = l.sf * load_value(l.curve_id, t);  // f = -m a (explicit.md, EX-6)
@@ -426,6 +434,18 @@ struct QuasiStaticSolver::Impl {
       std::fill(fcontact.begin(), fcontact.end(), 0.0);
       contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr);
       for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
+    }
+    if (!pressures.empty()) {  // follower pressure at the step's load (LD-1..LD-3)
+      std::fill(fpress.begin(), fpress.end(), 0.0);
+      if (tangent) mem_entries.clear();
+      for (std::size_t k = 0; k < pressures.size(); ++k) {
+        const double p = pressures.scale(k) * load_value(pressures.curve(k), t_load);
+        pressures.add_forces(k, p, x.data(), fpress.data());
+        if (tangent) pressures.stiffness(k, p, x.data(), mem_entries);
+      }
+      for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fpress[d];
+      if (tangent)
+        for (const auto& e : mem_entries) kc_entries.push_back({e.row, e.col, e.value});
     }
     if (tangent) cav_rank1.clear();
     // the bodies' map at this configuration, for the cavities and the tangent below (RB-6)
@@ -670,7 +690,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   KINSetEtaForm(kmem, KIN_ETACONSTANT);
   KINSetEtaConstValue(kmem, 1e-6);
 
-  std::vector<double> u_conv = s.u, R(s.neq), fext_old(ndof, 0.0);
+  std::vector<double> u_conv = s.u, R(s.neq), fext_old(ndof, 0.0), fpress_old(ndof, 0.0);
   std::vector<double> react(ndof, 0.0), react_old(ndof, 0.0);
   const double dt_max = s.t_end / std::max(1, s.opt.initial_steps);
   double t = 0.0, dt = dt_max, dt_prev = 0.0;
@@ -880,8 +900,11 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     reactions();
     double dW = 0.0;
     for (std::size_t d = 0; d < ndof; ++d)
-      dW += 0.5 * (fext_old[d] + s.fext[d] + react_old[d] + react[d]) * (s.u[d] - u_conv[d]);
+      dW += 0.5 *
+            (fext_old[d] + s.fext[d] + react_old[d] + react[d] + fpress_old[d] + s.fpress[d]) *
+            (s.u[d] - u_conv[d]);  // the follower pressures' work too (LD-1)
     fext_old = s.fext;
+    fpress_old = s.fpress;
     W_loads += dW;
     // and the work of moving rigid walls (committed with the contact state above)
     E.external_work = W_loads + (s.contact ? s.contact->wall_work() : 0.0);

@@ -44,6 +44,16 @@ struct ShellElement {
   bool operator==(const ShellElement&) const = default;
 };
 
+/// *LOAD_SEGMENT_SET: a pressure p = sf * curve(t) on every segment of a set, following the
+/// surface as it moves; a positive pressure pushes against the segment normal (right-hand rule
+/// of N1 N2 N3: into a solid whose faces are numbered outward) (loads.md, LD-1).
+struct PressureLoad {
+  Id segment_set = 0;
+  Id curve_id = 0;
+  double sf = 1.0;
+  bool operator==(const PressureLoad&) const = default;
+};
+
 struct Part {
   Id id = 0;
   std::string title;
@@ -273,6 +283,7 @@ struct Model {
   std::vector<PrescribedMotion> motions;
   std::vector<BodyLoad> body_loads;
   std::vector<NodalLoad> nodal_loads;
+  std::vector<PressureLoad> pressure_loads;
   std::vector<SegmentSet> segment_sets;
   std::vector<PartSet> part_sets;
   std::vector<ContactInterface> contacts;
