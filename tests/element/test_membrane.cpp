@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "seatfe/contact/surface.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/membrane.hpp"
 #include "seatfe/io/keyword_reader.hpp"
@@ -375,4 +376,80 @@ TEST(Membrane, PressurisedSphereMatchesTheBalloonClosedForm) {
   EXPECT_LT((rmax - rmin) / rmax, 0.01);
   // the supports carry nothing: the pressure's resultant on a closed surface is zero
   for (const auto& re : r.reactions) EXPECT_LT(re.force.norm(), 1e-6 * p * R0 * R0);
+}
+
+// Membranes in contact: a heavy sheet (t 1 mm, rho 1e-7 t/mm^3) lying on a solid block, its
+// faces the slave side of a surface-to-surface interface (part surface), settles by dynamic
+// relaxation; the block carries the sheet's weight through the contact.
+TEST(Membrane, SheetRestsOnABlockThroughContact) {
+  BoxSpec bs;
+  bs.origin = Vec3(-10, -10, 0);
+  bs.size = Vec3(100, 100, 20);
+  bs.divisions = {5, 5, 2};
+  BoxGrid g;
+  Model m = test::box_model(bs, LinearElastic{1.0, 0.3}, 1e-9, 1, &g);
+  m.spcs.push_back({0, g.face(2, 0), {true, true, true}});
+  // the sheet: 80 x 80 mm, 4 x 4 quads on the block's top, numbered clockwise from above so
+  // its normal faces the block (a membrane surface is one-sided)
+  const int base = static_cast<int>(m.num_nodes());
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) {
+      m.node_ids.push_back(1000 + i + 5 * j);
+      m.coords.push_back(Vec3(20.0 * i, 20.0 * j, 20.0));
+    }
+  Section sh;
+  sh.id = 2;
+  sh.elform = 9;
+  sh.shell = true;
+  sh.thickness = 1.0;
+  m.sections.push_back(sh);
+  m.materials.push_back({2, "sheet", 1e-7, NeoHookean{0.05, 0.49}});
+  m.parts.push_back({2, "sheet", 2, 2});
+  std::vector<int> sheet_nodes;
+  for (int k = 0; k < 25; ++k) sheet_nodes.push_back(base + k);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int n = base + i + 5 * j;
+      ShellElement e;
+      e.id = 500 + i + 4 * j;
+      e.part_id = 2;
+      e.nodes = {n, n + 5, n + 6, n + 1};
+      e.nn = 4;
+      m.shells.push_back(e);
+    }
+  m.spcs.push_back({0, sheet_nodes, {true, true, false}});  // vertical motion only
+  ContactInterface ci;
+  ci.id = 1;
+  ci.slave = {SurfaceRef::Kind::Part, 2};
+  ci.master = {SurfaceRef::Kind::Part, 1};
+  m.contacts.push_back(ci);
+  m.body_loads.push_back({2, test::add_constant_curve(m, 9), 9810.0});
+  m.controls.dynamic_relaxation = true;
+  m.controls.dr_tolerance = 1e-8;
+  m.controls.end_time = 0.0;
+  solve::ExplicitSolver ex(m);
+  const auto r = ex.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.dr_converged);
+  const double weight = 1e-7 * 1.0 * 6400.0 * 9810.0;  // rho t A g = 6.28 N
+  ASSERT_EQ(r.contacts.size(), 1u);
+  EXPECT_NEAR(r.contacts[0].force_on_master.z(), -weight, 0.01 * weight);
+  EXPECT_GT(r.contacts[0].active_nodes, 0);
+  // the penalty (SLSFAC 0.1, CT-1) lets each node in about 0.08 mm under its 0.25 N
+  EXPECT_LT(r.contacts[0].max_penetration, 0.2);
+}
+
+// A segment set naming shells' nodes makes a contact surface of those membranes; one naming
+// nodes of neither a solid face nor a shell is refused by name.
+TEST(Membrane, SegmentSetsOfShellsAreContactSurfaces) {
+  Model m = one_shell(kNH, 4);
+  m.coords = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(10, 5, 0), Vec3(0, 5, 0)};
+  m.segment_sets.push_back({7, "skin", {{3, 2, 1, 0}}});
+  const contact::Surface s = contact::build_surface(m, {SurfaceRef::Kind::SegmentSet, 7}, "skin");
+  ASSERT_EQ(s.segments.size(), 1u);
+  EXPECT_GT(s.seg_stiffness[0], 0.0);
+  m.coords.push_back(Vec3(3, 3, 3));
+  m.node_ids.push_back(9);
+  m.segment_sets.push_back({8, "loose", {{0, 1, 4, 4}}});
+  EXPECT_THROW(contact::build_surface(m, {SurfaceRef::Kind::SegmentSet, 8}, "loose"), InputError);
 }

@@ -52,12 +52,33 @@ double face_area(const Model& m, const std::array<int, 4>& n) {
 
 namespace {
 Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
-                   const std::string& name);
+                   const std::vector<const ShellElement*>& shells, const std::string& name);
+
+/// The membrane elements of the given parts (their faces join the surface, CT-1).
+std::vector<const ShellElement*> shells_of(const Model& model, const std::vector<Id>& parts) {
+  std::vector<const ShellElement*> out;
+  for (const auto& se : model.shells)
+    if (std::find(parts.begin(), parts.end(), se.part_id) != parts.end()) out.push_back(&se);
+  return out;
 }
+
+/// The shell with the nodes of segment `seg` (any order), or nullptr.
+const ShellElement* shell_with_nodes(const Model& model, const std::array<int, 4>& seg) {
+  std::array<int, 4> a = seg;
+  std::sort(a.begin(), a.end());
+  for (const auto& se : model.shells) {
+    std::array<int, 4> b = se.nodes;
+    if (se.nn == 3) b[3] = b[2];
+    std::sort(b.begin(), b.end());
+    if (a == b) return &se;
+  }
+  return nullptr;
+}
+}  // namespace
 
 Surface build_surface_of_parts(const Model& model, const std::vector<Id>& parts,
                                const std::string& name) {
-  return from_faces(model, exterior_faces(model, parts), name);
+  return from_faces(model, exterior_faces(model, parts), shells_of(model, parts), name);
 }
 
 Surface build_surface(const Model& model, const SurfaceRef& ref, const std::string& name) {
@@ -65,16 +86,24 @@ Surface build_surface(const Model& model, const SurfaceRef& ref, const std::stri
   if (ref.kind == SurfaceRef::Kind::SegmentSet) {
     const SegmentSet* ss = model.find_segment_set(ref.id);
     if (!ss) throw InputError("", name + ": missing segment set " + std::to_string(ref.id));
+    std::vector<const ShellElement*> shells;
     for (std::size_t k = 0; k < ss->segments.size(); ++k) {
       ElementFace f;
-      if (!find_element_face(model, ss->segments[k], f))
-        throw InputError("", name + ": segment " + std::to_string(k + 1) + " of segment set " +
-                                 std::to_string(ref.id) + " (nodes " +
-                                 std::to_string(model.node_ids[ss->segments[k][0]]) +
-                                 " ...) is not "
-                                 "a face of any solid element");
-      faces.push_back(f);
+      if (find_element_face(model, ss->segments[k], f)) {
+        faces.push_back(f);
+        continue;
+      }
+      if (const ShellElement* se = shell_with_nodes(model, ss->segments[k])) {
+        shells.push_back(se);  // a membrane: its own node order gives the normal (CT-1)
+        continue;
+      }
+      throw InputError("", name + ": segment " + std::to_string(k + 1) + " of segment set " +
+                               std::to_string(ref.id) + " (nodes " +
+                               std::to_string(model.node_ids[ss->segments[k][0]]) +
+                               " ...) is not "
+                               "a face of any solid element or a shell");
     }
+    return from_faces(model, faces, shells, name);
   } else {
     std::vector<Id> parts;
     if (ref.kind == SurfaceRef::Kind::Part) {
@@ -84,17 +113,16 @@ Surface build_surface(const Model& model, const SurfaceRef& ref, const std::stri
       if (!ps) throw InputError("", name + ": missing part set " + std::to_string(ref.id));
       parts = ps->parts;
     }
-    faces = exterior_faces(model, parts);
+    return from_faces(model, exterior_faces(model, parts), shells_of(model, parts), name);
   }
-  return from_faces(model, faces, name);
 }
 
 namespace {
 Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
-                   const std::string& name) {
+                   const std::vector<const ShellElement*>& shells, const std::string& name) {
   Surface s;
   s.name = name;
-  if (faces.empty()) throw InputError("", name + ": the surface has no segments");
+  if (faces.empty() && shells.empty()) throw InputError("", name + ": the surface has no segments");
   std::map<int, int> local;
   for (const auto& f : faces) {
     const ElementBlock& b = model.blocks[f.block];
@@ -111,6 +139,24 @@ Surface from_faces(const Model& model, const std::vector<ElementFace>& faces,
     s.seg_stiffness.push_back(V > 0.0 ? K * A * A / V : 0.0);  // k = K A^2 / V (CT-1)
     s.seg_size.push_back(std::sqrt(A));
     for (int a = 0; a < f.num_nodes; ++a) local.emplace(f.nodes[a], 0);
+  }
+  for (const ShellElement* se : shells) {  // membranes: k = K A / max diagonal (CT-1)
+    const Part* p = model.find_part(se->part_id);
+    const Material* mat = p ? model.find_material(p->material_id) : nullptr;
+    const double K = mat ? contact_bulk_modulus(*mat, nullptr) : 0.0;
+    std::array<int, 4> seg = se->nodes;
+    if (se->nn == 3) seg[3] = seg[2];
+    const double A = face_area(model, seg);
+    double diag = 0.0;
+    auto c = [&](int i) { return model.coords[static_cast<std::size_t>(seg[i])]; };
+    if (se->nn == 3)
+      diag = std::max({(c(1) - c(0)).norm(), (c(2) - c(1)).norm(), (c(0) - c(2)).norm()});
+    else
+      diag = std::max((c(2) - c(0)).norm(), (c(3) - c(1)).norm());
+    s.segments.push_back(seg);
+    s.seg_stiffness.push_back(diag > 0.0 ? K * A / diag : 0.0);
+    s.seg_size.push_back(std::sqrt(A));
+    for (int a = 0; a < se->nn; ++a) local.emplace(seg[a], 0);
   }
   for (auto& [n, i] : local) {
     i = static_cast<int>(s.nodes.size());
