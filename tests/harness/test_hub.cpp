@@ -41,10 +41,8 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-/// Starts `seatfe ARGS...` with stdout and stderr into `log`; returns its pid.
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> all{SEATFE_CLI};
-  all.insert(all.end(), args.begin(), args.end());
+/// Starts the program all[0] with arguments all[1..], stdout and stderr into `log`; its pid.
+pid_t spawn_program(std::vector<std::string> all, const std::string& log) {
   std::vector<char*> argv;
   for (auto& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -56,6 +54,13 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   return rc == 0 ? pid : -1;
+}
+
+/// Starts `seatfe ARGS...` with stdout and stderr into `log`; returns its pid.
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> all{SEATFE_CLI};
+  all.insert(all.end(), args.begin(), args.end());
+  return spawn_program(all, log);
 }
 
 int wait_exit(pid_t pid) {
@@ -281,27 +286,12 @@ TEST_F(Hub, FeedsTheLiveDashboard) {
             tmp("hub_sim.out"));
   ASSERT_EQ(wait_exit(solve), 0) << slurp(tmp("hub_sim.out"));
   const std::string dash_out = tmp("hub_dashboard.out");
-  std::vector<std::string> dargs{
-      SEATFE_DASHBOARD_PYTHON,
-      std::string(SEATFE_SOURCE_DIR) + "/harness/dashboard/seatfe_dashboard.py",
-      "--lcm",
-      url_,
-      "--duration",
-      "4",
-      "--png",
-      png,
-      "--types",
-      SEATFE_LCM_PYTHON};
-  std::vector<char*> argv;
-  for (auto& a : dargs) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, dash_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t dash = -1;
-  ASSERT_EQ(posix_spawn(&dash, argv[0], &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t dash =
+      spawn_program({SEATFE_DASHBOARD_PYTHON,
+                     std::string(SEATFE_SOURCE_DIR) + "/harness/dashboard/seatfe_dashboard.py",
+                     "--lcm", url_, "--duration", "4", "--png", png, "--types", SEATFE_LCM_PYTHON},
+                    dash_out);
+  ASSERT_GT(dash, 0);
   for (int i = 0; i < 200 && slurp(dash_out).find("listening on") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_NE(slurp(dash_out).find("listening on"), std::string::npos) << slurp(dash_out);
