@@ -6,6 +6,9 @@
 
 #include <cmath>
 
+#include "seatfe/io/keyword_reader.hpp"
+#include "seatfe/io/keyword_writer.hpp"
+#include "seatfe/rigid/joint.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "support/block_model.hpp"
@@ -359,3 +362,81 @@ TEST(RigidQuasiStatic, PrescribedQuarterTurnCarriesTheBlockUnstrained) {
   check_turned(m, qs, 1e-8, 1e-9);
 }
 }  // namespace
+
+// MAT_067 (rigid.md, RB-8): the same couple on a joint whose rotation about z follows a curve
+// that steepens twentyfold past 0.05 rad (a stop): c(theta) = 2 F a cos(theta) lands on the
+// stiff branch, theta = 0.05 + (100 cos theta - 50) / 20000, about half the linear spring's
+// angle, in both solvers. The axis energy is the exact integral of the curve.
+namespace {
+Couple stopped_couple() {
+  Couple c = couple_model();
+  Curve stop;
+  stop.id = 41;
+  stop.a = {-0.1, -0.05, 0.0, 0.05, 0.1};
+  stop.o = {-1050.0, -50.0, 0.0, 50.0, 1050.0};
+  c.m.curves.push_back(stop);
+  for (auto& mat : c.m.materials)
+    if (auto* db = std::get_if<LinearDiscreteBeam>(&mat.law)) db->curve[5] = 41;
+  return c;
+}
+double stopped_angle() {
+  double th = 0.05;
+  for (int it = 0; it < 50; ++it) th = 0.05 + (100.0 * std::cos(th) - 50.0) / 20000.0;
+  return th;
+}
+}  // namespace
+
+TEST(Joints, NonlinearJointCurveActsAsAStopInBothSolvers) {
+  const double th = stopped_angle();
+  EXPECT_NEAR(th, 0.0525, 1e-4);
+  {
+    Couple c = stopped_couple();
+    c.m.controls.end_time = 1.0;
+    solve::QuasiStaticSolver qs(c.m);
+    const auto r = qs.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    const double angle = turned(c.m, qs.displacement(), c.np);
+    std::printf("joint stop, quasi-static: angle %.8f rad, closed form %.8f rad\n", angle, th);
+    EXPECT_NEAR(angle, th, 1e-5 * th);
+  }
+  {
+    Couple c = stopped_couple();
+    c.m.controls.damping = 300.0;
+    c.m.controls.end_time = 0.5;
+    solve::ExplicitSolver ex(c.m);
+    const auto r = ex.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    const double angle = turned(c.m, ex.displacement(), c.np);
+    std::printf("joint stop, explicit: angle %.6f rad, closed form %.6f rad\n", angle, th);
+    EXPECT_NEAR(angle, th, 2e-3 * th);
+  }
+  // the deck round trip keeps the curve
+  const Couple c = stopped_couple();
+  const Model back = io::read_keyword_string(io::write_keyword_string(c.m), "stop.k");
+  bool found = false;
+  for (const auto& mat : back.materials)
+    if (const auto* db = std::get_if<LinearDiscreteBeam>(&mat.law))
+      found = found || db->curve[5] == 41;
+  EXPECT_TRUE(found);
+}
+
+TEST(Joints, CurveSpringForceStiffnessAndEnergyAgree) {
+  Curve c;
+  c.id = 1;
+  c.sfa = 2.0;
+  c.sfo = 3.0;
+  c.a = {-0.1, 0.0, 0.05, 0.1};
+  c.o = {-4.0, 0.0, 1.0, 6.0};
+  rigid::Joint j;
+  j.curve[3] = &c;
+  const double h = 1e-7;
+  for (double x : {-0.5, -0.13, 0.04, 0.15, 0.31}) {  // inside and beyond the points (x sfa)
+    const double e1 = rigid::axis_energy(j, 3, x + h), e0 = rigid::axis_energy(j, 3, x - h);
+    EXPECT_NEAR((e1 - e0) / (2 * h), rigid::axis_force(j, 3, x), 1e-6) << x;
+    const double f1 = rigid::axis_force(j, 3, x + h), f0 = rigid::axis_force(j, 3, x - h);
+    EXPECT_NEAR((f1 - f0) / (2 * h), rigid::axis_stiffness(j, 3, x), 1e-5) << x;
+  }
+  EXPECT_NEAR(rigid::axis_force(j, 3, 0.1), 3.0 * 1.0, 1e-12);  // the point (0.05, 1) scaled
+  EXPECT_NEAR(rigid::axis_max_stiffness(j, 3), 3.0 / 2.0 * 5.0 / 0.05, 1e-9);
+  EXPECT_NEAR(rigid::axis_energy(j, 3, 0.0), 0.0, 1e-15);
+}

@@ -93,6 +93,7 @@ struct Reader {
     const Line* where;
   };
   std::vector<RawBeam> raw_beams;
+  std::vector<std::pair<Id, const Line*>> beam_curves;  ///< MAT_067 materials, checked at the end
   struct RawShell {
     Id id, pid;
     std::array<Id, 4> n;
@@ -412,6 +413,31 @@ struct Reader {
         c.fail(6, "higher-order shells (N5..N8) are not supported");
       raw_shells.push_back(r);
     }
+  }
+  // *MAT_NONLINEAR_ELASTIC_DISCRETE_BEAM (MAT_067): card 1 MID RO LCIDTR LCIDTS LCIDTT
+  // LCIDRR LCIDRS LCIDRT, the force/moment curve of each local axis (rigid.md, RB-8)
+  void mat_nonlinear_discrete_beam(Block& b) {
+    const std::string title = take_title(b);
+    need_cards(b, 1, "card 1 (MID, RO, LCIDTR ...)");
+    Card c(*b.cards[0], b.name, k8x10,
+           {"MID", "RO", "LCIDTR", "LCIDTS", "LCIDTT", "LCIDRR", "LCIDRS", "LCIDRT"});
+    LinearDiscreteBeam l;
+    for (int k = 0; k < 6; ++k) l.curve[k] = c.integer(2 + k);
+    if (b.cards.size() > 1) {
+      Card c2(*b.cards[1], b.name, k8x10,
+              {"LCIDTDR", "LCIDTDS", "LCIDTDT", "LCIDRDR", "LCIDRDS", "LCIDRDT"});
+      for (int q = 0; q < 6; ++q)
+        if (c2.integer(q) != 0) c2.fail(q, "damping curves are not supported (0: no damping)");
+    }
+    for (std::size_t k = 2; k < b.cards.size(); ++k) {
+      Card cf(*b.cards[k], b.name, k8x10, {"F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8"});
+      for (int q = 0; q < 8; ++q)
+        if (cf.real(q) != 0.0) cf.fail(q, "failure and yield data are not supported (must be 0)");
+    }
+    Material m{c.integer_required(0), title, c.real(1), l};
+    if (m.density < 0.0) c.fail(1, "density RO must be >= 0");
+    beam_curves.push_back({m.id, b.cards[0]});
+    add_material(m, b.cards[0]);
   }
   void mat_discrete_beam(Block& b) {
     const std::string title = take_title(b);
@@ -937,6 +963,12 @@ struct Reader {
                                    id_str(p.material_id) + ", which is not defined");
     }
     for (const auto& m : model.materials)
+      if (const auto* db = std::get_if<LinearDiscreteBeam>(&m.law))
+        for (Id cid : db->curve)
+          if (cid != 0 && !curve_where.count(cid))
+            fail(material_where[m.id], "material " + id_str(m.id) + " refers to curve " +
+                                           id_str(cid) + ", which is not defined");
+    for (const auto& m : model.materials)
       if (const auto* f = std::get_if<LowDensityFoam>(&m.law))
         if (!curve_where.count(f->curve_id))
           fail(material_where[m.id], "material " + id_str(m.id) + " refers to curve " +
@@ -1186,6 +1218,9 @@ const std::map<std::string, Handler>& registry() {
       {"ELEMENT_SHELL", [](Reader& rd, Block& b) { rd.element_shell(b); }},
       {"MAT_LINEAR_ELASTIC_DISCRETE_BEAM", [](Reader& rd, Block& b) { rd.mat_discrete_beam(b); }},
       {"MAT_066", [](Reader& rd, Block& b) { rd.mat_discrete_beam(b); }},
+      {"MAT_NONLINEAR_ELASTIC_DISCRETE_BEAM",
+       [](Reader& rd, Block& b) { rd.mat_nonlinear_discrete_beam(b); }},
+      {"MAT_067", [](Reader& rd, Block& b) { rd.mat_nonlinear_discrete_beam(b); }},
       {"ELEMENT_BEAM", [](Reader& rd, Block& b) { rd.element_beam(b); }},
       {"CONSTRAINED_EXTRA_NODES_NODE", [](Reader& rd, Block& b) { rd.extra_nodes(b, false); }},
       {"CONSTRAINED_RIGID_BODIES", [](Reader& rd, Block& b) { rd.constrained_rigid_bodies(b); }},

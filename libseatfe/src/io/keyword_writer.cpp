@@ -66,6 +66,15 @@ void write_keyword(const Model& m, std::ostream& out) {
       out << id(mat.id) << "," << num(mat.density) << "," << num(nh->pr) << ",0," << num(nh->c10)
           << ",0,0,0\n0,0,0\n";
     } else if (const auto* db = std::get_if<LinearDiscreteBeam>(&mat.law)) {
+      if (std::any_of(db->curve.begin(), db->curve.end(), [](Id cid) { return cid != 0; })) {
+        out << (t ? "*MAT_NONLINEAR_ELASTIC_DISCRETE_BEAM_TITLE\n"
+                  : "*MAT_NONLINEAR_ELASTIC_DISCRETE_BEAM\n");
+        if (t) title_line(mat.title);
+        out << id(mat.id) << "," << num(mat.density);
+        for (Id cid : db->curve) out << "," << id(cid);
+        out << "\n";
+        continue;
+      }
       out << (t ? "*MAT_LINEAR_ELASTIC_DISCRETE_BEAM_TITLE\n"
                 : "*MAT_LINEAR_ELASTIC_DISCRETE_BEAM\n");
       if (t) title_line(mat.title);

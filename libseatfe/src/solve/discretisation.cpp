@@ -110,6 +110,13 @@ Discretisation::Discretisation(const Model& model) {
                                std::to_string(bodies[j.body1].part_id) + " to itself");
     j.law = std::get<LinearDiscreteBeam>(
         model.find_material(model.find_part(be.part_id)->material_id)->law);
+    for (int k = 0; k < 6; ++k)  // MAT_067 curves (RB-8)
+      if (j.law.curve[k]) {
+        j.curve[k] = model.find_curve(j.law.curve[k]);
+        if (!j.curve[k])
+          throw InputError("", "beam " + std::to_string(be.id) + ": curve " +
+                                   std::to_string(j.law.curve[k]) + " is not defined");
+      }
     j.R1_0 = bodies[j.body1].R;
     j.R2_0 = bodies[j.body2].R;
     j.d0 = model.coords[be.n2] - model.coords[be.n1];

@@ -407,6 +407,18 @@ struct QuasiStaticSolver::Impl {
     return P;
   }
 
+  /// Tangent stiffnesses of a joint's three translational (first = 0) or rotational (first =
+  /// 3) axes at its current deformation: linear, or the slopes of its MAT_067 curves (RB-8).
+  Vec3 joint_axis_stiffness(const rigid::Joint& j, int first) const {
+    Vec3 d, theta;
+    rigid::joint_deformation(j, disc.bodies[j.body1], disc.bodies[j.body2],
+                             Vec3(x[3 * j.n1], x[3 * j.n1 + 1], x[3 * j.n1 + 2]),
+                             Vec3(x[3 * j.n2], x[3 * j.n2 + 1], x[3 * j.n2 + 2]), d, theta);
+    const Vec3& q = first == 0 ? d : theta;
+    return Vec3(rigid::axis_stiffness(j, first, q[0]), rigid::axis_stiffness(j, first + 1, q[1]),
+                rigid::axis_stiffness(j, first + 2, q[2]));
+  }
+
   /// R = f_int - f_ext (+ eta M (u - u_reg)) on the free equations (QS-2).
   long n_asm = 0;
   double t_asm = 0;
@@ -519,7 +531,7 @@ struct QuasiStaticSolver::Impl {
           trip.emplace_back(eq_ext[e.row], eq_ext[e.col], e.value);
       for (const auto& j : disc.joints) {  // joint translation springs on their nodes (RB-6)
         const Mat3 Q1 = disc.bodies[j.body1].R * j.R1_0.transpose();
-        const Mat3 Kt = Q1 * j.law.tk.asDiagonal() * Q1.transpose();
+        const Mat3 Kt = Q1 * joint_axis_stiffness(j, 0).asDiagonal() * Q1.transpose();
         for (int a = 0; a < 2; ++a)
           for (int b2 = 0; b2 < 2; ++b2)
             for (int r = 0; r < 3; ++r)
@@ -539,7 +551,7 @@ struct QuasiStaticSolver::Impl {
         std::vector<Eigen::Triplet<double>> tb;
         for (const auto& j : disc.joints) {  // joint rotation springs on the bodies' rotations
           const Mat3 Q1 = disc.bodies[j.body1].R * j.R1_0.transpose();
-          const Mat3 Kr = Q1 * j.law.rk.asDiagonal() * Q1.transpose();
+          const Mat3 Kr = Q1 * joint_axis_stiffness(j, 3).asDiagonal() * Q1.transpose();
           for (int a = 0; a < 2; ++a)
             for (int b2 = 0; b2 < 2; ++b2)
               for (int r = 0; r < 3; ++r)

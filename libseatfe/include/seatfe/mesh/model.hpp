@@ -123,6 +123,11 @@ struct RigidMaterial {
 struct LinearDiscreteBeam {
   Vec3 tk = Vec3::Zero(), rk = Vec3::Zero();
   Vec3 td = Vec3::Zero(), rd = Vec3::Zero();
+  /// *MAT_NONLINEAR_ELASTIC_DISCRETE_BEAM (MAT_067): per local axis (translations r s t, then
+  /// rotations r s t) a curve of force (N) against displacement (mm) or moment (N mm) against
+  /// rotation (rad) that replaces that axis's linear stiffness; 0: linear. A curve that
+  /// steepens is a joint stop (rigid.md, RB-8).
+  std::array<Id, 6> curve{};
   bool operator==(const LinearDiscreteBeam&) const = default;
 };
 
