@@ -16,6 +16,7 @@
 #include "seatfe/io/keyword_writer.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
+#include "seatfe/solve/state_fields.hpp"
 #include "support/block_model.hpp"
 
 using namespace seatfe;
@@ -251,6 +252,13 @@ TEST(Membrane, StretchedSheetMatchesTheClosedForm) {
     if (re.kind == "prescribed_motion") pulled = re.force.x();
   EXPECT_NEAR(pulled, expect, 1e-6 * expect);
   const auto& u = qs.displacement();
+  // every shell's Cauchy stress in the output fields: sigma_xx = mu (l^2 - 1/l) (EL-M2, EL-M4)
+  const auto fields = solve::state_fields(qs_model, qs, qs.displacement());
+  ASSERT_EQ(fields.stress.size(), 6u * 8u);
+  for (std::size_t e = 0; e < 8; ++e) {
+    EXPECT_NEAR(fields.stress[6 * e], 0.1 * (lam * lam - 1.0 / lam), 1e-6) << e;
+    EXPECT_NEAR(fields.stress[6 * e + 1], 0.0, 1e-6) << e;
+  }
   // lateral contraction about the middle row, held in y at node 6 (y = 25)
   EXPECT_NEAR(u[3 * 14 + 1], 25.0 * (1.0 / std::sqrt(lam) - 1.0), 1e-5);  // Newton tol 1e-6
 }

@@ -473,6 +473,7 @@ const std::vector<double>& ExplicitSolver::displacement() const { return impl_->
 const std::vector<double>& ExplicitSolver::velocity() const { return impl_->v; }
 const std::vector<double>& ExplicitSolver::lumped_mass() const { return impl_->mass; }
 const std::vector<element::SolidBlock>& ExplicitSolver::blocks() const { return impl_->blocks; }
+const element::Membranes& ExplicitSolver::membranes() const { return impl_->disc.membranes; }
 const std::vector<double>& ExplicitSolver::history(std::size_t k) const { return impl_->hist[k]; }
 const Model& ExplicitSolver::model() const { return impl_->model; }
 const contact::ContactSystem* ExplicitSolver::contact() const { return impl_->contact.get(); }

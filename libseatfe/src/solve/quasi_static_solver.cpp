@@ -661,6 +661,7 @@ QuasiStaticSolver::~QuasiStaticSolver() = default;
 const std::vector<StepReport>& QuasiStaticSolver::steps() const { return impl_->reports; }
 const std::vector<double>& QuasiStaticSolver::displacement() const { return impl_->u; }
 const std::vector<element::SolidBlock>& QuasiStaticSolver::blocks() const { return impl_->blocks; }
+const element::Membranes& QuasiStaticSolver::membranes() const { return impl_->disc.membranes; }
 const std::vector<double>& QuasiStaticSolver::history(std::size_t k) const {
   return impl_->hist[k];
 }

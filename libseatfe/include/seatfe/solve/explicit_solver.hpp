@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "seatfe/contact/contact_system.hpp"
+#include "seatfe/element/membrane.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/mesh/model.hpp"
 #include "seatfe/rigid/rigid_body.hpp"
@@ -66,6 +67,8 @@ class ExplicitSolver {
   const std::vector<double>& velocity() const;
   const std::vector<double>& lumped_mass() const;  ///< one per node
   const std::vector<element::SolidBlock>& blocks() const;
+  /// The membrane triangles of the model's shells, in shell order (elements.md, EL-M1).
+  const element::Membranes& membranes() const;
   /// Integration-point history of block k (foam Wmax).
   const std::vector<double>& history(std::size_t k) const;
   const Model& model() const;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "seatfe/element/membrane.hpp"
 #include "seatfe/mesh/model.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/observer.hpp"
@@ -72,6 +73,8 @@ class QuasiStaticSolver {
   const std::vector<StepReport>& steps() const;
   const std::vector<double>& displacement() const;
   const std::vector<element::SolidBlock>& blocks() const;
+  /// The membrane triangles of the model's shells, in shell order (elements.md, EL-M1).
+  const element::Membranes& membranes() const;
   const std::vector<double>& history(std::size_t k) const;
   const Model& model() const;
   /// The model's contacts (nullptr when it has none).

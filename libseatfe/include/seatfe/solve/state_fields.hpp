@@ -11,7 +11,7 @@
 namespace seatfe::solve {
 
 struct StateFields {
-  std::vector<double> stress;            ///< 6 per element (xx yy zz xy yz zx), block order
+  std::vector<double> stress;  ///< 6 per element (xx yy zz xy yz zx), block order, then shells
   std::vector<double> contact_force;     ///< 3 per node, N, summed over interfaces (empty: none)
   std::vector<double> contact_pressure;  ///< 1 per node, MPa, the largest over interfaces
 };
@@ -31,6 +31,19 @@ StateFields state_fields(const Model& model, const Solver& solver, const std::ve
       element::element_cauchy(blk, e, x.data(), solver.history(b).data(), s6);
       f.stress.insert(f.stress.end(), s6, s6 + 6);
     }
+  }
+  // membranes: each shell's Cauchy stress, the mean of its triangles' (EL-M4)
+  const auto& mem = solver.membranes();
+  std::size_t tri = 0;
+  for (const auto& se : model.shells) {
+    const int nt = se.nn == 4 ? 2 : 1;
+    double s6[6] = {0, 0, 0, 0, 0, 0};
+    for (int q = 0; q < nt && tri < mem.size(); ++q, ++tri) {
+      double t6[6];
+      mem.cauchy(tri, x.data(), t6);
+      for (int k = 0; k < 6; ++k) s6[k] += t6[k] / nt;
+    }
+    f.stress.insert(f.stress.end(), s6, s6 + 6);
   }
   if (const auto* cs = solver.contact()) {
     f.contact_force.assign(3 * model.num_nodes(), 0.0);
