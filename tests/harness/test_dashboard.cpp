@@ -144,9 +144,8 @@ TEST(Dashboard, RendersAReplayedLogHeadlessAndCountsFaults) {
   f.read(sig, 8);
   EXPECT_EQ(std::string(sig, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   // the URL rule holds here too
-  const std::string bad_url =
-      std::string(SEATFE_DASHBOARD_PYTHON) + " " + SEATFE_SOURCE_DIR +
-      "/harness/dashboard/seatfe_dashboard.py --lcm udpm://239.255.76.67:7667" + " --types " +
-      SEATFE_LCM_PYTHON + " > /dev/null 2>&1";
+  const std::string bad_url = std::string(SEATFE_DASHBOARD_PYTHON) + " " + SEATFE_SOURCE_DIR +
+                              "/harness/dashboard/seatfe_dashboard.py --lcm tcpq://192.0.2.1:7700" +
+                              " --types " + SEATFE_LCM_PYTHON + " > /dev/null 2>&1";
   EXPECT_NE(std::system(bad_url.c_str()), 0);
 }
