@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "seatfe/core/error.hpp"
 #include "seatfe/io/keyword_reader.hpp"
 #include "seatfe/io/keyword_writer.hpp"
 #include "seatfe/rigid/joint.hpp"
@@ -439,4 +440,67 @@ TEST(Joints, CurveSpringForceStiffnessAndEnergyAgree) {
   EXPECT_NEAR(rigid::axis_force(j, 3, 0.1), 3.0 * 1.0, 1e-12);  // the point (0.05, 1) scaled
   EXPECT_NEAR(rigid::axis_max_stiffness(j, 3), 3.0 / 2.0 * 5.0 / 0.05, 1e-9);
   EXPECT_NEAR(rigid::axis_energy(j, 3, 0.0), 0.0, 1e-15);
+}
+
+// *PART_INERTIA (rigid.md, RB-9): the pendulum's bar with a given mass (3.75 times its
+// elements'), centre (12 mm below the hinge instead of 10) and inertia tensor swings with the
+// period of the given body, 2 pi sqrt((Ixx + TM d^2) / (TM g d)); the deck round-trips.
+TEST(Joints, GivenMassAndInertiaSetThePendulumPeriod) {
+  BoxSpec ground;
+  ground.origin = Vec3(-1, -1, 0);
+  ground.size = Vec3(2, 2, 2);
+  BoxSpec bar;
+  bar.origin = Vec3(-1, -1, -20);
+  bar.size = Vec3(2, 2, 20);
+  bar.divisions = {1, 1, 4};
+  LinearDiscreteBeam rev;
+  rev.tk = Vec3(1e3, 1e3, 1e3);
+  rev.rk = Vec3(0.0, 1e4, 1e4);
+  Model m = two_bodies(ground, bar, Vec3::Zero(), rev, 1e-6);
+  GivenInertia gi;
+  gi.mass = 3e-4;  // t (the elements: 8e-5)
+  gi.xc = Vec3(0.0, 0.0, -12.0);
+  gi.inertia << 0.05, 0.0, 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.002;  // t mm^2, about the centre
+  for (auto& p : m.parts)
+    if (p.id == 2) p.inertia = gi;
+  test::add_constant_curve(m, 1);
+  m.body_loads.push_back({2, 1, 9810.0});
+  m.initial_velocities.push_back({2, 0.02, Vec3::Zero(), Vec3::Zero(), Vec3::UnitX()});
+  m.controls.end_time = 1.0;
+  m.controls.output_interval = 1e-4;
+  const Model back = io::read_keyword_string(io::write_keyword_string(m), "inertia.k");
+  ASSERT_TRUE(back.find_part(2)->inertia.has_value());
+  EXPECT_EQ(*back.find_part(2)->inertia, gi);
+  solve::ExplicitSolver ex(back);
+  const auto& b = ex.rigid_bodies()[1];
+  EXPECT_NEAR(b.mass, gi.mass, 1e-15);
+  EXPECT_NEAR((b.xc - gi.xc).norm(), 0.0, 1e-9);
+  const Mat3 J = b.R * b.inertia.asDiagonal() * b.R.transpose();
+  EXPECT_NEAR((J - gi.inertia).norm(), 0.0, 1e-12);
+  const double d = 12.0;
+  const double T = 2 * M_PI * std::sqrt((0.05 + gi.mass * d * d) / (gi.mass * 9810.0 * d));
+  struct Crossings : solve::Observer {
+    const solve::ExplicitSolver* ex = nullptr;
+    double prev_y = 0.0, prev_t = 0.0;
+    std::vector<double> t_up;
+    void output(const solve::StateView& v) override {
+      const double y = ex->rigid_bodies()[1].xc.y();
+      if (v.time > 0.0 && prev_y < 0.0 && y >= 0.0)
+        t_up.push_back(prev_t + (v.time - prev_t) * (-prev_y) / (y - prev_y));
+      prev_y = y;
+      prev_t = v.time;
+    }
+  } obs;
+  obs.ex = &ex;
+  const auto r = ex.run(&obs);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_GE(obs.t_up.size(), 2u);
+  const double measured = (obs.t_up.back() - obs.t_up.front()) / (obs.t_up.size() - 1);
+  std::printf("given inertia: period %.6f s, closed form %.6f s (%+.3f %%)\n", measured, T,
+              100.0 * (measured / T - 1.0));
+  EXPECT_NEAR(measured, T, 0.005 * T);
+  // a deformable part cannot take one
+  Model bad = m;
+  bad.materials[1].law = LinearElastic{1.0, 0.3};
+  EXPECT_THROW(solve::ExplicitSolver{bad}, InputError);
 }

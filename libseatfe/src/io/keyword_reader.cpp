@@ -1,5 +1,6 @@
 #include "seatfe/io/keyword_reader.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cctype>
 #include <functional>
@@ -201,8 +202,49 @@ struct Reader {
       Card c(*cards[k + 1], "PART", k10x8,
              {"PID", "SECID", "MID", "EOSID", "HGID", "GRAV", "ADPOPT", "TMID"});
       Part p{c.integer_required(0), trimmed(cards[k]->text), c.integer_required(1),
-             c.integer_required(2)};
+             c.integer_required(2), std::nullopt};
       if (c.integer(3) != 0) c.fail(3, "equations of state are not supported");
+      if (part_where.count(p.id))
+        fail(cards[k + 1], "*PART: duplicate part id " + id_str(p.id) + " (first at " +
+                               part_where[p.id]->where() + ")");
+      part_where[p.id] = cards[k + 1];
+      model.parts.push_back(p);
+    }
+  }
+
+  // *PART_INERTIA: heading; PID SECID MID ...; XC YC ZC TM IRCS NODEID; IXX IXY IXZ IYY IYZ
+  // IZZ; VTX VTY VTZ VRX VRY VRZ (rigid.md, RB-9)
+  void part_inertia(Block& b) {
+    const auto& cards = b.all_cards;
+    if (cards.empty() || cards.size() % 5 != 0)
+      fail(cards.empty() ? b.head : cards.back(),
+           "*PART_INERTIA: expected a heading and four cards (PID ...; XC YC ZC TM ...; IXX ... "
+           "IZZ; VTX ... VRZ) per part (truncated keyword)");
+    for (std::size_t k = 0; k < cards.size(); k += 5) {
+      Card c(*cards[k + 1], "PART_INERTIA", k10x8,
+             {"PID", "SECID", "MID", "EOSID", "HGID", "GRAV", "ADPOPT", "TMID"});
+      Part p{c.integer_required(0), trimmed(cards[k]->text), c.integer_required(1),
+             c.integer_required(2), std::nullopt};
+      if (c.integer(3) != 0) c.fail(3, "equations of state are not supported");
+      Card c3(*cards[k + 2], "PART_INERTIA", k10x8, {"XC", "YC", "ZC", "TM", "IRCS", "NODEID"});
+      GivenInertia gi;
+      gi.xc = Vec3(c3.real(0), c3.real(1), c3.real(2));
+      gi.mass = c3.real(3);
+      if (!(gi.mass > 0.0)) c3.fail(3, "the mass TM must be > 0");
+      if (c3.integer(4) != 0) c3.fail(4, "IRCS 1 (inertia in local axes) is not supported");
+      if (c3.integer(5) != 0)
+        c3.fail(5, "NODEID (centre at a node) is not supported: give XC YC ZC");
+      Card c4(*cards[k + 3], "PART_INERTIA", k10x8, {"IXX", "IXY", "IXZ", "IYY", "IYZ", "IZZ"});
+      gi.inertia << c4.real(0), c4.real(1), c4.real(2), c4.real(1), c4.real(3), c4.real(4),
+          c4.real(2), c4.real(4), c4.real(5);
+      if (Eigen::SelfAdjointEigenSolver<Mat3>(gi.inertia).eigenvalues().minCoeff() <= 0.0)
+        c4.fail(0, "the inertia tensor must be positive definite");
+      Card c5(*cards[k + 4], "PART_INERTIA", k10x8, {"VTX", "VTY", "VTZ", "VRX", "VRY", "VRZ"});
+      for (int q = 0; q < 6; ++q)
+        if (c5.real(q) != 0.0)
+          c5.fail(q,
+                  "initial velocities here are not supported (use *INITIAL_VELOCITY_GENERATION)");
+      p.inertia = gi;
       if (part_where.count(p.id))
         fail(cards[k + 1], "*PART: duplicate part id " + id_str(p.id) + " (first at " +
                                part_where[p.id]->where() + ")");
@@ -1186,6 +1228,7 @@ const std::map<std::string, Handler>& registry() {
       {"NODE", [](Reader& rd, Block& b) { rd.node(b); }},
       {"ELEMENT_SOLID", [](Reader& rd, Block& b) { rd.element_solid(b); }},
       {"PART", [](Reader& rd, Block& b) { rd.part(b); }},
+      {"PART_INERTIA", [](Reader& rd, Block& b) { rd.part_inertia(b); }},
       {"SECTION_SOLID", [](Reader& rd, Block& b) { rd.section_solid(b); }},
       {"MAT_ELASTIC", [](Reader& rd, Block& b) { rd.mat_elastic(b); }},
       {"MAT_001", [](Reader& rd, Block& b) { rd.mat_elastic(b); }},

@@ -106,10 +106,18 @@ void write_keyword(const Model& m, std::ostream& out) {
     }
     out << (s.beam ? "*SECTION_BEAM\n" : "*SECTION_SOLID\n") << id(s.id) << "," << s.elform << "\n";
   }
-  for (const auto& p : m.parts)
-    out << "*PART\n"
-        << p.title << "\n"
+  for (const auto& p : m.parts) {
+    out << (p.inertia ? "*PART_INERTIA\n" : "*PART\n") << p.title << "\n"
         << id(p.id) << "," << id(p.section_id) << "," << id(p.material_id) << "\n";
+    if (p.inertia) {
+      const GivenInertia& g = *p.inertia;
+      const Mat3& I = g.inertia;
+      out << num(g.xc.x()) << "," << num(g.xc.y()) << "," << num(g.xc.z()) << "," << num(g.mass)
+          << ",0,0\n"
+          << num(I(0, 0)) << "," << num(I(0, 1)) << "," << num(I(0, 2)) << "," << num(I(1, 1))
+          << "," << num(I(1, 2)) << "," << num(I(2, 2)) << "\n0,0,0,0,0,0\n";
+    }
+  }
   out << "*NODE\n";
   for (std::size_t i = 0; i < m.num_nodes(); ++i)
     out << id(m.node_ids[i]) << "," << num(m.coords[i].x()) << "," << num(m.coords[i].y()) << ","

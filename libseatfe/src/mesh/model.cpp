@@ -81,6 +81,10 @@ void Model::validate() const {
       fail("part " + std::to_string(b.part_id) + " has solid elements but a shell section " +
            std::to_string(s->id));
   }
+  for (const auto& p : parts)
+    if (p.inertia && !is_rigid_part(p.id))
+      fail("part " + std::to_string(p.id) +
+           ": *PART_INERTIA gives a rigid body's mass and inertia; the part needs *MAT_RIGID");
   for (const auto& se : shells) {  // membranes (elements.md, EL-M1)
     const std::string who = "shell " + std::to_string(se.id);
     const Part* p = find_part(se.part_id);

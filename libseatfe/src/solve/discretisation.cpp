@@ -1,11 +1,49 @@
 #include "discretisation.hpp"
 
+#include <Eigen/Dense>
 #include <array>
 #include <sstream>
 
 #include "seatfe/core/error.hpp"
 
 namespace seatfe::solve::detail {
+
+namespace {
+
+/// *PART_INERTIA (RB-9): the body's nodal masses redistributed so they add to the given mass
+/// and have the given centre (so gravity's force and moment are the given body's): the least
+/// change sum (w - w0)^2 / w0 of the mass shares w under sum w = 1, sum w X = xc, nodes
+/// without mass keeping none. Throws InputError when a share would turn negative.
+void give_inertia(const Part& p, const std::vector<int>& nodes, const std::vector<double>& X,
+                  std::vector<double>& mass) {
+  const GivenInertia& g = *p.inertia;
+  double m0 = 0.0;
+  for (int n : nodes) m0 += mass[n];
+  if (!(m0 > 0.0))
+    throw InputError("", "*PART_INERTIA part " + std::to_string(p.id) + ": the part has no mass");
+  // w = w0 (1 + a^T lambda), a = (1, X); (sum w0 a a^T) lambda = (1, xc) - sum w0 a
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d rhs(1.0, g.xc.x(), g.xc.y(), g.xc.z());
+  for (int n : nodes) {
+    const double w0 = mass[n] / m0;
+    const Eigen::Vector4d a(1.0, X[3 * n], X[3 * n + 1], X[3 * n + 2]);
+    A += w0 * a * a.transpose();
+    rhs -= w0 * a;
+  }
+  const Eigen::Vector4d lambda = A.ldlt().solve(rhs);
+  for (int n : nodes) {
+    const double w0 = mass[n] / m0;
+    const double w =
+        w0 * (1.0 + Eigen::Vector4d(1.0, X[3 * n], X[3 * n + 1], X[3 * n + 2]).dot(lambda));
+    if (w < 0.0)
+      throw InputError("", "*PART_INERTIA part " + std::to_string(p.id) +
+                               ": the given centre of mass lies too far from the part's nodes "
+                               "for their masses to carry it");
+    mass[n] = g.mass * w;
+  }
+}
+
+}  // namespace
 
 Discretisation::Discretisation(const Model& model) {
   model.validate();
@@ -82,7 +120,20 @@ Discretisation::Discretisation(const Model& model) {
     for (std::size_t i = 0; i < nn; ++i)
       if (body_of[i] == static_cast<int>(bi)) nodes.push_back(static_cast<int>(i));
     const Id pid = bodies[bi].part_id;
+    if (const Part* gp = model.find_part(pid); gp && gp->inertia)
+      give_inertia(*gp, nodes, X, mass);  // *PART_INERTIA: its mass and centre (RB-9)
     bodies[bi] = rigid::make_rigid_body(pid, nodes, X, mass);
+    if (const Part* gp = model.find_part(pid); gp && gp->inertia) {
+      // ... and its inertia tensor, with the principal frame it defines (RB-9)
+      rigid::RigidBody& b = bodies[bi];
+      Eigen::SelfAdjointEigenSolver<Mat3> es(gp->inertia->inertia);
+      b.inertia = es.eigenvalues();
+      b.R = es.eigenvectors();
+      if (b.R.determinant() < 0.0) b.R.col(2) *= -1.0;
+      b.r.clear();
+      for (int n : nodes)
+        b.r.push_back(b.R.transpose() * (Vec3(X[3 * n], X[3 * n + 1], X[3 * n + 2]) - b.xc));
+    }
     const auto& rm =
         std::get<RigidMaterial>(model.find_material(model.find_part(pid)->material_id)->law);
     if (rm.cmo == 1) {

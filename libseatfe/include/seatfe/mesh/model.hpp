@@ -54,11 +54,29 @@ struct PressureLoad {
   bool operator==(const PressureLoad&) const = default;
 };
 
+/// *PART_INERTIA: a rigid part's mass, centre of mass and inertia tensor (global axes, about
+/// the centre) given instead of computed from its elements (rigid.md, RB-9).
+struct GivenInertia {
+  Vec3 xc = Vec3::Zero();
+  double mass = 0.0;
+  Mat3 inertia = Mat3::Zero();
+  bool operator==(const GivenInertia&) const = default;
+};
+
 struct Part {
   Id id = 0;
   std::string title;
   Id section_id = 0;
   Id material_id = 0;
+  std::optional<GivenInertia> inertia;  ///< *PART_INERTIA
+  Part() = default;
+  Part(Id pid, std::string name, Id section, Id material,
+       std::optional<GivenInertia> given = std::nullopt)
+      : id(pid),
+        title(std::move(name)),
+        section_id(section),
+        material_id(material),
+        inertia(std::move(given)) {}
   bool operator==(const Part&) const = default;
 };
 
