@@ -59,7 +59,11 @@ Model two_bodies(const BoxSpec& fixed, BoxSpec free_box, const Vec3& pivot,
   return m;
 }
 
-TEST(Joints, CompoundPendulumHasTheSmallAnglePeriod) {
+namespace {
+
+/// The compound pendulum: a 20 mm bar hanging from a revolute joint about x (stiff everywhere
+/// but the hinge), started on a small swing under gravity.
+Model pendulum_model() {
   BoxSpec ground;
   ground.origin = Vec3(-1, -1, 0);
   ground.size = Vec3(2, 2, 2);
@@ -77,6 +81,27 @@ TEST(Joints, CompoundPendulumHasTheSmallAnglePeriod) {
   m.initial_velocities.push_back({2, theta0, Vec3::Zero(), Vec3::Zero(), Vec3::UnitX()});
   m.controls.end_time = 1.0;
   m.controls.output_interval = 1e-4;
+  return m;
+}
+
+/// The times the swinging body's centre crosses y = 0 upward, interpolated between states.
+struct Crossings : solve::Observer {
+  const solve::ExplicitSolver* ex = nullptr;
+  double prev_y = 0.0, prev_t = 0.0;
+  std::vector<double> t_up;
+  void output(const solve::StateView& v) override {
+    const double y = ex->rigid_bodies()[1].xc.y();
+    if (v.time > 0.0 && prev_y < 0.0 && y >= 0.0)  // upward crossing, interpolated
+      t_up.push_back(prev_t + (v.time - prev_t) * (-prev_y) / (y - prev_y));
+    prev_y = y;
+    prev_t = v.time;
+  }
+};
+
+}  // namespace
+
+TEST(Joints, CompoundPendulumHasTheSmallAnglePeriod) {
+  const Model m = pendulum_model();
   solve::ExplicitSolver ex(m);
   const auto& b = ex.rigid_bodies()[1];
   const double d = b.xc.norm();  // pivot to centre of mass
@@ -84,18 +109,7 @@ TEST(Joints, CompoundPendulumHasTheSmallAnglePeriod) {
   const Mat3 J = b.R * b.inertia.asDiagonal() * b.R.transpose();
   const double Ip = J(0, 0) + b.mass * d * d;
   const double T = 2 * M_PI * std::sqrt(Ip / (b.mass * 9810.0 * d));  // closed form
-  struct Crossings : solve::Observer {
-    const solve::ExplicitSolver* ex = nullptr;
-    double prev_y = 0.0, prev_t = 0.0;
-    std::vector<double> t_up;
-    void output(const solve::StateView& v) override {
-      const double y = ex->rigid_bodies()[1].xc.y();
-      if (v.time > 0.0 && prev_y < 0.0 && y >= 0.0)  // upward crossing, interpolated
-        t_up.push_back(prev_t + (v.time - prev_t) * (-prev_y) / (y - prev_y));
-      prev_y = y;
-      prev_t = v.time;
-    }
-  } obs;
+  Crossings obs;
   obs.ex = &ex;
   const auto r = ex.run(&obs);
   ASSERT_TRUE(r.ok) << r.error;
@@ -446,28 +460,13 @@ TEST(Joints, CurveSpringForceStiffnessAndEnergyAgree) {
 // elements'), centre (12 mm below the hinge instead of 10) and inertia tensor swings with the
 // period of the given body, 2 pi sqrt((Ixx + TM d^2) / (TM g d)); the deck round-trips.
 TEST(Joints, GivenMassAndInertiaSetThePendulumPeriod) {
-  BoxSpec ground;
-  ground.origin = Vec3(-1, -1, 0);
-  ground.size = Vec3(2, 2, 2);
-  BoxSpec bar;
-  bar.origin = Vec3(-1, -1, -20);
-  bar.size = Vec3(2, 2, 20);
-  bar.divisions = {1, 1, 4};
-  LinearDiscreteBeam rev;
-  rev.tk = Vec3(1e3, 1e3, 1e3);
-  rev.rk = Vec3(0.0, 1e4, 1e4);
-  Model m = two_bodies(ground, bar, Vec3::Zero(), rev, 1e-6);
+  Model m = pendulum_model();
   GivenInertia gi;
   gi.mass = 3e-4;  // t (the elements: 8e-5)
   gi.xc = Vec3(0.0, 0.0, -12.0);
   gi.inertia << 0.05, 0.0, 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.002;  // t mm^2, about the centre
   for (auto& p : m.parts)
     if (p.id == 2) p.inertia = gi;
-  test::add_constant_curve(m, 1);
-  m.body_loads.push_back({2, 1, 9810.0});
-  m.initial_velocities.push_back({2, 0.02, Vec3::Zero(), Vec3::Zero(), Vec3::UnitX()});
-  m.controls.end_time = 1.0;
-  m.controls.output_interval = 1e-4;
   const Model back = io::read_keyword_string(io::write_keyword_string(m), "inertia.k");
   ASSERT_TRUE(back.find_part(2)->inertia.has_value());
   EXPECT_EQ(*back.find_part(2)->inertia, gi);
@@ -479,18 +478,7 @@ TEST(Joints, GivenMassAndInertiaSetThePendulumPeriod) {
   EXPECT_NEAR((J - gi.inertia).norm(), 0.0, 1e-12);
   const double d = 12.0;
   const double T = 2 * M_PI * std::sqrt((0.05 + gi.mass * d * d) / (gi.mass * 9810.0 * d));
-  struct Crossings : solve::Observer {
-    const solve::ExplicitSolver* ex = nullptr;
-    double prev_y = 0.0, prev_t = 0.0;
-    std::vector<double> t_up;
-    void output(const solve::StateView& v) override {
-      const double y = ex->rigid_bodies()[1].xc.y();
-      if (v.time > 0.0 && prev_y < 0.0 && y >= 0.0)
-        t_up.push_back(prev_t + (v.time - prev_t) * (-prev_y) / (y - prev_y));
-      prev_y = y;
-      prev_t = v.time;
-    }
-  } obs;
+  Crossings obs;
   obs.ex = &ex;
   const auto r = ex.run(&obs);
   ASSERT_TRUE(r.ok) << r.error;
