@@ -22,6 +22,21 @@ std::string check_lcm_url(const std::string& url) {
          "tcpq://127.0.0.1:PORT; seatfe never uses the multicast default)";
 }
 
+bool take_lcm_option(const std::string& option, Args& in, std::string& url, double& rate_hz) {
+  if (option == "--lcm") {
+    url = in.value("a URL");
+    const std::string why = check_lcm_url(url);
+    if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
+    return true;
+  }
+  if (option == "--lcm-rate") {
+    rate_hz = std::stod(in.value("a rate in Hz"));
+    if (!(rate_hz > 0.0)) throw std::invalid_argument("--lcm-rate needs a positive rate");
+    return true;
+  }
+  return false;
+}
+
 struct LcmPublisher::Impl {
   lcm::LCM lcm;
   explicit Impl(const std::string& url) : lcm(url) {}

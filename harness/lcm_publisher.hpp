@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "args.hpp"
 #include "seatfe/contact/contact_system.hpp"
 #include "seatfe/measure/frame.hpp"
 #include "seatfe/solve/observer.hpp"
@@ -17,6 +18,11 @@ namespace seatfe::cli {
 /// Loopback only: memq://, file://, or tcpq:// to 127.0.0.1 / localhost (never the multicast
 /// default). Returns an empty string when the URL is acceptable, else why not.
 std::string check_lcm_url(const std::string& url);
+
+/// The live-publishing options every publishing subcommand takes: `--lcm URL` (checked by
+/// check_lcm_url) and `--lcm-rate HZ` (> 0). True when `option` was one of them; a bad value
+/// throws std::invalid_argument naming it.
+bool take_lcm_option(const std::string& option, Args& in, std::string& url, double& rate_hz);
 
 class LcmPublisher : public solve::Observer {
  public:

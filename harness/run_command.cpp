@@ -169,13 +169,7 @@ int run_command(const std::vector<std::string>& args) {
         deck = in.value("a file");
       } else if (a == "--no-vtu") {
         vtu = false;
-      } else if (a == "--lcm") {
-        lcm_url = in.value("a URL");
-        const std::string why = check_lcm_url(lcm_url);
-        if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
-      } else if (a == "--lcm-rate") {
-        lcm_rate = std::stod(in.value("a rate in Hz"));
-        if (!(lcm_rate > 0.0)) throw std::invalid_argument("--lcm-rate needs a positive rate");
+      } else if (take_lcm_option(a, in, lcm_url, lcm_rate)) {
       } else if (a == "--trial") {
         trial = in.value("an id");
       } else if (!a.empty() && a[0] != '-' && scenario_path.empty()) {

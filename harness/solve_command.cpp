@@ -94,13 +94,7 @@ int solve_command(const std::vector<std::string>& args) {
       } else if (a == "--steps") {
         steps = std::stoi(in.value("a number"));
         if (steps < 1) throw std::invalid_argument("--steps needs a positive number");
-      } else if (a == "--lcm") {
-        lcm_url = in.value("a URL");
-        const std::string why = check_lcm_url(lcm_url);
-        if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
-      } else if (a == "--lcm-rate") {
-        lcm_rate = std::stod(in.value("a rate in Hz"));
-        if (!(lcm_rate > 0.0)) throw std::invalid_argument("--lcm-rate needs a positive rate");
+      } else if (take_lcm_option(a, in, lcm_url, lcm_rate)) {
       } else if (a == "--config") {
         lcm_config = in.value("a name");
       } else if (a == "--trial") {

@@ -193,23 +193,31 @@ struct Reader {
     }
   }
 
+  /// A part's PID SECID MID card under its heading.
+  Part part_card(const Line& card, const Line& heading, const char* keyword) {
+    Card c(card, keyword, k10x8,
+           {"PID", "SECID", "MID", "EOSID", "HGID", "GRAV", "ADPOPT", "TMID"});
+    Part p{c.integer_required(0), trimmed(heading.text), c.integer_required(1),
+           c.integer_required(2), std::nullopt};
+    if (c.integer(3) != 0) c.fail(3, "equations of state are not supported");
+    return p;
+  }
+  /// Adds a part, refusing a second one with its id.
+  void add_part(const Part& p, const Line* where) {
+    if (part_where.count(p.id))
+      fail(where, "*PART: duplicate part id " + id_str(p.id) + " (first at " +
+                      part_where[p.id]->where() + ")");
+    part_where[p.id] = where;
+    model.parts.push_back(p);
+  }
+
   void part(Block& b) {
     const auto& cards = b.all_cards;
     if (cards.empty() || cards.size() % 2 != 0)
       fail(cards.empty() ? b.head : cards.back(),
            "*PART: expected a heading card and a card with PID SECID MID (truncated keyword)");
-    for (std::size_t k = 0; k < cards.size(); k += 2) {
-      Card c(*cards[k + 1], "PART", k10x8,
-             {"PID", "SECID", "MID", "EOSID", "HGID", "GRAV", "ADPOPT", "TMID"});
-      Part p{c.integer_required(0), trimmed(cards[k]->text), c.integer_required(1),
-             c.integer_required(2), std::nullopt};
-      if (c.integer(3) != 0) c.fail(3, "equations of state are not supported");
-      if (part_where.count(p.id))
-        fail(cards[k + 1], "*PART: duplicate part id " + id_str(p.id) + " (first at " +
-                               part_where[p.id]->where() + ")");
-      part_where[p.id] = cards[k + 1];
-      model.parts.push_back(p);
-    }
+    for (std::size_t k = 0; k < cards.size(); k += 2)
+      add_part(part_card(*cards[k + 1], *cards[k], "PART"), cards[k + 1]);
   }
 
   // *PART_INERTIA: heading; PID SECID MID ...; XC YC ZC TM IRCS NODEID; IXX IXY IXZ IYY IYZ
@@ -221,11 +229,7 @@ struct Reader {
            "*PART_INERTIA: expected a heading and four cards (PID ...; XC YC ZC TM ...; IXX ... "
            "IZZ; VTX ... VRZ) per part (truncated keyword)");
     for (std::size_t k = 0; k < cards.size(); k += 5) {
-      Card c(*cards[k + 1], "PART_INERTIA", k10x8,
-             {"PID", "SECID", "MID", "EOSID", "HGID", "GRAV", "ADPOPT", "TMID"});
-      Part p{c.integer_required(0), trimmed(cards[k]->text), c.integer_required(1),
-             c.integer_required(2), std::nullopt};
-      if (c.integer(3) != 0) c.fail(3, "equations of state are not supported");
+      Part p = part_card(*cards[k + 1], *cards[k], "PART_INERTIA");
       Card c3(*cards[k + 2], "PART_INERTIA", k10x8, {"XC", "YC", "ZC", "TM", "IRCS", "NODEID"});
       GivenInertia gi;
       gi.xc = Vec3(c3.real(0), c3.real(1), c3.real(2));
@@ -245,11 +249,7 @@ struct Reader {
           c5.fail(q,
                   "initial velocities here are not supported (use *INITIAL_VELOCITY_GENERATION)");
       p.inertia = gi;
-      if (part_where.count(p.id))
-        fail(cards[k + 1], "*PART: duplicate part id " + id_str(p.id) + " (first at " +
-                               part_where[p.id]->where() + ")");
-      part_where[p.id] = cards[k + 1];
-      model.parts.push_back(p);
+      add_part(p, cards[k + 1]);
     }
   }
 
