@@ -3,6 +3,7 @@
 // JSON, ParaView and PNG outputs and print the comparison with the measurement when one exists.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -364,6 +365,11 @@ int run_command(const std::vector<std::string>& args) {
       "\n  time: build and mesh %.1f s, solve %.1f s, measure %.1f s, write %.1f s; "
       "outputs in %s\n",
       t_build, t_solve, t_measure, t_write, out.c_str());
+  if (!quasi_static && rr.wall_s > 0.0)
+    std::printf(
+        "  contact: %.1f s of the solver's %.1f s (%.1f %%), %ld cycles, %.1f ms per cycle\n",
+        rr.contact_wall_s, rr.wall_s, 100.0 * rr.contact_wall_s / rr.wall_s, rr.cycles,
+        1e3 * rr.wall_s / std::max(1L, rr.cycles));
   return rr.ok ? kOk : kSolverFailure;
 }
 

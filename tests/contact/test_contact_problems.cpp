@@ -220,6 +220,43 @@ TEST(Incline, ExplicitSticksBelowTheFrictionAngle) {
   EXPECT_EQ(r.contacts[0].sliding_nodes, 0);
 }
 
+// The rigid wall by the constraint method (RWPNAL 0, CT-12) against the penalty (RWPNAL -1)
+// at 15 degrees (tan 0.27 < 0.3), under mass damping: both carry the weight (the constraint's
+// force must not lose the damping factor: it read 12 % low at D = 800 /s before), nothing is
+// behind the constraint wall after a cycle, the penalty wall is penetrated, and the block
+// sticks. Measured 2026-12-14: slip 0.018 mm (constraint; a few edge nodes micro-slip, where
+// per-node Coulomb says so) against 0.16 mm (penalty: the tangential load follows the spring
+// stiffness); sliding would travel about 8 mm.
+TEST(Incline, ExplicitConstraintAndPenaltyWallsBothHoldTheBlock) {
+  const double W = 1e-6 * 1000.0 * 9810.0;  // m g, m = rho V
+  double slip[2], pen[2];
+  for (int k = 0; k < 2; ++k) {
+    Model m = incline(15.0, 0.3, false);
+    m.controls.contact_rwpnal = k == 0 ? 0.0 : -1.0;
+    m.controls.damping = 200.0;  // the block's vibration damped out by the end
+    solve::ExplicitSolver ex(m);
+    const auto r = ex.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    slip[k] = std::abs(mean_x(m, ex.displacement()));
+    pen[k] = r.contacts[0].max_penetration;
+    EXPECT_NEAR(r.contacts[0].force_on_master.norm(), W, 0.002 * W) << "RWPNAL " << k;
+    EXPECT_LT(std::abs(velocity_x(ex)), 1.0) << "RWPNAL " << k;
+    double zmin = 1e9;
+    for (std::size_t i = 0; i < m.num_nodes(); ++i)
+      zmin = std::min(zmin, m.coords[i].z() + ex.displacement()[3 * i + 2]);
+    if (k == 0) {
+      EXPECT_GE(zmin, -1e-12) << "a node left behind the wall";
+    } else {
+      EXPECT_LT(zmin, -1e-6) << "a penalty wall is penetrated";
+    }
+  }
+  std::printf(
+      "15 degrees: slip %.3g mm (constraint) / %.3g mm (penalty); penetration %.3g / %.3g mm\n",
+      slip[0], slip[1], pen[0], pen[1]);
+  EXPECT_LT(slip[0], 0.05);
+  EXPECT_GT(slip[1], 5 * slip[0]);
+}
+
 TEST(Incline, ExplicitSlidesWithTheClosedFormAcceleration) {
   const double t = 30.0 * M_PI / 180.0, mu = 0.3;
   Model m = incline(30.0, mu, false);

@@ -2,12 +2,15 @@
 // the augmented Lagrangian, force against indentation within 3 %. Measured 2026-12-13: +1.7 %
 // at d = 0.05 mm and +2.6 % at d = 0.1 mm (R = 20 mm, E = 1 MPa, nu = 0.3; the block's finite
 // size and the mesh, 10 elements across the contact radius, make it stiffer). Bonded layer
-// (h = 5 mm, nu = 0.49, Dimitriadis factor 1.44 at d = 0.1 mm): -1.6 % and -1.7 %.
+// (h = 5 mm, nu = 0.49, Dimitriadis factor 1.44 at d = 0.1 mm): -1.6 % and -1.7 %. Explicit
+// (kinematic wall, CT-12) against quasi-static on a 14^3 block, 2026-12-14: 0.216254 N against
+// 0.21545 N (+0.37 %, goal 2 %), energy balance 6e-7, 7,654 cycles, 15 s.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
+#include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "support/block_model.hpp"
 
@@ -30,8 +33,9 @@ struct Block {
   bool bonded = false;  // bottom fixed in all directions (else on rollers)
 };
 
-std::vector<std::pair<double, double>> hertz_run(double E, double nu, double R, double d,
-                                                 const Block& blk = {}) {
+/// The Hertz model: the graded quarter block and the rigid sphere moved down by d over the
+/// time 0..1 (curve 1).
+Model hertz_model(double E, double nu, double R, double d, const Block& blk) {
   const double L = blk.L, H = blk.H, r = blk.r;
   const int n = blk.n, nz = blk.nz;
   BoxSpec s;
@@ -61,6 +65,12 @@ std::vector<std::pair<double, double>> hertz_run(double E, double nu, double R, 
   w.motion_dir = -Vec3::UnitZ();
   m.rigid_walls.push_back(w);
   m.controls.end_time = 1.0;
+  return m;
+}
+
+std::vector<std::pair<double, double>> hertz_run(double E, double nu, double R, double d,
+                                                 const Block& blk = {}) {
+  const Model m = hertz_model(E, nu, R, d, blk);
   solve::QuasiStaticOptions o;
   o.initial_steps = 2;
   o.augmentations = 10;
@@ -130,5 +140,46 @@ TEST(Hertz, SphereOnABondedLayer) {
       EXPECT_NEAR(F, ref, 0.05 * ref) << "d = " << di;
     }
   }
+}
+}  // namespace
+
+namespace {
+// Explicit and quasi-static on the same Hertz model (issue: "agree within 2 %"): the sphere
+// pushed in by the explicit solver over 10 ms, held 20 ms under mass damping, its wall a
+// kinematic constraint (CT-12); the quasi-static solve with the augmented Lagrangian. A
+// smaller block than above (30 mm, 14 graded elements a side) keeps the explicit run short;
+// the comparison is between the solvers on one mesh, not against Hertz.
+TEST(Hertz, ExplicitAgreesWithQuasiStatic) {
+  const double E = 1.0, nu = 0.3, R = 20.0, d = 0.1;
+  Block b;
+  b.L = b.H = 30.0;
+  b.n = b.nz = 14;
+  b.r = b.rz = 1.25;
+  const auto fd = hertz_run(E, nu, R, d, b);
+  ASSERT_FALSE(fd.empty());
+  const double f_qs = fd.back().second;
+  Model m = hertz_model(E, nu, R, d, b);
+  const double t_ramp = 0.010, t_end = 0.030;
+  m.curves[0].a = {0.0, t_ramp, t_end};
+  m.curves[0].o = {0.0, d, d};
+  m.controls.end_time = t_end;
+  m.controls.damping = 1000.0;  // mass damping near critical for the block's lowest mode
+  solve::ExplicitSolver ex(m);
+  const auto r = ex.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_FALSE(r.contacts.empty());
+  const double f_ex = 4.0 * r.contacts[0].force_on_master.z();
+  const double Es = E / (1 - nu * nu);
+  const double hertz = 4.0 / 3.0 * Es * std::sqrt(R) * std::pow(d, 1.5);  // physics.md
+  std::printf(
+      "Hertz d %.2f mm: explicit %.6g N, quasi-static %.6g N (%+.2f %%), Hertz %.6g N; %ld "
+      "cycles, largest penetration %.2e mm, energy balance %.2e\n",
+      d, f_ex, f_qs, 100 * (f_ex / f_qs - 1), hertz, r.cycles, r.contacts[0].max_penetration,
+      r.energy.balance_error);
+  EXPECT_NEAR(f_ex, f_qs, 0.02 * std::abs(f_qs));
+  // what a cycle's prediction puts behind the wall before the constraint takes it back: a
+  // penalty wall would leave a lasting penetration of this size or more
+  EXPECT_LT(r.contacts[0].max_penetration, 0.01 * d);
+  EXPECT_LT(r.energy.balance_error, 0.01);
 }
 }  // namespace

@@ -96,6 +96,7 @@ TEST(KeywordReader, ContactKeywords) {
   ASSERT_EQ(m.segment_sets.size(), 1u);
   EXPECT_EQ(m.segment_sets[0].segments[0][0], 4);  // node 5 is index 4
   EXPECT_EQ(m.controls.contact_slsfac, 0.2);
+  EXPECT_EQ(m.controls.contact_rwpnal, -1.5);  // walls by penalty, scaled 1.5 (CT-12)
   ASSERT_EQ(m.contacts.size(), 2u);
   const ContactInterface& a = m.contacts[0];
   EXPECT_EQ(a.id, 7);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "penalty_law.hpp"
 #include "seatfe/contact/closest_point_search.hpp"
@@ -136,6 +137,11 @@ struct ContactSystem::Impl {
   std::vector<Vec3> wall_force_ref;
   double wall_work_done = 0.0;
   std::vector<double> xref;
+  // rigid walls by the constraint method (CT-12)
+  bool kinematic = false;
+  std::vector<char> kin_node;            // per model node
+  std::vector<Vec3> kin_off_prev;        // walls' offsets at the last constrain_walls
+  std::vector<InterfaceResult> kin_res;  // per result, from the last constrain_walls
   double max_w2 = 0.0;
   std::vector<double> spring_k;   ///< Gershgorin row sums of the penalty springs per node (CT-4)
   std::vector<int> spring_nodes;  ///< the nodes with a non-zero row sum this evaluation
@@ -229,7 +235,9 @@ struct ContactSystem::Impl {
         p.wall_local.push_back(local_all[n]);
         hmean += h_all[n] / std::max<std::size_t>(1, p.nodes.size());
       }
-      p.scale = slsfac * w.stiffness_scale;
+      // RWPNAL scales the wall penalty when it is not 0 (CT-12)
+      const double rw = std::abs(m.controls.contact_rwpnal);
+      p.scale = slsfac * w.stiffness_scale * (rw > 0.0 ? rw : 1.0);
       p.soft = 1;
       p.sofscl = 0.1;
       p.fs = p.fd = w.friction;
@@ -359,6 +367,7 @@ struct ContactSystem::Impl {
         q = Pair{};
         if (!p.enabled[i]) continue;
         const int sn = p.nodes[i];
+        if (w && kinematic && kin_node[std::size_t(sn)]) continue;  // held by constraint (CT-12)
         const Vec3 xp = node_x(x, sn);
         double g = 0.0;
         Vec3 slip = xp - node_x(xref.data(), sn);
@@ -470,6 +479,15 @@ struct ContactSystem::Impl {
                 K->push_back({3 * nodes[a] + r, 3 * nodes[b] + c, coef[a] * coef[b] * M(r, c)});
       }
     }
+    if (kinematic)  // the constraint forces of this cycle (CT-12)
+      for (std::size_t r = 0; r < results.size(); ++r) {
+        const InterfaceResult& kr = kin_res[r];
+        results[r].force_on_slave += kr.force_on_slave;
+        results[r].force_on_master += kr.force_on_master;
+        results[r].active_nodes += kr.active_nodes;
+        results[r].sliding_nodes += kr.sliding_nodes;
+        results[r].max_penetration = std::max(results[r].max_penetration, kr.max_penetration);
+      }
     // the springs' frequency bound: the largest Gershgorin row sum over the nodal mass (CT-4)
     if (!mass.empty())
       for (int n : spring_nodes)
@@ -535,6 +553,80 @@ void ContactSystem::set_time(double t, const std::function<double(Id, double)>& 
     }
     s.wall_t[k] = t;
   }
+}
+
+void ContactSystem::set_wall_constraint(const std::vector<char>& node_ok) {
+  Impl& s = *impl_;
+  if (node_ok.size() != s.model.num_nodes())
+    throw std::invalid_argument("set_wall_constraint: one flag per node expected");
+  s.kinematic = !s.model.rigid_walls.empty();
+  s.kin_node = node_ok;
+  s.kin_off_prev = s.wall_off;
+  s.kin_res.clear();
+  for (const auto& r : s.results) s.kin_res.push_back({r.kind, r.id});
+}
+
+WallConstraintWork ContactSystem::constrain_walls(double dt, double dt_prev, double dtavg,
+                                                  const double* x, const double* v_old, double* v,
+                                                  const std::vector<char>& free_dof) {
+  Impl& s = *impl_;
+  WallConstraintWork work;
+  if (!s.kinematic || dt <= 0.0 || dtavg <= 0.0) return work;
+  for (auto& r : s.kin_res) r = InterfaceResult{r.kind, r.id};
+  for (const auto& p : s.passes) {
+    if (p.wall < 0) continue;
+    const RigidWall& w = s.model.rigid_walls[std::size_t(p.wall)];
+    const Vec3 off = s.wall_off[std::size_t(p.wall)];
+    const Vec3 vw = (off - s.kin_off_prev[std::size_t(p.wall)]) / dt;  // the wall's velocity
+    const double mu = p.fs;
+    InterfaceResult& res = s.kin_res[std::size_t(p.result)];
+    for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+      const int n = p.nodes[i];
+      const auto un = std::size_t(n);
+      if (!p.enabled[i] || !s.kin_node[un] || s.mass.empty() || s.mass[un] <= 0.0) continue;
+      const Vec3 vb(v[3 * un], v[3 * un + 1], v[3 * un + 2]);
+      const Vec3 xp = node_x(x, n) + dt * vb;  // the predicted position at t^{n+1}
+      double g = 0.0, r = 0.0;
+      Vec3 nrm, c;
+      if (!wall_gap(w, off, xp, g, nrm, c, r) || g >= 0.0) continue;
+      // deeper than the node's surface size: it came from the far side, not this wall's node
+      if (p.node_h[i] > 0.0 && g < -p.node_h[i]) continue;
+      const Vec3 P(free_dof[3 * un] ? 1.0 : 0.0, free_dof[3 * un + 1] ? 1.0 : 0.0,
+                   free_dof[3 * un + 2] ? 1.0 : 0.0);
+      const Vec3 Pn = P.cwiseProduct(nrm);
+      const double nPn = nrm.dot(Pn);
+      if (nPn < 1e-6) continue;  // no free dof along the normal
+      // back onto the wall along the normal over the free dofs: dv = -g / (dt n.Pn) P n (CT-12)
+      Vec3 dv = (-g / (dt * nPn)) * Pn;
+      if (mu > 0.0) {  // Coulomb: |m dv_t| <= mu |m dv_n|, stick below it (CT-12)
+        const Vec3 vr = vb + dv - vw;
+        const Vec3 vt = P.cwiseProduct(vr - vr.dot(nrm) * nrm);
+        const double jn = dv.norm(), vtn = vt.norm();
+        if (vtn <= mu * jn) {
+          dv -= vt;
+        } else {
+          dv -= (mu * jn / vtn) * vt;
+          ++res.sliding_nodes;
+        }
+      }
+      const Vec3 va = vb + dv;
+      for (int k = 0; k < 3; ++k) v[3 * un + k] = va[k];
+      const double m = s.mass[un];
+      const Vec3 F = (m / dtavg) * dv;  // the wall's force on the node at t^n (CT-12)
+      const Vec3 vo(v_old[3 * un], v_old[3 * un + 1], v_old[3 * un + 2]);
+      // its work over both half intervals beside t^n (trapezoid, EX-10) and the change of the
+      // kinetic energy at t^n, taken from the mean of the half-step velocities (EX-9)
+      work.work += 0.5 * F.dot(dt_prev * vo + dt * va);
+      work.kinetic_change += 0.125 * m * ((vo + va).squaredNorm() - (vo + vb).squaredNorm());
+      work.mv2_change += m * (va.squaredNorm() - vb.squaredNorm());
+      res.force_on_slave += F;
+      res.force_on_master -= F;
+      ++res.active_nodes;
+      res.max_penetration = std::max(res.max_penetration, -g);
+    }
+  }
+  s.kin_off_prev = s.wall_off;
+  return work;
 }
 
 void ContactSystem::evaluate(const double* x, double dt, std::vector<double>& f,

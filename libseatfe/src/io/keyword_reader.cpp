@@ -894,6 +894,7 @@ struct Reader {
     const double f = c.real(0);
     if (f < 0.0) c.fail(0, "must be >= 0");
     model.controls.contact_slsfac = f == 0.0 ? 0.1 : f;
+    model.controls.contact_rwpnal = c.real(1);  // blank: 0, the constraint method (CT-12)
   }
   /// Card 3 of a finite flat wall: the L edge and the two lengths (contact.md, CT-7).
   static void flat_extent(Block& b, RigidWall& w) {

@@ -208,7 +208,8 @@ void write_keyword(const Model& m, std::ostream& out) {
         << "," << num(iv.v.z()) << "\n"
         << num(iv.centre.x()) << "," << num(iv.centre.y()) << "," << num(iv.centre.z()) << ","
         << num(iv.axis.x()) << "," << num(iv.axis.y()) << "," << num(iv.axis.z()) << "\n";
-  if (c.contact_slsfac != 0.1) out << "*CONTROL_CONTACT\n" << num(c.contact_slsfac) << "\n";
+  if (c.contact_slsfac != 0.1 || c.contact_rwpnal != 0.0)
+    out << "*CONTROL_CONTACT\n" << num(c.contact_slsfac) << "," << num(c.contact_rwpnal) << "\n";
   for (const auto& ss : m.segment_sets) {
     out << (ss.title.empty() ? "*SET_SEGMENT\n" : "*SET_SEGMENT_TITLE\n");
     if (!ss.title.empty()) title_line(ss.title);

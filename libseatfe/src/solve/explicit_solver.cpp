@@ -48,6 +48,9 @@ struct ExplicitSolver::Impl {
   std::vector<element::CavityLoad> cavities;
   element::PressureLoads pressures;  ///< *LOAD_SEGMENT_SET (loads.md, LD-1)
   bool in_dr = false;                ///< the running phase is dynamic relaxation
+  double contact_wall_s = 0.0;       ///< time in contact evaluations, this run
+  bool wall_constraint = false;      ///< rigid walls by the constraint method (CT-12)
+  std::vector<char> free_dof;        ///< per dof: kFree, for the wall constraint
   std::vector<double> gcav;
 
   Impl(const Model& m, ExplicitOptions o) : model(m), opt(o), disc(m) {
@@ -87,6 +90,23 @@ struct ExplicitSolver::Impl {
       if (model.controls.dt_init > 0.0) co.dt0 = std::min(co.dt0, model.controls.dt_init);
       contact = std::make_unique<contact::ContactSystem>(model, mass, co);
       fcontact.assign(3 * nn, 0.0);
+      if (!model.rigid_walls.empty() && model.controls.contact_rwpnal >= 0.0) {
+        // rigid walls by the constraint method on nodes whose dofs are free or fixed (CT-12)
+        std::vector<char> ok(nn, 0);
+        free_dof.assign(3 * nn, 0);
+        for (std::size_t n = 0; n < nn; ++n) {
+          bool any = false, all = true;
+          for (int k = 0; k < 3; ++k) {
+            const int kind = dof_kind[3 * n + std::size_t(k)];
+            free_dof[3 * n + std::size_t(k)] = kind == kFree;
+            any = any || kind == kFree;
+            all = all && (kind == kFree || kind == kFixed);
+          }
+          ok[n] = any && all;
+        }
+        contact->set_wall_constraint(ok);
+        wall_constraint = true;
+      }
     }
   }
 
@@ -229,6 +249,7 @@ struct ExplicitSolver::Impl {
       for (std::size_t i = 0; i < fint.size(); ++i) fint[i] -= gcav[i];
     }
     if (!contact) return;
+    detail::ScopedTimer timer(contact_wall_s);
     contact->set_time(t, [&](Id id, double tt) { return curve(id, tt); });
     std::fill(fcontact.begin(), fcontact.end(), 0.0);
     contact->evaluate(x.data(), dt, fcontact);
@@ -490,6 +511,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   RunResult res;
+  s.contact_wall_s = 0.0;
   const std::size_t ndof = 3 * s.nn;
   std::vector<double> fint_old(ndof), fext_old(ndof), react(ndof, 0.0), react_old(ndof, 0.0);
   std::vector<double> v_new(ndof, 0.0), a_presc(ndof, 0.0);
@@ -617,6 +639,17 @@ RunResult ExplicitSolver::run(Observer* obs) {
         ke += 0.5 * md * vv * vv;
         if (kind != kRigid) pdamp += D * md * vn * vn;  // bodies are not damped
       }
+      if (s.wall_constraint) {  // nodes the step would put behind a rigid wall (CT-12)
+        detail::ScopedTimer timer(s.contact_wall_s);
+        s.contact->set_time(tn, [&](Id id, double tt) { return s.curve(id, tt); });
+        // a force f changes v^{n+1/2} by dtavg c2 drf f / m (EX-5, EX-8): the constraint's
+        // force is its velocity change over that factor
+        const auto w = s.contact->constrain_walls(dt, first ? 0.0 : dt_prev, dtavg * c2 * drf,
+                                                  s.x.data(), s.v.data(), v_new.data(), s.free_dof);
+        E.external_work += w.work;  // the walls' work (EX-10)
+        if (!first) ke += w.kinetic_change;
+        pdamp += D * w.mv2_change;  // damping power with the corrected velocities (EX-10)
+      }
       E.kinetic = ke;
       if (!dr) {
         // balance at t^n: E_kin + E_int + E_damp - W_ext = E_kin(0) (EX-11)
@@ -729,6 +762,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
     collect_reactions();
   }
   res.wall_s = wall();
+  res.contact_wall_s = s.contact_wall_s;
   return res;
 }
 

@@ -698,10 +698,12 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   KINSetErrHandlerFn(
       kmem, [](int, const char*, const char*, char*, void*) {}, nullptr);
   KINSetScaledStepTol(kmem, 1e-14);
-  // Newton steps solved to a tight relative tolerance: GMRES on the exact tangent makes them
-  // (nearly) exact Newton steps even with a stale preconditioner (QS-3)
+  // inexact Newton: GMRES on the exact tangent to a fixed relative tolerance, so a stale
+  // preconditioner still gives a step close to Newton's (QS-3); with rigid bodies the steps
+  // stay (nearly) exact: their rotation updates stall the line search on inexact steps
   KINSetEtaForm(kmem, KIN_ETACONSTANT);
-  KINSetEtaConstValue(kmem, 1e-6);
+  KINSetEtaConstValue(kmem, s.disc.bodies.empty() ? s.opt.linear_tolerance
+                                                  : std::min(s.opt.linear_tolerance, 1e-6));
 
   std::vector<double> u_conv = s.u, R(s.neq), fext_old(ndof, 0.0), fpress_old(ndof, 0.0);
   std::vector<double> react(ndof, 0.0), react_old(ndof, 0.0);

@@ -45,7 +45,7 @@ upper parts
 20
 5,6,7,8
 *CONTROL_CONTACT
-0.2
+0.2,-1.5
 *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_ID
 7,seat to body
 10,1,2,3

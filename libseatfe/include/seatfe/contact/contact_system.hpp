@@ -45,6 +45,16 @@ struct InterfaceResult {
   double max_penetration = 0.0;         ///< mm, beyond the baseline
 };
 
+/// Energy terms of one cycle of the rigid-wall constraint (CT-12), N mm: the walls' work on
+/// the nodes (their forces at t^n over the half intervals beside it) and the change the
+/// velocity corrections make to the kinetic energy at t^n and to sum m |v^{n+1/2}|^2 (what
+/// mass damping dissipates is proportional to it).
+struct WallConstraintWork {
+  double work = 0.0;
+  double kinetic_change = 0.0;
+  double mv2_change = 0.0;
+};
+
 /// Nodal contact forces and pressures on one surface (CT-8).
 struct SurfaceLoad {
   Id interface_id = 0;
@@ -81,6 +91,23 @@ class ContactSystem {
   void evaluate(const double* x, double dt, std::vector<double>& f,
                 std::vector<StiffnessEntry>* K = nullptr);
 
+  /// Explicit rigid walls by the constraint method (*CONTROL_CONTACT RWPNAL >= 0, contact.md
+  /// CT-12): the nodes flagged here (one flag per model node) are kept on the walls'
+  /// surfaces kinematically instead of by penalty springs. Others (rigid-body and prescribed
+  /// nodes) stay penalty nodes.
+  void set_wall_constraint(const std::vector<char>& node_ok);
+  /// One explicit cycle of the constraint method at the walls' positions of the last
+  /// set_time (t^{n+1}): x holds the coordinates at t^n, v the predicted velocities
+  /// v^{n+1/2}, v_old v^{n-1/2}. Every flagged node whose predicted position x + dt v lies
+  /// behind a wall gets the velocity change that puts it back on the wall along the wall
+  /// normal (on the dofs with free_dof[d] != 0), and Coulomb friction limits the tangential
+  /// change to mu times the normal one (stick below it); v is corrected in place. dtavg: what
+  /// a force f at t^n adds to v^{n+1/2} per unit f / m (the mean of dt and dt_prev, times the
+  /// damping and relaxation factors); the wall's force is m dv / dtavg. The walls' forces
+  /// join results() at the next evaluate().
+  WallConstraintWork constrain_walls(double dt, double dt_prev, double dtavg, const double* x,
+                                     const double* v_old, double* v,
+                                     const std::vector<char>& free_dof);
   /// Accepts the friction state of the last evaluation (explicit: every cycle; implicit: a
   /// converged step) with x as the new reference for slip.
   void commit(const double* x);

@@ -279,6 +279,10 @@ struct Controls {
   bool implicit = false;            ///< *CONTROL_IMPLICIT_GENERAL IMFLAG = 1: quasi-static
   double implicit_dt0 = 0.0;        ///< *CONTROL_IMPLICIT_GENERAL DT0, the first step
   double contact_slsfac = 0.1;      ///< *CONTROL_CONTACT SLSFAC, penalty scale (contact.md)
+  /// *CONTROL_CONTACT RWPNAL, explicit rigid walls (contact.md, CT-12): >= 0 deformable nodes
+  /// by the constraint method, rigid-body and prescribed nodes by penalty (scaled by RWPNAL
+  /// when > 0); < 0 every node by penalty scaled by |RWPNAL|. Implicit: always penalty.
+  double contact_rwpnal = 0.0;
   bool operator==(const Controls&) const = default;
 };
 

@@ -44,6 +44,7 @@ struct RunResult {
   bool dr_converged = false;
   long dr_cycles = 0;
   double wall_s = 0.0;
+  double contact_wall_s = 0.0;  ///< of wall_s: contact search and forces (rigid walls included)
 };
 
 class ExplicitSolver {

@@ -27,6 +27,11 @@ struct QuasiStaticOptions {
   double growth = 1.5;      ///< step growth after an easy step (<= easy_iterations)
   int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::Direct;
+  /// GMRES stops each Newton step at this residual relative to the step's right-hand side
+  /// (inexact Newton, QS-3): 1e-2 keeps Newton's two or three iterations per load step and
+  /// needs about a third of the preconditioner solves of 1e-6 on the peer benchmark. Models
+  /// with rigid bodies use at most 1e-6 (inexact steps stall their rotation updates).
+  double linear_tolerance = 1e-2;
   /// Viscous regularisation eta (1/s^2 scale of the lumped mass) for problems not supported at
   /// the start; it is driven to zero by continuation within each step (see docs). Negative:
   /// automatic, chosen from the tangent when the model has contact (bodies that only touch
