@@ -1,5 +1,7 @@
 // Hertz (physics.md): a rigid sphere pressed into a thick Neo-Hookean block, quasi-static with
-// the augmented Lagrangian, force against indentation within 3 %. Measured 2026-12-13: +1.7 %
+// the augmented Lagrangian, force against indentation within 3 % and the pressure profile
+// p0 sqrt(1 - r^2/a^2) within 5 % of p0 inside 0.8 a (measured 2026-12-14: 2.6 % over 93
+// nodes, nothing beyond 1.2 a). Force measured 2026-12-13: +1.7 %
 // at d = 0.05 mm and +2.6 % at d = 0.1 mm (R = 20 mm, E = 1 MPa, nu = 0.3; the block's finite
 // size and the mesh, 10 elements across the contact radius, make it stiffer). Bonded layer
 // (h = 5 mm, nu = 0.49, Dimitriadis factor 1.44 at d = 0.1 mm): -1.6 % and -1.7 %. Explicit
@@ -9,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
@@ -68,8 +71,9 @@ Model hertz_model(double E, double nu, double R, double d, const Block& blk) {
   return m;
 }
 
-std::vector<std::pair<double, double>> hertz_run(double E, double nu, double R, double d,
-                                                 const Block& blk = {}) {
+std::vector<std::pair<double, double>> hertz_run(
+    double E, double nu, double R, double d, const Block& blk = {},
+    const std::function<void(const Model&, const solve::QuasiStaticSolver&)>& at_end = {}) {
   const Model m = hertz_model(E, nu, R, d, blk);
   solve::QuasiStaticOptions o;
   o.initial_steps = 2;
@@ -92,14 +96,41 @@ std::vector<std::pair<double, double>> hertz_run(double E, double nu, double R, 
   rec.d = d;
   const auto res = qs.run(&rec);
   EXPECT_TRUE(res.ok) << res.error;
+  if (at_end) at_end(m, qs);
   return rec.out;
 }
 
 TEST(Hertz, RigidSphereOnAThickNeoHookeanBlock) {
   const double E = 1.0, nu = 0.3, R = 20.0, d = 0.1;
-  const auto fd = hertz_run(E, nu, R, d);
-  ASSERT_FALSE(fd.empty());
   const double Es = E / (1 - nu * nu);
+  // the pressure profile at d: p0 sqrt(1 - r^2 / a^2), a = sqrt(R d), p0 = 2 E* a / (pi R)
+  // (physics.md), from the wall's nodal pressures (CT-8)
+  const auto profile = [&](const Model& m, const solve::QuasiStaticSolver& qs) {
+    const double a = std::sqrt(R * d), p0 = 2.0 * Es * a / (M_PI * R);
+    const auto W = qs.contact()->wall_loads();
+    ASSERT_EQ(W.size(), 1u);
+    double worst = 0.0, outside = 0.0;
+    int inside = 0;
+    for (std::size_t i = 0; i < W[0].nodes.size(); ++i) {
+      const Vec3 X = m.coords[static_cast<std::size_t>(W[0].nodes[i])];
+      const double r = std::hypot(X.x(), X.y()), p = W[0].node_pressure[i];
+      if (r < 0.8 * a) {
+        worst = std::max(worst, std::abs(p - p0 * std::sqrt(1 - r * r / (a * a))) / p0);
+        ++inside;
+      } else if (r > 1.2 * a) {
+        outside = std::max(outside, p / p0);
+      }
+    }
+    std::printf(
+        "Hertz pressure: %d nodes inside 0.8 a, worst |p - p_Hertz| %.3f p0 (p0 %.4g MPa); "
+        "largest beyond 1.2 a %.3f p0\n",
+        inside, worst, p0, outside);
+    EXPECT_GT(inside, 20);
+    EXPECT_LT(worst, 0.05);
+    EXPECT_LT(outside, 0.02);
+  };
+  const auto fd = hertz_run(E, nu, R, d, {}, profile);
+  ASSERT_FALSE(fd.empty());
   for (const auto& [di, F] : fd) {
     const double hertz = 4.0 / 3.0 * Es * std::sqrt(R) * std::pow(di, 1.5);  // physics.md
     std::printf("Hertz: d %.4f mm  F %.6g N  Hertz %.6g N  error %+.2f %%\n", di, F, hertz,

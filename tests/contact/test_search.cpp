@@ -2,6 +2,7 @@
 // Embree against the brute-force oracle on a random and on a deforming mesh.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "seatfe/contact/closest_point_search.hpp"
@@ -116,6 +117,43 @@ TEST(Search, EmbreeFollowsADeformingMesh) {
       }
     }
   }
+}
+
+// Small motions (a slow drift and shear, 0.05 mm a step on 2.5 mm segments): the padded boxes
+// still hold their segments, so most updates skip the refit, and the hits stay the brute-force
+// scan's (CT-3).
+TEST(Search, EmbreeSkipsRefitsWhileNodesStayWithinTheMargin) {
+  Model m = lumpy_box(ElementType::Hex8, {8, 4, 4}, 3);
+  const auto S = contact::build_surface(m, {SurfaceRef::Kind::Part, 1}, "box");
+  auto emb = contact::make_embree_search(S);
+  auto bf = contact::make_brute_force_search(S);
+  std::vector<double> x(3 * m.num_nodes());
+  std::mt19937 r(7);
+  std::uniform_real_distribution<double> u(-3, 23);
+  const int steps = 100;
+  for (int step = 0; step < steps; ++step) {
+    const double t = 0.05 * step;
+    for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+      const Vec3& c = m.coords[i];
+      x[3 * i] = c.x() + t + 0.02 * t * c.z();
+      x[3 * i + 1] = c.y();
+      x[3 * i + 2] = c.z() - 0.5 * t;
+    }
+    emb->update(x.data());
+    bf->update(x.data());
+    for (int q = 0; q < 100; ++q) {
+      const Vec3 p(u(r) + t, u(r) * 0.6, u(r) * 0.8 - 0.5 * t);
+      contact::SurfaceHit a, b;
+      const bool fa = emb->closest(p, 3.0, a), fb = bf->closest(p, 3.0, b);
+      ASSERT_EQ(fa, fb) << "step " << step << " query " << q;
+      if (fa) {
+        EXPECT_NEAR(a.distance2, b.distance2, 1e-12 * (1 + b.distance2));
+      }
+    }
+  }
+  std::printf("%d updates, %ld refits\n", steps, emb->refits());
+  EXPECT_LT(emb->refits(), steps / 4);
+  EXPECT_GE(emb->refits(), 2);
 }
 
 TEST(Search, ExcludedNodeSkipsItsSegments) {

@@ -115,7 +115,8 @@ struct Pass {
   std::vector<char> enabled;
   std::vector<Pair> pair;
   std::vector<Vec3> ft_commit;
-  std::vector<double> aug;  // augmented-Lagrangian penetration offsets (CT-11)
+  std::vector<double> aug;         // augmented-Lagrangian penetration offsets (CT-11)
+  std::vector<Vec3> kin_f, kin_n;  // walls by constraint: force and normal, last cycle (CT-12)
   bool friction() const { return fs > 0.0 || fd > 0.0; }
 };
 
@@ -245,8 +246,13 @@ struct ContactSystem::Impl {
       p.d0 = opt.scheme == Scheme::Implicit ? opt.smoothing * hmean : 0.0;
       passes.push_back(std::move(p));
     }
-    for (const auto& s : surfaces)
-      search.push_back(opt.embree ? make_embree_search(s) : make_brute_force_search(s));
+    // a search structure only for the surfaces that are searched: the model surface of the
+    // rigid walls is not (walls are analytic, CT-7), and refitting it every cycle cost more
+    // than all the walls' work
+    for (std::size_t k = 0; k < surfaces.size(); ++k)
+      search.push_back(static_cast<int>(k) == wall_surface ? nullptr
+                       : opt.embree                        ? make_embree_search(surfaces[k])
+                                                           : make_brute_force_search(surfaces[k]));
     wall_off.assign(m.rigid_walls.size(), Vec3::Zero());
     wall_off_ref = wall_off;
     wall_t.assign(m.rigid_walls.size(), 0.0);
@@ -256,7 +262,8 @@ struct ContactSystem::Impl {
     for (std::size_t i = 0; i < nn; ++i)
       for (int k = 0; k < 3; ++k) xref[3 * i + k] = m.coords[i][k];
     for (const auto& sf : surfaces) ref_normals.push_back(segment_area_normals(sf, xref.data()));
-    for (auto& s : search) s->update(xref.data());
+    for (auto& s : search)
+      if (s) s->update(xref.data());
     for (auto& p : passes) {
       p.g0.assign(p.nodes.size(), 0.0);
       p.enabled.assign(p.nodes.size(), 1);
@@ -341,7 +348,8 @@ struct ContactSystem::Impl {
 
   void evaluate(const double* x, double dt, std::vector<double>& f,
                 std::vector<StiffnessEntry>* K) {
-    for (auto& s : search) s->update(x);
+    for (auto& s : search)
+      if (s) s->update(x);
     for (auto& r : results) {
       const std::string kind = r.kind;
       const Id id = r.id;
@@ -573,8 +581,10 @@ WallConstraintWork ContactSystem::constrain_walls(double dt, double dt_prev, dou
   WallConstraintWork work;
   if (!s.kinematic || dt <= 0.0 || dtavg <= 0.0) return work;
   for (auto& r : s.kin_res) r = InterfaceResult{r.kind, r.id};
-  for (const auto& p : s.passes) {
+  for (auto& p : s.passes) {
     if (p.wall < 0) continue;
+    p.kin_f.assign(p.nodes.size(), Vec3::Zero());
+    p.kin_n.assign(p.nodes.size(), Vec3::Zero());
     const RigidWall& w = s.model.rigid_walls[std::size_t(p.wall)];
     const Vec3 off = s.wall_off[std::size_t(p.wall)];
     const Vec3 vw = (off - s.kin_off_prev[std::size_t(p.wall)]) / dt;  // the wall's velocity
@@ -619,6 +629,8 @@ WallConstraintWork ContactSystem::constrain_walls(double dt, double dt_prev, dou
       work.work += 0.5 * F.dot(dt_prev * vo + dt * va);
       work.kinetic_change += 0.125 * m * ((vo + va).squaredNorm() - (vo + vb).squaredNorm());
       work.mv2_change += m * (va.squaredNorm() - vb.squaredNorm());
+      p.kin_f[i] = F;
+      p.kin_n[i] = nrm;
       res.force_on_slave += F;
       res.force_on_master -= F;
       ++res.active_nodes;
@@ -741,6 +753,42 @@ std::vector<SurfaceLoad> ContactSystem::surface_loads() const {
       const auto& seg = sf.segments[k];
       const int nv = Surface::is_triangle(seg) ? 3 : 4;
       for (int v = 0; v < nv; ++v) L.segment_pressure[k] += L.node_pressure[local(sf, seg[v])] / nv;
+    }
+  }
+  return out;
+}
+
+std::vector<WallLoad> ContactSystem::wall_loads() const {
+  const Impl& s = *impl_;
+  std::vector<WallLoad> out(s.model.rigid_walls.size());
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].wall_id = s.model.rigid_walls[k].id;
+  if (s.wall_surface < 0) return out;
+  const Surface& ws = s.surfaces[std::size_t(s.wall_surface)];
+  const std::vector<Vec3>& an = s.ref_normals[std::size_t(s.wall_surface)];
+  for (const auto& p : s.passes) {
+    if (p.wall < 0) continue;
+    WallLoad& L = out[std::size_t(p.wall)];
+    for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+      const Pair& q = p.pair[i];
+      Vec3 F = Vec3::Zero(), n = Vec3::Zero();
+      double fn = 0.0;
+      if (q.active) {  // penalty
+        F = q.fn * q.n + q.ft;
+        n = q.n;
+        fn = q.fn;
+      } else if (i < p.kin_f.size() && p.kin_f[i].squaredNorm() > 0.0) {  // constraint
+        F = p.kin_f[i];
+        n = p.kin_n[i];
+        fn = F.dot(n);
+      } else {
+        continue;
+      }
+      L.nodes.push_back(p.nodes[i]);
+      for (int k = 0; k < 3; ++k) L.node_force.push_back(F[k]);
+      // the normal force over the node's area that faces the wall (CT-8)
+      const double A =
+          p.wall_local[i] >= 0 ? facing_area(ws, an, std::size_t(p.wall_local[i]), n) : 0.0;
+      L.node_pressure.push_back(A > 0.0 ? fn / A : 0.0);
     }
   }
   return out;

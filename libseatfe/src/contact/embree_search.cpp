@@ -1,12 +1,15 @@
 // Closest-point search with Embree: one user primitive per segment, bounds computed from the
-// double coordinates and rounded outward, rtcPointQuery with a callback that measures in double
-// and shrinks the query radius (docs/theory/contact.md, CT-3). The hierarchy is refitted on every
-// update and rebuilt every kRebuildEvery updates.
+// double coordinates, padded by a margin and rounded outward, rtcPointQuery with a callback that
+// measures in double and shrinks the query radius (docs/theory/contact.md, CT-3). The hierarchy
+// is refitted only when a surface node has moved more than the margin (along any axis) since
+// the last refit, so every box still holds its segment, and rebuilt every kRebuildEvery refits.
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "seatfe/contact/closest_point_search.hpp"
 
@@ -30,6 +33,9 @@ float up(double v) {
 class EmbreeSearch final : public ClosestPointSearch {
  public:
   explicit EmbreeSearch(const Surface& s) : s_(s) {
+    double h = 0.0;  // margin: a quarter of the mean segment size (CT-3)
+    for (double v : s_.seg_size) h += v;
+    margin_ = s_.seg_size.empty() ? 0.0 : 0.25 * h / static_cast<double>(s_.seg_size.size());
     device_ = rtcNewDevice("threads=1");
     if (!device_) throw std::runtime_error("Embree: cannot create a device");
     scene_ = rtcNewScene(device_);
@@ -54,6 +60,19 @@ class EmbreeSearch final : public ClosestPointSearch {
 
   void update(const double* x) override {
     x_ = x;
+    if (!x_ref_.empty()) {  // every node within the margin of where the boxes were made?
+      double moved = 0.0;
+      const long nn = static_cast<long>(s_.nodes.size());
+#pragma omp parallel for reduction(max : moved) schedule(static) if (nn > 20000)
+      for (long i = 0; i < nn; ++i)
+        for (int k = 0; k < 3; ++k)
+          moved = std::max(moved, std::abs(x[3 * s_.nodes[std::size_t(i)] + k] -
+                                           x_ref_[3 * std::size_t(i) + std::size_t(k)]));
+      if (moved <= margin_) return;
+    }
+    x_ref_.resize(3 * s_.nodes.size());
+    for (std::size_t i = 0; i < s_.nodes.size(); ++i)
+      for (std::size_t k = 0; k < 3; ++k) x_ref_[3 * i + k] = x[3 * std::size_t(s_.nodes[i]) + k];
     const bool rebuild = updates_ % kRebuildEvery == 0;
     rtcSetGeometryBuildQuality(geom_, rebuild ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_REFIT);
     if (rebuild) ++builds_;
@@ -63,6 +82,7 @@ class EmbreeSearch final : public ClosestPointSearch {
   }
 
   long builds() const override { return builds_; }
+  long refits() const override { return updates_; }
 
   bool closest(const Vec3& p, double radius, SurfaceHit& hit, int exclude,
                const Vec3* facing) const override {
@@ -100,8 +120,8 @@ class EmbreeSearch final : public ClosestPointSearch {
     for (int a = 0; a < 4; ++a)
       for (int k = 0; k < 3; ++k) {
         const double v = self->x_[3 * n[a] + k];
-        lo[k] = std::min(lo[k], v);
-        hi[k] = std::max(hi[k], v);
+        lo[k] = std::min(lo[k], v - self->margin_);
+        hi[k] = std::max(hi[k], v + self->margin_);
       }
     RTCBounds* b = args->bounds_o;
     b->lower_x = down(lo[0]);
@@ -136,7 +156,9 @@ class EmbreeSearch final : public ClosestPointSearch {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   RTCGeometry geom_ = nullptr;
-  long updates_ = 0, builds_ = 0;
+  long updates_ = 0, builds_ = 0;  // refits and rebuilds
+  double margin_ = 0.0;
+  std::vector<double> x_ref_;  // surface node coordinates at the last refit
 };
 
 }  // namespace

@@ -30,6 +30,9 @@ class ClosestPointSearch {
                        const Vec3* facing = nullptr) const = 0;
   /// Number of full hierarchy builds so far (refits not counted).
   virtual long builds() const { return 0; }
+  /// Number of hierarchy updates (refits and builds) so far: updates where no node moved more
+  /// than the box margin leave the hierarchy as it is (CT-3).
+  virtual long refits() const { return 0; }
 };
 
 std::unique_ptr<ClosestPointSearch> make_embree_search(const Surface& s);

@@ -65,6 +65,16 @@ struct SurfaceLoad {
   std::vector<double> segment_pressure;
 };
 
+/// The nodes a rigid wall pushes at its last evaluation (penalty) or cycle (constraint, CT-12)
+/// with the wall's force on each and the normal pressure: the force along the wall normal
+/// over the node's facing area (CT-8).
+struct WallLoad {
+  Id wall_id = 0;
+  std::vector<int> nodes;             ///< model node indices
+  std::vector<double> node_force;     ///< 3 per node, N, on the node
+  std::vector<double> node_pressure;  ///< MPa, compression positive
+};
+
 /// A penetration found in the reference configuration.
 struct InitialPenetration {
   std::string where;  ///< "contact 1 (slave on master)" or "rigid wall 2"
@@ -133,6 +143,8 @@ class ContactSystem {
   std::vector<InterfaceResult> results() const;
   /// Nodal forces and pressures per surface for the last evaluation (deformable interfaces).
   std::vector<SurfaceLoad> surface_loads() const;
+  /// Nodal forces and pressures of every rigid wall (one entry per wall, model order).
+  std::vector<WallLoad> wall_loads() const;
   const std::vector<InitialPenetration>& initial_penetrations() const;
   /// "contact 2: 14 of 30 nodes sliding" for every interface with sliding nodes (messages).
   std::string sliding_summary() const;

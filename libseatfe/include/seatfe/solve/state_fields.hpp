@@ -54,6 +54,12 @@ StateFields state_fields(const Model& model, const Solver& solver, const std::ve
         for (int k = 0; k < 3; ++k) f.contact_force[3 * n + k] += L.node_force[3 * i + k];
         f.contact_pressure[n] = std::max(f.contact_pressure[n], L.node_pressure[i]);
       }
+    for (const auto& W : cs->wall_loads())  // rigid walls (CT-12)
+      for (std::size_t i = 0; i < W.nodes.size(); ++i) {
+        const auto n = static_cast<std::size_t>(W.nodes[i]);
+        for (int k = 0; k < 3; ++k) f.contact_force[3 * n + k] += W.node_force[3 * i + k];
+        f.contact_pressure[n] = std::max(f.contact_pressure[n], W.node_pressure[i]);
+      }
   }
   return f;
 }
