@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 #include <random>
 
 #include "seatfe/contact/closest_point_search.hpp"
@@ -87,73 +88,65 @@ TEST(Search, EmbreeMatchesBruteForceOnRandomMeshes) {
   }
 }
 
-TEST(Search, EmbreeFollowsADeformingMesh) {
+/// Moves the lumpy box through `steps` configurations (`place(t, c)` gives a node's position
+/// at pseudo-time t from its reference c), updates both searches and checks `queries` random
+/// points per step (shifted by `shift(t)`) against the brute-force oracle. Returns the Embree
+/// search's refit count.
+long follow_against_oracle(int steps, double dt, int queries, unsigned seed,
+                           const std::function<Vec3(double, const Vec3&)>& place,
+                           const std::function<Vec3(double)>& shift) {
   Model m = lumpy_box(ElementType::Hex8, {8, 4, 4}, 3);
   const auto S = contact::build_surface(m, {SurfaceRef::Kind::Part, 1}, "box");
   auto emb = contact::make_embree_search(S);
   auto bf = contact::make_brute_force_search(S);
   std::vector<double> x(3 * m.num_nodes());
-  std::mt19937 r(5);
+  std::mt19937 r(seed);
   std::uniform_real_distribution<double> u(-3, 23);
-  for (int step = 0; step < 30; ++step) {  // refits, and one rebuild per 200 updates
-    const double t = 0.1 * step;
+  for (int step = 0; step < steps; ++step) {
+    const double t = dt * step;
     for (std::size_t i = 0; i < m.num_nodes(); ++i) {
-      const Vec3& c = m.coords[i];
-      // bending and twisting, a large smooth deformation
-      x[3 * i] = c.x();
-      x[3 * i + 1] = c.y() * std::cos(0.05 * t * c.x()) - c.z() * std::sin(0.05 * t * c.x());
-      x[3 * i + 2] = c.y() * std::sin(0.05 * t * c.x()) + c.z() * std::cos(0.05 * t * c.x()) +
-                     t * 0.02 * c.x() * c.x();
+      const Vec3 y = place(t, m.coords[i]);
+      for (int k = 0; k < 3; ++k) x[3 * i + k] = y[k];
     }
     emb->update(x.data());
     bf->update(x.data());
-    for (int q = 0; q < 200; ++q) {
-      const Vec3 p(u(r), u(r) * 0.6, u(r) * 0.8);
+    for (int q = 0; q < queries; ++q) {
+      const Vec3 p = Vec3(u(r), u(r) * 0.6, u(r) * 0.8) + shift(t);
       contact::SurfaceHit a, b;
       const bool fa = emb->closest(p, 3.0, a), fb = bf->closest(p, 3.0, b);
-      ASSERT_EQ(fa, fb) << "step " << step << " query " << q;
-      if (fa) {
+      EXPECT_EQ(fa, fb) << "step " << step << " query " << q;
+      if (fa && fb) {
         EXPECT_NEAR(a.distance2, b.distance2, 1e-12 * (1 + b.distance2));
       }
     }
   }
+  return emb->refits();
+}
+
+TEST(Search, EmbreeFollowsADeformingMesh) {
+  // bending and twisting, a large smooth deformation: refits, and one rebuild per 200
+  const auto bend = [](double t, const Vec3& c) {
+    const double a = 0.05 * t * c.x();
+    return Vec3(c.x(), c.y() * std::cos(a) - c.z() * std::sin(a),
+                c.y() * std::sin(a) + c.z() * std::cos(a) + t * 0.02 * c.x() * c.x());
+  };
+  follow_against_oracle(30, 0.1, 200, 5, bend, [](double) { return Vec3::Zero(); });
 }
 
 // Small motions (a slow drift and shear, 0.05 mm a step on 2.5 mm segments): the padded boxes
 // still hold their segments, so most updates skip the refit, and the hits stay the brute-force
 // scan's (CT-3).
 TEST(Search, EmbreeSkipsRefitsWhileNodesStayWithinTheMargin) {
-  Model m = lumpy_box(ElementType::Hex8, {8, 4, 4}, 3);
-  const auto S = contact::build_surface(m, {SurfaceRef::Kind::Part, 1}, "box");
-  auto emb = contact::make_embree_search(S);
-  auto bf = contact::make_brute_force_search(S);
-  std::vector<double> x(3 * m.num_nodes());
-  std::mt19937 r(7);
-  std::uniform_real_distribution<double> u(-3, 23);
   const int steps = 100;
-  for (int step = 0; step < steps; ++step) {
-    const double t = 0.05 * step;
-    for (std::size_t i = 0; i < m.num_nodes(); ++i) {
-      const Vec3& c = m.coords[i];
-      x[3 * i] = c.x() + t + 0.02 * t * c.z();
-      x[3 * i + 1] = c.y();
-      x[3 * i + 2] = c.z() - 0.5 * t;
-    }
-    emb->update(x.data());
-    bf->update(x.data());
-    for (int q = 0; q < 100; ++q) {
-      const Vec3 p(u(r) + t, u(r) * 0.6, u(r) * 0.8 - 0.5 * t);
-      contact::SurfaceHit a, b;
-      const bool fa = emb->closest(p, 3.0, a), fb = bf->closest(p, 3.0, b);
-      ASSERT_EQ(fa, fb) << "step " << step << " query " << q;
-      if (fa) {
-        EXPECT_NEAR(a.distance2, b.distance2, 1e-12 * (1 + b.distance2));
-      }
-    }
-  }
-  std::printf("%d updates, %ld refits\n", steps, emb->refits());
-  EXPECT_LT(emb->refits(), steps / 4);
-  EXPECT_GE(emb->refits(), 2);
+  const long refits = follow_against_oracle(
+      steps, 0.05, 100, 7,
+      [](double t, const Vec3& c) {
+        return Vec3(c.x() + t + 0.02 * t * c.z(), c.y(), c.z() - 0.5 * t);
+      },
+      [](double t) { return Vec3(t, 0.0, -0.5 * t); });
+  std::printf("%d updates, %ld refits\n", steps, refits);
+  EXPECT_LT(refits, steps / 4);
+  EXPECT_GE(refits, 2);
 }
 
 TEST(Search, ExcludedNodeSkipsItsSegments) {
