@@ -576,7 +576,7 @@ void ContactSystem::set_wall_constraint(const std::vector<char>& node_ok) {
 
 WallConstraintWork ContactSystem::constrain_walls(double dt, double dt_prev, double dtavg,
                                                   const double* x, const double* v_old, double* v,
-                                                  const std::vector<char>& free_dof) {
+                                                  const std::vector<double>& inv_mass) {
   Impl& s = *impl_;
   WallConstraintWork work;
   if (!s.kinematic || dt <= 0.0 || dtavg <= 0.0) return work;
@@ -601,8 +601,8 @@ WallConstraintWork ContactSystem::constrain_walls(double dt, double dt_prev, dou
       if (!wall_gap(w, off, xp, g, nrm, c, r) || g >= 0.0) continue;
       // deeper than the node's surface size: it came from the far side, not this wall's node
       if (p.node_h[i] > 0.0 && g < -p.node_h[i]) continue;
-      const Vec3 P(free_dof[3 * un] ? 1.0 : 0.0, free_dof[3 * un + 1] ? 1.0 : 0.0,
-                   free_dof[3 * un + 2] ? 1.0 : 0.0);
+      const Vec3 P(inv_mass[3 * un] > 0.0 ? 1.0 : 0.0, inv_mass[3 * un + 1] > 0.0 ? 1.0 : 0.0,
+                   inv_mass[3 * un + 2] > 0.0 ? 1.0 : 0.0);  // the free dofs
       const Vec3 Pn = P.cwiseProduct(nrm);
       const double nPn = nrm.dot(Pn);
       if (nPn < 1e-6) continue;  // no free dof along the normal

@@ -50,7 +50,6 @@ struct ExplicitSolver::Impl {
   bool in_dr = false;                ///< the running phase is dynamic relaxation
   double contact_wall_s = 0.0;       ///< time in contact evaluations, this run
   bool wall_constraint = false;      ///< rigid walls by the constraint method (CT-12)
-  std::vector<char> free_dof;        ///< per dof: kFree, for the wall constraint
   std::vector<double> gcav;
 
   Impl(const Model& m, ExplicitOptions o) : model(m), opt(o), disc(m) {
@@ -93,12 +92,10 @@ struct ExplicitSolver::Impl {
       if (!model.rigid_walls.empty() && model.controls.contact_rwpnal >= 0.0) {
         // rigid walls by the constraint method on nodes whose dofs are free or fixed (CT-12)
         std::vector<char> ok(nn, 0);
-        free_dof.assign(3 * nn, 0);
         for (std::size_t n = 0; n < nn; ++n) {
           bool any = false, all = true;
           for (int k = 0; k < 3; ++k) {
             const int kind = dof_kind[3 * n + std::size_t(k)];
-            free_dof[3 * n + std::size_t(k)] = kind == kFree;
             any = any || kind == kFree;
             all = all && (kind == kFree || kind == kFixed);
           }
@@ -645,7 +642,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
         // a force f changes v^{n+1/2} by dtavg c2 drf f / m (EX-5, EX-8): the constraint's
         // force is its velocity change over that factor
         const auto w = s.contact->constrain_walls(dt, first ? 0.0 : dt_prev, dtavg * c2 * drf,
-                                                  s.x.data(), s.v.data(), v_new.data(), s.free_dof);
+                                                  s.x.data(), s.v.data(), v_new.data(), s.inv_mass);
         E.external_work += w.work;  // the walls' work (EX-10)
         if (!first) ke += w.kinetic_change;
         pdamp += D * w.mv2_change;  // damping power with the corrected velocities (EX-10)

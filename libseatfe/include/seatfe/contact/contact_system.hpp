@@ -110,14 +110,15 @@ class ContactSystem {
   /// set_time (t^{n+1}): x holds the coordinates at t^n, v the predicted velocities
   /// v^{n+1/2}, v_old v^{n-1/2}. Every flagged node whose predicted position x + dt v lies
   /// behind a wall gets the velocity change that puts it back on the wall along the wall
-  /// normal (on the dofs with free_dof[d] != 0), and Coulomb friction limits the tangential
-  /// change to mu times the normal one (stick below it); v is corrected in place. dtavg: what
+  /// normal (on the free dofs: those with inv_mass[d] > 0, the solver's inverse masses), and
+  /// Coulomb friction limits the tangential change to mu times the normal one (stick below
+  /// it); v is corrected in place. dtavg: what
   /// a force f at t^n adds to v^{n+1/2} per unit f / m (the mean of dt and dt_prev, times the
   /// damping and relaxation factors); the wall's force is m dv / dtavg. The walls' forces
   /// join results() at the next evaluate().
   WallConstraintWork constrain_walls(double dt, double dt_prev, double dtavg, const double* x,
                                      const double* v_old, double* v,
-                                     const std::vector<char>& free_dof);
+                                     const std::vector<double>& inv_mass);
   /// Accepts the friction state of the last evaluation (explicit: every cycle; implicit: a
   /// converged step) with x as the new reference for slip.
   void commit(const double* x);
