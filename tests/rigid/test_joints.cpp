@@ -98,6 +98,17 @@ struct Crossings : solve::Observer {
   }
 };
 
+/// Runs the pendulum and gives its period: the mean spacing of at least `min_crossings`
+/// upward zero crossings of the bar's centre.
+void measure_period(solve::ExplicitSolver& ex, std::size_t min_crossings, double& period) {
+  Crossings obs;
+  obs.ex = &ex;
+  const auto r = ex.run(&obs);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_GE(obs.t_up.size(), min_crossings);
+  period = (obs.t_up.back() - obs.t_up.front()) / (obs.t_up.size() - 1);
+}
+
 }  // namespace
 
 TEST(Joints, CompoundPendulumHasTheSmallAnglePeriod) {
@@ -109,12 +120,8 @@ TEST(Joints, CompoundPendulumHasTheSmallAnglePeriod) {
   const Mat3 J = b.R * b.inertia.asDiagonal() * b.R.transpose();
   const double Ip = J(0, 0) + b.mass * d * d;
   const double T = 2 * M_PI * std::sqrt(Ip / (b.mass * 9810.0 * d));  // closed form
-  Crossings obs;
-  obs.ex = &ex;
-  const auto r = ex.run(&obs);
-  ASSERT_TRUE(r.ok) << r.error;
-  ASSERT_GE(obs.t_up.size(), 3u);
-  const double measured = (obs.t_up.back() - obs.t_up.front()) / (obs.t_up.size() - 1);
+  double measured = 0.0;
+  ASSERT_NO_FATAL_FAILURE(measure_period(ex, 3u, measured));
   std::printf("pendulum: period %.6f s, closed form %.6f s (%+.3f %%)\n", measured, T,
               100 * (measured / T - 1));
   EXPECT_NEAR(measured, T, 0.005 * T);
@@ -478,12 +485,8 @@ TEST(Joints, GivenMassAndInertiaSetThePendulumPeriod) {
   EXPECT_NEAR((J - gi.inertia).norm(), 0.0, 1e-12);
   const double d = 12.0;
   const double T = 2 * M_PI * std::sqrt((0.05 + gi.mass * d * d) / (gi.mass * 9810.0 * d));
-  Crossings obs;
-  obs.ex = &ex;
-  const auto r = ex.run(&obs);
-  ASSERT_TRUE(r.ok) << r.error;
-  ASSERT_GE(obs.t_up.size(), 2u);
-  const double measured = (obs.t_up.back() - obs.t_up.front()) / (obs.t_up.size() - 1);
+  double measured = 0.0;
+  ASSERT_NO_FATAL_FAILURE(measure_period(ex, 2u, measured));
   std::printf("given inertia: period %.6f s, closed form %.6f s (%+.3f %%)\n", measured, T,
               100.0 * (measured / T - 1.0));
   EXPECT_NEAR(measured, T, 0.005 * T);
