@@ -38,7 +38,7 @@ seatfe_test(test_build unit build/test_seat.cpp build/test_anthropometry.cpp
   build/test_tet_mesher.cpp build/test_body.cpp)
 seatfe_test(test_seat_problems verification build/test_seat_problems.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
-  contact/test_contact_tangent.cpp)
+  contact/test_contact_tangent.cpp contact/test_far_nodes.cpp)
 seatfe_test(test_contact_problems verification contact/test_contact_problems.cpp)
 seatfe_test(test_hertz verification contact/test_hertz.cpp)
 seatfe_test(test_rigid unit rigid/test_rigid_body.cpp)

@@ -57,6 +57,19 @@ std::vector<Vec3> node_normals(const Surface& s, const double* x) {
   return nrm;
 }
 
+/// Outward unit normal of node i of s alone (the same sum as node_normals, for the few nodes
+/// that are searched in a cycle, CT-3).
+Vec3 node_normal(const Surface& s, std::size_t i, const double* x) {
+  Vec3 nrm = Vec3::Zero();
+  for (int q = s.adj_start[i]; q < s.adj_start[i + 1]; ++q) {
+    const auto& seg = s.segments[std::size_t(s.adj[q])];
+    const Vec3 a = node_x(x, seg[0]), b = node_x(x, seg[1]), c = node_x(x, seg[2]);
+    nrm += Surface::is_triangle(seg) ? Vec3((b - a).cross(c - a))
+                                     : Vec3((c - a).cross(node_x(x, seg[3]) - b));
+  }
+  return nrm.normalized();
+}
+
 /// Area-weighted outward normal of every segment of s at x (|n| = area).
 std::vector<Vec3> segment_area_normals(const Surface& s, const double* x) {
   std::vector<Vec3> out(s.size());
@@ -117,6 +130,11 @@ struct Pass {
   std::vector<Vec3> ft_commit;
   std::vector<double> aug;         // augmented-Lagrangian penetration offsets (CT-11)
   std::vector<Vec3> kin_f, kin_n;  // walls by constraint: force and normal, last cycle (CT-12)
+  // far nodes (CT-3): node i is more than radius + far_slack[i] from every master segment when
+  // it was at far_x[i] and the master surface's nodes were within far_motion[i] of its snapshot
+  std::vector<double> far_slack, far_motion;
+  std::vector<Vec3> far_x;
+  std::vector<long> far_epoch;
   bool friction() const { return fs > 0.0 || fd > 0.0; }
 };
 
@@ -144,8 +162,16 @@ struct ContactSystem::Impl {
   std::vector<Vec3> kin_off_prev;        // walls' offsets at the last constrain_walls
   std::vector<InterfaceResult> kin_res;  // per result, from the last constrain_walls
   double max_w2 = 0.0;
-  std::vector<double> spring_k;   ///< Gershgorin row sums of the penalty springs per node (CT-4)
-  std::vector<int> spring_nodes;  ///< the nodes with a non-zero row sum this evaluation
+  std::vector<SurfaceRef> surface_refs;           // what each interface surface was built from
+  std::vector<std::array<int, 2>> iface_surface;  // per interface: slave and master surface
+  // per surface: node coordinates at a snapshot, the largest node motion since, its epoch
+  // (the far-node bound of CT-3)
+  std::vector<std::vector<double>> snap_x;
+  std::vector<double> snap_motion;
+  std::vector<long> snap_epoch;
+  std::vector<double> snap_limit;  // motion after which a surface takes a new snapshot
+  std::vector<double> spring_k;    ///< Gershgorin row sums of the penalty springs per node (CT-4)
+  std::vector<int> spring_nodes;   ///< the nodes with a non-zero row sum this evaluation
 
   Impl(const Model& m, const std::vector<double>& ms, ContactOptions o)
       : model(m), mass(ms), opt(o) {
@@ -155,9 +181,20 @@ struct ContactSystem::Impl {
     for (std::size_t c = 0; c < m.contacts.size(); ++c) {
       const ContactInterface& ci = m.contacts[c];
       const std::string who = "contact " + std::to_string(ci.id);
-      surfaces.push_back(build_surface(m, ci.slave, who + " slave"));
-      surfaces.push_back(build_surface(m, ci.master, who + " master"));
-      const int sa = static_cast<int>(surfaces.size()) - 2, sb = sa + 1;
+      // interfaces that name the same surface share it: one set of normals and one hierarchy
+      auto surface_of = [&](const SurfaceRef& r, const std::string& name) {
+        for (std::size_t k = 0; k < surface_refs.size(); ++k)
+          if (surface_refs[k] == r) {
+            surfaces[k].name += "; " + name;
+            return static_cast<int>(k);
+          }
+        surfaces.push_back(build_surface(m, r, name));
+        surface_refs.push_back(r);
+        return static_cast<int>(surfaces.size()) - 1;
+      };
+      const int sa = surface_of(ci.slave, who + " slave");
+      const int sb = surface_of(ci.master, who + " master");
+      iface_surface.push_back({sa, sb});
       results.push_back({"contact", ci.id});
       for (int dir = 0; dir < (ci.tiebreak ? 1 : 2); ++dir) {
         Pass p;
@@ -264,7 +301,21 @@ struct ContactSystem::Impl {
     for (const auto& sf : surfaces) ref_normals.push_back(segment_area_normals(sf, xref.data()));
     for (auto& s : search)
       if (s) s->update(xref.data());
+    snap_x.resize(surfaces.size());
+    snap_motion.assign(surfaces.size(), 0.0);
+    snap_epoch.assign(surfaces.size(), 0);
+    snap_limit.assign(surfaces.size(), 0.0);
+    for (const auto& p : passes)
+      if (p.interface >= 0 && !p.tiebreak) {
+        double& lim = snap_limit[std::size_t(p.master_surface)];
+        lim = lim > 0.0 ? std::min(lim, 0.25 * p.radius) : 0.25 * p.radius;
+      }
+    for (std::size_t k = 0; k < surfaces.size(); ++k) take_snapshot(k, xref.data());
     for (auto& p : passes) {
+      p.far_slack.assign(p.nodes.size(), 0.0);
+      p.far_motion.assign(p.nodes.size(), 0.0);
+      p.far_x.assign(p.nodes.size(), Vec3::Zero());
+      p.far_epoch.assign(p.nodes.size(), -1);
       p.g0.assign(p.nodes.size(), 0.0);
       p.enabled.assign(p.nodes.size(), 1);
       p.pair.assign(p.nodes.size(), Pair{});
@@ -320,6 +371,37 @@ struct ContactSystem::Impl {
     }
   }
 
+  void take_snapshot(std::size_t k, const double* x) {
+    const Surface& sf = surfaces[k];
+    snap_x[k].resize(3 * sf.nodes.size());
+    for (std::size_t i = 0; i < sf.nodes.size(); ++i)
+      for (std::size_t c = 0; c < 3; ++c)
+        snap_x[k][3 * i + c] = x[3 * std::size_t(sf.nodes[i]) + c];
+    snap_motion[k] = 0.0;
+    ++snap_epoch[k];
+  }
+
+  /// The largest node motion of every searched surface since its snapshot; a new snapshot (and
+  /// so a new epoch, which ends every far node's skip) when it exceeds the surface's limit.
+  void update_snapshots(const double* x) {
+    for (std::size_t k = 0; k < surfaces.size(); ++k) {
+      if (!(snap_limit[k] > 0.0)) continue;
+      const Surface& sf = surfaces[k];
+      const std::vector<double>& X0 = snap_x[k];
+      const long nn = static_cast<long>(sf.nodes.size());
+      double m2 = 0.0;
+#pragma omp parallel for reduction(max : m2) schedule(static) if (nn > 20000)
+      for (long i = 0; i < nn; ++i) {
+        const std::size_t n = std::size_t(sf.nodes[std::size_t(i)]), j = 3 * std::size_t(i);
+        const double dx = x[3 * n] - X0[j], dy = x[3 * n + 1] - X0[j + 1],
+                     dz = x[3 * n + 2] - X0[j + 2];
+        m2 = std::max(m2, dx * dx + dy * dy + dz * dz);
+      }
+      snap_motion[k] = std::sqrt(m2);
+      if (snap_motion[k] > snap_limit[k]) take_snapshot(k, x);
+    }
+  }
+
   double contact_stiffness(const Pass& p, std::size_t i, int seg, double area) const {
     const int n = p.nodes[i];
     // stiffness per unit area of the slave side, of the master segment when softer, times the
@@ -350,6 +432,7 @@ struct ContactSystem::Impl {
                 std::vector<StiffnessEntry>* K) {
     for (auto& s : search)
       if (s) s->update(x);
+    update_snapshots(x);
     for (auto& r : results) {
       const std::string kind = r.kind;
       const Id id = r.id;
@@ -361,14 +444,14 @@ struct ContactSystem::Impl {
     spring_nodes.clear();
     for (auto& p : passes) {
       const long np = static_cast<long>(p.nodes.size());
-      // slave node normals: only master facets facing them are candidates (CT-2)
-      std::vector<Vec3> ns;
-      if (p.slave_surface >= 0) ns = node_normals(surfaces[p.slave_surface], x);
+      const bool far_skip = p.interface >= 0 && !p.tiebreak;  // far nodes skip the search (CT-3)
+      const std::size_t msf = p.master_surface >= 0 ? std::size_t(p.master_surface) : 0;
       const std::vector<Vec3>* an = p.slave_surface >= 0 ? &ref_normals[p.slave_surface]
                                     : p.wall >= 0        ? &ref_normals[wall_surface]
                                                          : nullptr;
       const RigidWall* w = p.wall >= 0 ? &model.rigid_walls[p.wall] : nullptr;
-#pragma omp parallel for schedule(dynamic, 64)
+      long searched = 0, near = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : searched, near)
       for (long ii = 0; ii < np; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
         Pair& q = p.pair[i];
@@ -384,8 +467,27 @@ struct ContactSystem::Impl {
           if (!wall_gap(*w, wall_off[p.wall], xp, g, q.n, c, q.r)) continue;
           slip -= wall_off[p.wall] - wall_off_ref[p.wall];
         } else {
+          // a node still farther than the radius from every master segment: no search (CT-3)
+          if (far_skip && p.far_epoch[i] == snap_epoch[msf] &&
+              (xp - p.far_x[i]).norm() + snap_motion[msf] + p.far_motion[i] < p.far_slack[i])
+            continue;
+          // only master facets facing the slave node's normal are candidates (CT-2)
+          const Vec3 ns = node_normal(surfaces[p.slave_surface], i, x);
+          ++searched;
           SurfaceHit hit;
-          if (!search[p.master_surface]->closest(xp, p.radius, hit, sn, &ns[i])) continue;
+          if (!search[msf]->closest(xp, p.radius, hit, sn, &ns)) {
+            if (!far_skip) continue;
+            // how far is it from any segment, facing or not, up to twice the radius?
+            SurfaceHit any;
+            const double R = 2.0 * p.radius;
+            const double d =
+                search[msf]->closest(xp, R, any, sn, nullptr) ? std::sqrt(any.distance2) : R;
+            p.far_epoch[i] = d > p.radius ? snap_epoch[msf] : -1;
+            p.far_slack[i] = d - p.radius;
+            p.far_x[i] = xp;
+            p.far_motion[i] = snap_motion[msf];
+            continue;
+          }
           g = (xp - hit.point).dot(hit.normal);  // gap along the outward normal (CT-2)
           // a node beside the surface's edge is not over it: its force fades out smoothly with
           // the offset along the surface over a quarter of the segment size (CT-2)
@@ -404,6 +506,7 @@ struct ContactSystem::Impl {
             if (q.w[a] != 0.0) slip -= q.w[a] * (node_x(x, mn[a]) - node_x(xref.data(), mn[a]));
         }
         q.found = true;
+        ++near;
         q.pen = p.g0[i] - g;
         const double pen_eff = q.pen + p.aug[i];  // with the multiplier's offset (CT-11)
         // the slave area that faces the master: the stiffness per unit area times it (CT-1)
@@ -434,6 +537,8 @@ struct ContactSystem::Impl {
       }
       // serial assembly: deterministic
       InterfaceResult& res = results[p.result];
+      res.searched_nodes += searched;
+      res.near_nodes += near;
       for (std::size_t i = 0; i < p.nodes.size(); ++i) {
         const Pair& q = p.pair[i];
         if (!q.active) continue;
@@ -702,7 +807,7 @@ std::vector<SurfaceLoad> ContactSystem::surface_loads() const {
       SurfaceLoad L;
       L.interface_id = s.model.contacts[c].id;
       L.side = side == 0 ? "slave" : "master";
-      L.surface = &s.surfaces[2 * c + side];
+      L.surface = &s.surfaces[std::size_t(s.iface_surface[c][side])];
       out.push_back(std::move(L));
     }
   }
@@ -732,8 +837,8 @@ std::vector<SurfaceLoad> ContactSystem::surface_loads() const {
   // pressure: the normal force over the reference tributary area (CT-8)
   for (auto& L : out) {
     const Surface& sf = *L.surface;
-    // out[j] describes surfaces[j]: the j-th interface side
-    const std::vector<Vec3>& an = s.ref_normals[static_cast<std::size_t>(&L - out.data())];
+    const std::vector<Vec3>& an =
+        s.ref_normals[static_cast<std::size_t>(L.surface - s.surfaces.data())];
     L.node_pressure.assign(sf.nodes.size(), 0.0);
     for (std::size_t i = 0; i < sf.nodes.size(); ++i) {
       const Vec3 F(L.node_force[3 * i], L.node_force[3 * i + 1], L.node_force[3 * i + 2]);

@@ -43,6 +43,8 @@ struct InterfaceResult {
   int active_nodes = 0;                 ///< node-surface pairs carrying force
   int sliding_nodes = 0;                ///< of those, at the friction limit
   double max_penetration = 0.0;         ///< mm, beyond the baseline
+  long searched_nodes = 0;              ///< slave nodes searched (far nodes skip the search, CT-3)
+  long near_nodes = 0;  ///< slave nodes over a facing master segment within the radius
 };
 
 /// Energy terms of one cycle of the rigid-wall constraint (CT-12), N mm: the walls' work on
