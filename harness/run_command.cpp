@@ -210,7 +210,7 @@ int run_command(const std::vector<std::string>& args) {
     quasi_static = method == "quasi-static";  // the command line wins over the scenario
     if (out.empty()) out = "out/" + sc.name;
     if (coarse) study::use_coarse_body(sc);
-    study::apply_calibration(calibration, sc.body);
+    study::apply_calibration(calibration, sc);
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
                 quasi_static ? "quasi-static" : "explicit settling");

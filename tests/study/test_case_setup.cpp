@@ -21,9 +21,10 @@ TEST(Calibration, AppliesFleshAndJointKeys) {
   const std::string p = write_tmp("cal_ok.toml",
                                   "[flesh]\nc10_mpa = 0.0015\npr = 0.495\n"
                                   "[joints]\nhip_k_rot_nmm = 12000\nspine_k_rot_nmm = 3e4\n");
-  seatfe::build::BodySpec b;
+  seatfe::study::SeatingCase c;
+  seatfe::build::BodySpec& b = c.body;
   const double knee = b.knee.k_rot;
-  seatfe::study::apply_calibration(p, b);
+  seatfe::study::apply_calibration(p, c);
   EXPECT_DOUBLE_EQ(b.flesh_c10, 0.0015);
   EXPECT_DOUBLE_EQ(b.flesh_pr, 0.495);
   EXPECT_DOUBLE_EQ(b.hip.k_rot, 12000.0);
@@ -32,7 +33,7 @@ TEST(Calibration, AppliesFleshAndJointKeys) {
 }
 
 TEST(Calibration, RefusesUnknownKeysAndNonPositiveValues) {
-  seatfe::build::BodySpec b;
+  seatfe::study::SeatingCase b;
   const std::string unknown = write_tmp("cal_unknown.toml", "[joints]\nankle_k_rot_nmm = 1\n");
   try {
     seatfe::study::apply_calibration(unknown, b);
@@ -49,6 +50,23 @@ TEST(Calibration, RefusesUnknownKeysAndNonPositiveValues) {
     EXPECT_NE(std::string(e.what()).find("cal_negative.toml:3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("expected a positive number"), std::string::npos);
   }
+}
+
+TEST(Calibration, RaisesTheFootSupportWithinLimits) {
+  seatfe::study::SeatingCase c;
+  EXPECT_DOUBLE_EQ(c.foot_support_raise_mm, 0.0);
+  seatfe::study::apply_calibration(write_tmp("cal_fs.toml", "[foot_support]\nraise_mm = 12.5\n"),
+                                   c);
+  EXPECT_DOUBLE_EQ(c.foot_support_raise_mm, 12.5);
+  try {
+    seatfe::study::apply_calibration(
+        write_tmp("cal_fs_bad.toml", "# too far\n[foot_support]\nraise_mm = 250\n"), c);
+    FAIL() << "a 250 mm raise was accepted";
+  } catch (const seatfe::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cal_fs_bad.toml:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("foot_support.raise_mm"), std::string::npos);
+  }
+  EXPECT_DOUBLE_EQ(c.foot_support_raise_mm, 12.5);  // the refused file changed nothing
 }
 
 TEST(CaseSetup, FromAnglesLoadsTheFoamAndNamesTheCase) {

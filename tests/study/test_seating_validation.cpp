@@ -26,7 +26,7 @@ measure::Frame settle(const std::string& name) {
   c.seat = scn.seat;
   c.body.dims = build::scaled_anthropometry(scn.stature_m, scn.mass_kg);
   study::apply_calibration(
-      std::string(SEATFE_SOURCE_DIR) + "/data/calibration/seatfe_calibration.toml", c.body);
+      std::string(SEATFE_SOURCE_DIR) + "/data/calibration/seatfe_calibration.toml", c);
   // the coarse body of `seatfe run --coarse`
   c.body.fine_size = 16.0;
   c.body.coarse_size = 36.0;

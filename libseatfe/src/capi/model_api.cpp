@@ -22,7 +22,7 @@ std::string data_folder(const char* data_dir) {
 /// Calibration, coarse body and the build shared by both seating constructors (ST-1, ST-4).
 std::unique_ptr<seatfe_model> build_case(study::SeatingCase c, const std::string& data, int flags) {
   if (flags & SEATFE_COARSE_BODY) study::use_coarse_body(c);
-  study::apply_calibration(data + "/calibration/seatfe_calibration.toml", c.body);
+  study::apply_calibration(data + "/calibration/seatfe_calibration.toml", c);
   auto m = std::make_unique<seatfe_model>();
   m->seating = std::make_unique<study::SeatingModel>(study::build_seating_model(c));
   m->name = m->seating->name.empty() ? c.name : m->seating->name;

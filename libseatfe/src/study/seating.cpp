@@ -10,7 +10,8 @@
 
 namespace seatfe::study {
 
-void apply_calibration(const std::string& path, build::BodySpec& b) {
+void apply_calibration(const std::string& path, SeatingCase& c) {
+  build::BodySpec& b = c.body;
   const io::TomlDocument d = io::read_toml_file(path);
   struct J {
     const char* name;
@@ -18,9 +19,14 @@ void apply_calibration(const std::string& path, build::BodySpec& b) {
   };
   const J joints[] = {{"spine", &b.spine}, {"neck", &b.neck},         {"hip", &b.hip},
                       {"knee", &b.knee},   {"shoulder", &b.shoulder}, {"elbow", &b.elbow}};
-  std::vector<std::string> keys{"flesh.c10_mpa", "flesh.pr"};
+  std::vector<std::string> keys{"flesh.c10_mpa", "flesh.pr", "foot_support.raise_mm"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
+  const double raise = d.number("foot_support.raise_mm", c.foot_support_raise_mm);
+  if (!(std::abs(raise) <= 100.0))
+    throw InputError(d.source + ":" + std::to_string(d.values.at("foot_support.raise_mm").line),
+                     "foot_support.raise_mm: expected a height change within +-100 mm, got " +
+                         std::to_string(raise));
   auto positive = [&](const std::string& key, double fallback) {
     const double v = d.number(key, fallback);
     if (!(v > 0.0))
@@ -32,6 +38,7 @@ void apply_calibration(const std::string& path, build::BodySpec& b) {
   b.flesh_pr = d.number("flesh.pr", b.flesh_pr);
   for (const J& j : joints)  // rotational joint stiffness, N mm/rad (BD-6)
     j.spec->k_rot = positive(std::string("joints.") + j.name + "_k_rot_nmm", j.spec->k_rot);
+  c.foot_support_raise_mm = raise;
 }
 
 SeatingModel build_seating_model(const SeatingCase& c) {
@@ -59,6 +66,22 @@ SeatingModel build_seating_model(const SeatingCase& c) {
   g.o = {1.0, 1.0};
   s.model.curves.push_back(g);
   s.model.body_loads.push_back({2, g.id, c.gravity});
+  if (c.foot_support_raise_mm != 0.0 && s.seat.foot_wall) {
+    // the subject's foot support height (ST-4): the support rises along its normal over the
+    // first 0.2 s of the settling (or half of a shorter one), then stays
+    Curve r;
+    r.id = c.body.first_id + 96;
+    const double tr = std::min(0.2, 0.5 * c.settle_time_s);
+    r.a = {0.0, tr, 1e6};
+    r.o = {0.0, c.foot_support_raise_mm, c.foot_support_raise_mm};
+    s.model.curves.push_back(r);
+    for (RigidWall& w : s.model.rigid_walls)
+      if (w.id == *s.seat.foot_wall) {
+        w.motion_curve = r.id;
+        w.motion_kind = 1;  // displacement (OPT = 1)
+        w.motion_dir = (w.head - w.tail).normalized();
+      }
+  }
   s.weight_n = s.body.mass_kg * 1e-3 * c.gravity;
   // the settling run (ST-2): mass damping near critical for the slowest settling mode, the
   // body sinking into flesh and foam: D = 2 omega, omega^2 = g / delta with delta = 100 mm

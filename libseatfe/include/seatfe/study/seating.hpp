@@ -18,6 +18,9 @@ struct SeatingCase {
   build::SeatSpec seat;         ///< angles, cushions (foam loaded), foot support angle, friction
   bool pan_length_from_body = true;    ///< front edge 40 mm behind the knee hollow
   bool foot_support_from_body = true;  ///< under the soles at the release gap
+  /// the foot support raised along its normal by this much over the first 0.2 s of the
+  /// settling (the subject's choice of height, calibrated; study.md ST-4), mm
+  double foot_support_raise_mm = 0.0;
   build::BodySpec body;
   double gravity = 9810.0;     ///< mm/s^2
   double settle_time_s = 1.0;  ///< explicit: simulated settling time
@@ -36,8 +39,9 @@ struct SeatingModel {
 };
 
 /// Applies the tuned parameters of a calibration file (data/calibration/seatfe_calibration.toml,
-/// ST-4) to the body spec. Throws InputError naming the file, line and key.
-void apply_calibration(const std::string& path, build::BodySpec& body);
+/// ST-4) to the case: flesh and joints of its body, the foot support's raise. Throws InputError
+/// naming the file, line and key.
+void apply_calibration(const std::string& path, SeatingCase& c);
 
 /// Builds body, seat, contacts, gravity and controls (ST-1, ST-2). Throws InputError for
 /// impossible parameters (naming them).
