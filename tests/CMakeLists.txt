@@ -25,7 +25,8 @@ endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 seatfe_test(test_material unit
-  material/test_neo_hookean.cpp material/test_linear_elastic.cpp material/test_foam.cpp)
+  material/test_neo_hookean.cpp material/test_linear_elastic.cpp material/test_foam.cpp
+  material/test_power_two_thirds.cpp)
 seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_tangent.cpp
   element/test_cavity_load.cpp element/test_membrane.cpp)
 seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)

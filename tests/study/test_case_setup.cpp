@@ -69,6 +69,17 @@ TEST(Calibration, RaisesTheFootSupportWithinLimits) {
   EXPECT_DOUBLE_EQ(c.foot_support_raise_mm, 12.5);  // the refused file changed nothing
 }
 
+TEST(Calibration, SetsTheBackrestReleaseGap) {
+  seatfe::study::SeatingCase c;
+  EXPECT_LT(c.body.backrest_gap, 0.0);  // default: the release gap
+  seatfe::study::apply_calibration(write_tmp("cal_bg.toml", "[release]\nbackrest_gap_mm = 15\n"),
+                                   c);
+  EXPECT_DOUBLE_EQ(c.body.backrest_gap, 15.0);
+  EXPECT_THROW(seatfe::study::apply_calibration(
+                   write_tmp("cal_bg_bad.toml", "[release]\nbackrest_gap_mm = -2\n"), c),
+               seatfe::InputError);
+}
+
 TEST(CaseSetup, FromAnglesLoadsTheFoamAndNamesTheCase) {
   const auto c = seatfe::study::case_from_angles(
       10.0, 95.0, 1.80, 90.0,

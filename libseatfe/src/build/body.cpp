@@ -118,7 +118,7 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   TetMesh mesh = mesh_labelled_domain(dom);
   // the smooth blends bulge the skin past the solids it was placed with: move the body (in
   // the sagittal plane) until its lowest point is the release gap above the seat pan and its
-  // rearmost the gap in front of the backrest (BD-8)
+  // rearmost the backrest gap (the release gap unless set) in front of the backrest (BD-8)
   Vec3 shift = Vec3::Zero();
   {
     const Mat3& R = shape.pan_to_global;
@@ -132,7 +132,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
         // only the part of the body at the backrest's height counts for the back
         if ((p + shift).dot(R * shape.u_back) > 60.0) tmin = std::min(tmin, (p + shift).dot(nb));
       }
-      const double dz = spec.release_gap - zmin, dt = spec.release_gap - tmin;
+      const double back = spec.backrest_gap >= 0.0 ? spec.backrest_gap : spec.release_gap;
+      const double dz = spec.release_gap - zmin, dt = back - tmin;
       if (std::abs(dz) < 1e-3 && std::abs(dt) < 1e-3) break;
       shift += dz * ez + dt * nb;
     }

@@ -19,7 +19,8 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   };
   const J joints[] = {{"spine", &b.spine}, {"neck", &b.neck},         {"hip", &b.hip},
                       {"knee", &b.knee},   {"shoulder", &b.shoulder}, {"elbow", &b.elbow}};
-  std::vector<std::string> keys{"flesh.c10_mpa", "flesh.pr", "foot_support.raise_mm"};
+  std::vector<std::string> keys{"flesh.c10_mpa", "flesh.pr", "foot_support.raise_mm",
+                                "release.backrest_gap_mm"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   const double raise = d.number("foot_support.raise_mm", c.foot_support_raise_mm);
@@ -39,6 +40,13 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   for (const J& j : joints)  // rotational joint stiffness, N mm/rad (BD-6)
     j.spec->k_rot = positive(std::string("joints.") + j.name + "_k_rot_nmm", j.spec->k_rot);
   c.foot_support_raise_mm = raise;
+  if (d.has("release.backrest_gap_mm")) {  // the back's clearance at release (BD-8)
+    const double g = d.number("release.backrest_gap_mm", 0.0);
+    if (!(g >= 0.0 && g <= 100.0))
+      throw InputError(d.source + ":" + std::to_string(d.values.at("release.backrest_gap_mm").line),
+                       "release.backrest_gap_mm: expected 0 to 100 mm, got " + std::to_string(g));
+    b.backrest_gap = g;
+  }
 }
 
 SeatingModel build_seating_model(const SeatingCase& c) {

@@ -35,6 +35,7 @@ struct BodySpec {
   double limb_size = 32.0;    ///< mm: head, arms, shanks and feet
   double facet_distance = 1.0;
   double release_gap = 3.0;      ///< mm: the skin's clearance from cushions and foot support
+  double backrest_gap = -1.0;    ///< mm: the back's clearance from the backrest (< 0: release_gap)
   double knee_angle_deg = 20.0;  ///< the shank forward of the seat-pan normal (one posture)
   JointSpec spine, neck, hip, knee, shoulder, elbow;
   Id first_id = 100;  ///< parts, materials and sets from here

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "seatfe/core/types.hpp"
+#include "seatfe/material/power_two_thirds.hpp"
 #include "seatfe/mesh/model.hpp"
 
 namespace seatfe::material {
@@ -30,8 +31,7 @@ class NeoHookeanLaw {
     if (form_ == NeoHookean::Form::Decoupled) {
       // P = mu J^-2/3 (F - I1/3 F^-T) + K (J - 1) J F^-T  (docs/theory/materials.md, NH-2)
       const double I1 = F.squaredNorm();
-      const double cr = std::cbrt(J);
-      const double c = mu_ / (cr * cr);
+      const double c = mu_ * pow_minus_two_thirds(J);  // mu J^-2/3 (NH-7)
       return c * F + (K_ * (J - 1.0) - c * I1 / (3.0 * J)) * cof;
     }
     // P = mu F + (lambda ln J - mu) F^-T  (docs/theory/materials.md, NH-5)
