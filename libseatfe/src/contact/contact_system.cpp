@@ -218,7 +218,8 @@ struct ContactSystem::Impl {
         const double hmax = *std::max_element(ms2.seg_size.begin(), ms2.seg_size.end());
         double hmean = 0.0;
         for (double h : ms2.seg_size) hmean += h / ms2.seg_size.size();
-        p.radius = std::max(0.5 * hmax, ci.tie_tolerance);
+        // search radius: half the largest master segment, at most the mean size (CT-3)
+        p.radius = std::max(std::min(0.5 * hmax, hmean), ci.tie_tolerance);
         p.d0 = opt.scheme == Scheme::Implicit ? opt.smoothing * hmean : 0.0;
         passes.push_back(std::move(p));
       }
@@ -455,7 +456,9 @@ struct ContactSystem::Impl {
       for (long ii = 0; ii < np; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
         Pair& q = p.pair[i];
-        q = Pair{};
+        // reset only what the last evaluation wrote: a pair neither found nor faded is still
+        // Pair{} (walls write the normal first), so the far nodes' pairs stay out of the cache
+        if (w || q.found || q.fade != 1.0) q = Pair{};
         if (!p.enabled[i]) continue;
         const int sn = p.nodes[i];
         if (w && kinematic && kin_node[std::size_t(sn)]) continue;  // held by constraint (CT-12)

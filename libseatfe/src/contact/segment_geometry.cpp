@@ -57,6 +57,7 @@ SurfaceHit closest_on_segment(const Surface& s, int k, const double* x, const Ve
   }
   const Vec3 xs[4] = {X(0), X(1), X(2), X(3)};
   const Vec3 c = 0.25 * (xs[0] + xs[1] + xs[2] + xs[3]);
+  int tb = 0;
   for (int t = 0; t < 4; ++t) {
     const int i = t, j = (t + 1) % 4;
     const Vec3 q = closest_on_triangle(p, xs[i], xs[j], c, w);
@@ -67,9 +68,12 @@ SurfaceHit closest_on_segment(const Surface& s, int k, const double* x, const Ve
       best.w = {0.25 * w[2], 0.25 * w[2], 0.25 * w[2], 0.25 * w[2]};  // centroid: 1/4 each
       best.w[i] += w[0];
       best.w[j] += w[1];
-      best.normal = (xs[j] - xs[i]).cross(c - xs[i]).normalized();
+      tb = t;
     }
   }
+  // the normal of the triangle holding the point, normalised once
+  const int i = tb, j = (tb + 1) % 4;
+  best.normal = (xs[j] - xs[i]).cross(c - xs[i]).normalized();
   return best;
 }
 

@@ -69,6 +69,21 @@ double FoamLaw::w(double l) const {
   return wcum_[k] + sig_[k] * de + 0.5 * s * de * de;
 }
 
+void FoamLaw::tau_w(double l, double& t, double& wl) const {
+  if (l >= 1.0 || eps_.size() < 2) {
+    t = tau(l);
+    wl = w(l);
+    return;
+  }
+  // the arithmetic of tau and w, one segment (FM-1, FM-4)
+  const double e = 1.0 - l;
+  const std::size_t k = seg(eps_, e);
+  const double s = (sig_[k + 1] - sig_[k]) / (eps_[k + 1] - eps_[k]);
+  t = -(sig_[k] + s * (e - eps_[k]));
+  const double de = e - eps_[k];
+  wl = wcum_[k] + sig_[k] * de + 0.5 * s * de * de;
+}
+
 namespace {
 struct Principal {
   Eigen::Vector3d l;  // principal stretches
@@ -96,22 +111,20 @@ double FoamLaw::unloading_factor(double W, double wmax) const {
 }
 
 Mat3 FoamLaw::stress(const Mat3& F, double wmax) const {
-  const Principal p = principal(F);
-  // P0 = sum_i tau(l_i) n_i N_i^T = F sum_i tau_i / l_i N_i N_i^T (FM-3)
-  Mat3 S = Mat3::Zero();
-  for (int i = 0; i < 3; ++i) S += (tau(p.l[i]) / p.l[i]) * p.N.col(i) * p.N.col(i).transpose();
-  double D = 1.0;
-  if (hu_ < 1.0) D = unloading_factor(w(p.l[0]) + w(p.l[1]) + w(p.l[2]), wmax);
-  return D * (F * S);
+  double h = wmax;
+  return stress_update(F, h);
 }
 
 Mat3 FoamLaw::stress_update(const Mat3& F, double& wmax) const {
   const Principal p = principal(F);
-  Mat3 S = Mat3::Zero();  // (FM-3)
-  for (int i = 0; i < 3; ++i) S += (tau(p.l[i]) / p.l[i]) * p.N.col(i) * p.N.col(i).transpose();
+  double t[3], wl[3];
+  for (int i = 0; i < 3; ++i) tau_w(p.l[i], t[i], wl[i]);
+  // P0 = sum_i tau(l_i) n_i N_i^T = F sum_i tau_i / l_i N_i N_i^T (FM-3)
+  Mat3 S = Mat3::Zero();
+  for (int i = 0; i < 3; ++i) S += (t[i] / p.l[i]) * p.N.col(i) * p.N.col(i).transpose();
   double D = 1.0;
   if (hu_ < 1.0) {
-    const double W = w(p.l[0]) + w(p.l[1]) + w(p.l[2]);
+    const double W = wl[0] + wl[1] + wl[2];
     D = unloading_factor(W, wmax);  // (FM-5)
     wmax = std::max(wmax, W);
   }

@@ -47,6 +47,8 @@ class FoamLaw {
   double damp() const { return damp_; }
 
  private:
+  /// tau and w of one stretch with one curve-segment lookup (the explicit path's pair).
+  void tau_w(double stretch, double& t, double& w) const;
   std::vector<double> eps_, sig_, wcum_;  // curve points incl. (0,0), cumulative energy
   double E_, tc_, hu_, shape_, damp_;
   double max_slope_, initial_slope_;
