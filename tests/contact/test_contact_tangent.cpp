@@ -100,28 +100,14 @@ TEST(ContactTangent, RigidSphere) {
 }
 
 TEST(ContactTangent, DeformablePairUpToNormalRotation) {
-  Model m;
-  m.sections.push_back({1, 1, 0.1});
-  m.materials.push_back({1, "a", 1e-9, NeoHookean{0.5, 0.45}});
-  m.parts.push_back({1, "lower", 1, 1});
-  m.parts.push_back({2, "upper", 1, 1});
   BoxSpec lo;
   lo.size = Vec3(6, 6, 2);
   lo.divisions = {3, 3, 1};
-  add_box(m, lo);
   BoxSpec up;
   up.origin = Vec3(0.7, 0.9, 2.0);
   up.size = Vec3(4, 4, 2);
   up.divisions = {4, 4, 1};
-  up.part_id = 2;
-  up.first_node_id = 1000;
-  up.first_element_id = 1000;
-  add_box(m, up);
-  ContactInterface ci;
-  ci.id = 1;
-  ci.slave = {SurfaceRef::Kind::Part, 2};
-  ci.master = {SurfaceRef::Kind::Part, 1};
-  m.contacts.push_back(ci);
+  const Model m = test::two_blocks_in_contact(lo, up);
   contact::ContactSystem cs(m, {}, {contact::Scheme::Implicit});
   std::vector<double> x = coords(m);
   for (std::size_t i = 0; i < m.num_nodes(); ++i)

@@ -11,35 +11,21 @@
 
 #include "seatfe/contact/contact_system.hpp"
 #include "seatfe/mesh/box_mesh.hpp"
+#include "support/block_model.hpp"
 
 using namespace seatfe;
 
 namespace {
 
 Model two_blocks(double gap) {
-  Model m;
-  m.sections.push_back({1, 1, 0.1});
-  m.materials.push_back({1, "a", 1e-9, NeoHookean{0.5, 0.45}});
-  m.parts.push_back({1, "lower", 1, 1});
-  m.parts.push_back({2, "upper", 1, 1});
   BoxSpec lo;
   lo.size = Vec3(12, 12, 2);
   lo.divisions = {6, 6, 1};
-  add_box(m, lo);
   BoxSpec up;
   up.origin = Vec3(1.3, 0.7, 2.0 + gap);
   up.size = Vec3(8, 8, 2);
   up.divisions = {7, 7, 1};
-  up.part_id = 2;
-  up.first_node_id = 1000;
-  up.first_element_id = 1000;
-  add_box(m, up);
-  ContactInterface ci;  // two-way, frictionless: no history besides the skips
-  ci.id = 1;
-  ci.slave = {SurfaceRef::Kind::Part, 2};
-  ci.master = {SurfaceRef::Kind::Part, 1};
-  m.contacts.push_back(ci);
-  return m;
+  return test::two_blocks_in_contact(lo, up);  // frictionless: no history besides the skips
 }
 
 TEST(FarNodes, SkippingTheSearchChangesNoForce) {

@@ -77,6 +77,29 @@ inline Model plate_with_block(const RigidMaterial& plate, const Vec3& block_orig
   return m;
 }
 
+/// Two Neo-Hookean blocks (parts 1 and 2, the upper one's ids from 1000) and one two-way
+/// frictionless contact, part 2 the slave side: the lower block's box is `lower`, the upper
+/// one's `upper` (their part ids and first ids are set here).
+inline Model two_blocks_in_contact(BoxSpec lower, BoxSpec upper) {
+  Model m;
+  m.sections.push_back({1, 1, 0.1});
+  m.materials.push_back({1, "a", 1e-9, NeoHookean{0.5, 0.45}});
+  m.parts.push_back({1, "lower", 1, 1});
+  m.parts.push_back({2, "upper", 1, 1});
+  lower.part_id = 1;
+  add_box(m, lower);
+  upper.part_id = 2;
+  upper.first_node_id = 1000;
+  upper.first_element_id = 1000;
+  add_box(m, upper);
+  ContactInterface ci;
+  ci.id = 1;
+  ci.slave = {SurfaceRef::Kind::Part, 2};
+  ci.master = {SurfaceRef::Kind::Part, 1};
+  m.contacts.push_back(ci);
+  return m;
+}
+
 /// Random rotation matrix from a seed.
 inline Mat3 random_rotation(unsigned seed) {
   std::mt19937 r(seed);
