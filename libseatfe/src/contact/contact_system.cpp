@@ -135,6 +135,7 @@ struct Pass {
   std::vector<double> far_slack, far_motion;
   std::vector<Vec3> far_x;
   std::vector<long> far_epoch;
+  std::vector<char> act;  // pair[i].active, as bytes for the serial assembly
   bool friction() const { return fs > 0.0 || fd > 0.0; }
 };
 
@@ -317,6 +318,7 @@ struct ContactSystem::Impl {
       p.far_motion.assign(p.nodes.size(), 0.0);
       p.far_x.assign(p.nodes.size(), Vec3::Zero());
       p.far_epoch.assign(p.nodes.size(), -1);
+      p.act.assign(p.nodes.size(), 0);
       p.g0.assign(p.nodes.size(), 0.0);
       p.enabled.assign(p.nodes.size(), 1);
       p.pair.assign(p.nodes.size(), Pair{});
@@ -455,9 +457,16 @@ struct ContactSystem::Impl {
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : searched, near)
       for (long ii = 0; ii < np; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
+        p.act[i] = 0;
+        // a node still farther than the radius from every master segment: no search (CT-3);
+        // its pair is clean since the search that found nothing, so it is not touched
+        if (far_skip && p.far_epoch[i] == snap_epoch[msf] &&
+            (node_x(x, p.nodes[i]) - p.far_x[i]).norm() + snap_motion[msf] + p.far_motion[i] <
+                p.far_slack[i])
+          continue;
         Pair& q = p.pair[i];
         // reset only what the last evaluation wrote: a pair neither found nor faded is still
-        // Pair{} (walls write the normal first), so the far nodes' pairs stay out of the cache
+        // Pair{} (walls write the normal first)
         if (w || q.found || q.fade != 1.0) q = Pair{};
         if (!p.enabled[i]) continue;
         const int sn = p.nodes[i];
@@ -470,10 +479,6 @@ struct ContactSystem::Impl {
           if (!wall_gap(*w, wall_off[p.wall], xp, g, q.n, c, q.r)) continue;
           slip -= wall_off[p.wall] - wall_off_ref[p.wall];
         } else {
-          // a node still farther than the radius from every master segment: no search (CT-3)
-          if (far_skip && p.far_epoch[i] == snap_epoch[msf] &&
-              (xp - p.far_x[i]).norm() + snap_motion[msf] + p.far_motion[i] < p.far_slack[i])
-            continue;
           // only master facets facing the slave node's normal are candidates (CT-2)
           const Vec3 ns = node_normal(surfaces[p.slave_surface], i, x);
           ++searched;
@@ -491,6 +496,7 @@ struct ContactSystem::Impl {
             p.far_motion[i] = snap_motion[msf];
             continue;
           }
+          p.far_epoch[i] = -1;  // found: no skip until a search finds nothing again
           g = (xp - hit.point).dot(hit.normal);  // gap along the outward normal (CT-2)
           // a node beside the surface's edge is not over it: its force fades out smoothly with
           // the offset along the surface over a quarter of the segment size (CT-2)
@@ -529,6 +535,7 @@ struct ContactSystem::Impl {
           q.dF *= q.fade;
         }
         q.active = true;
+        p.act[i] = 1;
         if (p.friction()) {
           const Vec3 st = slip - slip.dot(q.n) * q.n;
           Vec3 fo = p.ft_commit[i] - p.ft_commit[i].dot(q.n) * q.n;  // onto the new tangent plane
@@ -543,8 +550,8 @@ struct ContactSystem::Impl {
       res.searched_nodes += searched;
       res.near_nodes += near;
       for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+        if (!p.act[i]) continue;  // a byte per node: the inactive pairs stay out of the cache
         const Pair& q = p.pair[i];
-        if (!q.active) continue;
         const int sn = p.nodes[i];
         const Vec3 F = q.fn * q.n + q.ft;  // on the slave node
         for (int k = 0; k < 3; ++k) f[3 * sn + k] += F[k];
