@@ -40,13 +40,22 @@ std::size_t seg(const std::vector<double>& x, double v) {
 }
 }  // namespace
 
+void FoamLaw::compression(double e, double& t, double& wl) const {
+  // the curve segment holding compressive nominal strain e, linear and extrapolated beyond the
+  // last point: tau = -sig(e) (FM-1) and w = its integral (FM-4)
+  const std::size_t k = seg(eps_, e);
+  const double s = (sig_[k + 1] - sig_[k]) / (eps_[k + 1] - eps_[k]);
+  t = -(sig_[k] + s * (e - eps_[k]));
+  const double de = e - eps_[k];
+  wl = wcum_[k] + sig_[k] * de + 0.5 * s * de * de;
+}
+
 double FoamLaw::tau(double l) const {
   if (l >= 1.0) return std::min(E_ * (l - 1.0), tc_);  // tension: tau = E eps, capped (FM-2)
-  const double e = 1.0 - l;                            // compressive nominal strain (FM-1)
   if (eps_.size() < 2) return 0.0;
-  const std::size_t k = seg(eps_, e);  // linear, extrapolated beyond the last point
-  const double s = (sig_[k + 1] - sig_[k]) / (eps_[k + 1] - eps_[k]);
-  return -(sig_[k] + s * (e - eps_[k]));
+  double t, wl;
+  compression(1.0 - l, t, wl);
+  return t;
 }
 
 double FoamLaw::dtau(double l) const {
@@ -62,26 +71,18 @@ double FoamLaw::w(double l) const {
     return e <= ec ? 0.5 * E_ * e * e : 0.5 * tc_ * ec + tc_ * (e - ec);
   }
   if (eps_.size() < 2) return 0.0;
-  const double e = 1.0 - l;
-  const std::size_t k = seg(eps_, e);
-  const double s = (sig_[k + 1] - sig_[k]) / (eps_[k + 1] - eps_[k]);
-  const double de = e - eps_[k];
-  return wcum_[k] + sig_[k] * de + 0.5 * s * de * de;
+  double t, wl;
+  compression(1.0 - l, t, wl);
+  return wl;
 }
 
 void FoamLaw::tau_w(double l, double& t, double& wl) const {
   if (l >= 1.0 || eps_.size() < 2) {
     t = tau(l);
     wl = w(l);
-    return;
+  } else {
+    compression(1.0 - l, t, wl);  // one segment lookup for both
   }
-  // the arithmetic of tau and w, one segment (FM-1, FM-4)
-  const double e = 1.0 - l;
-  const std::size_t k = seg(eps_, e);
-  const double s = (sig_[k + 1] - sig_[k]) / (eps_[k + 1] - eps_[k]);
-  t = -(sig_[k] + s * (e - eps_[k]));
-  const double de = e - eps_[k];
-  wl = wcum_[k] + sig_[k] * de + 0.5 * s * de * de;
 }
 
 namespace {

@@ -23,30 +23,30 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
                                 "release.backrest_gap_mm"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
-  const double raise = d.number("foot_support.raise_mm", c.foot_support_raise_mm);
-  if (!(std::abs(raise) <= 100.0))
-    throw InputError(d.source + ":" + std::to_string(d.values.at("foot_support.raise_mm").line),
-                     "foot_support.raise_mm: expected a height change within +-100 mm, got " +
-                         std::to_string(raise));
-  auto positive = [&](const std::string& key, double fallback) {
+  // the key's value (fallback when absent) if ok(value), else an error at its line
+  auto checked = [&](const std::string& key, double fallback, auto ok, const char* expected) {
     const double v = d.number(key, fallback);
-    if (!(v > 0.0))
+    if (!ok(v))
       throw InputError(d.source + ":" + std::to_string(d.values.at(key).line),
-                       key + ": expected a positive number, got " + std::to_string(v));
+                       key + ": expected " + expected + ", got " + std::to_string(v));
     return v;
   };
+  auto positive = [&](const std::string& key, double fallback) {
+    return checked(
+        key, fallback, [](double v) { return v > 0.0; }, "a positive number");
+  };
+  const double raise = checked(
+      "foot_support.raise_mm", c.foot_support_raise_mm,
+      [](double v) { return std::abs(v) <= 100.0; }, "a height change within +-100 mm");
   b.flesh_c10 = positive("flesh.c10_mpa", b.flesh_c10);
   b.flesh_pr = d.number("flesh.pr", b.flesh_pr);
   for (const J& j : joints)  // rotational joint stiffness, N mm/rad (BD-6)
     j.spec->k_rot = positive(std::string("joints.") + j.name + "_k_rot_nmm", j.spec->k_rot);
   c.foot_support_raise_mm = raise;
-  if (d.has("release.backrest_gap_mm")) {  // the back's clearance at release (BD-8)
-    const double g = d.number("release.backrest_gap_mm", 0.0);
-    if (!(g >= 0.0 && g <= 100.0))
-      throw InputError(d.source + ":" + std::to_string(d.values.at("release.backrest_gap_mm").line),
-                       "release.backrest_gap_mm: expected 0 to 100 mm, got " + std::to_string(g));
-    b.backrest_gap = g;
-  }
+  if (d.has("release.backrest_gap_mm"))  // the back's clearance at release (BD-8)
+    b.backrest_gap = checked(
+        "release.backrest_gap_mm", 0.0, [](double v) { return v >= 0.0 && v <= 100.0; },
+        "0 to 100 mm");
 }
 
 SeatingModel build_seating_model(const SeatingCase& c) {

@@ -49,6 +49,8 @@ class FoamLaw {
  private:
   /// tau and w of one stretch with one curve-segment lookup (the explicit path's pair).
   void tau_w(double stretch, double& t, double& w) const;
+  /// tau and w on the curve at compressive nominal strain e (the segment arithmetic).
+  void compression(double e, double& t, double& w) const;
   std::vector<double> eps_, sig_, wcum_;  // curve points incl. (0,0), cumulative energy
   double E_, tc_, hu_, shape_, damp_;
   double max_slope_, initial_slope_;
