@@ -28,6 +28,21 @@ namespace seatfe::solve {
 namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 
+/// Debian's CHOLMOD runs its supernodal scatter loops on a fixed 4 OpenMP threads
+/// (CHOLMOD_OMP_NUM_THREADS), more than this machine's cores beside OpenBLAS's own threads:
+/// no parallel region is active while the guard lives (measured on the peer block: a
+/// factorisation 0.46-0.69 s with them, 0.27-0.40 s without; quasi_static.md QS-3)
+class SerialOpenMP {
+ public:
+  SerialOpenMP() : levels_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+  ~SerialOpenMP() { omp_set_max_active_levels(levels_); }
+  SerialOpenMP(const SerialOpenMP&) = delete;
+  SerialOpenMP& operator=(const SerialOpenMP&) = delete;
+
+ private:
+  int levels_;
+};
+
 /// The preconditioner: a factorisation of the tangent (direct) or an incomplete Cholesky
 /// (iterative). The Krylov solver (GMRES) works on the exact tangent, so a stale or approximate
 /// factorisation still gives the exact Newton step (docs/theory/quasi_static.md, QS-3).
@@ -38,6 +53,7 @@ class Preconditioner {
   long n_factor = 0, n_solve = 0;
   bool factor(const SpMat& K) {
     detail::ScopedTimer timer(t_factor);
+    const SerialOpenMP serial;
     ++n_factor;
     // contact couples new pairs of nodes: a new sparsity pattern needs a new analysis
     const bool same = K.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
@@ -59,6 +75,11 @@ class Preconditioner {
       llt_.analyzePattern(K);
       ldlt_.analyzePattern(K);
       analysed_ = true;
+      if (std::getenv("SEATFE_QS_STATS")) {  // the factor's size and cost, for tuning
+        const auto& c = llt_.cholmod();
+        std::fprintf(stderr, "cholmod: %ld equations, factor %.0f nonzeros, %.3g flop\n",
+                     static_cast<long>(K.rows()), c.lnz, c.fl);
+      }
     }
     llt_.factorize(K);
     use_ldlt_ = llt_.info() != Eigen::Success;  // indefinite tangent: LDL^T instead
@@ -68,6 +89,7 @@ class Preconditioner {
   void solve(Eigen::Map<Eigen::VectorXd> v) {
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
+    const SerialOpenMP serial;
     if (kind_ == LinearSolverKind::Iterative)
       v = ic_.solve(Eigen::VectorXd(v));
     else if (use_ldlt_)
