@@ -512,6 +512,15 @@ RunResult ExplicitSolver::run(Observer* obs) {
   const std::size_t ndof = 3 * s.nn;
   std::vector<double> fint_old(ndof), fext_old(ndof), react(ndof, 0.0), react_old(ndof, 0.0);
   std::vector<double> v_new(ndof, 0.0), a_presc(ndof, 0.0);
+  // the supported (fixed or prescribed) dofs: the only ones with a reaction (EX-7)
+  std::vector<long> supported;
+  for (std::size_t d = 0; d < ndof; ++d)
+    if (s.dof_kind[d] != kFree && s.dof_kind[d] != kRigid)
+      supported.push_back(static_cast<long>(d));
+  // loads without a curve are the same every cycle: computed once, f_ext^n = f_ext^{n+1}
+  bool fext_const = true;
+  for (const auto& l : m.body_loads) fext_const = fext_const && l.curve_id == 0;
+  for (const auto& l : m.nodal_loads) fext_const = fext_const && l.curve_id == 0;
   std::vector<double> pm_value(m.motions.size(), 0.0);
   std::vector<char> pm_alive(m.motions.size(), 0);
   Energies E;
@@ -605,6 +614,10 @@ RunResult ExplicitSolver::run(Observer* obs) {
       s.rigid_kick(dtavg, drf, D, t, dt);  // bodies first: their node velocities enter the KE
       const long nd = static_cast<long>(ndof);
       double ke = 0.0, pdamp = 0.0;
+      // without rigid walls to correct v^{n+1/2}, u^{n+1} and x^{n+1} follow in the same pass
+      const bool fuse = !s.wall_constraint;
+      if (fuse) s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
+      const double* un = fuse ? s.u_prev.data() : s.u.data();
 #pragma omp parallel for schedule(static) reduction(+ : ke, pdamp)
       for (long d = 0; d < nd; ++d) {
         double vn = s.v[d];
@@ -623,7 +636,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
           if (!pm_alive[q])
             vn += dtavg * (s.fext[d] - s.fint[d]) / md;
           else if (pk == PrescribedMotion::Kind::Displacement)
-            vn = (pm_value[q] - s.u[d]) / dt;
+            vn = (pm_value[q] - un[d]) / dt;
           else if (pk == PrescribedMotion::Kind::Velocity)
             vn = pm_value[q];
           else
@@ -631,6 +644,10 @@ RunResult ExplicitSolver::run(Observer* obs) {
           a_presc[d] = (vn - s.v[d]) / dtavg;
         }
         v_new[d] = vn;
+        if (fuse) {  // u^{n+1} = u^n + dt v^{n+1/2} (EX-5)
+          s.u[d] = un[d] + dt * vn;
+          s.x[d] = s.X[d] + s.u[d];
+        }
         // kinetic energy at t^n from the mean of the half-step velocities (EX-9)
         const double vv = first ? s.v[d] : 0.5 * (s.v[d] + vn);
         ke += 0.5 * md * vv * vv;
@@ -667,17 +684,21 @@ RunResult ExplicitSolver::run(Observer* obs) {
       }
       for (const auto& b : s.disc.bodies)  // the bodies' damping power (EX-10)
         pdamp += D * (b.mass * b.vc.squaredNorm() + b.omega().dot(b.L));
-      s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
+      if (!fuse) {
+        s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
 #pragma omp parallel for schedule(static)
-      for (long d = 0; d < nd; ++d) {
-        s.u[d] = s.u_prev[d] + dt * v_new[d];
-        s.x[d] = s.X[d] + s.u[d];
+        for (long d = 0; d < nd; ++d) {
+          s.u[d] = s.u_prev[d] + dt * v_new[d];
+          s.x[d] = s.X[d] + s.u[d];
+        }
       }
       s.rigid_drift(dt, v_new);
       fint_old.swap(s.fint);
-      fext_old.swap(s.fext);
       react_old.swap(react);
-      s.external_forces(tn, dr);
+      if (!fext_const) {
+        fext_old.swap(s.fext);
+        s.external_forces(tn, dr);
+      }
       if (!s.internal_forces(v_new, true, err)) {
         s.u.swap(s.u_prev);  // keep the last good state (v is still v^{n-1/2})
         s.fint.swap(fint_old);
@@ -696,15 +717,18 @@ RunResult ExplicitSolver::run(Observer* obs) {
       s.v.swap(v_new);
       // accelerations, reactions (EX-7) and the work increments, trapezoid in time (EX-10)
       double dEi = 0.0, dW = 0.0;
+      const double* fo = fext_const ? s.fext.data() : fext_old.data();
 #pragma omp parallel for schedule(static) reduction(+ : dEi, dW)
       for (long d = 0; d < nd; ++d) {
-        const bool free = s.dof_kind[d] == kFree || s.dof_kind[d] == kRigid;  // no support
         const double r = s.fext[d] - s.fint[d];
         s.a[d] = r * s.inv_mass[d];
-        react[d] = free ? 0.0 : s.mass[d / 3] * a_presc[d] - r;
         const double du = s.u[d] - s.u_prev[d];
         dEi += 0.5 * (fint_old[d] + s.fint[d]) * du;
-        dW += 0.5 * (fext_old[d] + s.fext[d] + react_old[d] + react[d]) * du;
+        dW += 0.5 * (fo[d] + s.fext[d]) * du;
+      }
+      for (long d : supported) {  // the supports' reactions and their work
+        react[d] = s.mass[d / 3] * a_presc[d] - (s.fext[d] - s.fint[d]);
+        dW += 0.5 * (react_old[d] + react[d]) * (s.u[d] - s.u_prev[d]);
       }
       // joint springs store energy outside f_int (RB-5)
       const double ej = s.joint_energy();
