@@ -80,6 +80,23 @@ TEST(Calibration, SetsTheBackrestReleaseGap) {
                seatfe::InputError);
 }
 
+TEST(Calibration, SetsTheKneeAngle) {
+  seatfe::study::SeatingCase c;
+  EXPECT_DOUBLE_EQ(c.body.knee_angle_deg, 20.0);  // body.md default
+  seatfe::study::apply_calibration(write_tmp("cal_knee.toml", "[posture]\nknee_angle_deg = 12\n"),
+                                   c);
+  EXPECT_DOUBLE_EQ(c.body.knee_angle_deg, 12.0);
+  try {
+    seatfe::study::apply_calibration(
+        write_tmp("cal_knee_bad.toml", "[posture]\nknee_angle_deg = 95\n"), c);
+    ADD_FAILURE() << "an angle beyond 60 degrees was accepted";
+  } catch (const seatfe::InputError& e) {  // names the file, line and key
+    EXPECT_NE(std::string(e.what()).find("cal_knee_bad.toml:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("posture.knee_angle_deg"), std::string::npos);
+  }
+  EXPECT_DOUBLE_EQ(c.body.knee_angle_deg, 12.0);  // the bad file changed nothing
+}
+
 TEST(CaseSetup, FromAnglesLoadsTheFoamAndNamesTheCase) {
   const auto c = seatfe::study::case_from_angles(
       10.0, 95.0, 1.80, 90.0,

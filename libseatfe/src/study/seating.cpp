@@ -20,7 +20,7 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   const J joints[] = {{"spine", &b.spine}, {"neck", &b.neck},         {"hip", &b.hip},
                       {"knee", &b.knee},   {"shoulder", &b.shoulder}, {"elbow", &b.elbow}};
   std::vector<std::string> keys{"flesh.c10_mpa", "flesh.pr", "foot_support.raise_mm",
-                                "release.backrest_gap_mm"};
+                                "release.backrest_gap_mm", "posture.knee_angle_deg"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   // the key's value (fallback when absent) if ok(value), else an error at its line
@@ -47,6 +47,10 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
     b.backrest_gap = checked(
         "release.backrest_gap_mm", 0.0, [](double v) { return v >= 0.0 && v <= 100.0; },
         "0 to 100 mm");
+  // the shank's angle forward of the seat-pan normal, one for every configuration (BD-4)
+  b.knee_angle_deg = checked(
+      "posture.knee_angle_deg", b.knee_angle_deg,
+      [](double v) { return v >= -10.0 && v <= 60.0; }, "-10 to 60 degrees");
 }
 
 SeatingModel build_seating_model(const SeatingCase& c) {
