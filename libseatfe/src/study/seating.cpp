@@ -49,8 +49,8 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
         "0 to 100 mm");
   // the shank's angle forward of the seat-pan normal, one for every configuration (BD-4)
   b.knee_angle_deg = checked(
-      "posture.knee_angle_deg", b.knee_angle_deg,
-      [](double v) { return v >= -10.0 && v <= 60.0; }, "-10 to 60 degrees");
+      "posture.knee_angle_deg", b.knee_angle_deg, [](double v) { return v >= -10.0 && v <= 60.0; },
+      "-10 to 60 degrees");
 }
 
 SeatingModel build_seating_model(const SeatingCase& c) {
