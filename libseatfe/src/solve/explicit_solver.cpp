@@ -616,8 +616,8 @@ RunResult ExplicitSolver::run(Observer* obs) {
       double ke = 0.0, pdamp = 0.0;
       // without rigid walls to correct v^{n+1/2}, u^{n+1} and x^{n+1} follow in the same pass
       const bool fuse = !s.wall_constraint;
-      if (fuse) s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
-      const double* un = fuse ? s.u_prev.data() : s.u.data();
+      s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
+      const double* un = s.u_prev.data();
 #pragma omp parallel for schedule(static) reduction(+ : ke, pdamp)
       for (long d = 0; d < nd; ++d) {
         double vn = s.v[d];
@@ -684,11 +684,10 @@ RunResult ExplicitSolver::run(Observer* obs) {
       }
       for (const auto& b : s.disc.bodies)  // the bodies' damping power (EX-10)
         pdamp += D * (b.mass * b.vc.squaredNorm() + b.omega().dot(b.L));
-      if (!fuse) {
-        s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
+      if (!fuse) {  // u^{n+1} from the walls' corrected velocities (EX-5)
 #pragma omp parallel for schedule(static)
         for (long d = 0; d < nd; ++d) {
-          s.u[d] = s.u_prev[d] + dt * v_new[d];
+          s.u[d] = un[d] + dt * v_new[d];
           s.x[d] = s.X[d] + s.u[d];
         }
       }
