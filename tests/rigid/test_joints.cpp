@@ -207,7 +207,11 @@ TEST(Joints, QuasiStaticBarSagsToTheClosedFormAngle) {
   spring.tk = Vec3(1e4, 1e4, 1e4);
   spring.rk = Vec3(1e7, 50.0, 1e7);  // soft about y
   Model m = two_bodies(ground, bar, Vec3::Zero(), spring, 1e-6);
-  test::add_constant_curve(m, 1);
+  Curve ramp;
+  ramp.id = 1;
+  ramp.a = {0.0, 1.0};
+  ramp.o = {0.0, 1.0};
+  m.curves.push_back(ramp);
   m.body_loads.push_back({2, 1, 9810.0});
   m.controls.end_time = 1.0;
   solve::QuasiStaticSolver qs(m);
@@ -219,6 +223,15 @@ TEST(Joints, QuasiStaticBarSagsToTheClosedFormAngle) {
   const double sag = std::atan2(-(b.xc.z()), b.xc.x());  // the centre went down by d sin(theta)
   std::printf("bar: sag %.8f rad, closed form %.8f rad\n", sag, th);
   EXPECT_NEAR(sag, th, 2e-3 * th);  // the hinge's translational springs give a little
+  // the tangent against central differences at the sagged state and 0.3 rad off it: the arms'
+  // turn, the exponential map and the hinge's rotation (RB-6); truncation error h^2 only
+  for (double rot : {0.0, 0.3}) {
+    const auto c = qs.check_tangent(0.1, rot);
+    std::printf("bar tangent (turned %.1f rad): force %.3g / %.3g, moment %.3g / %.3g\n", rot,
+                c.force_error, c.force_scale, c.moment_error, c.moment_scale);
+    EXPECT_LT(c.force_error, 1e-7 * c.force_scale);
+    EXPECT_LT(c.moment_error, 1e-7 * c.moment_scale);
+  }
 }
 
 }  // namespace
@@ -316,6 +329,14 @@ TEST(Joints, ArticulatedBodyOnAFloorAgreesBetweenSolvers) {
   EXPECT_NEAR(s_e, s_q, 0.01 * s_q);
   EXPECT_NEAR(rq.contacts[0].force_on_master.z(), -W, 1e-4 * W);
   EXPECT_NEAR(re.contacts[0].force_on_master.z(), -W, 0.01 * W);
+  // the tangent at the solution, the floor's nodes sticking (RB-6, CT-10): exact. (Turned
+  // 1e-3 rad off it the floor's nodes slide and the error is 5e-5 of the scale: the sliding
+  // tangent's dropped non-symmetric term, CT-10.)
+  const auto c = qs.check_tangent(0.0, 0.0);
+  std::printf("articulated tangent: force %.3g / %.3g, moment %.3g / %.3g\n", c.force_error,
+              c.force_scale, c.moment_error, c.moment_scale);
+  EXPECT_LT(c.force_error, 1e-6 * c.force_scale);
+  EXPECT_LT(c.moment_error, 1e-6 * c.moment_scale);
 }
 }  // namespace
 

@@ -28,6 +28,25 @@ namespace seatfe::solve {
 namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 
+/// T(phi) with exp(phi + d) = exp(T d) exp(phi): the left Jacobian of SO(3) (Chirikjian,
+/// Stochastic Models, Information Theory, and Lie Groups vol. 2 (2011), eq. 10.86; rigid.md RB-6)
+Mat3 exp_map_jacobian(const Vec3& phi);
+
+/// [a]x, the matrix of the cross product a x (.)
+Mat3 skew(const Vec3& a) {
+  Mat3 m;
+  m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return m;
+}
+
+Mat3 exp_map_jacobian(const Vec3& phi) {
+  const double t = phi.norm();
+  const Mat3 P = skew(phi);
+  if (t < 1e-6) return Mat3::Identity() + 0.5 * P + (1.0 / 6.0) * P * P;  // the series
+  return Mat3::Identity() + (1.0 - std::cos(t)) / (t * t) * P +
+         (t - std::sin(t)) / (t * t * t) * P * P;
+}
+
 /// Debian's CHOLMOD runs its supernodal scatter loops on a fixed 4 OpenMP threads
 /// (CHOLMOD_OMP_NUM_THREADS), more than this machine's cores beside OpenBLAS's own threads:
 /// no parallel region is active while the guard lives (measured on the peer block: a
@@ -136,6 +155,19 @@ struct QuasiStaticSolver::Impl {
   std::vector<Vec3> conv_xc;
   std::vector<Mat3> conv_R;
   std::vector<Vec3> joint_moment;  // per body, from the joints at the last residual
+  /// per body, the moment's change with the arms turning, sum [f_i]x [r_i]x (RB-6), at the
+  /// last tangent: its symmetric part is in the assembled tangent, its skew part in jtimes
+  std::vector<Mat3> arm_stiffness;
+  /// per body at the last tangent: T(phi), the map of the rotation unknowns' change to the
+  /// turn of the body (R = exp(phi) R_step, d exp(phi) = [T dphi]x exp(phi), RB-6), and the
+  /// regularisation's eta m J on phi itself
+  std::vector<Mat3> rot_map, reg_rot;
+  /// per joint at the last tangent: the rotation spring's non-symmetric rest (RB-6)
+  struct JointRot {
+    std::size_t b1, b2;
+    Mat3 A_rest, M_cross;  // A minus its symmetric part; [m]x
+  };
+  std::vector<JointRot> joint_rot;
   // cavities (cavity.md): the loads, and their rank-one stiffness (K / V) g g^T kept apart from
   // the factorised tangent and added in the Jacobian products (CV-6)
   std::vector<element::CavityLoad> cavities;
@@ -223,6 +255,9 @@ struct QuasiStaticSolver::Impl {
     conv_xc = xc0;
     conv_R = R_step;
     joint_moment.assign(disc.bodies.size(), Vec3::Zero());
+    arm_stiffness.assign(disc.bodies.size(), Mat3::Zero());
+    rot_map.assign(disc.bodies.size(), Mat3::Identity());
+    reg_rot.assign(disc.bodies.size(), Mat3::Zero());
     for (const auto& cv : model.cavities) cavities.emplace_back(model, cv);
     pressures = element::PressureLoads(model);
     fpress.assign(3 * model.num_nodes(), 0.0);
@@ -511,11 +546,22 @@ struct QuasiStaticSolver::Impl {
     for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
       const auto& body = disc.bodies[b];
       Vec3 F = Vec3::Zero(), M = -joint_moment[b];
+      Mat3 G = Mat3::Zero();
       for (int n : body.nodes) {
         const Vec3 r(fint[3 * n] - fext[3 * n], fint[3 * n + 1] - fext[3 * n + 1],
                      fint[3 * n + 2] - fext[3 * n + 2]);
+        const Vec3 arm = Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - body.xc;
         F += r;
-        M += (Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - body.xc).cross(r);
+        M += arm.cross(r);
+        // d(arm x f) = (dphi x arm) x f = [f]x [arm]x dphi: the arms turn with the body (RB-6)
+        if (tangent) G += skew(r) * skew(arm);
+      }
+      if (tangent) {
+        arm_stiffness[b] = G;
+        rot_map[b] = exp_map_jacobian(body_part(uf, b, 3));
+        reg_rot[b] = eta > 0.0 ? Mat3(eta * body_reg_scale[b] * body.R * body.inertia.asDiagonal() *
+                                      body.R.transpose())
+                               : Mat3::Zero();
       }
       for (int k = 0; k < 3; ++k) {
         if (body_eq[b][k] >= 0)
@@ -571,18 +617,38 @@ struct QuasiStaticSolver::Impl {
         SpMat Kext = asmb->matrix() + Kc;
         K_total = SpMat(P.transpose() * Kext * P);
         std::vector<Eigen::Triplet<double>> tb;
-        for (const auto& j : disc.joints) {  // joint rotation springs on the bodies' rotations
-          const Mat3 Q1 = disc.bodies[j.body1].R * j.R1_0.transpose();
-          const Mat3 Kr = Q1 * joint_axis_stiffness(j, 3).asDiagonal() * Q1.transpose();
+        joint_rot.clear();
+        for (const auto& j : disc.joints) {  // joint rotation springs on the bodies' turns
+          // m = Q1 k theta on body 2 (minus on body 1), theta = log(Q1^T Q2): dm/dw2 = A,
+          // dm/dw1 = -A - [m]x with A = Q1 K T(theta)^-1 Q1^T (RB-6); the symmetric part of A
+          // is assembled, the rest is applied in J v
+          const auto& b1 = disc.bodies[j.body1];
+          const auto& b2 = disc.bodies[j.body2];
+          const Mat3 Q1 = b1.R * j.R1_0.transpose(), Q2 = b2.R * j.R2_0.transpose();
+          const Eigen::AngleAxisd aa(Mat3(Q1.transpose() * Q2));
+          const Vec3 th = aa.angle() * aa.axis();
+          Vec3 ml;
+          for (int k = 0; k < 3; ++k) ml[k] = rigid::axis_force(j, 3 + k, th[k]);
+          const Mat3 A = Q1 * joint_axis_stiffness(j, 3).asDiagonal() *
+                         exp_map_jacobian(th).inverse() * Q1.transpose();
+          const Mat3 As = 0.5 * (A + A.transpose());
+          joint_rot.push_back({std::size_t(j.body1), std::size_t(j.body2), A - As, skew(Q1 * ml)});
           for (int a = 0; a < 2; ++a)
-            for (int b2 = 0; b2 < 2; ++b2)
+            for (int bb = 0; bb < 2; ++bb)
               for (int r = 0; r < 3; ++r)
                 for (int c = 0; c < 3; ++c) {
                   const int ea = body_eq[a == 0 ? j.body1 : j.body2][3 + r];
-                  const int eb = body_eq[b2 == 0 ? j.body1 : j.body2][3 + c];
+                  const int eb = body_eq[bb == 0 ? j.body1 : j.body2][3 + c];
                   if (ea >= 0 && eb >= 0)
-                    tb.emplace_back(ea, eb, (a == b2 ? 1.0 : -1.0) * Kr(r, c));
+                    tb.emplace_back(ea, eb, (a == bb ? 1.0 : -1.0) * As(r, c));
                 }
+        }
+        for (std::size_t b = 0; b < disc.bodies.size(); ++b) {  // the arms' part (RB-6)
+          const Mat3 Gs = 0.5 * (arm_stiffness[b] + arm_stiffness[b].transpose());
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+              if (body_eq[b][3 + r] >= 0 && body_eq[b][3 + c] >= 0)
+                tb.emplace_back(body_eq[b][3 + r], body_eq[b][3 + c], Gs(r, c));
         }
         if (eta > 0.0)
           for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
@@ -631,13 +697,82 @@ struct QuasiStaticSolver::Impl {
     *new_uu = SUNFALSE;
     Eigen::Map<const Eigen::VectorXd> vv(N_VGetArrayPointer(v), s->neq);
     Eigen::Map<Eigen::VectorXd> out(N_VGetArrayPointer(Jv), s->neq);
-    out = s->tangent().selfadjointView<Eigen::Lower>() * vv;           // K v, K symmetric (QS-3)
-    for (const auto& [c, g] : s->cav_rank1) out += c * g.dot(vv) * g;  // cavities (CV-6)
+    s->apply_tangent(vv, out);
     ++s->linear_its;
     return 0;
   }
+  /// J v: the assembled symmetric tangent (QS-3), the cavities' rank-one terms (CV-6), and for
+  /// the bodies the arms' skew part and the rotation unknowns' map T(phi) (RB-6).
+  template <class In, class Out>
+  void apply_tangent(const In& v, Out& out) const {
+    Eigen::VectorXd w = v;  // the bodies' turns: T(phi) dphi
+    for (std::size_t b = 0; b < rot_map.size(); ++b) {
+      Vec3 p = Vec3::Zero();
+      for (int c = 0; c < 3; ++c)
+        if (body_eq[b][3 + c] >= 0) p[c] = v[body_eq[b][3 + c]];
+      const Vec3 q = rot_map[b] * p;
+      for (int c = 0; c < 3; ++c)
+        if (body_eq[b][3 + c] >= 0) w[body_eq[b][3 + c]] = q[c];
+    }
+    out = tangent().selfadjointView<Eigen::Lower>() * w;
+    for (const auto& [c, g] : cav_rank1) out += c * g.dot(w) * g;
+    for (std::size_t b = 0; b < arm_stiffness.size(); ++b) {
+      // skew part of the arms' term on the turn; the regularisation acts on phi, not the turn
+      const Mat3 Gk = 0.5 * (arm_stiffness[b] - arm_stiffness[b].transpose());
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          const int er = body_eq[b][3 + r], ec = body_eq[b][3 + c];
+          if (er >= 0 && ec >= 0) out[er] += Gk(r, c) * w[ec] + reg_rot[b](r, c) * (v[ec] - w[ec]);
+        }
+    }
+    auto turn = [&](std::size_t b) {
+      Vec3 p = Vec3::Zero();
+      for (int c = 0; c < 3; ++c)
+        if (body_eq[b][3 + c] >= 0) p[c] = w[body_eq[b][3 + c]];
+      return p;
+    };
+    auto add = [&](std::size_t b, const Vec3& f) {
+      for (int r = 0; r < 3; ++r)
+        if (body_eq[b][3 + r] >= 0) out[body_eq[b][3 + r]] += f[r];
+    };
+    for (const auto& jr : joint_rot) {  // dm = A_rest (w2 - w1) - [m]x w1 on body 2, minus on 1
+      const Vec3 dm = jr.A_rest * (turn(jr.b2) - turn(jr.b1)) - jr.M_cross * turn(jr.b1);
+      add(jr.b2, dm);
+      add(jr.b1, -dm);
+    }
+  }
+
+  /// J v against the central difference of the residual at uf0 (QuasiStaticSolver::
+  /// check_tangent; SEATFE_QS_FDCHECK prints it at every preconditioner setup).
+  TangentCheck fd_check(const double* uf0, double h = 1e-6) {
+    std::vector<double> u0(uf0, uf0 + neq), up(u0), um(u0), Rp(neq), Rm(neq), Rz(neq);
+    residual(u0.data(), Rz.data(), true);
+    Eigen::VectorXd v = Eigen::VectorXd::Random(neq), Kv(neq);
+    apply_tangent(v, Kv);
+    for (int k = 0; k < neq; ++k) up[k] += h * v[k], um[k] -= h * v[k];
+    residual(up.data(), Rp.data(), false);
+    residual(um.data(), Rm.data(), false);
+    residual(u0.data(), Rz.data(), true);
+    std::vector<int> kind(neq, 0);
+    for (std::size_t b = 0; b < body_eq.size(); ++b)
+      for (int c = 0; c < 6; ++c)
+        if (body_eq[b][c] >= 0) kind[body_eq[b][c]] = c < 3 ? 1 : 2;
+    double e[3] = {0, 0, 0}, n[3] = {0, 0, 0};
+    for (int k = 0; k < neq; ++k) {
+      const double fd = (Rp[k] - Rm[k]) / (2 * h);
+      e[kind[k]] = std::max(e[kind[k]], std::abs(fd - Kv[k]));
+      n[kind[k]] = std::max(n[kind[k]], std::abs(fd));
+    }
+    return {e[0], n[0], e[1], n[1], e[2], n[2]};
+  }
   static int psetup(N_Vector uu, N_Vector, N_Vector, N_Vector, void* data) {
     auto* s = static_cast<Impl*>(data);
+    if (std::getenv("SEATFE_QS_FDCHECK")) {
+      const TangentCheck c = s->fd_check(N_VGetArrayPointer(uu));
+      std::fprintf(stderr, "tangent check: free %g / %g, body force %g / %g, moment %g / %g\n",
+                   c.free_error, c.free_scale, c.force_error, c.force_scale, c.moment_error,
+                   c.moment_scale);
+    }
     // Reuse the factorisation while GMRES on the exact tangent needs few iterations with it;
     // refactor when the last Newton step needed more (QS-3)
     const long its = s->linear_its - s->its_at_setup;
@@ -693,6 +828,34 @@ const std::vector<rigid::RigidBody>& QuasiStaticSolver::rigid_bodies() const {
   return impl_->disc.bodies;
 }
 
+TangentCheck QuasiStaticSolver::check_tangent(double displacement, double rotation, double h,
+                                              unsigned seed) {
+  Impl& s = *impl_;
+  const std::vector<double> u_keep = s.u;
+  const double eta_keep = s.eta;
+  std::vector<double> uf(s.neq);
+  for (int k = 0; k < s.nfree; ++k) uf[k] = s.u[s.free_dofs[k]];
+  s.start_bodies(uf.data());  // rotations measured from the converged orientation (RB-6)
+  std::srand(seed);
+  const Eigen::VectorXd r = Eigen::VectorXd::Random(s.neq);
+  std::vector<char> is_rot(s.neq, 0);
+  for (const auto& eq : s.body_eq)
+    for (int c = 3; c < 6; ++c)
+      if (eq[c] >= 0) is_rot[eq[c]] = 1;
+  for (int k = 0; k < s.neq; ++k) uf[k] += (is_rot[k] ? rotation : displacement) * r[k];
+  s.eta = 0.0;
+  const TangentCheck c = s.fd_check(uf.data(), h);
+  // back to the converged state
+  s.eta = eta_keep;
+  for (int k = 0; k < s.nfree; ++k) uf[k] = u_keep[s.free_dofs[k]];
+  s.start_bodies(uf.data());
+  std::vector<double> R(s.neq);
+  s.residual(uf.data(), R.data(), false);
+  s.u = u_keep;
+  s.assembled = false;
+  return c;
+}
+
 RunResult QuasiStaticSolver::run(Observer* obs) {
   Impl& s = *impl_;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -703,8 +866,25 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   const std::size_t ndof = s.u.size();
   SUNContext ctx = nullptr;
   SUNContext_Create(nullptr, &ctx);
-  N_Vector uv = N_VNew_Serial(s.neq, ctx), scale = N_VNew_Serial(s.neq, ctx);
-  N_VConst(1.0, scale);
+  N_Vector uv = N_VNew_Serial(s.neq, ctx), uscale = N_VNew_Serial(s.neq, ctx),
+           fscale = N_VNew_Serial(s.neq, ctx);
+  N_VConst(1.0, uscale);
+  N_VConst(1.0, fscale);
+  // a body's moment equations count as forces at its radius of gyration L = sqrt(tr I / 2m),
+  // its rotations as displacements at that radius (QS-5): N mm against N would make a moment
+  // of a few N mm on a 400 mm femur hold the whole model's convergence and line search
+  std::vector<double> eq_scale(s.neq, 1.0);
+  for (std::size_t b = 0; b < s.disc.bodies.size(); ++b) {
+    const auto& body = s.disc.bodies[b];
+    double L = body.mass > 0.0 ? std::sqrt(body.inertia.sum() / (2.0 * body.mass)) : 0.0;
+    if (!(L > 0.0) || !std::isfinite(L)) L = s.size;
+    for (int c = 3; c < 6; ++c)
+      if (s.body_eq[b][c] >= 0) {
+        eq_scale[s.body_eq[b][c]] = 1.0 / L;
+        NV_Ith_S(fscale, s.body_eq[b][c]) = 1.0 / L;
+        NV_Ith_S(uscale, s.body_eq[b][c]) = L;
+      }
+  }
   void* kmem = KINCreate(ctx);
   const int maxl = s.opt.linear_solver == LinearSolverKind::Direct ? 30 : 300;
   SUNLinearSolver LS = SUNLinSol_SPGMR(uv, SUN_PREC_RIGHT, maxl, ctx);
@@ -716,7 +896,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   KINSetNumMaxIters(kmem, s.opt.max_iterations);
   KINSetMaxSetupCalls(kmem, 1);  // psetup every Newton iteration; it decides to refactor
   s.reuse_limit = s.opt.linear_solver == LinearSolverKind::Direct ? 25 : 0;
-  KINSetPrintLevel(kmem, 0);
+  {
+    const char* dbg = std::getenv("SEATFE_QS_DEBUG");  // 2: KINSOL's own per-iteration lines
+    KINSetPrintLevel(kmem, dbg && std::atoi(dbg) >= 2 ? 2 : 0);
+  }
   KINSetErrHandlerFn(
       kmem, [](int, const char*, const char*, char*, void*) {}, nullptr);
   KINSetScaledStepTol(kmem, 1e-14);
@@ -842,7 +1025,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
             1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
         s.func_calls = 0;
         s.func_limit = 20L * (s.opt.max_iterations + 1);
-        const int flag = KINSol(kmem, uv, KIN_LINESEARCH, scale, scale);
+        const int flag = KINSol(kmem, uv, KIN_LINESEARCH, uscale, fscale);
         long it = 0;
         KINGetNumNonlinSolvIters(kmem, &it);
         nit += it;
@@ -851,12 +1034,30 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         s.eta = 0.0;
         ok = s.residual(uf, R.data(), false);
         rnorm = 0.0;
-        for (int k = 0; k < s.neq && ok; ++k) rnorm = std::max(rnorm, std::abs(R[k]));
+        for (int k = 0; k < s.neq && ok; ++k) rnorm = std::max(rnorm, std::abs(R[k]) * eq_scale[k]);
         rnorm /= fref;
         s.eta = eta;
-        if (std::getenv("SEATFE_QS_DEBUG"))
-          std::fprintf(stderr, "step %d dt %g pass %d eta %g flag %d its %ld rnorm %g fref %g\n",
-                       step + 1, dt, pass, s.eta, flag, it, rnorm, fref);
+        if (std::getenv("SEATFE_QS_DEBUG")) {
+          long lfails = 0, lits = 0;
+          KINGetNumLinConvFails(kmem, &lfails);
+          KINGetNumLinIters(kmem, &lits);
+          int wk = 0;
+          for (int k = 0; k < s.neq; ++k)
+            if (std::abs(R[k]) > std::abs(R[wk])) wk = k;
+          std::string where = "body";
+          if (wk < s.nfree) where = "node " + std::to_string(s.model.node_ids[s.free_dofs[wk] / 3]);
+          for (std::size_t b = 0; b < s.body_eq.size(); ++b)
+            for (int c = 0; c < 6; ++c)
+              if (s.body_eq[b][c] == wk)
+                where = "part " + std::to_string(s.disc.bodies[b].part_id) + " component " +
+                        std::to_string(c) + " (" + std::to_string(R[wk]) + "), its centre moved " +
+                        std::to_string((s.disc.bodies[b].xc - s.xc0[b]).norm()) + " mm";
+          std::fprintf(stderr,
+                       "step %d dt %g pass %d eta %g flag %d its %ld rnorm %g fref %g; GMRES %ld "
+                       "iterations, %ld failures (this run); largest at %s\n",
+                       step + 1, dt, pass, s.eta, flag, it, rnorm, fref, lits, lfails,
+                       where.c_str());
+        }
         ok = ok && (flag >= 0 || rnorm <= s.opt.tolerance);
         if (!ok || s.eta == 0.0 || rnorm <= s.opt.tolerance) break;
         s.u_reg = s.u;  // continuation: move the regularisation reference to the new state
@@ -1003,7 +1204,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   KINFree(&kmem);
   SUNLinSolFree(LS);
   N_VDestroy(uv);
-  N_VDestroy(scale);
+  N_VDestroy(uscale);
+  N_VDestroy(fscale);
   SUNContext_Free(&ctx);
   res.wall_s = wall();
   return res;

@@ -64,6 +64,15 @@ struct StepReport {
   double wall_s = 0.0;
 };
 
+/// The assembled tangent against central differences of the residual (QuasiStaticSolver::
+/// check_tangent): per kind of equation the largest |J v - (R(u + h v) - R(u - h v)) / 2h| and,
+/// beside it, the largest difference quotient.
+struct TangentCheck {
+  double free_error = 0, free_scale = 0;      ///< nodal equations (N per mm)
+  double force_error = 0, force_scale = 0;    ///< rigid bodies' force equations
+  double moment_error = 0, moment_scale = 0;  ///< rigid bodies' moment equations
+};
+
 class QuasiStaticSolver {
  public:
   QuasiStaticSolver(const Model& model, QuasiStaticOptions options = {});
@@ -86,6 +95,13 @@ class QuasiStaticSolver {
   const contact::ContactSystem* contact() const;
   /// The rigid bodies (one per *MAT_RIGID part), in their current state.
   const std::vector<rigid::RigidBody>& rigid_bodies() const;
+
+  /// Verification aid (RB-6, QS-2): the tangent at the last converged state with every nodal
+  /// and body-translation unknown moved by up to `displacement` (mm) and every body rotation by
+  /// up to `rotation` (rad), random and reproducible for a seed, checked in a random direction
+  /// by central differences of step h. The solver's state is restored afterwards.
+  TangentCheck check_tangent(double displacement = 0.0, double rotation = 0.0, double h = 1e-6,
+                             unsigned seed = 1);
 
  private:
   struct Impl;
