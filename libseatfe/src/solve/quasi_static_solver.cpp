@@ -1017,7 +1017,12 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       s.eta = s.eta_start < 0.0 ? s.eta0 : s.eta_start;
       s.u_reg = s.u;
       s.keep_body_centres();
-      for (int pass = 0; pass < (s.eta > 0.0 ? 30 : 1); ++pass) {
+      // adaptive continuation (QS-6): eta shrinks by `eta_cut` after each converged pass; a pass
+      // that fails goes back to the last converged one with a milder cut, an easy pass
+      // restores the faster one
+      double eta_cut = 0.3, eta_ok = s.eta;
+      std::vector<double> uf_ok(uf, uf + s.neq);
+      for (int pass = 0; pass < (s.eta > 0.0 ? 60 : 1); ++pass) {
         passes = pass + 1;
         KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
         KINSetMaxNewtonStep(
@@ -1058,11 +1063,23 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
                        step + 1, dt, pass, s.eta, flag, it, rnorm, fref, lits, lfails,
                        where.c_str());
         }
-        ok = ok && (flag >= 0 || rnorm <= s.opt.tolerance);
+        const bool pass_ok = ok && (flag >= 0 || rnorm <= s.opt.tolerance);
+        if (!pass_ok && s.eta > 0.0 && pass > 0 && eta_cut < 0.9) {
+          std::copy(uf_ok.begin(), uf_ok.end(), uf);  // u_reg is still that pass's state
+          s.err.clear();
+          eta_cut = std::sqrt(eta_cut);
+          s.eta = eta_ok * eta_cut;
+          ok = true;
+          continue;
+        }
+        ok = pass_ok;
         if (!ok || s.eta == 0.0 || rnorm <= s.opt.tolerance) break;
+        std::copy(uf, uf + s.neq, uf_ok.begin());
+        eta_ok = s.eta;
         s.u_reg = s.u;  // continuation: move the regularisation reference to the new state
         s.keep_body_centres();
-        s.eta *= 0.3;
+        if (it <= s.opt.easy_iterations) eta_cut = std::max(0.3, eta_cut * eta_cut);
+        s.eta *= eta_cut;
       }
       ok = ok && rnorm <= s.opt.tolerance;
       // a displacement far beyond the model's size is a free rigid-body mode, not an answer
