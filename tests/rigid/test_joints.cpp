@@ -329,10 +329,9 @@ TEST(Joints, ArticulatedBodyOnAFloorAgreesBetweenSolvers) {
   EXPECT_NEAR(s_e, s_q, 0.01 * s_q);
   EXPECT_NEAR(rq.contacts[0].force_on_master.z(), -W, 1e-4 * W);
   EXPECT_NEAR(re.contacts[0].force_on_master.z(), -W, 0.01 * W);
-  // the tangent at the solution, the floor's nodes sticking (RB-6, CT-10): exact. (Turned
-  // 1e-3 rad off it the floor's nodes slide and the error is 5e-5 of the scale: the sliding
-  // tangent's dropped non-symmetric term, CT-10.)
-  const auto c = qs.check_tangent(0.0, 0.0);
+  // the tangent 0.05 rad off the solution, the floor's nodes sliding (RB-6, CT-10): exact with
+  // the sliding law's non-symmetric term (without it the error was 5e-5 of the scale)
+  const auto c = qs.check_tangent(0.0, 0.05);
   std::printf("articulated tangent: force %.3g / %.3g, moment %.3g / %.3g\n", c.force_error,
               c.force_scale, c.moment_error, c.moment_scale);
   EXPECT_LT(c.force_error, 1e-6 * c.force_scale);

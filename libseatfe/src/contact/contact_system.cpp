@@ -431,8 +431,8 @@ struct ContactSystem::Impl {
     return k;
   }
 
-  void evaluate(const double* x, double dt, std::vector<double>& f,
-                std::vector<StiffnessEntry>* K) {
+  void evaluate(const double* x, double dt, std::vector<double>& f, std::vector<StiffnessEntry>* K,
+                std::vector<StiffnessEntry>* K_rest) {
     for (auto& s : search)
       if (s) s->update(x);
     update_snapshots(x);
@@ -591,6 +591,17 @@ struct ContactSystem::Impl {
           } else if (q.trial > 0.0) {
             const Vec3 t = q.ft.normalized();
             M += (q.ft.norm() / q.trial) * q.k * (P - t * t.transpose());
+            // sliding: f_t = mu |f_n| t also grows with f_n, (|f_t| / f_n) dF t n^T: not
+            // symmetric, returned apart for the products J v (CT-10)
+            if (K_rest && q.fn != 0.0) {
+              const Mat3 Mr = (q.ft.norm() / q.fn) * q.dF * t * q.n.transpose();
+              for (int a = 0; a < nl; ++a)
+                for (int b = 0; b < nl; ++b)
+                  for (int r = 0; r < 3; ++r)
+                    for (int c = 0; c < 3; ++c)
+                      K_rest->push_back(
+                          {3 * nodes[a] + r, 3 * nodes[b] + c, coef[a] * coef[b] * Mr(r, c)});
+            }
           }
         }
         if (w && w->shape == RigidWall::Shape::Sphere && q.r > 0.0)  // curvature term (CT-10)
@@ -757,8 +768,8 @@ WallConstraintWork ContactSystem::constrain_walls(double dt, double dt_prev, dou
 }
 
 void ContactSystem::evaluate(const double* x, double dt, std::vector<double>& f,
-                             std::vector<StiffnessEntry>* K) {
-  impl_->evaluate(x, dt, f, K);
+                             std::vector<StiffnessEntry>* K, std::vector<StiffnessEntry>* K_rest) {
+  impl_->evaluate(x, dt, f, K, K_rest);
 }
 void ContactSystem::commit(const double* x) { impl_->commit(x); }
 double ContactSystem::augment() { return impl_->augment(); }

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "../element/solid_batch.hpp"
 #include "../element/solid_kernel.hpp"
 #include "discretisation.hpp"
 #include "seatfe/core/error.hpp"
@@ -273,6 +274,9 @@ struct ExplicitSolver::Impl {
       std::visit(
           [&](const auto& law) {
             using L = std::decay_t<decltype(law)>;
+            bool batch = false;  // hex8 one-point Neo-Hookean: kBatch elements per call (EL-13)
+            if constexpr (std::is_same_v<L, material::NeoHookeanLaw>)
+              batch = element::detail::batch_applies(b, law);
             element::detail::with_kernel<L>(b, [&](auto kernel) {
               const std::size_t chunk = static_cast<std::size_t>(colours[k].chunk);
               for (const auto& col : colours[k].colours) {
@@ -281,7 +285,30 @@ struct ExplicitSolver::Impl {
                 for (long q = 0; q < nc; ++q) {
                   const auto e0 = static_cast<std::size_t>(col[q]);
                   const std::size_t e1 = std::min(b.size(), e0 + chunk);
-                  for (std::size_t e = e0; e < e1; ++e) {
+                  std::size_t e = e0;
+                  if constexpr (std::is_same_v<L, material::NeoHookeanLaw>) {
+                    constexpr int W = element::detail::kBatch;
+                    for (; batch && e + W <= e1; e += W) {
+                      double fb[W][24], Jb[W];
+                      element::detail::hex8_nh_batch(b, law, e, x.data(), fb, Jb);
+                      for (int l = 0; l < W; ++l) {
+                        const std::size_t el = e + static_cast<std::size_t>(l);
+                        if (hn) hn[el] = hk ? hk[el] : 0.0;  // no history: carried over
+                        if (!(Jb[l] > 0.0)) {
+                          bad.record(static_cast<long>(el), Jb[l]);
+                          continue;
+                        }
+                        const int* cn = &b.conn[el * 8];
+                        for (int na = 0; na < 8; ++na) {
+                          double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
+                          fn[0] += fb[l][3 * na];
+                          fn[1] += fb[l][3 * na + 1];
+                          fn[2] += fb[l][3 * na + 2];
+                        }
+                      }
+                    }
+                  }
+                  for (; e < e1; ++e) {
                     double f[24];
                     const double J = kernel(b, law, e, X.data(), x.data(), vel.data(), hk, f, hn);
                     if (!(J > 0.0)) {

@@ -179,6 +179,8 @@ struct QuasiStaticSolver::Impl {
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
   std::vector<contact::StiffnessEntry> kc_entries;
+  std::vector<contact::StiffnessEntry> kc_rest;  // non-symmetric contact terms (CT-10)
+  SpMat K_rest;                                  // their map to the equations, applied in J v only
   std::vector<element::MembraneEntry> mem_entries;
   SpMat K_total;  // element tangent plus contact stiffness (when there is contact)
   double t_contact = 0.0, dt_contact = 0.0;
@@ -278,6 +280,7 @@ struct QuasiStaticSolver::Impl {
       co.scheme = contact::Scheme::Implicit;
       co.implicit_scale = o.contact_penalty_scale;
       co.augment_deformable = o.augment_deformable;
+      co.smoothing = o.contact_smoothing;
       contact = std::make_unique<contact::ContactSystem>(model, mass, co);
       fcontact.assign(3 * nn, 0.0);
     }
@@ -490,6 +493,7 @@ struct QuasiStaticSolver::Impl {
     if (!okk) return false;
     joint_forces();
     kc_entries.clear();
+    kc_rest.clear();
     if (!disc.membranes.empty()) {  // membranes beside the solids (EL-M4, EL-M5)
       if (!disc.membranes.add_forces(x.data(), fint.data(), err)) return false;
       if (tangent) {
@@ -501,7 +505,8 @@ struct QuasiStaticSolver::Impl {
     if (contact) {  // contact resists like the elements: f_int - f_contact (CT-10)
       contact->set_time(t_contact, [&](Id id, double tt) { return load_value(id, tt); });
       std::fill(fcontact.begin(), fcontact.end(), 0.0);
-      contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr);
+      contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr,
+                        tangent ? &kc_rest : nullptr);
       for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
     }
     if (!pressures.empty()) {  // follower pressure at the step's load (LD-1..LD-3)
@@ -611,6 +616,15 @@ struct QuasiStaticSolver::Impl {
       }
       SpMat Kc(next, next);
       Kc.setFromTriplets(trip.begin(), trip.end());
+      {  // the contact's non-symmetric rest, on the equations (CT-10, RB-6)
+        std::vector<Eigen::Triplet<double>> tr;
+        for (const auto& e : kc_rest)
+          if (eq_ext[e.row] >= 0 && eq_ext[e.col] >= 0)
+            tr.emplace_back(eq_ext[e.row], eq_ext[e.col], e.value);
+        SpMat Kr(next, next);
+        Kr.setFromTriplets(tr.begin(), tr.end());
+        K_rest = disc.bodies.empty() ? Kr : SpMat(P.transpose() * Kr * P);
+      }
       if (disc.bodies.empty()) {
         K_total = asmb->matrix() + Kc;
       } else {
@@ -715,6 +729,7 @@ struct QuasiStaticSolver::Impl {
         if (body_eq[b][3 + c] >= 0) w[body_eq[b][3 + c]] = q[c];
     }
     out = tangent().selfadjointView<Eigen::Lower>() * w;
+    if (K_rest.nonZeros() > 0) out += K_rest * w;  // sliding friction's rest (CT-10)
     for (const auto& [c, g] : cav_rank1) out += c * g.dot(w) * g;
     for (std::size_t b = 0; b < arm_stiffness.size(); ++b) {
       // skew part of the arms' term on the turn; the regularisation acts on phi, not the turn

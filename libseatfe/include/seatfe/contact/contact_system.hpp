@@ -99,9 +99,12 @@ class ContactSystem {
   void set_time(double t, const std::function<double(Id, double)>& curve);
 
   /// Adds the contact forces at coordinates x (3 per node) to f. dt: the time (or load) step
-  /// since the last commit, for the friction's slip rate. With K, appends the stiffness.
+  /// since the last commit, for the friction's slip rate. With K, appends the stiffness's
+  /// symmetric part; with K_rest, the non-symmetric rest (sliding friction, CT-10), to be
+  /// applied as it is.
   void evaluate(const double* x, double dt, std::vector<double>& f,
-                std::vector<StiffnessEntry>* K = nullptr);
+                std::vector<StiffnessEntry>* K = nullptr,
+                std::vector<StiffnessEntry>* K_rest = nullptr);
 
   /// Explicit rigid walls by the constraint method (*CONTROL_CONTACT RWPNAL >= 0, contact.md
   /// CT-12): the nodes flagged here (one flag per model node) are kept on the walls'

@@ -46,6 +46,7 @@ class NeoHookeanLaw {
   double hourglass_modulus() const { return 2.0 * mu_; }
   double mu() const { return mu_; }
   double bulk() const { return K_; }
+  NeoHookean::Form form() const { return form_; }
 
  private:
   double mu_, K_, lambda_;

@@ -44,6 +44,8 @@ struct QuasiStaticOptions {
   int augmentations = 10;
   bool augment_deformable = false;
   double contact_penalty_scale = 1.0;  ///< multiplies the SOFT = 0 stiffness (CT-4)
+  /// width of the penalty law's quadratic start over the mean segment size (CT-6)
+  double contact_smoothing = 0.01;
   double gap_tolerance = 0.0;
 };
 

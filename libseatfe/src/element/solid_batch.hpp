@@ -1,0 +1,124 @@
+#pragma once
+// Private: hex8 one-point Neo-Hookean (decoupled form) elements kBatch at a time, one element
+// per SIMD lane (docs/theory/elements.md EL-1, EL-2, EL-5, EL-13; materials.md NH-2, NH-7).
+// The arithmetic per lane is that of force_t<8, 1, NeoHookeanLaw>; only the loop order across
+// elements changes, so the lanes vectorise (SSE2: two elements per instruction).
+#include <cmath>
+#include <cstddef>
+
+#include "seatfe/element/solid_block.hpp"
+#include "seatfe/material/neo_hookean_law.hpp"
+#include "seatfe/material/power_two_thirds.hpp"
+
+namespace seatfe::element::detail {
+
+constexpr int kBatch = 4;
+
+/// True where the batch kernel applies: hex8 one-point blocks with a decoupled Neo-Hookean law.
+inline bool batch_applies(const SolidBlock& b, const material::NeoHookeanLaw& law) {
+  return b.npe == 8 && b.ngp == 1 && law.form() == NeoHookean::Form::Decoupled;
+}
+
+/// Internal forces of elements e0 .. e0 + kBatch - 1 into fe[lane][24] and det F into J[lane]
+/// (a lane with J <= 0 has no meaningful force).
+inline void hex8_nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& law, std::size_t e0,
+                          const double* x, double (*fe)[24], double* J) {
+  constexpr int W = kBatch;
+  alignas(64) double xe[24][W], B[24][W];
+  for (int l = 0; l < W; ++l) {  // gather, one element per lane
+    const int* c = &b.conn[(e0 + l) * 8];
+    const double* Bg = &b.B[(e0 + l) * 24];
+    for (int a = 0; a < 8; ++a)
+      for (int i = 0; i < 3; ++i) {
+        xe[3 * a + i][l] = x[3 * c[a] + i];
+        B[3 * a + i][l] = Bg[3 * a + i];
+      }
+  }
+  // F_ij = sum_a x_ai B_aj (EL-1)
+  alignas(64) double F[3][3][W] = {};
+  for (int a = 0; a < 8; ++a)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+#pragma omp simd
+        for (int l = 0; l < W; ++l) F[i][j][l] += xe[3 * a + i][l] * B[3 * a + j][l];
+  // cofactor cof(F) = J F^-T and the decoupled stress P = mu J^-2/3 (F - I1/3 F^-T)
+  // + K (J - 1) J F^-T (NH-2), scaled by the point's weight w J0 (EL-2)
+  alignas(64) double P[3][3][W], Jc[W], I1[W], z[W];
+  alignas(64) double cof[3][3][W];
+  bool near_one = true;
+#pragma omp simd reduction(&& : near_one)
+  for (int l = 0; l < W; ++l) {
+    cof[0][0][l] = F[1][1][l] * F[2][2][l] - F[1][2][l] * F[2][1][l];
+    cof[0][1][l] = F[1][2][l] * F[2][0][l] - F[1][0][l] * F[2][2][l];
+    cof[0][2][l] = F[1][0][l] * F[2][1][l] - F[1][1][l] * F[2][0][l];
+    cof[1][0][l] = F[0][2][l] * F[2][1][l] - F[0][1][l] * F[2][2][l];
+    cof[1][1][l] = F[0][0][l] * F[2][2][l] - F[0][2][l] * F[2][0][l];
+    cof[1][2][l] = F[0][1][l] * F[2][0][l] - F[0][0][l] * F[2][1][l];
+    cof[2][0][l] = F[0][1][l] * F[1][2][l] - F[0][2][l] * F[1][1][l];
+    cof[2][1][l] = F[0][2][l] * F[1][0][l] - F[0][0][l] * F[1][2][l];
+    cof[2][2][l] = F[0][0][l] * F[1][1][l] - F[0][1][l] * F[1][0][l];
+    Jc[l] = F[0][0][l] * cof[0][0][l] + F[0][1][l] * cof[0][1][l] + F[0][2][l] * cof[0][2][l];
+    double s = 0.0;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) s += F[i][j][l] * F[i][j][l];
+    I1[l] = s;
+    near_one = near_one && std::abs(Jc[l] - 1.0) <= 0.1;
+  }
+  if (near_one) {  // J^-2/3 by the series and two Newton steps, every lane (NH-7)
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      const double e = Jc[l] - 1.0;
+      double t = 1.0 + e * (-1.0 / 3.0 + e * (2.0 / 9.0 + e * (-14.0 / 81.0 + e * (35.0 / 243.0))));
+      t = t * (4.0 - Jc[l] * t * t * t) * (1.0 / 3.0);
+      t = t * (4.0 - Jc[l] * t * t * t) * (1.0 / 3.0);
+      z[l] = t * t;
+    }
+  } else {
+    for (int l = 0; l < W; ++l) z[l] = Jc[l] > 0.0 ? material::pow_minus_two_thirds(Jc[l]) : 0.0;
+  }
+  const double mu = law.mu(), K = law.bulk();
+#pragma omp simd
+  for (int l = 0; l < W; ++l) {
+    const double w = b.wJ[e0 + l];
+    const double c = mu * z[l];
+    const double d = K * (Jc[l] - 1.0) - c * I1[l] / (3.0 * Jc[l]);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) P[i][j][l] = (c * F[i][j][l] + d * cof[i][j][l]) * w;
+    J[l] = Jc[l];
+  }
+  // f_ai = w J0 P_ij B_aj (EL-2)
+  alignas(64) double f[24][W];
+  for (int a = 0; a < 8; ++a)
+    for (int i = 0; i < 3; ++i)
+#pragma omp simd
+      for (int l = 0; l < W; ++l)
+        f[3 * a + i][l] =
+            P[i][0][l] * B[3 * a][l] + P[i][1][l] * B[3 * a + 1][l] + P[i][2][l] * B[3 * a + 2][l];
+  if (b.has_hourglass()) {
+    // q_m = gamma^m . x - gamma^m . X; f_a += k sum_m gamma_a^m q_m (EL-5)
+    alignas(64) double g[32][W], q[4][3][W], k[W];
+    for (int l = 0; l < W; ++l) {
+      const double* gm = &b.gamma[(e0 + l) * 32];
+      const double* gx = &b.gammaX[(e0 + l) * 12];
+      for (int r = 0; r < 32; ++r) g[r][l] = gm[r];
+      for (int m = 0; m < 4; ++m)
+        for (int i = 0; i < 3; ++i) q[m][i][l] = -gx[m * 3 + i];
+      k[l] = b.khg[e0 + l];
+    }
+    for (int a = 0; a < 8; ++a)
+      for (int m = 0; m < 4; ++m)
+        for (int i = 0; i < 3; ++i)
+#pragma omp simd
+          for (int l = 0; l < W; ++l) q[m][i][l] += g[a * 4 + m][l] * xe[3 * a + i][l];
+    for (int a = 0; a < 8; ++a)
+      for (int i = 0; i < 3; ++i)
+#pragma omp simd
+        for (int l = 0; l < W; ++l)
+          f[3 * a + i][l] += k[l] * (g[a * 4][l] * q[0][i][l] + g[a * 4 + 1][l] * q[1][i][l] +
+                                     g[a * 4 + 2][l] * q[2][i][l] + g[a * 4 + 3][l] * q[3][i][l]);
+  }
+  for (int l = 0; l < W; ++l)  // back to one array per element
+    for (int r = 0; r < 24; ++r) fe[l][r] = f[r][l];
+}
+
+}  // namespace seatfe::element::detail
