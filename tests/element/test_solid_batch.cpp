@@ -1,7 +1,7 @@
-// The hex8 one-point Neo-Hookean batch kernel (solid_batch.hpp, elements.md EL-13) against the
-// scalar kernel it replaces in the explicit solver: the same forces element by element, for
-// deformations near J = 1 (the series for J^-2/3), far from it (the cube root), and with an
-// inverted element in a batch (its J reported, its neighbours unaffected).
+// The one-point Neo-Hookean batch kernel (tet4, hex8 with hourglass control) (solid_batch.hpp,
+// elements.md EL-13) against the scalar kernel it replaces in the explicit solver: the same forces
+// element by element, for deformations near J = 1 (the series for J^-2/3), far from it (the cube
+// root), and with an inverted element in a batch (its J reported, its neighbours unaffected).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -24,8 +24,9 @@ struct Batched {
 /// A distorted 4 x 3 x 2 hex8 one-point block (24 elements, six batches), deformed by a
 /// homogeneous isochoric stretch `s` with shear, scaled to the volume ratio `vol`, and a random
 /// nodal perturbation of `noise` mm.
-Batched make(double s, double vol, double noise) {
+Batched make(double s, double vol, double noise, ElementType type = ElementType::Hex8) {
   BoxSpec spec;
+  spec.type = type;
   spec.size = Vec3(40, 30, 20);
   spec.divisions = {4, 3, 2};
   BoxGrid g;
@@ -45,6 +46,7 @@ Batched make(double s, double vol, double noise) {
 
 /// Largest |f_batch - f_scalar| over all elements, next to the largest |f|; inverted lanes are
 /// compared by their J only.
+template <int NPE>
 void compare(const Batched& s, double& err, double& scale, int& inverted) {
   const auto& law = std::get<material::NeoHookeanLaw>(s.b.law);
   ASSERT_TRUE(element::detail::batch_applies(s.b, law));
@@ -54,10 +56,10 @@ void compare(const Batched& s, double& err, double& scale, int& inverted) {
   inverted = 0;
   for (std::size_t e0 = 0; e0 < s.b.size(); e0 += W) {
     double fb[W][24], Jb[W];
-    element::detail::hex8_nh_batch(s.b, law, e0, s.x.data(), fb, Jb);
+    element::detail::nh_batch<NPE>(s.b, law, e0, s.x.data(), fb, Jb);
     for (int l = 0; l < W; ++l) {
       double f[24];
-      const double J = element::detail::force_t<8, 1, material::NeoHookeanLaw>(
+      const double J = element::detail::force_t<NPE, 1, material::NeoHookeanLaw>(
           s.b, law, e0 + l, s.m.coords.front().data(), s.x.data(), nullptr, nullptr, f, nullptr);
       EXPECT_NEAR(Jb[l], J, 1e-12 * std::abs(J));
       if (!(J > 0.0)) {
@@ -65,7 +67,7 @@ void compare(const Batched& s, double& err, double& scale, int& inverted) {
         EXPECT_FALSE(Jb[l] > 0.0);
         continue;
       }
-      for (int k = 0; k < 24; ++k) {
+      for (int k = 0; k < 3 * NPE; ++k) {
         err = std::max(err, std::abs(fb[l][k] - f[k]));
         scale = std::max(scale, std::abs(f[k]));
       }
@@ -76,9 +78,9 @@ void compare(const Batched& s, double& err, double& scale, int& inverted) {
 TEST(SolidBatch, MatchesTheScalarKernelNearAndFarFromJEqualOne) {
   for (double vol : {1.02, 1.4}) {  // |J - 1| < 0.1 everywhere; then beyond it
     const Batched st = make(1.3, vol, 0.3);
-    double err, scale;
-    int inv;
-    compare(st, err, scale, inv);
+    double err = 0.0, scale = 0.0;
+    int inv = 0;
+    compare<8>(st, err, scale, inv);
     std::printf("J about %.2f: max |f_batch - f_scalar| %.3g of %.3g N\n", vol, err, scale);
     EXPECT_EQ(inv, 0);
     EXPECT_GT(scale, 0.0);
@@ -93,11 +95,25 @@ TEST(SolidBatch, AnInvertedElementIsReportedAndSparesItsBatch) {
   const int m0 = st.b.conn[5 * 8 + 0];
   for (int k = 0; k < 3; ++k)
     st.x[3 * n + k] = st.x[3 * m0 + k] - 0.5 * (st.x[3 * n + k] - st.x[3 * m0 + k]);
-  double err, scale;
-  int inv;
-  compare(st, err, scale, inv);
+  double err = 0.0, scale = 0.0;
+  int inv = 0;
+  compare<8>(st, err, scale, inv);
   EXPECT_GE(inv, 1);
   EXPECT_LE(err, 1e-13 * scale);
+}
+
+TEST(SolidBatch, Tet4MatchesTheScalarKernel) {
+  for (double vol : {1.02, 1.4}) {
+    const Batched st = make(1.3, vol, 0.3, ElementType::Tet4);
+    ASSERT_EQ(st.b.npe, 4);
+    double err = 0.0, scale = 0.0;
+    int inv = 0;
+    compare<4>(st, err, scale, inv);
+    std::printf("tet4, J about %.2f: max |f_batch - f_scalar| %.3g of %.3g N\n", vol, err, scale);
+    EXPECT_EQ(inv, 0);
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LE(err, 1e-13 * scale);
+  }
 }
 
 }  // namespace

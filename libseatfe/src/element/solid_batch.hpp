@@ -1,8 +1,9 @@
 #pragma once
-// Private: hex8 one-point Neo-Hookean (decoupled form) elements kBatch at a time, one element
-// per SIMD lane (docs/theory/elements.md EL-1, EL-2, EL-5, EL-13; materials.md NH-2, NH-7).
-// The arithmetic per lane is that of force_t<8, 1, NeoHookeanLaw>; only the loop order across
-// elements changes, so the lanes vectorise (SSE2: two elements per instruction).
+// Private: one-point Neo-Hookean (decoupled form) elements, tet4 or hex8 with hourglass control,
+// kBatch at a time, one element per SIMD lane (docs/theory/elements.md EL-1, EL-2, EL-5, EL-13;
+// materials.md NH-2, NH-7). The arithmetic per lane is that of force_t<NPE, 1, NeoHookeanLaw>; only
+// the loop order across elements changes, so the lanes vectorise (SSE2: two elements per
+// instruction).
 #include <cmath>
 #include <cstddef>
 
@@ -14,21 +15,23 @@ namespace seatfe::element::detail {
 
 constexpr int kBatch = 4;
 
-/// True where the batch kernel applies: hex8 one-point blocks with a decoupled Neo-Hookean law.
+/// True where the batch kernel applies: one-point tet4 or hex8 blocks with a decoupled
+/// Neo-Hookean law.
 inline bool batch_applies(const SolidBlock& b, const material::NeoHookeanLaw& law) {
-  return b.npe == 8 && b.ngp == 1 && law.form() == NeoHookean::Form::Decoupled;
+  return (b.npe == 4 || b.npe == 8) && b.ngp == 1 && law.form() == NeoHookean::Form::Decoupled;
 }
 
-/// Internal forces of elements e0 .. e0 + kBatch - 1 into fe[lane][24] and det F into J[lane]
-/// (a lane with J <= 0 has no meaningful force).
-inline void hex8_nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& law, std::size_t e0,
-                          const double* x, double (*fe)[24], double* J) {
+/// Internal forces of elements e0 .. e0 + kBatch - 1 of an NPE-node block into fe[lane][3 NPE]
+/// and det F into J[lane] (a lane with J <= 0 has no meaningful force).
+template <int NPE>
+void nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& law, std::size_t e0,
+              const double* x, double (*fe)[24], double* J) {
   constexpr int W = kBatch;
-  alignas(64) double xe[24][W], B[24][W];
+  alignas(64) double xe[3 * NPE][W], B[3 * NPE][W];
   for (int l = 0; l < W; ++l) {  // gather, one element per lane
-    const int* c = &b.conn[(e0 + l) * 8];
-    const double* Bg = &b.B[(e0 + l) * 24];
-    for (int a = 0; a < 8; ++a)
+    const int* c = &b.conn[(e0 + l) * NPE];
+    const double* Bg = &b.B[(e0 + l) * 3 * NPE];
+    for (int a = 0; a < NPE; ++a)
       for (int i = 0; i < 3; ++i) {
         xe[3 * a + i][l] = x[3 * c[a] + i];
         B[3 * a + i][l] = Bg[3 * a + i];
@@ -36,7 +39,7 @@ inline void hex8_nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& la
   }
   // F_ij = sum_a x_ai B_aj (EL-1)
   alignas(64) double F[3][3][W] = {};
-  for (int a = 0; a < 8; ++a)
+  for (int a = 0; a < NPE; ++a)
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i)
 #pragma omp simd
@@ -87,38 +90,40 @@ inline void hex8_nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& la
     J[l] = Jc[l];
   }
   // f_ai = w J0 P_ij B_aj (EL-2)
-  alignas(64) double f[24][W];
-  for (int a = 0; a < 8; ++a)
+  alignas(64) double f[3 * NPE][W];
+  for (int a = 0; a < NPE; ++a)
     for (int i = 0; i < 3; ++i)
 #pragma omp simd
       for (int l = 0; l < W; ++l)
         f[3 * a + i][l] =
             P[i][0][l] * B[3 * a][l] + P[i][1][l] * B[3 * a + 1][l] + P[i][2][l] * B[3 * a + 2][l];
-  if (b.has_hourglass()) {
-    // q_m = gamma^m . x - gamma^m . X; f_a += k sum_m gamma_a^m q_m (EL-5)
-    alignas(64) double g[32][W], q[4][3][W], k[W];
-    for (int l = 0; l < W; ++l) {
-      const double* gm = &b.gamma[(e0 + l) * 32];
-      const double* gx = &b.gammaX[(e0 + l) * 12];
-      for (int r = 0; r < 32; ++r) g[r][l] = gm[r];
-      for (int m = 0; m < 4; ++m)
-        for (int i = 0; i < 3; ++i) q[m][i][l] = -gx[m * 3 + i];
-      k[l] = b.khg[e0 + l];
-    }
-    for (int a = 0; a < 8; ++a)
-      for (int m = 0; m < 4; ++m)
+  if constexpr (NPE == 8) {
+    if (b.has_hourglass()) {
+      // q_m = gamma^m . x - gamma^m . X; f_a += k sum_m gamma_a^m q_m (EL-5)
+      alignas(64) double g[32][W], q[4][3][W], k[W];
+      for (int l = 0; l < W; ++l) {
+        const double* gm = &b.gamma[(e0 + l) * 32];
+        const double* gx = &b.gammaX[(e0 + l) * 12];
+        for (int r = 0; r < 32; ++r) g[r][l] = gm[r];
+        for (int m = 0; m < 4; ++m)
+          for (int i = 0; i < 3; ++i) q[m][i][l] = -gx[m * 3 + i];
+        k[l] = b.khg[e0 + l];
+      }
+      for (int a = 0; a < 8; ++a)
+        for (int m = 0; m < 4; ++m)
+          for (int i = 0; i < 3; ++i)
+#pragma omp simd
+            for (int l = 0; l < W; ++l) q[m][i][l] += g[a * 4 + m][l] * xe[3 * a + i][l];
+      for (int a = 0; a < 8; ++a)
         for (int i = 0; i < 3; ++i)
 #pragma omp simd
-          for (int l = 0; l < W; ++l) q[m][i][l] += g[a * 4 + m][l] * xe[3 * a + i][l];
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i)
-#pragma omp simd
-        for (int l = 0; l < W; ++l)
-          f[3 * a + i][l] += k[l] * (g[a * 4][l] * q[0][i][l] + g[a * 4 + 1][l] * q[1][i][l] +
-                                     g[a * 4 + 2][l] * q[2][i][l] + g[a * 4 + 3][l] * q[3][i][l]);
+          for (int l = 0; l < W; ++l)
+            f[3 * a + i][l] += k[l] * (g[a * 4][l] * q[0][i][l] + g[a * 4 + 1][l] * q[1][i][l] +
+                                       g[a * 4 + 2][l] * q[2][i][l] + g[a * 4 + 3][l] * q[3][i][l]);
+    }
   }
   for (int l = 0; l < W; ++l)  // back to one array per element
-    for (int r = 0; r < 24; ++r) fe[l][r] = f[r][l];
+    for (int r = 0; r < 3 * NPE; ++r) fe[l][r] = f[r][l];
 }
 
 }  // namespace seatfe::element::detail

@@ -274,7 +274,7 @@ struct ExplicitSolver::Impl {
       std::visit(
           [&](const auto& law) {
             using L = std::decay_t<decltype(law)>;
-            bool batch = false;  // hex8 one-point Neo-Hookean: kBatch elements per call (EL-13)
+            bool batch = false;  // one-point Neo-Hookean: kBatch elements per call (EL-13)
             if constexpr (std::is_same_v<L, material::NeoHookeanLaw>)
               batch = element::detail::batch_applies(b, law);
             element::detail::with_kernel<L>(b, [&](auto kernel) {
@@ -290,7 +290,10 @@ struct ExplicitSolver::Impl {
                     constexpr int W = element::detail::kBatch;
                     for (; batch && e + W <= e1; e += W) {
                       double fb[W][24], Jb[W];
-                      element::detail::hex8_nh_batch(b, law, e, x.data(), fb, Jb);
+                      if (b.npe == 8)
+                        element::detail::nh_batch<8>(b, law, e, x.data(), fb, Jb);
+                      else
+                        element::detail::nh_batch<4>(b, law, e, x.data(), fb, Jb);
                       for (int l = 0; l < W; ++l) {
                         const std::size_t el = e + static_cast<std::size_t>(l);
                         if (hn) hn[el] = hk ? hk[el] : 0.0;  // no history: carried over
@@ -298,8 +301,8 @@ struct ExplicitSolver::Impl {
                           bad.record(static_cast<long>(el), Jb[l]);
                           continue;
                         }
-                        const int* cn = &b.conn[el * 8];
-                        for (int na = 0; na < 8; ++na) {
+                        const int* cn = &b.conn[el * static_cast<std::size_t>(b.npe)];
+                        for (int na = 0; na < b.npe; ++na) {
                           double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
                           fn[0] += fb[l][3 * na];
                           fn[1] += fb[l][3 * na + 1];
