@@ -75,17 +75,28 @@ void compare(const Batched& s, double& err, double& scale, int& inverted) {
   }
 }
 
-TEST(SolidBatch, MatchesTheScalarKernelNearAndFarFromJEqualOne) {
-  for (double vol : {1.02, 1.4}) {  // |J - 1| < 0.1 everywhere; then beyond it
-    const Batched st = make(1.3, vol, 0.3);
+/// Batch against scalar kernel, |J - 1| < 0.1 everywhere and then beyond it.
+void expect_matches(ElementType type) {
+  for (double vol : {1.02, 1.4}) {
+    const Batched st = make(1.3, vol, 0.3, type);
     double err = 0.0, scale = 0.0;
     int inv = 0;
-    compare<8>(st, err, scale, inv);
-    std::printf("J about %.2f: max |f_batch - f_scalar| %.3g of %.3g N\n", vol, err, scale);
+    if (type == ElementType::Tet4) {
+      ASSERT_EQ(st.b.npe, 4);
+      compare<4>(st, err, scale, inv);
+    } else {
+      compare<8>(st, err, scale, inv);
+    }
+    std::printf("%s, J about %.2f: max |f_batch - f_scalar| %.3g of %.3g N\n", to_string(type), vol,
+                err, scale);
     EXPECT_EQ(inv, 0);
     EXPECT_GT(scale, 0.0);
     EXPECT_LE(err, 1e-13 * scale);  // the same arithmetic up to the order of a few sums
   }
+}
+
+TEST(SolidBatch, MatchesTheScalarKernelNearAndFarFromJEqualOne) {
+  expect_matches(ElementType::Hex8);
 }
 
 TEST(SolidBatch, AnInvertedElementIsReportedAndSparesItsBatch) {
@@ -102,18 +113,6 @@ TEST(SolidBatch, AnInvertedElementIsReportedAndSparesItsBatch) {
   EXPECT_LE(err, 1e-13 * scale);
 }
 
-TEST(SolidBatch, Tet4MatchesTheScalarKernel) {
-  for (double vol : {1.02, 1.4}) {
-    const Batched st = make(1.3, vol, 0.3, ElementType::Tet4);
-    ASSERT_EQ(st.b.npe, 4);
-    double err = 0.0, scale = 0.0;
-    int inv = 0;
-    compare<4>(st, err, scale, inv);
-    std::printf("tet4, J about %.2f: max |f_batch - f_scalar| %.3g of %.3g N\n", vol, err, scale);
-    EXPECT_EQ(inv, 0);
-    EXPECT_GT(scale, 0.0);
-    EXPECT_LE(err, 1e-13 * scale);
-  }
-}
+TEST(SolidBatch, Tet4MatchesTheScalarKernel) { expect_matches(ElementType::Tet4); }
 
 }  // namespace

@@ -584,6 +584,8 @@ struct ContactSystem::Impl {
         if (!K) continue;
         // M = dF n n^T + friction (stick: k P; slip: mu fn / |f*| k (P - t t^T)) (CT-10)
         Mat3 M = q.dF * q.n * q.n.transpose();
+        Mat3 Mr;  // the non-symmetric rest, when sliding (below)
+        bool rest = false;
         if (p.friction()) {
           const Mat3 P = Mat3::Identity() - q.n * q.n.transpose();
           if (!q.slide) {
@@ -593,15 +595,8 @@ struct ContactSystem::Impl {
             M += (q.ft.norm() / q.trial) * q.k * (P - t * t.transpose());
             // sliding: f_t = mu |f_n| t also grows with f_n, (|f_t| / f_n) dF t n^T: not
             // symmetric, returned apart for the products J v (CT-10)
-            if (K_rest && q.fn != 0.0) {
-              const Mat3 Mr = (q.ft.norm() / q.fn) * q.dF * t * q.n.transpose();
-              for (int a = 0; a < nl; ++a)
-                for (int b = 0; b < nl; ++b)
-                  for (int r = 0; r < 3; ++r)
-                    for (int c = 0; c < 3; ++c)
-                      K_rest->push_back(
-                          {3 * nodes[a] + r, 3 * nodes[b] + c, coef[a] * coef[b] * Mr(r, c)});
-            }
+            rest = K_rest && q.fn != 0.0;
+            if (rest) Mr = (q.ft.norm() / q.fn) * q.dF * t * q.n.transpose();
           }
         }
         if (w && w->shape == RigidWall::Shape::Sphere && q.r > 0.0)  // curvature term (CT-10)
@@ -609,8 +604,11 @@ struct ContactSystem::Impl {
         for (int a = 0; a < nl; ++a)
           for (int b = 0; b < nl; ++b)
             for (int r = 0; r < 3; ++r)
-              for (int c = 0; c < 3; ++c)
-                K->push_back({3 * nodes[a] + r, 3 * nodes[b] + c, coef[a] * coef[b] * M(r, c)});
+              for (int c = 0; c < 3; ++c) {
+                const int row = 3 * nodes[a] + r, col = 3 * nodes[b] + c;
+                K->push_back({row, col, coef[a] * coef[b] * M(r, c)});
+                if (rest) K_rest->push_back({row, col, coef[a] * coef[b] * Mr(r, c)});
+              }
       }
     }
     if (kinematic)  // the constraint forces of this cycle (CT-12)

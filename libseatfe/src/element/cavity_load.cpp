@@ -3,17 +3,13 @@
 #include <array>
 #include <cmath>
 
+#include "seatfe/core/cross_matrix.hpp"
 #include "seatfe/core/error.hpp"
 
 namespace seatfe::element {
 
 namespace {
 Vec3 at(const double* x, int n) { return Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]); }
-Mat3 cross_matrix(const Vec3& v) {
-  Mat3 m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 /// The triangles of a segment: for each, the weights of the segment's 4 nodes in its three
 /// corners (a quadrilateral: (n_i, n_i+1, centroid), CV-1).

@@ -1,17 +1,12 @@
 #include "seatfe/element/pressure_load.hpp"
 
+#include "seatfe/core/cross_matrix.hpp"
 #include "seatfe/core/error.hpp"
 
 namespace seatfe::element {
 
 namespace {
 Vec3 at(const double* x, int n) { return Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]); }
-/// [v]x: the matrix of w -> v x w.
-Mat3 skew(const Vec3& v) {
-  Mat3 S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
 }  // namespace
 
 PressureLoads::PressureLoads(const Model& model) {
@@ -46,7 +41,7 @@ void PressureLoads::stiffness(std::size_t k, double p, const double* x,
     // d a / d x_b = [x_d - x_c]x / 2, (b, c, d) cyclic (LD-2); d(-f_a)/dx_b = p/3 d a/dx_b
     Mat3 D[3];
     for (int b = 0; b < 3; ++b)
-      D[b] = (p / 6.0) * skew(at(x, t[(b + 2) % 3]) - at(x, t[(b + 1) % 3]));
+      D[b] = (p / 6.0) * cross_matrix(at(x, t[(b + 2) % 3]) - at(x, t[(b + 1) % 3]));
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) {
         // symmetrised: (K_ab + K_ba^T) / 2, the exact load stiffness summed over a closed

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "seatfe/core/cross_matrix.hpp"
+
 namespace seatfe::rigid {
 
 namespace {
@@ -116,8 +118,7 @@ double joint_frequency_sq(const Joint& j, const RigidBody& b1, const RigidBody& 
     Mat3 W = fixed_t ? Mat3::Zero() : Mat3(Mat3::Identity() / b.mass);
     if (!fixed_r && b.inertia.minCoeff() > 0.0) {
       const Vec3 r = xn - b.xc;
-      Mat3 rx;
-      rx << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+      const Mat3 rx = cross_matrix(r);
       const Mat3 Jinv = b.R * b.inertia.cwiseInverse().asDiagonal() * b.R.transpose();
       W += rx.transpose() * Jinv * rx;
     }

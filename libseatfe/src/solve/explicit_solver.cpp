@@ -277,6 +277,16 @@ struct ExplicitSolver::Impl {
             bool batch = false;  // one-point Neo-Hookean: kBatch elements per call (EL-13)
             if constexpr (std::is_same_v<L, material::NeoHookeanLaw>)
               batch = element::detail::batch_applies(b, law);
+            // element e's forces onto its nodes, in element order (deterministic)
+            auto scatter = [&](std::size_t e, const double* f) {
+              const int* cn = &b.conn[e * static_cast<std::size_t>(b.npe)];
+              for (int na = 0; na < b.npe; ++na) {
+                double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
+                fn[0] += f[3 * na];
+                fn[1] += f[3 * na + 1];
+                fn[2] += f[3 * na + 2];
+              }
+            };
             element::detail::with_kernel<L>(b, [&](auto kernel) {
               const std::size_t chunk = static_cast<std::size_t>(colours[k].chunk);
               for (const auto& col : colours[k].colours) {
@@ -297,34 +307,20 @@ struct ExplicitSolver::Impl {
                       for (int l = 0; l < W; ++l) {
                         const std::size_t el = e + static_cast<std::size_t>(l);
                         if (hn) hn[el] = hk ? hk[el] : 0.0;  // no history: carried over
-                        if (!(Jb[l] > 0.0)) {
+                        if (!(Jb[l] > 0.0))
                           bad.record(static_cast<long>(el), Jb[l]);
-                          continue;
-                        }
-                        const int* cn = &b.conn[el * static_cast<std::size_t>(b.npe)];
-                        for (int na = 0; na < b.npe; ++na) {
-                          double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
-                          fn[0] += fb[l][3 * na];
-                          fn[1] += fb[l][3 * na + 1];
-                          fn[2] += fb[l][3 * na + 2];
-                        }
+                        else
+                          scatter(el, fb[l]);
                       }
                     }
                   }
                   for (; e < e1; ++e) {
                     double f[24];
                     const double J = kernel(b, law, e, X.data(), x.data(), vel.data(), hk, f, hn);
-                    if (!(J > 0.0)) {
+                    if (!(J > 0.0))
                       bad.record(static_cast<long>(e), J);
-                      continue;
-                    }
-                    const int* cn = &b.conn[e * b.npe];
-                    for (int na = 0; na < b.npe; ++na) {
-                      double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
-                      fn[0] += f[3 * na];
-                      fn[1] += f[3 * na + 1];
-                      fn[2] += f[3 * na + 2];
-                    }
+                    else
+                      scatter(e, f);
                   }
                 }
               }

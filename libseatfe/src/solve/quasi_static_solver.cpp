@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "discretisation.hpp"
+#include "seatfe/core/cross_matrix.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
 #include "seatfe/element/pressure_load.hpp"
@@ -30,18 +31,9 @@ using SpMat = Eigen::SparseMatrix<double>;
 
 /// T(phi) with exp(phi + d) = exp(T d) exp(phi): the left Jacobian of SO(3) (Chirikjian,
 /// Stochastic Models, Information Theory, and Lie Groups vol. 2 (2011), eq. 10.86; rigid.md RB-6)
-Mat3 exp_map_jacobian(const Vec3& phi);
-
-/// [a]x, the matrix of the cross product a x (.)
-Mat3 skew(const Vec3& a) {
-  Mat3 m;
-  m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return m;
-}
-
 Mat3 exp_map_jacobian(const Vec3& phi) {
   const double t = phi.norm();
-  const Mat3 P = skew(phi);
+  const Mat3 P = cross_matrix(phi);
   if (t < 1e-6) return Mat3::Identity() + 0.5 * P + (1.0 / 6.0) * P * P;  // the series
   return Mat3::Identity() + (1.0 - std::cos(t)) / (t * t) * P +
          (t - std::sin(t)) / (t * t * t) * P * P;
@@ -450,8 +442,7 @@ struct QuasiStaticSolver::Impl {
       const auto& body = disc.bodies[b];
       for (int n : body.nodes) {
         const Vec3 r = Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - body.xc;
-        Mat3 rx;  // [r]x
-        rx << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+        const Mat3 rx = cross_matrix(r);
         for (int i = 0; i < 3; ++i) {
           const int row = eq_ext[3 * static_cast<std::size_t>(n) + i];
           for (int k = 0; k < 3; ++k) {
@@ -559,26 +550,23 @@ struct QuasiStaticSolver::Impl {
         F += r;
         M += arm.cross(r);
         // d(arm x f) = (dphi x arm) x f = [f]x [arm]x dphi: the arms turn with the body (RB-6)
-        if (tangent) G += skew(r) * skew(arm);
+        if (tangent) G += cross_matrix(r) * cross_matrix(arm);
       }
+      // the regularisation's eta m J on the rotation (J = R I R^T, QS-6)
+      const Mat3 J = body.R * body.inertia.asDiagonal() * body.R.transpose();
+      const Vec3 Mreg = eta > 0.0 ? Vec3(eta * body_reg_scale[b] * (J * (cur_phi(b) - reg_phi[b])))
+                                  : Vec3::Zero();
       if (tangent) {
         arm_stiffness[b] = G;
         rot_map[b] = exp_map_jacobian(body_part(uf, b, 3));
-        reg_rot[b] = eta > 0.0 ? Mat3(eta * body_reg_scale[b] * body.R * body.inertia.asDiagonal() *
-                                      body.R.transpose())
-                               : Mat3::Zero();
+        reg_rot[b] = eta > 0.0 ? Mat3(eta * body_reg_scale[b] * J) : Mat3::Zero();
       }
       for (int k = 0; k < 3; ++k) {
         if (body_eq[b][k] >= 0)
           R[body_eq[b][k]] =
               F[k] +
               (eta > 0.0 ? eta * body_reg_scale[b] * body.mass * (body.xc - reg_xc[b])[k] : 0.0);
-        if (body_eq[b][3 + k] >= 0) {
-          const Mat3 J = body.R * body.inertia.asDiagonal() * body.R.transpose();
-          R[body_eq[b][3 + k]] =
-              M[k] +
-              (eta > 0.0 ? eta * body_reg_scale[b] * (J * (cur_phi(b) - reg_phi[b]))[k] : 0.0);
-        }
+        if (body_eq[b][3 + k] >= 0) R[body_eq[b][3 + k]] = M[k] + Mreg[k];
       }
     }
     for (int k = 0; k < neq; ++k)  // a non-finite residual is a failed evaluation (QS-7)
@@ -616,7 +604,8 @@ struct QuasiStaticSolver::Impl {
       }
       SpMat Kc(next, next);
       Kc.setFromTriplets(trip.begin(), trip.end());
-      {  // the contact's non-symmetric rest, on the equations (CT-10, RB-6)
+      K_rest = SpMat();
+      if (!kc_rest.empty()) {  // the contact's non-symmetric rest, on the equations (CT-10, RB-6)
         std::vector<Eigen::Triplet<double>> tr;
         for (const auto& e : kc_rest)
           if (eq_ext[e.row] >= 0 && eq_ext[e.col] >= 0)
@@ -646,7 +635,8 @@ struct QuasiStaticSolver::Impl {
           const Mat3 A = Q1 * joint_axis_stiffness(j, 3).asDiagonal() *
                          exp_map_jacobian(th).inverse() * Q1.transpose();
           const Mat3 As = 0.5 * (A + A.transpose());
-          joint_rot.push_back({std::size_t(j.body1), std::size_t(j.body2), A - As, skew(Q1 * ml)});
+          joint_rot.push_back(
+              {std::size_t(j.body1), std::size_t(j.body2), A - As, cross_matrix(Q1 * ml)});
           for (int a = 0; a < 2; ++a)
             for (int bb = 0; bb < 2; ++bb)
               for (int r = 0; r < 3; ++r)
@@ -657,26 +647,18 @@ struct QuasiStaticSolver::Impl {
                     tb.emplace_back(ea, eb, (a == bb ? 1.0 : -1.0) * As(r, c));
                 }
         }
-        for (std::size_t b = 0; b < disc.bodies.size(); ++b) {  // the arms' part (RB-6)
-          const Mat3 Gs = 0.5 * (arm_stiffness[b] + arm_stiffness[b].transpose());
-          for (int r = 0; r < 3; ++r)
+        for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+          // rotations: the arms' symmetric part (RB-6) and the regularisation (QS-6)
+          const Mat3 Kr = 0.5 * (arm_stiffness[b] + arm_stiffness[b].transpose()) + reg_rot[b];
+          for (int k = 0; k < 3; ++k) {
+            if (eta > 0.0 && body_eq[b][k] >= 0)
+              tb.emplace_back(body_eq[b][k], body_eq[b][k],
+                              eta * body_reg_scale[b] * disc.bodies[b].mass);
             for (int c = 0; c < 3; ++c)
-              if (body_eq[b][3 + r] >= 0 && body_eq[b][3 + c] >= 0)
-                tb.emplace_back(body_eq[b][3 + r], body_eq[b][3 + c], Gs(r, c));
-        }
-        if (eta > 0.0)
-          for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
-            const auto& body = disc.bodies[b];
-            const Mat3 J = body.R * body.inertia.asDiagonal() * body.R.transpose();
-            for (int k = 0; k < 3; ++k) {
-              if (body_eq[b][k] >= 0)
-                tb.emplace_back(body_eq[b][k], body_eq[b][k], eta * body_reg_scale[b] * body.mass);
-              for (int c = 0; c < 3; ++c)
-                if (body_eq[b][3 + k] >= 0 && body_eq[b][3 + c] >= 0)
-                  tb.emplace_back(body_eq[b][3 + k], body_eq[b][3 + c],
-                                  eta * body_reg_scale[b] * J(k, c));
-            }
+              if (body_eq[b][3 + k] >= 0 && body_eq[b][3 + c] >= 0)
+                tb.emplace_back(body_eq[b][3 + k], body_eq[b][3 + c], Kr(k, c));
           }
+        }
         SpMat Kb(neq, neq);
         Kb.setFromTriplets(tb.begin(), tb.end());
         K_total += Kb;
@@ -719,12 +701,19 @@ struct QuasiStaticSolver::Impl {
   /// the bodies the arms' skew part and the rotation unknowns' map T(phi) (RB-6).
   template <class In, class Out>
   void apply_tangent(const In& v, Out& out) const {
-    Eigen::VectorXd w = v;  // the bodies' turns: T(phi) dphi
-    for (std::size_t b = 0; b < rot_map.size(); ++b) {
+    auto rot = [&](const auto& vec, std::size_t b) {  // body b's rotation entries of vec
       Vec3 p = Vec3::Zero();
       for (int c = 0; c < 3; ++c)
-        if (body_eq[b][3 + c] >= 0) p[c] = v[body_eq[b][3 + c]];
-      const Vec3 q = rot_map[b] * p;
+        if (body_eq[b][3 + c] >= 0) p[c] = vec[body_eq[b][3 + c]];
+      return p;
+    };
+    auto add = [&](auto& vec, std::size_t b, const Vec3& f) {
+      for (int r = 0; r < 3; ++r)
+        if (body_eq[b][3 + r] >= 0) vec[body_eq[b][3 + r]] += f[r];
+    };
+    Eigen::VectorXd w = v;  // the bodies' turns: T(phi) dphi
+    for (std::size_t b = 0; b < rot_map.size(); ++b) {
+      const Vec3 q = rot_map[b] * rot(v, b);
       for (int c = 0; c < 3; ++c)
         if (body_eq[b][3 + c] >= 0) w[body_eq[b][3 + c]] = q[c];
     }
@@ -734,26 +723,12 @@ struct QuasiStaticSolver::Impl {
     for (std::size_t b = 0; b < arm_stiffness.size(); ++b) {
       // skew part of the arms' term on the turn; the regularisation acts on phi, not the turn
       const Mat3 Gk = 0.5 * (arm_stiffness[b] - arm_stiffness[b].transpose());
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-          const int er = body_eq[b][3 + r], ec = body_eq[b][3 + c];
-          if (er >= 0 && ec >= 0) out[er] += Gk(r, c) * w[ec] + reg_rot[b](r, c) * (v[ec] - w[ec]);
-        }
+      add(out, b, Gk * rot(w, b) + reg_rot[b] * (rot(v, b) - rot(w, b)));
     }
-    auto turn = [&](std::size_t b) {
-      Vec3 p = Vec3::Zero();
-      for (int c = 0; c < 3; ++c)
-        if (body_eq[b][3 + c] >= 0) p[c] = w[body_eq[b][3 + c]];
-      return p;
-    };
-    auto add = [&](std::size_t b, const Vec3& f) {
-      for (int r = 0; r < 3; ++r)
-        if (body_eq[b][3 + r] >= 0) out[body_eq[b][3 + r]] += f[r];
-    };
     for (const auto& jr : joint_rot) {  // dm = A_rest (w2 - w1) - [m]x w1 on body 2, minus on 1
-      const Vec3 dm = jr.A_rest * (turn(jr.b2) - turn(jr.b1)) - jr.M_cross * turn(jr.b1);
-      add(jr.b2, dm);
-      add(jr.b1, -dm);
+      const Vec3 dm = jr.A_rest * (rot(w, jr.b2) - rot(w, jr.b1)) - jr.M_cross * rot(w, jr.b1);
+      add(out, jr.b2, dm);
+      add(out, jr.b1, -dm);
     }
   }
 
@@ -767,7 +742,7 @@ struct QuasiStaticSolver::Impl {
     for (int k = 0; k < neq; ++k) up[k] += h * v[k], um[k] -= h * v[k];
     residual(up.data(), Rp.data(), false);
     residual(um.data(), Rm.data(), false);
-    residual(u0.data(), Rz.data(), true);
+    residual(u0.data(), Rz.data(), false);  // the state back at u0 (its tangent is kept)
     std::vector<int> kind(neq, 0);
     for (std::size_t b = 0; b < body_eq.size(); ++b)
       for (int c = 0; c < 6; ++c)
