@@ -2,7 +2,17 @@
 configure_file(src/core/seatfe_version_config.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/seatfe_version_config.hpp @ONLY)
 
-add_library(seatfe
+# CGAL (Mesh_3) in its one translation unit, compiled apart: CGAL's -frounding-math (its interval
+# arithmetic needs it) stays there; elsewhere it would make every sqrt a call that blocks the
+# element lanes' vectorisation (foam_batch.hpp)
+add_library(seatfe_cgal OBJECT src/build/tet_mesher.cpp)
+set_target_properties(seatfe_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(seatfe_cgal PRIVATE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> src)
+target_link_libraries(seatfe_cgal PRIVATE Eigen3::Eigen CGAL::CGAL seatfe_warnings)
+target_compile_features(seatfe_cgal PRIVATE cxx_std_20)
+
+add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/core/version.cpp
   src/mesh/curve.cpp
   src/mesh/model.cpp
@@ -27,7 +37,6 @@ add_library(seatfe
   src/build/seat.cpp
   src/build/seat_frame.cpp
   src/build/anthropometry.cpp
-  src/build/tet_mesher.cpp
   src/build/body_shape.cpp
   src/build/body.cpp
   src/study/seating.cpp
@@ -63,9 +72,12 @@ target_include_directories(seatfe
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated src)
 target_link_libraries(seatfe PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX
-  embree CGAL::CGAL SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspgmr ${CHOLMOD_LIBRARY}
+  embree $<LINK_ONLY:CGAL::CGAL> SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspgmr ${CHOLMOD_LIBRARY}
   $<BUILD_INTERFACE:seatfe_warnings>)
 target_include_directories(seatfe PRIVATE ${CHOLMOD_INCLUDE_DIR})
+# sqrt without the errno check (the library never reads errno; a negative argument still gives
+# NaN): lets the element lanes' square roots vectorise (foam_batch.hpp)
+target_compile_options(seatfe PRIVATE -fno-math-errno)
 target_compile_features(seatfe PUBLIC cxx_std_20)
 set_target_properties(seatfe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON EXPORT_NAME seatfe)

@@ -237,11 +237,14 @@ void tilted_gravity(TiltedSeat& p, double end_time) {
 TEST(SeatProblems, TiltedSeatPanBlockSticksWhenTanBelowMu) {
   // tan 15 = 0.268 < 0.4: the block stays; the seat pan carries the weight, which the
   // transforms split into -W sin t along the pan and -W cos t normal to it. Explicit, the
-  // along-pan part held 0.2 s with mass damping (30 /s) so the foam's shear springs settle
-  // (the quasi-static solve of this problem cut back to a standstill, quasi_static.md QS-8)
+  // along-pan part held 0.2 s with mass damping (50 /s) so the foam's shear springs settle
+  // (the quasi-static solve of this problem cut back to a standstill, quasi_static.md QS-8).
+  // With 30 /s the block still rocked at 0.2 s: G fx -0.09 or -0.13 N (1 % of W) depending
+  // on round-off in the foam's eigenvectors (Eigen's closed form or the Jacobi lanes); with
+  // 50 /s 0.0006 and 0.008 N.
   TiltedSeat p = tilted(0.4);
   tilted_gravity(p, 0.2);
-  p.model.controls.damping = 30.0;
+  p.model.controls.damping = 50.0;
   solve::ExplicitSolver ex(p.model);
   const auto r = ex.run();
   ASSERT_TRUE(r.ok) << r.error;

@@ -21,29 +21,88 @@ inline bool batch_applies(const SolidBlock& b, const material::NeoHookeanLaw& la
   return (b.npe == 4 || b.npe == 8) && b.ngp == 1 && law.form() == NeoHookean::Form::Decoupled;
 }
 
+/// Element data of one batch in lanes: nodal coordinates, the point's gradients, F.
+template <int NPE>
+struct BatchLanes {
+  static constexpr int W = kBatch;
+  alignas(64) double xe[3 * NPE][W], B[3 * NPE][W];
+  alignas(64) double F[3][3][W];
+};
+
+/// Gathers elements e0 .. e0 + kBatch - 1 into lanes and forms F_ij = sum_a x_ai B_aj (EL-1).
+template <int NPE>
+void batch_gather(const SolidBlock& b, std::size_t e0, const double* x, BatchLanes<NPE>& d) {
+  constexpr int W = kBatch;
+  for (int l = 0; l < W; ++l) {  // gather, one element per lane
+    const int* c = &b.conn[(e0 + l) * NPE];
+    const double* Bg = &b.B[(e0 + l) * 3 * NPE];
+    for (int a = 0; a < NPE; ++a)
+      for (int i = 0; i < 3; ++i) {
+        d.xe[3 * a + i][l] = x[3 * c[a] + i];
+        d.B[3 * a + i][l] = Bg[3 * a + i];
+      }
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int l = 0; l < W; ++l) d.F[i][j][l] = 0.0;
+  for (int a = 0; a < NPE; ++a)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+#pragma omp simd
+        for (int l = 0; l < W; ++l) d.F[i][j][l] += d.xe[3 * a + i][l] * d.B[3 * a + j][l];
+}
+
+/// f_ai = P_ij B_aj (EL-2; P already carries the point's weight w J0) plus, for hex8, the
+/// hourglass forces (EL-5), into fe[lane][3 NPE].
+template <int NPE>
+void batch_forces(const SolidBlock& b, std::size_t e0, const BatchLanes<NPE>& d,
+                  const double (*P)[3][kBatch], double (*fe)[24]) {
+  constexpr int W = kBatch;
+  alignas(64) double f[3 * NPE][W];
+  for (int a = 0; a < NPE; ++a)
+    for (int i = 0; i < 3; ++i)
+#pragma omp simd
+      for (int l = 0; l < W; ++l)
+        f[3 * a + i][l] = P[i][0][l] * d.B[3 * a][l] + P[i][1][l] * d.B[3 * a + 1][l] +
+                          P[i][2][l] * d.B[3 * a + 2][l];
+  if constexpr (NPE == 8) {
+    if (b.has_hourglass()) {
+      // q_m = gamma^m . x - gamma^m . X; f_a += k sum_m gamma_a^m q_m (EL-5)
+      alignas(64) double g[32][W], q[4][3][W], k[W];
+      for (int l = 0; l < W; ++l) {
+        const double* gm = &b.gamma[(e0 + l) * 32];
+        const double* gx = &b.gammaX[(e0 + l) * 12];
+        for (int r = 0; r < 32; ++r) g[r][l] = gm[r];
+        for (int m = 0; m < 4; ++m)
+          for (int i = 0; i < 3; ++i) q[m][i][l] = -gx[m * 3 + i];
+        k[l] = b.khg[e0 + l];
+      }
+      for (int a = 0; a < 8; ++a)
+        for (int m = 0; m < 4; ++m)
+          for (int i = 0; i < 3; ++i)
+#pragma omp simd
+            for (int l = 0; l < W; ++l) q[m][i][l] += g[a * 4 + m][l] * d.xe[3 * a + i][l];
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i)
+#pragma omp simd
+          for (int l = 0; l < W; ++l)
+            f[3 * a + i][l] += k[l] * (g[a * 4][l] * q[0][i][l] + g[a * 4 + 1][l] * q[1][i][l] +
+                                       g[a * 4 + 2][l] * q[2][i][l] + g[a * 4 + 3][l] * q[3][i][l]);
+    }
+  }
+  for (int l = 0; l < W; ++l)  // back to one array per element
+    for (int r = 0; r < 3 * NPE; ++r) fe[l][r] = f[r][l];
+}
+
 /// Internal forces of elements e0 .. e0 + kBatch - 1 of an NPE-node block into fe[lane][3 NPE]
 /// and det F into J[lane] (a lane with J <= 0 has no meaningful force).
 template <int NPE>
 void nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& law, std::size_t e0,
               const double* x, double (*fe)[24], double* J) {
   constexpr int W = kBatch;
-  alignas(64) double xe[3 * NPE][W], B[3 * NPE][W];
-  for (int l = 0; l < W; ++l) {  // gather, one element per lane
-    const int* c = &b.conn[(e0 + l) * NPE];
-    const double* Bg = &b.B[(e0 + l) * 3 * NPE];
-    for (int a = 0; a < NPE; ++a)
-      for (int i = 0; i < 3; ++i) {
-        xe[3 * a + i][l] = x[3 * c[a] + i];
-        B[3 * a + i][l] = Bg[3 * a + i];
-      }
-  }
-  // F_ij = sum_a x_ai B_aj (EL-1)
-  alignas(64) double F[3][3][W] = {};
-  for (int a = 0; a < NPE; ++a)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i)
-#pragma omp simd
-        for (int l = 0; l < W; ++l) F[i][j][l] += xe[3 * a + i][l] * B[3 * a + j][l];
+  BatchLanes<NPE> d;
+  batch_gather<NPE>(b, e0, x, d);
+  const auto& F = d.F;
   // cofactor cof(F) = J F^-T and the decoupled stress P = mu J^-2/3 (F - I1/3 F^-T)
   // + K (J - 1) J F^-T (NH-2), scaled by the point's weight w J0 (EL-2)
   alignas(64) double P[3][3][W], Jc[W], I1[W], z[W];
@@ -84,46 +143,12 @@ void nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& law, std::size
   for (int l = 0; l < W; ++l) {
     const double w = b.wJ[e0 + l];
     const double c = mu * z[l];
-    const double d = K * (Jc[l] - 1.0) - c * I1[l] / (3.0 * Jc[l]);
+    const double dd = K * (Jc[l] - 1.0) - c * I1[l] / (3.0 * Jc[l]);
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) P[i][j][l] = (c * F[i][j][l] + d * cof[i][j][l]) * w;
+      for (int j = 0; j < 3; ++j) P[i][j][l] = (c * F[i][j][l] + dd * cof[i][j][l]) * w;
     J[l] = Jc[l];
   }
-  // f_ai = w J0 P_ij B_aj (EL-2)
-  alignas(64) double f[3 * NPE][W];
-  for (int a = 0; a < NPE; ++a)
-    for (int i = 0; i < 3; ++i)
-#pragma omp simd
-      for (int l = 0; l < W; ++l)
-        f[3 * a + i][l] =
-            P[i][0][l] * B[3 * a][l] + P[i][1][l] * B[3 * a + 1][l] + P[i][2][l] * B[3 * a + 2][l];
-  if constexpr (NPE == 8) {
-    if (b.has_hourglass()) {
-      // q_m = gamma^m . x - gamma^m . X; f_a += k sum_m gamma_a^m q_m (EL-5)
-      alignas(64) double g[32][W], q[4][3][W], k[W];
-      for (int l = 0; l < W; ++l) {
-        const double* gm = &b.gamma[(e0 + l) * 32];
-        const double* gx = &b.gammaX[(e0 + l) * 12];
-        for (int r = 0; r < 32; ++r) g[r][l] = gm[r];
-        for (int m = 0; m < 4; ++m)
-          for (int i = 0; i < 3; ++i) q[m][i][l] = -gx[m * 3 + i];
-        k[l] = b.khg[e0 + l];
-      }
-      for (int a = 0; a < 8; ++a)
-        for (int m = 0; m < 4; ++m)
-          for (int i = 0; i < 3; ++i)
-#pragma omp simd
-            for (int l = 0; l < W; ++l) q[m][i][l] += g[a * 4 + m][l] * xe[3 * a + i][l];
-      for (int a = 0; a < 8; ++a)
-        for (int i = 0; i < 3; ++i)
-#pragma omp simd
-          for (int l = 0; l < W; ++l)
-            f[3 * a + i][l] += k[l] * (g[a * 4][l] * q[0][i][l] + g[a * 4 + 1][l] * q[1][i][l] +
-                                       g[a * 4 + 2][l] * q[2][i][l] + g[a * 4 + 3][l] * q[3][i][l]);
-    }
-  }
-  for (int l = 0; l < W; ++l)  // back to one array per element
-    for (int r = 0; r < 3 * NPE; ++r) fe[l][r] = f[r][l];
+  batch_forces<NPE>(b, e0, d, P, fe);
 }
 
 }  // namespace seatfe::element::detail

@@ -287,7 +287,7 @@ void element_cauchy(const SolidBlock& b, std::size_t e, const double* x, const d
   s[5] = sig(2, 0);
 }
 
-double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x) {
+double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x, const double* frame) {
   double xe[24];
   detail::gather(b, e, x, xe);
   // the element's mean deformation gradient stands for all its points here
@@ -296,7 +296,14 @@ double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x) {
     F += b.wJ[e * b.ngp + g] * detail::def_grad(detail::grad(b, e, g), xe, b.npe);
   F /= b.volume[e];
   double M = 0.0;
-  std::visit([&](const auto& law) { M = law.stability_modulus(F); }, b.law);
+  std::visit(
+      [&](const auto& law) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(law)>, material::FoamLaw>)
+          M = frame ? law.wave_modulus(F, frame) : law.stability_modulus(F);
+        else
+          M = law.stability_modulus(F);
+      },
+      b.law);
   const double* o = &b.G0[e * 6];
   Mat3 G0;
   G0 << o[0], o[3], o[5], o[3], o[1], o[4], o[5], o[4], o[2];

@@ -198,4 +198,15 @@ double FoamLaw::wave_modulus(const Mat3& F) const {
   return m;
 }
 
+double FoamLaw::wave_modulus(const Mat3& F, const double* frame) const {
+  const Vec3 n0(frame[0], frame[1], frame[2]), n1(frame[3], frame[4], frame[5]);
+  const Vec3 n[3] = {n0, n1, n0.cross(n1)};
+  double m = E_;
+  for (const Vec3& v : n) {  // Rayleigh quotient: the eigenvalue for an eigenvector (EL-14)
+    const double l = (F * v).norm();
+    m = std::max(m, dtau(l));
+  }
+  return m;
+}
+
 }  // namespace seatfe::material

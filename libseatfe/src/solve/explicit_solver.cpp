@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "../element/foam_batch.hpp"
 #include "../element/solid_batch.hpp"
 #include "../element/solid_kernel.hpp"
 #include "discretisation.hpp"
@@ -33,6 +34,9 @@ struct ExplicitSolver::Impl {
   std::vector<int>& dof_kind = disc.dof_kind;  // kFree, kFixed, or index into model.motions
   std::map<Id, const Curve*>& curves = disc.curves;
   std::vector<std::vector<double>> hist, hist_new;
+  // per foam block in the batch kernel, each element's principal frame: the Jacobi warm start
+  // (foam_batch.hpp; not state, only where the iteration starts)
+  std::vector<std::vector<double>> frames;
   // per block, coloured chunks of elements: race-free, deterministic assembly (colouring.hpp)
   std::vector<element::ChunkColouring> colours;
   std::vector<double> x, u, v, a, fint, fext, u_prev;
@@ -57,6 +61,10 @@ struct ExplicitSolver::Impl {
     for (const auto& b : blocks) {
       hist.emplace_back(b.size() * b.ngp, 0.0);
       colours.push_back(element::colour_chunks(b, nn));
+      const auto* foam = std::get_if<material::FoamLaw>(&b.law);
+      frames.push_back(foam && element::detail::batch_applies(b, *foam)
+                           ? element::detail::initial_frames(b.size())
+                           : std::vector<double>{});
     }
     hist_new = hist;
     u.assign(3 * nn, 0.0);
@@ -274,9 +282,12 @@ struct ExplicitSolver::Impl {
       std::visit(
           [&](const auto& law) {
             using L = std::decay_t<decltype(law)>;
-            bool batch = false;  // one-point Neo-Hookean: kBatch elements per call (EL-13)
-            if constexpr (std::is_same_v<L, material::NeoHookeanLaw>)
+            // one-point Neo-Hookean and foam: kBatch elements per call (EL-13, EL-14)
+            bool batch = false;
+            if constexpr (std::is_same_v<L, material::NeoHookeanLaw> ||
+                          std::is_same_v<L, material::FoamLaw>)
               batch = element::detail::batch_applies(b, law);
+            double* fr = frames[k].data();
             // element e's forces onto its nodes, in element order (deterministic)
             auto scatter = [&](std::size_t e, const double* f) {
               const int* cn = &b.conn[e * static_cast<std::size_t>(b.npe)];
@@ -296,17 +307,25 @@ struct ExplicitSolver::Impl {
                   const auto e0 = static_cast<std::size_t>(col[q]);
                   const std::size_t e1 = std::min(b.size(), e0 + chunk);
                   std::size_t e = e0;
-                  if constexpr (std::is_same_v<L, material::NeoHookeanLaw>) {
+                  if constexpr (std::is_same_v<L, material::NeoHookeanLaw> ||
+                                std::is_same_v<L, material::FoamLaw>) {
                     constexpr int W = element::detail::kBatch;
                     for (; batch && e + W <= e1; e += W) {
                       double fb[W][24], Jb[W];
-                      if (b.npe == 8)
-                        element::detail::nh_batch<8>(b, law, e, x.data(), fb, Jb);
-                      else
-                        element::detail::nh_batch<4>(b, law, e, x.data(), fb, Jb);
+                      if constexpr (std::is_same_v<L, material::NeoHookeanLaw>) {
+                        if (b.npe == 8)
+                          element::detail::nh_batch<8>(b, law, e, x.data(), fb, Jb);
+                        else
+                          element::detail::nh_batch<4>(b, law, e, x.data(), fb, Jb);
+                        for (int l = 0; l < W; ++l)  // no history: carried over
+                          if (hn) hn[e + l] = hk ? hk[e + l] : 0.0;
+                      } else if (b.npe == 8) {
+                        element::detail::foam_batch<8>(b, law, e, x.data(), hk, hn, fr, fb, Jb);
+                      } else {
+                        element::detail::foam_batch<4>(b, law, e, x.data(), hk, hn, fr, fb, Jb);
+                      }
                       for (int l = 0; l < W; ++l) {
                         const std::size_t el = e + static_cast<std::size_t>(l);
-                        if (hn) hn[el] = hk ? hk[el] : 0.0;  // no history: carried over
                         if (!(Jb[l] > 0.0))
                           bad.record(static_cast<long>(el), Jb[l]);
                         else
@@ -460,8 +479,13 @@ struct ExplicitSolver::Impl {
               damp = law.damp();
 #pragma omp parallel for reduction(min : bdt) schedule(static)
             for (long e = 0; e < ne; ++e) {
+              // foam lanes' elements: principal stretches from their frames (EL-14)
+              const double* fr =
+                  frames[k].empty()
+                      ? nullptr
+                      : &frames[k][static_cast<std::size_t>(e) * element::detail::kFrameSize];
               const double w2 =
-                  element::max_frequency_sq(b, static_cast<std::size_t>(e), xc.data());
+                  element::max_frequency_sq(b, static_cast<std::size_t>(e), xc.data(), fr);
               // dt = 2 / omega_max, reduced for the foam's viscous term (EX-3, EX-4)
               bdt = std::min(bdt, 2.0 / std::sqrt(w2) / (1.0 + damp));
             }

@@ -63,7 +63,10 @@ void element_cauchy(const SolidBlock& b, std::size_t e, const double* x, const d
 Mat3 deformation_gradient(const SolidBlock& b, std::size_t e, int g, const double* x);
 
 /// Bound on the squared highest natural frequency of element e with lumped mass in the current
-/// configuration (explicit.md, EX-2); the stable step is 2 / omega.
-double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x);
+/// configuration (explicit.md, EX-2); the stable step is 2 / omega. `frame` (may be null): for a
+/// foam element, its principal frame from the last force evaluation (two columns, 6 doubles),
+/// which gives the principal stretches without an eigen-decomposition.
+double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x,
+                        const double* frame = nullptr);
 
 }  // namespace seatfe::element

@@ -41,14 +41,18 @@ class FoamLaw {
   /// Largest principal tangent modulus at F, at least E (wave speed; no Poisson coupling, so
   /// it is also the stable-step modulus, explicit.md EX-2).
   double wave_modulus(const Mat3& F) const;
+  /// The same from a principal frame of C = F^T F known to round-off (its first two columns
+  /// N0, N1, six doubles): l_i^2 = N_i^T C N_i, N2 = N0 x N1 (the foam lanes' frame, EL-14).
+  double wave_modulus(const Mat3& F, const double* frame) const;
   double stability_modulus(const Mat3& F) const { return wave_modulus(F); }
   double hourglass_modulus() const { return initial_slope_; }
   bool has_history() const { return hu_ < 1.0; }
   double damp() const { return damp_; }
 
- private:
   /// tau and w of one stretch with one curve-segment lookup (the explicit path's pair).
   void tau_w(double stretch, double& t, double& w) const;
+
+ private:
   /// tau and w on the curve at compressive nominal strain e (the segment arithmetic).
   void compression(double e, double& t, double& w) const;
   std::vector<double> eps_, sig_, wcum_;  // curve points incl. (0,0), cumulative energy
