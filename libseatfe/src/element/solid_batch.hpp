@@ -21,7 +21,9 @@ inline bool batch_applies(const SolidBlock& b, const material::NeoHookeanLaw& la
   return (b.npe == 4 || b.npe == 8) && b.ngp == 1 && law.form() == NeoHookean::Form::Decoupled;
 }
 
-/// Element data of one batch in lanes: nodal coordinates, the point's gradients, F.
+/// Element data of one batch in lanes: nodal coordinates relative to the element's first node
+/// (F and the hourglass modes are invariant to the shift; the sums lose less to round-off), the
+/// point's gradients, F.
 template <int NPE>
 struct BatchLanes {
   static constexpr int W = kBatch;
@@ -36,9 +38,10 @@ void batch_gather(const SolidBlock& b, std::size_t e0, const double* x, BatchLan
   for (int l = 0; l < W; ++l) {  // gather, one element per lane
     const int* c = &b.conn[(e0 + l) * NPE];
     const double* Bg = &b.B[(e0 + l) * 3 * NPE];
+    const double* x0 = &x[3 * c[0]];
     for (int a = 0; a < NPE; ++a)
       for (int i = 0; i < 3; ++i) {
-        d.xe[3 * a + i][l] = x[3 * c[a] + i];
+        d.xe[3 * a + i][l] = x[3 * c[a] + i] - x0[i];
         d.B[3 * a + i][l] = Bg[3 * a + i];
       }
   }
@@ -52,43 +55,68 @@ void batch_gather(const SolidBlock& b, std::size_t e0, const double* x, BatchLan
         for (int l = 0; l < W; ++l) d.F[i][j][l] += d.xe[3 * a + i][l] * d.B[3 * a + j][l];
 }
 
+/// Flanagan-Belytschko base vectors h^m_a of the hex8 hourglass modes, m = xi eta, eta zeta,
+/// zeta xi, xi eta zeta at the nodes (elements.md EL-7).
+constexpr double kHourglassBase[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
+                                         {1, 1, -1, -1, -1, -1, 1, 1},
+                                         {1, -1, -1, 1, -1, 1, 1, -1},
+                                         {-1, 1, -1, 1, 1, -1, 1, -1}};
+
 /// f_ai = P_ij B_aj (EL-2; P already carries the point's weight w J0) plus, for hex8, the
-/// hourglass forces (EL-5), into fe[lane][3 NPE].
+/// hourglass forces (EL-5 in the form of EL-15), into fe[lane][3 NPE]. P is overwritten.
 template <int NPE>
 void batch_forces(const SolidBlock& b, std::size_t e0, const BatchLanes<NPE>& d,
-                  const double (*P)[3][kBatch], double (*fe)[24]) {
+                  double (*P)[3][kBatch], double (*fe)[24]) {
   constexpr int W = kBatch;
   alignas(64) double f[3 * NPE][W];
+  [[maybe_unused]] alignas(64) double Q[4][3][W];
+  constexpr bool hex = NPE == 8;
+  const bool hg = hex && b.has_hourglass();
+  if constexpr (hex) {
+    if (hg) {
+      // q_m = gamma^m . x = (h^m . x - F hX_m) / 8 and Q_m = k q_m / 8; the forces
+      // k sum_m gamma_a^m q_m = sum_m h_a^m Q_m - (sum_m Q_m (x) hX_m) B_a: the second part
+      // joins P (EL-15)
+      alignas(64) double hx[4][3][W], k[W];
+      for (int l = 0; l < W; ++l) {
+        const double* h = &b.hX[(e0 + l) * 12];
+        for (int m = 0; m < 4; ++m)
+          for (int j = 0; j < 3; ++j) hx[m][j][l] = h[m * 3 + j];
+        k[l] = 0.125 * b.khg[e0 + l];
+      }
+      for (int m = 0; m < 4; ++m)
+        for (int i = 0; i < 3; ++i)
+#pragma omp simd
+          for (int l = 0; l < W; ++l) {
+            double s = 0.0;
+            for (int a = 0; a < 8; ++a) s += kHourglassBase[m][a] * d.xe[3 * a + i][l];
+            s -= d.F[i][0][l] * hx[m][0][l] + d.F[i][1][l] * hx[m][1][l] +
+                 d.F[i][2][l] * hx[m][2][l];
+            Q[m][i][l] = k[l] * 0.125 * s;
+          }
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+#pragma omp simd
+          for (int l = 0; l < W; ++l)
+            P[i][j][l] -= Q[0][i][l] * hx[0][j][l] + Q[1][i][l] * hx[1][j][l] +
+                          Q[2][i][l] * hx[2][j][l] + Q[3][i][l] * hx[3][j][l];
+    }
+  }
   for (int a = 0; a < NPE; ++a)
     for (int i = 0; i < 3; ++i)
 #pragma omp simd
       for (int l = 0; l < W; ++l)
         f[3 * a + i][l] = P[i][0][l] * d.B[3 * a][l] + P[i][1][l] * d.B[3 * a + 1][l] +
                           P[i][2][l] * d.B[3 * a + 2][l];
-  if constexpr (NPE == 8) {
-    if (b.has_hourglass()) {
-      // q_m = gamma^m . x - gamma^m . X; f_a += k sum_m gamma_a^m q_m (EL-5)
-      alignas(64) double g[32][W], q[4][3][W], k[W];
-      for (int l = 0; l < W; ++l) {
-        const double* gm = &b.gamma[(e0 + l) * 32];
-        const double* gx = &b.gammaX[(e0 + l) * 12];
-        for (int r = 0; r < 32; ++r) g[r][l] = gm[r];
-        for (int m = 0; m < 4; ++m)
-          for (int i = 0; i < 3; ++i) q[m][i][l] = -gx[m * 3 + i];
-        k[l] = b.khg[e0 + l];
-      }
-      for (int a = 0; a < 8; ++a)
-        for (int m = 0; m < 4; ++m)
-          for (int i = 0; i < 3; ++i)
-#pragma omp simd
-            for (int l = 0; l < W; ++l) q[m][i][l] += g[a * 4 + m][l] * d.xe[3 * a + i][l];
+  if constexpr (hex) {
+    if (hg)
       for (int a = 0; a < 8; ++a)
         for (int i = 0; i < 3; ++i)
 #pragma omp simd
           for (int l = 0; l < W; ++l)
-            f[3 * a + i][l] += k[l] * (g[a * 4][l] * q[0][i][l] + g[a * 4 + 1][l] * q[1][i][l] +
-                                       g[a * 4 + 2][l] * q[2][i][l] + g[a * 4 + 3][l] * q[3][i][l]);
-    }
+            f[3 * a + i][l] +=
+                kHourglassBase[0][a] * Q[0][i][l] + kHourglassBase[1][a] * Q[1][i][l] +
+                kHourglassBase[2][a] * Q[2][i][l] + kHourglassBase[3][a] * Q[3][i][l];
   }
   for (int l = 0; l < W; ++l)  // back to one array per element
     for (int r = 0; r < 3 * NPE; ++r) fe[l][r] = f[r][l];

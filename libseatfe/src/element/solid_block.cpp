@@ -67,6 +67,7 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
     b.gamma.resize(ne * 32);
     b.khg.resize(ne);
     b.gammaX.resize(ne * 12);
+    b.hX.resize(ne * 12);
   }
   b.G0.resize(ne * 6);
   const double hgmod = std::visit([](const auto& l) { return l.hourglass_modulus(); }, b.law);
@@ -158,6 +159,7 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
         double hx[3] = {0, 0, 0};
         for (int a = 0; a < 8; ++a)
           for (int j = 0; j < 3; ++j) hx[j] += hm[a] * Xe(a, j);
+        for (int j = 0; j < 3; ++j) b.hX[e * 12 + m * 3 + j] = hx[j];
         for (int a = 0; a < 8; ++a)
           b.gamma[e * 32 + a * 4 + m] =
               0.125 * (hm[a] - (hx[0] * Bc[3 * a] + hx[1] * Bc[3 * a + 1] + hx[2] * Bc[3 * a + 2]));

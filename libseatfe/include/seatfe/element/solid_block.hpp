@@ -25,6 +25,9 @@ struct SolidBlock {
   std::vector<double> gamma;   ///< ne * 8 * 4 hourglass vectors (hex8 reduced only)
   std::vector<double> khg;     ///< ne hourglass stiffness (hex8 reduced only)
   std::vector<double> gammaX;  ///< ne * 4 * 3: sum_a gamma_a^m X_a, so q_m = gamma^m . x - gammaX_m
+  /// ne * 4 * 3: hX_mj = sum_a h_a^m X_aj (hex8 reduced), so q_m = (h^m . x - F hX_m) / 8
+  /// without the 32 gamma values (the batch kernels, elements.md EL-15)
+  std::vector<double> hX;
   std::vector<double> G0;      ///< ne * 6: sum_g w_g sum_a B_a B_a^T / V (xx yy zz xy yz zx)
   std::vector<double> volume;  ///< ne exact reference volumes (for lumped mass)
   double density = 0.0;
