@@ -21,6 +21,7 @@ struct FoamBlock {
   Model m;
   element::SolidBlock b;
   std::vector<double> frames;
+  element::detail::BlockLanes lanes;
 };
 
 /// A 4 x 3 x 2 foam block (24 elements, six batches) of the seat foam's curve (HU 0.65, SHAPE 8).
@@ -34,7 +35,7 @@ FoamBlock make_block(ElementType type) {
   f.curve_id = 10;
   f.hu = 0.65;
   f.shape = 8;
-  FoamBlock r{test::box_model(spec, f, 5e-11, type == ElementType::Tet4 ? 10 : 1), {}, {}};
+  FoamBlock r{test::box_model(spec, f, 5e-11, type == ElementType::Tet4 ? 10 : 1), {}, {}, {}};
   Curve c;
   c.id = 10;
   c.sfo = 1.15;  // the seat foam of data/foam/seat_foam_estimated.csv, kPa -> MPa
@@ -44,6 +45,7 @@ FoamBlock make_block(ElementType type) {
   r.m.curves.push_back(c);
   r.b = element::SolidBlock::build(r.m.blocks[0], r.m);
   r.frames = element::detail::initial_frames(r.b.size());
+  r.lanes = element::detail::make_lanes(r.b);
   return r;
 }
 
@@ -75,9 +77,9 @@ Diff compare(FoamBlock& s, const std::vector<double>& x, const std::vector<doubl
   Diff d;
   std::vector<double> hb(s.b.size()), hs(s.b.size());
   for (std::size_t e0 = 0; e0 < s.b.size(); e0 += W) {
-    double fb[W][24], Jb[W];
-    element::detail::foam_batch<NPE>(s.b, law, e0, x.data(), h.data(), hb.data(), s.frames.data(),
-                                     fb, Jb);
+    double fb[24][W], Jb[W];
+    element::detail::foam_batch<NPE>(s.b, s.lanes, law, e0, x.data(), h.data(), hb.data(),
+                                     s.frames.data(), fb, Jb);
     for (int l = 0; l < W; ++l) {
       const std::size_t e = e0 + static_cast<std::size_t>(l);
       double f[24];
@@ -90,7 +92,7 @@ Diff compare(FoamBlock& s, const std::vector<double>& x, const std::vector<doubl
         continue;
       }
       for (int k = 0; k < 3 * NPE; ++k) {
-        d.err = std::max(d.err, std::abs(fb[l][k] - f[k]));
+        d.err = std::max(d.err, std::abs(fb[k][l] - f[k]));
         d.scale = std::max(d.scale, std::abs(f[k]));
       }
       d.herr = std::max(d.herr, std::abs(hb[e] - hs[e]));
@@ -169,9 +171,9 @@ TEST(FoamBatch, RepeatedStretchesRestAndACorruptFrame) {
     double eb = 0.0, es = 0.0, scale = 0.0;
     std::vector<double> hb(s.b.size());
     for (std::size_t e0 = 0; e0 < s.b.size(); e0 += element::detail::kBatch) {
-      double fb[element::detail::kBatch][24], Jb[element::detail::kBatch];
-      element::detail::foam_batch<8>(s.b, law, e0, xp.data(), h0.data(), hb.data(), s.frames.data(),
-                                     fb, Jb);
+      double fb[24][element::detail::kBatch], Jb[element::detail::kBatch];
+      element::detail::foam_batch<8>(s.b, s.lanes, law, e0, xp.data(), h0.data(), hb.data(),
+                                     s.frames.data(), fb, Jb);
       for (int l = 0; l < element::detail::kBatch; ++l) {
         const std::size_t e = e0 + static_cast<std::size_t>(l);
         double f[24];
@@ -182,7 +184,7 @@ TEST(FoamBatch, RepeatedStretchesRestAndACorruptFrame) {
           for (int i = 0; i < 3; ++i) {
             const double fx = s.b.wJ[e] * (P(i, 0) * Bg[3 * a] + P(i, 1) * Bg[3 * a + 1] +
                                            P(i, 2) * Bg[3 * a + 2]);
-            eb = std::max(eb, std::abs(fb[l][3 * a + i] - fx));
+            eb = std::max(eb, std::abs(fb[3 * a + i][l] - fx));
             es = std::max(es, std::abs(f[3 * a + i] - fx));
             scale = std::max(scale, std::abs(fx));
           }

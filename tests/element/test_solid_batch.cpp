@@ -52,11 +52,12 @@ void compare(const Batched& s, double& err, double& scale, int& inverted) {
   ASSERT_TRUE(element::detail::batch_applies(s.b, law));
   constexpr int W = element::detail::kBatch;
   ASSERT_EQ(s.b.size() % W, 0u);
+  const element::detail::BlockLanes lanes = element::detail::make_lanes(s.b);
   err = scale = 0.0;
   inverted = 0;
   for (std::size_t e0 = 0; e0 < s.b.size(); e0 += W) {
-    double fb[W][24], Jb[W];
-    element::detail::nh_batch<NPE>(s.b, law, e0, s.x.data(), fb, Jb);
+    double fb[24][W], Jb[W];
+    element::detail::nh_batch<NPE>(s.b, lanes, law, e0, s.x.data(), fb, Jb);
     for (int l = 0; l < W; ++l) {
       double f[24];
       const double J = element::detail::force_t<NPE, 1, material::NeoHookeanLaw>(
@@ -68,7 +69,7 @@ void compare(const Batched& s, double& err, double& scale, int& inverted) {
         continue;
       }
       for (int k = 0; k < 3 * NPE; ++k) {
-        err = std::max(err, std::abs(fb[l][k] - f[k]));
+        err = std::max(err, std::abs(fb[k][l] - f[k]));
         scale = std::max(scale, std::abs(f[k]));
       }
     }

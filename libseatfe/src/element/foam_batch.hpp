@@ -40,16 +40,18 @@ inline std::vector<double> initial_frames(std::size_t n) {
 constexpr double kJacobiTol = 1e-13;
 constexpr int kJacobiMaxSweeps = 12;
 
-/// Internal forces of elements e0 .. e0 + kBatch - 1 of an NPE-node foam block into
-/// fe[lane][3 NPE] and det F into J[lane]. `h` is the history (largest W0 so far), `h_new` (may
-/// be null) receives max(h, W0(F)); `frame` (kFrameSize per element) is read as the warm start
-/// and overwritten with the principal frame found.
+/// Internal forces of elements e0 .. e0 + kBatch - 1 (e0 a multiple of kBatch) of an NPE-node
+/// foam block into f[3 a + i][lane] and det F into J[lane]; L: the block's lanes (make_lanes). `h`
+/// is the history (largest W0 so far), `h_new` (may be null) receives max(h, W0(F)); `frame`
+/// (kFrameSize per element) is read as the warm start and overwritten with the principal frame
+/// found.
 template <int NPE>
-void foam_batch(const SolidBlock& b, const material::FoamLaw& law, std::size_t e0, const double* x,
-                const double* h, double* h_new, double* frame, double (*fe)[24], double* J) {
+void foam_batch(const SolidBlock& b, const BlockLanes& L, const material::FoamLaw& law,
+                std::size_t e0, const double* x, const double* h, double* h_new, double* frame,
+                double (*f)[kBatch], double* J) {
   constexpr int W = kBatch;
   BatchLanes<NPE> d;
-  batch_gather<NPE>(b, e0, x, d);
+  batch_gather<NPE>(b, L, e0, x, d);
   const auto& F = d.F;
   // C = F^T F (symmetric, all nine kept so the rotations index it freely) and det F
   alignas(64) double C[3][3][W], A[3][3][W], V[3][3][W];  // V[i][k]: component k of column i
@@ -184,7 +186,7 @@ void foam_batch(const SolidBlock& b, const material::FoamLaw& law, std::size_t e
       for (int j = 0; j < 3; ++j)
         P[i][j][l] = F[i][0][l] * S[0][j] + F[i][1][l] * S[1][j] + F[i][2][l] * S[2][j];
   }
-  batch_forces<NPE>(b, e0, d, P, fe);
+  batch_forces<NPE>(b, L, e0, d, P, f);
 }
 
 }  // namespace seatfe::element::detail

@@ -6,6 +6,7 @@
 // instruction).
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/material/neo_hookean_law.hpp"
@@ -14,6 +15,31 @@
 namespace seatfe::element::detail {
 
 constexpr int kBatch = 4;
+
+/// A one-point block's gradients B (3 npe per element) and, for hex8, hX (12) in batch order:
+/// value r of the element in lane l of batch q (elements q kBatch + l) at [(q R + r) kBatch + l],
+/// R values per element, so the lanes load them without transposing (EL-13).
+struct BlockLanes {
+  std::vector<double> B, hX;
+};
+
+inline BlockLanes make_lanes(const SolidBlock& b) {
+  constexpr std::size_t W = kBatch;
+  BlockLanes L;
+  const std::size_t nq = b.size() / W, RB = 3 * static_cast<std::size_t>(b.npe);
+  L.B.resize(nq * RB * W);
+  for (std::size_t q = 0; q < nq; ++q)
+    for (std::size_t l = 0; l < W; ++l)
+      for (std::size_t r = 0; r < RB; ++r) L.B[(q * RB + r) * W + l] = b.B[(q * W + l) * RB + r];
+  if (!b.hX.empty()) {
+    L.hX.resize(nq * 12 * W);
+    for (std::size_t q = 0; q < nq; ++q)
+      for (std::size_t l = 0; l < W; ++l)
+        for (std::size_t r = 0; r < 12; ++r)
+          L.hX[(q * 12 + r) * W + l] = b.hX[(q * W + l) * 12 + r];
+  }
+  return L;
+}
 
 /// True where the batch kernel applies: one-point tet4 or hex8 blocks with a decoupled
 /// Neo-Hookean law.
@@ -27,23 +53,23 @@ inline bool batch_applies(const SolidBlock& b, const material::NeoHookeanLaw& la
 template <int NPE>
 struct BatchLanes {
   static constexpr int W = kBatch;
-  alignas(64) double xe[3 * NPE][W], B[3 * NPE][W];
+  alignas(64) double xe[3 * NPE][W];
+  const double (*B)[W];  // B[3 a + j][lane], in BlockLanes
   alignas(64) double F[3][3][W];
 };
 
-/// Gathers elements e0 .. e0 + kBatch - 1 into lanes and forms F_ij = sum_a x_ai B_aj (EL-1).
+/// Gathers elements e0 .. e0 + kBatch - 1 (e0 a multiple of kBatch) into lanes and forms
+/// F_ij = sum_a x_ai B_aj (EL-1).
 template <int NPE>
-void batch_gather(const SolidBlock& b, std::size_t e0, const double* x, BatchLanes<NPE>& d) {
+void batch_gather(const SolidBlock& b, const BlockLanes& L, std::size_t e0, const double* x,
+                  BatchLanes<NPE>& d) {
   constexpr int W = kBatch;
+  d.B = reinterpret_cast<const double(*)[W]>(&L.B[e0 * 3 * NPE]);
   for (int l = 0; l < W; ++l) {  // gather, one element per lane
     const int* c = &b.conn[(e0 + l) * NPE];
-    const double* Bg = &b.B[(e0 + l) * 3 * NPE];
     const double* x0 = &x[3 * c[0]];
     for (int a = 0; a < NPE; ++a)
-      for (int i = 0; i < 3; ++i) {
-        d.xe[3 * a + i][l] = x[3 * c[a] + i] - x0[i];
-        d.B[3 * a + i][l] = Bg[3 * a + i];
-      }
+      for (int i = 0; i < 3; ++i) d.xe[3 * a + i][l] = x[3 * c[a] + i] - x0[i];
   }
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -63,12 +89,11 @@ constexpr double kHourglassBase[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
                                          {-1, 1, -1, 1, 1, -1, 1, -1}};
 
 /// f_ai = P_ij B_aj (EL-2; P already carries the point's weight w J0) plus, for hex8, the
-/// hourglass forces (EL-5 in the form of EL-15), into fe[lane][3 NPE]. P is overwritten.
+/// hourglass forces (EL-5 in the form of EL-15), into f[3 a + i][lane]. P is overwritten.
 template <int NPE>
-void batch_forces(const SolidBlock& b, std::size_t e0, const BatchLanes<NPE>& d,
-                  double (*P)[3][kBatch], double (*fe)[24]) {
+void batch_forces(const SolidBlock& b, const BlockLanes& L, std::size_t e0,
+                  const BatchLanes<NPE>& d, double (*P)[3][kBatch], double (*f)[kBatch]) {
   constexpr int W = kBatch;
-  alignas(64) double f[3 * NPE][W];
   [[maybe_unused]] alignas(64) double Q[4][3][W];
   constexpr bool hex = NPE == 8;
   const bool hg = hex && b.has_hourglass();
@@ -77,13 +102,9 @@ void batch_forces(const SolidBlock& b, std::size_t e0, const BatchLanes<NPE>& d,
       // q_m = gamma^m . x = (h^m . x - F hX_m) / 8 and Q_m = k q_m / 8; the forces
       // k sum_m gamma_a^m q_m = sum_m h_a^m Q_m - (sum_m Q_m (x) hX_m) B_a: the second part
       // joins P (EL-15)
-      alignas(64) double hx[4][3][W], k[W];
-      for (int l = 0; l < W; ++l) {
-        const double* h = &b.hX[(e0 + l) * 12];
-        for (int m = 0; m < 4; ++m)
-          for (int j = 0; j < 3; ++j) hx[m][j][l] = h[m * 3 + j];
-        k[l] = 0.125 * b.khg[e0 + l];
-      }
+      const auto hx = reinterpret_cast<const double(*)[3][W]>(&L.hX[e0 * 12]);
+      alignas(64) double k[W];
+      for (int l = 0; l < W; ++l) k[l] = 0.125 * b.khg[e0 + l];
       for (int m = 0; m < 4; ++m)
         for (int i = 0; i < 3; ++i)
 #pragma omp simd
@@ -118,18 +139,17 @@ void batch_forces(const SolidBlock& b, std::size_t e0, const BatchLanes<NPE>& d,
                 kHourglassBase[0][a] * Q[0][i][l] + kHourglassBase[1][a] * Q[1][i][l] +
                 kHourglassBase[2][a] * Q[2][i][l] + kHourglassBase[3][a] * Q[3][i][l];
   }
-  for (int l = 0; l < W; ++l)  // back to one array per element
-    for (int r = 0; r < 3 * NPE; ++r) fe[l][r] = f[r][l];
 }
 
-/// Internal forces of elements e0 .. e0 + kBatch - 1 of an NPE-node block into fe[lane][3 NPE]
-/// and det F into J[lane] (a lane with J <= 0 has no meaningful force).
+/// Internal forces of elements e0 .. e0 + kBatch - 1 (e0 a multiple of kBatch) of an NPE-node
+/// block into f[3 a + i][lane] and det F into J[lane] (a lane with J <= 0 has no meaningful
+/// force). L: the block's lanes (make_lanes).
 template <int NPE>
-void nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& law, std::size_t e0,
-              const double* x, double (*fe)[24], double* J) {
+void nh_batch(const SolidBlock& b, const BlockLanes& L, const material::NeoHookeanLaw& law,
+              std::size_t e0, const double* x, double (*f)[kBatch], double* J) {
   constexpr int W = kBatch;
   BatchLanes<NPE> d;
-  batch_gather<NPE>(b, e0, x, d);
+  batch_gather<NPE>(b, L, e0, x, d);
   const auto& F = d.F;
   // cofactor cof(F) = J F^-T and the decoupled stress P = mu J^-2/3 (F - I1/3 F^-T)
   // + K (J - 1) J F^-T (NH-2), scaled by the point's weight w J0 (EL-2)
@@ -176,7 +196,7 @@ void nh_batch(const SolidBlock& b, const material::NeoHookeanLaw& law, std::size
       for (int j = 0; j < 3; ++j) P[i][j][l] = (c * F[i][j][l] + dd * cof[i][j][l]) * w;
     J[l] = Jc[l];
   }
-  batch_forces<NPE>(b, e0, d, P, fe);
+  batch_forces<NPE>(b, L, e0, d, P, f);
 }
 
 }  // namespace seatfe::element::detail

@@ -37,6 +37,8 @@ struct ExplicitSolver::Impl {
   // per foam block in the batch kernel, each element's principal frame: the Jacobi warm start
   // (foam_batch.hpp; not state, only where the iteration starts)
   std::vector<std::vector<double>> frames;
+  // per block in a batch kernel, its gradients in batch order (solid_batch.hpp)
+  std::vector<element::detail::BlockLanes> lanes;
   // per block, coloured chunks of elements: race-free, deterministic assembly (colouring.hpp)
   std::vector<element::ChunkColouring> colours;
   std::vector<double> x, u, v, a, fint, fext, u_prev;
@@ -62,9 +64,13 @@ struct ExplicitSolver::Impl {
       hist.emplace_back(b.size() * b.ngp, 0.0);
       colours.push_back(element::colour_chunks(b, nn));
       const auto* foam = std::get_if<material::FoamLaw>(&b.law);
-      frames.push_back(foam && element::detail::batch_applies(b, *foam)
-                           ? element::detail::initial_frames(b.size())
-                           : std::vector<double>{});
+      const auto* nh = std::get_if<material::NeoHookeanLaw>(&b.law);
+      const bool foam_lanes = foam && element::detail::batch_applies(b, *foam);
+      frames.push_back(foam_lanes ? element::detail::initial_frames(b.size())
+                                  : std::vector<double>{});
+      lanes.push_back(!b.rigid && (foam_lanes || (nh && element::detail::batch_applies(b, *nh)))
+                          ? element::detail::make_lanes(b)
+                          : element::detail::BlockLanes{});
     }
     hist_new = hist;
     u.assign(3 * nn, 0.0);
@@ -281,13 +287,15 @@ struct ExplicitSolver::Impl {
       double* hn = with_history ? hist_new[k].data() : nullptr;
       std::visit(
           [&](const auto& law) {
-            using L = std::decay_t<decltype(law)>;
+            using Law = std::decay_t<decltype(law)>;
             // one-point Neo-Hookean and foam: kBatch elements per call (EL-13, EL-14)
             bool batch = false;
-            if constexpr (std::is_same_v<L, material::NeoHookeanLaw> ||
-                          std::is_same_v<L, material::FoamLaw>)
-              batch = element::detail::batch_applies(b, law);
+            if constexpr (std::is_same_v<Law, material::NeoHookeanLaw> ||
+                          std::is_same_v<Law, material::FoamLaw>)
+              batch = element::detail::batch_applies(b, law) &&
+                      colours[k].chunk % element::detail::kBatch == 0;  // batches start aligned
             double* fr = frames[k].data();
+            const auto& lane_data = lanes[k];
             // element e's forces onto its nodes, in element order (deterministic)
             auto scatter = [&](std::size_t e, const double* f) {
               const int* cn = &b.conn[e * static_cast<std::size_t>(b.npe)];
@@ -298,7 +306,7 @@ struct ExplicitSolver::Impl {
                 fn[2] += f[3 * na + 2];
               }
             };
-            element::detail::with_kernel<L>(b, [&](auto kernel) {
+            element::detail::with_kernel<Law>(b, [&](auto kernel) {
               const std::size_t chunk = static_cast<std::size_t>(colours[k].chunk);
               for (const auto& col : colours[k].colours) {
                 const long nc = static_cast<long>(col.size());
@@ -307,29 +315,39 @@ struct ExplicitSolver::Impl {
                   const auto e0 = static_cast<std::size_t>(col[q]);
                   const std::size_t e1 = std::min(b.size(), e0 + chunk);
                   std::size_t e = e0;
-                  if constexpr (std::is_same_v<L, material::NeoHookeanLaw> ||
-                                std::is_same_v<L, material::FoamLaw>) {
+                  if constexpr (std::is_same_v<Law, material::NeoHookeanLaw> ||
+                                std::is_same_v<Law, material::FoamLaw>) {
                     constexpr int W = element::detail::kBatch;
                     for (; batch && e + W <= e1; e += W) {
-                      double fb[W][24], Jb[W];
-                      if constexpr (std::is_same_v<L, material::NeoHookeanLaw>) {
+                      alignas(64) double fb[24][W];  // fb[3 a + i][lane]
+                      double Jb[W];
+                      if constexpr (std::is_same_v<Law, material::NeoHookeanLaw>) {
                         if (b.npe == 8)
-                          element::detail::nh_batch<8>(b, law, e, x.data(), fb, Jb);
+                          element::detail::nh_batch<8>(b, lane_data, law, e, x.data(), fb, Jb);
                         else
-                          element::detail::nh_batch<4>(b, law, e, x.data(), fb, Jb);
+                          element::detail::nh_batch<4>(b, lane_data, law, e, x.data(), fb, Jb);
                         for (int l = 0; l < W; ++l)  // no history: carried over
                           if (hn) hn[e + l] = hk ? hk[e + l] : 0.0;
                       } else if (b.npe == 8) {
-                        element::detail::foam_batch<8>(b, law, e, x.data(), hk, hn, fr, fb, Jb);
+                        element::detail::foam_batch<8>(b, lane_data, law, e, x.data(), hk, hn, fr,
+                                                       fb, Jb);
                       } else {
-                        element::detail::foam_batch<4>(b, law, e, x.data(), hk, hn, fr, fb, Jb);
+                        element::detail::foam_batch<4>(b, lane_data, law, e, x.data(), hk, hn, fr,
+                                                       fb, Jb);
                       }
                       for (int l = 0; l < W; ++l) {
                         const std::size_t el = e + static_cast<std::size_t>(l);
-                        if (!(Jb[l] > 0.0))
+                        if (!(Jb[l] > 0.0)) {
                           bad.record(static_cast<long>(el), Jb[l]);
-                        else
-                          scatter(el, fb[l]);
+                          continue;
+                        }
+                        const int* cn = &b.conn[el * static_cast<std::size_t>(b.npe)];
+                        for (int na = 0; na < b.npe; ++na) {  // the lane's forces onto its nodes
+                          double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
+                          fn[0] += fb[3 * na][l];
+                          fn[1] += fb[3 * na + 1][l];
+                          fn[2] += fb[3 * na + 2][l];
+                        }
                       }
                     }
                   }
