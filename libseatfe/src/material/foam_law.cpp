@@ -8,6 +8,10 @@ namespace seatfe::material {
 
 FoamLaw::FoamLaw(const LowDensityFoam& p, const Curve& c)
     : E_(p.E), tc_(p.tc), hu_(p.hu), shape_(p.shape), damp_(p.damp) {
+  // an integral SHAPE (the usual 1 to 16) takes the power by repeated squaring
+  ishape_ = shape_ >= 1.0 && shape_ <= 64.0 && shape_ == std::floor(shape_)
+                ? static_cast<int>(shape_)
+                : 0;
   // Loading curve points (sfa (a + offa), sfo (o + offo)), starting at (0, 0).
   if (c.a.empty() || c.sfa * (c.a.front() + c.offa) > 0.0) {
     eps_.push_back(0.0);
@@ -25,6 +29,7 @@ FoamLaw::FoamLaw(const LowDensityFoam& p, const Curve& c)
     const double de = eps_[k] - eps_[k - 1];
     wcum_[k] = wcum_[k - 1] + 0.5 * (sig_[k] + sig_[k - 1]) * de;
     const double s = de > 0 ? (sig_[k] - sig_[k - 1]) / de : 0.0;
+    slope_.push_back(s);  // segment k - 1
     max_slope_ = std::max(max_slope_, s);
     if (k == 1) initial_slope_ = std::max(s, 1e-12);
   }
@@ -32,11 +37,23 @@ FoamLaw::FoamLaw(const LowDensityFoam& p, const Curve& c)
 
 namespace {
 // Segment k of a piecewise linear table such that x_k <= x < x_{k+1}; last segment beyond.
+// A count of the points at or below v, without branches: a foam curve has a few tens of
+// points, and the explicit path looks up three stretches per element every cycle.
 std::size_t seg(const std::vector<double>& x, double v) {
-  auto it = std::upper_bound(x.begin(), x.end(), v);
-  std::size_t k = static_cast<std::size_t>(it - x.begin());
-  k = k == 0 ? 0 : k - 1;
-  return std::min(k, x.size() - 2);
+  std::size_t k = 0;
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) k += x[i] <= v;
+  return k;
+}
+
+// r^n for a small integer n by repeated squaring; std::pow otherwise (FM-5's SHAPE power).
+double power(double r, double n, int in) {
+  if (in <= 0) return std::pow(r, n);
+  double p = 1.0, b = r;
+  for (int e = in; e > 0; e >>= 1) {
+    if (e & 1) p *= b;
+    b *= b;
+  }
+  return p;
 }
 }  // namespace
 
@@ -44,7 +61,7 @@ void FoamLaw::compression(double e, double& t, double& wl) const {
   // the curve segment holding compressive nominal strain e, linear and extrapolated beyond the
   // last point: tau = -sig(e) (FM-1) and w = its integral (FM-4)
   const std::size_t k = seg(eps_, e);
-  const double s = (sig_[k + 1] - sig_[k]) / (eps_[k + 1] - eps_[k]);
+  const double s = slope_[k];
   t = -(sig_[k] + s * (e - eps_[k]));
   const double de = e - eps_[k];
   wl = wcum_[k] + sig_[k] * de + 0.5 * s * de * de;
@@ -61,8 +78,7 @@ double FoamLaw::tau(double l) const {
 double FoamLaw::dtau(double l) const {
   if (l >= 1.0) return E_ * (l - 1.0) < tc_ ? E_ : 0.0;
   if (eps_.size() < 2) return 0.0;
-  const std::size_t k = seg(eps_, 1.0 - l);
-  return (sig_[k + 1] - sig_[k]) / (eps_[k + 1] - eps_[k]);  // d(-sig(1-l))/dl = sig'
+  return slope_[seg(eps_, 1.0 - l)];  // d(-sig(1-l))/dl = sig'
 }
 
 double FoamLaw::w(double l) const {
@@ -108,7 +124,7 @@ double FoamLaw::energy(const Mat3& F) const {
 double FoamLaw::unloading_factor(double W, double wmax) const {
   // D = 1 - (1 - HU)(1 - (W / Wmax)^SHAPE) on unloading (OpenRadioss LAW90; materials.md FM-5)
   if (hu_ >= 1.0 || wmax <= 0.0 || W >= wmax) return 1.0;
-  return 1.0 - (1.0 - hu_) * (1.0 - std::pow(W / wmax, shape_));
+  return 1.0 - (1.0 - hu_) * (1.0 - power(W / wmax, shape_, ishape_));
 }
 
 Mat3 FoamLaw::stress(const Mat3& F, double wmax) const {

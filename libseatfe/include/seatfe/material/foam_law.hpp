@@ -56,7 +56,9 @@ class FoamLaw {
   /// tau and w on the curve at compressive nominal strain e (the segment arithmetic).
   void compression(double e, double& t, double& w) const;
   std::vector<double> eps_, sig_, wcum_;  // curve points incl. (0,0), cumulative energy
+  std::vector<double> slope_;             // per segment k: (sig_k+1 - sig_k) / (eps_k+1 - eps_k)
   double E_, tc_, hu_, shape_, damp_;
+  int ishape_ = 0;  // SHAPE when it is an integer in [1, 64], else 0
   double max_slope_, initial_slope_;
 };
 
