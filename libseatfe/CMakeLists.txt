@@ -78,6 +78,9 @@ target_include_directories(seatfe PRIVATE ${CHOLMOD_INCLUDE_DIR})
 # sqrt without the errno check (the library never reads errno; a negative argument still gives
 # NaN): lets the element lanes' square roots vectorise (foam_batch.hpp)
 target_compile_options(seatfe PRIVATE -fno-math-errno)
+# calls inside the library go straight to their function, not through the PLT (no symbol of it
+# is meant to be interposed)
+target_compile_options(seatfe PRIVATE -fno-semantic-interposition)
 target_compile_features(seatfe PUBLIC cxx_std_20)
 set_target_properties(seatfe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON EXPORT_NAME seatfe)

@@ -36,15 +36,6 @@ FoamLaw::FoamLaw(const LowDensityFoam& p, const Curve& c)
 }
 
 namespace {
-// Segment k of a piecewise linear table such that x_k <= x < x_{k+1}; last segment beyond.
-// A count of the points at or below v, without branches: a foam curve has a few tens of
-// points, and the explicit path looks up three stretches per element every cycle.
-std::size_t seg(const std::vector<double>& x, double v) {
-  std::size_t k = 0;
-  for (std::size_t i = 1; i + 1 < x.size(); ++i) k += x[i] <= v;
-  return k;
-}
-
 // r^n for a small integer n by repeated squaring; std::pow otherwise (FM-5's SHAPE power).
 double power(double r, double n, int in) {
   if (in <= 0) return std::pow(r, n);
@@ -57,16 +48,6 @@ double power(double r, double n, int in) {
 }
 }  // namespace
 
-void FoamLaw::compression(double e, double& t, double& wl) const {
-  // the curve segment holding compressive nominal strain e, linear and extrapolated beyond the
-  // last point: tau = -sig(e) (FM-1) and w = its integral (FM-4)
-  const std::size_t k = seg(eps_, e);
-  const double s = slope_[k];
-  t = -(sig_[k] + s * (e - eps_[k]));
-  const double de = e - eps_[k];
-  wl = wcum_[k] + sig_[k] * de + 0.5 * s * de * de;
-}
-
 double FoamLaw::tau(double l) const {
   if (l >= 1.0) return std::min(E_ * (l - 1.0), tc_);  // tension: tau = E eps, capped (FM-2)
   if (eps_.size() < 2) return 0.0;
@@ -78,7 +59,7 @@ double FoamLaw::tau(double l) const {
 double FoamLaw::dtau(double l) const {
   if (l >= 1.0) return E_ * (l - 1.0) < tc_ ? E_ : 0.0;
   if (eps_.size() < 2) return 0.0;
-  return slope_[seg(eps_, 1.0 - l)];  // d(-sig(1-l))/dl = sig'
+  return slope_[segment(1.0 - l)];  // d(-sig(1-l))/dl = sig'
 }
 
 double FoamLaw::w(double l) const {
@@ -90,15 +71,6 @@ double FoamLaw::w(double l) const {
   double t, wl;
   compression(1.0 - l, t, wl);
   return wl;
-}
-
-void FoamLaw::tau_w(double l, double& t, double& wl) const {
-  if (l >= 1.0 || eps_.size() < 2) {
-    t = tau(l);
-    wl = w(l);
-  } else {
-    compression(1.0 - l, t, wl);  // one segment lookup for both
-  }
 }
 
 namespace {

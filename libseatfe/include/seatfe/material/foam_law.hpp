@@ -49,12 +49,33 @@ class FoamLaw {
   bool has_history() const { return hu_ < 1.0; }
   double damp() const { return damp_; }
 
-  /// tau and w of one stretch with one curve-segment lookup (the explicit path's pair).
-  void tau_w(double stretch, double& t, double& w) const;
+  /// tau and w of one stretch with one curve-segment lookup (the explicit path's pair; inline,
+  /// the foam lanes call it for every stretch).
+  void tau_w(double stretch, double& t, double& w) const {
+    if (stretch >= 1.0 || eps_.size() < 2) {
+      t = tau(stretch);
+      w = this->w(stretch);
+    } else {
+      compression(1.0 - stretch, t, w);  // one segment lookup for both
+    }
+  }
 
  private:
-  /// tau and w on the curve at compressive nominal strain e (the segment arithmetic).
-  void compression(double e, double& t, double& w) const;
+  /// Segment k of the curve with eps_k <= e < eps_k+1, the last one beyond: a count of the
+  /// points at or below e, without branches (a curve has a few tens of points).
+  std::size_t segment(double e) const {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i + 1 < eps_.size(); ++i) k += eps_[i] <= e;
+    return k;
+  }
+  /// tau and w on the curve at compressive nominal strain e, linear and extrapolated beyond the
+  /// last point: tau = -sig(e) (FM-1) and w its integral (FM-4).
+  void compression(double e, double& t, double& w) const {
+    const std::size_t k = segment(e);
+    const double s = slope_[k], de = e - eps_[k];
+    t = -(sig_[k] + s * de);
+    w = wcum_[k] + sig_[k] * de + 0.5 * s * de * de;
+  }
   std::vector<double> eps_, sig_, wcum_;  // curve points incl. (0,0), cumulative energy
   std::vector<double> slope_;             // per segment k: (sig_k+1 - sig_k) / (eps_k+1 - eps_k)
   double E_, tc_, hu_, shape_, damp_;
