@@ -116,9 +116,8 @@ TetMesh mesh_labelled_domain(const LabelledDomain& d) {
       d.perturb_time_s > 0
           ? p::perturb(p::time_limit = d.perturb_time_s, p::sliver_bound = d.sliver_bound_deg)
           : p::no_perturb(),
-      d.exude_time_s > 0
-          ? p::exude(p::time_limit = d.exude_time_s, p::sliver_bound = d.sliver_bound_deg)
-          : p::no_exude());
+      d.exude ? p::exude(p::time_limit = d.exude_time_s, p::sliver_bound = d.sliver_bound_deg)
+              : p::no_exude());  // CGAL: time_limit 0 is no limit
   TetMesh m;
   std::unordered_map<Tr::Vertex_handle, int> index;
   for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {

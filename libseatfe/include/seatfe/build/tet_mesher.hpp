@@ -22,9 +22,15 @@ struct LabelledDomain {
   double facet_distance = 1.0;  ///< largest distance of a surface facet from the surface, mm
   double facet_angle_deg = 25.0;
   double radius_edge_ratio = 3.0;
-  double relative_error = 1e-5;    ///< of the surface point search, over the box diagonal
-  double exude_time_s = 20.0;      ///< sliver exudation time limit (0: none)
-  double perturb_time_s = 10.0;    ///< sliver perturbation time limit (0: none)
+  double relative_error = 1e-5;  ///< of the surface point search, over the box diagonal
+  /// Sliver exudation (weight pumping). It ends by itself, so the mesh is the same on every
+  /// run and machine.
+  bool exude = true;
+  double exude_time_s =
+      0.0;  ///< a time limit on it (0: none; a limit makes the mesh machine-dependent)
+  /// Sliver perturbation time limit (0: no perturbation). It ends only on its limit, so a mesh
+  /// built with it depends on the machine's speed and load.
+  double perturb_time_s = 0.0;
   double odt_time_s = 0.0;         ///< optimal Delaunay smoothing time limit (0: none)
   double sliver_bound_deg = 15.0;  ///< dihedral angle the sliver passes aim above
   unsigned seed = 1;               ///< the same seed gives the same mesh
