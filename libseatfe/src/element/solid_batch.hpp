@@ -11,6 +11,7 @@
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/material/neo_hookean_law.hpp"
 #include "seatfe/material/power_two_thirds.hpp"
+#include "solid_kernel.hpp"
 
 namespace seatfe::element::detail {
 
@@ -81,13 +82,6 @@ void batch_gather(const SolidBlock& b, const BlockLanes& L, std::size_t e0, cons
         for (int l = 0; l < W; ++l) d.F[i][j][l] += d.xe[3 * a + i][l] * d.B[3 * a + j][l];
 }
 
-/// Flanagan-Belytschko base vectors h^m_a of the hex8 hourglass modes, m = xi eta, eta zeta,
-/// zeta xi, xi eta zeta at the nodes (elements.md EL-7).
-constexpr double kHourglassBase[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
-                                         {1, 1, -1, -1, -1, -1, 1, 1},
-                                         {1, -1, -1, 1, -1, 1, 1, -1},
-                                         {-1, 1, -1, 1, 1, -1, 1, -1}};
-
 /// f_ai = P_ij B_aj (EL-2; P already carries the point's weight w J0) plus, for hex8, the
 /// hourglass forces (EL-5 in the form of EL-15), into f[3 a + i][lane]. P is overwritten.
 template <int NPE>
@@ -96,7 +90,7 @@ void batch_forces(const SolidBlock& b, const BlockLanes& L, std::size_t e0,
   constexpr int W = kBatch;
   [[maybe_unused]] alignas(64) double Q[4][3][W];
   constexpr bool hex = NPE == 8;
-  const bool hg = hex && b.has_hourglass();
+  const bool hg = b.has_hourglass();
   if constexpr (hex) {
     if (hg) {
       // q_m = gamma^m . x = (h^m . x - F hX_m) / 8 and Q_m = k q_m / 8; the forces

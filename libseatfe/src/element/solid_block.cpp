@@ -148,14 +148,7 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
       for (int a = 0; a < 8; ++a)
         for (int j = 0; j < 3; ++j) bb += Bc[3 * a + j] * Bc[3 * a + j];
       for (int m = 0; m < 4; ++m) {
-        double hm[8];
-        for (int a = 0; a < 8; ++a) {
-          const double* n = kHexNodes[a];
-          hm[a] = m == 0   ? n[0] * n[1]
-                  : m == 1 ? n[1] * n[2]
-                  : m == 2 ? n[2] * n[0]
-                           : n[0] * n[1] * n[2];
-        }
+        const double* hm = detail::kHourglassBase[m];
         double hx[3] = {0, 0, 0};
         for (int a = 0; a < 8; ++a)
           for (int j = 0; j < 3; ++j) hx[j] += hm[a] * Xe(a, j);

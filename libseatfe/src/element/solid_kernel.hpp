@@ -7,6 +7,13 @@
 
 namespace seatfe::element::detail {
 
+/// Flanagan-Belytschko base vectors h^m_a of the hex8 hourglass modes at the nodes,
+/// m = xi eta, eta zeta, zeta xi, xi eta zeta (elements.md EL-7).
+constexpr double kHourglassBase[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
+                                         {1, 1, -1, -1, -1, -1, 1, 1},
+                                         {1, -1, -1, 1, -1, 1, 1, -1},
+                                         {-1, 1, -1, 1, 1, -1, 1, -1}};
+
 inline const double* grad(const SolidBlock& b, std::size_t e, int g) {
   return &b.B[((e * b.ngp) + g) * b.npe * 3];
 }

@@ -37,8 +37,10 @@ struct ExplicitSolver::Impl {
   // per foam block in the batch kernel, each element's principal frame: the Jacobi warm start
   // (foam_batch.hpp; not state, only where the iteration starts)
   std::vector<std::vector<double>> frames;
-  // per block in a batch kernel, its gradients in batch order (solid_batch.hpp)
+  // per block in a batch kernel (EL-13, EL-14), its gradients in batch order (solid_batch.hpp);
+  // batched[k] says whether block k goes through one
   std::vector<element::detail::BlockLanes> lanes;
+  std::vector<char> batched;
   // per block, coloured chunks of elements: race-free, deterministic assembly (colouring.hpp)
   std::vector<element::ChunkColouring> colours;
   std::vector<double> x, u, v, a, fint, fext, u_prev;
@@ -66,11 +68,13 @@ struct ExplicitSolver::Impl {
       const auto* foam = std::get_if<material::FoamLaw>(&b.law);
       const auto* nh = std::get_if<material::NeoHookeanLaw>(&b.law);
       const bool foam_lanes = foam && element::detail::batch_applies(b, *foam);
-      frames.push_back(foam_lanes ? element::detail::initial_frames(b.size())
-                                  : std::vector<double>{});
-      lanes.push_back(!b.rigid && (foam_lanes || (nh && element::detail::batch_applies(b, *nh)))
-                          ? element::detail::make_lanes(b)
-                          : element::detail::BlockLanes{});
+      // batches start aligned: chunks are whole batches
+      const bool batch = !b.rigid && colours.back().chunk % element::detail::kBatch == 0 &&
+                         (foam_lanes || (nh && element::detail::batch_applies(b, *nh)));
+      batched.push_back(batch);
+      frames.push_back(batch && foam_lanes ? element::detail::initial_frames(b.size())
+                                           : std::vector<double>{});
+      lanes.push_back(batch ? element::detail::make_lanes(b) : element::detail::BlockLanes{});
     }
     hist_new = hist;
     u.assign(3 * nn, 0.0);
@@ -289,21 +293,16 @@ struct ExplicitSolver::Impl {
           [&](const auto& law) {
             using Law = std::decay_t<decltype(law)>;
             // one-point Neo-Hookean and foam: kBatch elements per call (EL-13, EL-14)
-            bool batch = false;
-            if constexpr (std::is_same_v<Law, material::NeoHookeanLaw> ||
-                          std::is_same_v<Law, material::FoamLaw>)
-              batch = element::detail::batch_applies(b, law) &&
-                      colours[k].chunk % element::detail::kBatch == 0;  // batches start aligned
+            const bool batch = batched[k];
             double* fr = frames[k].data();
             const auto& lane_data = lanes[k];
-            // element e's forces onto its nodes, in element order (deterministic)
-            auto scatter = [&](std::size_t e, const double* f) {
+            // element e's forces onto its nodes, in element order (deterministic); force
+            // component r of the element at f[r * stride]
+            auto scatter = [&](std::size_t e, const double* f, int stride) {
               const int* cn = &b.conn[e * static_cast<std::size_t>(b.npe)];
               for (int na = 0; na < b.npe; ++na) {
                 double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
-                fn[0] += f[3 * na];
-                fn[1] += f[3 * na + 1];
-                fn[2] += f[3 * na + 2];
+                for (int i = 0; i < 3; ++i) fn[i] += f[(3 * na + i) * stride];
               }
             };
             element::detail::with_kernel<Law>(b, [&](auto kernel) {
@@ -337,17 +336,10 @@ struct ExplicitSolver::Impl {
                       }
                       for (int l = 0; l < W; ++l) {
                         const std::size_t el = e + static_cast<std::size_t>(l);
-                        if (!(Jb[l] > 0.0)) {
+                        if (!(Jb[l] > 0.0))
                           bad.record(static_cast<long>(el), Jb[l]);
-                          continue;
-                        }
-                        const int* cn = &b.conn[el * static_cast<std::size_t>(b.npe)];
-                        for (int na = 0; na < b.npe; ++na) {  // the lane's forces onto its nodes
-                          double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
-                          fn[0] += fb[3 * na][l];
-                          fn[1] += fb[3 * na + 1][l];
-                          fn[2] += fb[3 * na + 2][l];
-                        }
+                        else
+                          scatter(el, &fb[0][l], W);  // the lane's column
                       }
                     }
                   }
@@ -357,7 +349,7 @@ struct ExplicitSolver::Impl {
                     if (!(J > 0.0))
                       bad.record(static_cast<long>(e), J);
                     else
-                      scatter(e, f);
+                      scatter(e, f, 1);
                   }
                 }
               }

@@ -26,8 +26,8 @@ struct LabelledDomain {
   /// Sliver exudation (weight pumping). It ends by itself, so the mesh is the same on every
   /// run and machine.
   bool exude = true;
-  double exude_time_s =
-      0.0;  ///< a time limit on it (0: none; a limit makes the mesh machine-dependent)
+  /// A time limit on it (0: none; a limit makes the mesh depend on the machine).
+  double exude_time_s = 0.0;
   /// Sliver perturbation time limit (0: no perturbation). It ends only on its limit, so a mesh
   /// built with it depends on the machine's speed and load.
   double perturb_time_s = 0.0;
