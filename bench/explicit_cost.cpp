@@ -13,6 +13,7 @@
 #include <string>
 
 #include "machine.hpp"
+#include "seatfe/core/version.hpp"
 #include "seatfe/mesh/box_mesh.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 
@@ -83,8 +84,8 @@ int main(int argc, char** argv) {
   const int min_elems = argc > 2 ? std::atoi(argv[2]) : 100000;
   utsname u;
   uname(&u);
-  std::printf("seatfe explicit cost, %s, %d cores, %s %s\n", cpu_name().c_str(),
-              omp_get_num_procs(), u.sysname, u.release);
+  std::printf("seatfe explicit cost, %s, %d cores, %s %s, element lanes %s\n", cpu_name().c_str(),
+              omp_get_num_procs(), u.sysname, u.release, seatfe::element_lanes_isa());
   std::printf("%-6s %-12s %-10s %9s %8s %12s\n", "elem", "material", "integr.", "elements",
               "threads", "us/el-cycle/core");
   struct Case {

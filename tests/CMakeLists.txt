@@ -28,7 +28,7 @@ seatfe_test(test_material unit
   material/test_neo_hookean.cpp material/test_linear_elastic.cpp material/test_foam.cpp
   material/test_power_two_thirds.cpp)
 seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_tangent.cpp
-  element/test_solid_batch.cpp element/test_foam_batch.cpp
+  element/test_solid_batch.cpp element/test_foam_batch.cpp element/test_batch_chunk.cpp
   element/test_cavity_load.cpp element/test_membrane.cpp)
 seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)
 seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_support_forces.cpp

@@ -1,5 +1,6 @@
 #include "seatfe/core/version.hpp"
 
+#include "../element/batch_chunk.hpp"
 #include "seatfe_version_config.hpp"
 
 namespace seatfe {
@@ -7,4 +8,5 @@ const char* version() { return SEATFE_VERSION_STRING; }
 int version_major() { return SEATFE_VERSION_MAJOR; }
 int version_minor() { return SEATFE_VERSION_MINOR; }
 int version_patch() { return SEATFE_VERSION_PATCH; }
+const char* element_lanes_isa() { return element::detail::lanes_isa(); }
 }  // namespace seatfe

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "../element/batch_chunk.hpp"
 #include "../element/foam_batch.hpp"
 #include "../element/solid_batch.hpp"
 #include "../element/solid_kernel.hpp"
@@ -316,31 +317,16 @@ struct ExplicitSolver::Impl {
                   std::size_t e = e0;
                   if constexpr (std::is_same_v<Law, material::NeoHookeanLaw> ||
                                 std::is_same_v<Law, material::FoamLaw>) {
-                    constexpr int W = element::detail::kBatch;
-                    for (; batch && e + W <= e1; e += W) {
-                      alignas(64) double fb[24][W];  // fb[3 a + i][lane]
-                      double Jb[W];
-                      if constexpr (std::is_same_v<Law, material::NeoHookeanLaw>) {
-                        if (b.npe == 8)
-                          element::detail::nh_batch<8>(b, lane_data, law, e, x.data(), fb, Jb);
-                        else
-                          element::detail::nh_batch<4>(b, lane_data, law, e, x.data(), fb, Jb);
-                        for (int l = 0; l < W; ++l)  // no history: carried over
-                          if (hn) hn[e + l] = hk ? hk[e + l] : 0.0;
-                      } else if (b.npe == 8) {
-                        element::detail::foam_batch<8>(b, lane_data, law, e, x.data(), hk, hn, fr,
-                                                       fb, Jb);
-                      } else {
-                        element::detail::foam_batch<4>(b, lane_data, law, e, x.data(), hk, hn, fr,
-                                                       fb, Jb);
-                      }
-                      for (int l = 0; l < W; ++l) {
-                        const std::size_t el = e + static_cast<std::size_t>(l);
-                        if (!(Jb[l] > 0.0))
-                          bad.record(static_cast<long>(el), Jb[l]);
-                        else
-                          scatter(el, &fb[0][l], W);  // the lane's column
-                      }
+                    if (batch) {  // kBatch elements per call, scattered (batch_chunk.hpp)
+                      element::detail::ChunkResult r;
+                      if constexpr (std::is_same_v<Law, material::NeoHookeanLaw>)
+                        r = element::detail::nh_chunk(b, lane_data, law, e0, e1, x.data(), hk, hn,
+                                                      fint.data());
+                      else
+                        r = element::detail::foam_chunk(b, lane_data, law, e0, e1, x.data(), hk, hn,
+                                                        fr, fint.data());
+                      if (r.bad >= 0) bad.record(r.bad, r.bad_J);
+                      e = r.end;
                     }
                   }
                   for (; e < e1; ++e) {

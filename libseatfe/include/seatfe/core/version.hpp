@@ -5,4 +5,7 @@ const char* version();
 int version_major();
 int version_minor();
 int version_patch();
+/// The instruction set the element lanes run with on this processor (elements.md EL-16):
+/// "x86-64-v3" (AVX2, FMA) or "baseline".
+const char* element_lanes_isa();
 }  // namespace seatfe
