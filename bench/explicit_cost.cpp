@@ -1,16 +1,18 @@
 // Explicit cost in microseconds per element-cycle per core for tet4 and hex8 with Neo-Hookean
 // and foam on blocks of at least 100k elements (target <= 0.25; the reference study's LS-DYNA
-// run is about 1.3 including contact). Usage: bench_explicit [cycles] [min_elements] [filter]
+// run is about 1.3 including contact). Usage: bench_explicit [cycles] [min_elements] [filter] [repeats]
 // where filter (e.g. "hex8" or "foam") keeps only the cases whose label contains it.
 #include <omp.h>
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "machine.hpp"
 #include "seatfe/core/version.hpp"
@@ -86,8 +88,8 @@ int main(int argc, char** argv) {
   uname(&u);
   std::printf("seatfe explicit cost, %s, %d cores, %s %s, element lanes %s\n", cpu_name().c_str(),
               omp_get_num_procs(), u.sysname, u.release, seatfe::element_lanes_isa());
-  std::printf("%-6s %-12s %-10s %9s %8s %12s\n", "elem", "material", "integr.", "elements",
-              "threads", "us/el-cycle/core");
+  std::printf("%-6s %-12s %-10s %9s %8s %8s %8s   (us per element-cycle per core)\n", "elem",
+              "material", "integr.", "elements", "threads", "best", "median");
   struct Case {
     ElementType t;
     int law, elform;
@@ -100,14 +102,20 @@ int main(int argc, char** argv) {
                {ElementType::Hex8, 0, 2, "neo-hookean", "2x2x2"},
                {ElementType::Hex8, 1, 2, "foam", "2x2x2"}};
   const std::string filter = argc > 3 ? argv[3] : "";
+  // each figure is timed `reps` times (a fresh solver each time): the best is the machine's cost
+  // without the interference a shared VM adds (steal time), the median what a run sees
+  const int reps = argc > 4 ? std::max(1, std::atoi(argv[4])) : 5;
   for (const auto& c : cases)
     for (int th : {1, omp_get_num_procs()}) {
       const std::string label = std::string(to_string(c.t)) + " " + c.name + " " + c.integ;
       if (label.find(filter) == std::string::npos) continue;
       std::size_t ne = 0;
-      const double us = run(c.t, c.law, c.elform, cycles, min_elems, th, ne);
-      std::printf("%-6s %-12s %-10s %9zu %8d %12.3f\n", to_string(c.t), c.name, c.integ, ne, th,
-                  us);
+      std::vector<double> us;
+      for (int k = 0; k < reps; ++k)
+        us.push_back(run(c.t, c.law, c.elform, cycles, min_elems, th, ne));
+      std::sort(us.begin(), us.end());
+      std::printf("%-6s %-12s %-10s %9zu %8d %8.3f %8.3f\n", to_string(c.t), c.name, c.integ, ne,
+                  th, us.front(), us[us.size() / 2]);
       std::fflush(stdout);
       if (omp_get_num_procs() == 1) break;
     }
