@@ -1,7 +1,7 @@
 // Explicit cost in microseconds per element-cycle per core for tet4 and hex8 with Neo-Hookean
 // and foam on blocks of at least 100k elements (target <= 0.25; the reference study's LS-DYNA
-// run is about 1.3 including contact). Usage: bench_explicit [cycles] [min_elements] [filter] [repeats]
-// where filter (e.g. "hex8" or "foam") keeps only the cases whose label contains it.
+// run is about 1.3 including contact). Usage: bench_explicit [cycles] [min_elements] [filter]
+// [repeats] where filter (e.g. "hex8" or "foam") keeps only the cases whose label contains it.
 #include <omp.h>
 #include <sys/utsname.h>
 

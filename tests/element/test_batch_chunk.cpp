@@ -1,8 +1,8 @@
-// The lanes over a chunk (batch_chunk.hpp, elements.md EL-16), in the clone this processor runs
-// (x86-64-v3 where it has AVX2 and FMA): the global forces assembled from the chunk equal those
-// assembled element by element by the scalar kernel, for Neo-Hookean and foam, tet4 and hex8; a
-// chunk whose length is not a multiple of the batch stops at the last whole batch; an inverted
-// element is reported and adds no force.
+// The lanes over a chunk (batch_chunk.hpp, elements.md EL-16), in both variants (baseline; and
+// x86-64-v3 where the processor has it) and in the one the solver runs: the global forces
+// assembled from the chunk equal those assembled element by element by the scalar kernel, for
+// Neo-Hookean and foam, tet4 and hex8; a chunk whose length is not a multiple of the batch stops
+// at the last whole batch; an inverted element is reported and adds no force.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -91,8 +91,14 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b, doub
   return d;
 }
 
+enum class Variant { Dispatched, Baseline, V3 };
+
+const char* name(Variant v) {
+  return v == Variant::Baseline ? "baseline" : v == Variant::V3 ? "x86-64-v3" : element_lanes_isa();
+}
+
 template <class Law>
-void check(Case& c, bool invert) {
+void check(Case& c, bool invert, Variant v) {
   const auto& law = std::get<Law>(c.b.law);
   ASSERT_TRUE(element::detail::batch_applies(c.b, law));
   if (invert) {  // node 6 of element 5 pulled through its node 0
@@ -105,11 +111,16 @@ void check(Case& c, bool invert) {
   element::detail::ChunkResult r;
   if constexpr (std::is_same_v<Law, material::FoamLaw>) {
     std::vector<double> frames = element::detail::initial_frames(c.b.size());
-    r = element::detail::foam_chunk(c.b, c.lanes, law, 0, c.b.size(), c.x.data(), h.data(),
-                                    hn.data(), frames.data(), fint.data());
+    auto* fn = v == Variant::Baseline ? &element::detail::foam_chunk_baseline
+               : v == Variant::V3     ? &element::detail::foam_chunk_v3
+                                      : &element::detail::foam_chunk;
+    r = fn(c.b, c.lanes, law, 0, c.b.size(), c.x.data(), h.data(), hn.data(), frames.data(),
+           fint.data());
   } else {
-    r = element::detail::nh_chunk(c.b, c.lanes, law, 0, c.b.size(), c.x.data(), h.data(), hn.data(),
-                                  fint.data());
+    auto* fn = v == Variant::Baseline ? &element::detail::nh_chunk_baseline
+               : v == Variant::V3     ? &element::detail::nh_chunk_v3
+                                      : &element::detail::nh_chunk;
+    r = fn(c.b, c.lanes, law, 0, c.b.size(), c.x.data(), h.data(), hn.data(), fint.data());
   }
   const std::size_t W = element::detail::kBatch;
   EXPECT_EQ(r.end, c.b.size() / W * W);
@@ -123,32 +134,43 @@ void check(Case& c, bool invert) {
   }
   double scale = 0.0;
   const double d = max_diff(fint, scalar_forces(c, law, r.end, h), scale);
-  std::printf("%s, %s: max |f_chunk - f_scalar| %.3g of %.3g N\n", element_lanes_isa(),
+  std::printf("%s, %s: max |f_chunk - f_scalar| %.3g of %.3g N\n", name(v),
               c.b.npe == 8 ? "hex8" : "tet4", d, scale);
   EXPECT_GT(scale, 0.0);
   EXPECT_LE(d, 1e-10 * scale);  // EL-13, EL-14 (FMA rounds once: last bits may differ)
 }
 
+// the variants this processor can run: the baseline always, x86-64-v3 where it has it
+std::vector<Variant> variants() {
+  std::vector<Variant> v{Variant::Dispatched, Variant::Baseline};
+  if (element::detail::lanes_v3_supported()) v.push_back(Variant::V3);
+  return v;
+}
+
 TEST(BatchChunk, NeoHookeanHex8AndTet4MatchTheScalarKernel) {
   const MatLaw nh = NeoHookean::from_moduli(0.003, 0.15);
-  for (ElementType t : {ElementType::Hex8, ElementType::Tet4}) {
-    Case c = make(t, nh);
-    check<material::NeoHookeanLaw>(c, false);
-  }
+  for (Variant v : variants())
+    for (ElementType t : {ElementType::Hex8, ElementType::Tet4}) {
+      Case c = make(t, nh);
+      check<material::NeoHookeanLaw>(c, false, v);
+    }
 }
 
 TEST(BatchChunk, FoamHex8AndTet4MatchTheScalarKernel) {
-  for (ElementType t : {ElementType::Hex8, ElementType::Tet4}) {
-    Case c = make(t, foam());
-    check<material::FoamLaw>(c, false);
-  }
+  for (Variant v : variants())
+    for (ElementType t : {ElementType::Hex8, ElementType::Tet4}) {
+      Case c = make(t, foam());
+      check<material::FoamLaw>(c, false, v);
+    }
 }
 
 TEST(BatchChunk, AnInvertedElementIsReportedAndAddsNoForce) {
-  Case a = make(ElementType::Hex8, NeoHookean::from_moduli(0.003, 0.15));
-  check<material::NeoHookeanLaw>(a, true);
-  Case b = make(ElementType::Hex8, foam());
-  check<material::FoamLaw>(b, true);
+  for (Variant v : variants()) {
+    Case a = make(ElementType::Hex8, NeoHookean::from_moduli(0.003, 0.15));
+    check<material::NeoHookeanLaw>(a, true, v);
+    Case b = make(ElementType::Hex8, foam());
+    check<material::FoamLaw>(b, true, v);
+  }
 }
 
 }  // namespace

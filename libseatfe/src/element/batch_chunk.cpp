@@ -2,20 +2,22 @@
 // EL-16).
 #include "batch_chunk.hpp"
 
+#include <cstdlib>
+#include <cstring>
+
 #include "foam_batch.hpp"
 #include "solid_batch.hpp"
 
-// GCC's function multi-versioning: each entry point is compiled for x86-64-v3 and for the
-// baseline, an ifunc resolver picks one at load time; `flatten` inlines the lanes into each
-// clone, so the header templates are compiled for the clone's instruction set and no AVX2 copy
-// of an inline function can be linked into baseline code.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
-#define SEATFE_LANES_CLONES __attribute__((target_clones("arch=x86-64-v3", "default"), flatten))
-#define SEATFE_LANES_HAVE_CLONES 1
+// Each variant inlines the lanes (`flatten`), so the header templates are compiled for the
+// variant's instruction set and no AVX2 copy of an inline function can be linked into baseline
+// code; the x86-64-v3 variant exists on x86-64 with GCC 12 or later (its processor check).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+#define SEATFE_LANES_HAVE_V3 1
+#define SEATFE_LANES_V3 __attribute__((target("arch=x86-64-v3"), flatten))
 #else
-#define SEATFE_LANES_CLONES
-#define SEATFE_LANES_HAVE_CLONES 0
+#define SEATFE_LANES_HAVE_V3 0
 #endif
+#define SEATFE_LANES_BASE __attribute__((flatten))
 
 namespace seatfe::element::detail {
 
@@ -46,12 +48,9 @@ inline void scatter_batch(const SolidBlock& b, std::size_t e, const double (*fb)
   }
 }
 
-}  // namespace
-
-SEATFE_LANES_CLONES
-ChunkResult nh_chunk(const SolidBlock& b, const BlockLanes& L, const material::NeoHookeanLaw& law,
-                     std::size_t e0, std::size_t e1, const double* x, const double* h,
-                     double* h_new, double* fint) {
+inline ChunkResult nh_lanes(const SolidBlock& b, const BlockLanes& L,
+                            const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
+                            const double* x, const double* h, double* h_new, double* fint) {
   constexpr std::size_t W = kBatch;
   ChunkResult r;
   std::size_t e = e0;
@@ -70,10 +69,10 @@ ChunkResult nh_chunk(const SolidBlock& b, const BlockLanes& L, const material::N
   return r;
 }
 
-SEATFE_LANES_CLONES
-ChunkResult foam_chunk(const SolidBlock& b, const BlockLanes& L, const material::FoamLaw& law,
-                       std::size_t e0, std::size_t e1, const double* x, const double* h,
-                       double* h_new, double* frame, double* fint) {
+inline ChunkResult foam_lanes(const SolidBlock& b, const BlockLanes& L,
+                              const material::FoamLaw& law, std::size_t e0, std::size_t e1,
+                              const double* x, const double* h, double* h_new, double* frame,
+                              double* fint) {
   constexpr std::size_t W = kBatch;
   ChunkResult r;
   std::size_t e = e0;
@@ -90,13 +89,89 @@ ChunkResult foam_chunk(const SolidBlock& b, const BlockLanes& L, const material:
   return r;
 }
 
-const char* lanes_isa() {
-#if SEATFE_LANES_HAVE_CLONES
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3" : "baseline";
+// x86-64-v3 where the processor has it, unless SEATFE_LANES_ISA=baseline asks for the
+// baseline (read once)
+bool use_v3() {
+#if SEATFE_LANES_HAVE_V3
+  static const bool v3 = [] {
+    const char* env = std::getenv("SEATFE_LANES_ISA");
+    if (env && std::strcmp(env, "baseline") == 0) return false;
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("x86-64-v3") > 0;
+  }();
+  return v3;
 #else
-  return "baseline";
+  return false;
 #endif
 }
+
+}  // namespace
+
+SEATFE_LANES_BASE
+ChunkResult nh_chunk_baseline(const SolidBlock& b, const BlockLanes& L,
+                              const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
+                              const double* x, const double* h, double* h_new, double* fint) {
+  return nh_lanes(b, L, law, e0, e1, x, h, h_new, fint);
+}
+
+SEATFE_LANES_BASE
+ChunkResult foam_chunk_baseline(const SolidBlock& b, const BlockLanes& L,
+                                const material::FoamLaw& law, std::size_t e0, std::size_t e1,
+                                const double* x, const double* h, double* h_new, double* frame,
+                                double* fint) {
+  return foam_lanes(b, L, law, e0, e1, x, h, h_new, frame, fint);
+}
+
+#if SEATFE_LANES_HAVE_V3
+SEATFE_LANES_V3
+ChunkResult nh_chunk_v3(const SolidBlock& b, const BlockLanes& L,
+                        const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
+                        const double* x, const double* h, double* h_new, double* fint) {
+  return nh_lanes(b, L, law, e0, e1, x, h, h_new, fint);
+}
+
+SEATFE_LANES_V3
+ChunkResult foam_chunk_v3(const SolidBlock& b, const BlockLanes& L, const material::FoamLaw& law,
+                          std::size_t e0, std::size_t e1, const double* x, const double* h,
+                          double* h_new, double* frame, double* fint) {
+  return foam_lanes(b, L, law, e0, e1, x, h, h_new, frame, fint);
+}
+#else
+ChunkResult nh_chunk_v3(const SolidBlock& b, const BlockLanes& L,
+                        const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
+                        const double* x, const double* h, double* h_new, double* fint) {
+  return nh_chunk_baseline(b, L, law, e0, e1, x, h, h_new, fint);
+}
+ChunkResult foam_chunk_v3(const SolidBlock& b, const BlockLanes& L, const material::FoamLaw& law,
+                          std::size_t e0, std::size_t e1, const double* x, const double* h,
+                          double* h_new, double* frame, double* fint) {
+  return foam_chunk_baseline(b, L, law, e0, e1, x, h, h_new, frame, fint);
+}
+#endif
+
+bool lanes_v3_supported() {
+#if SEATFE_LANES_HAVE_V3
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("x86-64-v3") > 0;
+#else
+  return false;
+#endif
+}
+
+ChunkResult nh_chunk(const SolidBlock& b, const BlockLanes& L, const material::NeoHookeanLaw& law,
+                     std::size_t e0, std::size_t e1, const double* x, const double* h,
+                     double* h_new, double* fint) {
+  return use_v3() ? nh_chunk_v3(b, L, law, e0, e1, x, h, h_new, fint)
+                  : nh_chunk_baseline(b, L, law, e0, e1, x, h, h_new, fint);
+}
+
+ChunkResult foam_chunk(const SolidBlock& b, const BlockLanes& L, const material::FoamLaw& law,
+                       std::size_t e0, std::size_t e1, const double* x, const double* h,
+                       double* h_new, double* frame, double* fint) {
+  return use_v3() ? foam_chunk_v3(b, L, law, e0, e1, x, h, h_new, frame, fint)
+                  : foam_chunk_baseline(b, L, law, e0, e1, x, h, h_new, frame, fint);
+}
+
+const char* lanes_isa() { return use_v3() ? "x86-64-v3" : "baseline"; }
 
 }  // namespace seatfe::element::detail

@@ -2,7 +2,8 @@
 // Private: the element lanes over a whole chunk of a colour, forces scattered into the global
 // vector (docs/theory/elements.md EL-13, EL-14, EL-16). Compiled twice on x86-64, for the
 // baseline instruction set (SSE2: two lanes per instruction) and for x86-64-v3 (AVX2 and FMA: the
-// four lanes of a batch in one instruction); the first call picks the clone the processor runs.
+// four lanes of a batch in one instruction); nh_chunk and foam_chunk run the variant the
+// processor supports (SEATFE_LANES_ISA=baseline in the environment forces the baseline).
 #include <cstddef>
 
 #include "seatfe/element/solid_block.hpp"
@@ -37,5 +38,22 @@ ChunkResult foam_chunk(const SolidBlock& b, const BlockLanes& L, const material:
 
 /// The instruction set the lanes run with on this processor: "x86-64-v3" or "baseline".
 const char* lanes_isa();
+
+/// The two variants themselves (tests): the baseline always runs; the x86-64-v3 one only where
+/// lanes_v3_supported() (elsewhere, and off x86-64, it is the baseline).
+ChunkResult nh_chunk_baseline(const SolidBlock& b, const BlockLanes& L,
+                              const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
+                              const double* x, const double* h, double* h_new, double* fint);
+ChunkResult nh_chunk_v3(const SolidBlock& b, const BlockLanes& L,
+                        const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
+                        const double* x, const double* h, double* h_new, double* fint);
+ChunkResult foam_chunk_baseline(const SolidBlock& b, const BlockLanes& L,
+                                const material::FoamLaw& law, std::size_t e0, std::size_t e1,
+                                const double* x, const double* h, double* h_new, double* frame,
+                                double* fint);
+ChunkResult foam_chunk_v3(const SolidBlock& b, const BlockLanes& L, const material::FoamLaw& law,
+                          std::size_t e0, std::size_t e1, const double* x, const double* h,
+                          double* h_new, double* frame, double* fint);
+bool lanes_v3_supported();
 
 }  // namespace seatfe::element::detail
