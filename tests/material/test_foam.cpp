@@ -71,6 +71,30 @@ TEST(Foam, TensionCutOff) {
   EXPECT_NEAR(m.stress(uniaxial(1.2), 0.0)(2, 2), 0.004, 1e-14);
 }
 
+// tau_w (the explicit lanes' pair, inline) against the closed forms of FM-2 and FM-4 in tension,
+// below and beyond the cut-off, and against tau and w in compression
+TEST(Foam, TauAndEnergyPairMatchesTheClosedForms) {
+  LowDensityFoam p = params();
+  p.tc = 0.004;  // eps_c = tc / E = 0.08
+  const FoamLaw m(p, test::physics_foam_curve());
+  for (double l : {1.0, 1.03, 1.08, 1.2}) {
+    double t = 0, w = 0;
+    m.tau_w(l, t, w);
+    const double e = l - 1.0, ec = 0.08;
+    EXPECT_NEAR(t, std::min(0.05 * e, 0.004), 1e-16) << "tau at stretch " << l;
+    const double w_exact = e <= ec ? 0.025 * e * e : 0.5 * 0.004 * ec + 0.004 * (e - ec);
+    EXPECT_NEAR(w, w_exact, 1e-16) << "W at stretch " << l;
+    EXPECT_EQ(t, m.tau(l));
+    EXPECT_EQ(w, m.w(l));
+  }
+  for (double l : {0.95, 0.6, 0.3}) {
+    double t = 0, w = 0;
+    m.tau_w(l, t, w);
+    EXPECT_EQ(t, m.tau(l));
+    EXPECT_EQ(w, m.w(l));
+  }
+}
+
 TEST(Foam, UnloadingFollowsHuAndShape) {
   const Curve c = test::physics_foam_curve();
   for (auto [hu, shape] : {std::pair{0.65, 8.0}, std::pair{0.65, 5.0}, std::pair{0.3, 1.0}}) {

@@ -2,6 +2,7 @@
 // Low-density foam after LS-DYNA MAT_57: uncoupled principal nominal stresses from a curve,
 // linear in tension, hysteretic unloading through an energy-based factor (HU, SHAPE).
 // Theory: docs/theory/materials.md ("Low-density foam").
+#include <algorithm>
 #include <vector>
 
 #include "seatfe/core/types.hpp"
@@ -52,9 +53,12 @@ class FoamLaw {
   /// tau and w of one stretch with one curve-segment lookup (the explicit path's pair; inline,
   /// the foam lanes call it for every stretch).
   void tau_w(double stretch, double& t, double& w) const {
-    if (stretch >= 1.0 || eps_.size() < 2) {
-      t = tau(stretch);
-      w = this->w(stretch);
+    if (stretch >= 1.0) {  // tension: tau = E eps capped at TC, W its integral (FM-2, FM-4)
+      const double e = stretch - 1.0, ec = tc_ / E_;
+      t = std::min(E_ * e, tc_);
+      w = e <= ec ? 0.5 * E_ * e * e : 0.5 * tc_ * ec + tc_ * (e - ec);
+    } else if (eps_.size() < 2) {
+      t = w = 0.0;  // no curve: no compressive stress
     } else {
       compression(1.0 - stretch, t, w);  // one segment lookup for both
     }
