@@ -89,65 +89,7 @@ inline ChunkResult foam_lanes(const SolidBlock& b, const BlockLanes& L,
   return r;
 }
 
-// x86-64-v3 where the processor has it, unless SEATFE_LANES_ISA=baseline asks for the
-// baseline (read once)
-bool use_v3() {
-#if SEATFE_LANES_HAVE_V3
-  static const bool v3 = [] {
-    const char* env = std::getenv("SEATFE_LANES_ISA");
-    if (env && std::strcmp(env, "baseline") == 0) return false;
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("x86-64-v3") > 0;
-  }();
-  return v3;
-#else
-  return false;
-#endif
-}
-
 }  // namespace
-
-SEATFE_LANES_BASE
-ChunkResult nh_chunk_baseline(const SolidBlock& b, const BlockLanes& L,
-                              const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
-                              const double* x, const double* h, double* h_new, double* fint) {
-  return nh_lanes(b, L, law, e0, e1, x, h, h_new, fint);
-}
-
-SEATFE_LANES_BASE
-ChunkResult foam_chunk_baseline(const SolidBlock& b, const BlockLanes& L,
-                                const material::FoamLaw& law, std::size_t e0, std::size_t e1,
-                                const double* x, const double* h, double* h_new, double* frame,
-                                double* fint) {
-  return foam_lanes(b, L, law, e0, e1, x, h, h_new, frame, fint);
-}
-
-#if SEATFE_LANES_HAVE_V3
-SEATFE_LANES_V3
-ChunkResult nh_chunk_v3(const SolidBlock& b, const BlockLanes& L,
-                        const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
-                        const double* x, const double* h, double* h_new, double* fint) {
-  return nh_lanes(b, L, law, e0, e1, x, h, h_new, fint);
-}
-
-SEATFE_LANES_V3
-ChunkResult foam_chunk_v3(const SolidBlock& b, const BlockLanes& L, const material::FoamLaw& law,
-                          std::size_t e0, std::size_t e1, const double* x, const double* h,
-                          double* h_new, double* frame, double* fint) {
-  return foam_lanes(b, L, law, e0, e1, x, h, h_new, frame, fint);
-}
-#else
-ChunkResult nh_chunk_v3(const SolidBlock& b, const BlockLanes& L,
-                        const material::NeoHookeanLaw& law, std::size_t e0, std::size_t e1,
-                        const double* x, const double* h, double* h_new, double* fint) {
-  return nh_chunk_baseline(b, L, law, e0, e1, x, h, h_new, fint);
-}
-ChunkResult foam_chunk_v3(const SolidBlock& b, const BlockLanes& L, const material::FoamLaw& law,
-                          std::size_t e0, std::size_t e1, const double* x, const double* h,
-                          double* h_new, double* frame, double* fint) {
-  return foam_chunk_baseline(b, L, law, e0, e1, x, h, h_new, frame, fint);
-}
-#endif
 
 bool lanes_v3_supported() {
 #if SEATFE_LANES_HAVE_V3
@@ -157,6 +99,41 @@ bool lanes_v3_supported() {
   return false;
 #endif
 }
+
+namespace {
+// x86-64-v3 where the processor has it, unless SEATFE_LANES_ISA=baseline asks for the
+// baseline (read once)
+bool use_v3() {
+  static const bool v3 = [] {
+    const char* env = std::getenv("SEATFE_LANES_ISA");
+    return !(env && std::strcmp(env, "baseline") == 0) && lanes_v3_supported();
+  }();
+  return v3;
+}
+}  // namespace
+
+// the entry points of one variant: the lanes inlined under the variant's attributes
+#define SEATFE_LANES_VARIANT(ATTR, SUFFIX)                                               \
+  ATTR ChunkResult nh_chunk_##SUFFIX(const SolidBlock& b, const BlockLanes& L,           \
+                                     const material::NeoHookeanLaw& law, std::size_t e0, \
+                                     std::size_t e1, const double* x, const double* h,   \
+                                     double* h_new, double* fint) {                      \
+    return nh_lanes(b, L, law, e0, e1, x, h, h_new, fint);                               \
+  }                                                                                      \
+  ATTR ChunkResult foam_chunk_##SUFFIX(const SolidBlock& b, const BlockLanes& L,         \
+                                       const material::FoamLaw& law, std::size_t e0,     \
+                                       std::size_t e1, const double* x, const double* h, \
+                                       double* h_new, double* frame, double* fint) {     \
+    return foam_lanes(b, L, law, e0, e1, x, h, h_new, frame, fint);                      \
+  }
+
+SEATFE_LANES_VARIANT(SEATFE_LANES_BASE, baseline)
+#if SEATFE_LANES_HAVE_V3
+SEATFE_LANES_VARIANT(SEATFE_LANES_V3, v3)
+#else
+SEATFE_LANES_VARIANT(SEATFE_LANES_BASE, v3)  // no x86-64-v3 here: the baseline again
+#endif
+#undef SEATFE_LANES_VARIANT
 
 ChunkResult nh_chunk(const SolidBlock& b, const BlockLanes& L, const material::NeoHookeanLaw& law,
                      std::size_t e0, std::size_t e1, const double* x, const double* h,
