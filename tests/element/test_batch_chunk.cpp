@@ -14,6 +14,7 @@
 #include "seatfe/core/version.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "support/block_model.hpp"
+#include "support/foam_curve.hpp"
 
 using namespace seatfe;
 
@@ -36,13 +37,7 @@ Case make(ElementType type, const MatLaw& mat) {
   spec.size = Vec3(50, 30, 20);
   spec.divisions = {5, 3, 2};
   Case c{test::box_model(spec, mat, 5e-11, type == ElementType::Tet4 ? 10 : 1), {}, {}, {}};
-  Curve cu;  // the seat foam of data/foam/seat_foam_estimated.csv, kPa -> MPa
-  cu.id = 10;
-  cu.sfo = 1.15;
-  cu.a = {0.02, 0.05, 0.10, 0.20, 0.30, 0.40, 0.50, 0.60, 0.65, 0.70, 0.75, 0.80};
-  cu.o = {0.92e-3, 1.71e-3, 2.40e-3, 3.00e-3, 3.29e-3, 3.50e-3,
-          3.74e-3, 4.19e-3, 4.61e-3, 5.30e-3, 6.57e-3, 9.31e-3};
-  c.m.curves.push_back(cu);
+  c.m.curves.push_back(test::physics_foam_curve(10, 1.15));  // the seat foam, x 1.15
   c.b = element::SolidBlock::build(c.m.blocks[0], c.m);
   c.lanes = element::detail::make_lanes(c.b);
   Mat3 F;

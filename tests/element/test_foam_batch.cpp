@@ -12,6 +12,7 @@
 #include "element/solid_kernel.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "support/block_model.hpp"
+#include "support/foam_curve.hpp"
 
 using namespace seatfe;
 
@@ -36,13 +37,7 @@ FoamBlock make_block(ElementType type) {
   f.hu = 0.65;
   f.shape = 8;
   FoamBlock r{test::box_model(spec, f, 5e-11, type == ElementType::Tet4 ? 10 : 1), {}, {}, {}};
-  Curve c;
-  c.id = 10;
-  c.sfo = 1.15;  // the seat foam of data/foam/seat_foam_estimated.csv, kPa -> MPa
-  c.a = {0.02, 0.05, 0.10, 0.20, 0.30, 0.40, 0.50, 0.60, 0.65, 0.70, 0.75, 0.80};
-  c.o = {0.92e-3, 1.71e-3, 2.40e-3, 3.00e-3, 3.29e-3, 3.50e-3,
-         3.74e-3, 4.19e-3, 4.61e-3, 5.30e-3, 6.57e-3, 9.31e-3};
-  r.m.curves.push_back(c);
+  r.m.curves.push_back(test::physics_foam_curve(10, 1.15));  // the seat foam, x 1.15
   r.b = element::SolidBlock::build(r.m.blocks[0], r.m);
   r.frames = element::detail::initial_frames(r.b.size());
   r.lanes = element::detail::make_lanes(r.b);

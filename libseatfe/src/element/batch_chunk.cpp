@@ -23,15 +23,6 @@ namespace seatfe::element::detail {
 
 namespace {
 
-// element e's forces f[r * stride] onto its nodes (deterministic: in element order)
-inline void scatter(const SolidBlock& b, std::size_t e, const double* f, int stride, double* fint) {
-  const int* cn = &b.conn[e * static_cast<std::size_t>(b.npe)];
-  for (int a = 0; a < b.npe; ++a) {
-    double* fn = &fint[3 * static_cast<std::size_t>(cn[a])];
-    for (int i = 0; i < 3; ++i) fn[i] += f[(3 * a + i) * stride];
-  }
-}
-
 // a batch's lanes: inverted ones recorded, the others scattered
 inline void scatter_batch(const SolidBlock& b, std::size_t e, const double (*fb)[kBatch],
                           const double* Jb, double* fint, ChunkResult& r) {
@@ -43,7 +34,7 @@ inline void scatter_batch(const SolidBlock& b, std::size_t e, const double (*fb)
         r.bad_J = Jb[l];
       }
     } else {
-      scatter(b, el, &fb[0][l], kBatch, fint);
+      scatter_forces(b, el, &fb[0][l], kBatch, fint);  // the lane's column
     }
   }
 }

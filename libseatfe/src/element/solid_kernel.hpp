@@ -102,6 +102,17 @@ double force_t(const SolidBlock& b, const L& law, std::size_t e, const double* X
   return minJ;
 }
 
+/// Adds element e's nodal forces onto the global vector: component r of the element at
+/// f[r * stride] (stride 1 for an element's own array, kBatch for a lane of a batch).
+inline void scatter_forces(const SolidBlock& b, std::size_t e, const double* f, int stride,
+                           double* fint) {
+  const int* cn = &b.conn[e * static_cast<std::size_t>(b.npe)];
+  for (int a = 0; a < b.npe; ++a) {
+    double* fn = &fint[3 * static_cast<std::size_t>(cn[a])];
+    for (int i = 0; i < 3; ++i) fn[i] += f[(3 * a + i) * stride];
+  }
+}
+
 /// Calls f with the kernel of block b's element kind: f(kernel) where kernel has the signature
 /// of force_t. One dispatch per block, none per element.
 template <class L, class Fn>

@@ -48,11 +48,9 @@ double power(double r, double n, int in) {
 }
 }  // namespace
 
-double FoamLaw::tau(double l) const {
-  if (l >= 1.0) return std::min(E_ * (l - 1.0), tc_);  // tension: tau = E eps, capped (FM-2)
-  if (eps_.size() < 2) return 0.0;
+double FoamLaw::tau(double l) const {  // FM-1, FM-2 (tau_w, the header)
   double t, wl;
-  compression(1.0 - l, t, wl);
+  tau_w(l, t, wl);
   return t;
 }
 
@@ -62,14 +60,9 @@ double FoamLaw::dtau(double l) const {
   return slope_[segment(1.0 - l)];  // d(-sig(1-l))/dl = sig'
 }
 
-double FoamLaw::w(double l) const {
-  if (l >= 1.0) {  // W = E eps^2 / 2 up to the cut-off, then linear (FM-4)
-    const double e = l - 1.0, ec = tc_ / E_;
-    return e <= ec ? 0.5 * E_ * e * e : 0.5 * tc_ * ec + tc_ * (e - ec);
-  }
-  if (eps_.size() < 2) return 0.0;
+double FoamLaw::w(double l) const {  // FM-4 (tau_w, the header)
   double t, wl;
-  compression(1.0 - l, t, wl);
+  tau_w(l, t, wl);
   return wl;
 }
 

@@ -297,15 +297,6 @@ struct ExplicitSolver::Impl {
             const bool batch = batched[k];
             double* fr = frames[k].data();
             const auto& lane_data = lanes[k];
-            // element e's forces onto its nodes, in element order (deterministic); force
-            // component r of the element at f[r * stride]
-            auto scatter = [&](std::size_t e, const double* f, int stride) {
-              const int* cn = &b.conn[e * static_cast<std::size_t>(b.npe)];
-              for (int na = 0; na < b.npe; ++na) {
-                double* fn = &fint[3 * static_cast<std::size_t>(cn[na])];
-                for (int i = 0; i < 3; ++i) fn[i] += f[(3 * na + i) * stride];
-              }
-            };
             element::detail::with_kernel<Law>(b, [&](auto kernel) {
               const std::size_t chunk = static_cast<std::size_t>(colours[k].chunk);
               for (const auto& col : colours[k].colours) {
@@ -335,7 +326,7 @@ struct ExplicitSolver::Impl {
                     if (!(J > 0.0))
                       bad.record(static_cast<long>(e), J);
                     else
-                      scatter(e, f, 1);
+                      element::detail::scatter_forces(b, e, f, 1, fint.data());
                   }
                 }
               }

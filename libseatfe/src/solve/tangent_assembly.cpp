@@ -81,10 +81,7 @@ bool TangentAssembly::evaluate(const double* X, const double* x,
             bad.record(static_cast<long>(e), J);
             continue;
           }
-          const int* cn = &b.conn[e * b.npe];
-          for (int a = 0; a < b.npe; ++a)
-            for (int i = 0; i < 3; ++i)
-              fint[3 * static_cast<std::size_t>(cn[a]) + i] += f[3 * a + i];
+          element::detail::scatter_forces(b, e, f, 1, fint.data());
           if (!tangent) continue;
           element::element_tangent(b, e, X, x, hist[k].data(), Ke);
           const int* p = &pos_[k][e * static_cast<std::size_t>(n3 * n3)];
