@@ -54,6 +54,8 @@ void help() {
       "  --calibration FILE   tuned parameters (default DIR/calibration/seatfe_calibration.toml)\n"
       "  --experiments DIR    measured tables (default DIR/experiments)\n"
       "  --settle S           settling time, s (default 1.0)\n"
+      "  --it-sliding MM      the flesh on the pelvis within MM of an IT apex slides on the\n"
+      "                       bone (frictionless, normal gap held; default 40; 0: tied)\n"
       "  --mass-scaling DT    explicit: elements below this step get mass without weight\n"
       "                       (default 2e-4 s; 0: none)\n"
       "  --threads N          OpenMP threads\n"
@@ -128,6 +130,7 @@ int run_command(const std::vector<std::string>& args) {
   std::string method;  // from the command line; empty: the scenario's (explicit without one)
   double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
   double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
+  double it_sliding = -1.0;  // < 0: the body's default
   int threads = 0;
   std::string lcm_url, trial = "run";
   double lcm_rate = 10.0;
@@ -162,6 +165,10 @@ int run_command(const std::vector<std::string>& args) {
         experiments = in.value("a folder");
       } else if (a == "--settle") {
         settle = std::stod(in.value("seconds"));
+      } else if (a == "--it-sliding") {
+        it_sliding = std::stod(in.value("a radius in mm"));
+        if (!(it_sliding >= 0.0 && it_sliding <= 200.0))
+          throw std::invalid_argument("--it-sliding: expected 0 to 200 mm");
       } else if (a == "--mass-scaling") {
         dt2ms = -std::abs(std::stod(in.value("a time step")));
       } else if (a == "--threads") {
@@ -210,6 +217,7 @@ int run_command(const std::vector<std::string>& args) {
     quasi_static = method == "quasi-static";  // the command line wins over the scenario
     if (out.empty()) out = "out/" + sc.name;
     if (coarse) study::use_coarse_body(sc);
+    if (it_sliding >= 0.0) sc.body.it_sliding_radius = it_sliding;
     study::apply_calibration(calibration, sc);
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
@@ -237,6 +245,12 @@ int run_command(const std::vector<std::string>& args) {
       s.seat.spec.foot_support ? s.seat.spec.foot_support->x : 0.0,
       s.seat.spec.foot_support ? s.seat.spec.foot_support->z : 0.0,
       (B.it_apex[0] - B.it_apex[1]).norm(), B.tissue_under_it_mm);
+  if (B.it_sliding_contact != 0)
+    std::printf(
+        "  sliding interface at the ITs: %zu flesh nodes on %zu triangles within %.0f mm of the "
+        "apexes (contact %lld)\n",
+        B.it_sliding_nodes, B.it_sliding_faces, sc.body.it_sliding_radius,
+        static_cast<long long>(B.it_sliding_contact));
   std::printf("  model: %zu elements, %zu nodes\n", s.model.num_elements(), s.model.num_nodes());
   std::error_code ec;
   fs::create_directories(out, ec);

@@ -40,6 +40,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/build/anthropometry.cpp
   src/build/body_shape.cpp
   src/build/body.cpp
+  src/build/it_sliding.cpp
   src/study/seating.cpp
   src/study/case_setup.cpp
   src/rigid/rigid_body.cpp

@@ -37,7 +37,7 @@ seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_suppor
 seatfe_test(test_io unit io/test_png.cpp io/test_keyword_reader.cpp io/test_bad_decks.cpp io/test_writers.cpp
   io/test_frame_json.cpp io/test_xsensor.cpp io/test_scenario.cpp io/test_experiment_tables.cpp)
 seatfe_test(test_build unit build/test_seat.cpp build/test_anthropometry.cpp
-  build/test_tet_mesher.cpp build/test_body.cpp)
+  build/test_tet_mesher.cpp build/test_body.cpp build/test_it_sliding.cpp)
 seatfe_test(test_seat_problems verification build/test_seat_problems.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
   contact/test_contact_tangent.cpp contact/test_far_nodes.cpp)

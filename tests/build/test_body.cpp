@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "seatfe/build/body.hpp"
 #include "seatfe/core/error.hpp"
@@ -135,6 +136,58 @@ TEST(Body, JointsAndBonesAreAcceptedByTheSolverAndTheDeckRoundTrips) {
   EXPECT_EQ(r.extra_nodes.size(), m.extra_nodes.size());
   const auto pm0 = part_masses(m), pm1 = part_masses(r);
   for (const auto& [pid, kg] : pm0) EXPECT_NEAR(pm1.at(pid), kg, 1e-6 * kg) << pid;
+  EXPECT_EQ(r.contacts, m.contacts);  // the sliding interface at the ITs
+  EXPECT_EQ(r.segment_sets.size(), m.segment_sets.size());
+}
+
+TEST(Body, FleshAroundTheItsSlidesOnThePelvis) {
+  // BD-9: the default body splits the flesh from the pelvis within 40 mm of the IT apexes
+  const auto& b = spa10();
+  ASSERT_NE(b.body.it_sliding_contact, 0);
+  EXPECT_GT(b.body.it_sliding_nodes, 10u);
+  const Model& m = b.model;
+  const ContactInterface* ci = nullptr;
+  for (const auto& c : m.contacts)
+    if (c.id == b.body.it_sliding_contact) ci = &c;
+  ASSERT_NE(ci, nullptr);
+  EXPECT_TRUE(ci->tiebreak);
+  EXPECT_EQ(ci->fs, 0.0);
+  const SegmentSet* flesh = m.find_segment_set(ci->slave.id);
+  const SegmentSet* bone = m.find_segment_set(ci->master.id);
+  ASSERT_TRUE(flesh && bone);
+  ASSERT_EQ(flesh->segments.size(), b.body.it_sliding_faces);
+  ASSERT_EQ(bone->segments.size(), flesh->segments.size());
+  // the two sides: the same triangles in space, near an IT apex; the flesh side on nodes no
+  // bone element uses, the bone side on pelvis bone faces
+  std::set<int> bone_nodes;
+  for (const auto& eb : m.blocks)
+    if (eb.part_id == b.body.segments[0].bone_part)
+      bone_nodes.insert(eb.connectivity.begin(), eb.connectivity.end());
+  for (std::size_t k = 0; k < flesh->segments.size(); ++k) {
+    Vec3 cf = Vec3::Zero(), cb = Vec3::Zero();
+    for (int q = 0; q < 3; ++q) {
+      cf += m.coords[flesh->segments[k][q]] / 3.0;
+      cb += m.coords[bone->segments[k][q]] / 3.0;
+      EXPECT_TRUE(bone_nodes.count(bone->segments[k][q]));
+    }
+    EXPECT_LT((cf - cb).norm(), 1e-9);
+    const double d = std::min((cf - b.body.it_apex[0]).norm(), (cf - b.body.it_apex[1]).norm());
+    EXPECT_LE(d, 40.0 + 1e-9);
+    int split = 0;
+    for (int q = 0; q < 3; ++q) split += !bone_nodes.count(flesh->segments[k][q]);
+    EXPECT_GT(split, 0);
+  }
+  // a body built without it has no such contact and the same element count
+  Model m0;
+  build::BodySpec s = coarse_spec();
+  s.it_sliding_radius = 0.0;
+  build::BodyPosture p;
+  p.spa_deg = 10.0;
+  const build::Body b0 = build::add_body(m0, s, p);
+  EXPECT_EQ(b0.it_sliding_contact, 0);
+  EXPECT_TRUE(m0.contacts.empty());
+  EXPECT_EQ(m0.num_elements(), m.num_elements());
+  EXPECT_EQ(m0.num_nodes() + b.body.it_sliding_nodes, m.num_nodes());
 }
 
 TEST(Body, RefusesImpossibleSpecs) {

@@ -97,6 +97,26 @@ TEST(Calibration, SetsTheKneeAngle) {
   EXPECT_DOUBLE_EQ(c.body.knee_angle_deg, 12.0);  // the bad file changed nothing
 }
 
+TEST(Calibration, ScalesBothCushionsFoam) {
+  seatfe::study::SeatingCase c;
+  ASSERT_TRUE(c.seat.seat_pan && c.seat.backrest);
+  EXPECT_DOUBLE_EQ(c.seat.seat_pan->foam.stress_scale, 1.15);  // the reference study's factor
+  seatfe::study::apply_calibration(write_tmp("cal_none.toml", "[flesh]\npr = 0.49\n"), c);
+  EXPECT_DOUBLE_EQ(c.seat.seat_pan->foam.stress_scale, 1.15);  // not in the file: unchanged
+  seatfe::study::apply_calibration(write_tmp("cal_foam.toml", "[foam]\nstress_scale = 0.9\n"), c);
+  EXPECT_DOUBLE_EQ(c.seat.seat_pan->foam.stress_scale, 0.9);
+  EXPECT_DOUBLE_EQ(c.seat.backrest->foam.stress_scale, 0.9);
+  try {
+    seatfe::study::apply_calibration(
+        write_tmp("cal_foam_bad.toml", "# a comment\n[foam]\nstress_scale = 0\n"), c);
+    ADD_FAILURE() << "a zero stress scale was accepted";
+  } catch (const seatfe::InputError& e) {  // names the file, line and key
+    EXPECT_NE(std::string(e.what()).find("cal_foam_bad.toml:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("foam.stress_scale"), std::string::npos);
+  }
+  EXPECT_DOUBLE_EQ(c.seat.seat_pan->foam.stress_scale, 0.9);
+}
+
 TEST(CaseSetup, FromAnglesLoadsTheFoamAndNamesTheCase) {
   const auto c = seatfe::study::case_from_angles(
       10.0, 95.0, 1.80, 90.0,

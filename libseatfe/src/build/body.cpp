@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "body_shape.hpp"
+#include "it_sliding.hpp"
 #include "seatfe/build/tet_mesher.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/mesh/exterior_faces.hpp"
@@ -173,6 +174,16 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
       bone[e] = true;
     }
   }
+  // the flesh around the ITs slides on the pelvis (BD-9): its side of the interface gets its
+  // own nodes, joined to the bone by a frictionless tiebreak contact below
+  detail::SlidingSplit sliding;
+  if (spec.it_sliding_radius > 0.0) {
+    std::vector<int> label(seg.size());
+    for (std::size_t e = 0; e < seg.size(); ++e) label[e] = static_cast<int>(seg[e]);
+    sliding = detail::split_flesh_from_bone(mesh, bone, label, static_cast<int>(Segment::Pelvis),
+                                            {shape.it_apex[0] + shift, shape.it_apex[1] + shift},
+                                            spec.it_sliding_radius);
+  }
   // segment masses: Huang's group shares normalised to the body mass (BD-3), split within a
   // group after de Leva; one density per segment gives it exactly
   std::map<std::string, double> group_kg;
@@ -306,6 +317,31 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
   body.part_set = spec.first_id + 90;
   m.part_sets.push_back({body.part_set, "body", all});
+  if (!sliding.flesh_faces.empty()) {
+    const auto n0i = static_cast<int>(n0);
+    SegmentSet flesh{spec.first_id + 92, "flesh on the pelvis around the ITs", {}};
+    SegmentSet pelvis{spec.first_id + 93, "pelvis under the flesh around the ITs", {}};
+    for (std::size_t k = 0; k < sliding.flesh_faces.size(); ++k) {
+      const auto& f = sliding.flesh_faces[k];
+      const auto& b = sliding.bone_faces[k];
+      flesh.segments.push_back({n0i + f[0], n0i + f[1], n0i + f[2], n0i + f[2]});
+      pelvis.segments.push_back({n0i + b[0], n0i + b[1], n0i + b[2], n0i + b[2]});
+    }
+    m.segment_sets.push_back(std::move(flesh));
+    m.segment_sets.push_back(std::move(pelvis));
+    ContactInterface ci;
+    ci.id = 1;
+    for (const auto& c : m.contacts) ci.id = std::max(ci.id, c.id + 1);
+    ci.title = "flesh sliding on the pelvis at the ITs";
+    ci.slave = {SurfaceRef::Kind::SegmentSet, spec.first_id + 92};
+    ci.master = {SurfaceRef::Kind::SegmentSet, spec.first_id + 93};
+    ci.tiebreak = true;  // OPTION 4: the normal gap held, frictionless sliding (CT-9)
+    ci.sfs = ci.sfm = spec.it_sliding_penalty_scale;
+    m.contacts.push_back(ci);
+    body.it_sliding_contact = ci.id;
+    body.it_sliding_nodes = sliding.new_nodes;
+    body.it_sliding_faces = sliding.flesh_faces.size();
+  }
   // the foot support plane: the release gap below the lowest sole node
   Vec3 sole_centre = shape.sole_centre + shift;
   {
@@ -334,7 +370,7 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   body.foot_support.x = sole_centre.x();
   body.foot_support.z = sole_centre.z();
   body.foot_support.angle_deg = posture.foot_angle_deg;
-  body.nodes = mesh.points.size();
+  body.nodes = mesh.points.size();  // the sliding interface's flesh copies included
   body.elements = mesh.tets.size();
   return body;
 }

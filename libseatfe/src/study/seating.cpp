@@ -19,8 +19,9 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   };
   const J joints[] = {{"spine", &b.spine}, {"neck", &b.neck},         {"hip", &b.hip},
                       {"knee", &b.knee},   {"shoulder", &b.shoulder}, {"elbow", &b.elbow}};
-  std::vector<std::string> keys{"flesh.c10_mpa", "flesh.pr", "foot_support.raise_mm",
-                                "release.backrest_gap_mm", "posture.knee_angle_deg"};
+  std::vector<std::string> keys{"flesh.c10_mpa",          "flesh.pr",
+                                "foot_support.raise_mm",  "release.backrest_gap_mm",
+                                "posture.knee_angle_deg", "foam.stress_scale"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   // the key's value (fallback when absent) if ok(value), else an error at its line
@@ -47,6 +48,14 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
     b.backrest_gap = checked(
         "release.backrest_gap_mm", 0.0, [](double v) { return v >= 0.0 && v <= 100.0; },
         "0 to 100 mm");
+  // the factor on the foam curve's stress, both cushions (SE-2; the reference study's 1.15 on
+  // its measured curves is the default, the estimated curve's level may be tuned: ST-4)
+  if (d.has("foam.stress_scale")) {
+    const double f = checked(
+        "foam.stress_scale", 1.0, [](double v) { return v >= 0.2 && v <= 5.0; }, "0.2 to 5");
+    for (auto* cu : {&c.seat.seat_pan, &c.seat.backrest})
+      if (*cu) (*cu)->foam.stress_scale = f;
+  }
   // the shank's angle forward of the seat-pan normal, one for every configuration (BD-4)
   b.knee_angle_deg = checked(
       "posture.knee_angle_deg", b.knee_angle_deg, [](double v) { return v >= -10.0 && v <= 60.0; },

@@ -24,7 +24,7 @@ struct JointSpec {
 /// calibrated on SPA0 / SPA10 come from data/calibration/seatfe_calibration.toml.
 struct BodySpec {
   Anthropometry dims;
-  double flesh_c10 = 0.0012;  ///< MPa (mu = 2.4 kPa; the calibrated value, data/calibration)
+  double flesh_c10 = 0.0016;  ///< MPa (mu = 3.2 kPa; the calibrated value, data/calibration)
   double flesh_pr = 0.49;
   NeoHookean::Form flesh_form = NeoHookean::Form::Decoupled;
   /// On the flesh of the head, neck and arms (no seat contact, nothing measured there): the
@@ -37,6 +37,12 @@ struct BodySpec {
   double release_gap = 3.0;      ///< mm: the skin's clearance from cushions and foot support
   double backrest_gap = -1.0;    ///< mm: the back's clearance from the backrest (< 0: release_gap)
   double knee_angle_deg = 20.0;  ///< the shank forward of the seat-pan normal (one posture)
+  /// mm: the flesh on the pelvis within this distance of an IT apex slides on the bone
+  /// (frictionless, the normal gap held: the reference model's sliding interface, BD-9);
+  /// 0: every flesh node on a bone moves with it
+  double it_sliding_radius = 40.0;
+  /// on the sliding interface's penalty (SFS, SFM), as the cushions' contacts (SE-3)
+  double it_sliding_penalty_scale = 10.0;
   JointSpec spine, neck, hip, knee, shoulder, elbow;
   Id first_id = 100;  ///< parts, materials and sets from here
   Id first_node_id = 1, first_element_id = 1;
@@ -92,8 +98,10 @@ struct Body {
   Id foot_node_set = 0;             ///< skin nodes of the soles
   std::array<Vec3, 2> it_apex{};    ///< lowest points of the left and right ITs, global, mm
   double tissue_under_it_mm = 0.0;  ///< vertical, skin to IT apex, before loading
-  double pan_length_mm = 0.0;       ///< the seat pan's front edge 40 mm behind the knee hollow
-  FootSupportSpec foot_support;     ///< placed under the soles at the release gap
+  Id it_sliding_contact = 0;        ///< the tiebreak contact of the sliding interface (0: none)
+  std::size_t it_sliding_nodes = 0, it_sliding_faces = 0;  ///< flesh nodes split, its triangles
+  double pan_length_mm = 0.0;    ///< the seat pan's front edge 40 mm behind the knee hollow
+  FootSupportSpec foot_support;  ///< placed under the soles at the release gap
   double mass_kg = 0.0;
   std::size_t nodes = 0, elements = 0;
   double min_quality = 0.0;  ///< the worst tetrahedron (tet_quality)
