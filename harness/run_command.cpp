@@ -361,6 +361,13 @@ int run_command(const std::vector<std::string>& args) {
       "(%.1f, %.1f);  Sum_Fx %.1f, Sum_Fz %.1f (weight %.1f N)\n",
       f.sb.global.x(), f.sb.global.z(), f.sp.global.x(), f.sp.global.z(), f.fs.global.x(),
       f.fs.global.z(), f.sum_fx, f.sum_fz, s.weight_n);
+  for (const auto& ir : rr.contacts)  // the sliding interface at the ITs (BD-9): still tied?
+    if (ir.kind == "contact" && B.it_sliding_contact != 0 && ir.id == B.it_sliding_contact)
+      std::printf(
+          "  sliding interface at the ITs: %d flesh nodes tied, force of the flesh on the pelvis "
+          "(%.1f, %.1f, %.1f) N, gap change at most %.2f mm\n",
+          ir.active_nodes, ir.force_on_master.x(), ir.force_on_master.y(), ir.force_on_master.z(),
+          ir.max_penetration);
   for (const auto& [k, v] : frame.metrics) std::printf("  %s = %.2f\n", k.c_str(), v);
   // compare with the measurement of the same configuration
   try {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/solid_block.hpp"
@@ -129,3 +130,87 @@ TEST(RigidExplicit, MergedRigidPartsAreOneBody) {
 }
 
 }  // namespace
+
+// A rigid block on a soft block, joined by a frictionless tiebreak interface with the soft block
+// the slave side (the flesh sliding on the pelvis at the ITs, body.md BD-9): every slave node
+// stays tied, the interface carries the block's weight to the fixed base, and the stable step
+// bounds the springs on the rigid block's nodes through the body (rigid.md RB-10), not through
+// those nodes' own lumped masses.
+TEST(RigidExplicit, TiedInterfaceOnARigidBlockCarriesItsWeight) {
+  auto build = [](bool with_contact) {
+    Model m;
+    m.sections.push_back({1, 1, 0.1});
+    m.materials.push_back({1, "flesh", 1e-9, NeoHookean::from_moduli(0.01, 0.1)});
+    m.materials.push_back({2, "bone", 1e-9, RigidMaterial{10.0, 0.3, 0, 0, 0}});
+    m.parts.push_back({1, "flesh", 1, 1});
+    m.parts.push_back({2, "bone", 1, 2});
+    BoxSpec lo;
+    lo.origin = Vec3(0, 0, -5);
+    lo.size = Vec3(10, 10, 5);
+    lo.divisions = {4, 4, 2};
+    const BoxGrid gl = add_box(m, lo);
+    BoxSpec up;  // wider than the soft block: its top edge bulges but stays under the block
+    up.origin = Vec3(-1, -1, 0);
+    up.size = Vec3(12, 12, 10);
+    up.divisions = {16, 16, 8};
+    up.part_id = 2;
+    up.first_node_id = 10000;
+    up.first_element_id = 10000;
+    const BoxGrid gu = add_box(m, up);
+    m.spcs.push_back({0, gl.face(2, 0), {true, true, true}});  // the base
+    // the weight W = 0.05 N on the block's top face (the soft block shortens by about 0.3 %,
+    // so its elements' step stays within 1 % of the undeformed one)
+    const std::vector<int> top = gu.face(2, 1);
+    test::add_constant_curve(m, 9, 1.0, 0);
+    for (int n : top) m.nodal_loads.push_back({0, {n}, 3, 9, -0.05 / double(top.size())});
+    if (with_contact) {
+      ContactInterface ci;
+      ci.id = 1;
+      ci.slave = {SurfaceRef::Kind::Part, 1};
+      ci.master = {SurfaceRef::Kind::Part, 2};
+      ci.tiebreak = true;
+      ci.sfs = ci.sfm = 10.0;  // as the body's (BD-9)
+      m.contacts.push_back(ci);
+    }
+    m.controls.end_time = 0.08;
+    m.controls.damping = 1500.0;  // about critical for the block on its support
+    return m;
+  };
+  const Model m = build(true);
+  solve::ExplicitSolver ex(m);
+  const auto r = ex.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.contacts.size(), 1u);
+  EXPECT_EQ(r.contacts[0].active_nodes, 25);  // the soft block's top face, all tied
+  // the weight through the interface, within 1 % once settled
+  EXPECT_NEAR(r.contacts[0].force_on_slave.z(), -0.05, 5e-4);
+  EXPECT_NEAR(r.contacts[0].force_on_master.z(), 0.05, 5e-4);
+  // the step: the elements' bound with the larger of the soft nodes' k / m and the body's
+  // sum_n k_n (1/M + |r_n|^2 / I_min), recomputed here from the springs and the body
+  solve::ExplicitSolver bare(build(false));
+  const double w2e = 4.0 / (bare.stable_dt() * bare.stable_dt());
+  ASSERT_EQ(ex.rigid_bodies().size(), 1u);
+  const rigid::RigidBody& b = ex.rigid_bodies()[0];
+  std::map<int, std::size_t> local;
+  for (std::size_t k = 0; k < b.nodes.size(); ++k) local[b.nodes[k]] = k;
+  double w2_soft = 0.0, w2_body = 0.0, w2_rigid_nodes = 0.0;
+  for (const auto& [n, k] : ex.contact()->spring_rows()) {
+    const auto it = local.find(n);
+    const double w2_node = k / ex.lumped_mass()[std::size_t(n)];
+    if (it == local.end()) {
+      w2_soft = std::max(w2_soft, w2_node);
+    } else {
+      w2_body += k * (1.0 / b.mass + b.r[it->second].squaredNorm() / b.inertia.minCoeff());
+      w2_rigid_nodes = std::max(w2_rigid_nodes, w2_node);
+    }
+  }
+  EXPECT_GT(w2_soft, 0.0);
+  EXPECT_GT(w2_body, 0.0);
+  // (the deformed soft block's elements: a step within 3 % of the undeformed one's)
+  const double dt = 2.0 / std::sqrt(w2e + std::max(w2_soft, w2_body));
+  EXPECT_NEAR(ex.stable_dt(), dt, 0.03 * dt);
+  // the rigid nodes' own k / m, which the step no longer takes, would have cut it to less than
+  // half (1.4e9 against 6.4e7 of the soft nodes here)
+  const double dt_nodes = 2.0 / std::sqrt(w2e + std::max(w2_soft, w2_rigid_nodes));
+  EXPECT_LT(dt_nodes, 0.8 * ex.stable_dt());
+}

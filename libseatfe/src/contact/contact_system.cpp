@@ -163,6 +163,10 @@ struct ContactSystem::Impl {
   std::vector<Vec3> kin_off_prev;        // walls' offsets at the last constrain_walls
   std::vector<InterfaceResult> kin_res;  // per result, from the last constrain_walls
   double max_w2 = 0.0;
+  std::vector<char> w2_skip;  // per model node: left out of max_w2 (rigid-body nodes)
+  bool in_w2(int n) const {
+    return mass[std::size_t(n)] > 0.0 && (w2_skip.empty() || !w2_skip[std::size_t(n)]);
+  }
   std::vector<SurfaceRef> surface_refs;           // what each interface surface was built from
   std::vector<std::array<int, 2>> iface_surface;  // per interface: slave and master surface
   // per surface: node coordinates at a snapshot, the largest node motion since, its epoch
@@ -623,8 +627,7 @@ struct ContactSystem::Impl {
     // the springs' frequency bound: the largest Gershgorin row sum over the nodal mass (CT-4)
     if (!mass.empty())
       for (int n : spring_nodes)
-        if (mass[std::size_t(n)] > 0.0)
-          max_w2 = std::max(max_w2, spring_k[std::size_t(n)] / mass[std::size_t(n)]);
+        if (in_w2(n)) max_w2 = std::max(max_w2, spring_k[std::size_t(n)] / mass[std::size_t(n)]);
   }
 
   double augment() {
@@ -799,9 +802,12 @@ void ContactSystem::set_masses(const std::vector<double>& mass) {
   impl_->mass = mass;
   double w2 = 0.0;  // the bound again with the new masses
   for (int n : impl_->spring_nodes)
-    if (mass[std::size_t(n)] > 0.0)
-      w2 = std::max(w2, impl_->spring_k[std::size_t(n)] / mass[std::size_t(n)]);
+    if (impl_->in_w2(n)) w2 = std::max(w2, impl_->spring_k[std::size_t(n)] / mass[std::size_t(n)]);
   impl_->max_w2 = w2;
+}
+void ContactSystem::exclude_from_frequency(std::vector<char> nodes) {
+  impl_->w2_skip = std::move(nodes);
+  set_masses(std::vector<double>(impl_->mass));
 }
 std::vector<InterfaceResult> ContactSystem::results() const { return impl_->results; }
 const std::vector<InitialPenetration>& ContactSystem::initial_penetrations() const {

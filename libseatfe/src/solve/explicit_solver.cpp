@@ -52,7 +52,8 @@ struct ExplicitSolver::Impl {
   std::size_t nn = disc.num_nodes();
   std::unique_ptr<contact::ContactSystem> contact;
   std::vector<double> fcontact;
-  std::vector<double> v_rigid;    // rigid nodes: the body velocity at the node (RB-4)
+  std::vector<double> v_rigid;  // rigid nodes: the body velocity at the node (RB-4)
+  std::vector<std::array<int, 2>> body_of_node;  // rigid nodes: body index and its node k
   std::vector<Vec3> xc0, turned;  // bodies' first centres and prescribed turns (RB-7)
   std::vector<char> kinematic;    // bodies with a prescribed rotation
   std::vector<element::CavityLoad> cavities;
@@ -109,6 +110,16 @@ struct ExplicitSolver::Impl {
       if (model.controls.dt_init > 0.0) co.dt0 = std::min(co.dt0, model.controls.dt_init);
       contact = std::make_unique<contact::ContactSystem>(model, mass, co);
       fcontact.assign(3 * nn, 0.0);
+      // rigid-body nodes: their springs load the body, bounded in stable_dt (CT-4, RB-10)
+      std::vector<char> rigid_node(nn, 0);
+      body_of_node.assign(nn, {-1, -1});
+      for (std::size_t bi = 0; bi < disc.bodies.size(); ++bi)
+        for (std::size_t k = 0; k < disc.bodies[bi].nodes.size(); ++k) {
+          const auto n = static_cast<std::size_t>(disc.bodies[bi].nodes[k]);
+          rigid_node[n] = 1;
+          body_of_node[n] = {static_cast<int>(bi), static_cast<int>(k)};
+        }
+      contact->exclude_from_frequency(std::move(rigid_node));
       if (!model.rigid_walls.empty() && model.controls.contact_rwpnal >= 0.0) {
         // rigid walls by the constraint method on nodes whose dofs are free or fixed (CT-12)
         std::vector<char> ok(nn, 0);
@@ -505,7 +516,21 @@ struct ExplicitSolver::Impl {
     }
     // penalty springs act on the same nodes as the elements: their bounds add (Gershgorin),
     // omega^2 <= omega_el^2 + omega_contact^2 (CT-4, EX-2)
-    const double w2c = contact ? contact->max_frequency_sq() : 0.0;
+    double w2c = contact ? contact->max_frequency_sq() : 0.0;
+    if (contact && !disc.bodies.empty()) {
+      // springs on a rigid body's nodes: lambda_max of its 6 x 6 block is at most
+      // sum_n k_n (1/M + |r_n|^2 / I_min), r_n the node about the centre of mass (RB-10)
+      std::vector<double> w2b(disc.bodies.size(), 0.0);
+      for (const auto& [n, k] : contact->spring_rows()) {
+        const auto [bi, kk] = body_of_node[std::size_t(n)];
+        if (bi < 0) continue;
+        const rigid::RigidBody& b = disc.bodies[std::size_t(bi)];
+        const double imin = b.inertia.minCoeff();
+        w2b[std::size_t(bi)] +=
+            k * (1.0 / b.mass + (imin > 0.0 ? b.r[std::size_t(kk)].squaredNorm() / imin : 0.0));
+      }
+      for (double w : w2b) w2c = std::max(w2c, w);
+    }
     if (w2c > 0.0) {
       const double w2e = dt_elements < 1e299 ? 4.0 / (dt_elements * dt_elements) : 0.0;
       dt = std::min(dt, 2.0 / std::sqrt(w2e + w2c));

@@ -145,6 +145,10 @@ class ContactSystem {
   std::vector<std::pair<int, double>> spring_rows() const;
   /// New nodal masses for the frequency bound (explicit mass scaling, explicit.md EX-12).
   void set_masses(const std::vector<double>& mass);
+  /// Nodes (flag per model node) whose springs the caller bounds itself and
+  /// max_frequency_sq() leaves out: rigid-body nodes, which move with their body's mass and
+  /// inertia, not with their own lumped mass (CT-4).
+  void exclude_from_frequency(std::vector<char> nodes);
 
   std::vector<InterfaceResult> results() const;
   /// Nodal forces and pressures per surface for the last evaluation (deformable interfaces).
