@@ -177,17 +177,13 @@ TEST(Body, FleshAroundTheItsSlidesOnThePelvis) {
     for (int q = 0; q < 3; ++q) split += !bone_nodes.count(flesh->segments[k][q]);
     EXPECT_GT(split, 0);
   }
-  // a body built without it has no such contact and the same element count
-  Model m0;
-  build::BodySpec s = coarse_spec();
-  s.it_sliding_radius = 0.0;
-  build::BodyPosture p;
-  p.spa_deg = 10.0;
-  const build::Body b0 = build::add_body(m0, s, p);
-  EXPECT_EQ(b0.it_sliding_contact, 0);
-  EXPECT_TRUE(m0.contacts.empty());
-  EXPECT_EQ(m0.num_elements(), m.num_elements());
-  EXPECT_EQ(m0.num_nodes() + b.body.it_sliding_nodes, m.num_nodes());
+  // every split node is on the interface: the slave side's nodes off the bone are the copies
+  // (a body without the interface: NoRegionNoSplit of test_it_sliding.cpp)
+  std::set<int> copies;
+  for (const auto& seg : flesh->segments)
+    for (int q = 0; q < 3; ++q)
+      if (!bone_nodes.count(seg[q])) copies.insert(seg[q]);
+  EXPECT_EQ(copies.size(), b.body.it_sliding_nodes);
 }
 
 TEST(Body, RefusesImpossibleSpecs) {
