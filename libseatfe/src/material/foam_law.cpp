@@ -86,9 +86,8 @@ double FoamLaw::energy(const Mat3& F) const {
   return w(p.l[0]) + w(p.l[1]) + w(p.l[2]);  // W0 = sum_i w(l_i) (FM-4)
 }
 
-double FoamLaw::unloading_factor(double W, double wmax) const {
+double FoamLaw::unloading_below_max(double W, double wmax) const {
   // D = 1 - (1 - HU)(1 - (W / Wmax)^SHAPE) on unloading (OpenRadioss LAW90; materials.md FM-5)
-  if (hu_ >= 1.0 || wmax <= 0.0 || W >= wmax) return 1.0;
   return 1.0 - (1.0 - hu_) * (1.0 - power(W / wmax, shape_, ishape_));
 }
 

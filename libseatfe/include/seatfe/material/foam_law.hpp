@@ -28,8 +28,12 @@ class FoamLaw {
   /// P = D(W0, Wmax) P0(F). `wmax` is the history (largest W0 so far).
   Mat3 stress(const Mat3& F, double wmax) const;
   void tangent(const Mat3& F, double wmax, Mat9& A) const;
-  /// Unloading factor D = 1 - (1 - HU) (1 - (W/Wmax)^SHAPE) for W < Wmax, else 1.
-  double unloading_factor(double W, double wmax) const;
+  /// Unloading factor D = 1 - (1 - HU) (1 - (W/Wmax)^SHAPE) for W < Wmax, else 1 (the
+  /// loading path, most calls: inline).
+  double unloading_factor(double W, double wmax) const {
+    if (hu_ >= 1.0 || wmax <= 0.0 || W >= wmax) return 1.0;
+    return unloading_below_max(W, wmax);
+  }
   /// Stress at F and, in the same eigen-decomposition, the history after it: wmax becomes
   /// max(wmax, W0(F)). The explicit solver's call.
   Mat3 stress_update(const Mat3& F, double& wmax) const;
@@ -65,6 +69,7 @@ class FoamLaw {
   }
 
  private:
+  double unloading_below_max(double W, double wmax) const;  // FM-5 for 0 <= W < Wmax
   /// Segment k of the curve with eps_k <= e < eps_k+1, the last one beyond: a count of the
   /// points at or below e, without branches (a curve has a few tens of points).
   std::size_t segment(double e) const {
