@@ -4,12 +4,11 @@
 #include <algorithm>
 #include <map>
 
+#include "seatfe/mesh/exterior_faces.hpp"
+
 namespace seatfe::build::detail {
 
 namespace {
-// the faces of a positively oriented tetrahedron, outward (the fourth node is opposite)
-constexpr int kFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
-
 std::array<int, 3> sorted(std::array<int, 3> f) {
   std::sort(f.begin(), f.end());
   return f;
@@ -26,7 +25,7 @@ SlidingSplit split_flesh_from_bone(TetMesh& mesh, const std::vector<bool>& is_bo
   for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
     if (!is_bone[e] || label[e] != bone_label) continue;
     const auto& t = mesh.tets[e];
-    for (const auto& lf : kFaces) {
+    for (const auto& lf : kTetFaces) {
       const std::array<int, 3> f{t[lf[0]], t[lf[1]], t[lf[2]]};
       bone_face.emplace(sorted(f), f);
     }
@@ -40,7 +39,7 @@ SlidingSplit split_flesh_from_bone(TetMesh& mesh, const std::vector<bool>& is_bo
   for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
     if (is_bone[e]) continue;
     const auto& t = mesh.tets[e];
-    for (const auto& lf : kFaces) {
+    for (const auto& lf : kTetFaces) {
       const std::array<int, 3> f{t[lf[0]], t[lf[1]], t[lf[2]]};
       const auto it = bone_face.find(sorted(f));
       if (it == bone_face.end()) continue;

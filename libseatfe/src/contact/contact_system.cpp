@@ -164,8 +164,17 @@ struct ContactSystem::Impl {
   std::vector<InterfaceResult> kin_res;  // per result, from the last constrain_walls
   double max_w2 = 0.0;
   std::vector<char> w2_skip;  // per model node: left out of max_w2 (rigid-body nodes)
-  bool in_w2(int n) const {
-    return mass[std::size_t(n)] > 0.0 && (w2_skip.empty() || !w2_skip[std::size_t(n)]);
+  /// The springs' frequency bound: the largest Gershgorin row sum over the nodal mass, nodes
+  /// without mass and the caller's (w2_skip) left out (CT-4).
+  double spring_w2() const {
+    double w2 = 0.0;
+    if (mass.empty()) return w2;
+    for (int n : spring_nodes) {
+      const auto i = std::size_t(n);
+      if (mass[i] > 0.0 && (w2_skip.empty() || !w2_skip[i]))
+        w2 = std::max(w2, spring_k[i] / mass[i]);
+    }
+    return w2;
   }
   std::vector<SurfaceRef> surface_refs;           // what each interface surface was built from
   std::vector<std::array<int, 2>> iface_surface;  // per interface: slave and master surface
@@ -624,10 +633,7 @@ struct ContactSystem::Impl {
         results[r].sliding_nodes += kr.sliding_nodes;
         results[r].max_penetration = std::max(results[r].max_penetration, kr.max_penetration);
       }
-    // the springs' frequency bound: the largest Gershgorin row sum over the nodal mass (CT-4)
-    if (!mass.empty())
-      for (int n : spring_nodes)
-        if (in_w2(n)) max_w2 = std::max(max_w2, spring_k[std::size_t(n)] / mass[std::size_t(n)]);
+    max_w2 = spring_w2();
   }
 
   double augment() {
@@ -800,14 +806,11 @@ std::vector<std::pair<int, double>> ContactSystem::spring_rows() const {
 
 void ContactSystem::set_masses(const std::vector<double>& mass) {
   impl_->mass = mass;
-  double w2 = 0.0;  // the bound again with the new masses
-  for (int n : impl_->spring_nodes)
-    if (impl_->in_w2(n)) w2 = std::max(w2, impl_->spring_k[std::size_t(n)] / mass[std::size_t(n)]);
-  impl_->max_w2 = w2;
+  impl_->max_w2 = impl_->spring_w2();  // the bound again with the new masses
 }
 void ContactSystem::exclude_from_frequency(std::vector<char> nodes) {
   impl_->w2_skip = std::move(nodes);
-  set_masses(std::vector<double>(impl_->mass));
+  impl_->max_w2 = impl_->spring_w2();
 }
 std::vector<InterfaceResult> ContactSystem::results() const { return impl_->results; }
 const std::vector<InitialPenetration>& ContactSystem::initial_penetrations() const {

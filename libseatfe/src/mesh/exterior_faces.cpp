@@ -11,7 +11,6 @@ namespace {
 // Local faces, node positions within the element (LS-DYNA numbering, 0-based).
 constexpr int kHexFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
                                  {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-constexpr int kTetFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
 
 Vec3 coord(const Model& m, int n) { return m.coords[static_cast<std::size_t>(n)]; }
 

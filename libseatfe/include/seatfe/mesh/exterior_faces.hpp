@@ -9,6 +9,10 @@
 
 namespace seatfe {
 
+/// The faces of a positively oriented 4-node tetrahedron, node positions within the element,
+/// counter-clockwise seen from outside (the fourth node is opposite).
+inline constexpr int kTetFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+
 struct ElementFace {
   std::array<int, 4> nodes{};  ///< node indices, counter-clockwise seen from outside; a
                                ///< triangle repeats its third node
