@@ -24,9 +24,10 @@ Eigen::VectorXd forces(contact::ContactSystem& cs, const std::vector<double>& x)
 /// max |K v + df/dx v| over max |K v| for random directions v on the dofs `mask` allows.
 double tangent_error(contact::ContactSystem& cs, const std::vector<double>& x,
                      const std::vector<char>& mask, unsigned seed) {
-  std::vector<contact::StiffnessEntry> K;
+  std::vector<contact::StiffnessEntry> K, K_rest;
   std::vector<double> f(x.size(), 0.0);
-  cs.evaluate(x.data(), 1.0, f, &K);
+  cs.evaluate(x.data(), 1.0, f, &K, &K_rest);
+  K.insert(K.end(), K_rest.begin(), K_rest.end());  // the whole tangent, symmetric or not
   std::mt19937 r(seed);
   std::normal_distribution<double> n;
   double worst = 0.0;
@@ -108,15 +109,64 @@ TEST(ContactTangent, DeformablePairUpToNormalRotation) {
   up.size = Vec3(4, 4, 2);
   up.divisions = {4, 4, 1};
   const Model m = test::two_blocks_in_contact(lo, up);
-  contact::ContactSystem cs(m, {}, {contact::Scheme::Implicit});
-  std::vector<double> x = coords(m);
+  for (bool smooth : {false, true}) {  // the facets' normals and the interpolated one (CT-2a)
+    contact::ContactOptions o;
+    o.scheme = contact::Scheme::Implicit;
+    o.smooth_normals = smooth;
+    contact::ContactSystem cs(m, {}, o);
+    std::vector<double> x = coords(m);
+    for (std::size_t i = 0; i < m.num_nodes(); ++i)
+      if (m.node_ids[i] >= 1000) x[3 * i + 2] -= 0.002;  // 0.1 % of the segment size
+    std::vector<char> all(x.size(), 1);
+    EXPECT_LT(tangent_error(cs, x, all, 3), 2e-2) << "smooth normals " << smooth;
+    const auto r = cs.results()[0];
+    EXPECT_GT(r.active_nodes, 10);
+    EXPECT_NEAR((r.force_on_slave + r.force_on_master).norm(), 0.0, 1e-9 * r.force_on_slave.norm());
+  }
+}
+
+// A block sliding over a ridge between two master facets 11.3 degrees apart (CT-2a): its bottom
+// nodes cross the ridge at x = 2 when the block's centre is at 2.25. With the interpolated master
+// normal the force on the block is continuous there; with the facets' own normals its x part
+// jumps by twice sin(11.3 deg) of the normal force (the check that the test can fail).
+TEST(ContactNormal, ForceIsContinuousAcrossARidge) {
+  BoxSpec lo;
+  lo.size = Vec3(4, 6, 2);
+  lo.origin = Vec3(0, 0, -2);
+  lo.divisions = {2, 3, 1};  // the ridge's middle nodes are not on the block's sides (not sharp)
+  BoxSpec up;
+  up.origin = Vec3(2.0, 2.5, 5.0);
+  up.size = Vec3(0.5, 1, 1);
+  up.divisions = {1, 1, 1};
+  Model m = test::two_blocks_in_contact(lo, up);
   for (std::size_t i = 0; i < m.num_nodes(); ++i)
-    if (m.node_ids[i] >= 1000) x[3 * i + 2] -= 0.002;  // 0.1 % of the segment size
-  std::vector<char> all(x.size(), 1);
-  EXPECT_LT(tangent_error(cs, x, all, 3), 2e-2);
-  const auto r = cs.results()[0];
-  EXPECT_GT(r.active_nodes, 10);
-  EXPECT_NEAR((r.force_on_slave + r.force_on_master).norm(), 0.0, 1e-9 * r.force_on_slave.norm());
+    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
+        std::abs(m.coords[i].z()) < 1e-12)
+      m.coords[i].z() = 0.4;  // the ridge: slopes of 0.2 either side
+  auto force = [&](bool smooth, double centre) {
+    contact::ContactOptions o;
+    o.smooth_normals = smooth;
+    contact::ContactSystem cs(m, {}, o);
+    std::vector<double> x = coords(m), f(x.size(), 0.0);
+    for (std::size_t i = 0; i < m.num_nodes(); ++i)
+      if (m.node_ids[i] >= 1000) {
+        x[3 * i] += centre - 2.25;
+        x[3 * i + 2] += 0.39 - 5.0;  // 0.01 into the ridge
+      }
+    cs.evaluate(x.data(), 1.0, f);
+    return cs.results()[0].force_on_slave;
+  };
+  const double e = 1e-4;
+  for (bool smooth : {true, false}) {
+    const Vec3 a = force(smooth, 2.25 - e), b = force(smooth, 2.25 + e);
+    ASSERT_GT(a.z(), 0.0);
+    ASSERT_GT(b.z(), 0.0);
+    const double jump = std::abs(b.x() - a.x()) / a.z();
+    if (smooth)
+      EXPECT_LT(jump, 0.02) << a.transpose() << " | " << b.transpose();
+    else
+      EXPECT_GT(jump, 0.2) << a.transpose() << " | " << b.transpose();
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
 #include "support/block_model.hpp"
 
 using namespace seatfe;
@@ -132,51 +133,58 @@ TEST(RigidExplicit, MergedRigidPartsAreOneBody) {
 }  // namespace
 
 // A rigid block on a soft block, joined by a frictionless tiebreak interface with the soft block
+// the slave side (the flesh sliding on the pelvis at the ITs, body.md BD-9).
+Model tied_block(bool with_contact, bool held_in_plane = false) {
+  Model m;
+  m.sections.push_back({1, 1, 0.1});
+  m.materials.push_back({1, "flesh", 1e-9, NeoHookean::from_moduli(0.01, 0.1)});
+  // held in its plane (x, y and the turn about z: CMO 1, CON1 4, CON2 3) for the quasi-static
+  // solve, where sliding without friction leaves those three modes free
+  m.materials.push_back({2, "bone", 1e-9,
+                         RigidMaterial{10.0, 0.3, held_in_plane ? 1 : 0, held_in_plane ? 4 : 0,
+                                       held_in_plane ? 3 : 0}});
+  m.parts.push_back({1, "flesh", 1, 1});
+  m.parts.push_back({2, "bone", 1, 2});
+  BoxSpec lo;
+  lo.origin = Vec3(0, 0, -5);
+  lo.size = Vec3(10, 10, 5);
+  lo.divisions = {4, 4, 2};
+  const BoxGrid gl = add_box(m, lo);
+  BoxSpec up;  // wider than the soft block: its top edge bulges but stays under the block
+  up.origin = Vec3(-1, -1, 0);
+  up.size = Vec3(12, 12, 10);
+  up.divisions = {16, 16, 8};
+  up.part_id = 2;
+  up.first_node_id = 10000;
+  up.first_element_id = 10000;
+  const BoxGrid gu = add_box(m, up);
+  m.spcs.push_back({0, gl.face(2, 0), {true, true, true}});  // the base
+  // the weight W = 0.05 N on the block's top face (the soft block shortens by about 0.3 %,
+  // so its elements' step stays within 1 % of the undeformed one)
+  const std::vector<int> top = gu.face(2, 1);
+  test::add_constant_curve(m, 9, 1.0, 0);
+  for (int n : top) m.nodal_loads.push_back({0, {n}, 3, 9, -0.05 / double(top.size())});
+  if (with_contact) {
+    ContactInterface ci;
+    ci.id = 1;
+    ci.slave = {SurfaceRef::Kind::Part, 1};
+    ci.master = {SurfaceRef::Kind::Part, 2};
+    ci.tiebreak = true;
+    ci.sfs = ci.sfm = 10.0;  // as the body's (BD-9)
+    m.contacts.push_back(ci);
+  }
+  m.controls.end_time = 0.08;
+  m.controls.damping = 1500.0;  // about critical for the block on its support
+  return m;
+}
+
+// A rigid block on a soft block, joined by a frictionless tiebreak interface with the soft block
 // the slave side (the flesh sliding on the pelvis at the ITs, body.md BD-9): every slave node
 // stays tied, the interface carries the block's weight to the fixed base, and the stable step
 // bounds the springs on the rigid block's nodes through the body (rigid.md RB-10), not through
 // those nodes' own lumped masses.
 TEST(RigidExplicit, TiedInterfaceOnARigidBlockCarriesItsWeight) {
-  auto build = [](bool with_contact) {
-    Model m;
-    m.sections.push_back({1, 1, 0.1});
-    m.materials.push_back({1, "flesh", 1e-9, NeoHookean::from_moduli(0.01, 0.1)});
-    m.materials.push_back({2, "bone", 1e-9, RigidMaterial{10.0, 0.3, 0, 0, 0}});
-    m.parts.push_back({1, "flesh", 1, 1});
-    m.parts.push_back({2, "bone", 1, 2});
-    BoxSpec lo;
-    lo.origin = Vec3(0, 0, -5);
-    lo.size = Vec3(10, 10, 5);
-    lo.divisions = {4, 4, 2};
-    const BoxGrid gl = add_box(m, lo);
-    BoxSpec up;  // wider than the soft block: its top edge bulges but stays under the block
-    up.origin = Vec3(-1, -1, 0);
-    up.size = Vec3(12, 12, 10);
-    up.divisions = {16, 16, 8};
-    up.part_id = 2;
-    up.first_node_id = 10000;
-    up.first_element_id = 10000;
-    const BoxGrid gu = add_box(m, up);
-    m.spcs.push_back({0, gl.face(2, 0), {true, true, true}});  // the base
-    // the weight W = 0.05 N on the block's top face (the soft block shortens by about 0.3 %,
-    // so its elements' step stays within 1 % of the undeformed one)
-    const std::vector<int> top = gu.face(2, 1);
-    test::add_constant_curve(m, 9, 1.0, 0);
-    for (int n : top) m.nodal_loads.push_back({0, {n}, 3, 9, -0.05 / double(top.size())});
-    if (with_contact) {
-      ContactInterface ci;
-      ci.id = 1;
-      ci.slave = {SurfaceRef::Kind::Part, 1};
-      ci.master = {SurfaceRef::Kind::Part, 2};
-      ci.tiebreak = true;
-      ci.sfs = ci.sfm = 10.0;  // as the body's (BD-9)
-      m.contacts.push_back(ci);
-    }
-    m.controls.end_time = 0.08;
-    m.controls.damping = 1500.0;  // about critical for the block on its support
-    return m;
-  };
-  const Model m = build(true);
+  const Model m = tied_block(true);
   solve::ExplicitSolver ex(m);
   const auto r = ex.run();
   ASSERT_TRUE(r.ok) << r.error;
@@ -187,7 +195,7 @@ TEST(RigidExplicit, TiedInterfaceOnARigidBlockCarriesItsWeight) {
   EXPECT_NEAR(r.contacts[0].force_on_master.z(), 0.05, 5e-4);
   // the step: the elements' bound with the larger of the soft nodes' k / m and the body's
   // sum_n k_n (1/M + |r_n|^2 / I_min), recomputed here from the springs and the body
-  solve::ExplicitSolver bare(build(false));
+  solve::ExplicitSolver bare(tied_block(false));
   const double w2e = 4.0 / (bare.stable_dt() * bare.stable_dt());
   ASSERT_EQ(ex.rigid_bodies().size(), 1u);
   const rigid::RigidBody& b = ex.rigid_bodies()[0];
@@ -213,4 +221,17 @@ TEST(RigidExplicit, TiedInterfaceOnARigidBlockCarriesItsWeight) {
   // half (1.4e9 against 6.4e7 of the soft nodes here)
   const double dt_nodes = 2.0 / std::sqrt(w2e + std::max(w2_soft, w2_rigid_nodes));
   EXPECT_LT(dt_nodes, 0.8 * ex.stable_dt());
+}
+
+// The same interface in the quasi-static solver: Newton converges, every slave node is tied and
+// the interface carries the weight (the equilibrium of the static problem: within 1e-6).
+TEST(RigidQuasiStatic, TiedInterfaceOnARigidBlockCarriesItsWeight) {
+  const Model m = tied_block(true, true);
+  solve::QuasiStaticSolver qs(m);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.contacts.size(), 1u);
+  EXPECT_EQ(r.contacts[0].active_nodes, 25);
+  EXPECT_NEAR(r.contacts[0].force_on_slave.z(), -0.05, 5e-8);
+  EXPECT_NEAR(r.contacts[0].force_on_master.z(), 0.05, 5e-8);
 }

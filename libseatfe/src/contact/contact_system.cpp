@@ -96,11 +96,49 @@ double facing_area(const Surface& s, const std::vector<Vec3>& an, std::size_t i,
   return A;
 }
 
+/// The nodes of s on a sharp edge: two of its facets that share an edge through it meet at more
+/// than 60 degrees (CT-2a; a block's edge: 90, the coarse body's pelvis at the ITs: less).
+std::vector<char> sharp_nodes(const Surface& s, const double* x) {
+  const std::vector<Vec3> an = segment_area_normals(s, x);
+  std::vector<char> sharp(s.nodes.size(), 0);
+  auto corners = [&](int k) { return Surface::is_triangle(s.segments[std::size_t(k)]) ? 3 : 4; };
+  for (std::size_t i = 0; i < s.nodes.size(); ++i)
+    for (int q = s.adj_start[i]; q < s.adj_start[i + 1] && !sharp[i]; ++q)
+      for (int r = q + 1; r < s.adj_start[i + 1] && !sharp[i]; ++r) {
+        const int ka = s.adj[q], kb = s.adj[r];
+        int common = 0;  // nodes the two facets share: 2 for an edge
+        for (int a = 0; a < corners(ka); ++a)
+          for (int b = 0; b < corners(kb); ++b)
+            common += s.seg_local[std::size_t(ka)][a] == s.seg_local[std::size_t(kb)][b];
+        const Vec3 &na = an[std::size_t(ka)], &nb = an[std::size_t(kb)];
+        if (common >= 2 && na.dot(nb) < 0.5 * na.norm() * nb.norm()) sharp[i] = 1;
+      }
+  return sharp;
+}
+
+/// The master surface's normal at a closest point, interpolated from its nodes' normals `vn`
+/// with the point's weights (CT-2a, after Phong's normal interpolation, 1975): continuous where
+/// the point crosses from one facet to the next, unlike the facets' own normals. A node on a
+/// sharp edge takes the hit facet's normal instead, so the edge is not rounded off.
+Vec3 smooth_normal(const Surface& s, const std::vector<Vec3>& vn, const std::vector<char>& sharp,
+                   const SurfaceHit& hit) {
+  Vec3 n = Vec3::Zero();
+  const auto seg = std::size_t(hit.segment);
+  const auto& loc = s.seg_local[seg];
+  for (int a = 0; a < (Surface::is_triangle(s.segments[seg]) ? 3 : 4); ++a) {
+    const auto i = std::size_t(loc[a]);
+    n += hit.w[a] * (sharp[i] ? hit.normal : vn[i]);
+  }
+  const double l = n.norm();
+  return l > 0.0 ? Vec3(n / l) : hit.normal;
+}
+
 struct Pair {
   bool active = false, slide = false;
   int seg = -1;
   std::array<double, 4> w{};
   Vec3 n = Vec3::Zero();
+  Vec3 nf = Vec3::Zero();  // the facet's own normal: the gap's gradient is (n . nf) nf (CT-2a)
   double k = 0.0, fn = 0.0, dF = 0.0, pen = 0.0, r = 0.0, trial = 0.0;
   double fade = 1.0;   // edge fade-out factor (CT-2)
   bool found = false;  // a closest point within the search radius
@@ -148,6 +186,8 @@ struct ContactSystem::Impl {
   std::vector<Surface> surfaces;               // stable addresses after construction (reserved)
   int wall_surface = -1;                       // the model's exterior surface, for rigid walls
   std::vector<std::vector<Vec3>> ref_normals;  // per surface: reference area normals
+  std::vector<std::vector<Vec3>> master_vn;    // per master surface: node normals at x (CT-2a)
+  std::vector<std::vector<char>> sharp;        // per surface: nodes on sharp edges (CT-2a)
   std::vector<std::unique_ptr<ClosestPointSearch>> search;
   std::vector<Pass> passes;
   std::vector<InterfaceResult> results;
@@ -313,7 +353,10 @@ struct ContactSystem::Impl {
     xref.resize(3 * nn);
     for (std::size_t i = 0; i < nn; ++i)
       for (int k = 0; k < 3; ++k) xref[3 * i + k] = m.coords[i][k];
-    for (const auto& sf : surfaces) ref_normals.push_back(segment_area_normals(sf, xref.data()));
+    for (const auto& sf : surfaces) {
+      ref_normals.push_back(segment_area_normals(sf, xref.data()));
+      sharp.push_back(sharp_nodes(sf, xref.data()));
+    }
     for (auto& s : search)
       if (s) s->update(xref.data());
     snap_x.resize(surfaces.size());
@@ -338,8 +381,10 @@ struct ContactSystem::Impl {
       p.ft_commit.assign(p.nodes.size(), Vec3::Zero());
       p.aug.assign(p.nodes.size(), 0.0);
       const ContactInterface* ci = p.interface >= 0 ? &m.contacts[p.interface] : nullptr;
-      std::vector<Vec3> ns0;
+      std::vector<Vec3> ns0, vn0;
       if (p.slave_surface >= 0) ns0 = node_normals(surfaces[p.slave_surface], xref.data());
+      if (p.master_surface >= 0 && opt.smooth_normals)
+        vn0 = node_normals(surfaces[p.master_surface], xref.data());
       double tie_tol = 0.0;
       if (ci && ci->tiebreak) {
         const Surface& ms2 = surfaces[p.master_surface];
@@ -360,8 +405,11 @@ struct ContactSystem::Impl {
           found = search[p.master_surface]->closest(xp, std::max(p.radius, tie_tol), hit,
                                                     p.nodes[i], &ns0[i]);
           if (found) {
-            g = (xp - hit.point).dot(hit.normal);
-            found = (xp - hit.point - g * hit.normal).norm() <= std::abs(g) || (ci && ci->tiebreak);
+            const Vec3 n = opt.smooth_normals ? smooth_normal(surfaces[p.master_surface], vn0,
+                                                              sharp[p.master_surface], hit)
+                                              : hit.normal;
+            g = (xp - hit.point).dot(n);
+            found = (xp - hit.point - g * n).norm() <= std::abs(g) || (ci && ci->tiebreak);
           }
         }
         if (ci && ci->tiebreak) {
@@ -449,6 +497,14 @@ struct ContactSystem::Impl {
     for (auto& s : search)
       if (s) s->update(x);
     update_snapshots(x);
+    if (opt.smooth_normals) {  // the master surfaces' node normals at x (CT-2a)
+      master_vn.resize(surfaces.size());
+      std::vector<char> done(surfaces.size(), 0);
+      for (const auto& p : passes)
+        if (p.master_surface >= 0 && !done[std::size_t(p.master_surface)]++)
+          master_vn[std::size_t(p.master_surface)] =
+              node_normals(surfaces[std::size_t(p.master_surface)], x);
+    }
     for (auto& r : results) {
       const std::string kind = r.kind;
       const Id id = r.id;
@@ -466,6 +522,8 @@ struct ContactSystem::Impl {
                                     : p.wall >= 0        ? &ref_normals[wall_surface]
                                                          : nullptr;
       const RigidWall* w = p.wall >= 0 ? &model.rigid_walls[p.wall] : nullptr;
+      const std::vector<Vec3>* vn =
+          p.master_surface >= 0 && opt.smooth_normals ? &master_vn[msf] : nullptr;
       long searched = 0, near = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : searched, near)
       for (long ii = 0; ii < np; ++ii) {
@@ -510,7 +568,10 @@ struct ContactSystem::Impl {
             continue;
           }
           p.far_epoch[i] = -1;  // found: no skip until a search finds nothing again
-          g = (xp - hit.point).dot(hit.normal);  // gap along the outward normal (CT-2)
+          // the gap along the outward normal (CT-2), interpolated over the facets (CT-2a)
+          q.nf = hit.normal;
+          if (opt.smooth_normals) hit.normal = smooth_normal(surfaces[msf], *vn, sharp[msf], hit);
+          g = (xp - hit.point).dot(hit.normal);
           // a node beside the surface's edge is not over it: its force fades out smoothly with
           // the offset along the surface over a quarter of the segment size (CT-2)
           if (!p.tiebreak) {
@@ -597,8 +658,17 @@ struct ContactSystem::Impl {
         if (!K) continue;
         // M = dF n n^T + friction (stick: k P; slip: mu fn / |f*| k (P - t t^T)) (CT-10)
         Mat3 M = q.dF * q.n * q.n.transpose();
-        Mat3 Mr;  // the non-symmetric rest, when sliding (below)
+        Mat3 Mr = Mat3::Zero();  // the non-symmetric rest (below)
         bool rest = false;
+        // the interpolated normal: the gap's gradient is (n . nf) nf, not n (CT-2a); the
+        // difference, dF n ((n . nf) nf - n)^T, goes with the rest
+        if (K_rest && q.seg >= 0 && opt.smooth_normals) {
+          const Vec3 dg = q.n.dot(q.nf) * q.nf - q.n;
+          if (dg.squaredNorm() > 1e-24) {
+            Mr = q.dF * q.n * dg.transpose();
+            rest = true;
+          }
+        }
         if (p.friction()) {
           const Mat3 P = Mat3::Identity() - q.n * q.n.transpose();
           if (!q.slide) {
@@ -608,8 +678,10 @@ struct ContactSystem::Impl {
             M += (q.ft.norm() / q.trial) * q.k * (P - t * t.transpose());
             // sliding: f_t = mu |f_n| t also grows with f_n, (|f_t| / f_n) dF t n^T: not
             // symmetric, returned apart for the products J v (CT-10)
-            rest = K_rest && q.fn != 0.0;
-            if (rest) Mr = (q.ft.norm() / q.fn) * q.dF * t * q.n.transpose();
+            if (K_rest && q.fn != 0.0) {
+              Mr += (q.ft.norm() / q.fn) * q.dF * t * q.n.transpose();
+              rest = true;
+            }
           }
         }
         if (w && w->shape == RigidWall::Shape::Sphere && q.r > 0.0)  // curvature term (CT-10)

@@ -273,6 +273,7 @@ struct QuasiStaticSolver::Impl {
       co.implicit_scale = o.contact_penalty_scale;
       co.augment_deformable = o.augment_deformable;
       co.smoothing = o.contact_smoothing;
+      co.smooth_normals = true;  // continuous across facet edges, for Newton (CT-2a)
       contact = std::make_unique<contact::ContactSystem>(model, mass, co);
       fcontact.assign(3 * nn, 0.0);
     }

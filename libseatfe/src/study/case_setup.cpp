@@ -51,6 +51,15 @@ void use_quasi_static(SeatingModel& s) {
         g.a = {0.0, 1.0};  // gravity ramped over the load path (QS-1)
         g.o = {0.0, 1.0};
       }
+  // the foot support's raise (ST-4) with the gravity, over the whole load path: raised first, it
+  // would push the feet of a body that gravity barely holds down yet
+  for (const RigidWall& w : s.model.rigid_walls)
+    for (Curve& r : s.model.curves)
+      if (w.motion_curve != 0 && r.id == w.motion_curve && !r.o.empty()) {
+        const double raise = r.o.back();
+        r.a = {0.0, 1.0};
+        r.o = {0.0, raise};
+      }
 }
 
 }  // namespace seatfe::study

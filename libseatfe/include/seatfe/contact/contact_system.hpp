@@ -24,6 +24,11 @@ struct ContactOptions {
   /// implicit: width of the quadratic start of the penalty law over the segment size (CT-6)
   double smoothing = 0.01;
   bool embree = true;  ///< false: brute-force search (the test oracle)
+  /// the gap and the force along the master normal interpolated from its nodes' normals
+  /// (continuous across facet edges, CT-2a; the quasi-static solver's choice); false: each
+  /// facet's own normal (the explicit solver's: with the interpolated normal the default seated
+  /// body inverted a flesh element at 0.67 s)
+  bool smooth_normals = false;
   /// augment() also on deformable pairs (off: their faceted surfaces stall Newton, CT-11)
   bool augment_deformable = false;
 };
