@@ -49,6 +49,8 @@ void help() {
       "  --out DIR            output folder (default out/NAME)\n"
       "  --explicit           settle dynamically, explicit (the default)\n"
       "  --quasi-static       static equilibrium by Newton's method (KINSOL)\n"
+      "  --polish             explicit, then Newton's method (KINSOL) from the settled state\n"
+      "                       to the static equilibrium (QS-9)\n"
       "  --coarse             the coarse body (about 15k elements, for quick checks)\n"
       "  --data DIR           the data folder (default data: run from the repository root)\n"
       "  --calibration FILE   tuned parameters (default DIR/calibration/seatfe_calibration.toml)\n"
@@ -126,7 +128,7 @@ class SettleSink : public Sink<Solver> {
 int run_command(const std::vector<std::string>& args) {
   std::string scenario_path, out, calibration, experiments, deck, data = "data";
   study::SeatingCase sc;
-  bool have_spa = false, quasi_static = false, coarse = false, vtu = true;
+  bool have_spa = false, quasi_static = false, coarse = false, vtu = true, polish = false;
   std::string method;  // from the command line; empty: the scenario's (explicit without one)
   double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
   double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
@@ -155,6 +157,8 @@ int run_command(const std::vector<std::string>& args) {
         method = "explicit";
       } else if (a == "--quasi-static") {
         method = "quasi-static";
+      } else if (a == "--polish") {
+        polish = true;
       } else if (a == "--coarse") {
         coarse = true;
       } else if (a == "--data") {
@@ -316,6 +320,35 @@ int run_command(const std::vector<std::string>& args) {
       rr = run_solver(*ex, sink);
       u = ex->displacement();
       cs = ex->contact();
+      tp.finish();
+      // nodes still sliding at the end: the body creeps there, held by damping (study.md ST-2)
+      std::printf("  friction at the end: %s\n", cs->sliding_summary().empty()
+                                                     ? "no contact node sliding"
+                                                     : cs->sliding_summary().c_str());
+      if (polish && rr.ok) {  // Newton from the settled state to the static equilibrium (QS-9)
+        Timer tq;
+        qs = std::make_unique<solve::QuasiStaticSolver>(s.model);
+        std::vector<std::vector<double>> hist;
+        for (std::size_t k = 0; k < ex->blocks().size(); ++k) hist.push_back(ex->history(k));
+        qs->start_from(u, hist, rr.time, ex->contact());
+        const solve::RunResult pr = qs->run();
+        if (pr.ok) {
+          u = qs->displacement();
+          cs = qs->contact();
+          const auto after =
+              measure::seat_forces(cs->results(), s.links, s.seat.tilts(), s.weight_n);
+          std::printf(
+              "  static equilibrium (KINSOL) in %.1f s: %d Newton iterations, residual %.2g of "
+              "the reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
+              tq.lap(), qs->steps().empty() ? 0 : qs->steps().back().iterations,
+              qs->steps().empty() ? 0.0 : qs->steps().back().residual, after.sum_fx, after.sum_fz);
+        } else {
+          std::fprintf(stderr,
+                       "seatfe run: the static equilibrium from the settled state failed (%s); "
+                       "the settled state is kept\n",
+                       pr.error.c_str());
+        }
+      }
     }
   } catch (const InputError& e) {
     tp.finish();

@@ -235,3 +235,27 @@ TEST(RigidQuasiStatic, TiedInterfaceOnARigidBlockCarriesItsWeight) {
   EXPECT_NEAR(r.contacts[0].force_on_slave.z(), -0.05, 5e-8);
   EXPECT_NEAR(r.contacts[0].force_on_master.z(), 0.05, 5e-8);
 }
+
+// The quasi-static solve started from the explicit solver's settled state (QS-9): each rigid
+// body is placed from its nodes (Kabsch), the friction and the histories carried over, and the
+// one step at the full load reaches the equilibrium of the solve along the load path.
+TEST(RigidQuasiStatic, StartsFromTheExplicitStateOfATiedBlock) {
+  Model m = tied_block(true, true);
+  m.controls.end_time = 0.004;  // not settled yet
+  solve::ExplicitSolver ex(m);
+  ASSERT_TRUE(ex.run().ok);
+  solve::QuasiStaticSolver ref(m);
+  ASSERT_TRUE(ref.run().ok);
+  solve::QuasiStaticSolver qs(m);
+  std::vector<std::vector<double>> hist;
+  for (std::size_t k = 0; k < ex.blocks().size(); ++k) hist.push_back(ex.history(k));
+  qs.start_from(ex.displacement(), hist, m.controls.end_time, ex.contact());
+  // the body where the explicit solver left it
+  const Vec3 moved = qs.rigid_bodies()[0].xc - ref.rigid_bodies()[0].xc;
+  EXPECT_NEAR((qs.rigid_bodies()[0].xc - ex.rigid_bodies()[0].xc).norm(), 0.0, 1e-9);
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_NEAR((qs.rigid_bodies()[0].xc - ref.rigid_bodies()[0].xc).norm(), 0.0, 1e-6);
+  EXPECT_GT(moved.norm(), 1e-4) << "the explicit state was not already the equilibrium";
+  EXPECT_NEAR(r.contacts[0].force_on_master.z(), 0.05, 5e-8);
+}

@@ -1,10 +1,13 @@
 // Quasi-static (KINSOL) verification: the FE core's static problems with the same references
 // and tolerances, explicit dynamic relaxation against the quasi-static solve on a gravity-loaded
-// Neo-Hookean block, homogeneous compression against the closed form, divergence reporting.
+// Neo-Hookean block (also as the start of the quasi-static solve), homogeneous compression
+// against the closed form, divergence reporting.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "seatfe/core/error.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "support/block_model.hpp"
@@ -134,6 +137,46 @@ TEST(QuasiStatic, AgreesWithDynamicRelaxation) {
     EXPECT_NEAR(a, b, 0.01 * std::abs(b)) << "component " << k;
   }
   EXPECT_GT(std::abs(qs.displacement()[top + 2]), 0.5) << "the block deforms visibly";
+}
+
+// The quasi-static solve started from the dynamic-relaxation state (QS-9): one step at the full
+// load, a few Newton iterations, the same equilibrium as the solve along the load path.
+TEST(QuasiStatic, StartsFromASettledExplicitState) {
+  BoxSpec s;
+  s.size = Vec3(60, 60, 30);
+  s.divisions = {6, 6, 3};
+  BoxGrid g;
+  Model m = test::box_model(s, NeoHookean::from_moduli(0.002, 0.05), 1e-9, 1, &g);
+  m.spcs.push_back({0, g.face(2, 0), {true, true, true}});
+  test::add_constant_curve(m, 1, 1.0, 1);
+  m.body_loads.push_back({2, 1, 9810.0 * 5});
+  m.body_loads.push_back({0, 1, 9810.0 * 1});
+  m.controls.dynamic_relaxation = true;
+  m.controls.dr_tolerance = 1e-4;  // loosely settled: the polish has work to do
+  m.controls.dr_check_cycles = 100;
+  solve::ExplicitSolver ex(m);
+  const auto re = ex.run();
+  ASSERT_TRUE(re.ok) << re.error;
+  solve::QuasiStaticSolver ref(m);
+  ASSERT_TRUE(ref.run().ok);
+  solve::QuasiStaticSolver qs(m);
+  std::vector<std::vector<double>> hist;
+  for (std::size_t k = 0; k < ex.blocks().size(); ++k) hist.push_back(ex.history(k));
+  qs.start_from(ex.displacement(), hist, std::numeric_limits<double>::infinity());  // at the end
+  const auto rq = qs.run();
+  ASSERT_TRUE(rq.ok) << rq.error;
+  ASSERT_EQ(qs.steps().size(), 1u);
+  EXPECT_LE(qs.steps()[0].iterations, 4);
+  const std::size_t top = 3 * g.node(3, 3, 3);
+  double du_ex = 0.0;
+  for (int k : {0, 2}) {
+    const double a = qs.displacement()[top + k], b = ref.displacement()[top + k];
+    EXPECT_NEAR(a, b, 1e-6 * std::abs(b)) << "component " << k;
+    du_ex = std::max(du_ex, std::abs(ex.displacement()[top + k] - b));
+  }
+  EXPECT_GT(du_ex, 1e-5) << "the explicit state was not already the equilibrium";
+  // a state of another model is refused with the sizes named
+  EXPECT_THROW(qs.start_from(std::vector<double>(3), hist, 1.0), InputError);
 }
 
 // A load no equilibrium can carry (a point load far beyond what the soft block takes): the

@@ -750,6 +750,18 @@ ContactSystem::~ContactSystem() = default;
 
 bool ContactSystem::empty() const { return impl_->passes.empty(); }
 
+void ContactSystem::take_friction_from(const ContactSystem& other) {
+  auto& P = impl_->passes;
+  const auto& Q = other.impl_->passes;
+  bool same = P.size() == Q.size();
+  for (std::size_t k = 0; same && k < P.size(); ++k) same = P[k].nodes == Q[k].nodes;
+  if (!same)
+    throw InputError("", "contact state: the two contact systems are not of the same model");
+  for (std::size_t k = 0; k < P.size(); ++k)
+    for (std::size_t i = 0; i < P[k].nodes.size(); ++i)
+      P[k].ft_commit[i] = Q[k].pair[i].active ? Q[k].pair[i].ft : Vec3::Zero();
+}
+
 void ContactSystem::set_time(double t, const std::function<double(Id, double)>& curve) {
   Impl& s = *impl_;
   for (std::size_t k = 0; k < s.model.rigid_walls.size(); ++k) {

@@ -202,6 +202,7 @@ struct QuasiStaticSolver::Impl {
   bool by_factor = false;  // no ENDTIM: the load factor is the pseudo-time
   double size = 1.0;       // diagonal of the model's bounding box, mm
   double t_end = 1.0;
+  double t_start = 0.0;  // start_from: the load path begins here (QS-9)
 
   Impl(const Model& m, QuasiStaticOptions o) : model(m), opt(o), disc(m), prec(o.linear_solver) {
     const std::size_t nn = model.num_nodes();
@@ -847,6 +848,64 @@ TangentCheck QuasiStaticSolver::check_tangent(double displacement, double rotati
   return c;
 }
 
+void QuasiStaticSolver::start_from(const std::vector<double>& u,
+                                   const std::vector<std::vector<double>>& history, double time,
+                                   const contact::ContactSystem* friction) {
+  Impl& s = *impl_;
+  if (u.size() != s.u.size() || history.size() != s.hist.size())
+    throw InputError("", "quasi-static start state: " + std::to_string(u.size()) +
+                             " displacements and " + std::to_string(history.size()) +
+                             " history blocks given, the model has " + std::to_string(s.u.size()) +
+                             " and " + std::to_string(s.hist.size()));
+  for (std::size_t k = 0; k < history.size(); ++k)
+    if (history[k].size() != s.hist[k].size())
+      throw InputError("", "quasi-static start state: history block " + std::to_string(k) +
+                               " has " + std::to_string(history[k].size()) + " values, " +
+                               std::to_string(s.hist[k].size()) + " expected");
+  s.u = u;
+  for (std::size_t d = 0; d < s.u.size(); ++d) s.x[d] = s.X[d] + s.u[d];
+  s.hist = history;
+  // each rigid body's motion from its nodes (they move rigidly): the rotation by the SVD of
+  // their covariance (Kabsch 1976, docs/theory/quasi_static.md QS-9), then centre and frame
+  for (std::size_t b = 0; b < s.disc.bodies.size(); ++b) {
+    const auto& body = s.disc.bodies[b];
+    Vec3 Xm = Vec3::Zero(), xm = Vec3::Zero();
+    for (int n : body.nodes)
+      for (int c = 0; c < 3; ++c) {
+        Xm[c] += s.X[3 * std::size_t(n) + c];
+        xm[c] += s.x[3 * std::size_t(n) + c];
+      }
+    Xm /= double(body.nodes.size());
+    xm /= double(body.nodes.size());
+    Mat3 H = Mat3::Zero();
+    for (int n : body.nodes) {
+      Vec3 P, Q;
+      for (int c = 0; c < 3; ++c) {
+        P[c] = s.X[3 * std::size_t(n) + c] - Xm[c];
+        Q[c] = s.x[3 * std::size_t(n) + c] - xm[c];
+      }
+      H += P * Q.transpose();
+    }
+    const Eigen::JacobiSVD<Mat3> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Mat3 D = Mat3::Identity();
+    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+    const Mat3 Rr = svd.matrixV() * D * svd.matrixU().transpose();
+    s.conv_xc[b] = Rr * (s.xc0[b] - Xm) + xm;
+    s.conv_R[b] = Rr * s.R0[b];
+    s.R_step[b] = s.conv_R[b];
+    s.disc.bodies[b].xc = s.conv_xc[b];
+    s.disc.bodies[b].R = s.conv_R[b];
+  }
+  s.t_start = std::min(time, s.t_end);
+  if (s.contact) {
+    s.contact->set_time(s.t_start, [&](Id id, double tt) { return s.load_value(id, tt); });
+    s.contact->commit(s.x.data());  // friction's slip measured from this state
+    if (friction) s.contact->take_friction_from(*friction);  // and the forces it carried
+  }
+  s.assembled = false;
+  s.factor_valid = false;
+}
+
 RunResult QuasiStaticSolver::run(Observer* obs) {
   Impl& s = *impl_;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -904,7 +963,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   std::vector<double> u_conv = s.u, R(s.neq), fext_old(ndof, 0.0), fpress_old(ndof, 0.0);
   std::vector<double> react(ndof, 0.0), react_old(ndof, 0.0);
   const double dt_max = s.t_end / std::max(1, s.opt.initial_steps);
-  double t = 0.0, dt = dt_max, dt_prev = 0.0;
+  double t = s.t_start, dt = dt_max, dt_prev = 0.0;
   Energies E;
   double W_loads = 0.0;  // work of loads and supports
   int step = 0, cut = 0;
@@ -914,7 +973,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       react[d] = s.dof_kind[d] == kFree ? 0.0 : s.fint[d] - s.fext[d];  // (EX-7)
   };
   if (obs) obs->output(StateView{0.0, 0, &s.u, &s.u});
-  bool repeat = false;  // an augmented-Lagrangian round: the same load again (CT-11)
+  // an augmented-Lagrangian round: the same load again (CT-11); from a given state at the end
+  // of the load path, one step at that load (QS-9)
+  bool repeat = s.t_start >= s.t_end * (1 - 1e-12);
   int aug_round = 0;
   while (t < s.t_end * (1 - 1e-12) || repeat) {
     if (step + cut >= s.opt.max_steps) {
@@ -1085,6 +1146,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       }
     }
     if (!ok) {
+      // a step without an increment (QS-9, CT-11) has nothing to cut back
+      if (dts == 0.0) cut = s.opt.max_cutbacks;
       if (++cut > s.opt.max_cutbacks) {
         // name the node with the largest residual at the failed iterate
         std::size_t worst = 0;

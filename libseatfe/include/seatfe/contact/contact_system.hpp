@@ -98,6 +98,11 @@ class ContactSystem {
   ContactSystem& operator=(const ContactSystem&) = delete;
 
   bool empty() const;
+  /// The friction forces of `other` (a contact system of the same model, e.g. an explicit
+  /// solver's) as this one's committed ones, so a quasi-static solve started from that state
+  /// keeps the tangential loads it carried (QS-9). Call after commit(). Throws InputError when
+  /// the two do not belong to the same model.
+  void take_friction_from(const ContactSystem& other);
 
   /// Moves the rigid walls to time t; `curve(id, t)` gives a curve's value on the solver's
   /// time axis (velocity walls are integrated in time).

@@ -82,6 +82,15 @@ class QuasiStaticSolver {
   QuasiStaticSolver(const QuasiStaticSolver&) = delete;
   QuasiStaticSolver& operator=(const QuasiStaticSolver&) = delete;
 
+  /// Starts the load path at `time` from displacements u (3 per node, the rigid bodies' nodes
+  /// included) and material histories (per block, as history(k)): a settled explicit state, to
+  /// be brought to the static equilibrium (QS-9). At the end of the load path, run() solves one
+  /// step at that load. `friction`: the contact system whose friction forces are carried over
+  /// (that of the solver the state comes from; nullptr: none). Throws InputError when the sizes
+  /// do not match the model.
+  void start_from(const std::vector<double>& u, const std::vector<std::vector<double>>& history,
+                  double time, const contact::ContactSystem* friction = nullptr);
+
   /// Runs the load path; a failure that cut-back cannot cure returns ok = false, names the step
   /// and the node with the largest residual, and keeps the last converged state.
   RunResult run(Observer* observer = nullptr);
