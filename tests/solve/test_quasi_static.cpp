@@ -109,13 +109,12 @@ TEST(QuasiStatic, FoamDeadLoad) {
   EXPECT_NEAR(r.reactions[0].force.z(), p.force, 1e-6 * p.force);
 }
 
-// Explicit dynamic relaxation and the quasi-static solve agree within 1 % on a gravity-loaded
-// Neo-Hookean block on a fixed base.
-TEST(QuasiStatic, AgreesWithDynamicRelaxation) {
+// A gravity-loaded Neo-Hookean block on a fixed base, 5 g down and 1 g sideways, to be
+// dynamically relaxed.
+Model gravity_block(BoxGrid& g) {
   BoxSpec s;
   s.size = Vec3(60, 60, 30);
   s.divisions = {6, 6, 3};
-  BoxGrid g;
   Model m = test::box_model(s, NeoHookean::from_moduli(0.002, 0.05), 1e-9, 1, &g);
   test::add_set(m, 1, g.face(2, 0));
   m.spcs.push_back({1, g.face(2, 0), {true, true, true}});
@@ -123,6 +122,14 @@ TEST(QuasiStatic, AgreesWithDynamicRelaxation) {
   m.body_loads.push_back({2, 1, 9810.0 * 5});  // 5 g: visible deformation
   m.body_loads.push_back({0, 1, 9810.0 * 1});  // and a shear
   m.controls.dynamic_relaxation = true;
+  return m;
+}
+
+// Explicit dynamic relaxation and the quasi-static solve agree within 1 % on a gravity-loaded
+// Neo-Hookean block on a fixed base.
+TEST(QuasiStatic, AgreesWithDynamicRelaxation) {
+  BoxGrid g;
+  Model m = gravity_block(g);
   m.controls.dr_tolerance = 1e-9;
   m.controls.dr_check_cycles = 100;
   solve::ExplicitSolver ex(m);
@@ -142,16 +149,8 @@ TEST(QuasiStatic, AgreesWithDynamicRelaxation) {
 // The quasi-static solve started from the dynamic-relaxation state (QS-9): one step at the full
 // load, a few Newton iterations, the same equilibrium as the solve along the load path.
 TEST(QuasiStatic, StartsFromASettledExplicitState) {
-  BoxSpec s;
-  s.size = Vec3(60, 60, 30);
-  s.divisions = {6, 6, 3};
   BoxGrid g;
-  Model m = test::box_model(s, NeoHookean::from_moduli(0.002, 0.05), 1e-9, 1, &g);
-  m.spcs.push_back({0, g.face(2, 0), {true, true, true}});
-  test::add_constant_curve(m, 1, 1.0, 1);
-  m.body_loads.push_back({2, 1, 9810.0 * 5});
-  m.body_loads.push_back({0, 1, 9810.0 * 1});
-  m.controls.dynamic_relaxation = true;
+  Model m = gravity_block(g);
   m.controls.dr_tolerance = 1e-4;  // loosely settled: the polish has work to do
   m.controls.dr_check_cycles = 100;
   solve::ExplicitSolver ex(m);
