@@ -294,4 +294,40 @@ TEST(Incline, QuasiStaticSticksOrReportsNoEquilibrium) {
   }
 }
 
+// The quasi-static solve started from the explicit state of the block sticking on the incline
+// (QS-9), the wall by penalty so the explicit friction lives in its springs: with the friction
+// forces carried over (ContactSystem::take_friction_from) the contact nodes hold where they
+// are; without them the friction is rebuilt by new elastic slip, m g sin t / k_t down-slope
+// (measured 2026-12-14: +3.4e-3 mm against -0.8e-3 mm with the forces carried; the block's top
+// moves more, 0.12 mm up-slope in both, as the stiffer quasi-static wall lets it rock less).
+TEST(Incline, QuasiStaticFromTheExplicitStateKeepsItsFriction) {
+  Model m = incline(10.0, 0.3, false);
+  m.controls.contact_rwpnal = -1.0;
+  solve::ExplicitSolver ex(m);
+  ASSERT_TRUE(ex.run().ok);
+  std::vector<std::vector<double>> hist;
+  for (std::size_t k = 0; k < ex.blocks().size(); ++k) hist.push_back(ex.history(k));
+  auto bottom_x = [&](const std::vector<double>& u) {  // the contact nodes' mean x
+    double sx = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < m.num_nodes(); ++i)
+      if (std::abs(m.coords[i].z()) < 1e-9) sx += u[3 * i], ++n;
+    return sx / n;
+  };
+  double slip[2] = {0.0, 0.0};
+  for (int carry = 0; carry < 2; ++carry) {
+    solve::QuasiStaticSolver qs(m);
+    qs.start_from(ex.displacement(), hist, m.controls.end_time, carry ? ex.contact() : nullptr);
+    const auto r = qs.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    // the wall holds the weight, m g (m = rho V), and the down-slope part m g sin t by friction
+    const double W = 1e-6 * 1000.0 * 9810.0;
+    EXPECT_NEAR(r.contacts[0].force_on_master.norm(), W, 1e-4 * W);
+    EXPECT_NEAR(r.contacts[0].force_on_master.x(), W * std::sin(10.0 * M_PI / 180.0), 1e-3 * W);
+    slip[carry] = bottom_x(qs.displacement()) - bottom_x(ex.displacement());
+  }
+  EXPECT_GT(slip[0], 0.0);  // down-slope: +x
+  EXPECT_LT(std::abs(slip[1]), 0.5 * slip[0]);
+}
+
 }  // namespace
