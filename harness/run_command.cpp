@@ -328,9 +328,7 @@ int run_command(const std::vector<std::string>& args) {
       if (polish && rr.ok) {  // Newton from the settled state to the static equilibrium (QS-9)
         Timer tq;
         qs = std::make_unique<solve::QuasiStaticSolver>(s.model);
-        std::vector<std::vector<double>> hist;
-        for (std::size_t k = 0; k < ex->blocks().size(); ++k) hist.push_back(ex->history(k));
-        qs->start_from(u, hist, rr.time, ex->contact());
+        qs->start_from(u, ex->histories(), rr.time, ex->contact());
         const solve::RunResult pr = qs->run();
         if (pr.ok) {
           u = qs->displacement();

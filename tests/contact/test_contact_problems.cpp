@@ -305,8 +305,7 @@ TEST(Incline, QuasiStaticFromTheExplicitStateKeepsItsFriction) {
   m.controls.contact_rwpnal = -1.0;
   solve::ExplicitSolver ex(m);
   ASSERT_TRUE(ex.run().ok);
-  std::vector<std::vector<double>> hist;
-  for (std::size_t k = 0; k < ex.blocks().size(); ++k) hist.push_back(ex.history(k));
+  const auto& hist = ex.histories();
   auto bottom_x = [&](const std::vector<double>& u) {  // the contact nodes' mean x
     double sx = 0.0;
     int n = 0;

@@ -247,8 +247,7 @@ TEST(RigidQuasiStatic, StartsFromTheExplicitStateOfATiedBlock) {
   solve::QuasiStaticSolver ref(m);
   ASSERT_TRUE(ref.run().ok);
   solve::QuasiStaticSolver qs(m);
-  std::vector<std::vector<double>> hist;
-  for (std::size_t k = 0; k < ex.blocks().size(); ++k) hist.push_back(ex.history(k));
+  const auto& hist = ex.histories();
   qs.start_from(ex.displacement(), hist, m.controls.end_time, ex.contact());
   // the body where the explicit solver left it
   const Vec3 moved = qs.rigid_bodies()[0].xc - ref.rigid_bodies()[0].xc;

@@ -159,8 +159,7 @@ TEST(QuasiStatic, StartsFromASettledExplicitState) {
   solve::QuasiStaticSolver ref(m);
   ASSERT_TRUE(ref.run().ok);
   solve::QuasiStaticSolver qs(m);
-  std::vector<std::vector<double>> hist;
-  for (std::size_t k = 0; k < ex.blocks().size(); ++k) hist.push_back(ex.history(k));
+  const auto& hist = ex.histories();
   qs.start_from(ex.displacement(), hist, std::numeric_limits<double>::infinity());  // at the end
   const auto rq = qs.run();
   ASSERT_TRUE(rq.ok) << rq.error;

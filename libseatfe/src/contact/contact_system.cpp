@@ -355,7 +355,7 @@ struct ContactSystem::Impl {
       for (int k = 0; k < 3; ++k) xref[3 * i + k] = m.coords[i][k];
     for (const auto& sf : surfaces) {
       ref_normals.push_back(segment_area_normals(sf, xref.data()));
-      sharp.push_back(sharp_nodes(sf, xref.data()));
+      sharp.push_back(opt.smooth_normals ? sharp_nodes(sf, xref.data()) : std::vector<char>{});
     }
     for (auto& s : search)
       if (s) s->update(xref.data());

@@ -555,6 +555,7 @@ const std::vector<double>& ExplicitSolver::lumped_mass() const { return impl_->m
 const std::vector<element::SolidBlock>& ExplicitSolver::blocks() const { return impl_->blocks; }
 const element::Membranes& ExplicitSolver::membranes() const { return impl_->disc.membranes; }
 const std::vector<double>& ExplicitSolver::history(std::size_t k) const { return impl_->hist[k]; }
+const std::vector<std::vector<double>>& ExplicitSolver::histories() const { return impl_->hist; }
 const Model& ExplicitSolver::model() const { return impl_->model; }
 const contact::ContactSystem* ExplicitSolver::contact() const { return impl_->contact.get(); }
 const std::vector<rigid::RigidBody>& ExplicitSolver::rigid_bodies() const {

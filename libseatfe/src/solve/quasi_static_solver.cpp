@@ -868,24 +868,16 @@ void QuasiStaticSolver::start_from(const std::vector<double>& u,
   // each rigid body's motion from its nodes (they move rigidly): the rotation by the SVD of
   // their covariance (Kabsch 1976, docs/theory/quasi_static.md QS-9), then centre and frame
   for (std::size_t b = 0; b < s.disc.bodies.size(); ++b) {
-    const auto& body = s.disc.bodies[b];
+    const auto& nodes = s.disc.bodies[b].nodes;
+    auto at = [](const std::vector<double>& v, int n) {
+      return Eigen::Map<const Vec3>(v.data() + 3 * std::size_t(n));
+    };
     Vec3 Xm = Vec3::Zero(), xm = Vec3::Zero();
-    for (int n : body.nodes)
-      for (int c = 0; c < 3; ++c) {
-        Xm[c] += s.X[3 * std::size_t(n) + c];
-        xm[c] += s.x[3 * std::size_t(n) + c];
-      }
-    Xm /= double(body.nodes.size());
-    xm /= double(body.nodes.size());
+    for (int n : nodes) Xm += at(s.X, n), xm += at(s.x, n);
+    Xm /= double(nodes.size());
+    xm /= double(nodes.size());
     Mat3 H = Mat3::Zero();
-    for (int n : body.nodes) {
-      Vec3 P, Q;
-      for (int c = 0; c < 3; ++c) {
-        P[c] = s.X[3 * std::size_t(n) + c] - Xm[c];
-        Q[c] = s.x[3 * std::size_t(n) + c] - xm[c];
-      }
-      H += P * Q.transpose();
-    }
+    for (int n : nodes) H += (at(s.X, n) - Xm) * (at(s.x, n) - xm).transpose();
     const Eigen::JacobiSVD<Mat3> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Mat3 D = Mat3::Identity();
     D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
@@ -1160,8 +1152,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           }
         if (worst_eq < s.nfree) worst = static_cast<std::size_t>(s.free_dofs[worst_eq]);
         std::ostringstream o;
-        o << "step " << step + 1 << " (time " << tn << ") did not converge after " << cut - 1
-          << " cut-backs";
+        o << "step " << step + 1 << " (time " << tn << ") did not converge";
+        if (dts > 0.0) o << " after " << cut - 1 << " cut-backs";  // none without an increment
         if (!s.err.empty()) o << "; " << s.err;
         if (s.contact && !s.contact->sliding_summary().empty())
           o << "; " << s.contact->sliding_summary()

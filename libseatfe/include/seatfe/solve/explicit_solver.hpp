@@ -72,6 +72,8 @@ class ExplicitSolver {
   const element::Membranes& membranes() const;
   /// Integration-point history of block k (foam Wmax).
   const std::vector<double>& history(std::size_t k) const;
+  /// Every block's history, in block order (QuasiStaticSolver::start_from takes it).
+  const std::vector<std::vector<double>>& histories() const;
   const Model& model() const;
   /// The model's contacts (nullptr when it has none): surface loads, initial penetrations.
   const contact::ContactSystem* contact() const;
