@@ -9,12 +9,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
+#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/io/experiment_tables.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
@@ -51,6 +53,9 @@ void help() {
       "  --quasi-static       static equilibrium by Newton's method (KINSOL)\n"
       "  --polish             explicit, then Newton's method (KINSOL) from the settled state\n"
       "                       to the static equilibrium (QS-9)\n"
+      "  --dim NAME=MM        a measured body dimension replacing the one scaled from\n"
+      "                       stature and mass (repeatable; e.g. thigh_circumference=640;\n"
+      "                       names in docs/user-guide.md, \"Body dimensions\")\n"
       "  --coarse             the coarse body (about 15k elements, for quick checks)\n"
       "  --data DIR           the data folder (default data: run from the repository root)\n"
       "  --calibration FILE   tuned parameters (default DIR/calibration/seatfe_calibration.toml)\n"
@@ -132,7 +137,8 @@ int run_command(const std::vector<std::string>& args) {
   std::string method;  // from the command line; empty: the scenario's (explicit without one)
   double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
   double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
-  double it_sliding = -1.0;  // < 0: the body's default
+  double it_sliding = -1.0;                          // < 0: the body's default
+  std::vector<std::pair<std::string, double>> dims;  // --dim NAME=MM
   int threads = 0;
   std::string lcm_url, trial = "run";
   double lcm_rate = 10.0;
@@ -159,6 +165,12 @@ int run_command(const std::vector<std::string>& args) {
         method = "quasi-static";
       } else if (a == "--polish") {
         polish = true;
+      } else if (a == "--dim") {
+        const std::string v = in.value("NAME=MM");
+        const auto eq = v.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw std::invalid_argument("--dim: expected NAME=MM, got " + v);
+        dims.emplace_back(v.substr(0, eq), std::stod(v.substr(eq + 1)));
       } else if (a == "--coarse") {
         coarse = true;
       } else if (a == "--data") {
@@ -216,6 +228,7 @@ int run_command(const std::vector<std::string>& args) {
       sc = study::case_from_angles(spa, sp2ba, stature, mass,
                                    data + "/foam/seat_foam_estimated.csv");
     }
+    for (const auto& [name, mm] : dims) build::set_dimension(sc.body.dims, name, mm);  // BD-2
     sc.settle_time_s = settle;
     sc.dt2ms = dt2ms;
     quasi_static = method == "quasi-static";  // the command line wins over the scenario

@@ -54,4 +54,32 @@ TEST(Anthropometry, OutOfRangeBodiesAreRefused) {
   }
 }
 
+TEST(Anthropometry, AMeasuredDimensionReplacesTheScaledOne) {
+  auto a = build::scaled_anthropometry(1.74, 90.0);
+  const double hip = a.hip_breadth_sitting;
+  build::set_dimension(a, "thigh_circumference", 640.0);
+  EXPECT_DOUBLE_EQ(a.thigh_circumference, 640.0);
+  EXPECT_DOUBLE_EQ(a.hip_breadth_sitting, hip);  // the others keep their scaled values
+  // every listed name reaches its own member
+  for (const auto& d : build::body_dimensions()) {
+    build::Anthropometry b;
+    build::set_dimension(b, d.name, 1234.5);
+    EXPECT_DOUBLE_EQ(b.*d.member, 1234.5) << d.name;
+    int changed = 0;
+    for (const auto& e : build::body_dimensions()) changed += b.*e.member == 1234.5;
+    EXPECT_EQ(changed, 1) << d.name;
+  }
+  try {
+    build::set_dimension(a, "thigh_girth", 600.0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown body dimension \"thigh_girth\" (known: "
+                                         "sitting_height,"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(build::set_dimension(a, "it_distance", 0.0), InputError);
+  EXPECT_THROW(build::set_dimension(a, "it_distance", std::nan("")), InputError);
+}
+
 }  // namespace

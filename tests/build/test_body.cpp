@@ -2,10 +2,12 @@
 // under the ITs, clearance from the seat, the fitted seat, joints the solvers accept.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 
+#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/build/body.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/io/keyword_reader.hpp"
@@ -195,4 +197,39 @@ TEST(Body, RefusesImpossibleSpecs) {
   build::BodyPosture p;
   p.sp2ba_deg = 60.0;
   EXPECT_THROW(build::add_body(m, s, p), InputError);
+}
+
+/// Largest lateral distance of the pelvis and femur segments' flesh nodes from the mid-plane
+/// (the buttocks and thighs: a node is in the segment whose solid it lies deepest in), mm.
+double thigh_half_breadth(const build::BodySpec& spec) {
+  Model m;
+  const auto body = build::add_body(m, spec, {});
+  double y = 0.0;
+  for (const auto& eb : m.blocks)
+    for (int sg : {0, 4, 5})  // Pelvis, FemurL, FemurR
+      if (eb.part_id == body.segments[static_cast<std::size_t>(sg)].flesh_part)
+        for (int n : eb.connectivity) y = std::max(y, std::abs(m.coords[std::size_t(n)].y()));
+  return y;
+}
+
+TEST(Body, ThighGirthScaleWidensTheThighsAtTheHip) {
+  // BD-4: the thighs start 0.5 x 0.5 x 368 = 92 mm off the mid-plane with the section's
+  // half-width s C / pi - clearance / 2 (C = 607, clearance 176 mm): 197.2 mm at s = 1, 226.2
+  // at s = 1.15, the widest point of buttocks and thighs (the buttocks' half breadth is 184).
+  // The smooth union (k = 25 mm) bulges the surface by up to k / 4 = 6.25 mm where it meets the
+  // buttocks within k; the coarse facets lie within 2.5 mm of the surface
+  auto analytic = [](double s) { return 92.0 + s * 607.0 / M_PI - 88.0; };
+  build::BodySpec s = coarse_spec();
+  const double base = thigh_half_breadth(s);
+  EXPECT_GT(base, analytic(1.0) - 2.5);
+  EXPECT_LT(base, analytic(1.0) + 6.25);
+  s.thigh_girth_scale = 1.15;
+  EXPECT_NEAR(thigh_half_breadth(s), analytic(1.15), 2.5);
+  // a measured circumference (set_dimension) acts the same way
+  s = coarse_spec();
+  build::set_dimension(s.dims, "thigh_circumference", 1.15 * 607.0);
+  EXPECT_NEAR(thigh_half_breadth(s), analytic(1.15), 2.5);
+  s.thigh_girth_scale = 2.0;
+  Model m;
+  EXPECT_THROW(build::add_body(m, s, {}), InputError);
 }

@@ -398,4 +398,11 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   const auto person = run("run --spa 5 --stature 3.0 --data " + data + " --out " + out);
   EXPECT_EQ(person.code, 2);
   EXPECT_NE(person.out.find("stature: expected 1.40 to 2.10 m"), std::string::npos) << person.out;
+  // a measured dimension: an unknown name is an input error listing the known ones
+  const auto dim = run("run --spa 5 --dim thigh_girth=600 --data " + data + " --out " + out);
+  EXPECT_EQ(dim.code, 2);
+  EXPECT_NE(dim.out.find("unknown body dimension \"thigh_girth\" (known: sitting_height"),
+            std::string::npos)
+      << dim.out;
+  EXPECT_EQ(run("run --spa 5 --dim thigh_circumference --data " + data).code, 1);  // no =MM
 }

@@ -82,6 +82,29 @@ TEST(Scenario, BadScenariosAreNamed) {
   EXPECT_EQ(message("[seat]\nspa_deg = \"ten\"\n"), p + ":2: seat.spa_deg: expected a number");
   EXPECT_EQ(message("[seat]\nspa_deg = 75\nfoam = \"" + foam + "\"\n"),
             p + ": seat: SPA: expected -45 < SPA < 60 degrees");
+  const std::string seat = "[seat]\nspa_deg = 0\nfoam = \"" + foam + "\"\n";
+  const std::string unknown = message(seat + "[subject.dimensions]\nthigh_girth_mm = 600\n");
+  EXPECT_EQ(unknown.substr(0, p.size() + 59),
+            p + ":5: unknown key 'subject.dimensions.thigh_girth_mm' (known:");
+  EXPECT_NE(unknown.find("subject.dimensions.thigh_circumference_mm"), std::string::npos);
+  EXPECT_EQ(message(seat + "[subject.dimensions]\nthigh_circumference_mm = -600\n"),
+            p + ":5: subject.dimensions.thigh_circumference_mm: thigh_circumference: expected a "
+                "length in mm (0 to 3000), found -600.000000");
+}
+
+TEST(Scenario, MeasuredBodyDimensionsReplaceTheScaledOnes) {
+  const std::string dir = std::string(SEATFE_TEST_TMP);
+  const std::string foam = std::string(SEATFE_SOURCE_DIR) + "/data/foam/seat_foam_estimated.csv";
+  std::ofstream(dir + "/dims.toml")
+      << "[seat]\nspa_deg = 0\nfoam = \"" << foam
+      << "\"\n[subject]\nmass_kg = 90\n[subject.dimensions]\nthigh_circumference_mm = 650\n"
+         "it_distance_mm = 120\n";
+  const auto s = io::read_scenario(dir + "/dims.toml");
+  ASSERT_EQ(s.dimensions.size(), 2u);
+  EXPECT_EQ(s.dimensions[0].first, "it_distance");  // sorted by key
+  EXPECT_DOUBLE_EQ(s.dimensions[0].second, 120.0);
+  EXPECT_EQ(s.dimensions[1].first, "thigh_circumference");
+  EXPECT_DOUBLE_EQ(s.dimensions[1].second, 650.0);
 }
 
 }  // namespace

@@ -38,6 +38,48 @@ Anthropometry scaled_anthropometry(double stature_m, double mass_kg) {
   return a;
 }
 
+const std::vector<Dimension>& body_dimensions() {
+  using A = Anthropometry;
+  static const std::vector<Dimension> d = {
+      {"sitting_height", &A::sitting_height},
+      {"buttock_knee_length", &A::buttock_knee_length},
+      {"buttock_popliteal_length", &A::buttock_popliteal_length},
+      {"popliteal_height", &A::popliteal_height},
+      {"knee_height_sitting", &A::knee_height_sitting},
+      {"thigh_clearance", &A::thigh_clearance},
+      {"hip_breadth_sitting", &A::hip_breadth_sitting},
+      {"bicristal_breadth", &A::bicristal_breadth},
+      {"buttock_depth", &A::buttock_depth},
+      {"biacromial_breadth", &A::biacromial_breadth},
+      {"shoulder_elbow_length", &A::shoulder_elbow_length},
+      {"thigh_circumference", &A::thigh_circumference},
+      {"calf_circumference", &A::calf_circumference},
+      {"foot_length", &A::foot_length},
+      {"buttock_circumference", &A::buttock_circumference},
+      {"it_distance", &A::it_distance},
+      {"thigh_length", &A::thigh_length},
+      {"shank_length", &A::shank_length},
+      {"trunk_length", &A::trunk_length},
+      {"tissue_under_it", &A::tissue_under_it}};
+  return d;
+}
+
+void set_dimension(Anthropometry& a, std::string_view name, double mm) {
+  for (const Dimension& d : body_dimensions())
+    if (name == d.name) {
+      if (!(mm > 0.0 && mm < 3000.0))
+        throw InputError("", std::string(name) + ": expected a length in mm (0 to 3000), found " +
+                                 std::to_string(mm));
+      a.*d.member = mm;
+      return;
+    }
+  std::string known;
+  for (const Dimension& d : body_dimensions())
+    known += (known.empty() ? "" : ", ") + std::string(d.name);
+  throw InputError("",
+                   "unknown body dimension \"" + std::string(name) + "\" (known: " + known + ")");
+}
+
 std::vector<SegmentMass> segment_masses(double mass_kg) {
   // Huang et al. (2015) shares as in the reference model (experiment.md) (BD-3)
   std::vector<SegmentMass> s = {{"head", 7.4, 0},

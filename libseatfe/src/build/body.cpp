@@ -96,6 +96,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   require(spec.flesh_c10 > 0, "flesh_c10", "must be > 0 MPa");
   require(spec.flesh_pr > 0 && spec.flesh_pr < 0.5, "flesh_pr", "must be in (0, 0.5)");
   require(spec.release_gap >= 0, "release_gap", "must be >= 0 mm");
+  require(spec.thigh_girth_scale >= 0.7 && spec.thigh_girth_scale <= 1.5, "thigh_girth_scale",
+          "expected 0.7 to 1.5");
   require(posture.spa_deg >= -5 && posture.spa_deg <= 30, "spa_deg", "expected -5 to 30 degrees");
   require(posture.sp2ba_deg >= 90 && posture.sp2ba_deg <= 130, "sp2ba_deg",
           "expected 90 to 130 degrees");

@@ -121,7 +121,8 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
 
   // --- thighs: elliptic sections, the underside along the pan (thigh clearance, girth)
   const double rz_h = 0.5 * A.thigh_clearance;
-  const double ry_h = A.thigh_circumference / std::numbers::pi - rz_h;     // perimeter ~ pi (a + b)
+  // perimeter ~ pi (a + b) (BD-4), the circumference times the calibrated girth scale
+  const double ry_h = spec.thigh_girth_scale * A.thigh_circumference / std::numbers::pi - rz_h;
   const double rk = 0.5 * A.calf_circumference / std::numbers::pi * 0.95;  // knee radius
   const double x_hjc = x_it + 25.0 * sl;
   const double x_knee = x_hjc + A.thigh_length;

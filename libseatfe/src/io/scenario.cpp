@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
 #include "seatfe/io/toml_reader.hpp"
@@ -11,10 +12,25 @@ namespace seatfe::io {
 
 Scenario read_scenario(const std::string& path) {
   const TomlDocument d = read_toml_file(path);
-  d.only({"name", "seat.spa_deg", "seat.sp2ba_deg", "seat.foam", "seat.pan_length_mm",
-          "seat.pan_friction", "seat.back_friction", "seat.foot_support.x_mm",
-          "seat.foot_support.z_mm", "seat.foot_support.angle_deg", "seat.foot_support.friction",
-          "subject.stature_m", "subject.mass_kg", "solver.method", "output.dir"});
+  const std::string dim_prefix = "subject.dimensions.";
+  std::vector<std::string> known{"name",
+                                 "seat.spa_deg",
+                                 "seat.sp2ba_deg",
+                                 "seat.foam",
+                                 "seat.pan_length_mm",
+                                 "seat.pan_friction",
+                                 "seat.back_friction",
+                                 "seat.foot_support.x_mm",
+                                 "seat.foot_support.z_mm",
+                                 "seat.foot_support.angle_deg",
+                                 "seat.foot_support.friction",
+                                 "subject.stature_m",
+                                 "subject.mass_kg",
+                                 "solver.method",
+                                 "output.dir"};
+  for (const build::Dimension& dim : build::body_dimensions())
+    known.push_back(dim_prefix + dim.name + "_mm");
+  d.only(known);
   Scenario s;
   s.path = path;
   s.name = d.string("name", std::filesystem::path(path).stem().string());
@@ -33,6 +49,18 @@ Scenario read_scenario(const std::string& path) {
   fs.friction = d.number("seat.foot_support.friction", fs.friction);
   s.stature_m = d.number("subject.stature_m", 1.74);
   s.mass_kg = d.number("subject.mass_kg", 80.0);
+  for (const auto& [key, value] : d.values)  // measured dimensions (BD-2)
+    if (key.rfind(dim_prefix, 0) == 0) {
+      const std::string name = key.substr(dim_prefix.size(), key.size() - dim_prefix.size() - 3);
+      const double mm = d.number(key);
+      build::Anthropometry probe;
+      try {
+        build::set_dimension(probe, name, mm);
+      } catch (const InputError& e) {
+        throw InputError(path + ":" + std::to_string(value.line), key + ": " + e.what());
+      }
+      s.dimensions.emplace_back(name, mm);
+    }
   s.method = d.string("solver.method", "quasi-static");
   if (s.method != "quasi-static" && s.method != "explicit")
     throw InputError(

@@ -14,6 +14,7 @@ SeatingCase case_from_scenario(const io::Scenario& scn) {
   c.pan_length_from_body = scn.pan_length_from_body;
   c.foot_support_from_body = scn.foot_support_from_body;
   c.body.dims = build::scaled_anthropometry(scn.stature_m, scn.mass_kg);  // BD-1
+  for (const auto& [name, mm] : scn.dimensions) build::set_dimension(c.body.dims, name, mm);
   return c;
 }
 

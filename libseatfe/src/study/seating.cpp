@@ -21,7 +21,8 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
                       {"knee", &b.knee},   {"shoulder", &b.shoulder}, {"elbow", &b.elbow}};
   std::vector<std::string> keys{"flesh.c10_mpa",          "flesh.pr",
                                 "foot_support.raise_mm",  "release.backrest_gap_mm",
-                                "posture.knee_angle_deg", "foam.stress_scale"};
+                                "posture.knee_angle_deg", "foam.stress_scale",
+                                "body.thigh_girth_scale"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   // the key's value (fallback when absent) if ok(value), else an error at its line
@@ -57,6 +58,10 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
       if (*cu) (*cu)->foam.stress_scale = f;
   }
   // the shank's angle forward of the seat-pan normal, one for every configuration (BD-4)
+  // the seated thigh section's girth over the thigh circumference (BD-4)
+  b.thigh_girth_scale = checked(
+      "body.thigh_girth_scale", b.thigh_girth_scale, [](double v) { return v >= 0.7 && v <= 1.5; },
+      "0.7 to 1.5");
   b.knee_angle_deg = checked(
       "posture.knee_angle_deg", b.knee_angle_deg, [](double v) { return v >= -10.0 && v <= 60.0; },
       "-10 to 60 degrees");

@@ -4,6 +4,7 @@
 // lengths after de Leva (1996); segment mass shares after Huang et al. (2015) as the reference
 // study used them. Overrides let a user give measured dimensions.
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace seatfe::build {
@@ -43,6 +44,20 @@ struct Anthropometry {
 /// sqrt((m / m0) / (S / S0)) on top, the IT distance and tissue thickness with the breadths.
 /// Throws InputError outside 1.40-2.10 m or 40-150 kg, or for a BMI outside 15-45.
 Anthropometry scaled_anthropometry(double stature_m, double mass_kg);
+
+/// One named dimension of Anthropometry (mm), for overrides from scenario files and the
+/// command line: `name` is the member's name ("thigh_circumference").
+struct Dimension {
+  const char* name;
+  double Anthropometry::*member;
+};
+/// Every dimension a user may give, in the struct's order (mass and stature excluded: they
+/// are the scaling's inputs).
+const std::vector<Dimension>& body_dimensions();
+/// Sets dimension `name` to `mm` (BD-2: a measured dimension replaces the scaled one). Throws
+/// InputError naming the dimension: an unknown name (the known ones listed), or a value that is
+/// not a positive length under 3000 mm.
+void set_dimension(Anthropometry& a, std::string_view name, double mm);
 
 struct SegmentMass {
   std::string segment;  ///< "head", "trunk", "left upper limb", ...

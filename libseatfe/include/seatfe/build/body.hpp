@@ -37,6 +37,10 @@ struct BodySpec {
   double release_gap = 3.0;      ///< mm: the skin's clearance from cushions and foot support
   double backrest_gap = -1.0;    ///< mm: the back's clearance from the backrest (< 0: release_gap)
   double knee_angle_deg = 20.0;  ///< the shank forward of the seat-pan normal (one posture)
+  /// on the thigh circumference that sets the seated thigh section's half-width (BD-4); tuned
+  /// on the seat pan's contact area (data/calibration, study.md ST-4), 1: the ellipse of the
+  /// circumference and the thigh clearance
+  double thigh_girth_scale = 1.0;
   /// mm: the flesh on the pelvis within this distance of an IT apex slides on the bone
   /// (frictionless, the normal gap held: the reference model's sliding interface, BD-9);
   /// 0: every flesh node on a bone moves with it
