@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "seatfe/build/anthropometry.hpp"
 #include "seatfe/build/body.hpp"
@@ -197,6 +198,20 @@ TEST(Body, RefusesImpossibleSpecs) {
   build::BodyPosture p;
   p.sp2ba_deg = 60.0;
   EXPECT_THROW(build::add_body(m, s, p), InputError);
+}
+
+TEST(Body, TheSmallestAndLargestPeopleGetEveryBone) {
+  // BD-5: the limbs' size cap follows the breadths below the reference subject's; with the
+  // coarse body's fixed 48 mm cap the 1.45 m, 45 kg subject's upper arm bone (radius 14 x 0.70
+  // mm) got no cell
+  for (const auto& [stature, mass] : {std::pair{1.45, 45.0}, std::pair{2.0, 140.0}}) {
+    build::BodySpec s = coarse_spec();
+    s.dims = build::scaled_anthropometry(stature, mass);
+    Model m;
+    const auto body = build::add_body(m, s, {});
+    for (const auto& seg : body.segments) EXPECT_GT(seg.bone_elements, 0u) << stature;
+    EXPECT_NEAR(body.mass_kg, mass, 1e-9);
+  }
 }
 
 /// Largest lateral distance of the pelvis and femur segments' flesh nodes from the mid-plane

@@ -4,6 +4,7 @@
 // global frame with their soles parallel to the foot support.
 #include "body_shape.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -93,7 +94,9 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   BodyShape b;
   b.fine = spec.fine_size;
   b.coarse = spec.coarse_size;
-  b.limb = spec.limb_size;
+  // thin people have thin limb bones: the limbs' cap follows the breadths below the reference
+  // subject's, so every bone still gets cells (BD-5)
+  b.limb = spec.limb_size * std::min(1.0, gl);
   b.blend = 25.0 * gl;
   const double beta = posture.sp2ba_deg * kDeg;
   // backrest direction up its surface and its forward normal, pan frame (seat.md, SE-1)
