@@ -201,9 +201,8 @@ TEST(Body, RefusesImpossibleSpecs) {
 }
 
 TEST(Body, TheSmallestAndLargestPeopleGetEveryBone) {
-  // BD-5: the limbs' size cap follows the breadths below the reference subject's; with the
-  // coarse body's fixed 48 mm cap the 1.45 m, 45 kg subject's upper arm bone (radius 14 x 0.70
-  // mm) got no cell
+  // BD-5: cells of at most 2.5 radii near a capsule bone; with the coarse body's 48 mm cap
+  // alone the 1.45 m, 45 kg subject's upper arm bone (radius 14 x 0.70 mm) got no cell
   for (const auto& [stature, mass] : {std::pair{1.45, 45.0}, std::pair{2.0, 140.0}}) {
     build::BodySpec s = coarse_spec();
     s.dims = build::scaled_anthropometry(stature, mass);

@@ -81,7 +81,15 @@ double BodyShape::size(const Vec3& p) const {
   const double d_back = std::max({t - fine_t, s - fine_s, 0.0});
   // the soles against the foot support: 1.5 x fine within 40 mm of it
   const double d_foot = std::max((p - sole_centre).dot(foot_normal) - 40.0, 0.0);
-  const double cap = is_limb(flesh_segment(p)) ? limb : coarse;
+  double cap = is_limb(flesh_segment(p)) ? limb : coarse;
+  // within a radius of a capsule bone, cells of at most 2.5 radii: a thin bone (a small
+  // person's, or one the posture turns across the cells) always gets cells of its own (BD-5)
+  for (const Solid& b : bones)
+    if (b.kind == Solid::Kind::Capsule) {
+      const Capsule& c = b.capsule;
+      const double r = std::min({c.ra, c.rb, c.ra_lat, c.rb_lat});
+      if (2.5 * r < cap && c.eval(p) < r) cap = 2.5 * r;
+    }
   return std::min({cap, fine + 0.5 * std::min(d_seat, d_back), 1.5 * fine + 0.5 * d_foot});
 }
 
@@ -94,9 +102,7 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   BodyShape b;
   b.fine = spec.fine_size;
   b.coarse = spec.coarse_size;
-  // thin people have thin limb bones: the limbs' cap follows the breadths below the reference
-  // subject's, so every bone still gets cells (BD-5)
-  b.limb = spec.limb_size * std::min(1.0, gl);
+  b.limb = spec.limb_size;
   b.blend = 25.0 * gl;
   const double beta = posture.sp2ba_deg * kDeg;
   // backrest direction up its surface and its forward normal, pan frame (seat.md, SE-1)
