@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,7 +25,10 @@
 #include "seatfe/io/keyword_writer.hpp"
 #include "seatfe/io/png_writer.hpp"
 #include "seatfe/io/scenario.hpp"
+#include "seatfe/io/xsensor_reader.hpp"
 #include "seatfe/measure/frame_comparison.hpp"
+#include "seatfe/measure/map_comparison.hpp"
+#include "seatfe/measure/pressure_metrics.hpp"
 #include "seatfe/measure/support_forces.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
@@ -68,6 +72,11 @@ void help() {
       "  --threads N          OpenMP threads\n"
       "  --deck FILE          also write the built model as a keyword deck\n"
       "  --no-vtu             no ParaView files\n"
+      "  --recorded SUPPORT=FILE[,flip-rows][,flip-cols]\n"
+      "                       a recorded map of the SP or SB mat (XSENSOR export, the mean of\n"
+      "                       its frames; rows as the simulated map, row 0 at the pan's rear or\n"
+      "                       the backrest's bottom edge, or flipped): written beside the\n"
+      "                       simulated one (NAME_SP_vs_recorded.png) and compared (repeatable)\n"
       "  --lcm URL            publish live over LCM (loopback: memq://, file://LOG?mode=w,\n"
       "                       tcpq://127.0.0.1:PORT with seatfe hub): solver_status on\n"
       "                       SEATFE_STATUS, the supports' forces at every output state on\n"
@@ -76,7 +85,35 @@ void help() {
       "  --lcm-rate HZ        status messages per second at most (default 10)\n"
       "  --trial ID           trial id in the messages (default: run)\n\n"
       "outputs in DIR: NAME.json (the frame: forces, pressure metrics and maps, tissue),\n"
-      "NAME.pvd + NAME_NNNN.vtu, NAME_SP.png and NAME_SB.png (simulated pressure maps).\n");
+      "NAME.pvd + NAME_NNNN.vtu, NAME_SP.png and NAME_SB.png (simulated pressure maps),\n"
+      "NAME_SP_vs_recorded.png (with --recorded).\n");
+}
+
+/// --recorded SUPPORT=FILE[,flip-rows][,flip-cols]: a recorded map to put beside the simulation
+struct RecordedOption {
+  std::string support, path;
+  bool flip_rows = false, flip_cols = false;
+  measure::PressureMap map;  ///< the mean of the export's frames, flipped as asked
+  double threshold_kpa = 0.0;
+  std::size_t frames = 0;
+};
+
+RecordedOption parse_recorded(const std::string& v) {
+  RecordedOption r;
+  const auto eq = v.find('=');
+  if (eq == std::string::npos) throw std::invalid_argument("--recorded: expected SUPPORT=FILE");
+  r.support = v.substr(0, eq);
+  if (r.support != "SP" && r.support != "SB")
+    throw std::invalid_argument("--recorded: the support is SP or SB, got " + r.support);
+  std::string rest = v.substr(eq + 1);
+  for (const std::string flag : {",flip-rows", ",flip-cols"})
+    for (auto k = rest.find(flag); k != std::string::npos; k = rest.find(flag)) {
+      (flag == ",flip-rows" ? r.flip_rows : r.flip_cols) = true;
+      rest.erase(k, flag.size());
+    }
+  if (rest.empty()) throw std::invalid_argument("--recorded: no file for " + r.support);
+  r.path = rest;
+  return r;
 }
 
 struct Timer {
@@ -139,6 +176,7 @@ int run_command(const std::vector<std::string>& args) {
   double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
   double it_sliding = -1.0;                          // < 0: the body's default
   std::vector<std::pair<std::string, double>> dims;  // --dim NAME=MM
+  std::vector<RecordedOption> recorded;              // --recorded SUPPORT=FILE
   int threads = 0;
   std::string lcm_url, trial = "run";
   double lcm_rate = 10.0;
@@ -191,6 +229,8 @@ int run_command(const std::vector<std::string>& args) {
         threads = std::stoi(in.value("a count"));
       } else if (a == "--deck") {
         deck = in.value("a file");
+      } else if (a == "--recorded") {
+        recorded.push_back(parse_recorded(in.value("SUPPORT=FILE")));
       } else if (a == "--no-vtu") {
         vtu = false;
       } else if (take_lcm_option(a, in, lcm_url, lcm_rate)) {
@@ -239,8 +279,30 @@ int run_command(const std::vector<std::string>& args) {
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
                 quasi_static ? "quasi-static" : "explicit settling");
+    for (RecordedOption& r : recorded) {  // read before the solve: a bad file stops here
+      const io::XsensorFile xs = io::read_xsensor(r.path);
+      if (xs.frames.empty()) throw InputError(r.path, "the export has no frame");
+      std::vector<measure::PressureMap> maps;
+      for (const auto& fr : xs.frames) maps.push_back(fr.map);
+      r.map = measure::flipped(measure::mean_map(maps), r.flip_rows, r.flip_cols);
+      r.threshold_kpa = xs.threshold_kpa;
+      r.frames = xs.frames.size();
+    }
     s = study::build_seating_model(sc);
     if (quasi_static) study::use_quasi_static(s);
+    for (const RecordedOption& r : recorded) {  // the recording must fit the simulated mat
+      const build::Cushion* c =
+          s.seat.find(r.support == "SP" ? measure::Support::SeatPan : measure::Support::SeatBack);
+      if (!c) throw InputError(r.path, "the seat has no " + r.support + " cushion");
+      const auto& m = c->mat;
+      if (m.rows != r.map.rows || m.cols != r.map.cols ||
+          std::abs(m.pitch - r.map.pitch) > 1e-6 * m.pitch)
+        throw InputError(r.path, "the recorded map has " + std::to_string(r.map.rows) + " x " +
+                                     std::to_string(r.map.cols) + " sensors of " +
+                                     std::to_string(r.map.pitch) + " mm; the " + r.support +
+                                     " mat has " + std::to_string(m.rows) + " x " +
+                                     std::to_string(m.cols) + " of " + std::to_string(m.pitch));
+    }
   } catch (const InputError& e) {
     std::fprintf(stderr, "seatfe run: input error: %s\n", e.what());
     return kInputError;
@@ -413,19 +475,64 @@ int run_command(const std::vector<std::string>& args) {
           ir.active_nodes, ir.force_on_master.x(), ir.force_on_master.y(), ir.force_on_master.z(),
           ir.max_penetration);
   for (const auto& [k, v] : frame.metrics) std::printf("  %s = %.2f\n", k.c_str(), v);
-  // compare with the measurement of the same configuration
+  // the measurement of the same configuration, if the tables have one
+  std::optional<measure::Frame> measured;
+  std::string tables_error;
   try {
-    const auto exps = io::read_experiment_frames(experiments + "/experiment_forces.csv",
-                                                 experiments + "/experiment_pressure.csv");
-    bool found = false;
-    for (const auto& e : exps)
-      if (e.configuration == frame.configuration) print_table(frame, e), found = true;
-    if (!found)
-      std::printf("\n  no measurement of %s: nothing to compare (a blind prediction)\n",
-                  frame.configuration.c_str());
+    for (const auto& e : io::read_experiment_frames(experiments + "/experiment_forces.csv",
+                                                    experiments + "/experiment_pressure.csv"))
+      if (e.configuration == frame.configuration) measured = e;
   } catch (const InputError& e) {
-    std::printf("\n  measured tables not read (%s): no comparison\n", e.what());
+    tables_error = e.what();
   }
+  // recorded maps beside the simulated ones (MS-10), corrected to the load cells' normal force
+  // of the configuration when it was measured (f_corr, MS-5)
+  for (const RecordedOption& r : recorded) {
+    const auto it = frame.maps.find(r.support);
+    if (it == frame.maps.end()) continue;
+    const double th = std::max(frame.threshold_kpa, r.threshold_kpa);
+    measure::PressureMap rec = r.map;
+    double th_rec = th;  // corrected: the loaded sensors are the non-zero ones (MS-5)
+    std::string how = "not corrected: no measured force";
+    if (measured && measured->forces) {
+      const auto& sf = r.support == "SP" ? measured->forces->sp : measured->forces->sb;
+      const double fn = -sf.l.fz;  // the body presses along -z local (MS-1)
+      if (fn > 0.0 && measure::pressure_metrics(rec, th).force_n > 0.0) {
+        const double fc = measure::correction_factor(rec, fn, th);
+        rec = measure::corrected(rec, fn, th);
+        th_rec = 1e-12;
+        char b[96];
+        std::snprintf(b, sizeof b, "corrected to the load cells' %.1f N, f_corr %.2f", fn, fc);
+        how = b;
+      }
+    }
+    const auto pm = measure::pressure_metrics(rec, th_rec);
+    const auto c = measure::compare_maps(it->second, rec, th, th_rec);
+    const std::string png = base + "_" + r.support + "_vs_recorded.png";
+    try {
+      io::write_pressure_pair_png(png, it->second, rec, 8, th);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
+      return kOutputError;
+    }
+    std::printf(
+        "\n  recorded %s map %s (mean of %zu frames, threshold %.2f kPa, %s): CA %.0f mm^2, PP "
+        "%.2f kPa, MP %.2f kPa\n"
+        "    against the simulation: loaded sensors %d sim, %d recorded, %d both (overlap "
+        "%.2f); difference RMS %.2f kPa, mean %+.2f kPa; centres of pressure %.1f mm apart, "
+        "peaks %.1f mm; %s\n",
+        r.support.c_str(), r.path.c_str(), r.frames, th, how.c_str(), pm.ca_mm2, pm.pp_kpa,
+        pm.mp_kpa, c.loaded_sim, c.loaded_rec, c.loaded_both, c.overlap, c.rms_kpa, c.mean_kpa,
+        c.cop_offset_mm, c.peak_offset_mm, png.c_str());
+  }
+  // compare with the measurement of the same configuration
+  if (!tables_error.empty())
+    std::printf("\n  measured tables not read (%s): no comparison\n", tables_error.c_str());
+  else if (measured)
+    print_table(frame, *measured);
+  else
+    std::printf("\n  no measurement of %s: nothing to compare (a blind prediction)\n",
+                frame.configuration.c_str());
   std::printf(
       "\n  time: build and mesh %.1f s, solve %.1f s, measure %.1f s, write %.1f s; "
       "outputs in %s\n",

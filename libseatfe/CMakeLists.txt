@@ -35,6 +35,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/measure/tissue_roi.cpp
   src/measure/frame.cpp
   src/measure/frame_comparison.cpp
+  src/measure/map_comparison.cpp
   src/build/seat.cpp
   src/build/seat_frame.cpp
   src/build/anthropometry.cpp

@@ -378,9 +378,20 @@ TEST(Cli, ReplaysARecordedMapCorrectedByTheLoadCells) {
 TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   const std::string data = std::string(SEATFE_SOURCE_DIR) + "/data";
   const std::string out = tmp("run_spa5");
+  // a recorded seat pan map beside it: 48 x 48 sensors, a block of 10 x 8 at 0.2 N/cm^2 = 2 kPa
+  // (CA 80 x 161.29 mm^2, PP = MP = 2 kPa: no measurement of SPA5, so not corrected)
+  std::string xs =
+      "Units:\tN/cm2\nThreshold:\t0.07\nFrame:\t1\nRows:\t48\nColumns:\t48\n"
+      "Sensel Width (cm):\t1.27\nSensels:\n";
+  for (int i = 0; i < 48; ++i)
+    for (int j = 0; j < 48; ++j)
+      xs +=
+          std::string(i >= 5 && i < 15 && j >= 20 && j < 28 ? "0.2" : "0") + (j < 47 ? "\t" : "\n");
+  const std::string rec = tmp("run_spa5_recorded.txt");
+  write(rec, xs);
   // a configuration without a measurement, briefly (not settled): outputs and no comparison
-  const auto r =
-      run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " + out);
+  const auto r = run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " +
+                     out + " --recorded SP=" + rec + ",flip-cols");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("12 segments, 11 joints, 80.000 kg"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no measurement of SPA5_SP2BA100"), std::string::npos) << r.out;
@@ -389,6 +400,30 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   EXPECT_EQ(f.configuration, "SPA5_SP2BA100");
   EXPECT_TRUE(f.forces.has_value());
   EXPECT_TRUE(fs::exists(out + "/SPA5_SP2BA100_SP.png"));
+  EXPECT_NE(r.out.find("(mean of 1 frames, threshold 0.70 kPa, not corrected: no measured "
+                       "force): CA 12903 mm^2, PP 2.00 kPa, MP 2.00 kPa"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("80 recorded"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out + "/SPA5_SP2BA100_SP_vs_recorded.png"));
+  {  // IHDR: 48 + 2 + 48 sensors of 8 pixels wide, 48 high
+    std::ifstream png(out + "/SPA5_SP2BA100_SP_vs_recorded.png", std::ios::binary);
+    unsigned char h[24] = {};
+    png.read(reinterpret_cast<char*>(h), 24);
+    EXPECT_EQ((h[16] << 24) | (h[17] << 16) | (h[18] << 8) | h[19], 784);
+    EXPECT_EQ((h[20] << 24) | (h[21] << 16) | (h[22] << 8) | h[23], 384);
+  }
+  // a recording of another layout stops before the solve
+  const std::string small = tmp("run_spa5_small.txt");
+  write(small,
+        "Units:\tkPa\nFrame:\t1\nRows:\t2\nColumns:\t3\nSensel Width (cm):\t1.27\nSensels:\n"
+        "1 2 3\n4 5 6\n");
+  const auto wrong = run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " +
+                         out + " --recorded SP=" + small);
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.out.find("the recorded map has 2 x 3 sensors"), std::string::npos) << wrong.out;
+  EXPECT_EQ(wrong.out.find("solve:"), std::string::npos) << wrong.out;
+  EXPECT_EQ(run("run --spa 5 --recorded FS=" + small + " --data " + data).code, 1);
   // usage and input errors
   EXPECT_EQ(run("run").code, 1);
   EXPECT_EQ(run("run --spa 5 " + data + "/scenarios/SPA0.toml").code, 1);  // both

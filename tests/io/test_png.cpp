@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "seatfe/core/error.hpp"
 #include "seatfe/io/png_writer.hpp"
 
 using namespace seatfe;
@@ -74,4 +75,54 @@ TEST(Png, PressureMapDecodesToItsPixels) {
   EXPECT_EQ(px(5, 3)[1], 255);
   EXPECT_EQ(px(5, 3)[2], 255);
   EXPECT_EQ(raw[0], 0);  // filter type 0
+}
+
+namespace {
+/// Width, height and the raw (filter byte + RGB) rows of a small PNG of seatfe's writer (one
+/// stored deflate block, as the test above decodes it).
+struct Decoded {
+  std::uint32_t w = 0, h = 0;
+  std::vector<std::uint8_t> raw;
+  const std::uint8_t* px(int x, int y) const {
+    return &raw[std::size_t(y) * (1 + 3 * w) + 1 + 3 * std::size_t(x)];
+  }
+};
+Decoded decode(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(f)), {});
+  Decoded d;
+  for (std::size_t p = 8; p + 12 <= b.size();) {
+    const std::uint32_t n = be32(b, p);
+    const std::string type(b.begin() + std::ptrdiff_t(p + 4), b.begin() + std::ptrdiff_t(p + 8));
+    if (type == "IHDR") d.w = be32(b, p + 8), d.h = be32(b, p + 12);
+    if (type == "IDAT") {
+      const std::size_t len = b[p + 8 + 3] | (b[p + 8 + 4] << 8);
+      d.raw.assign(b.begin() + std::ptrdiff_t(p + 15), b.begin() + std::ptrdiff_t(p + 15 + len));
+    }
+    p += 12 + n;
+  }
+  return d;
+}
+}  // namespace
+
+TEST(Png, TwoMapsSideBySideShareOneScale) {
+  measure::PressureMap sim(2, 3, 12.7), rec(2, 2, 12.7);
+  sim.at(0, 0) = 10.0;  // the larger peak: red
+  rec.at(1, 1) = 10.0;  // the same value on the right: red too (one scale)
+  rec.at(0, 0) = 5.0;   // half the peak: neither red nor white
+  const std::string path = ::testing::TempDir() + "/pair.png";
+  io::write_pressure_pair_png(path, sim, rec, 1, 0.7);
+  const Decoded d = decode(path);
+  EXPECT_EQ(d.w, 3u + 2u + 2u);  // 3 columns, two sensors of gap, 2 columns
+  EXPECT_EQ(d.h, 2u);
+  ASSERT_EQ(d.raw.size(), 2u * (1 + 3 * 7));
+  auto rgb = [&](int x, int y) { return std::vector<int>(d.px(x, y), d.px(x, y) + 3); };
+  EXPECT_EQ(rgb(0, 0), (std::vector<int>{255, 0, 0}));
+  EXPECT_EQ(rgb(6, 1), (std::vector<int>{255, 0, 0}));  // the recorded peak, same colour
+  EXPECT_NE(rgb(5, 0), (std::vector<int>{255, 0, 0}));
+  EXPECT_NE(rgb(5, 0), (std::vector<int>{255, 255, 255}));
+  EXPECT_EQ(rgb(3, 0), (std::vector<int>{255, 255, 255}));  // the gap
+  EXPECT_EQ(rgb(4, 1), (std::vector<int>{255, 255, 255}));
+  measure::PressureMap tall(3, 2, 12.7);
+  EXPECT_THROW(io::write_pressure_pair_png(path, sim, tall, 1, 0.7), InputError);
 }

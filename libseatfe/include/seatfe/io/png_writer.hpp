@@ -20,6 +20,12 @@ void write_png(const std::string& path, int width, int height,
 void write_pressure_png(const std::string& path, const measure::PressureMap& map, int scale = 8,
                         double max_kpa = 0.0, double threshold_kpa = 0.0);
 
+/// Two maps of the same number of rows side by side (a simulated and a recorded one), two
+/// sensors of white between them, one colour scale up to the larger of the two peaks.
+void write_pressure_pair_png(const std::string& path, const measure::PressureMap& left,
+                             const measure::PressureMap& right, int scale = 8,
+                             double threshold_kpa = 0.0);
+
 /// CRC-32 of PNG chunks (ISO 3309 polynomial), exposed for tests.
 std::uint32_t crc32(const std::uint8_t* data, std::size_t n, std::uint32_t crc = 0);
 
