@@ -225,6 +225,19 @@ int main(int argc, char** argv) {
   CHECK(nn > 1000, "the coarse body and seat have nodes (%zu)", nn);
   OK(seatfe_is_seating(seat, &is_seating));
   CHECK(is_seating == 1, "a seating model");
+  {
+    /* a measured dimension changes the body: wider thighs, another mesh */
+    const char* names[] = {"thigh_circumference"};
+    const double mm[] = {700.0};
+    seatfe_model* wide = NULL;
+    size_t ne = 0, ne_wide = 0;
+    OK(seatfe_build_seating_dims(0.0, 100.0, 1.74, 80.0, 1, names, mm, argv[1], SEATFE_COARSE_BODY,
+                                 &wide));
+    OK(seatfe_element_count(seat, &ne));
+    OK(seatfe_element_count(wide, &ne_wide));
+    CHECK(ne_wide > ne, "wider thighs, more elements (%zu against %zu)", ne_wide, ne);
+    OK(seatfe_free(wide));
+  }
   CHECK(seatfe_support_force(seat, SEATFE_SEAT_PAN, SEATFE_GLOBAL, f) == SEATFE_ERROR_NOT_AVAILABLE,
         "no forces before the run");
   OK(seatfe_set_end_time(seat, 0.05)); /* 3 mm of fall and the first 20 ms on the cushion */

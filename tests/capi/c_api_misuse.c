@@ -80,6 +80,16 @@ int main(int argc, char** argv) {
          "flags");
   EXPECT(seatfe_build_seating(0, 100, 1.74, 80, "/nonexistent", 0, &m), SEATFE_ERROR_INPUT,
          "/nonexistent");
+  {
+    const char* names[] = {"thigh_girth"};
+    const double mm[] = {600.0};
+    EXPECT(seatfe_build_seating_dims(0, 100, 1.74, 80, 1, names, mm, argv[1], 0, &m),
+           SEATFE_ERROR_INPUT, "unknown body dimension \"thigh_girth\"");
+    names[0] = "thigh_circumference";
+    EXPECT(seatfe_build_seating_dims(0, 100, 1.74, 80, 1, names, NULL, argv[1], 0, &m),
+           SEATFE_ERROR_NULL_ARGUMENT, "dimension values");
+    if (m != NULL) ++failures, fprintf(stderr, "a failed build leaves *model NULL\n");
+  }
 
   /* a good deck, used wrongly */
   snprintf(path, sizeof path, "%s/examples/foam_block_dead_load.k", argv[1]);

@@ -95,6 +95,15 @@ SEATFE_API seatfe_status seatfe_build_seating(double spa_deg, double sp2ba_deg, 
                                               double mass_kg, const char* data_dir, int flags,
                                               seatfe_model** model);
 
+/** The same with measured body dimensions replacing the ones scaled from stature and mass:
+ *  n_dims pairs names[k] (e.g. "thigh_circumference"; docs/user-guide.md "Body dimensions")
+ *  and mm[k]. An unknown name or a length outside 0..3000 mm: SEATFE_ERROR_INPUT naming it. */
+SEATFE_API seatfe_status seatfe_build_seating_dims(double spa_deg, double sp2ba_deg,
+                                                   double stature_m, double mass_kg, size_t n_dims,
+                                                   const char* const* names, const double* mm,
+                                                   const char* data_dir, int flags,
+                                                   seatfe_model** model);
+
 /** Frees a model and everything read from it (names returned by seatfe_metric_at too).
  *  NULL is allowed and does nothing; a handle freed twice gives SEATFE_ERROR_INVALID_HANDLE. */
 SEATFE_API seatfe_status seatfe_free(seatfe_model* model);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "handle.hpp"
+#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/contact/contact_system.hpp"
 #include "seatfe/io/keyword_reader.hpp"
 #include "seatfe/io/scenario.hpp"
@@ -129,10 +130,22 @@ seatfe_status seatfe_load_scenario(const char* path, const char* data_dir, int f
 seatfe_status seatfe_build_seating(double spa_deg, double sp2ba_deg, double stature_m,
                                    double mass_kg, const char* data_dir, int flags,
                                    seatfe_model** model) {
+  return seatfe_build_seating_dims(spa_deg, sp2ba_deg, stature_m, mass_kg, 0, nullptr, nullptr,
+                                   data_dir, flags, model);
+}
+
+seatfe_status seatfe_build_seating_dims(double spa_deg, double sp2ba_deg, double stature_m,
+                                        double mass_kg, size_t n_dims, const char* const* names,
+                                        const double* mm, const char* data_dir, int flags,
+                                        seatfe_model** model) {
   return guarded("seatfe_build_seating", [&] {
     const char* fn = "seatfe_build_seating";
     if (auto s = need(model, fn, "the model pointer")) return s;
     *model = nullptr;
+    if (n_dims > 0) {
+      if (auto st = need(names, fn, "the dimension names")) return st;
+      if (auto st = need(mm, fn, "the dimension values")) return st;
+    }
     if (auto s = capi::check_flags(flags, fn)) return s;
     if (!std::isfinite(spa_deg) || !std::isfinite(sp2ba_deg))
       return fail(SEATFE_ERROR_INVALID_ARGUMENT,
@@ -146,9 +159,15 @@ seatfe_status seatfe_build_seating(double spa_deg, double sp2ba_deg, double stat
                                                      std::to_string(mass_kg) +
                                                      " kg is outside 10..300 kg (give kilograms)");
     const std::string data = capi::data_folder(data_dir);
-    auto m = capi::build_case(study::case_from_angles(spa_deg, sp2ba_deg, stature_m, mass_kg,
-                                                      data + "/foam/seat_foam_estimated.csv"),
-                              data, flags);
+    study::SeatingCase c = study::case_from_angles(spa_deg, sp2ba_deg, stature_m, mass_kg,
+                                                   data + "/foam/seat_foam_estimated.csv");
+    for (size_t k = 0; k < n_dims; ++k) {  // measured dimensions replace the scaled (BD-2)
+      if (!names[k])
+        return fail(SEATFE_ERROR_NULL_ARGUMENT,
+                    std::string(fn) + ": dimension name " + std::to_string(k) + " is NULL");
+      build::set_dimension(c.body.dims, names[k], mm[k]);
+    }
+    auto m = capi::build_case(std::move(c), data, flags);
     *model = capi::register_model(std::move(m));
     return SEATFE_OK;
   });

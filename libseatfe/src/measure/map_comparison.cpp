@@ -74,8 +74,8 @@ MapComparison compare_maps(const PressureMap& sim, const PressureMap& rec, doubl
   const bool cs = centre(sim, th, c.cop_sim_row_mm, c.cop_sim_col_mm);
   const bool cr = centre(rec, th_rec, c.cop_rec_row_mm, c.cop_rec_col_mm);
   if (cs && cr)
-    c.cop_offset_mm = std::hypot(c.cop_sim_row_mm - c.cop_rec_row_mm,
-                                 c.cop_sim_col_mm - c.cop_rec_col_mm);
+    c.cop_offset_mm =
+        std::hypot(c.cop_sim_row_mm - c.cop_rec_row_mm, c.cop_sim_col_mm - c.cop_rec_col_mm);
   const int ps = peak_index(sim), pr = peak_index(rec);
   c.peak_offset_mm =
       sim.pitch * std::hypot(ps / sim.cols - pr / rec.cols, ps % sim.cols - pr % rec.cols);
