@@ -13,6 +13,7 @@
 
 #include "seatfe/io/frame_json.hpp"
 #include "seatfe/io/keyword_reader.hpp"
+#include "seatfe/io/keyword_writer.hpp"
 #include "seatfe_lcm/comparison_result.hpp"
 #include "seatfe_lcm/force_frame.hpp"
 #include "seatfe_lcm/metrics_frame.hpp"
@@ -391,7 +392,7 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   write(rec, xs);
   // a configuration without a measurement, briefly (not settled): outputs and no comparison
   const auto r = run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " +
-                     out + " --recorded SP=" + rec + ",flip-cols");
+                     out + " --recorded SP=" + rec + ",flip-cols --deck " + out + "/seating.k");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("12 segments, 11 joints, 80.000 kg"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no measurement of SPA5_SP2BA100"), std::string::npos) << r.out;
@@ -400,6 +401,17 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   EXPECT_EQ(f.configuration, "SPA5_SP2BA100");
   EXPECT_TRUE(f.forces.has_value());
   EXPECT_TRUE(fs::exists(out + "/SPA5_SP2BA100_SP.png"));
+  {  // the built model as a deck (body, seat, contacts, the moving foot support with its
+     // friction): it reads back as the same model
+    const seatfe::Model deck = seatfe::io::read_keyword_file(out + "/seating.k");
+    EXPECT_GT(deck.num_elements(), 10000u);
+    ASSERT_EQ(deck.rigid_walls.size(), 1u);
+    EXPECT_DOUBLE_EQ(deck.rigid_walls[0].friction, 0.4);  // experiment.md: foot support 0.4
+    EXPECT_NE(deck.rigid_walls[0].motion_curve, 0);       // the raise (ST-4)
+    EXPECT_EQ(seatfe::io::write_keyword_string(deck),
+              seatfe::io::write_keyword_string(seatfe::io::read_keyword_string(
+                  seatfe::io::write_keyword_string(deck), "again.k")));
+  }
   EXPECT_NE(r.out.find("(mean of 1 frames, threshold 0.70 kPa, not corrected: no measured "
                        "force): CA 12903 mm^2, PP 2.00 kPa, MP 2.00 kPa"),
             std::string::npos)

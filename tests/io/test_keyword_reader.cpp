@@ -128,6 +128,7 @@ TEST(KeywordReader, ContactKeywords) {
   EXPECT_EQ(m.rigid_walls[2].shape, RigidWall::Shape::FlatFinite);
   EXPECT_EQ(m.rigid_walls[2].len_l, 5.0);
   EXPECT_EQ(m.rigid_walls[2].motion_kind, 0);
+  EXPECT_EQ(m.rigid_walls[2].friction, 0.4);  // FRIC, field 7 of card 2 (CT-7)
 }
 
 TEST(KeywordReader, RigidMaterialAndInitialVelocity) {

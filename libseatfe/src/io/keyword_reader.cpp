@@ -936,9 +936,13 @@ struct Reader {
     w.shape = shape;
     w.node_set = c1.integer(0);
     if (c1.integer(1) || c1.integer(2)) c1.fail(c1.integer(1) ? 1 : 2, "not supported (must be 0)");
-    Card c2(*b.cards[1], b.name, k8x10, {"XT", "YT", "ZT", "XH", "YH", "ZH"});
+    // FRIC in field 7 of card 2, as Radioss's LS-DYNA reader takes it (contact.md, CT-7)
+    Card c2(*b.cards[1], b.name, k8x10, {"XT", "YT", "ZT", "XH", "YH", "ZH", "FRIC"});
     w.tail = Vec3(c2.real(0), c2.real(1), c2.real(2));
     w.head = Vec3(c2.real(3), c2.real(4), c2.real(5));
+    const double fr = c2.real(6);
+    if (fr < 0.0) c2.fail(6, "must be >= 0");
+    w.friction = fr >= 1.0 ? 1e6 : fr;  // FRIC = 1: no sliding, as *RIGIDWALL_PLANAR
     if (shape == RigidWall::Shape::Sphere) {
       Card c3(*b.cards[2], b.name, k8x10, {"RADSPH"});
       w.radius = c3.real_required(0);

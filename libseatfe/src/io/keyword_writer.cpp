@@ -260,15 +260,16 @@ void write_keyword(const Model& m, std::ostream& out) {
           << v3(w.edge) << "," << num(w.len_l) << "," << num(w.len_m) << "\n";
       continue;
     }
-    if (w.friction != 0.0 || w.stiffness_scale != 1.0)
+    if (w.stiffness_scale != 1.0)
       throw InputError("", "rigid wall " + id(w.id) +
-                               ": *RIGIDWALL_GEOMETRIC has no friction or "
-                               "stiffness scale to write them in");
+                               ": *RIGIDWALL_GEOMETRIC has no stiffness scale to write it in");
     const bool sphere = w.shape == RigidWall::Shape::Sphere;
     out << "*RIGIDWALL_GEOMETRIC_" << (sphere ? "SPHERE" : "FLAT") << (moving ? "_MOTION" : "")
         << "\n"
         << id(w.node_set) << "\n"
-        << v3(w.tail) << "," << v3(w.head) << "\n";
+        << v3(w.tail) << "," << v3(w.head);
+    if (w.friction != 0.0) out << "," << num(w.friction >= 1.0 ? 1.0 : w.friction);  // FRIC
+    out << "\n";
     if (sphere)
       out << num(w.radius) << "\n";
     else

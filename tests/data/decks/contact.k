@@ -69,7 +69,7 @@ upper parts
 5,1,0,0,-1
 *RIGIDWALL_GEOMETRIC_FLAT_MOTION
 3
-0,0,-2,0,0,-1
+0,0,-2,0,0,-1,0.4
 1,0,0,5,5
 5,0,0,0,1
 *END
