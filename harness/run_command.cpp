@@ -258,6 +258,7 @@ int run_command(const std::vector<std::string>& args) {
     if (!scenario_path.empty()) {
       const io::Scenario scn = io::read_scenario(scenario_path);
       sc = study::case_from_scenario(scn);
+      dims.insert(dims.begin(), scn.dimensions.begin(), scn.dimensions.end());
       stature = scn.stature_m;
       mass = scn.mass_kg;
       if (method.empty()) method = scn.method;
@@ -268,7 +269,9 @@ int run_command(const std::vector<std::string>& args) {
       sc = study::case_from_angles(spa, sp2ba, stature, mass,
                                    data + "/foam/seat_foam_estimated.csv");
     }
-    for (const auto& [name, mm] : dims) build::set_dimension(sc.body.dims, name, mm);  // BD-2
+    // the scenario's first (already applied: setting them again changes nothing), then the
+    // command line's, which win (BD-2)
+    for (const auto& [name, mm] : dims) build::set_dimension(sc.body.dims, name, mm);
     sc.settle_time_s = settle;
     sc.dt2ms = dt2ms;
     quasi_static = method == "quasi-static";  // the command line wins over the scenario
@@ -279,6 +282,11 @@ int run_command(const std::vector<std::string>& args) {
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
                 quasi_static ? "quasi-static" : "explicit settling");
+    if (!dims.empty()) {  // measured dimensions in place of the scaled ones (BD-2)
+      std::printf("  measured dimensions:");
+      for (const auto& [name, mm] : dims) std::printf(" %s %.1f mm", name.c_str(), mm);
+      std::printf("\n");
+    }
     for (RecordedOption& r : recorded) {  // read before the solve: a bad file stops here
       const io::XsensorFile xs = io::read_xsensor(r.path);
       if (xs.frames.empty()) throw InputError(r.path, "the export has no frame");

@@ -392,9 +392,11 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   write(rec, xs);
   // a configuration without a measurement, briefly (not settled): outputs and no comparison
   const auto r = run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " +
-                     out + " --recorded SP=" + rec + ",flip-cols --deck " + out + "/seating.k");
+                     out + " --recorded SP=" + rec + ",flip-cols --deck " + out +
+                     "/seating.k --dim it_distance=112");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("12 segments, 11 joints, 80.000 kg"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("measured dimensions: it_distance 112.0 mm"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no measurement of SPA5_SP2BA100"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("time: build and mesh"), std::string::npos) << r.out;
   const auto f = seatfe::io::read_frame_json_file(out + "/SPA5_SP2BA100.json");
