@@ -174,9 +174,10 @@ int run_command(const std::vector<std::string>& args) {
   std::string method;  // from the command line; empty: the scenario's (explicit without one)
   double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
   double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
-  double it_sliding = -1.0;                          // < 0: the body's default
-  std::vector<std::pair<std::string, double>> dims;  // --dim NAME=MM
-  std::vector<RecordedOption> recorded;              // --recorded SUPPORT=FILE
+  double it_sliding = -1.0;                                // < 0: the body's default
+  std::vector<std::pair<std::string, double>> dims;        // --dim NAME=MM
+  std::vector<std::pair<std::string, double>> shown_dims;  // the scenario's, then --dim's
+  std::vector<RecordedOption> recorded;                    // --recorded SUPPORT=FILE
   int threads = 0;
   std::string lcm_url, trial = "run";
   double lcm_rate = 10.0;
@@ -258,7 +259,7 @@ int run_command(const std::vector<std::string>& args) {
     if (!scenario_path.empty()) {
       const io::Scenario scn = io::read_scenario(scenario_path);
       sc = study::case_from_scenario(scn);
-      dims.insert(dims.begin(), scn.dimensions.begin(), scn.dimensions.end());
+      shown_dims = scn.dimensions;  // applied by case_from_scenario
       stature = scn.stature_m;
       mass = scn.mass_kg;
       if (method.empty()) method = scn.method;
@@ -269,9 +270,9 @@ int run_command(const std::vector<std::string>& args) {
       sc = study::case_from_angles(spa, sp2ba, stature, mass,
                                    data + "/foam/seat_foam_estimated.csv");
     }
-    // the scenario's first (already applied: setting them again changes nothing), then the
-    // command line's, which win (BD-2)
+    // the command line's after the scenario's: they win (BD-2)
     for (const auto& [name, mm] : dims) build::set_dimension(sc.body.dims, name, mm);
+    shown_dims.insert(shown_dims.end(), dims.begin(), dims.end());
     sc.settle_time_s = settle;
     sc.dt2ms = dt2ms;
     quasi_static = method == "quasi-static";  // the command line wins over the scenario
@@ -282,9 +283,9 @@ int run_command(const std::vector<std::string>& args) {
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
                 quasi_static ? "quasi-static" : "explicit settling");
-    if (!dims.empty()) {  // measured dimensions in place of the scaled ones (BD-2)
+    if (!shown_dims.empty()) {  // measured dimensions in place of the scaled ones (BD-2)
       std::printf("  measured dimensions:");
-      for (const auto& [name, mm] : dims) std::printf(" %s %.1f mm", name.c_str(), mm);
+      for (const auto& [name, mm] : shown_dims) std::printf(" %s %.1f mm", name.c_str(), mm);
       std::printf("\n");
     }
     for (RecordedOption& r : recorded) {  // read before the solve: a bad file stops here

@@ -127,19 +127,13 @@ seatfe_status seatfe_load_scenario(const char* path, const char* data_dir, int f
   });
 }
 
-seatfe_status seatfe_build_seating(double spa_deg, double sp2ba_deg, double stature_m,
-                                   double mass_kg, const char* data_dir, int flags,
-                                   seatfe_model** model) {
-  return seatfe_build_seating_dims(spa_deg, sp2ba_deg, stature_m, mass_kg, 0, nullptr, nullptr,
-                                   data_dir, flags, model);
-}
-
-seatfe_status seatfe_build_seating_dims(double spa_deg, double sp2ba_deg, double stature_m,
-                                        double mass_kg, size_t n_dims, const char* const* names,
-                                        const double* mm, const char* data_dir, int flags,
-                                        seatfe_model** model) {
-  return guarded("seatfe_build_seating", [&] {
-    const char* fn = "seatfe_build_seating";
+namespace {
+/// Both seating builders from angles; `fn` names the one called in messages.
+seatfe_status build_seating(const char* fn, double spa_deg, double sp2ba_deg, double stature_m,
+                            double mass_kg, size_t n_dims, const char* const* names,
+                            const double* mm, const char* data_dir, int flags,
+                            seatfe_model** model) {
+  return guarded(fn, [&] {
     if (auto s = need(model, fn, "the model pointer")) return s;
     *model = nullptr;
     if (n_dims > 0) {
@@ -171,6 +165,22 @@ seatfe_status seatfe_build_seating_dims(double spa_deg, double sp2ba_deg, double
     *model = capi::register_model(std::move(m));
     return SEATFE_OK;
   });
+}
+}  // namespace
+
+seatfe_status seatfe_build_seating(double spa_deg, double sp2ba_deg, double stature_m,
+                                   double mass_kg, const char* data_dir, int flags,
+                                   seatfe_model** model) {
+  return build_seating("seatfe_build_seating", spa_deg, sp2ba_deg, stature_m, mass_kg, 0, nullptr,
+                       nullptr, data_dir, flags, model);
+}
+
+seatfe_status seatfe_build_seating_dims(double spa_deg, double sp2ba_deg, double stature_m,
+                                        double mass_kg, size_t n_dims, const char* const* names,
+                                        const double* mm, const char* data_dir, int flags,
+                                        seatfe_model** model) {
+  return build_seating("seatfe_build_seating_dims", spa_deg, sp2ba_deg, stature_m, mass_kg, n_dims,
+                       names, mm, data_dir, flags, model);
 }
 
 seatfe_status seatfe_free(seatfe_model* model) {

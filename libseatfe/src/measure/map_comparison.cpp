@@ -2,6 +2,7 @@
 #include "seatfe/measure/map_comparison.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "seatfe/core/error.hpp"
