@@ -125,6 +125,45 @@ TEST(ContactTangent, DeformablePairUpToNormalRotation) {
   }
 }
 
+// Nodes tied 0.1 above a ridge (CT-9) whose closest points lie on the ridge's edge, not inside a
+// facet: with the interpolated normal (CT-2a) the gap's gradient there is n - (n . t) t, not the
+// facet's (n . nf) nf, which is 0.2 (sin 11.3 deg) off and stalled Newton on the seated body's
+// sliding interface (study.md ST-2): that gradient gives 0.35 of |K v| here. What is left is
+// the neglected variation of the interpolated normal, (x - c) . dn, with |x - c| = 0.2 the tie's
+// gap and n turning 11.3 deg over a facet: 0.015 on the slave's columns, 0.03 on all.
+TEST(ContactTangent, TiedNodesOverARidgeEdge) {
+  BoxSpec lo;
+  lo.size = Vec3(4, 6, 2);
+  lo.origin = Vec3(0, 0, -2);
+  lo.divisions = {2, 3, 1};
+  BoxSpec up;
+  up.origin = Vec3(1.5, 2.5, 0.5);
+  up.size = Vec3(1, 1, 1);
+  up.divisions = {2, 1, 1};  // bottom nodes at x = 1.5, 2 (over the ridge) and 2.5
+  Model m = test::two_blocks_in_contact(lo, up);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
+        std::abs(m.coords[i].z()) < 1e-12)
+      m.coords[i].z() = 0.4;  // the ridge: slopes of 0.2 either side
+  m.contacts[0].tiebreak = true;
+  m.contacts[0].tie_tolerance = 0.25;
+  contact::ContactOptions o;
+  o.scheme = contact::Scheme::Implicit;
+  o.smooth_normals = true;
+  contact::ContactSystem cs(m, {}, o);
+  std::vector<double> x = coords(m);
+  std::vector<char> slave(x.size(), 0), all(x.size(), 1);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    if (m.node_ids[i] >= 1000) {
+      x[3 * i + 2] -= 0.01;  // pressed 0.01 towards the ridge: the ties carry force
+      x[3 * i] += 0.003;
+      for (int k = 0; k < 3; ++k) slave[3 * i + k] = 1;
+    }
+  EXPECT_LT(tangent_error(cs, x, slave, 4), 2.5e-2);
+  EXPECT_LT(tangent_error(cs, x, all, 5), 5e-2);
+  EXPECT_EQ(cs.results()[0].active_nodes, 6);
+}
+
 // A block sliding over a ridge between two master facets 11.3 degrees apart (CT-2a): its bottom
 // nodes cross the ridge at x = 2 when the block's centre is at 2.25. With the interpolated master
 // normal the force on the block is continuous there; with the facets' own normals its x part
@@ -169,4 +208,53 @@ TEST(ContactNormal, ForceIsContinuousAcrossARidge) {
   }
 }
 
+}  // namespace
+
+namespace {
+// Held pairs (CT-2b): a block pressed 0.01 into a ridge (facets' own normals, so the force's x
+// part changes sign where the closest facet does, at x = 2). With the pairs held, its bottom
+// nodes moved 1e-4 past the ridge keep the facet they were found on (within 1e-3 of its size
+// past its edge); after hold_pairs(true) clears them, the next evaluation finds the other side.
+TEST(ContactHold, HeldPairsKeepTheirFacetUntilCleared) {
+  BoxSpec lo;
+  lo.size = Vec3(4, 6, 2);
+  lo.origin = Vec3(0, 0, -2);
+  lo.divisions = {2, 3, 1};
+  BoxSpec up;
+  up.origin = Vec3(2.0, 2.5, 5.0);
+  up.size = Vec3(0.5, 1, 1);
+  up.divisions = {1, 1, 1};
+  Model m = test::two_blocks_in_contact(lo, up);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
+        std::abs(m.coords[i].z()) < 1e-12)
+      m.coords[i].z() = 0.4;
+  contact::ContactOptions o;
+  o.scheme = contact::Scheme::Implicit;
+  contact::ContactSystem cs(m, {}, o);
+  auto force = [&](double centre) {
+    std::vector<double> x = coords(m), f(x.size(), 0.0);
+    for (std::size_t i = 0; i < m.num_nodes(); ++i)
+      if (m.node_ids[i] >= 1000) {
+        x[3 * i] += centre - 2.25;
+        x[3 * i + 2] += 0.39 - 5.0;  // 0.01 into the ridge
+      }
+    cs.evaluate(x.data(), 1.0, f);
+    return cs.results()[0].force_on_slave;
+  };
+  const double e = 1e-4;
+  const Vec3 free_left = force(2.25 - e), free_right = force(2.25 + e);
+  ASSERT_GT(free_left.z(), 0.0);
+  ASSERT_LT(free_left.x() * free_right.x(), 0.0);  // the facet switches without holding
+  cs.hold_pairs(true);
+  const Vec3 left = force(2.25 - e), held = force(2.25 + e);
+  EXPECT_NEAR(left.x(), free_left.x(), 1e-12 * free_left.norm());
+  EXPECT_GT(left.x() * held.x(), 0.0);  // kept the left facet past the ridge
+  EXPECT_NEAR(held.z(), left.z(), 0.01 * left.z());
+  cs.hold_pairs(true);  // cleared: searched again
+  const Vec3 again = force(2.25 + e);
+  EXPECT_NEAR(again.x(), free_right.x(), 1e-12 * free_right.norm());
+  cs.hold_pairs(false);
+  EXPECT_NEAR(force(2.25 - e).x(), free_left.x(), 1e-12 * free_left.norm());
+}
 }  // namespace

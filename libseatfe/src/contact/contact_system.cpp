@@ -138,7 +138,9 @@ struct Pair {
   int seg = -1;
   std::array<double, 4> w{};
   Vec3 n = Vec3::Zero();
-  Vec3 nf = Vec3::Zero();  // the facet's own normal: the gap's gradient is (n . nf) nf (CT-2a)
+  // the gap's gradient d g / d x_slave: (n . nf) nf inside a facet (nf its own normal),
+  // n - (n . t) t on an edge along t, n at a vertex (CT-2a, CT-10)
+  Vec3 dg = Vec3::Zero();
   double k = 0.0, fn = 0.0, dF = 0.0, pen = 0.0, r = 0.0, trial = 0.0;
   double fade = 1.0;   // edge fade-out factor (CT-2)
   bool found = false;  // a closest point within the search radius
@@ -174,6 +176,7 @@ struct Pass {
   std::vector<Vec3> far_x;
   std::vector<long> far_epoch;
   std::vector<char> act;  // pair[i].active, as bytes for the serial assembly
+  std::vector<int> held;  // the master segment each node keeps while pairs are held (CT-2b)
   bool friction() const { return fs > 0.0 || fd > 0.0; }
 };
 
@@ -199,6 +202,10 @@ struct ContactSystem::Impl {
   std::vector<double> xref;
   // rigid walls by the constraint method (CT-12)
   bool kinematic = false;
+  bool hold = false;  // pairs keep their master facet between evaluations (CT-2b)
+  // how far past its held facet's edge a node may go before it is searched again, over the
+  // facet's size (CT-2b)
+  static constexpr double hold_slack = 1e-3;
   std::vector<char> kin_node;            // per model node
   std::vector<Vec3> kin_off_prev;        // walls' offsets at the last constrain_walls
   std::vector<InterfaceResult> kin_res;  // per result, from the last constrain_walls
@@ -375,6 +382,7 @@ struct ContactSystem::Impl {
       p.far_x.assign(p.nodes.size(), Vec3::Zero());
       p.far_epoch.assign(p.nodes.size(), -1);
       p.act.assign(p.nodes.size(), 0);
+      p.held.assign(p.nodes.size(), -1);
       p.g0.assign(p.nodes.size(), 0.0);
       p.enabled.assign(p.nodes.size(), 1);
       p.pair.assign(p.nodes.size(), Pair{});
@@ -551,10 +559,22 @@ struct ContactSystem::Impl {
           slip -= wall_off[p.wall] - wall_off_ref[p.wall];
         } else {
           // only master facets facing the slave node's normal are candidates (CT-2)
-          const Vec3 ns = node_normal(surfaces[p.slave_surface], i, x);
-          ++searched;
           SurfaceHit hit;
-          if (!search[msf]->closest(xp, p.radius, hit, sn, &ns)) {
+          bool got = false;
+          if (hold && p.held[i] >= 0) {  // the held facet while the node stays over it (CT-2b)
+            hit = closest_on_segment(surfaces[msf], p.held[i], x, xp);
+            const Vec3 d = xp - hit.point;
+            const double e = (d - d.dot(hit.normal) * hit.normal).norm();
+            got = hit.distance2 <= p.radius * p.radius &&
+                  e <= hold_slack * surfaces[msf].seg_size[std::size_t(p.held[i])];
+          }
+          if (!got) {
+            const Vec3 ns = node_normal(surfaces[p.slave_surface], i, x);
+            ++searched;
+            got = search[msf]->closest(xp, p.radius, hit, sn, &ns);
+            if (hold) p.held[i] = got ? hit.segment : -1;
+          }
+          if (!got) {
             if (!far_skip) continue;
             // how far is it from any segment, facing or not, up to twice the radius?
             SurfaceHit any;
@@ -569,8 +589,11 @@ struct ContactSystem::Impl {
           }
           p.far_epoch[i] = -1;  // found: no skip until a search finds nothing again
           // the gap along the outward normal (CT-2), interpolated over the facets (CT-2a)
-          q.nf = hit.normal;
+          const Vec3 nf = hit.normal;
           if (opt.smooth_normals) hit.normal = smooth_normal(surfaces[msf], *vn, sharp[msf], hit);
+          q.dg = hit.feature == 0   ? Vec3(hit.normal.dot(nf) * nf)
+                 : hit.feature == 1 ? Vec3(hit.normal - hit.normal.dot(hit.edge) * hit.edge)
+                                    : hit.normal;
           g = (xp - hit.point).dot(hit.normal);
           // a node beside the surface's edge is not over it: its force fades out smoothly with
           // the offset along the surface over a quarter of the segment size (CT-2)
@@ -660,10 +683,10 @@ struct ContactSystem::Impl {
         Mat3 M = q.dF * q.n * q.n.transpose();
         Mat3 Mr = Mat3::Zero();  // the non-symmetric rest (below)
         bool rest = false;
-        // the interpolated normal: the gap's gradient is (n . nf) nf, not n (CT-2a); the
-        // difference, dF n ((n . nf) nf - n)^T, goes with the rest
+        // the interpolated normal: the gap's gradient is q.dg, not n (CT-2a); the
+        // difference, dF n (dg - n)^T, goes with the rest
         if (K_rest && q.seg >= 0 && opt.smooth_normals) {
-          const Vec3 dg = q.n.dot(q.nf) * q.nf - q.n;
+          const Vec3 dg = q.dg - q.n;
           if (dg.squaredNorm() > 1e-24) {
             Mr = q.dF * q.n * dg.transpose();
             rest = true;
@@ -863,6 +886,10 @@ void ContactSystem::evaluate(const double* x, double dt, std::vector<double>& f,
   impl_->evaluate(x, dt, f, K, K_rest);
 }
 void ContactSystem::commit(const double* x) { impl_->commit(x); }
+void ContactSystem::hold_pairs(bool on) {
+  impl_->hold = on;
+  for (auto& p : impl_->passes) std::fill(p.held.begin(), p.held.end(), -1);
+}
 double ContactSystem::augment() { return impl_->augment(); }
 double ContactSystem::wall_work() const { return impl_->wall_work_done; }
 double ContactSystem::typical_stiffness() const {

@@ -7,8 +7,11 @@
 namespace seatfe::contact {
 
 namespace {
-/// Closest point of triangle (a, b, c) to p by its Voronoi regions; barycentric weights out.
-Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, double w[3]) {
+/// Closest point of triangle (a, b, c) to p by its Voronoi regions; barycentric weights out,
+/// and the feature that holds the point (0 the face, 1 an edge along `edge`, 2 a vertex).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, double w[3],
+                         int& feature, Vec3& edge) {
+  feature = 2;
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0.0 && d2 <= 0.0) return w[0] = 1, w[1] = w[2] = 0, a;  // vertex a
@@ -18,6 +21,7 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {  // edge ab
     const double t = d1 / (d1 - d3);
+    feature = 1, edge = ab.normalized();
     return w[0] = 1 - t, w[1] = t, w[2] = 0, Vec3(a + t * ab);
   }
   const Vec3 cp = p - c;
@@ -26,13 +30,16 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {  // edge ac
     const double t = d2 / (d2 - d6);
+    feature = 1, edge = ac.normalized();
     return w[0] = 1 - t, w[2] = t, w[1] = 0, Vec3(a + t * ac);
   }
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {  // edge bc
     const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    feature = 1, edge = (c - b).normalized();
     return w[1] = 1 - t, w[2] = t, w[0] = 0, Vec3(b + t * (c - b));
   }
+  feature = 0;
   const double den = 1.0 / (va + vb + vc);  // interior
   w[1] = vb * den;
   w[2] = vc * den;
@@ -49,7 +56,7 @@ SurfaceHit closest_on_segment(const Surface& s, int k, const double* x, const Ve
   double w[3];
   if (Surface::is_triangle(n)) {
     const Vec3 a = X(0), b = X(1), c = X(2);
-    best.point = closest_on_triangle(p, a, b, c, w);
+    best.point = closest_on_triangle(p, a, b, c, w, best.feature, best.edge);
     best.w = {w[0], w[1], w[2], 0.0};
     best.normal = (b - a).cross(c - a).normalized();
     best.distance2 = (p - best.point).squaredNorm();
@@ -60,9 +67,13 @@ SurfaceHit closest_on_segment(const Surface& s, int k, const double* x, const Ve
   int tb = 0;
   for (int t = 0; t < 4; ++t) {
     const int i = t, j = (t + 1) % 4;
-    const Vec3 q = closest_on_triangle(p, xs[i], xs[j], c, w);
+    int feature = 0;
+    Vec3 edge = Vec3::Zero();
+    const Vec3 q = closest_on_triangle(p, xs[i], xs[j], c, w, feature, edge);
     const double d2 = (p - q).squaredNorm();
     if (d2 < best.distance2) {
+      best.feature = feature;
+      best.edge = edge;
       best.distance2 = d2;
       best.point = q;
       best.w = {0.25 * w[2], 0.25 * w[2], 0.25 * w[2], 0.25 * w[2]};  // centroid: 1/4 each

@@ -750,20 +750,30 @@ struct QuasiStaticSolver::Impl {
       for (int c = 0; c < 6; ++c)
         if (body_eq[b][c] >= 0) kind[body_eq[b][c]] = c < 3 ? 1 : 2;
     double e[3] = {0, 0, 0}, n[3] = {0, 0, 0};
+    int worst = -1;  // the free equation with the largest error
     for (int k = 0; k < neq; ++k) {
       const double fd = (Rp[k] - Rm[k]) / (2 * h);
+      if (kind[k] == 0 && std::abs(fd - Kv[k]) > e[0]) worst = k;
       e[kind[k]] = std::max(e[kind[k]], std::abs(fd - Kv[k]));
       n[kind[k]] = std::max(n[kind[k]], std::abs(fd));
     }
-    return {e[0], n[0], e[1], n[1], e[2], n[2]};
+    TangentCheck c{e[0], n[0], e[1], n[1], e[2], n[2]};
+    if (worst >= 0) {
+      const int d = free_dofs[worst];
+      c.worst_node = model.node_ids[d / 3];
+      c.worst_dof = d % 3;
+    }
+    return c;
   }
   static int psetup(N_Vector uu, N_Vector, N_Vector, N_Vector, void* data) {
     auto* s = static_cast<Impl*>(data);
     if (std::getenv("SEATFE_QS_FDCHECK")) {
       const TangentCheck c = s->fd_check(N_VGetArrayPointer(uu));
-      std::fprintf(stderr, "tangent check: free %g / %g, body force %g / %g, moment %g / %g\n",
-                   c.free_error, c.free_scale, c.force_error, c.force_scale, c.moment_error,
-                   c.moment_scale);
+      std::fprintf(stderr,
+                   "tangent check: free %g / %g (worst at node %lld dof %d), body force %g / %g, "
+                   "moment %g / %g\n",
+                   c.free_error, c.free_scale, static_cast<long long>(c.worst_node), c.worst_dof,
+                   c.force_error, c.force_scale, c.moment_error, c.moment_scale);
     }
     // Reuse the factorisation while GMRES on the exact tangent needs few iterations with it;
     // refactor when the last Newton step needed more (QS-3)
@@ -994,6 +1004,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.u = u_conv;
     for (int k = 0; k < s.nfree; ++k) uf[k] = u_conv[s.free_dofs[k]];
     s.start_bodies(uf);
+    // each slave node keeps its master facet through the step unless it leaves it (CT-2b)
+    if (s.contact) s.contact->hold_pairs(s.opt.hold_contact_pairs);
     s.eta = 0.0;
     s.assembled = false;
     s.t_contact = t;

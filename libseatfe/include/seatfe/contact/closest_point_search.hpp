@@ -16,6 +16,10 @@ struct SurfaceHit {
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::Zero();  ///< outward unit normal of the facet holding the point
   double distance2 = std::numeric_limits<double>::infinity();
+  /// where on its facet the point lies: 0 inside, 1 on an edge (unit direction `edge`), 2 at a
+  /// vertex; the gap's gradient depends on it (contact.md CT-10)
+  int feature = 0;
+  Vec3 edge = Vec3::Zero();
 };
 
 class ClosestPointSearch {

@@ -138,6 +138,13 @@ class ContactSystem {
   /// converged step) with x as the new reference for slip.
   void commit(const double* x);
 
+  /// on: a slave node keeps the master facet its last search found in later evaluations, as
+  /// long as it stays within the search radius and over that facet (past its edge by at most
+  /// 1e-3 of its size), so the residual does not switch between facets that tie at an edge
+  /// within a Newton solve (CT-2b; the quasi-static solver holds them through each load step).
+  /// Every call forgets what was held: the next evaluation searches every node again.
+  void hold_pairs(bool on);
+
   /// Augmented-Lagrangian (Uzawa) update for the implicit scheme: every pair's penetration
   /// offset grows by its penetration, o <- max(0, o + delta), so the next solve carries the
   /// same force at a smaller penetration (CT-11). Returns the largest penetration before it.

@@ -46,6 +46,9 @@ struct QuasiStaticOptions {
   double contact_penalty_scale = 1.0;  ///< multiplies the SOFT = 0 stiffness (CT-4)
   /// width of the penalty law's quadratic start over the mean segment size (CT-6)
   double contact_smoothing = 0.01;
+  /// contact pairs keep their master facet through a load step while their node stays over it
+  /// (contact.md CT-2b): no switching between facets that tie at an edge within Newton's solve
+  bool hold_contact_pairs = true;
   double gap_tolerance = 0.0;
 };
 
@@ -73,6 +76,8 @@ struct TangentCheck {
   double free_error = 0, free_scale = 0;      ///< nodal equations (N per mm)
   double force_error = 0, force_scale = 0;    ///< rigid bodies' force equations
   double moment_error = 0, moment_scale = 0;  ///< rigid bodies' moment equations
+  Id worst_node = 0;  ///< the node (model id) of the nodal equation with the largest error
+  int worst_dof = 0;  ///< and its direction (0 x, 1 y, 2 z)
 };
 
 class QuasiStaticSolver {
