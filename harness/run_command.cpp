@@ -67,6 +67,8 @@ void help() {
       "  --settle S           settling time, s (default 1.0)\n"
       "  --it-sliding MM      the flesh on the pelvis within MM of an IT apex slides on the\n"
       "                       bone (frictionless, normal gap held; default 40; 0: tied)\n"
+      "  --skin MM            a membrane skin MM thick on the body (the reference model's\n"
+      "                       1 mm shells; default: the calibration file's, 0 none)\n"
       "  --mass-scaling DT    explicit: elements below this step get mass without weight\n"
       "                       (default 2e-4 s; 0: none)\n"
       "  --threads N          OpenMP threads\n"
@@ -175,6 +177,7 @@ int run_command(const std::vector<std::string>& args) {
   double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
   double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
   double it_sliding = -1.0;                                // < 0: the body's default
+  double skin = -1.0;                                      // < 0: the calibration file's
   std::vector<std::pair<std::string, double>> dims;        // --dim NAME=MM
   std::vector<std::pair<std::string, double>> shown_dims;  // the scenario's, then --dim's
   std::vector<RecordedOption> recorded;                    // --recorded SUPPORT=FILE
@@ -224,6 +227,10 @@ int run_command(const std::vector<std::string>& args) {
         it_sliding = std::stod(in.value("a radius in mm"));
         if (!(it_sliding >= 0.0 && it_sliding <= 200.0))
           throw std::invalid_argument("--it-sliding: expected 0 to 200 mm");
+      } else if (a == "--skin") {
+        skin = std::stod(in.value("a thickness in mm"));
+        if (!(skin >= 0.0 && skin <= 5.0))
+          throw std::invalid_argument("--skin: expected 0 to 5 mm");
       } else if (a == "--mass-scaling") {
         dt2ms = -std::abs(std::stod(in.value("a time step")));
       } else if (a == "--threads") {
@@ -280,6 +287,7 @@ int run_command(const std::vector<std::string>& args) {
     if (coarse) study::use_coarse_body(sc);
     if (it_sliding >= 0.0) sc.body.it_sliding_radius = it_sliding;
     study::apply_calibration(calibration, sc);
+    if (skin >= 0.0) sc.body.skin_thickness = skin;  // the command line wins
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
                 quasi_static ? "quasi-static" : "explicit settling");
@@ -339,7 +347,17 @@ int run_command(const std::vector<std::string>& args) {
         "apexes (contact %lld)\n",
         B.it_sliding_nodes, B.it_sliding_faces, sc.body.it_sliding_radius,
         static_cast<long long>(B.it_sliding_contact));
-  std::printf("  model: %zu elements, %zu nodes\n", s.model.num_elements(), s.model.num_nodes());
+  if (sc.body.skin_thickness > 0.0) {
+    std::size_t n = 0;
+    double area = 0.0;
+    for (const auto& bs : B.segments) n += bs.skin_elements, area += bs.skin_area;
+    std::printf("  skin: %zu membrane triangles, %.1f mm thick, %.2f m^2, %.2f kg (BD-10)\n", n,
+                sc.body.skin_thickness, area * 1e-6,
+                sc.body.skin_density * sc.body.skin_thickness * area * 1e3);
+  }
+  std::printf("  model: %zu elements (%zu of them skin membranes), %zu nodes\n",
+              s.model.num_elements() + s.model.shells.size(), s.model.shells.size(),
+              s.model.num_nodes());
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) {

@@ -54,6 +54,13 @@ std::map<Id, double> part_masses(const Model& m) {
     const double rho = m.find_material(m.find_part(eb.part_id)->material_id)->density;
     for (std::size_t e = 0; e < eb.size(); ++e) out[eb.part_id] += rho * reference_volume(m, k, e);
   }
+  for (const auto& sh : m.shells) {  // membranes: rho t A (EL-M6)
+    const Part* p = m.find_part(sh.part_id);
+    const Vec3 a = m.coords[std::size_t(sh.nodes[0])], b = m.coords[std::size_t(sh.nodes[1])],
+               c = m.coords[std::size_t(sh.nodes[2])];
+    out[sh.part_id] += m.find_material(p->material_id)->density *
+                       m.find_section(p->section_id)->thickness * 0.5 * (b - a).cross(c - a).norm();
+  }
   return out;
 }
 
@@ -65,8 +72,9 @@ TEST(Body, TotalMassExactAndGroupSharesAsHuang) {
   std::map<std::string, double> group;
   double total = 0.0;
   for (const auto& s : b.body.segments) {
-    const double kg =
-        (pm.at(s.bone_part) + (pm.count(s.flesh_part) ? pm.at(s.flesh_part) : 0.0)) * 1e3;
+    double kg = 0.0;
+    for (Id p : {s.bone_part, s.flesh_part, s.skin_part})
+      if (pm.count(p)) kg += pm.at(p) * 1e3;
     EXPECT_NEAR(kg, s.mass_kg, 1e-9 * 80.0) << build::to_string(s.segment);
     group[s.group] += kg;
     total += kg;
@@ -198,6 +206,55 @@ TEST(Body, RefusesImpossibleSpecs) {
   build::BodyPosture p;
   p.sp2ba_deg = 60.0;
   EXPECT_THROW(build::add_body(m, s, p), InputError);
+}
+
+// BD-10: the 1 mm membrane skin covers the exterior flesh faces (not the bones, not the
+// sliding interface inside), weighs rho t A, and each segment keeps its mass (checked above
+// with the skin's parts). Without it the model has no shells and the same segment masses.
+TEST(Body, SkinCoversTheFleshExteriorAndKeepsTheMasses) {
+  const auto& b = spa10();
+  ASSERT_GT(b.body.segments[0].skin_part, 0);
+  std::vector<Id> parts = b.body.flesh_parts;
+  parts.insert(parts.end(), b.body.bone_parts.begin(), b.body.bone_parts.end());
+  std::set<std::array<int, 3>> outside;
+  double area = 0.0;
+  for (const auto& f : exterior_faces(b.model, parts)) {
+    std::array<int, 3> k{f.nodes[0], f.nodes[1], f.nodes[2]};
+    std::sort(k.begin(), k.end());
+    outside.insert(k);
+  }
+  std::size_t n = 0;
+  for (const auto& sh : b.model.shells) {
+    std::array<int, 3> k{sh.nodes[0], sh.nodes[1], sh.nodes[2]};
+    std::sort(k.begin(), k.end());
+    EXPECT_TRUE(outside.count(k)) << "shell " << sh.id << " is not on the body's exterior";
+    const Vec3 p = b.model.coords[std::size_t(sh.nodes[0])],
+               q = b.model.coords[std::size_t(sh.nodes[1])],
+               r = b.model.coords[std::size_t(sh.nodes[2])];
+    area += 0.5 * (q - p).cross(r - p).norm();
+    ++n;
+  }
+  double listed = 0.0;
+  std::size_t listed_n = 0;
+  for (const auto& s : b.body.segments) listed += s.skin_area, listed_n += s.skin_elements;
+  EXPECT_EQ(n, listed_n);
+  EXPECT_NEAR(area, listed, 1e-9 * area);
+  // a seated adult's skin, 1.6-2.0 m^2 (body surface area by Du Bois for 1.74 m, 80 kg: 1.94)
+  EXPECT_GT(area, 1.4e6);
+  EXPECT_LT(area, 2.1e6);
+  const auto pm = part_masses(b.model);
+  double skin_kg = 0.0;
+  for (const auto& s : b.body.segments) skin_kg += pm.at(s.skin_part) * 1e3;
+  EXPECT_NEAR(skin_kg, 1.03e-9 * 1.0 * area * 1e3, 1e-9);  // 1030 kg/m^3 x 1 mm x A
+  build::BodySpec none = coarse_spec();
+  none.skin_thickness = 0.0;
+  Model m;
+  build::BodyPosture p;
+  p.spa_deg = 10.0;
+  const auto body = build::add_body(m, none, p);
+  EXPECT_TRUE(m.shells.empty());
+  for (std::size_t k = 0; k < body.segments.size(); ++k)
+    EXPECT_NEAR(body.segments[k].mass_kg, b.body.segments[k].mass_kg, 1e-12);
 }
 
 TEST(Body, TheSmallestAndLargestPeopleGetEveryBone) {

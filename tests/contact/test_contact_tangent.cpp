@@ -125,13 +125,10 @@ TEST(ContactTangent, DeformablePairUpToNormalRotation) {
   }
 }
 
-// Nodes tied 0.1 above a ridge (CT-9) whose closest points lie on the ridge's edge, not inside a
-// facet: with the interpolated normal (CT-2a) the gap's gradient there is n - (n . t) t, not the
-// facet's (n . nf) nf, which is 0.2 (sin 11.3 deg) off and stalled Newton on the seated body's
-// sliding interface (study.md ST-2): that gradient gives 0.35 of |K v| here. What is left is
-// the neglected variation of the interpolated normal, (x - c) . dn, with |x - c| = 0.2 the tie's
-// gap and n turning 11.3 deg over a facet: 0.015 on the slave's columns, 0.03 on all.
-TEST(ContactTangent, TiedNodesOverARidgeEdge) {
+// Nodes tied 0.1 above a ridge (CT-9): in the implicit scheme the gap is measured from the
+// master point of the reference configuration (small sliding, CT-9a), so the slave's columns
+// are exact; every dof's are exact up to the neglected rotation of the facets' normals.
+TEST(ContactTangent, TiedNodesOverARidgeSmallSliding) {
   BoxSpec lo;
   lo.size = Vec3(4, 6, 2);
   lo.origin = Vec3(0, 0, -2);
@@ -151,7 +148,9 @@ TEST(ContactTangent, TiedNodesOverARidgeEdge) {
   o.scheme = contact::Scheme::Implicit;
   o.smooth_normals = true;
   contact::ContactSystem cs(m, {}, o);
-  std::vector<double> x = coords(m);
+  std::vector<double> x = coords(m), f0(x.size(), 0.0);
+  cs.evaluate(x.data(), 1.0, f0);  // the reference configuration: the ties carry nothing
+  EXPECT_LT(Eigen::Map<Eigen::VectorXd>(f0.data(), Eigen::Index(f0.size())).norm(), 1e-12);
   std::vector<char> slave(x.size(), 0), all(x.size(), 1);
   for (std::size_t i = 0; i < m.num_nodes(); ++i)
     if (m.node_ids[i] >= 1000) {
@@ -159,8 +158,42 @@ TEST(ContactTangent, TiedNodesOverARidgeEdge) {
       x[3 * i] += 0.003;
       for (int k = 0; k < 3; ++k) slave[3 * i + k] = 1;
     }
-  EXPECT_LT(tangent_error(cs, x, slave, 4), 2.5e-2);
+  EXPECT_LT(tangent_error(cs, x, slave, 4), 1e-7);
   EXPECT_LT(tangent_error(cs, x, all, 5), 5e-2);
+  EXPECT_EQ(cs.results()[0].active_nodes, 6);
+}
+
+// A block pressed into a valley (CT-2a, CT-10): the bottom nodes over the valley's line are
+// below both facets' planes and project onto their shared edge, not inside a facet. With the
+// interpolated normal the gap's gradient there is n - (n . t) t; the facet formula
+// (n . nf) nf gives 0.76 of |K v| here, the edge's 0.022: what is left is the neglected
+// variation of n and of the facing area with the node.
+TEST(ContactTangent, PenetratingNodesOverAValleyEdge) {
+  BoxSpec lo;
+  lo.size = Vec3(4, 6, 2);
+  lo.origin = Vec3(0, 0, -2);
+  lo.divisions = {2, 3, 1};
+  BoxSpec up;
+  up.origin = Vec3(1.9, 2.5, -0.41);
+  up.size = Vec3(0.2, 1, 1);
+  up.divisions = {2, 1, 1};  // bottom nodes at x = 1.9, 2 (over the valley) and 2.1
+  Model m = test::two_blocks_in_contact(lo, up);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
+        std::abs(m.coords[i].z()) < 1e-12)
+      m.coords[i].z() = -0.4;  // the valley: slopes of 0.2 either side
+  contact::ContactOptions o;
+  o.scheme = contact::Scheme::Implicit;
+  o.smooth_normals = true;
+  contact::ContactSystem cs(m, {}, o);
+  std::vector<double> x = coords(m);
+  std::vector<char> slave(x.size(), 0);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    if (m.node_ids[i] >= 1000) {
+      x[3 * i] += 0.001;
+      for (int k = 0; k < 3; ++k) slave[3 * i + k] = 1;
+    }
+  EXPECT_LT(tangent_error(cs, x, slave, 6), 5e-2);
   EXPECT_EQ(cs.results()[0].active_nodes, 6);
 }
 

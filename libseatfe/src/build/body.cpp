@@ -89,6 +89,58 @@ BodySpec::BodySpec() {
   elbow = {5000.0, 0.0, 1.0e5, 0.0};
 }
 
+namespace {
+/// Membrane skin on the body's exterior (BD-10): one triangle per exterior flesh face (bone
+/// faces and the sliding interface's flesh side, on nodes from `first_split_node` on, are
+/// inside the body), one part per segment; each segment's bone and flesh density gives up the
+/// skin's mass so the segment keeps its mass.
+void add_skin(Model& m, const BodySpec& spec, std::size_t first_split_node,
+              const std::array<double, kSegments>& volume, Id first_element, Body& body) {
+  const Id sec = spec.first_id + 97, mat = spec.first_id + 59;
+  Section sc;
+  sc.id = sec;
+  sc.elform = 9;  // membrane (EL-M1): no bending
+  sc.shell = true;
+  sc.thickness = spec.skin_thickness;
+  m.sections.push_back(sc);
+  m.materials.push_back({mat, "skin", spec.skin_density,
+                         NeoHookean{spec.skin_c10, spec.flesh_pr, NeoHookean::Form::Decoupled}});
+  std::vector<Id> parts = body.flesh_parts;
+  parts.insert(parts.end(), body.bone_parts.begin(), body.bone_parts.end());
+  std::array<double, kSegments> skin_kg{};
+  Id eid = first_element;
+  for (auto& bs : body.segments) {
+    bs.skin_part = spec.first_id + 60 + static_cast<Id>(bs.segment);
+    m.parts.push_back({bs.skin_part, std::string(to_string(bs.segment)) + " skin", sec, mat});
+  }
+  for (const auto& f : exterior_faces(m, parts)) {
+    const Id pid = m.blocks[f.block].part_id;
+    const auto it = std::find_if(body.segments.begin(), body.segments.end(),
+                                 [&](const BodySegment& b) { return b.flesh_part == pid; });
+    if (it == body.segments.end()) continue;  // a bone's face: no skin on a rigid body
+    if (std::any_of(f.nodes.begin(), f.nodes.begin() + 3,
+                    [&](int q) { return static_cast<std::size_t>(q) >= first_split_node; }))
+      continue;  // the sliding interface's flesh side, inside the body
+    const Vec3 a = m.coords[f.nodes[0]], b = m.coords[f.nodes[1]], c = m.coords[f.nodes[2]];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    m.shells.push_back({eid++, it->skin_part, {f.nodes[0], f.nodes[1], f.nodes[2], f.nodes[2]}, 3});
+    it->skin_area += area;
+    ++it->skin_elements;
+    // EL-M6: the membrane's mass rho t A
+    skin_kg[static_cast<int>(it->segment)] += spec.skin_density * spec.skin_thickness * area * 1e3;
+  }
+  for (auto& bs : body.segments) {
+    const int s = static_cast<int>(bs.segment);
+    if (skin_kg[s] >= bs.mass_kg)
+      throw std::runtime_error(std::string("body: the ") + to_string(bs.segment) +
+                               " skin weighs more than the segment (skin_thickness too large)");
+    bs.density = (bs.mass_kg - skin_kg[s]) * 1e-3 / volume[s];  // t/mm^3 (BD-3, BD-10)
+    for (auto& mt : m.materials)
+      if (mt.id == bs.bone_part || mt.id == bs.flesh_part) mt.density = bs.density;
+  }
+}
+}  // namespace
+
 Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   require(
       spec.fine_size > 0 && spec.coarse_size >= spec.fine_size && spec.limb_size >= spec.fine_size,
@@ -96,6 +148,10 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   require(spec.flesh_c10 > 0, "flesh_c10", "must be > 0 MPa");
   require(spec.flesh_pr > 0 && spec.flesh_pr < 0.5, "flesh_pr", "must be in (0, 0.5)");
   require(spec.release_gap >= 0, "release_gap", "must be >= 0 mm");
+  require(spec.skin_thickness >= 0 && spec.skin_thickness <= 5, "skin_thickness",
+          "expected 0 (no skin) to 5 mm");
+  require(spec.skin_c10 > 0, "skin_c10", "must be > 0 MPa");
+  require(spec.skin_density > 0, "skin_density", "must be > 0 t/mm^3");
   require(spec.thigh_girth_scale >= 0.7 && spec.thigh_girth_scale <= 1.5, "thigh_girth_scale",
           "expected 0.7 to 1.5");
   require(posture.spa_deg >= -5 && posture.spa_deg <= 30, "spa_deg", "expected -5 to 30 degrees");
@@ -317,6 +373,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   // the skin: the exterior of every body part; the soles: its nodes near the foot support
   std::vector<Id> all = body.flesh_parts;
   all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
+  if (spec.skin_thickness > 0.0)
+    add_skin(m, spec, n0 + mesh.points.size() - sliding.new_nodes, volume, beam_id, body);
   body.part_set = spec.first_id + 90;
   m.part_sets.push_back({body.part_set, "body", all});
   if (!sliding.flesh_faces.empty()) {

@@ -177,6 +177,10 @@ struct Pass {
   std::vector<long> far_epoch;
   std::vector<char> act;  // pair[i].active, as bytes for the serial assembly
   std::vector<int> held;  // the master segment each node keeps while pairs are held (CT-2b)
+  // tied nodes, implicit: the master point found in the reference configuration (segment and
+  // weights), on which the gap is measured (small sliding, CT-9a)
+  std::vector<int> tie_seg;
+  std::vector<std::array<double, 4>> tie_w;
   bool friction() const { return fs > 0.0 || fd > 0.0; }
 };
 
@@ -423,6 +427,23 @@ struct ContactSystem::Impl {
         if (ci && ci->tiebreak) {
           p.enabled[i] = found && std::abs(g) <= tie_tol;
           if (p.enabled[i]) p.g0[i] = g;
+          if (p.enabled[i] && p.wall < 0 && opt.scheme == Scheme::Implicit) {
+            if (p.tie_seg.empty()) {
+              p.tie_seg.assign(p.nodes.size(), -1);
+              p.tie_w.assign(p.nodes.size(), {});
+            }
+            SurfaceHit hit;
+            search[p.master_surface]->closest(xp, std::max(p.radius, tie_tol), hit, p.nodes[i],
+                                              &ns0[i]);
+            p.tie_seg[i] = hit.segment;
+            p.tie_w[i] = hit.w;
+            // the baseline on the gap as evaluate() measures it, so the tie starts unloaded
+            hit = tie_hit(p, i, xref.data());
+            const Vec3 n = opt.smooth_normals ? smooth_normal(surfaces[p.master_surface], vn0,
+                                                              sharp[p.master_surface], hit)
+                                              : hit.normal;
+            p.g0[i] = (xp - hit.point).dot(n);
+          }
           continue;
         }
         if (!found || g >= 0.0) continue;
@@ -441,6 +462,24 @@ struct ContactSystem::Impl {
         if (ci && ci->initial == seatfe::InitialPenetration::Baseline) p.g0[i] = g;
       }
     }
+  }
+
+  /// Small sliding (CT-9a): tied node i's master point of the reference configuration (its
+  /// segment and weights) at coordinates x, with the segment's own normal there (a triangle's
+  /// (b − a) × (c − a), a quadrilateral's diagonals' cross product). The gap's gradient on the
+  /// slave is the normal itself: feature 2.
+  SurfaceHit tie_hit(const Pass& p, std::size_t i, const double* x) const {
+    const auto& mn = surfaces[std::size_t(p.master_surface)].segments[std::size_t(p.tie_seg[i])];
+    SurfaceHit hit;
+    hit.segment = p.tie_seg[i];
+    hit.w = p.tie_w[i];
+    for (int a = 0; a < 4; ++a) hit.point += hit.w[a] * node_x(x, mn[a]);
+    const Vec3 x0 = node_x(x, mn[0]), x1 = node_x(x, mn[1]), x2 = node_x(x, mn[2]);
+    const Vec3 ar = mn[2] == mn[3] ? Vec3((x1 - x0).cross(x2 - x0))
+                                   : Vec3((x2 - x0).cross(node_x(x, mn[3]) - x1));
+    hit.normal = ar.normalized();
+    hit.feature = 2;
+    return hit;
   }
 
   void take_snapshot(std::size_t k, const double* x) {
@@ -561,7 +600,11 @@ struct ContactSystem::Impl {
           // only master facets facing the slave node's normal are candidates (CT-2)
           SurfaceHit hit;
           bool got = false;
-          if (hold && p.held[i] >= 0) {  // the held facet while the node stays over it (CT-2b)
+          if (!p.tie_seg.empty() && p.tie_seg[i] >= 0) {
+            hit = tie_hit(p, i, x);  // small sliding (CT-9a)
+            got = true;
+          } else if (hold &&
+                     p.held[i] >= 0) {  // the held facet while the node stays over it (CT-2b)
             hit = closest_on_segment(surfaces[msf], p.held[i], x, xp);
             const Vec3 d = xp - hit.point;
             const double e = (d - d.dot(hit.normal) * hit.normal).norm();

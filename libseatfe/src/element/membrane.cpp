@@ -150,17 +150,25 @@ void Membranes::element_tangent(std::size_t k, const double* x,
 }
 
 bool Membranes::add_forces(const double* x, double* f, std::string& err) const {
-  for (std::size_t k = 0; k < tri_.size(); ++k) {
-    double fe[9];
-    if (!element_force(k, x, fe, nullptr)) {
-      std::ostringstream o;
-      o << "shell " << tri_[k].id << " (part " << tri_[k].part << ") collapsed (zero area)";
-      err = o.str();
-      return false;
-    }
-    for (int a = 0; a < 3; ++a)
-      for (int i = 0; i < 3; ++i) f[3 * tri_[k].n[a] + i] += fe[3 * a + i];
+  // the element forces in parallel, gathered in element order (deterministic)
+  const auto n = static_cast<long>(tri_.size());
+  fe_.resize(9 * tri_.size());
+  long bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (long k = 0; k < n; ++k)
+    if (!element_force(static_cast<std::size_t>(k), x, &fe_[9 * static_cast<std::size_t>(k)],
+                       nullptr))
+      bad = std::min(bad, k);
+  if (bad < n) {
+    std::ostringstream o;
+    const Tri& t = tri_[static_cast<std::size_t>(bad)];
+    o << "shell " << t.id << " (part " << t.part << ") collapsed (zero area)";
+    err = o.str();
+    return false;
   }
+  for (std::size_t k = 0; k < tri_.size(); ++k)
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < 3; ++i) f[3 * tri_[k].n[a] + i] += fe_[9 * k + 3 * a + i];
   return true;
 }
 
@@ -187,8 +195,11 @@ void Membranes::tangent(const double* x, std::vector<MembraneEntry>& out) const 
 
 double Membranes::max_frequency_sq(const double* x) const {
   double w2 = 0.0;
-  Eigen::Matrix<double, 9, 9> K;
-  for (std::size_t k = 0; k < tri_.size(); ++k) {
+  const auto n = static_cast<long>(tri_.size());
+#pragma omp parallel for schedule(static) reduction(max : w2)
+  for (long kk = 0; kk < n; ++kk) {
+    const auto k = static_cast<std::size_t>(kk);
+    Eigen::Matrix<double, 9, 9> K;
     element_tangent(k, x, K);
     const double m = tri_[k].density * tri_[k].thickness * tri_[k].area / 3.0;
     for (int r = 0; r < 9; ++r)  // Gershgorin: lambda_max(M^-1 K) <= max row sum / m (EL-M6)

@@ -22,7 +22,7 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   std::vector<std::string> keys{"flesh.c10_mpa",          "flesh.pr",
                                 "foot_support.raise_mm",  "release.backrest_gap_mm",
                                 "posture.knee_angle_deg", "foam.stress_scale",
-                                "body.thigh_girth_scale"};
+                                "body.thigh_girth_scale", "body.skin_thickness_mm"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   // the key's value (fallback when absent) if ok(value), else an error at its line
@@ -62,6 +62,10 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   b.thigh_girth_scale = checked(
       "body.thigh_girth_scale", b.thigh_girth_scale, [](double v) { return v >= 0.7 && v <= 1.5; },
       "0.7 to 1.5");
+  // the membrane skin's thickness (BD-10; 0: none)
+  b.skin_thickness = checked(
+      "body.skin_thickness_mm", b.skin_thickness, [](double v) { return v >= 0.0 && v <= 5.0; },
+      "0 (no skin) to 5 mm");
   b.knee_angle_deg = checked(
       "posture.knee_angle_deg", b.knee_angle_deg, [](double v) { return v >= -10.0 && v <= 60.0; },
       "-10 to 60 degrees");

@@ -47,6 +47,12 @@ struct BodySpec {
   double it_sliding_radius = 40.0;
   /// on the sliding interface's penalty (SFS, SFM), as the cushions' contacts (SE-3)
   double it_sliding_penalty_scale = 10.0;
+  /// mm: Neo-Hookean membrane skin on the body's exterior (the reference model's 1 mm shells,
+  /// experiment.md; BD-10); 0: none. Its mass is taken out of each segment's flesh and bone,
+  /// so the segment masses stay exact.
+  double skin_thickness = 1.0;
+  double skin_c10 = 0.004;        ///< MPa: skin C10 4 kPa (Gefen group's buttock model, physics.md)
+  double skin_density = 1.03e-9;  ///< t/mm^3: 1030 kg/m^3 (physics.md)
   JointSpec spine, neck, hip, knee, shoulder, elbow;
   Id first_id = 100;  ///< parts, materials and sets from here
   Id first_node_id = 1, first_element_id = 1;
@@ -76,9 +82,11 @@ struct BodySegment {
   Segment segment = Segment::Pelvis;
   std::string group;  ///< the mass-share group: "head", "trunk", "left upper limb", ...
   Id bone_part = 0, flesh_part = 0;
-  double mass_kg = 0.0;  ///< bone and flesh
+  Id skin_part = 0;      ///< its skin's membranes (0: no skin, BD-10)
+  double mass_kg = 0.0;  ///< bone, flesh and skin
   double density = 0.0;  ///< t/mm^3, the same for its bone and flesh
-  std::size_t bone_elements = 0, flesh_elements = 0;
+  std::size_t bone_elements = 0, flesh_elements = 0, skin_elements = 0;
+  double skin_area = 0.0;  ///< mm^2, reference
 };
 
 struct BodyJoint {

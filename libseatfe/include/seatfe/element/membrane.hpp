@@ -58,6 +58,7 @@ class Membranes {
     double mu = 0.0, lambda = 0.0;  ///< NH: mu; SVK: Lame moduli of plane stress
   };
   std::vector<Tri> tri_;
+  mutable std::vector<double> fe_;  // add_forces: the element forces before they are gathered
   /// S (2x2 second Piola-Kirchhoff) and optionally the tangent moduli C_IJKL = 2 dS_IJ/dC_KL
   /// (stored [I][J][K][L]) at right Cauchy-Green C; W per unit reference volume.
   static void material(const Tri& t, const Eigen::Matrix2d& C, Eigen::Matrix2d& S, double* W,
