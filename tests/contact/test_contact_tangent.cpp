@@ -57,6 +57,43 @@ std::vector<double> coords(const Model& m) {
   return x;
 }
 
+/// A 4 x 6 x 2 block (top at z = 0, 2 x 3 x 1 hexahedra) whose top's middle line x = 2 is
+/// moved to z = ridge (a ridge, or a valley when negative: facets sloping ridge / 2 either side;
+/// the line's nodes are not on the block's sides, so not sharp, CT-2a), and `upper` above it.
+Model ridge_and_block(double ridge, BoxSpec upper) {
+  BoxSpec lo;
+  lo.size = Vec3(4, 6, 2);
+  lo.origin = Vec3(0, 0, -2);
+  lo.divisions = {2, 3, 1};
+  Model m = test::two_blocks_in_contact(lo, upper);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
+        std::abs(m.coords[i].z()) < 1e-12)
+      m.coords[i].z() = ridge;
+  return m;
+}
+
+/// A 0.5 x 1 x 1 block over the ridge of ridge_and_block(0.4), its bottom at z = 5.
+Model slider_on_ridge() {
+  BoxSpec up;
+  up.origin = Vec3(2.0, 2.5, 5.0);
+  up.size = Vec3(0.5, 1, 1);
+  up.divisions = {1, 1, 1};
+  return ridge_and_block(0.4, up);
+}
+
+/// The contact force on the slider with its centre at x = centre, 0.01 into the ridge.
+Vec3 slider_force(contact::ContactSystem& cs, const Model& m, double centre) {
+  std::vector<double> x = coords(m), f(x.size(), 0.0);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    if (m.node_ids[i] >= 1000) {
+      x[3 * i] += centre - 2.25;
+      x[3 * i + 2] += 0.39 - 5.0;
+    }
+  cs.evaluate(x.data(), 1.0, f);
+  return cs.results()[0].force_on_slave;
+}
+
 TEST(ContactTangent, RigidPlaneWithStickingFriction) {
   BoxSpec s;
   s.size = Vec3(4, 4, 2);
@@ -129,19 +166,11 @@ TEST(ContactTangent, DeformablePairUpToNormalRotation) {
 // master point of the reference configuration (small sliding, CT-9a), so the slave's columns
 // are exact; every dof's are exact up to the neglected rotation of the facets' normals.
 TEST(ContactTangent, TiedNodesOverARidgeSmallSliding) {
-  BoxSpec lo;
-  lo.size = Vec3(4, 6, 2);
-  lo.origin = Vec3(0, 0, -2);
-  lo.divisions = {2, 3, 1};
   BoxSpec up;
   up.origin = Vec3(1.5, 2.5, 0.5);
   up.size = Vec3(1, 1, 1);
   up.divisions = {2, 1, 1};  // bottom nodes at x = 1.5, 2 (over the ridge) and 2.5
-  Model m = test::two_blocks_in_contact(lo, up);
-  for (std::size_t i = 0; i < m.num_nodes(); ++i)
-    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
-        std::abs(m.coords[i].z()) < 1e-12)
-      m.coords[i].z() = 0.4;  // the ridge: slopes of 0.2 either side
+  Model m = ridge_and_block(0.4, up);
   m.contacts[0].tiebreak = true;
   m.contacts[0].tie_tolerance = 0.25;
   contact::ContactOptions o;
@@ -169,19 +198,11 @@ TEST(ContactTangent, TiedNodesOverARidgeSmallSliding) {
 // (n . nf) nf gives 0.76 of |K v| here, the edge's 0.022: what is left is the neglected
 // variation of n and of the facing area with the node.
 TEST(ContactTangent, PenetratingNodesOverAValleyEdge) {
-  BoxSpec lo;
-  lo.size = Vec3(4, 6, 2);
-  lo.origin = Vec3(0, 0, -2);
-  lo.divisions = {2, 3, 1};
   BoxSpec up;
   up.origin = Vec3(1.9, 2.5, -0.41);
   up.size = Vec3(0.2, 1, 1);
   up.divisions = {2, 1, 1};  // bottom nodes at x = 1.9, 2 (over the valley) and 2.1
-  Model m = test::two_blocks_in_contact(lo, up);
-  for (std::size_t i = 0; i < m.num_nodes(); ++i)
-    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
-        std::abs(m.coords[i].z()) < 1e-12)
-      m.coords[i].z() = -0.4;  // the valley: slopes of 0.2 either side
+  Model m = ridge_and_block(-0.4, up);
   contact::ContactOptions o;
   o.scheme = contact::Scheme::Implicit;
   o.smooth_normals = true;
@@ -202,31 +223,12 @@ TEST(ContactTangent, PenetratingNodesOverAValleyEdge) {
 // normal the force on the block is continuous there; with the facets' own normals its x part
 // jumps by twice sin(11.3 deg) of the normal force (the check that the test can fail).
 TEST(ContactNormal, ForceIsContinuousAcrossARidge) {
-  BoxSpec lo;
-  lo.size = Vec3(4, 6, 2);
-  lo.origin = Vec3(0, 0, -2);
-  lo.divisions = {2, 3, 1};  // the ridge's middle nodes are not on the block's sides (not sharp)
-  BoxSpec up;
-  up.origin = Vec3(2.0, 2.5, 5.0);
-  up.size = Vec3(0.5, 1, 1);
-  up.divisions = {1, 1, 1};
-  Model m = test::two_blocks_in_contact(lo, up);
-  for (std::size_t i = 0; i < m.num_nodes(); ++i)
-    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
-        std::abs(m.coords[i].z()) < 1e-12)
-      m.coords[i].z() = 0.4;  // the ridge: slopes of 0.2 either side
+  const Model m = slider_on_ridge();
   auto force = [&](bool smooth, double centre) {
     contact::ContactOptions o;
     o.smooth_normals = smooth;
     contact::ContactSystem cs(m, {}, o);
-    std::vector<double> x = coords(m), f(x.size(), 0.0);
-    for (std::size_t i = 0; i < m.num_nodes(); ++i)
-      if (m.node_ids[i] >= 1000) {
-        x[3 * i] += centre - 2.25;
-        x[3 * i + 2] += 0.39 - 5.0;  // 0.01 into the ridge
-      }
-    cs.evaluate(x.data(), 1.0, f);
-    return cs.results()[0].force_on_slave;
+    return slider_force(cs, m, centre);
   };
   const double e = 1e-4;
   for (bool smooth : {true, false}) {
@@ -249,32 +251,11 @@ namespace {
 // nodes moved 1e-4 past the ridge keep the facet they were found on (within 1e-3 of its size
 // past its edge); after hold_pairs(true) clears them, the next evaluation finds the other side.
 TEST(ContactHold, HeldPairsKeepTheirFacetUntilCleared) {
-  BoxSpec lo;
-  lo.size = Vec3(4, 6, 2);
-  lo.origin = Vec3(0, 0, -2);
-  lo.divisions = {2, 3, 1};
-  BoxSpec up;
-  up.origin = Vec3(2.0, 2.5, 5.0);
-  up.size = Vec3(0.5, 1, 1);
-  up.divisions = {1, 1, 1};
-  Model m = test::two_blocks_in_contact(lo, up);
-  for (std::size_t i = 0; i < m.num_nodes(); ++i)
-    if (m.node_ids[i] < 1000 && std::abs(m.coords[i].x() - 2.0) < 1e-12 &&
-        std::abs(m.coords[i].z()) < 1e-12)
-      m.coords[i].z() = 0.4;
+  const Model m = slider_on_ridge();
   contact::ContactOptions o;
   o.scheme = contact::Scheme::Implicit;
   contact::ContactSystem cs(m, {}, o);
-  auto force = [&](double centre) {
-    std::vector<double> x = coords(m), f(x.size(), 0.0);
-    for (std::size_t i = 0; i < m.num_nodes(); ++i)
-      if (m.node_ids[i] >= 1000) {
-        x[3 * i] += centre - 2.25;
-        x[3 * i + 2] += 0.39 - 5.0;  // 0.01 into the ridge
-      }
-    cs.evaluate(x.data(), 1.0, f);
-    return cs.results()[0].force_on_slave;
-  };
+  auto force = [&](double centre) { return slider_force(cs, m, centre); };
   const double e = 1e-4;
   const Vec3 free_left = force(2.25 - e), free_right = force(2.25 + e);
   ASSERT_GT(free_left.z(), 0.0);
