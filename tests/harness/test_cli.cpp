@@ -399,6 +399,7 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   EXPECT_NE(r.out.find("measured dimensions: it_distance 112.0 mm"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no measurement of SPA5_SP2BA100"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("time: build and mesh"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mm thick"), std::string::npos) << r.out;  // the skin (BD-10)
   const auto f = seatfe::io::read_frame_json_file(out + "/SPA5_SP2BA100.json");
   EXPECT_EQ(f.configuration, "SPA5_SP2BA100");
   EXPECT_TRUE(f.forces.has_value());
@@ -407,6 +408,7 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
      // friction): it reads back as the same model
     const seatfe::Model deck = seatfe::io::read_keyword_file(out + "/seating.k");
     EXPECT_GT(deck.num_elements(), 10000u);
+    EXPECT_GT(deck.shells.size(), 1000u);  // the skin's membranes (BD-10)
     ASSERT_EQ(deck.rigid_walls.size(), 1u);
     EXPECT_DOUBLE_EQ(deck.rigid_walls[0].friction, 0.4);  // experiment.md: foot support 0.4
     EXPECT_NE(deck.rigid_walls[0].motion_curve, 0);       // the raise (ST-4)
@@ -454,4 +456,5 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
             std::string::npos)
       << dim.out;
   EXPECT_EQ(run("run --spa 5 --dim thigh_circumference --data " + data).code, 1);  // no =MM
+  EXPECT_EQ(run("run --spa 5 --skin 9 --data " + data).code, 1);                   // 0 to 5 mm
 }
