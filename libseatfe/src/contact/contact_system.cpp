@@ -603,8 +603,8 @@ struct ContactSystem::Impl {
           if (!p.tie_seg.empty() && p.tie_seg[i] >= 0) {
             hit = tie_hit(p, i, x);  // small sliding (CT-9a)
             got = true;
-          } else if (hold &&
-                     p.held[i] >= 0) {  // the held facet while the node stays over it (CT-2b)
+          } else if (hold && p.held[i] >= 0) {
+            // the held facet while the node stays over it (CT-2b)
             hit = closest_on_segment(surfaces[msf], p.held[i], x, xp);
             const Vec3 d = xp - hit.point;
             const double e = (d - d.dot(hit.normal) * hit.normal).norm();
