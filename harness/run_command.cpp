@@ -349,11 +349,10 @@ int run_command(const std::vector<std::string>& args) {
         static_cast<long long>(B.it_sliding_contact));
   if (sc.body.skin_thickness > 0.0) {
     std::size_t n = 0;
-    double area = 0.0;
-    for (const auto& bs : B.segments) n += bs.skin_elements, area += bs.skin_area;
+    double area = 0.0, kg = 0.0;
+    for (const auto& bs : B.segments) n += bs.skin_elements, area += bs.skin_area, kg += bs.skin_kg;
     std::printf("  skin: %zu membrane triangles, %.1f mm thick, %.2f m^2, %.2f kg (BD-10)\n", n,
-                sc.body.skin_thickness, area * 1e-6,
-                sc.body.skin_density * sc.body.skin_thickness * area * 1e3);
+                sc.body.skin_thickness, area * 1e-6, kg);
   }
   std::printf("  model: %zu elements (%zu of them skin membranes), %zu nodes\n",
               s.model.num_elements() + s.model.shells.size(), s.model.shells.size(),

@@ -94,8 +94,9 @@ namespace {
 /// faces and the sliding interface's flesh side, on nodes from `first_split_node` on, are
 /// inside the body), one part per segment; each segment's bone and flesh density gives up the
 /// skin's mass so the segment keeps its mass.
-void add_skin(Model& m, const BodySpec& spec, std::size_t first_split_node,
-              const std::array<double, kSegments>& volume, Id first_element, Body& body) {
+void add_skin(Model& m, const BodySpec& spec, const std::vector<Id>& body_parts,
+              std::size_t first_split_node, const std::array<double, kSegments>& volume,
+              Id first_element, Body& body) {
   const Id sec = spec.first_id + 97, mat = spec.first_id + 59;
   Section sc;
   sc.id = sec;
@@ -105,15 +106,12 @@ void add_skin(Model& m, const BodySpec& spec, std::size_t first_split_node,
   m.sections.push_back(sc);
   m.materials.push_back({mat, "skin", spec.skin_density,
                          NeoHookean{spec.skin_c10, spec.flesh_pr, NeoHookean::Form::Decoupled}});
-  std::vector<Id> parts = body.flesh_parts;
-  parts.insert(parts.end(), body.bone_parts.begin(), body.bone_parts.end());
-  std::array<double, kSegments> skin_kg{};
   Id eid = first_element;
   for (auto& bs : body.segments) {
     bs.skin_part = spec.first_id + 60 + static_cast<Id>(bs.segment);
     m.parts.push_back({bs.skin_part, std::string(to_string(bs.segment)) + " skin", sec, mat});
   }
-  for (const auto& f : exterior_faces(m, parts)) {
+  for (const auto& f : exterior_faces(m, body_parts)) {
     const Id pid = m.blocks[f.block].part_id;
     const auto it = std::find_if(body.segments.begin(), body.segments.end(),
                                  [&](const BodySegment& b) { return b.flesh_part == pid; });
@@ -125,16 +123,15 @@ void add_skin(Model& m, const BodySpec& spec, std::size_t first_split_node,
     const double area = 0.5 * (b - a).cross(c - a).norm();
     m.shells.push_back({eid++, it->skin_part, {f.nodes[0], f.nodes[1], f.nodes[2], f.nodes[2]}, 3});
     it->skin_area += area;
+    it->skin_kg += spec.skin_density * spec.skin_thickness * area * 1e3;  // rho t A (EL-M6)
     ++it->skin_elements;
-    // EL-M6: the membrane's mass rho t A
-    skin_kg[static_cast<int>(it->segment)] += spec.skin_density * spec.skin_thickness * area * 1e3;
   }
   for (auto& bs : body.segments) {
-    const int s = static_cast<int>(bs.segment);
-    if (skin_kg[s] >= bs.mass_kg)
+    if (bs.skin_kg >= bs.mass_kg)
       throw std::runtime_error(std::string("body: the ") + to_string(bs.segment) +
                                " skin weighs more than the segment (skin_thickness too large)");
-    bs.density = (bs.mass_kg - skin_kg[s]) * 1e-3 / volume[s];  // t/mm^3 (BD-3, BD-10)
+    bs.density = (bs.mass_kg - bs.skin_kg) * 1e-3 /
+                 volume[static_cast<int>(bs.segment)];  // t/mm^3 (BD-3, BD-10)
     for (auto& mt : m.materials)
       if (mt.id == bs.bone_part || mt.id == bs.flesh_part) mt.density = bs.density;
   }
@@ -374,7 +371,7 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   std::vector<Id> all = body.flesh_parts;
   all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
   if (spec.skin_thickness > 0.0)
-    add_skin(m, spec, n0 + mesh.points.size() - sliding.new_nodes, volume, beam_id, body);
+    add_skin(m, spec, all, n0 + mesh.points.size() - sliding.new_nodes, volume, beam_id, body);
   body.part_set = spec.first_id + 90;
   m.part_sets.push_back({body.part_set, "body", all});
   if (!sliding.flesh_faces.empty()) {

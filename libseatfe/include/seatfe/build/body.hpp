@@ -87,6 +87,7 @@ struct BodySegment {
   double density = 0.0;  ///< t/mm^3, the same for its bone and flesh
   std::size_t bone_elements = 0, flesh_elements = 0, skin_elements = 0;
   double skin_area = 0.0;  ///< mm^2, reference
+  double skin_kg = 0.0;    ///< the skin's mass, rho t A (part of mass_kg)
 };
 
 struct BodyJoint {
