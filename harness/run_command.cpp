@@ -262,6 +262,7 @@ int run_command(const std::vector<std::string>& args) {
   if (threads > 0) omp_set_num_threads(threads);
   Timer timer;
   study::SeatingModel s;
+  solve::QuasiStaticOptions qs_options;  // the study's solver settings (ST-2)
   try {
     if (!scenario_path.empty()) {
       const io::Scenario scn = io::read_scenario(scenario_path);
@@ -306,7 +307,7 @@ int run_command(const std::vector<std::string>& args) {
       r.frames = xs.frames.size();
     }
     s = study::build_seating_model(sc);
-    if (quasi_static) study::use_quasi_static(s);
+    if (quasi_static) qs_options = study::use_quasi_static(s);
     for (const RecordedOption& r : recorded) {  // the recording must fit the simulated mat
       const build::Cushion* c =
           s.seat.find(r.support == "SP" ? measure::Support::SeatPan : measure::Support::SeatBack);
@@ -402,7 +403,7 @@ int run_command(const std::vector<std::string>& args) {
   }
   try {
     if (quasi_static) {
-      qs = std::make_unique<solve::QuasiStaticSolver>(s.model);
+      qs = std::make_unique<solve::QuasiStaticSolver>(s.model, qs_options);
       SettleSink<solve::QuasiStaticSolver> sink(s, *qs, out, sc.name, vtu, tp);
       rr = run_solver(*qs, sink);
       u = qs->displacement();

@@ -294,6 +294,42 @@ TEST(Incline, QuasiStaticSticksOrReportsNoEquilibrium) {
   }
 }
 
+// A block released 2 mm above the wall under its full weight (no support at the start): the
+// pseudo-transient continuation (QS-6a) lands it in one load step, the wall carrying m g, and
+// the friction committed per pseudo-time step holds it on the 15 degree incline; frictionless
+// and level, the default continuation reaches the same state.
+TEST(Incline, PseudoTransientLandsABlockReleasedAboveTheWall) {
+  const double weight = 1e-6 * 1000.0 * 9810.0;  // m g, m = rho V
+  std::vector<double> u_level;
+  for (const double t_deg : {0.0, 15.0}) {
+    Model m = incline(t_deg, t_deg > 0.0 ? 0.3 : 0.0, true);
+    for (auto& c : m.coords) c.z() += 2.0;
+    for (auto& c : m.curves) c.o = {1.0, 1.0};  // the full weight from the start
+    solve::QuasiStaticOptions o;
+    o.initial_steps = 1;
+    o.pseudo_transient = true;
+    o.friction_stiffness_scale = 0.01;
+    o.gap_tolerance = 1e-5;  // the augmented penetration (CT-11), as the reference below reaches
+    solve::QuasiStaticSolver qs(m, o);
+    const auto r = qs.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    for (const auto& st : qs.steps()) EXPECT_LE(st.residual, o.tolerance);
+    EXPECT_NEAR(r.contacts[0].force_on_master.norm(), weight, 1e-4 * weight);
+    if (t_deg > 0.0) {  // sticking: the block has not slid down-slope (-x) by more than 0.1 mm
+      EXPECT_GT(mean_x(m, qs.displacement()), -0.1);
+      EXPECT_EQ(r.contacts[0].sliding_nodes, 0);
+    } else {
+      u_level = qs.displacement();
+      solve::QuasiStaticSolver ref(m);  // the continuation of QS-6, ten steps
+      const auto rr = ref.run();
+      ASSERT_TRUE(rr.ok) << rr.error;
+      for (std::size_t d = 2; d < u_level.size(); d += 3)
+        EXPECT_NEAR(u_level[d], ref.displacement()[d], 1e-4) << "dof " << d;
+      EXPECT_LT(u_level[2], -1.9);  // it fell the 2 mm
+    }
+  }
+}
+
 // The quasi-static solve started from the explicit state of the block sticking on the incline
 // (QS-9), the wall by penalty so the explicit friction lives in its springs: with the friction
 // forces carried over (ContactSystem::take_friction_from) the contact nodes hold where they

@@ -246,5 +246,12 @@ TEST(QuasiStatic, RegularisationHandlesRigidBodyModes) {
   const std::size_t top = 3 * static_cast<std::size_t>(g1.node(2, 2, 2)) + 2;
   EXPECT_NEAR(b.displacement()[top], a.displacement()[top], 1e-3 * std::abs(a.displacement()[top]));
   EXPECT_GT(std::abs(a.displacement()[top]), 0.01);
+  // pseudo-transient continuation (QS-6a) reaches the same equilibrium
+  o.pseudo_transient = true;
+  solve::QuasiStaticSolver p(floating, o);
+  const auto rp = p.run();
+  ASSERT_TRUE(rp.ok) << rp.error;
+  for (const auto& st : p.steps()) EXPECT_LE(st.residual, o.tolerance) << "unregularised";
+  EXPECT_NEAR(p.displacement()[top], a.displacement()[top], 1e-3 * std::abs(a.displacement()[top]));
 }
 }  // namespace

@@ -135,22 +135,31 @@ TEST(CaseSetup, FromAnglesLoadsTheFoamAndNamesTheCase) {
   EXPECT_DOUBLE_EQ(coarse.seat.seat_pan->element_size, 25.4);
 }
 
-TEST(CaseSetup, QuasiStaticRampsGravityOverTheLoadPath) {
+TEST(CaseSetup, QuasiStaticHasFullGravityAndRaisesTheFootSupportAfter) {
   seatfe::study::SeatingModel s;
-  seatfe::Curve other, g;
+  seatfe::Curve other, g, raise;
   other.id = 7;
   other.a = {0.0, 1.0};
   other.o = {2.0, 2.0};
   g.id = 195;
   g.a = {0.0, 1e6};
   g.o = {1.0, 1.0};
-  s.model.curves = {g, other};  // gravity's curve need not be the last one
+  raise.id = 12;
+  raise.a = {0.0, 0.2, 1e6};
+  raise.o = {0.0, 35.0, 35.0};
+  s.model.curves = {g, other, raise};  // gravity's curve need not be the last one
   s.model.body_loads.push_back({2, 195, 9810.0});
+  seatfe::RigidWall w;
+  w.motion_curve = 12;
+  s.model.rigid_walls.push_back(w);
   s.model.controls.end_time = 1.5;
-  seatfe::study::use_quasi_static(s);
+  const seatfe::solve::QuasiStaticOptions o = seatfe::study::use_quasi_static(s);
   EXPECT_TRUE(s.model.controls.implicit);
   EXPECT_DOUBLE_EQ(s.model.controls.end_time, 1.0);
-  EXPECT_EQ(s.model.curves[0].a, (std::vector<double>{0.0, 1.0}));
-  EXPECT_EQ(s.model.curves[0].o, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(s.model.curves[0].o, (std::vector<double>{1.0, 1.0}));  // full weight throughout
   EXPECT_EQ(s.model.curves[1].o, (std::vector<double>{2.0, 2.0}));  // untouched
+  EXPECT_EQ(s.model.curves[2].a, (std::vector<double>{0.0, 0.25, 1.0}));
+  EXPECT_EQ(s.model.curves[2].o, (std::vector<double>{0.0, 0.0, 35.0}));
+  EXPECT_TRUE(o.pseudo_transient);
+  EXPECT_EQ(o.initial_steps, 4);  // the settling step, then the raise
 }

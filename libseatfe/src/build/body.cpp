@@ -81,7 +81,10 @@ BodySpec::BodySpec() {
   // joint springs (BD-6): estimates, see docs/theory/body.md. No joint dampers: the light
   // bones (a lumbar segment is a few hundred grams) would need a step below c / I to stay
   // stable; the settling run's mass damping does their work (study.md, ST-2)
-  spine = {5000.0, 0.0, 1.0e5, 0.0};
+  // lateral bending and twist of the spine: the postural muscles' stiffness, which the model
+  // has no muscles for (BD-6; about 1.8e6 N mm/rad from Gardner-Morse and Stokes 2001):
+  // with 1e5 the seated trunk tips sideways, its weight's moment outgrowing the two joints
+  spine = {5000.0, 0.0, 1.0e5, 0.0, 1.0e6};
   neck = {5000.0, 0.0, 6.0e4, 0.0};
   hip = {5000.0, 0.0, 6.0e4, 0.0};
   knee = {5000.0, 0.0, 4.0e4, 0.0};
@@ -350,7 +353,8 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
       LinearDiscreteBeam law;
       law.tk = Vec3::Constant(js.k_trans);
       law.td = Vec3::Constant(js.c_trans);
-      law.rk = Vec3::Constant(js.k_rot);
+      const double off = js.k_rot_off > 0.0 ? js.k_rot_off : js.k_rot;
+      law.rk = Vec3(off, js.k_rot, off);  // frame global at t = 0 (RB-5): y is the lateral axis
       law.rd = Vec3::Constant(js.c_rot);
       m.materials.push_back({it->second, "joint " + jp.name, 0.0, law});
       m.parts.push_back({it->second, "joints like " + jp.name, sec_beam, it->second});

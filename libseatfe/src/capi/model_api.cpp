@@ -305,8 +305,7 @@ seatfe_status seatfe_run(seatfe_model* model, seatfe_progress_fn callback, void*
     if (m->seating) {
       if (qs) {  // the gravity ramp of the load path on a copy: the model itself stays explicit
         study::SeatingModel s = *m->seating;
-        study::use_quasi_static(s);
-        solve::QuasiStaticOptions o;
+        solve::QuasiStaticOptions o = study::use_quasi_static(s);
         o.threads = m->threads;
         capi::run_with<solve::QuasiStaticSolver>(*m, s.model, o, obs, &s);
       } else {

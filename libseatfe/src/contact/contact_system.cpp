@@ -682,7 +682,8 @@ struct ContactSystem::Impl {
           if (fo.norm() > 0.0) fo *= p.ft_commit[i].norm() / fo.norm();
           const double mu =
               detail::friction_coefficient(p.fs, p.fd, p.dc, dt > 0.0 ? st.norm() / dt : 0.0);
-          q.slide = detail::coulomb_return(fo, st, q.k, mu, std::abs(q.fn), q.ft, q.trial);
+          q.slide = detail::coulomb_return(fo, st, q.k * opt.tangential_scale, mu, std::abs(q.fn),
+                                           q.ft, q.trial);
         }
       }
       // serial assembly: deterministic
@@ -738,10 +739,10 @@ struct ContactSystem::Impl {
         if (p.friction()) {
           const Mat3 P = Mat3::Identity() - q.n * q.n.transpose();
           if (!q.slide) {
-            M += q.k * P;
+            M += q.k * opt.tangential_scale * P;
           } else if (q.trial > 0.0) {
             const Vec3 t = q.ft.normalized();
-            M += (q.ft.norm() / q.trial) * q.k * (P - t * t.transpose());
+            M += (q.ft.norm() / q.trial) * q.k * opt.tangential_scale * (P - t * t.transpose());
             // sliding: f_t = mu |f_n| t also grows with f_n, (|f_t| / f_n) dF t n^T: not
             // symmetric, returned apart for the products J v (CT-10)
             if (K_rest && q.fn != 0.0) {

@@ -97,6 +97,8 @@ class Preconditioner {
     if (use_ldlt_) ldlt_.factorize(K);
     return use_ldlt_ ? ldlt_.info() == Eigen::Success : true;
   }
+  /// the last factorised tangent was not positive definite (LDL^T was used)
+  bool indefinite() const { return use_ldlt_; }
   void solve(Eigen::Map<Eigen::VectorXd> v) {
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
@@ -275,6 +277,7 @@ struct QuasiStaticSolver::Impl {
       co.augment_deformable = o.augment_deformable;
       co.smoothing = o.contact_smoothing;
       co.smooth_normals = true;  // continuous across facet edges, for Newton (CT-2a)
+      co.tangential_scale = o.friction_stiffness_scale;
       contact = std::make_unique<contact::ContactSystem>(model, mass, co);
       fcontact.assign(3 * nn, 0.0);
     }
@@ -1059,6 +1062,14 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       for (int n : b.nodes)
         for (int k = 0; k < 3; ++k) fref = std::max(fref, std::abs(s.fext[3 * n + k]));
     bool ok = s.residual(uf, R.data(), false);
+    if (!ok && s.opt.pseudo_transient && s.eta0 > 0.0) {
+      // the linear predictor inverted an element (a wall moved into the soles): the
+      // pseudo-transient continuation starts from the converged state instead (QS-6a)
+      for (int k = 0; k < s.nfree; ++k) uf[k] = u_conv[s.free_dofs[k]];
+      s.start_bodies(uf);
+      s.err.clear();
+      ok = s.residual(uf, R.data(), false);
+    }
     for (double r : react) fref = std::max(fref, std::abs(r));
     // a load carried by contact alone (a moving rigid wall) sets the scale too (QS-5)
     for (double f : s.fcontact) fref = std::max(fref, std::abs(f));
@@ -1078,7 +1089,88 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       // restores the faster one
       double eta_cut = 0.3, eta_ok = s.eta;
       std::vector<double> uf_ok(uf, uf + s.neq);
-      for (int pass = 0; pass < (s.eta > 0.0 ? 60 : 1); ++pass) {
+      const bool ptc = s.opt.pseudo_transient && s.eta > 0.0;
+      if (ptc) {
+        // pseudo-transient continuation (QS-6a; Kelley & Keyes, SIAM J. Numer. Anal. 35 (1998)
+        // 508): a few Newton iterations of the regularised problem per pseudo-time step, without
+        // line search (QS-6a: the bodies' rotations about stiff joints curve away from Newton's
+        // line); the reference and friction's slip move to each accepted iterate; eta by the
+        // residual's ratio (switched evolution relaxation), bounded, kept while the residual
+        // grows on accepted steps (an instability or a slide playing out)
+        const double eta_limit = 1e4 * s.eta, eta_floor = 1e-10 * s.eta;
+        double r_prev = -1.0;
+        ok = false;
+        KINSetNumMaxIters(kmem, std::max(1, s.opt.pseudo_iterations));
+        KINSetMaxNewtonStep(
+            kmem,
+            1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
+        for (int k = 0; k < s.opt.max_pseudo_steps; ++k) {
+          passes = k + 1;
+          KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
+          s.func_calls = 0;
+          s.func_limit = 20L * (s.opt.max_iterations + 1);
+          const int flag = KINSol(kmem, uv, KIN_NONE, uscale, fscale);
+          long it = 0;
+          KINGetNumNonlinSolvIters(kmem, &it);
+          nit += it;
+          double fnorm_reg = 0.0;  // the regularised residual's scaled 2-norm at the iterate
+          KINGetFuncNorm(kmem, &fnorm_reg);
+          const double eta = s.eta;
+          s.eta = 0.0;  // the unregularised residual decides (QS-6)
+          bool fine = s.residual(uf, R.data(), false);
+          double r2 = 0.0;
+          rnorm = 0.0;
+          for (int q = 0; q < s.neq && fine; ++q) {
+            const double rq = std::abs(R[q]) * eq_scale[q];
+            rnorm = std::max(rnorm, rq);
+            r2 += rq * rq;
+          }
+          rnorm /= fref;
+          r2 = std::sqrt(r2) / fref;
+          s.eta = eta;
+          // accepted: the regularised problem solved, or its residual below the start's (where
+          // it equals the unregularised one, u_reg being the start)
+          fine = fine && std::isfinite(r2) &&
+                 (flag >= 0 || rnorm <= s.opt.tolerance ||
+                  (flag == KIN_MAXITER_REACHED && (r_prev < 0.0 || fnorm_reg / fref < r_prev)));
+          if (std::getenv("SEATFE_QS_DEBUG"))
+            std::fprintf(stderr,
+                         "step %d pseudo-step %d eta %g flag %d its %ld rnorm %g r2 %g%s%s\n",
+                         step + 1, k, eta, flag, it, rnorm, r2,
+                         fine ? "" : " retried: ", fine ? "" : s.err.c_str());
+          if (!fine) {  // back to the last iterate with a shorter pseudo-time step
+            std::copy(uf_ok.begin(), uf_ok.end(), uf);
+            s.err.clear();
+            s.factor_valid = false;  // refactor at the restored state with the new eta
+            s.eta = std::max(4.0 * s.eta, eta_floor);
+            if (s.eta > eta_limit) break;
+            continue;
+          }
+          if (rnorm <= s.opt.tolerance) {
+            ok = true;
+            break;
+          }
+          std::copy(uf, uf + s.neq, uf_ok.begin());
+          s.u_reg = s.u;
+          s.keep_body_centres();
+          // each pseudo-time step is an increment of the settling path: friction's slip and
+          // stick force are measured from it (CT-5), not from the load step's start; near the
+          // equilibrium the anchor stays put, so the stuck nodes' springs are one smooth
+          // problem for Newton's last iterations, not a slip direction redrawn every step
+          if (s.contact && rnorm > 1e-3) s.contact->commit(s.x.data());
+          if (r_prev > 0.0) {
+            const double ratio = r2 / r_prev;
+            s.eta *= ratio < 1.0           ? std::clamp(ratio, 0.1, 0.5)
+                     : ratio > 2.0         ? std::min(ratio, 4.0)
+                     : s.prec.indefinite() ? 2.0  // K + eta M must stay positive definite
+                                           : 0.7;
+          }
+          r_prev = r2;
+        }
+        KINSetNumMaxIters(kmem, s.opt.max_iterations);
+        if (!ok) std::copy(uf_ok.begin(), uf_ok.end(), uf);
+      }
+      for (int pass = 0; pass < (ptc ? 0 : s.eta > 0.0 ? 60 : 1); ++pass) {
         passes = pass + 1;
         KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
         KINSetMaxNewtonStep(

@@ -43,24 +43,38 @@ void use_coarse_body(SeatingCase& c) {
     if (*cushion) (*cushion)->element_size = 25.4, (*cushion)->thickness_divisions = 2;
 }
 
-void use_quasi_static(SeatingModel& s) {
+solve::QuasiStaticOptions use_quasi_static(SeatingModel& s) {
   s.model.controls.implicit = true;
   s.model.controls.end_time = 1.0;
+  // gravity at full strength from the first step, the body held by the regularisation until
+  // it rests on the seat (pseudo-transient continuation, QS-6a; study.md ST-2): a ramped load
+  // leaves the body resting on a few nodes at the first steps, barely supported
   for (const BodyLoad& bl : s.model.body_loads)
     for (Curve& g : s.model.curves)
       if (g.id == bl.curve_id) {
-        g.a = {0.0, 1.0};  // gravity ramped over the load path (QS-1)
-        g.o = {0.0, 1.0};
+        g.a = {0.0, 1.0};
+        g.o = {1.0, 1.0};
       }
-  // the foot support's raise (ST-4) with the gravity, over the whole load path: raised first, it
-  // would push the feet of a body that gravity barely holds down yet
+  // the foot support's raise (ST-4) after the body has settled, over the last three quarters of
+  // the load path: raised with the first step, it would push up the feet of a body that is
+  // still in the air
   for (const RigidWall& w : s.model.rigid_walls)
     for (Curve& r : s.model.curves)
       if (w.motion_curve != 0 && r.id == w.motion_curve && !r.o.empty()) {
         const double raise = r.o.back();
-        r.a = {0.0, 1.0};
-        r.o = {0.0, raise};
+        r.a = {0.0, 0.25, 1.0};
+        r.o = {0.0, 0.0, raise};
       }
+  solve::QuasiStaticOptions o;
+  o.initial_steps = 4;  // the settling, then the raise in three steps
+  o.pseudo_transient = true;
+  // friction's stick stiffness a hundredth of the normal penalty (contact.md CT-5a)
+  o.friction_stiffness_scale = 0.01;
+  // the unregularised residual to 1e-5 of the reference force (QS-5): milli-newtons against
+  // contact forces reported to 0.1 N; the last decade of 1e-6 took the coarse body 200 more
+  // pseudo-time steps, a node creeping at 1 % a step (study.md ST-2)
+  o.tolerance = 1e-5;
+  return o;
 }
 
 }  // namespace seatfe::study

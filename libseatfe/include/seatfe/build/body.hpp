@@ -13,11 +13,14 @@
 
 namespace seatfe::build {
 
-/// One joint's spring and damper (a MAT_066 discrete beam, rigid.md RB-5): the same value on
-/// the three axes, translational N/mm and N s/mm, rotational N mm/rad and N mm s/rad.
+/// One joint's spring and damper (a MAT_066 discrete beam, rigid.md RB-5): translational N/mm
+/// and N s/mm, the same on the three axes; rotational N mm/rad and N mm s/rad, k_rot about the
+/// lateral axis (global y: flexion and extension) and k_rot_off about the other two (global x
+/// and z: lateral bending and axial twist; 0: k_rot as well).
 struct JointSpec {
   double k_trans = 5000.0, c_trans = 0.0;
   double k_rot = 6.0e4, c_rot = 0.0;
+  double k_rot_off = 0.0;
 };
 
 /// Every default is documented with its reason in docs/theory/body.md (BD-6, BD-7); the values

@@ -31,6 +31,9 @@ struct ContactOptions {
   bool smooth_normals = false;
   /// augment() also on deformable pairs (off: their faceted surfaces stall Newton, CT-11)
   bool augment_deformable = false;
+  /// friction's stick stiffness k_t over the normal penalty k (CT-5): 1 in the explicit scheme;
+  /// the quasi-static path softens it so small tangential motions stick elastically (CT-5a)
+  double tangential_scale = 1.0;
 };
 
 /// One stiffness entry d f_contact / d x, negated (a stiffness), on dofs 3 node + k.

@@ -49,7 +49,18 @@ struct QuasiStaticOptions {
   /// contact pairs keep their master facet through a load step while their node stays over it
   /// (contact.md CT-2b): no switching between facets that tie at an edge within Newton's solve
   bool hold_contact_pairs = true;
+  /// friction's stick stiffness over the normal penalty (contact.md CT-5a)
+  double friction_stiffness_scale = 1.0;
   double gap_tolerance = 0.0;
+  /// Pseudo-transient continuation (QS-6a): with the regularisation on, a few Newton
+  /// iterations without line search per pseudo-time step, the reference (and friction's slip)
+  /// moved to each accepted iterate and eta scaled by the residual's ratio (switched evolution
+  /// relaxation), instead of solving every regularised problem to convergence; a step that
+  /// fails (the regularised residual not below the start's, an inverted element) is retried
+  /// from the last iterate with eta four times larger.
+  bool pseudo_transient = false;
+  int pseudo_iterations = 3;   ///< Newton iterations per pseudo-time step
+  int max_pseudo_steps = 400;  ///< per load step
 };
 
 /// The initial step count a deck asks for: ENDTIM / DT0 of *CONTROL_IMPLICIT_GENERAL when

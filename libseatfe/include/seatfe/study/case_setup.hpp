@@ -5,6 +5,7 @@
 #include <string>
 
 #include "seatfe/io/scenario.hpp"
+#include "seatfe/solve/quasi_static_solver.hpp"
 #include "seatfe/study/seating.hpp"
 
 namespace seatfe::study {
@@ -23,8 +24,9 @@ SeatingCase case_from_angles(double spa_deg, double sp2ba_deg, double stature_m,
 /// elements, two through the thickness (about 15k body elements).
 void use_coarse_body(SeatingCase& c);
 
-/// Turns a built seating model into a quasi-static one: *CONTROL_IMPLICIT_GENERAL on, gravity
-/// ramped linearly over the pseudo-time 0..1 (QS-1).
-void use_quasi_static(SeatingModel& s);
+/// Turns a built seating model into a quasi-static one and returns the solver settings for it
+/// (study.md ST-2): *CONTROL_IMPLICIT_GENERAL on, gravity at full strength over the pseudo-time
+/// 0..1, the foot support's raise over 0.25..1, pseudo-transient continuation (QS-6a).
+solve::QuasiStaticOptions use_quasi_static(SeatingModel& s);
 
 }  // namespace seatfe::study
