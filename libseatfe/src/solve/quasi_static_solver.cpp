@@ -1082,6 +1082,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       // continuation across steps: start from the regularisation the last step ended with,
       // from the initial one after a cut-back (QS-6)
       s.eta = s.eta_start < 0.0 ? s.eta0 : s.eta_start;
+      // a pseudo-transient step with an increment (a wall moved into the soles) starts held as
+      // firmly as the first: from the last step's small eta its first iterates inverted the
+      // soles' elements and the step was cut back (QS-6a)
+      if (s.opt.pseudo_transient && dts > 0.0 && s.eta0 > 0.0) s.eta = s.eta0;
       s.u_reg = s.u;
       s.keep_body_centres();
       // adaptive continuation (QS-6): eta shrinks by `eta_cut` after each converged pass; a pass
@@ -1099,6 +1103,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         // grows on accepted steps (an instability or a slide playing out)
         const double eta_limit = 1e4 * s.eta, eta_floor = 1e-10 * s.eta;
         double r_prev = -1.0;
+        int newton_next = 0;  // the first pseudo-time step that may try Newton's method
         ok = false;
         KINSetNumMaxIters(kmem, std::max(1, s.opt.pseudo_iterations));
         KINSetMaxNewtonStep(
@@ -1153,6 +1158,39 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           std::copy(uf, uf + s.neq, uf_ok.begin());
           s.u_reg = s.u;
           s.keep_body_centres();
+          if (rnorm < 1e-4 && k >= newton_next) {
+            // near the equilibrium, Newton's method on the unregularised problem with line
+            // search (QS-3; GMRES on the exact tangent takes an indefinite one too, so a
+            // symmetric state that is a saddle of a sideways mode is reached as well): a
+            // failure goes back to this iterate and the continuation, tried again 10 steps on
+            const double eta_keep = s.eta;
+            s.eta = 0.0;
+            KINSetNumMaxIters(kmem, s.opt.max_iterations);
+            s.func_calls = 0;
+            const int nflag = KINSol(kmem, uv, KIN_LINESEARCH, uscale, fscale);
+            long nits = 0;
+            KINGetNumNonlinSolvIters(kmem, &nits);
+            nit += nits;
+            bool nok = s.residual(uf, R.data(), false);
+            double rn = 0.0;
+            for (int q = 0; q < s.neq && nok; ++q) rn = std::max(rn, std::abs(R[q]) * eq_scale[q]);
+            rn /= fref;
+            if (std::getenv("SEATFE_QS_DEBUG"))
+              std::fprintf(stderr, "step %d Newton from pseudo-step %d: flag %d its %ld rnorm %g\n",
+                           step + 1, k, nflag, nits, rn);
+            KINSetNumMaxIters(kmem, std::max(1, s.opt.pseudo_iterations));
+            if (nok && rn <= s.opt.tolerance) {
+              rnorm = rn;
+              ok = true;
+              break;
+            }
+            std::copy(uf_ok.begin(), uf_ok.end(), uf);
+            s.err.clear();
+            s.factor_valid = false;
+            s.eta = eta_keep;
+            s.residual(uf, R.data(), false);  // the state back at the iterate
+            newton_next = k + 10;
+          }
           // each pseudo-time step is an increment of the settling path: friction's slip and
           // stick force are measured from it (CT-5), not from the load step's start; near the
           // equilibrium the anchor stays put, so the stuck nodes' springs are one smooth
