@@ -195,6 +195,7 @@ struct QuasiStaticSolver::Impl {
   bool factor_valid = false;
   long its_at_setup = 0;
   long reuse_limit = 10;
+  bool cost_based_reuse = false;  // the pseudo-transient continuation's refactoring rule
   std::string err;
   long linear_its = 0;
   /// Residual evaluations in the current KINSol call and their limit: KINSOL's line search
@@ -782,7 +783,16 @@ struct QuasiStaticSolver::Impl {
     // refactor when the last Newton step needed more (QS-3)
     const long its = s->linear_its - s->its_at_setup;
     s->its_at_setup = s->linear_its;
-    if (s->factor_valid && its <= s->reuse_limit) return 0;
+    // in the pseudo-transient continuation eta changes every step and the factor ages fast:
+    // refactor once the last Newton step's preconditioner solves cost half a factorisation
+    // (by the measured times; QS-6a)
+    const Preconditioner& P = s->prec;
+    if (s->cost_based_reuse && s->factor_valid && P.n_factor > 0 && P.n_solve > 0) {
+      if (double(its) * P.t_solve / double(P.n_solve) < 0.5 * P.t_factor / double(P.n_factor))
+        return 0;
+    } else if (s->factor_valid && its <= s->reuse_limit) {
+      return 0;
+    }
     s->ensure_tangent(N_VGetArrayPointer(uu));
     s->factor_valid = s->prec.factor(s->tangent());
     return s->factor_valid ? 0 : 1;
@@ -1104,6 +1114,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         const double eta_limit = 1e4 * s.eta, eta_floor = 1e-10 * s.eta;
         double r_prev = -1.0;
         int newton_next = 0;  // the first pseudo-time step that may try Newton's method
+        s.cost_based_reuse = true;
         ok = false;
         KINSetNumMaxIters(kmem, std::max(1, s.opt.pseudo_iterations));
         KINSetMaxNewtonStep(
@@ -1206,6 +1217,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           r_prev = r2;
         }
         KINSetNumMaxIters(kmem, s.opt.max_iterations);
+        s.cost_based_reuse = false;
         if (!ok) std::copy(uf_ok.begin(), uf_ok.end(), uf);
       }
       for (int pass = 0; pass < (ptc ? 0 : s.eta > 0.0 ? 60 : 1); ++pass) {
