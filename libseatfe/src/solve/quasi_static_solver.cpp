@@ -1149,11 +1149,24 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           fine = fine && std::isfinite(r2) &&
                  (flag >= 0 || rnorm <= s.opt.tolerance ||
                   (flag == KIN_MAXITER_REACHED && (r_prev < 0.0 || fnorm_reg / fref < r_prev)));
-          if (std::getenv("SEATFE_QS_DEBUG"))
+          if (std::getenv("SEATFE_QS_DEBUG")) {  // with the equation of the largest residual
+            int wk = 0;
+            for (int q = 0; q < s.neq; ++q)
+              if (std::abs(R[q]) * eq_scale[q] > std::abs(R[wk]) * eq_scale[wk]) wk = q;
+            std::string where = "a rigid body";
+            if (wk < s.nfree)
+              where = "node " + std::to_string(s.model.node_ids[s.free_dofs[wk] / 3]) + " " +
+                      "xyz"[s.free_dofs[wk] % 3];
+            for (std::size_t b = 0; b < s.body_eq.size(); ++b)
+              for (int c = 0; c < 6; ++c)
+                if (s.body_eq[b][c] == wk)
+                  where = "part " + std::to_string(s.disc.bodies[b].part_id) +
+                          (c < 3 ? " force " : " moment ") + "xyz"[c % 3];
             std::fprintf(stderr,
-                         "step %d pseudo-step %d eta %g flag %d its %ld rnorm %g r2 %g%s%s\n",
-                         step + 1, k, eta, flag, it, rnorm, r2,
+                         "step %d pseudo-step %d eta %g flag %d its %ld rnorm %g r2 %g at %s%s%s\n",
+                         step + 1, k, eta, flag, it, rnorm, r2, where.c_str(),
                          fine ? "" : " retried: ", fine ? "" : s.err.c_str());
+          }
           if (!fine) {  // back to the last iterate with a shorter pseudo-time step
             std::copy(uf_ok.begin(), uf_ok.end(), uf);
             s.err.clear();
