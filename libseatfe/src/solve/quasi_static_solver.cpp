@@ -86,6 +86,8 @@ class Preconditioner {
       llt_.analyzePattern(K);
       ldlt_.analyzePattern(K);
       analysed_ = true;
+      const auto& cm = llt_.cholmod();
+      solves_per_factor_ = cm.lnz > 0.0 ? cm.fl / (4.0 * cm.lnz) : 0.0;
       if (std::getenv("SEATFE_QS_STATS")) {  // the factor's size and cost, for tuning
         const auto& c = llt_.cholmod();
         std::fprintf(stderr, "cholmod: %ld equations, factor %.0f nonzeros, %.3g flop\n",
@@ -99,6 +101,9 @@ class Preconditioner {
   }
   /// the last factorised tangent was not positive definite (LDL^T was used)
   bool indefinite() const { return use_ldlt_; }
+  /// solves one factorisation costs, from CHOLMOD's counts (flops of the factorisation over
+  /// the 4 nnz(L) of a forward and back substitution); 0 when unknown (not the supernodal LLT)
+  double solves_per_factor() const { return use_ldlt_ ? 0.0 : solves_per_factor_; }
   void solve(Eigen::Map<Eigen::VectorXd> v) {
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
@@ -114,6 +119,7 @@ class Preconditioner {
  private:
   LinearSolverKind kind_;
   bool analysed_ = false, use_ldlt_ = false;
+  double solves_per_factor_ = 0.0;
   std::vector<int> inner_, outer_;
   Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt_;
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt_;
@@ -784,12 +790,14 @@ struct QuasiStaticSolver::Impl {
     const long its = s->linear_its - s->its_at_setup;
     s->its_at_setup = s->linear_its;
     // in the pseudo-transient continuation eta changes every step and the factor ages fast:
-    // refactor once the last Newton step's preconditioner solves cost half a factorisation
-    // (by the measured times; QS-6a)
-    const Preconditioner& P = s->prec;
-    if (s->cost_based_reuse && s->factor_valid && P.n_factor > 0 && P.n_solve > 0) {
-      if (double(its) * P.t_solve / double(P.n_solve) < 0.5 * P.t_factor / double(P.n_factor))
-        return 0;
+    // refactor once the last Newton step's preconditioner solves cost half a factorisation,
+    // by CHOLMOD's operation counts (so the path does not depend on the machine's load) with
+    // the substitutions at a third of the factorisation's flop rate (memory-bound: coarse
+    // seated body, 0.2 s against 0.009 s, 22 solves per factorisation against 71 by flops;
+    // QS-6a)
+    const double per_factor = s->prec.solves_per_factor() / 3.0;
+    if (s->cost_based_reuse && s->factor_valid && per_factor > 0.0) {
+      if (double(its) < 0.5 * per_factor) return 0;
     } else if (s->factor_valid && its <= s->reuse_limit) {
       return 0;
     }
