@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "discretisation.hpp"
 #include "seatfe/core/cross_matrix.hpp"
@@ -1000,6 +1001,17 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   // of the load path, one step at that load (QS-9)
   bool repeat = s.t_start >= s.t_end * (1 - 1e-12);
   int aug_round = 0;
+  // one KINSol call, its residual evaluations limited (QS-8 (c)); its Newton iterations are
+  // added to `iterations` and returned beside its flag
+  auto kinsol = [&](int strategy, long& iterations) {
+    s.func_calls = 0;
+    s.func_limit = 20L * (s.opt.max_iterations + 1);
+    const int flag = KINSol(kmem, uv, strategy, uscale, fscale);
+    long it = 0;
+    KINGetNumNonlinSolvIters(kmem, &it);
+    iterations += it;
+    return std::pair<int, long>{flag, it};
+  };
   while (t < s.t_end * (1 - 1e-12) || repeat) {
     if (step + cut >= s.opt.max_steps) {
       failure = "too many steps";
@@ -1131,12 +1143,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         for (int k = 0; k < s.opt.max_pseudo_steps; ++k) {
           passes = k + 1;
           KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
-          s.func_calls = 0;
-          s.func_limit = 20L * (s.opt.max_iterations + 1);
-          const int flag = KINSol(kmem, uv, KIN_NONE, uscale, fscale);
-          long it = 0;
-          KINGetNumNonlinSolvIters(kmem, &it);
-          nit += it;
+          const auto [flag, it] = kinsol(KIN_NONE, nit);
           double fnorm_reg = 0.0;  // the regularised residual's scaled 2-norm at the iterate
           KINGetFuncNorm(kmem, &fnorm_reg);
           const double eta = s.eta;
@@ -1198,11 +1205,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
             const double eta_keep = s.eta;
             s.eta = 0.0;
             KINSetNumMaxIters(kmem, s.opt.max_iterations);
-            s.func_calls = 0;
-            const int nflag = KINSol(kmem, uv, KIN_LINESEARCH, uscale, fscale);
-            long nits = 0;
-            KINGetNumNonlinSolvIters(kmem, &nits);
-            nit += nits;
+            const auto [nflag, nits] = kinsol(KIN_LINESEARCH, nit);
             bool nok = s.residual(uf, R.data(), false);
             double rn = 0.0;
             for (int q = 0; q < s.neq && nok; ++q) rn = std::max(rn, std::abs(R[q]) * eq_scale[q]);
@@ -1247,12 +1250,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         KINSetMaxNewtonStep(
             kmem,
             1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
-        s.func_calls = 0;
-        s.func_limit = 20L * (s.opt.max_iterations + 1);
-        const int flag = KINSol(kmem, uv, KIN_LINESEARCH, uscale, fscale);
-        long it = 0;
-        KINGetNumNonlinSolvIters(kmem, &it);
-        nit += it;
+        const auto [flag, it] = kinsol(KIN_LINESEARCH, nit);
         // the unregularised residual decides convergence (QS-6)
         const double eta = s.eta;
         s.eta = 0.0;
