@@ -87,13 +87,11 @@ class Preconditioner {
       llt_.analyzePattern(K);
       ldlt_.analyzePattern(K);
       analysed_ = true;
-      const auto& cm = llt_.cholmod();
-      solves_per_factor_ = cm.lnz > 0.0 ? cm.fl / (4.0 * cm.lnz) : 0.0;
-      if (std::getenv("SEATFE_QS_STATS")) {  // the factor's size and cost, for tuning
-        const auto& c = llt_.cholmod();
+      const auto& c = llt_.cholmod();
+      solves_per_factor_ = c.lnz > 0.0 ? c.fl / (4.0 * c.lnz) : 0.0;
+      if (std::getenv("SEATFE_QS_STATS"))  // the factor's size and cost, for tuning
         std::fprintf(stderr, "cholmod: %ld equations, factor %.0f nonzeros, %.3g flop\n",
                      static_cast<long>(K.rows()), c.lnz, c.fl);
-      }
     }
     llt_.factorize(K);
     use_ldlt_ = llt_.info() != Eigen::Success;  // indefinite tangent: LDL^T instead
@@ -977,6 +975,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   KINSetErrHandlerFn(
       kmem, [](int, const char*, const char*, char*, void*) {}, nullptr);
   KINSetScaledStepTol(kmem, 1e-14);
+  KINSetMaxNewtonStep(
+      kmem, 1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
   // inexact Newton: GMRES on the exact tangent to a fixed relative tolerance, so a stale
   // preconditioner still gives a step close to Newton's (QS-3); with rigid bodies the steps
   // stay (nearly) exact: their rotation updates stall the line search on inexact steps
@@ -1011,6 +1011,24 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     KINGetNumNonlinSolvIters(kmem, &it);
     iterations += it;
     return std::pair<int, long>{flag, it};
+  };
+  // the unregularised residual at uf into R (it decides convergence, QS-6), its entries scaled
+  // (QS-5) over the reference force: the largest and the 2-norm; false where it cannot be
+  // evaluated
+  auto unregularised = [&](const double* ufv, double f_ref, double& rmax, double& r2) {
+    const double eta = s.eta;
+    s.eta = 0.0;
+    const bool good = s.residual(ufv, R.data(), false);
+    s.eta = eta;
+    rmax = r2 = 0.0;
+    for (int q = 0; q < s.neq && good; ++q) {
+      const double rq = std::abs(R[q]) * eq_scale[q];
+      rmax = std::max(rmax, rq);
+      r2 += rq * rq;
+    }
+    rmax /= f_ref;
+    r2 = std::sqrt(r2) / f_ref;
+    return good;
   };
   while (t < s.t_end * (1 - 1e-12) || repeat) {
     if (step + cut >= s.opt.max_steps) {
@@ -1137,9 +1155,6 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         s.cost_based_reuse = true;
         ok = false;
         KINSetNumMaxIters(kmem, std::max(1, s.opt.pseudo_iterations));
-        KINSetMaxNewtonStep(
-            kmem,
-            1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
         for (int k = 0; k < s.opt.max_pseudo_steps; ++k) {
           passes = k + 1;
           KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
@@ -1147,18 +1162,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           double fnorm_reg = 0.0;  // the regularised residual's scaled 2-norm at the iterate
           KINGetFuncNorm(kmem, &fnorm_reg);
           const double eta = s.eta;
-          s.eta = 0.0;  // the unregularised residual decides (QS-6)
-          bool fine = s.residual(uf, R.data(), false);
           double r2 = 0.0;
-          rnorm = 0.0;
-          for (int q = 0; q < s.neq && fine; ++q) {
-            const double rq = std::abs(R[q]) * eq_scale[q];
-            rnorm = std::max(rnorm, rq);
-            r2 += rq * rq;
-          }
-          rnorm /= fref;
-          r2 = std::sqrt(r2) / fref;
-          s.eta = eta;
+          bool fine = unregularised(uf, fref, rnorm, r2);
           // accepted: the regularised problem solved, or its residual below the start's (where
           // it equals the unregularised one, u_reg being the start)
           fine = fine && std::isfinite(r2) &&
@@ -1206,10 +1211,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
             s.eta = 0.0;
             KINSetNumMaxIters(kmem, s.opt.max_iterations);
             const auto [nflag, nits] = kinsol(KIN_LINESEARCH, nit);
-            bool nok = s.residual(uf, R.data(), false);
-            double rn = 0.0;
-            for (int q = 0; q < s.neq && nok; ++q) rn = std::max(rn, std::abs(R[q]) * eq_scale[q]);
-            rn /= fref;
+            double rn = 0.0, rn2 = 0.0;
+            const bool nok = unregularised(uf, fref, rn, rn2);
             if (std::getenv("SEATFE_QS_DEBUG"))
               std::fprintf(stderr, "step %d Newton from pseudo-step %d: flag %d its %ld rnorm %g\n",
                            step + 1, k, nflag, nits, rn);
@@ -1247,18 +1250,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       for (int pass = 0; pass < (ptc ? 0 : s.eta > 0.0 ? 60 : 1); ++pass) {
         passes = pass + 1;
         KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
-        KINSetMaxNewtonStep(
-            kmem,
-            1e6 * (1.0 + std::abs(s.X.empty() ? 1.0 : *std::max_element(s.X.begin(), s.X.end()))));
         const auto [flag, it] = kinsol(KIN_LINESEARCH, nit);
-        // the unregularised residual decides convergence (QS-6)
-        const double eta = s.eta;
-        s.eta = 0.0;
-        ok = s.residual(uf, R.data(), false);
-        rnorm = 0.0;
-        for (int k = 0; k < s.neq && ok; ++k) rnorm = std::max(rnorm, std::abs(R[k]) * eq_scale[k]);
-        rnorm /= fref;
-        s.eta = eta;
+        double r2 = 0.0;
+        ok = unregularised(uf, fref, rnorm, r2);  // it decides convergence (QS-6)
         if (std::getenv("SEATFE_QS_DEBUG")) {
           long lfails = 0, lits = 0;
           KINGetNumLinConvFails(kmem, &lfails);
