@@ -303,7 +303,7 @@ seatfe_status seatfe_run(seatfe_model* model, seatfe_progress_fn callback, void*
     const bool qs = m->solver == SEATFE_SOLVER_QUASI_STATIC ||
                     (m->solver == SEATFE_SOLVER_DEFAULT && m->default_quasi_static);
     if (m->seating) {
-      if (qs) {  // the gravity ramp of the load path on a copy: the model itself stays explicit
+      if (qs) {  // the quasi-static load path (ST-2) on a copy: the model itself stays explicit
         study::SeatingModel s = *m->seating;
         solve::QuasiStaticOptions o = study::use_quasi_static(s);
         o.threads = m->threads;

@@ -44,6 +44,7 @@ void use_coarse_body(SeatingCase& c) {
 }
 
 solve::QuasiStaticOptions use_quasi_static(SeatingModel& s) {
+  constexpr int kSteps = 4;  // the settling, then the raise in the other three
   s.model.controls.implicit = true;
   s.model.controls.end_time = 1.0;
   // gravity at full strength from the first step, the body held by the regularisation until
@@ -62,11 +63,11 @@ solve::QuasiStaticOptions use_quasi_static(SeatingModel& s) {
     for (Curve& r : s.model.curves)
       if (w.motion_curve != 0 && r.id == w.motion_curve && !r.o.empty()) {
         const double raise = r.o.back();
-        r.a = {0.0, 0.25, 1.0};
+        r.a = {0.0, 1.0 / kSteps, 1.0};
         r.o = {0.0, 0.0, raise};
       }
   solve::QuasiStaticOptions o;
-  o.initial_steps = 4;  // the settling, then the raise in three steps
+  o.initial_steps = kSteps;
   o.pseudo_transient = true;
   // friction's stick stiffness a hundredth of the normal penalty (contact.md CT-5a)
   o.friction_stiffness_scale = 0.01;
