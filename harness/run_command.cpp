@@ -429,7 +429,7 @@ int run_command(const std::vector<std::string>& args) {
                                                      : cs->sliding_summary().c_str());
       if (polish && rr.ok) {  // Newton from the settled state to the static equilibrium (QS-9)
         Timer tq;
-        qs = std::make_unique<solve::QuasiStaticSolver>(s.model);
+        qs = std::make_unique<solve::QuasiStaticSolver>(s.model, study::static_equilibrium_options());
         qs->start_from(u, ex->histories(), rr.time, ex->contact());
         const solve::RunResult pr = qs->run();
         if (pr.ok) {

@@ -54,6 +54,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/solve/discretisation.cpp
   src/solve/explicit_solver.cpp
   src/solve/tangent_assembly.cpp
+  src/solve/body_map_product.cpp
   src/solve/quasi_static_solver.cpp
   src/io/card_reader.cpp
   src/io/keyword_reader.cpp

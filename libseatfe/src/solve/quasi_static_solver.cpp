@@ -23,6 +23,7 @@
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
 #include "seatfe/element/pressure_load.hpp"
+#include "body_map_product.hpp"
 #include "tangent_assembly.hpp"
 
 namespace seatfe::solve {
@@ -61,41 +62,69 @@ class SerialOpenMP {
 class Preconditioner {
  public:
   explicit Preconditioner(LinearSolverKind k) : kind_(k) {}
-  double t_factor = 0, t_solve = 0;
-  long n_factor = 0, n_solve = 0;
-  bool factor(const SpMat& K) {
+  double t_factor = 0, t_solve = 0, t_analyse = 0;
+  long n_factor = 0, n_solve = 0, n_analyse = 0, n_lumped = 0;
+  bool factor(const SpMat& K_in) {
     detail::ScopedTimer timer(t_factor);
     const SerialOpenMP serial;
     ++n_factor;
-    // contact couples new pairs of nodes: a new sparsity pattern needs a new analysis
-    const bool same = K.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
-                      std::equal(inner_.begin(), inner_.end(), K.innerIndexPtr()) &&
-                      std::equal(outer_.begin(), outer_.end(), K.outerIndexPtr());
-    if (!same) {
-      analysed_ = false;
-      inner_.assign(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros());
-      outer_.assign(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1);
-    }
     if (kind_ == LinearSolverKind::Iterative) {
-      if (!analysed_) ic_.analyzePattern(K);
-      analysed_ = true;
+      const SpMat& K = K_in;
+      // contact couples new pairs of nodes: a new sparsity pattern needs a new analysis
+      const bool same = K.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
+                        std::equal(inner_.begin(), inner_.end(), K.innerIndexPtr()) &&
+                        std::equal(outer_.begin(), outer_.end(), K.outerIndexPtr());
+      if (!same) {
+        inner_.assign(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros());
+        outer_.assign(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1);
+        ic_.analyzePattern(K);
+      }
       ic_.factorize(K);
       return ic_.info() == Eigen::Success;
     }
-    if (!analysed_) {            // symbolic analysis once, reused for every step
+    // contact couples new pairs of nodes as slave nodes move between master facets (QS-3b):
+    // the analysed pattern is the union of the tangents' patterns since the last analysis; a
+    // tangent inside it is factorised with that analysis, its missing entries zero; the few
+    // entries of a tangent outside it are moved onto the diagonal (|k_ij| onto k_jj: the
+    // matrix changes by a positive semi-definite one, so an SPD tangent stays SPD), and GMRES
+    // on the exact tangent makes up the difference; a new analysis (METIS ordering) when more
+    // than a hundredth of the entries are outside, from that tangent's pattern once the union
+    // has grown by a fifth
+    SpMat Kc;  // pad() reads a compressed matrix
+    if (!K_in.isCompressed()) Kc = K_in, Kc.makeCompressed();
+    const SpMat& K = K_in.isCompressed() ? K_in : Kc;
+    const long outside = pad(K);
+    n_lumped += outside > 0 ? outside : 0;
+    if (outside < 0 || outside > K.nonZeros() / 100) {
+      if (padded_.rows() == K.rows() && padded_.nonZeros() <= K.nonZeros() * 6 / 5) {
+        SpMat a = padded_, b = K;
+        std::fill(a.valuePtr(), a.valuePtr() + a.nonZeros(), 1.0);
+        std::fill(b.valuePtr(), b.valuePtr() + b.nonZeros(), 1.0);
+        padded_ = a + b;  // positive entries: the sum drops none
+      } else {
+        padded_ = K;
+      }
+      padded_.makeCompressed();
+      pad(K);
+      detail::ScopedTimer analysis(t_analyse);
+      ++n_analyse;
       llt_.cholmod().print = 0;  // an indefinite tangent is handled below, not reported
-      llt_.analyzePattern(K);
-      ldlt_.analyzePattern(K);
-      analysed_ = true;
+      llt_.analyzePattern(padded_);
+      ldlt_analysed_ = false;
       const auto& c = llt_.cholmod();
       solves_per_factor_ = c.lnz > 0.0 ? c.fl / (4.0 * c.lnz) : 0.0;
       if (std::getenv("SEATFE_QS_STATS"))  // the factor's size and cost, for tuning
-        std::fprintf(stderr, "cholmod: %ld equations, factor %.0f nonzeros, %.3g flop\n",
-                     static_cast<long>(K.rows()), c.lnz, c.fl);
+        std::fprintf(stderr, "cholmod: %ld equations, %ld nonzeros, factor %.0f nonzeros, %.3g flop\n",
+                     static_cast<long>(K.rows()), static_cast<long>(padded_.nonZeros()), c.lnz,
+                     c.fl);
     }
-    llt_.factorize(K);
+    llt_.factorize(padded_);
     use_ldlt_ = llt_.info() != Eigen::Success;  // indefinite tangent: LDL^T instead
-    if (use_ldlt_) ldlt_.factorize(K);
+    if (use_ldlt_) {
+      if (!ldlt_analysed_) ldlt_.analyzePattern(padded_);
+      ldlt_analysed_ = true;
+      ldlt_.factorize(padded_);
+    }
     return use_ldlt_ ? ldlt_.info() == Eigen::Success : true;
   }
   /// the last factorised tangent was not positive definite (LDL^T was used)
@@ -117,7 +146,48 @@ class Preconditioner {
 
  private:
   LinearSolverKind kind_;
-  bool analysed_ = false, use_ldlt_ = false;
+  /// K's values into the analysed pattern padded_ (its other entries zero), an entry outside
+  /// it moved onto its column's diagonal as its magnitude; returns how many were moved, -1
+  /// when K has another size or a diagonal outside the pattern. Both patterns sorted
+  /// (compressed Eigen matrices).
+  long pad(const SpMat& K) {
+    if (padded_.rows() != K.rows() || padded_.cols() != K.cols()) return -1;
+    double* pv = padded_.valuePtr();
+    const int* pi = padded_.innerIndexPtr();
+    const int* po = padded_.outerIndexPtr();
+    long outside = 0;
+    for (Eigen::Index j = 0; j < K.outerSize(); ++j) {
+      int q = po[j], diag = -1;
+      const int qe = po[j + 1];
+      double lumped = 0.0;
+      for (int k = K.outerIndexPtr()[j]; k < K.outerIndexPtr()[j + 1]; ++k) {
+        const int row = K.innerIndexPtr()[k];
+        while (q < qe && pi[q] < row) {
+          if (pi[q] == j) diag = q;
+          pv[q++] = 0.0;
+        }
+        if (q == qe || pi[q] != row) {
+          if (row == j) return -1;
+          lumped += std::abs(K.valuePtr()[k]);
+          ++outside;
+          continue;
+        }
+        if (row == j) diag = q;
+        pv[q++] = K.valuePtr()[k];
+      }
+      for (; q < qe; ++q) {
+        if (pi[q] == j) diag = q;
+        pv[q] = 0.0;
+      }
+      if (lumped > 0.0) {
+        if (diag < 0) return -1;
+        pv[diag] += lumped;
+      }
+    }
+    return outside;
+  }
+  bool ldlt_analysed_ = false, use_ldlt_ = false;
+  SpMat padded_;  // the analysed pattern, holding the last tangent's values
   double solves_per_factor_ = 0.0;
   std::vector<int> inner_, outer_;
   Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt_;
@@ -469,6 +539,29 @@ struct QuasiStaticSolver::Impl {
     return P;
   }
 
+  /// P's rows for the rigid nodes' dofs, in their extended numbering from nfree on (RB-6): the
+  /// same map as body_map(), every rotation term kept so the pattern does not depend on values.
+  std::vector<detail::BodyMapRow> body_map_rows() const {
+    std::vector<detail::BodyMapRow> rows(std::size_t(next - nfree));
+    for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+      const auto& body = disc.bodies[b];
+      for (int n : body.nodes) {
+        const Mat3 rx = cross_matrix(Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - body.xc);
+        for (int i = 0; i < 3; ++i) {
+          const int e = eq_ext[3 * std::size_t(n) + i];
+          if (e < nfree) continue;  // not a rigid-node unknown (held by a constraint)
+          detail::BodyMapRow& r = rows[std::size_t(e - nfree)];
+          r.count = 0;
+          if (body_eq[b][i] >= 0) r.eq[r.count] = body_eq[b][i], r.coef[r.count++] = 1.0;
+          for (int k = 0; k < 3; ++k)
+            if (k != i && body_eq[b][3 + k] >= 0)
+              r.eq[r.count] = body_eq[b][3 + k], r.coef[r.count++] = -rx(i, k);
+        }
+      }
+    }
+    return rows;
+  }
+
   /// Tangent stiffnesses of a joint's three translational (first = 0) or rotational (first =
   /// 3) axes at its current deformation: linear, or the slopes of its MAT_067 curves (RB-8).
   Vec3 joint_axis_stiffness(const rigid::Joint& j, int first) const {
@@ -481,10 +574,25 @@ struct QuasiStaticSolver::Impl {
                 rigid::axis_stiffness(j, first + 2, q[2]));
   }
 
+  /// The costs so far, for tuning (SEATFE_QS_STATS): the factorisations (their symbolic
+  /// analyses included), the preconditioner solves, the residual evaluations (their tangents
+  /// and contact included).
+  void print_costs() const {
+    std::fprintf(stderr,
+                 "factor %ld x %.3f s (%ld analyses, %.1f s; %ld entries moved to the diagonal), solve %ld x %.4f s, residual %ld x "
+                 "%.3f s (%ld with tangent, elements %.3f s each; contact %.1f s, the tangent's "
+                 "map to the equations %.1f s in all)\n",
+                 prec.n_factor, prec.t_factor / std::max(1L, prec.n_factor), prec.n_analyse,
+                 prec.t_analyse, prec.n_lumped, prec.n_solve, prec.t_solve / std::max(1L, prec.n_solve), n_res,
+                 t_res / std::max(1L, n_res), n_asm, t_asm / std::max(1L, n_asm), t_con, t_ktot);
+  }
+
   /// R = f_int - f_ext (+ eta M (u - u_reg)) on the free equations (QS-2).
-  long n_asm = 0;
-  double t_asm = 0;
+  long n_asm = 0, n_res = 0;
+  double t_asm = 0, t_res = 0, t_con = 0, t_ktot = 0;
   bool residual(const double* uf, double* R, bool tangent) {
+    ++n_res;
+    detail::ScopedTimer whole(t_res);
     set_free(uf);
     const auto ta = std::chrono::steady_clock::now();
     const bool okk = asmb->evaluate(X.data(), x.data(), hist, fint, tangent, err);
@@ -507,6 +615,7 @@ struct QuasiStaticSolver::Impl {
     if (contact) {  // contact resists like the elements: f_int - f_contact (CT-10)
       contact->set_time(t_contact, [&](Id id, double tt) { return load_value(id, tt); });
       std::fill(fcontact.begin(), fcontact.end(), 0.0);
+      detail::ScopedTimer ct(t_con);
       contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr,
                         tangent ? &kc_rest : nullptr);
       for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
@@ -596,6 +705,7 @@ struct QuasiStaticSolver::Impl {
       for (int k = 0; k < nfree; ++k) K.coeffRef(k, k) += eta * mass[free_dofs[k] / 3];
     }
     if (tangent && extended()) {
+      detail::ScopedTimer tk(t_ktot);
       std::vector<Eigen::Triplet<double>> trip;
       trip.reserve(kc_entries.size());
       for (const auto& e : kc_entries)
@@ -628,8 +738,6 @@ struct QuasiStaticSolver::Impl {
       if (disc.bodies.empty()) {
         K_total = asmb->matrix() + Kc;
       } else {
-        SpMat Kext = asmb->matrix() + Kc;
-        K_total = SpMat(P.transpose() * Kext * P);
         std::vector<Eigen::Triplet<double>> tb;
         joint_rot.clear();
         for (const auto& j : disc.joints) {  // joint rotation springs on the bodies' turns
@@ -670,9 +778,8 @@ struct QuasiStaticSolver::Impl {
                 tb.emplace_back(body_eq[b][3 + k], body_eq[b][3 + c], Kr(k, c));
           }
         }
-        SpMat Kb(neq, neq);
-        Kb.setFromTriplets(tb.begin(), tb.end());
-        K_total += Kb;
+        // P^T (K_elements + K_contact) P + K_bodies in one pass (QS-3a)
+        K_total = detail::body_map_product(asmb->matrix(), Kc, nfree, neq, body_map_rows(), tb);
       }
     }
     if (tangent) {
@@ -791,10 +898,11 @@ struct QuasiStaticSolver::Impl {
     // in the pseudo-transient continuation eta changes every step and the factor ages fast:
     // refactor once the last Newton step's preconditioner solves cost half a factorisation,
     // by CHOLMOD's operation counts (so the path does not depend on the machine's load) with
-    // the substitutions at a third of the factorisation's flop rate (memory-bound: coarse
-    // seated body, 0.2 s against 0.009 s, 22 solves per factorisation against 71 by flops;
-    // QS-6a)
-    const double per_factor = s->prec.solves_per_factor() / 3.0;
+    // the substitutions at a third of the factorisation's flop rate, and a factorisation at
+    // most 20 substitutions: the dense kernels run faster on larger factors, the memory-bound
+    // substitutions do not (measured: coarse seated body 22 solves per factorisation against
+    // 71 by flops, full body 20 against 230, peer block 17 against 190; QS-6a)
+    const double per_factor = std::min(s->prec.solves_per_factor() / 3.0, 20.0);
     if (s->cost_based_reuse && s->factor_valid && per_factor > 0.0) {
       if (double(its) < 0.5 * per_factor) return 0;
     } else if (s->factor_valid && its <= s->reuse_limit) {
@@ -1186,6 +1294,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
                          "step %d pseudo-step %d eta %g flag %d its %ld rnorm %g r2 %g at %s%s%s\n",
                          step + 1, k, eta, flag, it, rnorm, r2, where.c_str(),
                          fine ? "" : " retried: ", fine ? "" : s.err.c_str());
+            if (std::getenv("SEATFE_QS_STATS")) s.print_costs();
           }
           if (!fine) {  // back to the last iterate with a shorter pseudo-time step
             std::copy(uf_ok.begin(), uf_ok.end(), uf);
@@ -1426,11 +1535,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   }
   res.reactions = detail::set_reactions(s.model, react);
   if (s.contact) res.contacts = s.contact->results();
-  if (std::getenv("SEATFE_QS_STATS"))  // linear-algebra costs, for tuning
-    std::fprintf(stderr, "factor %ld x %.3f s, solve %ld x %.4f s, assembly %ld x %.3f s\n",
-                 s.prec.n_factor, s.prec.t_factor / std::max(1L, s.prec.n_factor), s.prec.n_solve,
-                 s.prec.t_solve / std::max(1L, s.prec.n_solve), s.n_asm,
-                 s.t_asm / std::max(1L, s.n_asm));
+  if (std::getenv("SEATFE_QS_STATS")) s.print_costs();
   KINFree(&kmem);
   SUNLinSolFree(LS);
   N_VDestroy(uv);

@@ -43,6 +43,18 @@ void use_coarse_body(SeatingCase& c) {
     if (*cushion) (*cushion)->element_size = 25.4, (*cushion)->thickness_divisions = 2;
 }
 
+solve::QuasiStaticOptions static_equilibrium_options() {
+  solve::QuasiStaticOptions o;
+  o.pseudo_transient = true;
+  // friction's stick stiffness a hundredth of the normal penalty (contact.md CT-5a)
+  o.friction_stiffness_scale = 0.01;
+  // the unregularised residual to 1e-5 of the reference force (QS-5): milli-newtons against
+  // contact forces reported to 0.1 N; the last decade of 1e-6 took the coarse body 200 more
+  // pseudo-time steps, a node creeping at 1 % a step (study.md ST-2)
+  o.tolerance = 1e-5;
+  return o;
+}
+
 solve::QuasiStaticOptions use_quasi_static(SeatingModel& s) {
   constexpr int kSteps = 4;  // the settling, then the raise in the other three
   s.model.controls.implicit = true;
@@ -66,15 +78,8 @@ solve::QuasiStaticOptions use_quasi_static(SeatingModel& s) {
         r.a = {0.0, 1.0 / kSteps, 1.0};
         r.o = {0.0, 0.0, raise};
       }
-  solve::QuasiStaticOptions o;
+  solve::QuasiStaticOptions o = static_equilibrium_options();
   o.initial_steps = kSteps;
-  o.pseudo_transient = true;
-  // friction's stick stiffness a hundredth of the normal penalty (contact.md CT-5a)
-  o.friction_stiffness_scale = 0.01;
-  // the unregularised residual to 1e-5 of the reference force (QS-5): milli-newtons against
-  // contact forces reported to 0.1 N; the last decade of 1e-6 took the coarse body 200 more
-  // pseudo-time steps, a node creeping at 1 % a step (study.md ST-2)
-  o.tolerance = 1e-5;
   return o;
 }
 

@@ -24,6 +24,12 @@ SeatingCase case_from_angles(double spa_deg, double sp2ba_deg, double stature_m,
 /// elements, two through the thickness (about 15k body elements).
 void use_coarse_body(SeatingCase& c);
 
+/// The solver settings of the study's static equilibrium (study.md ST-2), for the quasi-static
+/// load path and for Newton's method from an explicit settle (QS-9): pseudo-transient
+/// continuation (QS-6a), friction's stick stiffness a hundredth of the penalty (CT-5a), the
+/// residual to 1e-5 of the reference force.
+solve::QuasiStaticOptions static_equilibrium_options();
+
 /// Turns a built seating model into a quasi-static one and returns the solver settings for it
 /// (study.md ST-2): *CONTROL_IMPLICIT_GENERAL on, gravity at full strength over the pseudo-time
 /// 0..1, the foot support's raise over 0.25..1, pseudo-transient continuation (QS-6a).
