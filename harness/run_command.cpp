@@ -53,10 +53,11 @@ void help() {
       "the same configuration when data/experiments/ has one.\n\n"
       "options:\n"
       "  --out DIR            output folder (default out/NAME)\n"
-      "  --explicit           settle dynamically, explicit (the default)\n"
-      "  --quasi-static       static equilibrium by Newton's method (KINSOL)\n"
-      "  --polish             explicit, then Newton's method (KINSOL) from the settled state\n"
-      "                       to the static equilibrium (QS-9)\n"
+      "  --quasi-static       the static equilibrium (the default): an explicit settle, then\n"
+      "                       Newton's method (KINSOL) from the settled state (study.md ST-2)\n"
+      "  --explicit           the explicit settle only (dynamics, damped; no Newton's method)\n"
+      "  --implicit-only      the static equilibrium by a quasi-static load path from the\n"
+      "                       release, no explicit phase (slower; study.md ST-2)\n"
       "  --dim NAME=MM        a measured body dimension replacing the one scaled from\n"
       "                       stature and mass (repeatable; e.g. thigh_circumference=640;\n"
       "                       names in docs/user-guide.md, \"Body dimensions\")\n"
@@ -173,7 +174,8 @@ int run_command(const std::vector<std::string>& args) {
   std::string scenario_path, out, calibration, experiments, deck, data = "data";
   study::SeatingCase sc;
   bool have_spa = false, quasi_static = false, coarse = false, vtu = true, polish = false;
-  std::string method;  // from the command line; empty: the scenario's (explicit without one)
+  // from the command line; empty: the scenario's ("quasi-static" without one)
+  std::string method;
   double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
   double settle = sc.settle_time_s, dt2ms = sc.dt2ms;
   double it_sliding = -1.0;                                // < 0: the body's default
@@ -203,10 +205,10 @@ int run_command(const std::vector<std::string>& args) {
         mass = std::stod(in.value("kilograms"));
       } else if (a == "--explicit") {
         method = "explicit";
-      } else if (a == "--quasi-static") {
+      } else if (a == "--quasi-static" || a == "--polish") {  // --polish: its older name
         method = "quasi-static";
-      } else if (a == "--polish") {
-        polish = true;
+      } else if (a == "--implicit-only") {
+        method = "implicit-only";
       } else if (a == "--dim") {
         const std::string v = in.value("NAME=MM");
         const auto eq = v.find('=');
@@ -283,7 +285,11 @@ int run_command(const std::vector<std::string>& args) {
     shown_dims.insert(shown_dims.end(), dims.begin(), dims.end());
     sc.settle_time_s = settle;
     sc.dt2ms = dt2ms;
-    quasi_static = method == "quasi-static";  // the command line wins over the scenario
+    if (method.empty()) method = "quasi-static";  // the angles' case: the default
+    // the command line wins over the scenario: the load path from the release, or the
+    // explicit settle followed (by default) by Newton's method from the settled state
+    quasi_static = method == "implicit-only";
+    polish = method == "quasi-static";
     if (out.empty()) out = "out/" + sc.name;
     if (coarse) study::use_coarse_body(sc);
     if (it_sliding >= 0.0) sc.body.it_sliding_radius = it_sliding;
@@ -291,7 +297,9 @@ int run_command(const std::vector<std::string>& args) {
     if (skin >= 0.0) sc.body.skin_thickness = skin;  // the command line wins
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
-                quasi_static ? "quasi-static" : "explicit settling");
+                quasi_static ? "quasi-static load path from the release"
+                : polish     ? "explicit settle, then the static equilibrium (KINSOL)"
+                             : "explicit settle");
     if (!shown_dims.empty()) {  // measured dimensions in place of the scaled ones (BD-2)
       std::printf("  measured dimensions:");
       for (const auto& [name, mm] : shown_dims) std::printf(" %s %.1f mm", name.c_str(), mm);
@@ -377,6 +385,7 @@ int run_command(const std::vector<std::string>& args) {
   std::vector<double> u;
   const contact::ContactSystem* cs = nullptr;
   solve::RunResult rr;
+  bool equilibrium_failed = false;
   std::unique_ptr<solve::ExplicitSolver> ex;
   std::unique_ptr<solve::QuasiStaticSolver> qs;
   std::unique_ptr<LcmPublisher> pub;
@@ -427,26 +436,32 @@ int run_command(const std::vector<std::string>& args) {
       std::printf("  friction at the end: %s\n", cs->sliding_summary().empty()
                                                      ? "no contact node sliding"
                                                      : cs->sliding_summary().c_str());
-      if (polish && rr.ok) {  // Newton from the settled state to the static equilibrium (QS-9)
+      if (polish && rr.ok) {  // Newton from the settled state to the static equilibrium (ST-2)
         Timer tq;
-        qs = std::make_unique<solve::QuasiStaticSolver>(s.model, study::static_equilibrium_options());
-        qs->start_from(u, ex->histories(), rr.time, ex->contact());
-        const solve::RunResult pr = qs->run();
+        std::printf("  static equilibrium (KINSOL) from the settled state at t %.3f s ...\n",
+                    rr.time);
+        std::fflush(stdout);
+        solve::RunResult pr;
+        qs = study::static_equilibrium_from(s, *ex, rr.time, pr, nullptr, threads);
         if (pr.ok) {
           u = qs->displacement();
           cs = qs->contact();
           const auto after =
               measure::seat_forces(cs->results(), s.links, s.seat.tilts(), s.weight_n);
+          int its = 0;
+          for (const auto& st : qs->steps()) its += st.iterations;
           std::printf(
-              "  static equilibrium (KINSOL) in %.1f s: %d Newton iterations, residual %.2g of "
-              "the reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
-              tq.lap(), qs->steps().empty() ? 0 : qs->steps().back().iterations,
-              qs->steps().empty() ? 0.0 : qs->steps().back().residual, after.sum_fx, after.sum_fz);
+              "  static equilibrium in %.1f s: %d Newton iterations, residual %.2g of the "
+              "reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
+              tq.lap(), its, qs->steps().empty() ? 0.0 : qs->steps().back().residual, after.sum_fx,
+              after.sum_fz);
         } else {
+          // the outputs are the settled state's; the exit status says the method failed
           std::fprintf(stderr,
-                       "seatfe run: the static equilibrium from the settled state failed (%s); "
-                       "the settled state is kept\n",
+                       "seatfe run: solver failure: the static equilibrium from the settled state "
+                       "failed (%s); the outputs are the settled state's\n",
                        pr.error.c_str());
+          equilibrium_failed = true;
         }
       }
     }
@@ -569,7 +584,7 @@ int run_command(const std::vector<std::string>& args) {
         "  contact: %.1f s of the solver's %.1f s (%.1f %%), %ld cycles, %.1f ms per cycle\n",
         rr.contact_wall_s, rr.wall_s, 100.0 * rr.contact_wall_s / rr.wall_s, rr.cycles,
         1e3 * rr.wall_s / std::max(1L, rr.cycles));
-  return rr.ok ? kOk : kSolverFailure;
+  return rr.ok && !equilibrium_failed ? kOk : kSolverFailure;
 }
 
 }  // namespace seatfe::cli

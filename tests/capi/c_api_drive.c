@@ -241,6 +241,7 @@ int main(int argc, char** argv) {
   CHECK(seatfe_support_force(seat, SEATFE_SEAT_PAN, SEATFE_GLOBAL, f) == SEATFE_ERROR_NOT_AVAILABLE,
         "no forces before the run");
   OK(seatfe_set_end_time(seat, 0.05)); /* 3 mm of fall and the first 20 ms on the cushion */
+  OK(seatfe_set_solver(seat, SEATFE_SOLVER_EXPLICIT)); /* not settled: no static equilibrium */
   OK(seatfe_run(seat, NULL, NULL));
   OK(seatfe_force_sums(seat, &sum_fx, &sum_fz, &weight));
   /* experiment.md: 80.0 kg is 784.8 N */

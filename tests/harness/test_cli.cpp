@@ -390,8 +390,10 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
           std::string(i >= 5 && i < 15 && j >= 20 && j < 28 ? "0.2" : "0") + (j < 47 ? "\t" : "\n");
   const std::string rec = tmp("run_spa5_recorded.txt");
   write(rec, xs);
-  // a configuration without a measurement, briefly (not settled): outputs and no comparison
-  const auto r = run("run --spa 5 --coarse --settle 0.02 --no-vtu --data " + data + " --out " +
+  // a configuration without a measurement, briefly (not settled, so the explicit settle only):
+  // outputs and no comparison
+  const auto r = run("run --spa 5 --coarse --settle 0.02 --explicit --no-vtu --data " + data +
+                     " --out " +
                      out + " --recorded SP=" + rec + ",flip-cols --deck " + out +
                      "/seating.k --dim it_distance=112");
   ASSERT_EQ(r.code, 0) << r.out;

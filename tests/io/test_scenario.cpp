@@ -52,7 +52,7 @@ TEST(Scenario, TheFourShippedConfigurations) {
     EXPECT_DOUBLE_EQ(s.seat.backrest->foam.shape, 5.0);
     EXPECT_DOUBLE_EQ(s.stature_m, 1.74);
     EXPECT_DOUBLE_EQ(s.mass_kg, 80.0);
-    EXPECT_EQ(s.method, "explicit");
+    EXPECT_EQ(s.method, "quasi-static");
     EXPECT_EQ(s.out_dir, "out/" + name);
     // no foot support position and no pan length: both from the body (BD-8)
     EXPECT_TRUE(s.foot_support_from_body);
@@ -78,7 +78,8 @@ TEST(Scenario, BadScenariosAreNamed) {
       p + ":4: unknown key 'seat.");
   EXPECT_EQ(
       message("[seat]\nspa_deg = 10\nfoam = \"" + foam + "\"\n[solver]\nmethod = \"implicit\"\n"),
-      p + ":5: solver.method: expected \"quasi-static\" or \"explicit\", found \"implicit\"");
+      p + ":5: solver.method: expected \"quasi-static\", \"explicit\" or \"implicit-only\", "
+          "found \"implicit\"");
   EXPECT_EQ(message("[seat]\nspa_deg = \"ten\"\n"), p + ":2: seat.spa_deg: expected a number");
   EXPECT_EQ(message("[seat]\nspa_deg = 75\nfoam = \"" + foam + "\"\n"),
             p + ": seat: SPA: expected -45 < SPA < 60 degrees");

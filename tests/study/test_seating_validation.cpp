@@ -1,6 +1,6 @@
 // Validation of the seating study on the coarse body (study.md, ST-1..3) against the measured
-// SPA0 and SPA10 (data/experiments, Liu et al. 2023): the settled body is in equilibrium
-// (|Sum_Fx|, |Sum_Fz| within 1 % of its weight), the seat pan carries the measured vertical
+// SPA0 and SPA10 (data/experiments, Liu et al. 2023), by the default path (the explicit
+// settle, then Newton's method to the static equilibrium): the body is in equilibrium (|Sum_Fx|, |Sum_Fz| within 1 % of its weight), the seat pan carries the measured vertical
 // force within 5 %, and the backrest's horizontal force is more negative at SPA10 than at SPA0
 // as measured. Label `validation`; a few minutes.
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include "seatfe/io/experiment_tables.hpp"
 #include "seatfe/io/scenario.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
+#include "seatfe/study/case_setup.hpp"
 #include "seatfe/study/seating.hpp"
 
 using namespace seatfe;
@@ -40,8 +41,12 @@ measure::Frame settle(const std::string& name) {
   solve::ExplicitSolver ex(s.model, eo);
   const auto r = ex.run();
   EXPECT_TRUE(r.ok) << r.error;
-  const auto tissue = study::measure_tissue_under_its(s, ex.displacement());
-  return study::seating_frame(s, *ex.contact(), tissue);
+  // then the static equilibrium from the settled state, as `seatfe run` by default (ST-2)
+  solve::RunResult rq;
+  const auto qs = study::static_equilibrium_from(s, ex, r.time, rq);
+  EXPECT_TRUE(rq.ok) << rq.error;
+  const auto tissue = study::measure_tissue_under_its(s, qs->displacement());
+  return study::seating_frame(s, *qs->contact(), tissue);
 }
 
 const std::map<std::string, measure::Frame>& frames() {

@@ -121,9 +121,16 @@ SEATFE_API seatfe_status seatfe_node_ids(const seatfe_model* model, long long* i
 /* ---- solving ----------------------------------------------------------------------------- */
 
 typedef enum seatfe_solver {
-  SEATFE_SOLVER_DEFAULT = 0,      /**< what the deck says; explicit settling for seating models */
-  SEATFE_SOLVER_EXPLICIT = 1,     /**< explicit dynamics (dynamic relaxation when the deck asks) */
-  SEATFE_SOLVER_QUASI_STATIC = 2, /**< static equilibrium by Newton's method (KINSOL) */
+  /** what the deck or scenario says; the static equilibrium for a seating model from angles */
+  SEATFE_SOLVER_DEFAULT = 0,
+  /** explicit dynamics (dynamic relaxation when the deck asks); a seating model's settle only */
+  SEATFE_SOLVER_EXPLICIT = 1,
+  /** static equilibrium by Newton's method (KINSOL): a deck's load path; for a seating model
+      the explicit settle, then Newton's method from the settled state (study.md ST-2) */
+  SEATFE_SOLVER_QUASI_STATIC = 2,
+  /** a seating model's quasi-static load path from the release, no explicit phase (a deck:
+      as SEATFE_SOLVER_QUASI_STATIC) */
+  SEATFE_SOLVER_IMPLICIT_ONLY = 3,
   SEATFE_SOLVER_MAX_ENUM = 0x7fffffff
 } seatfe_solver;
 

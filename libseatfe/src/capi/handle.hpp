@@ -20,7 +20,9 @@ struct seatfe_model {
   std::string name;
   seatfe::Model deck;                                    ///< a deck's model
   std::unique_ptr<seatfe::study::SeatingModel> seating;  ///< or a seating model
-  bool default_quasi_static = false;                     ///< the deck's or scenario's method
+  /// what SEATFE_SOLVER_DEFAULT runs: the deck's method, the scenario's, or for a seating model
+  /// built from angles its static equilibrium (study.md ST-2)
+  seatfe_solver default_solver = SEATFE_SOLVER_EXPLICIT;
   seatfe_solver solver = SEATFE_SOLVER_DEFAULT;
   int threads = 0;
   // results of the last run

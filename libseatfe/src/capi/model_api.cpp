@@ -27,6 +27,7 @@ std::unique_ptr<seatfe_model> build_case(study::SeatingCase c, const std::string
   auto m = std::make_unique<seatfe_model>();
   m->seating = std::make_unique<study::SeatingModel>(study::build_seating_model(c));
   m->name = m->seating->name.empty() ? c.name : m->seating->name;
+  m->default_solver = SEATFE_SOLVER_QUASI_STATIC;  // the static equilibrium (ST-2)
   return m;
 }
 
@@ -66,12 +67,10 @@ class CallbackObserver : public solve::Observer {
   bool stop_ = false;
 };
 
-/// One run with solver S on `model`, the results kept in m (the last good state on failure).
-template <class S, class Options>
-void run_with(seatfe_model& m, const Model& model, Options opt, solve::Observer& obs,
-              const study::SeatingModel* seating) {
-  S solver(model, opt);
-  m.result = solver.run(&obs);
+/// The state and measures of `solver` after its run, kept in m.
+template <class S>
+void keep_results(seatfe_model& m, const Model& model, const S& solver,
+                  const study::SeatingModel* seating) {
   m.u = solver.displacement();
   if constexpr (std::is_same_v<S, solve::ExplicitSolver>)
     m.v = solver.velocity();
@@ -83,6 +82,17 @@ void run_with(seatfe_model& m, const Model& model, Options opt, solve::Observer&
     const auto tissue = study::measure_tissue_under_its(*seating, m.u);
     m.frame = study::seating_frame(*seating, *solver.contact(), tissue);
   }
+}
+
+/// One run with solver S on `model`, the results kept in m (the last good state on failure);
+/// returns the solver, for a run that goes on from its state.
+template <class S, class Options>
+std::unique_ptr<S> run_with(seatfe_model& m, const Model& model, Options opt,
+                            solve::Observer& obs, const study::SeatingModel* seating) {
+  auto solver = std::make_unique<S>(model, opt);
+  m.result = solver->run(&obs);
+  keep_results(m, model, *solver, seating);
+  return solver;
 }
 
 }  // namespace
@@ -106,7 +116,8 @@ seatfe_status seatfe_load_deck(const char* path, seatfe_model** model) {
     m->deck = io::read_keyword_file(path);
     contact::push_out_initial_penetrations(m->deck);  // as `seatfe solve` does (IGNORE = 0)
     m->name = std::filesystem::path(path).stem().string();
-    m->default_quasi_static = m->deck.controls.implicit;
+    m->default_solver =
+        m->deck.controls.implicit ? SEATFE_SOLVER_QUASI_STATIC : SEATFE_SOLVER_EXPLICIT;
     *model = capi::register_model(std::move(m));
     return SEATFE_OK;
   });
@@ -121,7 +132,9 @@ seatfe_status seatfe_load_scenario(const char* path, const char* data_dir, int f
     if (auto s = capi::check_flags(flags, "seatfe_load_scenario")) return s;
     const io::Scenario scn = io::read_scenario(path);
     auto m = capi::build_case(study::case_from_scenario(scn), capi::data_folder(data_dir), flags);
-    m->default_quasi_static = scn.method == "quasi-static";
+    m->default_solver = scn.method == "explicit"        ? SEATFE_SOLVER_EXPLICIT
+                        : scn.method == "implicit-only" ? SEATFE_SOLVER_IMPLICIT_ONLY
+                                                        : SEATFE_SOLVER_QUASI_STATIC;
     *model = capi::register_model(std::move(m));
     return SEATFE_OK;
   });
@@ -246,10 +259,10 @@ seatfe_status seatfe_set_solver(seatfe_model* model, seatfe_solver solver) {
     Use m(model, "seatfe_set_solver");
     if (m.status()) return m.status();
     if (solver != SEATFE_SOLVER_DEFAULT && solver != SEATFE_SOLVER_EXPLICIT &&
-        solver != SEATFE_SOLVER_QUASI_STATIC)
+        solver != SEATFE_SOLVER_QUASI_STATIC && solver != SEATFE_SOLVER_IMPLICIT_ONLY)
       return fail(SEATFE_ERROR_INVALID_ARGUMENT,
                   "seatfe_set_solver: unknown solver " + std::to_string(static_cast<int>(solver)) +
-                      " (SEATFE_SOLVER_DEFAULT, _EXPLICIT or _QUASI_STATIC)");
+                      " (SEATFE_SOLVER_DEFAULT, _EXPLICIT, _QUASI_STATIC or _IMPLICIT_ONLY)");
     m->solver = solver;
     return SEATFE_OK;
   });
@@ -300,10 +313,11 @@ seatfe_status seatfe_run(seatfe_model* model, seatfe_progress_fn callback, void*
     m->have_results = false;
     m->frame.reset();
     capi::CallbackObserver obs(callback, user_data, m->cancel);
-    const bool qs = m->solver == SEATFE_SOLVER_QUASI_STATIC ||
-                    (m->solver == SEATFE_SOLVER_DEFAULT && m->default_quasi_static);
+    const seatfe_solver how = m->solver == SEATFE_SOLVER_DEFAULT ? m->default_solver : m->solver;
+    const bool qs = how != SEATFE_SOLVER_EXPLICIT;
     if (m->seating) {
-      if (qs) {  // the quasi-static load path (ST-2) on a copy: the model itself stays explicit
+      if (how == SEATFE_SOLVER_IMPLICIT_ONLY) {
+        // the quasi-static load path (ST-2) on a copy: the model itself stays explicit
         study::SeatingModel s = *m->seating;
         solve::QuasiStaticOptions o = study::use_quasi_static(s);
         o.threads = m->threads;
@@ -312,7 +326,22 @@ seatfe_status seatfe_run(seatfe_model* model, seatfe_progress_fn callback, void*
         solve::ExplicitOptions o;
         o.threads = m->threads;
         o.damping_follows_added_mass = true;  // ST-2, as `seatfe run`
-        capi::run_with<solve::ExplicitSolver>(*m, m->seating->model, o, obs, m->seating.get());
+        const auto ex =
+            capi::run_with<solve::ExplicitSolver>(*m, m->seating->model, o, obs, m->seating.get());
+        if (qs && m->result.ok) {  // the static equilibrium from the settled state (ST-2)
+          solve::RunResult pr;
+          const auto eq = study::static_equilibrium_from(*m->seating, *ex, m->result.time, pr,
+                                                         &obs, m->threads);
+          if (pr.ok) {
+            capi::keep_results(*m, m->seating->model, *eq, m->seating.get());
+            m->result.cycles += pr.cycles;
+          } else {  // the settled state is kept, the run reports the failure
+            m->result.ok = false;
+            m->result.cancelled = pr.cancelled;
+            m->result.error = "the static equilibrium from the settled state failed (" +
+                              pr.error + "); the settled state is kept";
+          }
+        }
       }
     } else {
       Model& deck = m->deck;

@@ -62,10 +62,11 @@ Scenario read_scenario(const std::string& path) {
       s.dimensions.emplace_back(name, mm);
     }
   s.method = d.string("solver.method", "quasi-static");
-  if (s.method != "quasi-static" && s.method != "explicit")
-    throw InputError(
-        path + ":" + std::to_string(d.values.at("solver.method").line),
-        "solver.method: expected \"quasi-static\" or \"explicit\", found \"" + s.method + "\"");
+  if (s.method != "quasi-static" && s.method != "explicit" && s.method != "implicit-only")
+    throw InputError(path + ":" + std::to_string(d.values.at("solver.method").line),
+                     "solver.method: expected \"quasi-static\", \"explicit\" or "
+                     "\"implicit-only\", found \"" +
+                         s.method + "\"");
   s.out_dir = d.string("output.dir", "out/" + s.name);
   const std::string foam = d.string("seat.foam", "../foam/seat_foam_estimated.csv");
   s.foam_path = (std::filesystem::path(path).parent_path() / foam).lexically_normal().string();

@@ -1291,9 +1291,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
                   where = "part " + std::to_string(s.disc.bodies[b].part_id) +
                           (c < 3 ? " force " : " moment ") + "xyz"[c % 3];
             std::fprintf(stderr,
-                         "step %d pseudo-step %d eta %g flag %d its %ld rnorm %g r2 %g at %s%s%s\n",
-                         step + 1, k, eta, flag, it, rnorm, r2, where.c_str(),
-                         fine ? "" : " retried: ", fine ? "" : s.err.c_str());
+                         "step %d pseudo-step %d eta %g flag %d its %ld rnorm %g r2 %g (fref %g N) "
+                         "at %s%s%s (%.1f s)\n",
+                         step + 1, k, eta, flag, it, rnorm, r2, fref, where.c_str(),
+                         fine ? "" : " retried: ", fine ? "" : s.err.c_str(), wall());
             if (std::getenv("SEATFE_QS_STATS")) s.print_costs();
           }
           if (!fine) {  // back to the last iterate with a shorter pseudo-time step
@@ -1318,7 +1319,11 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
             // failure goes back to this iterate and the continuation, tried again 10 steps on
             const double eta_keep = s.eta;
             s.eta = 0.0;
-            KINSetNumMaxIters(kmem, s.opt.max_iterations);
+            // at most 8 iterations: from inside its basin Newton's method converges in a few
+            // (the seated body: 1 to 6); one that has not by then is not in it, and each
+            // iteration costs a pseudo-time step's factorisation (full body, SPA0: a failed
+            // tail of 25 iterations took as long as ten pseudo-time steps)
+            KINSetNumMaxIters(kmem, std::min(8, s.opt.max_iterations));
             const auto [nflag, nits] = kinsol(KIN_LINESEARCH, nit);
             double rn = 0.0, rn2 = 0.0;
             const bool nok = unregularised(uf, fref, rn, rn2);

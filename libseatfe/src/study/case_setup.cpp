@@ -55,6 +55,18 @@ solve::QuasiStaticOptions static_equilibrium_options() {
   return o;
 }
 
+std::unique_ptr<solve::QuasiStaticSolver> static_equilibrium_from(
+    const SeatingModel& s, const solve::ExplicitSolver& settled, double time,
+    solve::RunResult& result,
+    solve::Observer* observer, int threads) {
+  solve::QuasiStaticOptions o = static_equilibrium_options();
+  o.threads = threads;
+  auto qs = std::make_unique<solve::QuasiStaticSolver>(s.model, o);
+  qs->start_from(settled.displacement(), settled.histories(), time, settled.contact());
+  result = qs->run(observer);
+  return qs;
+}
+
 solve::QuasiStaticOptions use_quasi_static(SeatingModel& s) {
   constexpr int kSteps = 4;  // the settling, then the raise in the other three
   s.model.controls.implicit = true;

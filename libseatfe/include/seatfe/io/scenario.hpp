@@ -21,7 +21,10 @@ struct Scenario {
   /// No seat.foot_support.x_mm / z_mm: placed under the body's soles; no seat.pan_length_mm:
   /// the front edge 40 mm behind the knee hollow (build::seat_for_body).
   bool foot_support_from_body = true, pan_length_from_body = true;
-  std::string method = "quasi-static";  ///< or "explicit"
+  /// "quasi-static": the static equilibrium, an explicit settle then Newton's method from it;
+  /// "explicit": the settle only; "implicit-only": the quasi-static load path from the
+  /// release (study.md ST-2)
+  std::string method = "quasi-static";
   std::string out_dir;                  ///< default out/NAME
 };
 

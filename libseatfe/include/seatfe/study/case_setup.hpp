@@ -2,9 +2,11 @@
 // Ways to a SeatingCase and the switches every front end offers (docs/theory/study.md, ST-5):
 // from a scenario file or from seat angles, the coarse body, the quasi-static load path. The
 // command line and the C API share them so both build the same model from the same input.
+#include <memory>
 #include <string>
 
 #include "seatfe/io/scenario.hpp"
+#include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "seatfe/study/seating.hpp"
 
@@ -29,6 +31,15 @@ void use_coarse_body(SeatingCase& c);
 /// continuation (QS-6a), friction's stick stiffness a hundredth of the penalty (CT-5a), the
 /// residual to 1e-5 of the reference force.
 solve::QuasiStaticOptions static_equilibrium_options();
+
+/// The study's default answer (study.md ST-2): Newton's method (KINSOL, pseudo-transient
+/// continuation) from the explicit settle's state at `time` (its loads), to the static
+/// equilibrium. Returns the solver holding the equilibrium (or, when `result.ok` is false, the
+/// last good state it reached; the settled state itself is left in `settled`).
+std::unique_ptr<solve::QuasiStaticSolver> static_equilibrium_from(
+    const SeatingModel& s, const solve::ExplicitSolver& settled, double time,
+    solve::RunResult& result,
+    solve::Observer* observer = nullptr, int threads = 0);
 
 /// Turns a built seating model into a quasi-static one and returns the solver settings for it
 /// (study.md ST-2): *CONTROL_IMPLICIT_GENERAL on, gravity at full strength over the pseudo-time
