@@ -455,6 +455,9 @@ int run_command(const std::vector<std::string>& args) {
               "reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
               tq.lap(), its, qs->steps().empty() ? 0.0 : qs->steps().back().residual, after.sum_fx,
               after.sum_fz);
+          std::printf("  friction at the equilibrium: %s\n",
+                      cs->sliding_summary().empty() ? "no contact node at the friction limit"
+                                                    : cs->sliding_summary().c_str());
         } else {
           // the outputs are the settled state's; the exit status says the method failed
           std::fprintf(stderr,

@@ -393,8 +393,7 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
   // a configuration without a measurement, briefly (not settled, so the explicit settle only):
   // outputs and no comparison
   const auto r = run("run --spa 5 --coarse --settle 0.02 --explicit --no-vtu --data " + data +
-                     " --out " +
-                     out + " --recorded SP=" + rec + ",flip-cols --deck " + out +
+                     " --out " + out + " --recorded SP=" + rec + ",flip-cols --deck " + out +
                      "/seating.k --dim it_distance=112");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("12 segments, 11 joints, 80.000 kg"), std::string::npos) << r.out;

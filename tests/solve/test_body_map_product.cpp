@@ -51,11 +51,11 @@ TEST(BodyMapProduct, MatchesTheDenseProduct) {
   for (int i = 0; i < nfree; ++i) P(i, i) = 1.0;
   for (int r = 0; r < nrigid; ++r)
     for (int k = 0; k < rows[std::size_t(r)].count; ++k)
-      P(nfree + r, rows[std::size_t(r)].eq[std::size_t(k)]) += rows[std::size_t(r)].coef[std::size_t(k)];
+      P(nfree + r, rows[std::size_t(r)].eq[std::size_t(k)]) +=
+          rows[std::size_t(r)].coef[std::size_t(k)];
   Eigen::MatrixXd Cd = Eigen::MatrixXd::Zero(neq, neq);
   for (const auto& t : C) Cd(t.row(), t.col()) += t.value();
-  const Eigen::MatrixXd ref =
-      P.transpose() * (Eigen::MatrixXd(A) + Eigen::MatrixXd(B)) * P + Cd;
+  const Eigen::MatrixXd ref = P.transpose() * (Eigen::MatrixXd(A) + Eigen::MatrixXd(B)) * P + Cd;
   const SpMat K = body_map_product(A, B, nfree, neq, rows, C);
   ASSERT_EQ(K.rows(), neq);
   ASSERT_EQ(K.cols(), neq);

@@ -1,8 +1,9 @@
 // Validation of the seating study on the coarse body (study.md, ST-1..3) against the measured
 // SPA0 and SPA10 (data/experiments, Liu et al. 2023), by the default path (the explicit
-// settle, then Newton's method to the static equilibrium): the body is in equilibrium (|Sum_Fx|, |Sum_Fz| within 1 % of its weight), the seat pan carries the measured vertical
-// force within 5 %, and the backrest's horizontal force is more negative at SPA10 than at SPA0
-// as measured. Label `validation`; a few minutes.
+// settle, then Newton's method to the static equilibrium): the body is in equilibrium (|Sum_Fx|,
+// |Sum_Fz| within 1 % of its weight), the seat pan carries the measured vertical force within 5 %,
+// and the backrest's horizontal force is more negative at SPA10 than at SPA0 as measured. Label
+// `validation`; a few minutes.
 #include <gtest/gtest.h>
 
 #include <cmath>

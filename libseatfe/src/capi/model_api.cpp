@@ -87,8 +87,8 @@ void keep_results(seatfe_model& m, const Model& model, const S& solver,
 /// One run with solver S on `model`, the results kept in m (the last good state on failure);
 /// returns the solver, for a run that goes on from its state.
 template <class S, class Options>
-std::unique_ptr<S> run_with(seatfe_model& m, const Model& model, Options opt,
-                            solve::Observer& obs, const study::SeatingModel* seating) {
+std::unique_ptr<S> run_with(seatfe_model& m, const Model& model, Options opt, solve::Observer& obs,
+                            const study::SeatingModel* seating) {
   auto solver = std::make_unique<S>(model, opt);
   m.result = solver->run(&obs);
   keep_results(m, model, *solver, seating);
@@ -330,16 +330,16 @@ seatfe_status seatfe_run(seatfe_model* model, seatfe_progress_fn callback, void*
             capi::run_with<solve::ExplicitSolver>(*m, m->seating->model, o, obs, m->seating.get());
         if (qs && m->result.ok) {  // the static equilibrium from the settled state (ST-2)
           solve::RunResult pr;
-          const auto eq = study::static_equilibrium_from(*m->seating, *ex, m->result.time, pr,
-                                                         &obs, m->threads);
+          const auto eq = study::static_equilibrium_from(*m->seating, *ex, m->result.time, pr, &obs,
+                                                         m->threads);
           if (pr.ok) {
             capi::keep_results(*m, m->seating->model, *eq, m->seating.get());
             m->result.cycles += pr.cycles;
           } else {  // the settled state is kept, the run reports the failure
             m->result.ok = false;
             m->result.cancelled = pr.cancelled;
-            m->result.error = "the static equilibrium from the settled state failed (" +
-                              pr.error + "); the settled state is kept";
+            m->result.error = "the static equilibrium from the settled state failed (" + pr.error +
+                              "); the settled state is kept";
           }
         }
       }

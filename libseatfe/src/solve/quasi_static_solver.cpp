@@ -18,12 +18,12 @@
 #include <sstream>
 #include <utility>
 
+#include "body_map_product.hpp"
 #include "discretisation.hpp"
 #include "seatfe/core/cross_matrix.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
 #include "seatfe/element/pressure_load.hpp"
-#include "body_map_product.hpp"
 #include "tangent_assembly.hpp"
 
 namespace seatfe::solve {
@@ -63,8 +63,10 @@ class Preconditioner {
  public:
   explicit Preconditioner(LinearSolverKind k) : kind_(k) {}
   double t_factor = 0, t_solve = 0, t_analyse = 0;
-  long n_factor = 0, n_solve = 0, n_analyse = 0, n_lumped = 0;
-  bool factor(const SpMat& K_in) {
+  long n_factor = 0, n_solve = 0, n_analyse = 0, n_lumped = 0, n_shifted = 0, n_ldlt = 0;
+  /// `shift`: an indefinite tangent may be factorised shifted (regularised problems only: an
+  /// unregularised singular one must reach the LDL^T, whose answer shows the free mode)
+  bool factor(const SpMat& K_in, bool shift) {
     detail::ScopedTimer timer(t_factor);
     const SerialOpenMP serial;
     ++n_factor;
@@ -114,13 +116,29 @@ class Preconditioner {
       const auto& c = llt_.cholmod();
       solves_per_factor_ = c.lnz > 0.0 ? c.fl / (4.0 * c.lnz) : 0.0;
       if (std::getenv("SEATFE_QS_STATS"))  // the factor's size and cost, for tuning
-        std::fprintf(stderr, "cholmod: %ld equations, %ld nonzeros, factor %.0f nonzeros, %.3g flop\n",
-                     static_cast<long>(K.rows()), static_cast<long>(padded_.nonZeros()), c.lnz,
-                     c.fl);
+        std::fprintf(
+            stderr, "cholmod: %ld equations, %ld nonzeros, factor %.0f nonzeros, %.3g flop\n",
+            static_cast<long>(K.rows()), static_cast<long>(padded_.nonZeros()), c.lnz, c.fl);
     }
     llt_.factorize(padded_);
-    use_ldlt_ = llt_.info() != Eigen::Success;  // indefinite tangent: LDL^T instead
+    shifted_ = false;
+    // an indefinite tangent: the supernodal Cholesky of K + s |diag K| for s = 1e-6, 1e-4,
+    // 1e-2, 1, 100 (the last two turn negative diagonals positive): GMRES on the exact tangent
+    // takes a shifted factor as preconditioner (QS-3b); the simplicial LDL^T only when even
+    // that fails (on the default seated body one LDL^T factorisation took a minute against
+    // 1 s for the supernodal one)
+    for (double sh = 1e-6; shift && llt_.info() != Eigen::Success && sh < 1e3; sh *= 100.0) {
+      SpMat S = padded_;
+      for (Eigen::Index j = 0; j < S.outerSize(); ++j)
+        for (SpMat::InnerIterator it(S, j); it; ++it)
+          if (it.row() == j) it.valueRef() += sh * std::abs(it.value());
+      llt_.factorize(S);
+      if (!shifted_) ++n_shifted;
+      shifted_ = true;
+    }
+    use_ldlt_ = llt_.info() != Eigen::Success;  // still indefinite: LDL^T instead
     if (use_ldlt_) {
+      ++n_ldlt;
       if (!ldlt_analysed_) ldlt_.analyzePattern(padded_);
       ldlt_analysed_ = true;
       ldlt_.factorize(padded_);
@@ -128,7 +146,7 @@ class Preconditioner {
     return use_ldlt_ ? ldlt_.info() == Eigen::Success : true;
   }
   /// the last factorised tangent was not positive definite (LDL^T was used)
-  bool indefinite() const { return use_ldlt_; }
+  bool indefinite() const { return use_ldlt_ || shifted_; }
   /// solves one factorisation costs, from CHOLMOD's counts (flops of the factorisation over
   /// the 4 nnz(L) of a forward and back substitution); 0 when unknown (not the supernodal LLT)
   double solves_per_factor() const { return use_ldlt_ ? 0.0 : solves_per_factor_; }
@@ -186,7 +204,7 @@ class Preconditioner {
     }
     return outside;
   }
-  bool ldlt_analysed_ = false, use_ldlt_ = false;
+  bool ldlt_analysed_ = false, use_ldlt_ = false, shifted_ = false;
   SpMat padded_;  // the analysed pattern, holding the last tangent's values
   double solves_per_factor_ = 0.0;
   std::vector<int> inner_, outer_;
@@ -578,13 +596,16 @@ struct QuasiStaticSolver::Impl {
   /// analyses included), the preconditioner solves, the residual evaluations (their tangents
   /// and contact included).
   void print_costs() const {
-    std::fprintf(stderr,
-                 "factor %ld x %.3f s (%ld analyses, %.1f s; %ld entries moved to the diagonal), solve %ld x %.4f s, residual %ld x "
-                 "%.3f s (%ld with tangent, elements %.3f s each; contact %.1f s, the tangent's "
-                 "map to the equations %.1f s in all)\n",
-                 prec.n_factor, prec.t_factor / std::max(1L, prec.n_factor), prec.n_analyse,
-                 prec.t_analyse, prec.n_lumped, prec.n_solve, prec.t_solve / std::max(1L, prec.n_solve), n_res,
-                 t_res / std::max(1L, n_res), n_asm, t_asm / std::max(1L, n_asm), t_con, t_ktot);
+    std::fprintf(
+        stderr,
+        "factor %ld x %.3f s (%ld analyses, %.1f s; %ld entries moved to the diagonal; %ld "
+        "shifted, %ld LDL^T), solve %ld x %.4f s, residual %ld x "
+        "%.3f s (%ld with tangent, elements %.3f s each; contact %.1f s, the tangent's "
+        "map to the equations %.1f s in all)\n",
+        prec.n_factor, prec.t_factor / std::max(1L, prec.n_factor), prec.n_analyse, prec.t_analyse,
+        prec.n_lumped, prec.n_shifted, prec.n_ldlt, prec.n_solve,
+        prec.t_solve / std::max(1L, prec.n_solve), n_res, t_res / std::max(1L, n_res), n_asm,
+        t_asm / std::max(1L, n_asm), t_con, t_ktot);
   }
 
   /// R = f_int - f_ext (+ eta M (u - u_reg)) on the free equations (QS-2).
@@ -909,7 +930,7 @@ struct QuasiStaticSolver::Impl {
       return 0;
     }
     s->ensure_tangent(N_VGetArrayPointer(uu));
-    s->factor_valid = s->prec.factor(s->tangent());
+    s->factor_valid = s->prec.factor(s->tangent(), s->eta > 0.0);
     return s->factor_valid ? 0 : 1;
   }
   static int psolve(N_Vector, N_Vector, N_Vector, N_Vector, N_Vector v, void* data) {
@@ -1183,7 +1204,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     // the step's factorisation: the tangent at the converged state; Newton iterations of the
     // step reuse it as GMRES preconditioner while it works (QS-3)
     bool pred_ok = s.residual(uf, R.data(), true);
-    if (pred_ok) s.factor_valid = s.prec.factor(s.tangent());
+    if (pred_ok) s.factor_valid = s.prec.factor(s.tangent(), s.eta > 0.0);
     s.its_at_setup = s.linear_its;
     pred_ok = pred_ok && s.factor_valid;
     s.prescribed(tn);

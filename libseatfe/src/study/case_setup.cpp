@@ -57,8 +57,7 @@ solve::QuasiStaticOptions static_equilibrium_options() {
 
 std::unique_ptr<solve::QuasiStaticSolver> static_equilibrium_from(
     const SeatingModel& s, const solve::ExplicitSolver& settled, double time,
-    solve::RunResult& result,
-    solve::Observer* observer, int threads) {
+    solve::RunResult& result, solve::Observer* observer, int threads) {
   solve::QuasiStaticOptions o = static_equilibrium_options();
   o.threads = threads;
   auto qs = std::make_unique<solve::QuasiStaticSolver>(s.model, o);

@@ -25,7 +25,7 @@ struct Scenario {
   /// "explicit": the settle only; "implicit-only": the quasi-static load path from the
   /// release (study.md ST-2)
   std::string method = "quasi-static";
-  std::string out_dir;                  ///< default out/NAME
+  std::string out_dir;  ///< default out/NAME
 };
 
 /// Reads a scenario; the foam path is relative to the scenario file's folder. Throws

@@ -38,8 +38,7 @@ solve::QuasiStaticOptions static_equilibrium_options();
 /// last good state it reached; the settled state itself is left in `settled`).
 std::unique_ptr<solve::QuasiStaticSolver> static_equilibrium_from(
     const SeatingModel& s, const solve::ExplicitSolver& settled, double time,
-    solve::RunResult& result,
-    solve::Observer* observer = nullptr, int threads = 0);
+    solve::RunResult& result, solve::Observer* observer = nullptr, int threads = 0);
 
 /// Turns a built seating model into a quasi-static one and returns the solver settings for it
 /// (study.md ST-2): *CONTROL_IMPLICIT_GENERAL on, gravity at full strength over the pseudo-time
