@@ -1286,7 +1286,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         KINSetNumMaxIters(kmem, std::max(1, s.opt.pseudo_iterations));
         for (int k = 0; k < s.opt.max_pseudo_steps; ++k) {
           passes = k + 1;
-          KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
+          // each pseudo-time step's regularised problem a decade tighter than the acceptance:
+          // with the same tolerance its Newton iterations stop after one once the residual
+          // nears it, and the continuation crawls (full body, SPA0, tolerance 1e-4)
+          KINSetFuncNormTol(kmem, 0.1 * s.opt.tolerance * fref);
           const auto [flag, it] = kinsol(KIN_NONE, nit);
           double fnorm_reg = 0.0;  // the regularised residual's scaled 2-norm at the iterate
           KINGetFuncNorm(kmem, &fnorm_reg);

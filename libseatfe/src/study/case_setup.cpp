@@ -48,10 +48,13 @@ solve::QuasiStaticOptions static_equilibrium_options() {
   o.pseudo_transient = true;
   // friction's stick stiffness a hundredth of the normal penalty (contact.md CT-5a)
   o.friction_stiffness_scale = 0.01;
-  // the unregularised residual to 1e-5 of the reference force (QS-5): milli-newtons against
-  // contact forces reported to 0.1 N; the last decade of 1e-6 took the coarse body 200 more
-  // pseudo-time steps, a node creeping at 1 % a step (study.md ST-2)
-  o.tolerance = 1e-5;
+  // the unregularised residual to 1e-4 of the reference force (QS-5; about 0.1 N on the seated
+  // body, whose reference force is 0.6-2.5 kN), fifty times tighter than the 5e-3 of the mean
+  // force that CalculiX and Abaqus take by default; below it the full body's continuation
+  // crawls where a foot is at the friction limit on the foot support (SPA0 with the
+  // calibration of 2026-12-15: 1e-4 after 12 pseudo-time steps, 60 s; 1.5e-5 after 28 more;
+  // study.md ST-2)
+  o.tolerance = 1e-4;
   return o;
 }
 

@@ -29,7 +29,7 @@ void use_coarse_body(SeatingCase& c);
 /// The solver settings of the study's static equilibrium (study.md ST-2), for the quasi-static
 /// load path and for Newton's method from an explicit settle (QS-9): pseudo-transient
 /// continuation (QS-6a), friction's stick stiffness a hundredth of the penalty (CT-5a), the
-/// residual to 1e-5 of the reference force.
+/// residual to 1e-4 of the reference force.
 solve::QuasiStaticOptions static_equilibrium_options();
 
 /// The study's default answer (study.md ST-2): Newton's method (KINSOL, pseudo-transient
