@@ -98,10 +98,11 @@ SeatingModel build_seating_model(const SeatingCase& c) {
   s.model.body_loads.push_back({2, g.id, c.gravity});
   if (c.foot_support_raise_mm != 0.0 && s.seat.foot_wall) {
     // the subject's foot support height (ST-4): the support rises along its normal over the
-    // first 0.2 s of the settling (or half of a shorter one), then stays
+    // first 0.2 s of the settling, then stays; a shorter run ends part of the way up (raised
+    // faster, 45 mm in 10 ms of a 20 ms run, the soles' elements inverted)
     Curve r;
     r.id = c.body.first_id + 96;
-    const double tr = std::min(0.2, 0.5 * c.settle_time_s);
+    const double tr = 0.2;
     r.a = {0.0, tr, 1e6};
     r.o = {0.0, c.foot_support_raise_mm, c.foot_support_raise_mm};
     s.model.curves.push_back(r);
