@@ -173,7 +173,7 @@ class SettleSink : public Sink<Solver> {
 int run_command(const std::vector<std::string>& args) {
   std::string scenario_path, out, calibration, experiments, deck, data = "data";
   study::SeatingCase sc;
-  bool have_spa = false, quasi_static = false, coarse = false, vtu = true, polish = false;
+  bool have_spa = false, quasi_static = false, coarse = false, vtu = true, equilibrium = false;
   // from the command line; empty: the scenario's ("quasi-static" without one)
   std::string method;
   double stature = 1.74, mass = 80.0, spa = 0.0, sp2ba = 100.0;
@@ -289,7 +289,7 @@ int run_command(const std::vector<std::string>& args) {
     // the command line wins over the scenario: the load path from the release, or the
     // explicit settle followed (by default) by Newton's method from the settled state
     quasi_static = method == "implicit-only";
-    polish = method == "quasi-static";
+    equilibrium = method == "quasi-static";
     if (out.empty()) out = "out/" + sc.name;
     if (coarse) study::use_coarse_body(sc);
     if (it_sliding >= 0.0) sc.body.it_sliding_radius = it_sliding;
@@ -297,9 +297,9 @@ int run_command(const std::vector<std::string>& args) {
     if (skin >= 0.0) sc.body.skin_thickness = skin;  // the command line wins
     std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
                 sc.seat.spa_deg, sc.seat.sp2ba_deg,
-                quasi_static ? "quasi-static load path from the release"
-                : polish     ? "explicit settle, then the static equilibrium (KINSOL)"
-                             : "explicit settle");
+                quasi_static  ? "quasi-static load path from the release"
+                : equilibrium ? "explicit settle, then the static equilibrium (KINSOL)"
+                              : "explicit settle");
     if (!shown_dims.empty()) {  // measured dimensions in place of the scaled ones (BD-2)
       std::printf("  measured dimensions:");
       for (const auto& [name, mm] : shown_dims) std::printf(" %s %.1f mm", name.c_str(), mm);
@@ -436,7 +436,7 @@ int run_command(const std::vector<std::string>& args) {
       std::printf("  friction at the end: %s\n", cs->sliding_summary().empty()
                                                      ? "no contact node sliding"
                                                      : cs->sliding_summary().c_str());
-      if (polish && rr.ok) {  // Newton from the settled state to the static equilibrium (ST-2)
+      if (equilibrium && rr.ok) {  // Newton from the settled state to the static equilibrium (ST-2)
         Timer tq;
         std::printf("  static equilibrium (KINSOL) from the settled state at t %.3f s ...\n",
                     rr.time);

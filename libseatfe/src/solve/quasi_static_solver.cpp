@@ -532,33 +532,22 @@ struct QuasiStaticSolver::Impl {
     }
   }
 
-  /// The equations' map to the extended dofs: identity on free dofs, x_i = x_c + R r_i
-  /// linearised on rigid nodes, dx_i = du_c - [x_i - x_c]x dphi (RB-6).
-  SpMat body_map() const {
+  /// The equations' map to the extended dofs as a sparse matrix, from its rows: identity on
+  /// free dofs, x_i = x_c + R r_i linearised on rigid nodes, dx_i = du_c - [x_i - x_c]x dphi
+  /// (RB-6).
+  SpMat body_map(const std::vector<detail::BodyMapRow>& rows) const {
     std::vector<Eigen::Triplet<double>> t;
     for (int k = 0; k < nfree; ++k) t.emplace_back(k, k, 1.0);
-    for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
-      const auto& body = disc.bodies[b];
-      for (int n : body.nodes) {
-        const Vec3 r = Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]) - body.xc;
-        const Mat3 rx = cross_matrix(r);
-        for (int i = 0; i < 3; ++i) {
-          const int row = eq_ext[3 * static_cast<std::size_t>(n) + i];
-          for (int k = 0; k < 3; ++k) {
-            if (body_eq[b][k] >= 0 && i == k) t.emplace_back(row, body_eq[b][k], 1.0);
-            if (body_eq[b][3 + k] >= 0 && rx(i, k) != 0.0)
-              t.emplace_back(row, body_eq[b][3 + k], -rx(i, k));
-          }
-        }
-      }
-    }
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (int k = 0; k < rows[r].count; ++k)
+        t.emplace_back(nfree + int(r), rows[r].eq[std::size_t(k)], rows[r].coef[std::size_t(k)]);
     SpMat P(next, neq);
     P.setFromTriplets(t.begin(), t.end());
     return P;
   }
 
-  /// P's rows for the rigid nodes' dofs, in their extended numbering from nfree on (RB-6): the
-  /// same map as body_map(), every rotation term kept so the pattern does not depend on values.
+  /// P's rows for the rigid nodes' dofs, in their extended numbering from nfree on (RB-6),
+  /// every rotation term kept so the pattern does not depend on values.
   std::vector<detail::BodyMapRow> body_map_rows() const {
     std::vector<detail::BodyMapRow> rows(std::size_t(next - nfree));
     for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
@@ -654,8 +643,15 @@ struct QuasiStaticSolver::Impl {
         for (const auto& e : mem_entries) kc_entries.push_back({e.row, e.col, e.value});
     }
     if (tangent) cav_rank1.clear();
-    // the bodies' map at this configuration, for the cavities and the tangent below (RB-6)
-    const SpMat P = tangent && !disc.bodies.empty() ? body_map() : SpMat();
+    // the bodies' map at this configuration, for the tangent below (RB-6, QS-3a); as a sparse
+    // matrix only for the products that need one (the cavities, the contact's rest)
+    const std::vector<detail::BodyMapRow> map_rows =
+        tangent && !disc.bodies.empty() ? body_map_rows() : std::vector<detail::BodyMapRow>();
+    SpMat P_built;
+    auto P = [&]() -> const SpMat& {
+      if (P_built.rows() == 0) P_built = body_map(map_rows);
+      return P_built;
+    };
     for (const auto& cv : cavities) {  // f_int - p dV/dx; K += (K/V) g g^T - p d2V/dx2 (CV-6)
       const double V = cv.volume(x.data()), p = cv.pressure(V);
       cv.volume_gradient(x.data(), gcav);
@@ -670,7 +666,7 @@ struct QuasiStaticSolver::Impl {
         Eigen::VectorXd ge = Eigen::VectorXd::Zero(next);
         for (std::size_t d = 0; d < gcav.size(); ++d)
           if (eq_ext[d] >= 0) ge[eq_ext[d]] = gcav[d];
-        gr = P.transpose() * ge;
+        gr = P().transpose() * ge;
       }
       cav_rank1.emplace_back(cv.bulk() / V, gr);
     }
@@ -754,7 +750,7 @@ struct QuasiStaticSolver::Impl {
             tr.emplace_back(eq_ext[e.row], eq_ext[e.col], e.value);
         SpMat Kr(next, next);
         Kr.setFromTriplets(tr.begin(), tr.end());
-        K_rest = disc.bodies.empty() ? Kr : SpMat(P.transpose() * Kr * P);
+        K_rest = disc.bodies.empty() ? Kr : SpMat(P().transpose() * Kr * P());
       }
       if (disc.bodies.empty()) {
         K_total = asmb->matrix() + Kc;
@@ -800,7 +796,7 @@ struct QuasiStaticSolver::Impl {
           }
         }
         // P^T (K_elements + K_contact) P + K_bodies in one pass (QS-3a)
-        K_total = detail::body_map_product(asmb->matrix(), Kc, nfree, neq, body_map_rows(), tb);
+        K_total = detail::body_map_product(asmb->matrix(), Kc, nfree, neq, map_rows, tb);
       }
     }
     if (tangent) {
@@ -1159,6 +1155,26 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     r2 = std::sqrt(r2) / f_ref;
     return good;
   };
+  // for SEATFE_QS_DEBUG: the equation of R's largest scaled entry, named by its node and axis or
+  // its body's force or moment component, and that body's index (-1 for a node)
+  auto largest_equation = [&](std::size_t& body) {
+    int wk = 0;
+    for (int q = 0; q < s.neq; ++q)
+      if (std::abs(R[q]) * eq_scale[q] > std::abs(R[wk]) * eq_scale[wk]) wk = q;
+    body = std::size_t(-1);
+    std::string where = "a rigid body";
+    if (wk < s.nfree)
+      where = "node " + std::to_string(s.model.node_ids[s.free_dofs[wk] / 3]) + " " +
+              "xyz"[s.free_dofs[wk] % 3];
+    for (std::size_t b = 0; b < s.body_eq.size(); ++b)
+      for (int c = 0; c < 6; ++c)
+        if (s.body_eq[b][c] == wk) {
+          where = "part " + std::to_string(s.disc.bodies[b].part_id) +
+                  (c < 3 ? " force " : " moment ") + "xyz"[c % 3];
+          body = b;
+        }
+    return where;
+  };
   while (t < s.t_end * (1 - 1e-12) || repeat) {
     if (step + cut >= s.opt.max_steps) {
       failure = "too many steps";
@@ -1302,18 +1318,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
                  (flag >= 0 || rnorm <= s.opt.tolerance ||
                   (flag == KIN_MAXITER_REACHED && (r_prev < 0.0 || fnorm_reg / fref < r_prev)));
           if (std::getenv("SEATFE_QS_DEBUG")) {  // with the equation of the largest residual
-            int wk = 0;
-            for (int q = 0; q < s.neq; ++q)
-              if (std::abs(R[q]) * eq_scale[q] > std::abs(R[wk]) * eq_scale[wk]) wk = q;
-            std::string where = "a rigid body";
-            if (wk < s.nfree)
-              where = "node " + std::to_string(s.model.node_ids[s.free_dofs[wk] / 3]) + " " +
-                      "xyz"[s.free_dofs[wk] % 3];
-            for (std::size_t b = 0; b < s.body_eq.size(); ++b)
-              for (int c = 0; c < 6; ++c)
-                if (s.body_eq[b][c] == wk)
-                  where = "part " + std::to_string(s.disc.bodies[b].part_id) +
-                          (c < 3 ? " force " : " moment ") + "xyz"[c % 3];
+            std::size_t body = 0;
+            const std::string where = largest_equation(body);
             std::fprintf(stderr,
                          "step %d pseudo-step %d eta %g flag %d its %ld rnorm %g r2 %g (fref %g N) "
                          "at %s%s%s (%.1f s)\n",
@@ -1395,17 +1401,11 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           long lfails = 0, lits = 0;
           KINGetNumLinConvFails(kmem, &lfails);
           KINGetNumLinIters(kmem, &lits);
-          int wk = 0;
-          for (int k = 0; k < s.neq; ++k)
-            if (std::abs(R[k]) > std::abs(R[wk])) wk = k;
-          std::string where = "body";
-          if (wk < s.nfree) where = "node " + std::to_string(s.model.node_ids[s.free_dofs[wk] / 3]);
-          for (std::size_t b = 0; b < s.body_eq.size(); ++b)
-            for (int c = 0; c < 6; ++c)
-              if (s.body_eq[b][c] == wk)
-                where = "part " + std::to_string(s.disc.bodies[b].part_id) + " component " +
-                        std::to_string(c) + " (" + std::to_string(R[wk]) + "), its centre moved " +
-                        std::to_string((s.disc.bodies[b].xc - s.xc0[b]).norm()) + " mm";
+          std::size_t body = 0;
+          std::string where = largest_equation(body);
+          if (body < s.disc.bodies.size())
+            where += ", its centre moved " +
+                     std::to_string((s.disc.bodies[body].xc - s.xc0[body]).norm()) + " mm";
           std::fprintf(stderr,
                        "step %d dt %g pass %d eta %g flag %d its %ld rnorm %g fref %g; GMRES %ld "
                        "iterations, %ld failures (this run); largest at %s\n",
