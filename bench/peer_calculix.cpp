@@ -5,9 +5,11 @@
 // as a seatfe (LS-DYNA keyword) deck, runs both on this machine, checks the top reactions agree
 // within 1 % (closed form -21.766 N), and prints the wall-time ratio; then seatfe alone on 2x,
 // 4x and 8x the element count, with the exponent of time against unknowns.
-// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] (CalculiX from the calculix-ccx package)
+// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N] (CalculiX from the
+// calculix-ccx package)
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -129,11 +131,17 @@ struct SeatfeRun {
 SeatfeRun run_seatfe(const std::string& deck) {
   const double t0 = now();
   const Model m = io::read_keyword_file(deck);
+  const double t_read = now();
   solve::QuasiStaticOptions o;
   o.initial_steps = 10;
+  if (const char* e = std::getenv("BENCH_LINTOL")) o.linear_tolerance = std::atof(e);
+  if (const char* e = std::getenv("BENCH_TOL")) o.tolerance = std::atof(e);
   solve::QuasiStaticSolver s(m, o);
+  const double t_setup = now();
   const auto r = s.run();
   const double wall = now() - t0;
+  std::fprintf(stderr, "seatfe: read the deck %.3f s, set up %.3f s, solve %.3f s\n", t_read - t0,
+               t_setup - t_read, now() - t_setup);
   if (!r.ok) std::fprintf(stderr, "seatfe failed: %s\n", r.error.c_str());
   int its = 0;
   for (const auto& st : s.steps()) its += st.iterations;
@@ -146,12 +154,15 @@ SeatfeRun run_seatfe(const std::string& deck) {
 int main(int argc, char** argv) {
   bool ccx = true;
   int ccx_levels = 1;
+  std::size_t max_levels = 4;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-ccx")
       ccx = false;
     else if (a == "--ccx-levels" && i + 1 < argc)
       ccx_levels = std::atoi(argv[++i]);
+    else if (a == "--levels" && i + 1 < argc)
+      max_levels = static_cast<std::size_t>(std::atoi(argv[++i]));
   }
   if (ccx && std::system("command -v ccx > /dev/null 2>&1") != 0) {
     std::fprintf(stderr, "ccx not found (apt-get install calculix-ccx); running seatfe only\n");
@@ -166,7 +177,8 @@ int main(int argc, char** argv) {
   std::printf("closed form top reaction: -21.766 N (peers.md)\n\n");
   std::printf("%-10s %8s %9s %12s %12s %9s %10s %10s %8s\n", "mesh", "elements", "unknowns",
               "seatfe Fz", "ccx Fz", "diff %", "seatfe s", "ccx s", "ratio");
-  const std::vector<Level> levels = {{24, 24, 12}, {30, 30, 15}, {38, 38, 19}, {48, 48, 24}};
+  std::vector<Level> levels = {{24, 24, 12}, {30, 30, 15}, {38, 38, 19}, {48, 48, 24}};
+  levels.resize(std::clamp<std::size_t>(max_levels, 1, levels.size()));
   std::vector<double> logn, logt;
   for (std::size_t k = 0; k < levels.size(); ++k) {
     const Level& L = levels[k];

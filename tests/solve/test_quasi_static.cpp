@@ -84,14 +84,19 @@ TEST_P(Compression, MatchesClosedForm) {
   pm.curve_id = 1;
   m.motions.push_back(pm);
   m.controls.end_time = 1.0;
-  solve::QuasiStaticSolver qs(m);
+  // the reaction to 1e-5 needs the residual two decades below the default 1e-6: with K / mu =
+  // 500 a residual of 1e-6 of the reference force moved the reaction by 3e-5 (the steps that
+  // start from the extrapolated state stop just under the tolerance, QS-4a)
+  solve::QuasiStaticOptions o;
+  o.tolerance = 1e-8;
+  solve::QuasiStaticSolver qs(m, o);
   const auto r = qs.run();
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(qs.steps().size(), 10u);
   const double expect = closed_form_reaction(mu, K, 0.6, 1e4);
   EXPECT_NEAR(expect, -21.766, 0.01) << "physics.md / peers.md closed form";
   EXPECT_NEAR(r.reactions.back().force.z(), expect, 1e-5 * std::abs(expect));
-  for (const auto& st : qs.steps()) EXPECT_LE(st.residual, 1e-6);
+  for (const auto& st : qs.steps()) EXPECT_LE(st.residual, o.tolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formulations, Compression, ::testing::Values(1, 2));

@@ -201,14 +201,19 @@ void element_tangent(const SolidBlock& b, std::size_t e, const double* X, const 
               for (int kL = 0; kL < 9; ++kL)
                 C[a][i][kL] = Bg[3 * a] * A(i, kL) + Bg[3 * a + 1] * A(i + 3, kL) +
                               Bg[3 * a + 2] * A(i + 6, kL);
+          // the lower block triangle: A is major-symmetric (A_iJkL = A_kLiJ, a hyperelastic
+          // law's second derivative), so is K; the upper blocks are mirrored below
           for (int a = 0; a < b.npe; ++a)
-            for (int bb = 0; bb < b.npe; ++bb)
+            for (int bb = 0; bb <= a; ++bb)
               for (int i = 0; i < 3; ++i)
                 for (int k = 0; k < 3; ++k)
                   Ke(3 * a + i, 3 * bb + k) +=
                       w * (C[a][i][k] * Bg[3 * bb] + C[a][i][k + 3] * Bg[3 * bb + 1] +
                            C[a][i][k + 6] * Bg[3 * bb + 2]);
         }
+        for (int a = 0; a < b.npe; ++a)
+          for (int bb = 0; bb < a; ++bb)
+            Ke.block<3, 3>(3 * bb, 3 * a) = Ke.block<3, 3>(3 * a, 3 * bb).transpose();
       },
       b.law);
   if (b.has_hourglass()) {

@@ -136,6 +136,7 @@ class Preconditioner {
       if (!shifted_) ++n_shifted;
       shifted_ = true;
     }
+    had_definite_ = had_definite_ || (!shifted_ && llt_.info() == Eigen::Success);
     use_ldlt_ = llt_.info() != Eigen::Success;  // still indefinite: LDL^T instead
     if (use_ldlt_) {
       ++n_ldlt;
@@ -145,6 +146,8 @@ class Preconditioner {
     }
     return use_ldlt_ ? ldlt_.info() == Eigen::Success : true;
   }
+  /// a tangent of this run was positive definite, unshifted
+  bool had_definite() const { return had_definite_; }
   /// the last factorised tangent was not positive definite (LDL^T was used)
   bool indefinite() const { return use_ldlt_ || shifted_; }
   /// solves one factorisation costs, from CHOLMOD's counts (flops of the factorisation over
@@ -204,7 +207,7 @@ class Preconditioner {
     }
     return outside;
   }
-  bool ldlt_analysed_ = false, use_ldlt_ = false, shifted_ = false;
+  bool ldlt_analysed_ = false, use_ldlt_ = false, shifted_ = false, had_definite_ = false;
   SpMat padded_;  // the analysed pattern, holding the last tangent's values
   double solves_per_factor_ = 0.0;
   std::vector<int> inner_, outer_;
@@ -599,6 +602,27 @@ struct QuasiStaticSolver::Impl {
 
   /// R = f_int - f_ext (+ eta M (u - u_reg)) on the free equations (QS-2).
   long n_asm = 0, n_res = 0;
+  /// The residual KINSOL's last func() call computed, with its point, for the evaluation the
+  /// caller repeats at the same point: the convergence check after KINSol returns, and
+  /// KINSol's first call at the caller's start (whose residual the caller has); valid while no
+  /// other residual has been evaluated and without the regularisation (its reference moves
+  /// between calls)
+  struct Cached {
+    std::vector<double> u, R;
+    long n_res = -1;
+    bool usable(const double* uf, long n_now) const {
+      return n_res == n_now && std::equal(u.begin(), u.end(), uf);
+    }
+  } cached;
+  void keep_residual(const double* uf, const double* Rv) {
+    if (eta != 0.0) {
+      cached.n_res = -1;
+      return;
+    }
+    cached.u.assign(uf, uf + neq);
+    cached.R.assign(Rv, Rv + neq);
+    cached.n_res = n_res;
+  }
   double t_asm = 0, t_res = 0, t_con = 0, t_ktot = 0;
   bool residual(const double* uf, double* R, bool tangent) {
     ++n_res;
@@ -820,7 +844,15 @@ struct QuasiStaticSolver::Impl {
                " residual evaluations)";
       return -1;  // unrecoverable: KINSol returns and the step is cut back
     }
-    return s->residual(N_VGetArrayPointer(uu), N_VGetArrayPointer(fval), false) ? 0 : 1;
+    const double* uf = N_VGetArrayPointer(uu);
+    double* R = N_VGetArrayPointer(fval);
+    if (s->eta == 0.0 && s->cached.usable(uf, s->n_res)) {  // the same point again
+      std::copy(s->cached.R.begin(), s->cached.R.end(), R);
+      return 0;
+    }
+    if (!s->residual(uf, R, false)) return 1;
+    s->keep_residual(uf, R);
+    return 0;
   }
   static int jtimes(N_Vector v, N_Vector Jv, N_Vector uu, sunbooleantype* new_uu, void* data) {
     auto* s = static_cast<Impl*>(data);
@@ -852,7 +884,23 @@ struct QuasiStaticSolver::Impl {
       for (int c = 0; c < 3; ++c)
         if (body_eq[b][3 + c] >= 0) w[body_eq[b][3 + c]] = q[c];
     }
-    out = tangent().selfadjointView<Eigen::Lower>() * w;
+    if (extended()) {
+      out = tangent().selfadjointView<Eigen::Lower>() * w;
+    } else {
+      // the elements' tangent alone is stored whole and exactly symmetric (the element matrices
+      // mirrored, EL-9): row j is column j, and each entry of the product a gather, in parallel
+      const SpMat& K = tangent();
+      const int* po = K.outerIndexPtr();
+      const int* pi = K.innerIndexPtr();
+      const double* pv = K.valuePtr();
+      const long n = K.outerSize();
+#pragma omp parallel for schedule(static)
+      for (long j = 0; j < n; ++j) {
+        double sum = 0.0;
+        for (int q = po[j]; q < po[j + 1]; ++q) sum += pv[q] * w[pi[q]];
+        out[j] = sum;
+      }
+    }
     if (K_rest.nonZeros() > 0) out += K_rest * w;  // sliding friction's rest (CT-10)
     for (const auto& [c, g] : cav_rank1) out += c * g.dot(w) * g;
     for (std::size_t b = 0; b < arm_stiffness.size(); ++b) {
@@ -926,7 +974,10 @@ struct QuasiStaticSolver::Impl {
       return 0;
     }
     s->ensure_tangent(N_VGetArrayPointer(uu));
-    s->factor_valid = s->prec.factor(s->tangent(), s->eta > 0.0);
+    // shifted too where an earlier tangent of the run was positive definite (the model is
+    // supported): an iterate's tangent that is not (measured on the peer block at 40 %
+    // compression) is preconditioned by K + s |diag K|, not by an LDL^T 25 times slower (QS-3b)
+    s->factor_valid = s->prec.factor(s->tangent(), s->eta > 0.0 || s->prec.had_definite());
     return s->factor_valid ? 0 : 1;
   }
   static int psolve(N_Vector, N_Vector, N_Vector, N_Vector, N_Vector v, void* data) {
@@ -1113,6 +1164,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   std::vector<double> react(ndof, 0.0), react_old(ndof, 0.0);
   const double dt_max = s.t_end / std::max(1, s.opt.initial_steps);
   double t = s.t_start, dt = dt_max, dt_prev = 0.0;
+  std::vector<double> du_prev;  // the last step's increment and its length (QS-4a)
+  double dts_prev = 0.0;
+  std::vector<double> dload_prev;  // its increments of loads and prescribed displacements
+  std::pair<double, double> r_pred_ref{0.0, 0.0};  // the last linear predictor's, and its step
   Energies E;
   double W_loads = 0.0;  // work of loads and supports
   int step = 0, cut = 0;
@@ -1142,9 +1197,14 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   // evaluated
   auto unregularised = [&](const double* ufv, double f_ref, double& rmax, double& r2) {
     const double eta = s.eta;
-    s.eta = 0.0;
-    const bool good = s.residual(ufv, R.data(), false);
-    s.eta = eta;
+    bool good = true;
+    if (eta == 0.0 && s.cached.usable(ufv, s.n_res)) {  // KINSOL's last evaluation
+      std::copy(s.cached.R.begin(), s.cached.R.end(), R.begin());
+    } else {
+      s.eta = 0.0;
+      good = s.residual(ufv, R.data(), false);
+      s.eta = eta;
+    }
     rmax = r2 = 0.0;
     for (int q = 0; q < s.neq && good; ++q) {
       const double rq = std::abs(R[q]) * eq_scale[q];
@@ -1206,55 +1266,110 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.assembled = false;
     s.t_contact = t;
     s.dt_contact = dts;
-    if (s.eta0 < 0.0) {  // the automatic regularisation needs the first tangent (QS-6)
-      s.set_body_reg_scale();
-      s.residual(uf, R.data(), true);
-      s.eta0 = s.automatic_regularization();
-      s.assembled = false;
+    // the extrapolating predictor (QS-4a): the last step's increment, scaled to this one, from
+    // the converged state; the factorisation kept (psetup refactors when GMRES needs it).
+    // Without a regularisation, rigid bodies or a cut-back; the linear predictor below where
+    // the extrapolated state inverts an element
+    bool extrapolated = false;
+    double r_extra = 0.0, r_pred_lin = 0.0;
+    // this step's increments of the loads and the prescribed displacements, for the
+    // extrapolation's condition and the next step's
+    std::vector<double> dload(ndof, 0.0);
+    {
+      const std::vector<double> u_keep = s.u;
+      s.prescribed(tn);
+      for (std::size_t d = 0; d < ndof; ++d)
+        dload[d] = s.dof_kind[d] == kFree ? s.fext[d] - fext_old[d] : s.u[d] - u_conv[d];
+      s.u = u_keep;
     }
-    // an unsupported body makes the predictor's tangent singular: regularise it too (QS-6)
-    s.eta = s.eta0;
-    s.u_reg = u_conv;
-    s.reg_xc = s.conv_xc;
-    s.reg_phi.assign(s.disc.bodies.size(), Vec3::Zero());
-    // the step's factorisation: the tangent at the converged state; Newton iterations of the
-    // step reuse it as GMRES preconditioner while it works (QS-3)
-    bool pred_ok = s.residual(uf, R.data(), true);
-    if (pred_ok) s.factor_valid = s.prec.factor(s.tangent(), s.eta > 0.0);
-    s.its_at_setup = s.linear_its;
-    pred_ok = pred_ok && s.factor_valid;
-    s.prescribed(tn);
-    std::vector<double> u_target = s.u;
-    double r_pred = 0.0;  // linearised out-of-balance of the step
-    if (pred_ok) {
-      const double h = 1e-4;
-      for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + h * (u_target[d] - u_conv[d]);
-      s.t_contact = t + h * dts;  // rigid walls move with the prescribed motions
-      std::vector<double> Rb(s.neq);
-      pred_ok = s.residual(uf, Rb.data(), false);
-      for (int k = 0; k < s.neq && pred_ok; ++k) {
-        R[k] += (Rb[k] - R[k]) / h;
-        r_pred = std::max(r_pred, std::abs(R[k]));
+    // the extrapolation holds where this step loads the model as the last did, scaled: the
+    // increments proportional (a ramp that stops, or a second load after a first, would be
+    // extrapolated past its end; a thin-walled cavity buckled so)
+    auto proportional = [&](double a) {  // forces and displacements apart
+      double n[2] = {0.0, 0.0}, e[2] = {0.0, 0.0};
+      for (std::size_t d = 0; d < ndof; ++d) {
+        const int k = s.dof_kind[d] == kFree ? 0 : 1;
+        n[k] = std::max(n[k], std::abs(dload[d]));
+        e[k] = std::max(e[k], std::abs(dload[d] - a * dload_prev[d]));
+      }
+      return n[0] + n[1] > 0.0 && e[0] <= 1e-6 * n[0] && e[1] <= 1e-6 * n[1];
+    };
+    if (s.opt.extrapolate && s.eta0 == 0.0 && s.disc.bodies.empty() && !s.contact &&
+        s.pressures.empty() && cut == 0 && !was_repeat && dts > 0.0 && dts_prev > 0.0 &&
+        s.factor_valid && du_prev.size() == ndof && dload_prev.size() == ndof &&
+        proportional(dts / dts_prev)) {
+      const double a = dts / dts_prev;
+      for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + a * du_prev[d];
+      s.prescribed(tn);
+      s.t_contact = tn;
+      for (int k = 0; k < s.nfree; ++k) uf[k] = s.u[s.free_dofs[k]];
+      // with the tangent: Newton's first iteration starts here
+      extrapolated = s.residual(uf, R.data(), true);
+      for (int k = 0; k < s.neq && extrapolated; ++k) r_extra = std::max(r_extra, std::abs(R[k]));
+      if (!extrapolated) {  // back to the converged state for the linear predictor
+        s.err.clear();
+        s.u = u_conv;
+        s.t_contact = t;
+        for (int k = 0; k < s.nfree; ++k) uf[k] = u_conv[s.free_dofs[k]];
+        s.assembled = false;
       }
     }
-    s.u = u_target;
-    s.t_contact = tn;
-    if (pred_ok) {
-      Eigen::Map<Eigen::VectorXd> Rv(R.data(), s.neq);
-      s.prec.solve(Rv);
-      for (int k = 0; k < s.neq; ++k) uf[k] -= R[k];
-    }
-    s.err.clear();
-    s.set_free(uf);
+    if (!extrapolated) {
+      if (s.eta0 < 0.0) {  // the automatic regularisation needs the first tangent (QS-6)
+        s.set_body_reg_scale();
+        s.residual(uf, R.data(), true);
+        s.eta0 = s.automatic_regularization();
+        s.assembled = false;
+      }
+      // an unsupported body makes the predictor's tangent singular: regularise it too (QS-6)
+      s.eta = s.eta0;
+      s.u_reg = u_conv;
+      s.reg_xc = s.conv_xc;
+      s.reg_phi.assign(s.disc.bodies.size(), Vec3::Zero());
+      // the step's factorisation: the tangent at the converged state; Newton iterations of the
+      // step reuse it as GMRES preconditioner while it works (QS-3)
+      bool pred_ok = s.residual(uf, R.data(), true);
+      if (pred_ok) s.factor_valid = s.prec.factor(s.tangent(), s.eta > 0.0);
+      s.its_at_setup = s.linear_its;
+      pred_ok = pred_ok && s.factor_valid;
+      s.prescribed(tn);
+      std::vector<double> u_target = s.u;
+      double& r_pred = r_pred_lin;  // linearised out-of-balance of the step
+      if (pred_ok) {
+        const double h = 1e-4;
+        for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + h * (u_target[d] - u_conv[d]);
+        s.t_contact = t + h * dts;  // rigid walls move with the prescribed motions
+        std::vector<double> Rb(s.neq);
+        pred_ok = s.residual(uf, Rb.data(), false);
+        for (int k = 0; k < s.neq && pred_ok; ++k) {
+          R[k] += (Rb[k] - R[k]) / h;
+          r_pred = std::max(r_pred, std::abs(R[k]));
+        }
+      }
+      s.u = u_target;
+      s.t_contact = tn;
+      if (pred_ok) {
+        Eigen::Map<Eigen::VectorXd> Rv(R.data(), s.neq);
+        s.prec.solve(Rv);
+        for (int k = 0; k < s.neq; ++k) uf[k] -= R[k];
+      }
+      s.err.clear();
+      s.set_free(uf);
+    }  // the linear predictor
     // reference force: loads, the out-of-balance of the predictor, last reactions (QS-5)
     s.eta = 0.0;
-    s.assembled = false;
-    double fref = r_pred;
+    if (!extrapolated) s.assembled = false;
+    // an extrapolated step takes the out-of-balance of the last linear predictor, scaled to
+    // this step (QS-4a): its own residual is the extrapolation's error, far smaller
+    if (!extrapolated) r_pred_ref = {r_pred_lin, dts};
+    double fref = extrapolated && r_pred_ref.second > 0.0
+                      ? std::max(r_extra, r_pred_ref.first * dts / r_pred_ref.second)
+                      : r_pred_lin;
     for (int k = 0; k < s.nfree; ++k) fref = std::max(fref, std::abs(s.fext[s.free_dofs[k]]));
     for (const auto& b : s.disc.bodies)  // loads on rigid bodies (RB-6)
       for (int n : b.nodes)
         for (int k = 0; k < 3; ++k) fref = std::max(fref, std::abs(s.fext[3 * n + k]));
-    bool ok = s.residual(uf, R.data(), false);
+    bool ok = extrapolated || s.residual(uf, R.data(), false);
     if (!ok && s.opt.pseudo_transient && s.eta0 > 0.0) {
       // the linear predictor inverted an element (a wall moved into the soles): the
       // pseudo-transient continuation starts from the converged state instead (QS-6a)
@@ -1391,6 +1506,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
         s.cost_based_reuse = false;
         if (!ok) std::copy(uf_ok.begin(), uf_ok.end(), uf);
       }
+      // the residual at the start is known: KINSol's first evaluation takes it
+      if (!ptc && s.eta == 0.0) s.keep_residual(uf, R.data());
       for (int pass = 0; pass < (ptc ? 0 : s.eta > 0.0 ? 60 : 1); ++pass) {
         passes = pass + 1;
         KINSetFuncNormTol(kmem, s.opt.tolerance * fref);
@@ -1518,6 +1635,12 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     E.kinetic = 0.0;
     E.balance_error = std::abs(E.internal - E.external_work) /
                       std::max({E.internal, std::abs(E.external_work), 1e-300});
+    if (dts > 0.0) {  // for the next step's extrapolation (QS-4a)
+      du_prev.resize(ndof);
+      for (std::size_t d = 0; d < ndof; ++d) du_prev[d] = s.u[d] - u_conv[d];
+      dts_prev = dts;
+      dload_prev = dload;
+    }
     u_conv = s.u;
     t = tn;
     dt_prev = dt;

@@ -25,6 +25,11 @@ struct QuasiStaticOptions {
   int max_iterations = 25;  ///< Newton iterations per step
   double tolerance = 1e-6;  ///< max residual over the reference force (QS-5)
   double growth = 1.5;      ///< step growth after an easy step (<= easy_iterations)
+  /// Each step starts from the last step's increment scaled to this one (QS-4a; CalculiX and
+  /// Abaqus extrapolate the same way) instead of the linear predictor, and keeps the last
+  /// factorisation while GMRES needs few iterations with it; not with the regularisation or
+  /// rigid bodies, nor after a cut-back
+  bool extrapolate = true;
   int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::Direct;
   /// GMRES stops each Newton step at this residual relative to the step's right-hand side
