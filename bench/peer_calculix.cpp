@@ -134,8 +134,6 @@ SeatfeRun run_seatfe(const std::string& deck) {
   const double t_read = now();
   solve::QuasiStaticOptions o;
   o.initial_steps = 10;
-  if (const char* e = std::getenv("BENCH_LINTOL")) o.linear_tolerance = std::atof(e);
-  if (const char* e = std::getenv("BENCH_TOL")) o.tolerance = std::atof(e);
   solve::QuasiStaticSolver s(m, o);
   const double t_setup = now();
   const auto r = s.run();

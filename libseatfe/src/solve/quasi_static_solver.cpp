@@ -291,6 +291,7 @@ struct QuasiStaticSolver::Impl {
   bool factor_valid = false;
   long its_at_setup = 0;
   long reuse_limit = 10;
+  double fnorm_at_setup = -1.0;   // the residual's max-norm at the last psetup kept the factor
   bool cost_based_reuse = false;  // the pseudo-transient continuation's refactoring rule
   std::string err;
   long linear_its = 0;
@@ -946,7 +947,7 @@ struct QuasiStaticSolver::Impl {
     }
     return c;
   }
-  static int psetup(N_Vector uu, N_Vector, N_Vector, N_Vector, void* data) {
+  static int psetup(N_Vector uu, N_Vector, N_Vector fval, N_Vector, void* data) {
     auto* s = static_cast<Impl*>(data);
     if (std::getenv("SEATFE_QS_FDCHECK")) {
       const TangentCheck c = s->fd_check(N_VGetArrayPointer(uu));
@@ -971,8 +972,16 @@ struct QuasiStaticSolver::Impl {
     if (s->cost_based_reuse && s->factor_valid && per_factor > 0.0) {
       if (double(its) < 0.5 * per_factor) return 0;
     } else if (s->factor_valid && its <= s->reuse_limit) {
-      return 0;
+      // and while Newton's iterations make progress with it: one that did not halve the
+      // residual refactors at its iterate (on the peer block's finer meshes past 35 %
+      // compression, where the tangent is indefinite, a factor several steps old left Newton
+      // stalled at 3e-6 for 25 iterations; QS-4a)
+      const double fn = N_VMaxNorm(fval);
+      const double last = s->fnorm_at_setup;
+      s->fnorm_at_setup = fn;
+      if (last < 0.0 || fn <= 0.5 * last) return 0;
     }
+    s->fnorm_at_setup = -1.0;
     s->ensure_tangent(N_VGetArrayPointer(uu));
     // shifted too where an earlier tangent of the run was positive definite (the model is
     // supported): an iterate's tangent that is not (measured on the peer block at 40 %
@@ -1185,6 +1194,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   // added to `iterations` and returned beside its flag
   auto kinsol = [&](int strategy, long& iterations) {
     s.func_calls = 0;
+    s.fnorm_at_setup = -1.0;  // Newton's progress is measured within one KINSol call
     s.func_limit = 20L * (s.opt.max_iterations + 1);
     const int flag = KINSol(kmem, uv, strategy, uscale, fscale);
     long it = 0;
@@ -1295,9 +1305,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       return n[0] + n[1] > 0.0 && e[0] <= 1e-6 * n[0] && e[1] <= 1e-6 * n[1];
     };
     if (s.opt.extrapolate && s.eta0 == 0.0 && s.disc.bodies.empty() && !s.contact &&
-        s.pressures.empty() && cut == 0 && !was_repeat && dts > 0.0 && dts_prev > 0.0 &&
-        s.factor_valid && du_prev.size() == ndof && dload_prev.size() == ndof &&
-        proportional(dts / dts_prev)) {
+        s.pressures.empty() && s.prec.n_shifted + s.prec.n_ldlt == 0 && cut == 0 && !was_repeat &&
+        dts > 0.0 && dts_prev > 0.0 && s.factor_valid && du_prev.size() == ndof &&
+        dload_prev.size() == ndof && proportional(dts / dts_prev)) {
       const double a = dts / dts_prev;
       for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + a * du_prev[d];
       s.prescribed(tn);
@@ -1329,7 +1339,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       // the step's factorisation: the tangent at the converged state; Newton iterations of the
       // step reuse it as GMRES preconditioner while it works (QS-3)
       bool pred_ok = s.residual(uf, R.data(), true);
-      if (pred_ok) s.factor_valid = s.prec.factor(s.tangent(), s.eta > 0.0);
+      // shifted where indefinite once the run had a definite tangent (QS-3b): a cut-back of
+      // the peer block's 38 x 38 x 19 mesh at 40 % compression spent minutes in an LDL^T
+      if (pred_ok)
+        s.factor_valid = s.prec.factor(s.tangent(), s.eta > 0.0 || s.prec.had_definite());
       s.its_at_setup = s.linear_its;
       pred_ok = pred_ok && s.factor_valid;
       s.prescribed(tn);
