@@ -142,12 +142,7 @@ class EmbreeSearch final : public ClosestPointSearch {
       return false;
     const SurfaceHit h = closest_on_segment(self.s_, k, self.x_, q->p);
     if (q->facing && h.normal.dot(*q->facing) >= 0.0) return false;
-    // an exact tie (a node over the edge two segments share) goes to the lower segment index,
-    // as in the brute-force search: the hierarchy's traversal order differs between a refit
-    // and a build, and between Embree's builders on AVX2 and AVX-512 machines (CT-3)
-    if (h.distance2 > q->r2 || h.distance2 > q->best.distance2 ||
-        (h.distance2 == q->best.distance2 && k > q->best.segment))
-      return false;
+    if (h.distance2 > q->r2 || h.distance2 >= q->best.distance2) return false;
     q->best = h;
     // shrink the search sphere to the closest point found so far (rounded up)
     const double pad =
