@@ -148,6 +148,8 @@ class Preconditioner {
   }
   /// a tangent of this run was positive definite, unshifted
   bool had_definite() const { return had_definite_; }
+  /// a tangent of this run needed the shift or the LDL^T
+  bool had_indefinite() const { return n_shifted + n_ldlt > 0; }
   /// the last factorised tangent was not positive definite (LDL^T was used)
   bool indefinite() const { return use_ldlt_ || shifted_; }
   /// solves one factorisation costs, from CHOLMOD's counts (flops of the factorisation over
@@ -1176,7 +1178,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   std::vector<double> du_prev;  // the last step's increment and its length (QS-4a)
   double dts_prev = 0.0;
   std::vector<double> dload_prev;  // its increments of loads and prescribed displacements
-  std::pair<double, double> r_pred_ref{0.0, 0.0};  // the last linear predictor's, and its step
+  double r_pred_last = 0.0, dts_pred_last = 0.0;  // the last linear predictor's, and its step
   Energies E;
   double W_loads = 0.0;  // work of loads and supports
   int step = 0, cut = 0;
@@ -1281,11 +1283,14 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     // Without a regularisation, rigid bodies or a cut-back; the linear predictor below where
     // the extrapolated state inverts an element
     bool extrapolated = false;
-    double r_extra = 0.0, r_pred_lin = 0.0;
+    double r_extra = 0.0, r_pred = 0.0;  // r_pred: the linearised out-of-balance of the step
     // this step's increments of the loads and the prescribed displacements, for the
-    // extrapolation's condition and the next step's
-    std::vector<double> dload(ndof, 0.0);
-    {
+    // extrapolation's condition and the next step's; only for models it may apply to
+    const bool extrapolable =
+        s.opt.extrapolate && s.disc.bodies.empty() && !s.contact && s.pressures.empty();
+    std::vector<double> dload;
+    if (extrapolable) {
+      dload.assign(ndof, 0.0);
       const std::vector<double> u_keep = s.u;
       s.prescribed(tn);
       for (std::size_t d = 0; d < ndof; ++d)
@@ -1304,8 +1309,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       }
       return n[0] + n[1] > 0.0 && e[0] <= 1e-6 * n[0] && e[1] <= 1e-6 * n[1];
     };
-    if (s.opt.extrapolate && s.eta0 == 0.0 && s.disc.bodies.empty() && !s.contact &&
-        s.pressures.empty() && s.prec.n_shifted + s.prec.n_ldlt == 0 && cut == 0 && !was_repeat &&
+    if (extrapolable && s.eta0 == 0.0 && !s.prec.had_indefinite() && cut == 0 && !was_repeat &&
         dts > 0.0 && dts_prev > 0.0 && s.factor_valid && du_prev.size() == ndof &&
         dload_prev.size() == ndof && proportional(dts / dts_prev)) {
       const double a = dts / dts_prev;
@@ -1347,7 +1351,6 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       pred_ok = pred_ok && s.factor_valid;
       s.prescribed(tn);
       std::vector<double> u_target = s.u;
-      double& r_pred = r_pred_lin;  // linearised out-of-balance of the step
       if (pred_ok) {
         const double h = 1e-4;
         for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + h * (u_target[d] - u_conv[d]);
@@ -1374,10 +1377,13 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     if (!extrapolated) s.assembled = false;
     // an extrapolated step takes the out-of-balance of the last linear predictor, scaled to
     // this step (QS-4a): its own residual is the extrapolation's error, far smaller
-    if (!extrapolated) r_pred_ref = {r_pred_lin, dts};
-    double fref = extrapolated && r_pred_ref.second > 0.0
-                      ? std::max(r_extra, r_pred_ref.first * dts / r_pred_ref.second)
-                      : r_pred_lin;
+    if (!extrapolated) {
+      r_pred_last = r_pred;
+      dts_pred_last = dts;
+    }
+    double fref = extrapolated && dts_pred_last > 0.0
+                      ? std::max(r_extra, r_pred_last * dts / dts_pred_last)
+                      : r_pred;
     for (int k = 0; k < s.nfree; ++k) fref = std::max(fref, std::abs(s.fext[s.free_dofs[k]]));
     for (const auto& b : s.disc.bodies)  // loads on rigid bodies (RB-6)
       for (int n : b.nodes)
