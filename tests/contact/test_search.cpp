@@ -1,5 +1,5 @@
 // Contact surfaces and search: exterior faces of a box (count and outward orientation), and
-// Embree against the brute-force oracle on a random and on a deforming mesh.
+// Embree against the brute-force oracle on a random and on a deforming mesh; exact ties.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -162,6 +162,32 @@ TEST(Search, ExcludedNodeSkipsItsSegments) {
     ASSERT_TRUE(s->closest(m.coords[n], 100.0, h, n));
     for (int a = 0; a < 4; ++a) EXPECT_NE(S.segments[h.segment][a], n);
     EXPECT_GT(h.distance2, 0.0);
+  }
+}
+
+// A point beyond a box's corner is equally far (bitwise) from the three faces that meet
+// there: both searches take the face the point lies the most over, whatever order the
+// segments are tried in (CT-3). The lower index alone (the brute-force scan's order) gives the
+// same face for all three points and fails.
+TEST(Search, ExactTiesGoToTheFaceThePointIsMostOver) {
+  BoxSpec b;
+  b.size = Vec3(20, 10, 8);
+  b.divisions = {4, 2, 2};
+  Model m = test::box_model(b, NeoHookean{0.1, 0.45}, 1e-9);
+  const auto S = contact::build_surface(m, {SurfaceRef::Kind::Part, 1}, "box");
+  std::vector<double> x;
+  for (const auto& c : m.coords) x.insert(x.end(), {c.x(), c.y(), c.z()});
+  const Vec3 corner(20, 10, 8);
+  const Vec3 offsets[3] = {{1.0, 0.2, 0.3}, {0.2, 1.0, 0.3}, {0.3, 0.2, 1.0}};
+  for (auto mk : {contact::make_embree_search, contact::make_brute_force_search}) {
+    auto s = mk(S);
+    s->update(x.data());
+    for (int k = 0; k < 3; ++k) {
+      contact::SurfaceHit h;
+      ASSERT_TRUE(s->closest(corner + offsets[k], 5.0, h));
+      EXPECT_LT((h.point - corner).norm(), 1e-12);
+      EXPECT_NEAR(h.normal[k], 1.0, 1e-12) << "point " << k << ", segment " << h.segment;
+    }
   }
 }
 

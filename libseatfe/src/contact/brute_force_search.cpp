@@ -18,7 +18,7 @@ class BruteForceSearch final : public ClosestPointSearch {
         continue;
       const SurfaceHit h = closest_on_segment(s_, k, x_, p);
       if (facing && h.normal.dot(*facing) >= 0.0) continue;
-      if (h.distance2 <= radius * radius && h.distance2 < hit.distance2) hit = h;
+      if (h.distance2 <= radius * radius && closer_hit(h, hit, p)) hit = h;
     }
     return hit.segment >= 0;
   }

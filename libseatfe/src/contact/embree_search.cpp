@@ -142,7 +142,9 @@ class EmbreeSearch final : public ClosestPointSearch {
       return false;
     const SurfaceHit h = closest_on_segment(self.s_, k, self.x_, q->p);
     if (q->facing && h.normal.dot(*q->facing) >= 0.0) return false;
-    if (h.distance2 > q->r2 || h.distance2 >= q->best.distance2) return false;
+    // exact ties decided by closer_hit, not by the hierarchy's traversal order, which differs
+    // between a refit and a build and between Embree's AVX2 and AVX-512 builders (CT-3)
+    if (h.distance2 > q->r2 || !closer_hit(h, q->best, q->p)) return false;
     q->best = h;
     // shrink the search sphere to the closest point found so far (rounded up)
     const double pad =

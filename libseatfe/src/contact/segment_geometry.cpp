@@ -88,4 +88,14 @@ SurfaceHit closest_on_segment(const Surface& s, int k, const double* x, const Ve
   return best;
 }
 
+bool closer_hit(const SurfaceHit& h, const SurfaceHit& best, const Vec3& p) {
+  if (h.distance2 != best.distance2) return h.distance2 < best.distance2;
+  if (best.segment < 0) return true;
+  // the same point on both: |n . (p - point)| ranks the facets by cos of the angle (CT-3)
+  const double ah = std::abs(h.normal.dot(p - h.point));
+  const double ab = std::abs(best.normal.dot(p - best.point));
+  if (ah != ab) return ah > ab;
+  return h.segment < best.segment;
+}
+
 }  // namespace seatfe::contact

@@ -46,4 +46,10 @@ std::unique_ptr<ClosestPointSearch> make_brute_force_search(const Surface& s);
 /// searches (a quadrilateral is four triangles around its centroid).
 SurfaceHit closest_on_segment(const Surface& s, int k, const double* x, const Vec3& p);
 
+/// Whether hit h of query point p beats `best` (CT-3): the smaller distance; at an exact tie
+/// (p over an edge or a vertex the two segments share) the facet whose normal is the more
+/// aligned with p - point (p lies the more over it), then the lower segment index, so the
+/// answer does not depend on the order the segments are tried in.
+bool closer_hit(const SurfaceHit& h, const SurfaceHit& best, const Vec3& p);
+
 }  // namespace seatfe::contact
