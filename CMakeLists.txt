@@ -22,7 +22,7 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # SUNDIALS (KINSOL) and CHOLMOD stay behind the solve module: private to libseatfe
-find_package(SUNDIALS 6 REQUIRED COMPONENTS kinsol nvecserial sunlinsolspgmr)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS kinsol nvecserial sunlinsolspfgmr)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 # Embree (contact search) stays behind the contact module

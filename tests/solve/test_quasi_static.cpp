@@ -59,13 +59,14 @@ double closed_form_reaction(double mu, double K, double l, double A0) {
 
 class Compression : public ::testing::TestWithParam<int> {};
 
-TEST_P(Compression, MatchesClosedForm) {
+/// The peer block (4 x 4 x 2 here, `formulation` 1 or 2) compressed by 20 mm in 10 steps.
+Model compression_block(int formulation) {
   BoxSpec s;
   s.size = Vec3(100, 100, 50);
   s.divisions = {4, 4, 2};
   BoxGrid g;
   const double mu = 0.001, K = 0.5;
-  Model m = test::box_model(s, NeoHookean::from_moduli(mu, K), 1e-9, GetParam(), &g);
+  Model m = test::box_model(s, NeoHookean::from_moduli(mu, K), 1e-9, formulation, &g);
   test::add_set(m, 1, g.face(2, 0));
   test::add_set(m, 2, g.face(2, 1));
   m.spcs.push_back({1, g.face(2, 0), {false, false, true}});
@@ -84,6 +85,12 @@ TEST_P(Compression, MatchesClosedForm) {
   pm.curve_id = 1;
   m.motions.push_back(pm);
   m.controls.end_time = 1.0;
+  return m;
+}
+
+TEST_P(Compression, MatchesClosedForm) {
+  const double mu = 0.001, K = 0.5;
+  const Model m = compression_block(GetParam());
   // the reaction to 1e-5 needs the residual two decades below the default 1e-6: with K / mu =
   // 500 a residual of 1e-6 of the reference force moved the reaction by 3e-5 (the steps that
   // start from the extrapolated state stop just under the tolerance, QS-4a)
@@ -100,6 +107,25 @@ TEST_P(Compression, MatchesClosedForm) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formulations, Compression, ::testing::Values(1, 2));
+
+// GMRES preconditioned by the factor's single-precision substitutions (QS-3c) converges to the
+// same equilibrium: the reaction of the closed form to 1e-5 and the double run's to 1e-6.
+TEST(QuasiStatic, SinglePrecisionSubstitutionKeepsTheAnswer) {
+  const Model m = compression_block(1);
+  double F[2] = {0.0, 0.0};
+  for (int single = 0; single < 2; ++single) {
+    solve::QuasiStaticOptions o;
+    o.tolerance = 1e-8;
+    o.single_precision_substitution = single == 1;
+    solve::QuasiStaticSolver qs(m, o);
+    const auto r = qs.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    F[single] = r.reactions.back().force.z();
+  }
+  const double expect = closed_form_reaction(0.001, 0.5, 0.6, 1e4);
+  EXPECT_NEAR(F[1], expect, 1e-5 * std::abs(expect));
+  EXPECT_NEAR(F[1], F[0], 1e-6 * std::abs(F[0]));
+}
 
 // Foam under a dead load: tau(eps) = m g / A (as the explicit test), within 1 %; with
 // hysteresis on (HU 0.65, SHAPE 8) since the loading is monotonic.

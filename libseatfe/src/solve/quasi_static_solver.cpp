@@ -4,7 +4,7 @@
 #include <nvector/nvector_serial.h>
 #include <omp.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_spgmr.h>
+#include <sunlinsol/sunlinsol_spfgmr.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
@@ -20,6 +20,7 @@
 
 #include "body_map_product.hpp"
 #include "discretisation.hpp"
+#include "float_substitution.hpp"
 #include "seatfe/core/cross_matrix.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
@@ -59,9 +60,31 @@ class SerialOpenMP {
 /// The preconditioner: a factorisation of the tangent (direct) or an incomplete Cholesky
 /// (iterative). The Krylov solver (GMRES) works on the exact tangent, so a stale or approximate
 /// factorisation still gives the exact Newton step (docs/theory/quasi_static.md, QS-3).
+/// CHOLMOD's supernodal LL^T with its factor's arrays in view (for the float substitution)
+class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
+ public:
+  /// the factor as arrays; nsuper 0 when it is not a supernodal LL^T of doubles with int indices
+  detail::SupernodalView view() const {
+    detail::SupernodalView v;
+    const cholmod_factor* L = m_cholmodFactor;
+    if (!L || !L->is_super || !L->is_ll || L->xtype != CHOLMOD_REAL || L->dtype != CHOLMOD_DOUBLE ||
+        L->itype != CHOLMOD_INT || L->minor < L->n)
+      return v;
+    v.n = static_cast<int>(L->n);
+    v.nsuper = static_cast<int>(L->nsuper);
+    v.perm = static_cast<const int*>(L->Perm);
+    v.super = static_cast<const int*>(L->super);
+    v.pi = static_cast<const int*>(L->pi);
+    v.px = static_cast<const int*>(L->px);
+    v.rows = static_cast<const int*>(L->s);
+    v.x = static_cast<const double*>(L->x);
+    return v;
+  }
+};
+
 class Preconditioner {
  public:
-  explicit Preconditioner(LinearSolverKind k) : kind_(k) {}
+  Preconditioner(LinearSolverKind k, bool single) : kind_(k), single_(single) {}
   double t_factor = 0, t_solve = 0, t_analyse = 0;
   long n_factor = 0, n_solve = 0, n_analyse = 0, n_lumped = 0, n_shifted = 0, n_ldlt = 0;
   /// `shift`: an indefinite tangent may be factorised shifted (regularised problems only: an
@@ -138,6 +161,11 @@ class Preconditioner {
     }
     had_definite_ = had_definite_ || (!shifted_ && llt_.info() == Eigen::Success);
     use_ldlt_ = llt_.info() != Eigen::Success;  // still indefinite: LDL^T instead
+    single_factor_.clear();
+    if (single_ && !use_ldlt_) {  // the substitutions in single precision (QS-3c)
+      const detail::SupernodalView v = llt_.view();
+      if (v.nsuper > 0) single_factor_.assign(v);
+    }
     if (use_ldlt_) {
       ++n_ldlt;
       if (!ldlt_analysed_) ldlt_.analyzePattern(padded_);
@@ -155,7 +183,9 @@ class Preconditioner {
   /// solves one factorisation costs, from CHOLMOD's counts (flops of the factorisation over
   /// the 4 nnz(L) of a forward and back substitution); 0 when unknown (not the supernodal LLT)
   double solves_per_factor() const { return use_ldlt_ ? 0.0 : solves_per_factor_; }
-  void solve(Eigen::Map<Eigen::VectorXd> v) {
+  /// v <- K^-1 v by the factor; `exact`: in double precision even where the substitutions
+  /// run in single (the linear predictor's step is taken as it comes, no GMRES behind it)
+  void solve(Eigen::Map<Eigen::VectorXd> v, bool exact = false) {
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
     const SerialOpenMP serial;
@@ -163,12 +193,16 @@ class Preconditioner {
       v = ic_.solve(Eigen::VectorXd(v));
     else if (use_ldlt_)
       v = ldlt_.solve(Eigen::VectorXd(v));
+    else if (single_factor_.valid() && !exact)
+      single_factor_.solve(v.data());
     else
       v = llt_.solve(Eigen::VectorXd(v));
   }
 
  private:
   LinearSolverKind kind_;
+  bool single_;
+  detail::FloatSubstitution single_factor_;
   /// K's values into the analysed pattern padded_ (its other entries zero), an entry outside
   /// it moved onto its column's diagonal as its magnitude; returns how many were moved, -1
   /// when K has another size or a diagonal outside the pattern. Both patterns sorted
@@ -213,7 +247,7 @@ class Preconditioner {
   SpMat padded_;  // the analysed pattern, holding the last tangent's values
   double solves_per_factor_ = 0.0;
   std::vector<int> inner_, outer_;
-  Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt_;
+  SupernodalLLT llt_;
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt_;
   Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
 };
@@ -306,7 +340,8 @@ struct QuasiStaticSolver::Impl {
   double t_end = 1.0;
   double t_start = 0.0;  // start_from: the load path begins here (QS-9)
 
-  Impl(const Model& m, QuasiStaticOptions o) : model(m), opt(o), disc(m), prec(o.linear_solver) {
+  Impl(const Model& m, QuasiStaticOptions o)
+      : model(m), opt(o), disc(m), prec(o.linear_solver, o.single_precision_substitution) {
     const std::size_t nn = model.num_nodes();
     for (const auto& b : blocks) hist.emplace_back(b.size() * b.ngp, 0.0);
     for (const auto& pm : model.motions)
@@ -1146,7 +1181,13 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   }
   void* kmem = KINCreate(ctx);
   const int maxl = s.opt.linear_solver == LinearSolverKind::Direct ? 30 : 300;
-  SUNLinearSolver LS = SUNLinSol_SPGMR(uv, SUN_PREC_RIGHT, maxl, ctx);
+  // flexible GMRES (Saad, SIAM J. Sci. Comput. 14 (1993) 461; QS-3c): the update is the
+  // combination of the preconditioned vectors it kept, so a preconditioner that is not exactly
+  // linear (the single-precision substitutions round) still gives the step GMRES measured;
+  // plain right-preconditioned GMRES applies it once more to the combination, and its
+  // rounding, amplified by the nearly incompressible block's condition number, stalled Newton
+  // at the tolerance for 20 iterations of a load step
+  SUNLinearSolver LS = SUNLinSol_SPFGMR(uv, SUN_PREC_RIGHT, maxl, ctx);
   KINInit(kmem, Impl::func, uv);
   KINSetUserData(kmem, &s);
   KINSetLinearSolver(kmem, LS, nullptr);
@@ -1366,7 +1407,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       s.t_contact = tn;
       if (pred_ok) {
         Eigen::Map<Eigen::VectorXd> Rv(R.data(), s.neq);
-        s.prec.solve(Rv);
+        // in double: the predictor's response to a prescribed motion cancels large nodal
+        // forces, and the float substitution's error reached 24 % of it on the peer block
+        s.prec.solve(Rv, true);
         for (int k = 0; k < s.neq; ++k) uf[k] -= R[k];
       }
       s.err.clear();
@@ -1476,7 +1519,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
           std::copy(uf, uf + s.neq, uf_ok.begin());
           s.u_reg = s.u;
           s.keep_body_centres();
-          if (rnorm < 1e-4 && k >= newton_next) {
+          // (within a decade of the tolerance: the seating study's tolerance is itself 1e-4)
+          if (rnorm < 10.0 * s.opt.tolerance && k >= newton_next) {
             // near the equilibrium, Newton's method on the unregularised problem with line
             // search (QS-3; GMRES on the exact tangent takes an indefinite one too, so a
             // symmetric state that is a saddle of a sideways mode is reached as well): a

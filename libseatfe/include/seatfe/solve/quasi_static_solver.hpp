@@ -32,6 +32,13 @@ struct QuasiStaticOptions {
   bool extrapolate = true;
   int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::Direct;
+  /// GMRES applies the direct solver's factor in single precision (QS-3c): a copy of the
+  /// supernodal Cholesky factor rounded to float, half the bytes each substitution reads, GMRES
+  /// on the exact tangent keeping the Newton step's accuracy. Off by default: on the nearly
+  /// incompressible peer block the rounding (1e-6 of a solve, up to 1e-5) raised the GMRES
+  /// iterations and one load step met an indefinite tangent (127 -> 206 solves); the seated
+  /// body's study turns it on (the same Newton path, each solve about 40 % cheaper)
+  bool single_precision_substitution = false;
   /// GMRES stops each Newton step at this residual relative to the step's right-hand side
   /// (inexact Newton, QS-3): 1e-2 keeps Newton's two or three iterations per load step and
   /// needs about a third of the preconditioner solves of 1e-6 on the peer benchmark. Models
