@@ -44,11 +44,16 @@ TEST(ExteriorFaces, BoxCountAndOutwardNormals) {
   }
 }
 
-TEST(ExteriorFaces, SurfaceAreasSumToTheBoxArea) {
+/// The 20 x 10 x 8 mm box, not perturbed.
+Model plain_box(std::array<int, 3> div) {
   BoxSpec s;
   s.size = Vec3(20, 10, 8);
-  s.divisions = {5, 2, 4};
-  Model m = test::box_model(s, NeoHookean{0.1, 0.45}, 1e-9);
+  s.divisions = div;
+  return test::box_model(s, NeoHookean{0.1, 0.45}, 1e-9);
+}
+
+TEST(ExteriorFaces, SurfaceAreasSumToTheBoxArea) {
+  Model m = plain_box({5, 2, 4});
   const auto S = contact::build_surface(m, {SurfaceRef::Kind::Part, 1}, "box");
   double A = 0.0;
   for (double a : S.node_area) A += a;
@@ -170,10 +175,7 @@ TEST(Search, ExcludedNodeSkipsItsSegments) {
 // segments are tried in (CT-3). The lower index alone (the brute-force scan's order) gives the
 // same face for all three points and fails.
 TEST(Search, ExactTiesGoToTheFaceThePointIsMostOver) {
-  BoxSpec b;
-  b.size = Vec3(20, 10, 8);
-  b.divisions = {4, 2, 2};
-  Model m = test::box_model(b, NeoHookean{0.1, 0.45}, 1e-9);
+  Model m = plain_box({4, 2, 2});
   const auto S = contact::build_surface(m, {SurfaceRef::Kind::Part, 1}, "box");
   std::vector<double> x;
   for (const auto& c : m.coords) x.insert(x.end(), {c.x(), c.y(), c.z()});

@@ -25,8 +25,10 @@ TEST(FloatSubstitution, SolvesThePermutedSupernodalFactor) {
     for (int j = 0; j < nc; ++j)
       for (int r : rows[s]) {
         double v = 0.0;  // the dense block's upper part is stored as zeros
-        if (r == k1 + j) v = 2.0 + u(gen);
-        else if (r > k1 + j) v = u(gen);
+        if (r == k1 + j)
+          v = 2.0 + u(gen);
+        else if (r > k1 + j)
+          v = u(gen);
         L(r, k1 + j) = v;
         x.push_back(v);
       }
