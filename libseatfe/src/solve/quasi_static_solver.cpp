@@ -57,9 +57,6 @@ class SerialOpenMP {
   int levels_;
 };
 
-/// The preconditioner: a factorisation of the tangent (direct) or an incomplete Cholesky
-/// (iterative). The Krylov solver (GMRES) works on the exact tangent, so a stale or approximate
-/// factorisation still gives the exact Newton step (docs/theory/quasi_static.md, QS-3).
 /// CHOLMOD's supernodal LL^T with its factor's arrays in view (for the float substitution)
 class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
  public:
@@ -82,6 +79,9 @@ class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
   }
 };
 
+/// The preconditioner: a factorisation of the tangent (direct) or an incomplete Cholesky
+/// (iterative). The Krylov solver (GMRES) works on the exact tangent, so a stale or approximate
+/// factorisation still gives the exact Newton step (docs/theory/quasi_static.md, QS-3).
 class Preconditioner {
  public:
   Preconditioner(LinearSolverKind k, bool single) : kind_(k), single_(single) {}
@@ -1184,9 +1184,8 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   // flexible GMRES (Saad, SIAM J. Sci. Comput. 14 (1993) 461; QS-3c): the update is the
   // combination of the preconditioned vectors it kept, so a preconditioner that is not exactly
   // linear (the single-precision substitutions round) still gives the step GMRES measured;
-  // plain right-preconditioned GMRES applies it once more to the combination, and its
-  // rounding, amplified by the nearly incompressible block's condition number, stalled Newton
-  // at the tolerance for 20 iterations of a load step
+  // plain right-preconditioned GMRES applies it once more to the combination (in double on
+  // the peer block: 127 solves against GMRES's 149)
   SUNLinearSolver LS = SUNLinSol_SPFGMR(uv, SUN_PREC_RIGHT, maxl, ctx);
   KINInit(kmem, Impl::func, uv);
   KINSetUserData(kmem, &s);
