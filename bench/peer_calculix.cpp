@@ -5,7 +5,7 @@
 // as a seatfe (LS-DYNA keyword) deck, runs both on this machine, checks the top reactions agree
 // within 1 % (closed form -21.766 N), and prints the wall-time ratio; then seatfe alone on 2x,
 // 4x and 8x the element count, with the exponent of time against unknowns.
-// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N] (CalculiX from the
+// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N] [--first N] (CalculiX from the
 // calculix-ccx package)
 #include <sys/utsname.h>
 
@@ -152,7 +152,7 @@ SeatfeRun run_seatfe(const std::string& deck) {
 int main(int argc, char** argv) {
   bool ccx = true;
   int ccx_levels = 1;
-  std::size_t max_levels = 4;
+  std::size_t max_levels = 4, first_level = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-ccx")
@@ -161,6 +161,8 @@ int main(int argc, char** argv) {
       ccx_levels = std::atoi(argv[++i]);
     else if (a == "--levels" && i + 1 < argc)
       max_levels = static_cast<std::size_t>(std::atoi(argv[++i]));
+    else if (a == "--first" && i + 1 < argc)
+      first_level = static_cast<std::size_t>(std::atoi(argv[++i]));
   }
   if (ccx && std::system("command -v ccx > /dev/null 2>&1") != 0) {
     std::fprintf(stderr, "ccx not found (apt-get install calculix-ccx); running seatfe only\n");
@@ -178,7 +180,7 @@ int main(int argc, char** argv) {
   std::vector<Level> levels = {{24, 24, 12}, {30, 30, 15}, {38, 38, 19}, {48, 48, 24}};
   levels.resize(std::clamp<std::size_t>(max_levels, 1, levels.size()));
   std::vector<double> logn, logt;
-  for (std::size_t k = 0; k < levels.size(); ++k) {
+  for (std::size_t k = std::max<std::size_t>(first_level, 1) - 1; k < levels.size(); ++k) {
     const Level& L = levels[k];
     BoxGrid g;
     const Model m = block_model(L, g);

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <utility>
 
+#include "blas_threads.hpp"
 #include "body_map_product.hpp"
 #include "discretisation.hpp"
 #include "float_substitution.hpp"
@@ -60,6 +61,8 @@ class SerialOpenMP {
 /// CHOLMOD's supernodal LL^T with its factor's arrays in view (for the float substitution)
 class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
  public:
+  /// the column where the last factorisation met a non-positive pivot (n when it did not)
+  long minor() const { return m_cholmodFactor ? static_cast<long>(m_cholmodFactor->minor) : -1; }
   /// the factor as arrays; nsuper 0 when it is not a supernodal LL^T of doubles with int indices
   detail::SupernodalView view() const {
     detail::SupernodalView v;
@@ -143,22 +146,38 @@ class Preconditioner {
             stderr, "cholmod: %ld equations, %ld nonzeros, factor %.0f nonzeros, %.3g flop\n",
             static_cast<long>(K.rows()), static_cast<long>(padded_.nonZeros()), c.lnz, c.fl);
     }
-    llt_.factorize(padded_);
-    shifted_ = false;
     // an indefinite tangent: the supernodal Cholesky of K + s |diag K| for s = 1e-6, 1e-4,
     // 1e-2, 1, 100 (the last two turn negative diagonals positive): GMRES on the exact tangent
     // takes a shifted factor as preconditioner (QS-3b); the simplicial LDL^T only when even
     // that fails (on the default seated body one LDL^T factorisation took a minute against
-    // 1 s for the supernodal one)
-    for (double sh = 1e-6; shift && llt_.info() != Eigen::Success && sh < 1e3; sh *= 100.0) {
-      SpMat S = padded_;
-      for (Eigen::Index j = 0; j < S.outerSize(); ++j)
-        for (SpMat::InnerIterator it(S, j); it; ++it)
-          if (it.row() == j) it.valueRef() += sh * std::abs(it.value());
-      llt_.factorize(S);
-      if (!shifted_) ++n_shifted;
-      shifted_ = true;
+    // 1 s for the supernodal one). Once a tangent of the run needed a shift, the next ones
+    // start at the smallest: one that turned indefinite in a soft global mode fails at the
+    // last supernodes, so the unshifted try costs a whole factorisation (peer block 48 x 48 x
+    // 24: 46 s); starting higher, at the last shift, left the 38 x 38 x 19 mesh's last step
+    // stalled (its predictor, the shifted factor's solve, off in the soft mode; QS-3b)
+    shifted_ = false;
+    double sh = shift && needed_shift_ ? 1e-6 : 0.0;
+    for (;;) {
+      if (sh == 0.0) {
+        llt_.factorize(padded_);
+      } else {
+        SpMat S = padded_;
+        for (Eigen::Index j = 0; j < S.outerSize(); ++j)
+          for (SpMat::InnerIterator it(S, j); it; ++it)
+            if (it.row() == j) it.valueRef() += sh * std::abs(it.value());
+        llt_.factorize(S);
+        if (!shifted_) ++n_shifted;
+        shifted_ = true;
+      }
+      const bool definite = llt_.info() == Eigen::Success;
+      if (std::getenv("SEATFE_QS_DEBUG") && (sh > 0.0 || !definite))
+        std::fprintf(stderr, "factor: shift %g %s (failed at column %ld of %ld)\n", sh,
+                     definite ? "definite" : "indefinite", definite ? -1L : llt_.minor(),
+                     static_cast<long>(padded_.rows()));
+      if (definite || !shift || sh >= 100.0) break;
+      sh = sh == 0.0 ? 1e-6 : 100.0 * sh;
     }
+    needed_shift_ = needed_shift_ || (shifted_ && llt_.info() == Eigen::Success);
     had_definite_ = had_definite_ || (!shifted_ && llt_.info() == Eigen::Success);
     use_ldlt_ = llt_.info() != Eigen::Success;  // still indefinite: LDL^T instead
     single_factor_.clear();
@@ -189,6 +208,9 @@ class Preconditioner {
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
     const SerialOpenMP serial;
+    // one right-hand side: memory-bound triangular solves, whose BLAS threads only wake to
+    // compete with this process's own (QS-3d)
+    const detail::ScopedBlasThreads blas(1);
     if (kind_ == LinearSolverKind::Iterative)
       v = ic_.solve(Eigen::VectorXd(v));
     else if (use_ldlt_)
@@ -246,6 +268,7 @@ class Preconditioner {
   bool ldlt_analysed_ = false, use_ldlt_ = false, shifted_ = false, had_definite_ = false;
   SpMat padded_;  // the analysed pattern, holding the last tangent's values
   double solves_per_factor_ = 0.0;
+  bool needed_shift_ = false;  // a tangent of the run was factorised shifted
   std::vector<int> inner_, outer_;
   SupernodalLLT llt_;
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt_;
