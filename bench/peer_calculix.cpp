@@ -5,8 +5,8 @@
 // as a seatfe (LS-DYNA keyword) deck, runs both on this machine, checks the top reactions agree
 // within 1 % (closed form -21.766 N), and prints the wall-time ratio; then seatfe alone on 2x,
 // 4x and 8x the element count, with the exponent of time against unknowns.
-// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N] [--first N] (CalculiX from the
-// calculix-ccx package)
+// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N] [--first N] (CalculiX from
+// the calculix-ccx package)
 #include <sys/utsname.h>
 
 #include <algorithm>

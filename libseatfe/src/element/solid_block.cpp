@@ -178,42 +178,77 @@ double element_force(const SolidBlock& b, std::size_t e, const double* X, const 
       b.law);
 }
 
+namespace {
+
+// K_(ai)(bk) = sum_g wJ_g sum_JL B_aJ A_iJkL B_bL (elements.md, EL-9) on the lower block
+// triangle b <= a, each 3 x 3 block (i, k) kept contiguous so that the compiler's vector lanes
+// run along it: the moduli as blocks A_JL(i, k) = A(i + 3J, k + 3L), then per node a
+// C_aL = wJ sum_J B_aJ A_JL, then block (a, b) += sum_L C_aL B_bL. A is major-symmetric
+// (A_iJkL = A_kLiJ, a hyperelastic law's second derivative), so is K: the upper blocks are
+// mirrored. The AVX2/FMA clone is chosen at load time where the processor has them.
+template <int NPE, class Law>
+__attribute__((target_clones("avx2,fma", "default"))) void tangent_blocks(
+    const SolidBlock& b, std::size_t e, const double* xe, const double* h, const Law& law,
+    double (&Kb)[NPE * (NPE + 1) / 2][9]) {
+  for (auto& blk : Kb)
+    for (double& v : blk) v = 0.0;
+  Mat9 A;
+  for (int g = 0; g < b.ngp; ++g) {
+    const double* Bg = detail::grad(b, e, g);
+    const Mat3 F = detail::def_grad(Bg, xe, NPE);
+    material::dpk1(law, F, h ? h[e * b.ngp + g] : 0.0, A);
+    const double w = b.wJ[e * b.ngp + g];
+    double Ab[3][3][9];  // Ab[J][L][3 i + k]
+    for (int J = 0; J < 3; ++J)
+      for (int L = 0; L < 3; ++L)
+        for (int i = 0; i < 3; ++i)
+          for (int k = 0; k < 3; ++k) Ab[J][L][3 * i + k] = A(i + 3 * J, k + 3 * L);
+    double C[NPE][3][9];
+    for (int a = 0; a < NPE; ++a) {
+      const double b0 = w * Bg[3 * a], b1 = w * Bg[3 * a + 1], b2 = w * Bg[3 * a + 2];
+      for (int L = 0; L < 3; ++L)
+        for (int q = 0; q < 9; ++q)
+          C[a][L][q] = b0 * Ab[0][L][q] + b1 * Ab[1][L][q] + b2 * Ab[2][L][q];
+    }
+    int p = 0;
+    for (int a = 0; a < NPE; ++a)
+      for (int c = 0; c <= a; ++c, ++p) {
+        const double g0 = Bg[3 * c], g1 = Bg[3 * c + 1], g2 = Bg[3 * c + 2];
+        for (int q = 0; q < 9; ++q) Kb[p][q] += C[a][0][q] * g0 + C[a][1][q] * g1 + C[a][2][q] * g2;
+      }
+  }
+}
+
+template <int NPE, class Law>
+void element_tangent_t(const SolidBlock& b, std::size_t e, const double* xe, const double* h,
+                       const Law& law, Eigen::MatrixXd& Ke) {
+  double Kb[NPE * (NPE + 1) / 2][9];
+  tangent_blocks<NPE>(b, e, xe, h, law, Kb);
+  int p = 0;
+  for (int a = 0; a < NPE; ++a)
+    for (int c = 0; c <= a; ++c, ++p)
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) {
+          Ke(3 * a + i, 3 * c + k) = Kb[p][3 * i + k];
+          Ke(3 * c + k, 3 * a + i) = Kb[p][3 * i + k];
+        }
+}
+
+}  // namespace
+
 void element_tangent(const SolidBlock& b, std::size_t e, const double* X, const double* x,
                      const double* h, Eigen::MatrixXd& Ke) {
   (void)X;
   const int n3 = 3 * b.npe;
-  Ke.setZero(n3, n3);
+  Ke.resize(n3, n3);
   double xe[24];
   detail::gather(b, e, x, xe);
   std::visit(
       [&](const auto& law) {
-        Mat9 A;
-        for (int g = 0; g < b.ngp; ++g) {
-          const double* Bg = detail::grad(b, e, g);
-          const Mat3 F = detail::def_grad(Bg, xe, b.npe);
-          material::dpk1(law, F, h ? h[e * b.ngp + g] : 0.0, A);
-          const double w = b.wJ[e * b.ngp + g];
-          // K_(ai)(bk) = wJ sum_JL B_aJ A_iJkL B_bL (elements.md, EL-9), in two contractions:
-          // C_a(i, kL) = sum_J B_aJ A_iJkL, then K = sum_L C_a(i, kL) B_bL
-          double C[8][3][9];
-          for (int a = 0; a < b.npe; ++a)
-            for (int i = 0; i < 3; ++i)
-              for (int kL = 0; kL < 9; ++kL)
-                C[a][i][kL] = Bg[3 * a] * A(i, kL) + Bg[3 * a + 1] * A(i + 3, kL) +
-                              Bg[3 * a + 2] * A(i + 6, kL);
-          // the lower block triangle: A is major-symmetric (A_iJkL = A_kLiJ, a hyperelastic
-          // law's second derivative), so is K; the upper blocks are mirrored below
-          for (int a = 0; a < b.npe; ++a)
-            for (int bb = 0; bb <= a; ++bb)
-              for (int i = 0; i < 3; ++i)
-                for (int k = 0; k < 3; ++k)
-                  Ke(3 * a + i, 3 * bb + k) +=
-                      w * (C[a][i][k] * Bg[3 * bb] + C[a][i][k + 3] * Bg[3 * bb + 1] +
-                           C[a][i][k + 6] * Bg[3 * bb + 2]);
-        }
-        for (int a = 0; a < b.npe; ++a)
-          for (int bb = 0; bb < a; ++bb)
-            Ke.block<3, 3>(3 * bb, 3 * a) = Ke.block<3, 3>(3 * a, 3 * bb).transpose();
+        if (b.npe == 8)
+          element_tangent_t<8>(b, e, xe, h, law, Ke);
+        else
+          element_tangent_t<4>(b, e, xe, h, law, Ke);
       },
       b.law);
   if (b.has_hourglass()) {

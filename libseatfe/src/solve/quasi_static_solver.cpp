@@ -178,6 +178,7 @@ class Preconditioner {
       sh = sh == 0.0 ? 1e-6 : 100.0 * sh;
     }
     needed_shift_ = needed_shift_ || (shifted_ && llt_.info() == Eigen::Success);
+    shift_ = sh;
     had_definite_ = had_definite_ || (!shifted_ && llt_.info() == Eigen::Success);
     use_ldlt_ = llt_.info() != Eigen::Success;  // still indefinite: LDL^T instead
     single_factor_.clear();
@@ -199,6 +200,8 @@ class Preconditioner {
   bool had_indefinite() const { return n_shifted + n_ldlt > 0; }
   /// the last factorised tangent was not positive definite (LDL^T was used)
   bool indefinite() const { return use_ldlt_ || shifted_; }
+  /// the shift s of the factor in use (K + s |diag K|; 0: none)
+  double shift() const { return shifted_ ? shift_ : 0.0; }
   /// solves one factorisation costs, from CHOLMOD's counts (flops of the factorisation over
   /// the 4 nnz(L) of a forward and back substitution); 0 when unknown (not the supernodal LLT)
   double solves_per_factor() const { return use_ldlt_ ? 0.0 : solves_per_factor_; }
@@ -269,6 +272,7 @@ class Preconditioner {
   SpMat padded_;  // the analysed pattern, holding the last tangent's values
   double solves_per_factor_ = 0.0;
   bool needed_shift_ = false;  // a tangent of the run was factorised shifted
+  double shift_ = 0.0;         // the last factorisation's shift
   std::vector<int> inner_, outer_;
   SupernodalLLT llt_;
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt_;
@@ -350,8 +354,10 @@ struct QuasiStaticSolver::Impl {
   bool factor_valid = false;
   long its_at_setup = 0;
   long reuse_limit = 10;
-  double fnorm_at_setup = -1.0;   // the residual's max-norm at the last psetup kept the factor
-  bool cost_based_reuse = false;  // the pseudo-transient continuation's refactoring rule
+  double fnorm_at_setup = -1.0;       // the residual's max-norm at the last psetup kept the factor
+  bool factored_in_step = false;      // the factor is of a tangent of this load step
+  bool strong_shift_in_step = false;  // and one of this step's needed a shift >= 1e-2
+  bool cost_based_reuse = false;      // the pseudo-transient continuation's refactoring rule
   std::string err;
   long linear_its = 0;
   /// Residual evaluations in the current KINSol call and their limit: KINSOL's line search
@@ -1031,22 +1037,36 @@ struct QuasiStaticSolver::Impl {
     const double per_factor = std::min(s->prec.solves_per_factor() / 3.0, 20.0);
     if (s->cost_based_reuse && s->factor_valid && per_factor > 0.0) {
       if (double(its) < 0.5 * per_factor) return 0;
-    } else if (s->factor_valid && its <= s->reuse_limit) {
+    } else if (s->factor_valid && (its <= s->reuse_limit || s->strong_shift_in_step)) {
       // and while Newton's iterations make progress with it: one that did not halve the
       // residual refactors at its iterate (on the peer block's finer meshes past 35 %
       // compression, where the tangent is indefinite, a factor several steps old left Newton
-      // stalled at 3e-6 for 25 iterations; QS-4a)
+      // stalled at 3e-6 for 25 iterations; QS-4a), once per step: near the shear mode's onset
+      // Newton's own convergence is slow, whatever the factor, and refactoring at every
+      // iterate cost the 48 x 48 x 24 mesh a factorisation (25-45 s) per Newton iteration
       const double fn = N_VMaxNorm(fval);
       const double last = s->fnorm_at_setup;
       s->fnorm_at_setup = fn;
-      if (last < 0.0 || fn <= 0.5 * last) return 0;
+      if (last < 0.0 || fn <= 0.5 * last || s->factored_in_step) return 0;
     }
+    // nor, for GMRES's count, once a factorisation of this step needed a shift of 1e-2 or
+    // more (an iterate's tangent with a strongly indefinite local part, QS-3b): the next would
+    // need it too and precondition no better (48 x 48 x 24, ninth step: a shifted
+    // refactorisation at every Newton iteration)
+    if (std::getenv("SEATFE_QS_DEBUG"))
+      std::fprintf(stderr,
+                   "psetup: refactor after %ld GMRES iterations (factor valid %d, of this step %d, "
+                   "strongly shifted %d)\n",
+                   its, int(s->factor_valid), int(s->factored_in_step),
+                   int(s->strong_shift_in_step));
     s->fnorm_at_setup = -1.0;
     s->ensure_tangent(N_VGetArrayPointer(uu));
     // shifted too where an earlier tangent of the run was positive definite (the model is
     // supported): an iterate's tangent that is not (measured on the peer block at 40 %
     // compression) is preconditioned by K + s |diag K|, not by an LDL^T 25 times slower (QS-3b)
     s->factor_valid = s->prec.factor(s->tangent(), s->eta > 0.0 || s->prec.had_definite());
+    s->factored_in_step = true;
+    s->strong_shift_in_step = s->strong_shift_in_step || s->prec.shift() > 1e-3;  // 1e-2 and up
     return s->factor_valid ? 0 : 1;
   }
   static int psolve(N_Vector, N_Vector, N_Vector, N_Vector, N_Vector v, void* data) {
@@ -1351,6 +1371,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     // extrapolation's condition and the next step's; only for models it may apply to
     const bool extrapolable =
         s.opt.extrapolate && s.disc.bodies.empty() && !s.contact && s.pressures.empty();
+    s.factored_in_step = s.strong_shift_in_step = false;
     std::vector<double> dload;
     if (extrapolable) {
       dload.assign(ndof, 0.0);
@@ -1408,8 +1429,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       bool pred_ok = s.residual(uf, R.data(), true);
       // shifted where indefinite once the run had a definite tangent (QS-3b): a cut-back of
       // the peer block's 38 x 38 x 19 mesh at 40 % compression spent minutes in an LDL^T
-      if (pred_ok)
+      if (pred_ok) {
         s.factor_valid = s.prec.factor(s.tangent(), s.eta > 0.0 || s.prec.had_definite());
+        s.factored_in_step = true;
+      }
       s.its_at_setup = s.linear_its;
       pred_ok = pred_ok && s.factor_valid;
       s.prescribed(tn);
