@@ -1038,6 +1038,10 @@ struct QuasiStaticSolver::Impl {
     if (s->cost_based_reuse && s->factor_valid && per_factor > 0.0) {
       if (double(its) < 0.5 * per_factor) return 0;
     } else if (s->factor_valid && (its <= s->reuse_limit || s->strong_shift_in_step)) {
+      // (not refactored for GMRES's count once a factorisation of this step needed a shift of
+      // 1e-2 or more: an iterate's tangent with a strongly indefinite local part, QS-3b; the
+      // next would need it too and precondition no better; 48 x 48 x 24, ninth step: a
+      // shifted refactorisation at every Newton iteration)
       // and while Newton's iterations make progress with it: one that did not halve the
       // residual refactors at its iterate (on the peer block's finer meshes past 35 %
       // compression, where the tangent is indefinite, a factor several steps old left Newton
@@ -1049,10 +1053,6 @@ struct QuasiStaticSolver::Impl {
       s->fnorm_at_setup = fn;
       if (last < 0.0 || fn <= 0.5 * last || s->factored_in_step) return 0;
     }
-    // nor, for GMRES's count, once a factorisation of this step needed a shift of 1e-2 or
-    // more (an iterate's tangent with a strongly indefinite local part, QS-3b): the next would
-    // need it too and precondition no better (48 x 48 x 24, ninth step: a shifted
-    // refactorisation at every Newton iteration)
     if (std::getenv("SEATFE_QS_DEBUG"))
       std::fprintf(stderr,
                    "psetup: refactor after %ld GMRES iterations (factor valid %d, of this step %d, "
