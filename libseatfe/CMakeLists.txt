@@ -55,7 +55,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/solve/explicit_solver.cpp
   src/solve/tangent_assembly.cpp
   src/solve/body_map_product.cpp
-  src/solve/float_substitution.cpp
+  src/solve/supernodal_substitution.cpp
   src/solve/blas_threads.cpp
   src/solve/quasi_static_solver.cpp
   src/io/card_reader.cpp

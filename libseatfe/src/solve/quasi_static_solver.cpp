@@ -21,11 +21,11 @@
 #include "blas_threads.hpp"
 #include "body_map_product.hpp"
 #include "discretisation.hpp"
-#include "float_substitution.hpp"
 #include "seatfe/core/cross_matrix.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
 #include "seatfe/element/pressure_load.hpp"
+#include "supernodal_substitution.hpp"
 #include "tangent_assembly.hpp"
 
 namespace seatfe::solve {
@@ -58,9 +58,11 @@ class SerialOpenMP {
   int levels_;
 };
 
-/// CHOLMOD's supernodal LL^T with its factor's arrays in view (for the float substitution)
+/// CHOLMOD's supernodal LL^T with its factor's arrays in view (for the supernodal substitutions)
 class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
  public:
+  /// the fill-reducing permutation: column k of the factor is equation perm()[k]
+  const int* perm() const { return static_cast<const int*>(m_cholmodFactor->Perm); }
   /// the column where the last factorisation met a non-positive pivot (n when it did not)
   long minor() const { return m_cholmodFactor ? static_cast<long>(m_cholmodFactor->minor) : -1; }
   /// the factor as arrays; nsuper 0 when it is not a supernodal LL^T of doubles with int indices
@@ -91,8 +93,11 @@ class Preconditioner {
   double t_factor = 0, t_solve = 0, t_analyse = 0;
   long n_factor = 0, n_solve = 0, n_analyse = 0, n_lumped = 0, n_shifted = 0, n_ldlt = 0;
   /// `shift`: an indefinite tangent may be factorised shifted (regularised problems only: an
-  /// unregularised singular one must reach the LDL^T, whose answer shows the free mode)
-  bool factor(const SpMat& K_in, bool shift) {
+  /// unregularised singular one must reach the LDL^T, whose answer shows the free mode);
+  /// `max_shift`: where that shift would not do, no factor and gave_up() (the caller
+  /// factorises another tangent)
+  bool factor(const SpMat& K_in, bool shift, double max_shift = 100.0) {
+    gave_up_ = false;
     detail::ScopedTimer timer(t_factor);
     const SerialOpenMP serial;
     ++n_factor;
@@ -170,11 +175,17 @@ class Preconditioner {
         shifted_ = true;
       }
       const bool definite = llt_.info() == Eigen::Success;
-      if (std::getenv("SEATFE_QS_DEBUG") && (sh > 0.0 || !definite))
-        std::fprintf(stderr, "factor: shift %g %s (failed at column %ld of %ld)\n", sh,
+      if (std::getenv("SEATFE_QS_DEBUG") && (sh > 0.0 || !definite))  // with the equation
+        std::fprintf(stderr, "factor: shift %g %s (failed at column %ld of %ld, equation %d)\n", sh,
                      definite ? "definite" : "indefinite", definite ? -1L : llt_.minor(),
-                     static_cast<long>(padded_.rows()));
+                     static_cast<long>(padded_.rows()), definite ? -1 : llt_.perm()[llt_.minor()]);
       if (definite || !shift || sh >= 100.0) break;
+      if (sh >= 0.5 * max_shift) {  // (100 * 1e-6 rounds below 1e-4)
+        gave_up_ = true;            // no factor now: the caller factorises another tangent
+        single_factor_.clear();
+        double_factor_.clear();
+        return false;
+      }
       sh = sh == 0.0 ? 1e-6 : 100.0 * sh;
     }
     needed_shift_ = needed_shift_ || (shifted_ && llt_.info() == Eigen::Success);
@@ -182,9 +193,11 @@ class Preconditioner {
     had_definite_ = had_definite_ || (!shifted_ && llt_.info() == Eigen::Success);
     use_ldlt_ = llt_.info() != Eigen::Success;  // still indefinite: LDL^T instead
     single_factor_.clear();
-    if (single_ && !use_ldlt_) {  // the substitutions in single precision (QS-3c)
+    double_factor_.clear();
+    if (!use_ldlt_) {  // the substitutions by supernodes, on threads (QS-3c, QS-3e)
       const detail::SupernodalView v = llt_.view();
-      if (v.nsuper > 0) single_factor_.assign(v);
+      if (v.nsuper > 0) double_factor_.assign(v);
+      if (v.nsuper > 0 && single_) single_factor_.assign(v);  // in single precision
     }
     if (use_ldlt_) {
       ++n_ldlt;
@@ -194,10 +207,10 @@ class Preconditioner {
     }
     return use_ldlt_ ? ldlt_.info() == Eigen::Success : true;
   }
+  /// the last factor() stopped at its largest shift, the tangent not factorised
+  bool gave_up() const { return gave_up_; }
   /// a tangent of this run was positive definite, unshifted
   bool had_definite() const { return had_definite_; }
-  /// a tangent of this run needed the shift or the LDL^T
-  bool had_indefinite() const { return n_shifted + n_ldlt > 0; }
   /// the last factorised tangent was not positive definite (LDL^T was used)
   bool indefinite() const { return use_ldlt_ || shifted_; }
   /// the shift s of the factor in use (K + s |diag K|; 0: none)
@@ -210,6 +223,16 @@ class Preconditioner {
   void solve(Eigen::Map<Eigen::VectorXd> v, bool exact = false) {
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
+    if (kind_ != LinearSolverKind::Iterative && !use_ldlt_) {  // on their own threads (QS-3e)
+      if (single_factor_.valid() && !exact) {
+        single_factor_.solve(v.data());
+        return;
+      }
+      if (double_factor_.valid()) {
+        double_factor_.solve(v.data());
+        return;
+      }
+    }
     const SerialOpenMP serial;
     // one right-hand side: memory-bound triangular solves, whose BLAS threads only wake to
     // compete with this process's own (QS-3d)
@@ -218,8 +241,6 @@ class Preconditioner {
       v = ic_.solve(Eigen::VectorXd(v));
     else if (use_ldlt_)
       v = ldlt_.solve(Eigen::VectorXd(v));
-    else if (single_factor_.valid() && !exact)
-      single_factor_.solve(v.data());
     else
       v = llt_.solve(Eigen::VectorXd(v));
   }
@@ -228,6 +249,7 @@ class Preconditioner {
   LinearSolverKind kind_;
   bool single_;
   detail::FloatSubstitution single_factor_;
+  detail::DoubleSubstitution double_factor_;  // reads llt_'s factor
   /// K's values into the analysed pattern padded_ (its other entries zero), an entry outside
   /// it moved onto its column's diagonal as its magnitude; returns how many were moved, -1
   /// when K has another size or a diagonal outside the pattern. Both patterns sorted
@@ -271,6 +293,7 @@ class Preconditioner {
   bool ldlt_analysed_ = false, use_ldlt_ = false, shifted_ = false, had_definite_ = false;
   SpMat padded_;  // the analysed pattern, holding the last tangent's values
   double solves_per_factor_ = 0.0;
+  bool gave_up_ = false;
   bool needed_shift_ = false;  // a tangent of the run was factorised shifted
   double shift_ = 0.0;         // the last factorisation's shift
   std::vector<int> inner_, outer_;
@@ -354,8 +377,11 @@ struct QuasiStaticSolver::Impl {
   bool factor_valid = false;
   long its_at_setup = 0;
   long reuse_limit = 10;
-  double fnorm_at_setup = -1.0;       // the residual's max-norm at the last psetup kept the factor
-  bool factored_in_step = false;      // the factor is of a tangent of this load step
+  double fnorm_at_setup = -1.0;   // the residual's max-norm at the last psetup kept the factor
+  bool factored_in_step = false;  // the factor is of a tangent of this load step
+  // the step's converged start: all dofs, the unknowns, its time (psetup's fallback, QS-3b)
+  std::vector<double> u_step, uf_step;
+  double t_step = 0.0;
   bool strong_shift_in_step = false;  // and one of this step's needed a shift >= 1e-2
   bool cost_based_reuse = false;      // the pseudo-transient continuation's refactoring rule
   std::string err;
@@ -1064,7 +1090,32 @@ struct QuasiStaticSolver::Impl {
     // shifted too where an earlier tangent of the run was positive definite (the model is
     // supported): an iterate's tangent that is not (measured on the peer block at 40 %
     // compression) is preconditioned by K + s |diag K|, not by an LDL^T 25 times slower (QS-3b)
-    s->factor_valid = s->prec.factor(s->tangent(), s->eta > 0.0 || s->prec.had_definite());
+    const bool shiftable = s->eta > 0.0 || s->prec.had_definite();
+    // an iterate whose tangent needs a shift of 1e-2 or more (strongly indefinite in a local
+    // part) is preconditioned by the factor of the step's converged start instead (QS-3b):
+    // there the tangent is definite or nearly so, and GMRES on the exact tangent copes with the
+    // iterate's few negative eigenvalues; in runs without the regularisation (QS-6), whose
+    // start is an equilibrium (peer block 48 x 48 x 24: the extrapolated start's volume error
+    // of 0.6 % put a pressure of 3 mu on the nearly incompressible block; with the shifted
+    // factor GMRES stalled, Newton took 13-16 iterations a step; 556 s against 108 s)
+    const bool from_start = s->eta0 == 0.0 && s->eta == 0.0 && !s->uf_step.empty();
+    s->factor_valid = s->prec.factor(s->tangent(), shiftable, from_start ? 1e-4 : 100.0);
+    if (!s->factor_valid && s->prec.gave_up()) {
+      const std::vector<double> u_iterate = s->u;
+      const double t_iterate = s->t_contact;
+      s->u = s->u_step;  // the prescribed dofs too
+      s->t_contact = s->t_step;
+      std::vector<double> Rs(s->neq);
+      s->factor_valid = s->residual(s->uf_step.data(), Rs.data(), true) &&
+                        s->prec.factor(s->tangent(), shiftable);
+      if (std::getenv("SEATFE_QS_DEBUG"))
+        std::fprintf(stderr, "psetup: the step start's tangent instead (shift %g)\n",
+                     s->prec.shift());
+      s->u = u_iterate;
+      s->t_contact = t_iterate;
+      s->err.clear();
+      s->ensure_tangent(N_VGetArrayPointer(uu));  // GMRES's tangent: the iterate's
+    }
     s->factored_in_step = true;
     s->strong_shift_in_step = s->strong_shift_in_step || s->prec.shift() > 1e-3;  // 1e-2 and up
     return s->factor_valid ? 0 : 1;
@@ -1355,6 +1406,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.u = u_conv;
     for (int k = 0; k < s.nfree; ++k) uf[k] = u_conv[s.free_dofs[k]];
     s.start_bodies(uf);
+    s.u_step = s.u;
+    s.uf_step.assign(uf, uf + s.neq);
+    s.t_step = t;
     // each slave node keeps its master facet through the step unless it leaves it (CT-2b)
     if (s.contact) s.contact->hold_pairs(s.opt.hold_contact_pairs);
     s.eta = 0.0;
@@ -1393,9 +1447,9 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       }
       return n[0] + n[1] > 0.0 && e[0] <= 1e-6 * n[0] && e[1] <= 1e-6 * n[1];
     };
-    if (extrapolable && s.eta0 == 0.0 && !s.prec.had_indefinite() && cut == 0 && !was_repeat &&
-        dts > 0.0 && dts_prev > 0.0 && s.factor_valid && du_prev.size() == ndof &&
-        dload_prev.size() == ndof && proportional(dts / dts_prev)) {
+    if (extrapolable && s.eta0 == 0.0 && cut == 0 && !was_repeat && dts > 0.0 && dts_prev > 0.0 &&
+        s.factor_valid && du_prev.size() == ndof && dload_prev.size() == ndof &&
+        proportional(dts / dts_prev)) {
       const double a = dts / dts_prev;
       for (std::size_t d = 0; d < ndof; ++d) s.u[d] = u_conv[d] + a * du_prev[d];
       s.prescribed(tn);

@@ -1,0 +1,165 @@
+// The supernodal substitutions (quasi_static.md QS-3c), in single precision, against a dense solve
+// in double: a factor laid out as CHOLMOD lays out a supernodal one (three supernodes, rows
+// below the diagonal blocks not contiguous, a permutation), A = P^T L L^T P; and on two threads
+// (QS-3e), the elimination tree split, in single and double precision, on a
+// nested-dissection-like factor.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "solve/supernodal_substitution.hpp"
+
+namespace {
+
+TEST(FloatSubstitution, SolvesThePermutedSupernodalFactor) {
+  // supernode columns {0,1}, {2}, {3,4,5}; their row lists (the diagonal block's rows first)
+  const std::vector<int> super = {0, 2, 3, 6};
+  const std::vector<std::vector<int>> rows = {{0, 1, 3, 5}, {2, 4}, {3, 4, 5}};
+  const int n = 6;
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
+  std::vector<int> pi = {0}, px = {0}, srows;
+  std::vector<double> x;
+  for (int s = 0; s < 3; ++s) {
+    const int k1 = super[s], nc = super[s + 1] - k1;
+    for (int j = 0; j < nc; ++j)
+      for (int r : rows[s]) {
+        double v = 0.0;  // the dense block's upper part is stored as zeros
+        if (r == k1 + j)
+          v = 2.0 + u(gen);
+        else if (r > k1 + j)
+          v = u(gen);
+        L(r, k1 + j) = v;
+        x.push_back(v);
+      }
+    srows.insert(srows.end(), rows[s].begin(), rows[s].end());
+    pi.push_back(static_cast<int>(srows.size()));
+    px.push_back(static_cast<int>(x.size()));
+  }
+  const std::vector<int> perm = {4, 0, 5, 2, 1, 3};
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);  // (P v)[k] = v[perm[k]]
+  for (int k = 0; k < n; ++k) P(k, perm[k]) = 1.0;
+  const Eigen::MatrixXd A = P.transpose() * L * L.transpose() * P;
+
+  seatfe::solve::detail::SupernodalView view;
+  view.n = n;
+  view.nsuper = 3;
+  view.perm = perm.data();
+  view.super = super.data();
+  view.pi = pi.data();
+  view.px = px.data();
+  view.rows = srows.data();
+  view.x = x.data();
+  seatfe::solve::detail::FloatSubstitution f;
+  EXPECT_FALSE(f.valid());
+  f.assign(view);
+  ASSERT_TRUE(f.valid());
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd b(n);
+    for (int k = 0; k < n; ++k) b[k] = u(gen);
+    const Eigen::VectorXd expect = A.ldlt().solve(b);
+    Eigen::VectorXd v = b;
+    f.solve(v.data());
+    // float: about 1e-7 times the condition number (here under 1e3)
+    EXPECT_LT((v - expect).norm(), 1e-4 * expect.norm()) << "trial " << trial;
+    EXPECT_GT((v - expect).norm(), 0.0);  // it did run in single precision
+  }
+}
+
+// a complete binary tree of supernodes of two columns each, numbered in postorder (children
+// before parents), each column's rows its own supernode's and all its ancestors' (the fill of
+// a nested dissection); off-diagonal values small enough to keep L well conditioned
+struct TreeFactor {
+  std::vector<int> super = {0}, pi = {0}, px = {0}, rows, perm;
+  std::vector<double> x;
+  int n = 0, nsuper = 0;
+  Eigen::MatrixXd L;
+  // numbers the subtree of the given depth, children first; returns its root
+  int build(int depth, std::vector<int>& parent) {
+    std::vector<int> kids;
+    if (depth > 1)
+      for (int c = 0; c < 2; ++c) kids.push_back(build(depth - 1, parent));
+    const int s = nsuper++;
+    for (int k : kids) parent[k] = s;
+    super.push_back(super.back() + 2);
+    return s;
+  }
+  explicit TreeFactor(int depth) {
+    std::vector<int> parent(std::size_t(1) << depth, -1);
+    build(depth, parent);
+    n = super.back();
+    L = Eigen::MatrixXd::Zero(n, n);
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int s = 0; s < nsuper; ++s) {
+      std::vector<int> r = {super[s], super[s] + 1};
+      for (int a = parent[s]; a >= 0; a = parent[a])
+        for (int k = super[a]; k < super[a + 1]; ++k) r.push_back(k);
+      for (int j = super[s]; j < super[s + 1]; ++j)
+        for (int row : r) {
+          const double v = row == j ? 2.0 + u(gen) : row > j ? 0.3 * u(gen) : 0.0;
+          L(row, j) = v;
+          x.push_back(v);
+        }
+      rows.insert(rows.end(), r.begin(), r.end());
+      pi.push_back(static_cast<int>(rows.size()));
+      px.push_back(static_cast<int>(x.size()));
+    }
+    perm.resize(std::size_t(n));
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), gen);
+  }
+  seatfe::solve::detail::SupernodalView view() const {
+    seatfe::solve::detail::SupernodalView v;
+    v.n = n;
+    v.nsuper = nsuper;
+    v.perm = perm.data();
+    v.super = super.data();
+    v.pi = pi.data();
+    v.px = px.data();
+    v.rows = rows.data();
+    v.x = x.data();
+    return v;
+  }
+};
+
+template <typename T>
+void two_threads_solve_as_one(double tol) {
+  const TreeFactor tf(6);  // 63 supernodes, 126 columns
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(tf.n, tf.n);
+  for (int k = 0; k < tf.n; ++k) P(k, tf.perm[k]) = 1.0;
+  const Eigen::MatrixXd A = P.transpose() * tf.L * tf.L.transpose() * P;
+  seatfe::solve::detail::SupernodalSubstitution<T> one, two;
+  one.assign(tf.view(), 1, 0);
+  two.assign(tf.view(), 2, 0);
+  EXPECT_EQ(one.threads(), 1);
+  ASSERT_EQ(two.threads(), 2);  // the tree was split
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd b(tf.n);
+    for (int k = 0; k < tf.n; ++k) b[k] = u(gen);
+    const Eigen::VectorXd expect = A.ldlt().solve(b);
+    Eigen::VectorXd v1 = b, v2 = b;
+    one.solve(v1.data());
+    two.solve(v2.data());
+    EXPECT_LT((v1 - expect).norm(), tol * expect.norm()) << "trial " << trial;
+    EXPECT_LT((v2 - expect).norm(), tol * expect.norm()) << "trial " << trial;
+    // the same arithmetic but for the order the top's rows are summed in
+    EXPECT_LT((v2 - v1).norm(), 0.1 * tol * expect.norm()) << "trial " << trial;
+  }
+}
+
+TEST(SupernodalSubstitution, TwoThreadsOnTheSplitTreeSolveAsOneInFloat) {
+  two_threads_solve_as_one<float>(1e-5);  // float: 1e-7 times a condition number under 100
+}
+
+TEST(SupernodalSubstitution, TwoThreadsOnTheSplitTreeSolveAsOneInDouble) {
+  two_threads_solve_as_one<double>(1e-13);
+}
+
+}  // namespace
