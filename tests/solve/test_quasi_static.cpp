@@ -59,11 +59,11 @@ double closed_form_reaction(double mu, double K, double l, double A0) {
 
 class Compression : public ::testing::TestWithParam<int> {};
 
-/// The peer block (4 x 4 x 2 here, `formulation` 1 or 2) compressed by 20 mm in 10 steps.
-Model compression_block(int formulation) {
+/// The peer block (4 x 4 x 2 by default, `formulation` 1 or 2) compressed by 20 mm in 10 steps.
+Model compression_block(int formulation, int nx = 4, int nz = 2) {
   BoxSpec s;
   s.size = Vec3(100, 100, 50);
-  s.divisions = {4, 4, 2};
+  s.divisions = {nx, nx, nz};
   BoxGrid g;
   const double mu = 0.001, K = 0.5;
   Model m = test::box_model(s, NeoHookean::from_moduli(mu, K), 1e-9, formulation, &g);
@@ -71,7 +71,7 @@ Model compression_block(int formulation) {
   test::add_set(m, 2, g.face(2, 1));
   m.spcs.push_back({1, g.face(2, 0), {false, false, true}});
   m.spcs.push_back({0, {g.node(0, 0, 0)}, {true, true, false}});
-  m.spcs.push_back({0, {g.node(4, 0, 0)}, {false, true, false}});
+  m.spcs.push_back({0, {g.node(nx, 0, 0)}, {false, true, false}});
   Curve ramp;
   ramp.id = 1;
   ramp.a = {0.0, 1.0};
@@ -107,6 +107,23 @@ TEST_P(Compression, MatchesClosedForm) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formulations, Compression, ::testing::Values(1, 2));
+
+// The peer benchmark's 30 x 30 x 15 mesh (selectively reduced hexahedra): past 30 %
+// compression an extrapolated start's volume error (a pressure of a few mu on this nearly
+// incompressible block) makes an iterate's tangent fail the Cholesky up to a shift of 1e-4
+// (from the eighth step on); preconditioned by the step start's factor (QS-3b) every step
+// converges within four Newton iterations, no cut-back, to the closed form. With the iterate's
+// own shifted factor the last step stalled at 4e-6 for 25 iterations and was cut back.
+TEST(QuasiStatic, IndefiniteIteratesTakeTheStepStartsFactor) {
+  const Model m = compression_block(2, 30, 15);
+  solve::QuasiStaticSolver qs(m, {});
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(qs.steps().size(), 10u);  // no cut-back
+  for (const auto& st : qs.steps()) EXPECT_LE(st.iterations, 4) << "step " << st.step;
+  const double expect = closed_form_reaction(0.001, 0.5, 0.6, 1e4);
+  EXPECT_NEAR(r.reactions.back().force.z(), expect, 1e-4 * std::abs(expect));
+}
 
 // GMRES preconditioned by the factor's single-precision substitutions (QS-3c) converges to the
 // same equilibrium: the reaction of the closed form to 1e-5 and the double run's to 1e-6.

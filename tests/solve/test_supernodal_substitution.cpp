@@ -14,6 +14,25 @@
 
 namespace {
 
+// the arrays as the substitutions take them (CHOLMOD's layout)
+seatfe::solve::detail::SupernodalView view_of(int n, int nsuper, const std::vector<int>& perm,
+                                              const std::vector<int>& super,
+                                              const std::vector<int>& pi,
+                                              const std::vector<int>& px,
+                                              const std::vector<int>& rows,
+                                              const std::vector<double>& x) {
+  seatfe::solve::detail::SupernodalView v;
+  v.n = n;
+  v.nsuper = nsuper;
+  v.perm = perm.data();
+  v.super = super.data();
+  v.pi = pi.data();
+  v.px = px.data();
+  v.rows = rows.data();
+  v.x = x.data();
+  return v;
+}
+
 TEST(FloatSubstitution, SolvesThePermutedSupernodalFactor) {
   // supernode columns {0,1}, {2}, {3,4,5}; their row lists (the diagonal block's rows first)
   const std::vector<int> super = {0, 2, 3, 6};
@@ -45,15 +64,7 @@ TEST(FloatSubstitution, SolvesThePermutedSupernodalFactor) {
   for (int k = 0; k < n; ++k) P(k, perm[k]) = 1.0;
   const Eigen::MatrixXd A = P.transpose() * L * L.transpose() * P;
 
-  seatfe::solve::detail::SupernodalView view;
-  view.n = n;
-  view.nsuper = 3;
-  view.perm = perm.data();
-  view.super = super.data();
-  view.pi = pi.data();
-  view.px = px.data();
-  view.rows = srows.data();
-  view.x = x.data();
+  const auto view = view_of(n, 3, perm, super, pi, px, srows, x);
   seatfe::solve::detail::FloatSubstitution f;
   EXPECT_FALSE(f.valid());
   f.assign(view);
@@ -114,16 +125,7 @@ struct TreeFactor {
     std::shuffle(perm.begin(), perm.end(), gen);
   }
   seatfe::solve::detail::SupernodalView view() const {
-    seatfe::solve::detail::SupernodalView v;
-    v.n = n;
-    v.nsuper = nsuper;
-    v.perm = perm.data();
-    v.super = super.data();
-    v.pi = pi.data();
-    v.px = px.data();
-    v.rows = rows.data();
-    v.x = x.data();
-    return v;
+    return view_of(n, nsuper, perm, super, pi, px, rows, x);
   }
 };
 
