@@ -92,6 +92,7 @@ class Preconditioner {
   Preconditioner(LinearSolverKind k, bool single) : kind_(k), single_(single) {}
   double t_factor = 0, t_solve = 0, t_analyse = 0;
   long n_factor = 0, n_solve = 0, n_analyse = 0, n_lumped = 0, n_shifted = 0, n_ldlt = 0;
+  long n_gave_up = 0;  // factorisations given up at max_shift (their tries counted as one)
   /// `shift`: an indefinite tangent may be factorised shifted (regularised problems only: an
   /// unregularised singular one must reach the LDL^T, whose answer shows the free mode);
   /// `max_shift`: where that shift would not do, no factor and gave_up() (the caller
@@ -182,6 +183,8 @@ class Preconditioner {
       if (definite || !shift || sh >= 100.0) break;
       if (sh >= 0.5 * max_shift) {  // (100 * 1e-6 rounds below 1e-4)
         gave_up_ = true;            // no factor now: the caller factorises another tangent
+        ++n_gave_up;
+        if (shifted_) --n_shifted;  // counted as given up, not as a shifted factor
         single_factor_.clear();
         double_factor_.clear();
         return false;
@@ -684,11 +687,11 @@ struct QuasiStaticSolver::Impl {
     std::fprintf(
         stderr,
         "factor %ld x %.3f s (%ld analyses, %.1f s; %ld entries moved to the diagonal; %ld "
-        "shifted, %ld LDL^T), solve %ld x %.4f s, residual %ld x "
-        "%.3f s (%ld with tangent, elements %.3f s each; contact %.1f s, the tangent's "
+        "shifted, %ld LDL^T, %ld given up for the step start's), solve %ld x %.4f s, residual "
+        "%ld x %.3f s (%ld with tangent, elements %.3f s each; contact %.1f s, the tangent's "
         "map to the equations %.1f s in all)\n",
         prec.n_factor, prec.t_factor / std::max(1L, prec.n_factor), prec.n_analyse, prec.t_analyse,
-        prec.n_lumped, prec.n_shifted, prec.n_ldlt, prec.n_solve,
+        prec.n_lumped, prec.n_shifted, prec.n_ldlt, prec.n_gave_up, prec.n_solve,
         prec.t_solve / std::max(1L, prec.n_solve), n_res, t_res / std::max(1L, n_res), n_asm,
         t_asm / std::max(1L, n_asm), t_con, t_ktot);
   }
