@@ -172,7 +172,6 @@ class Preconditioner {
           for (SpMat::InnerIterator it(S, j); it; ++it)
             if (it.row() == j) it.valueRef() += sh * std::abs(it.value());
         llt_.factorize(S);
-        if (!shifted_) ++n_shifted;
         shifted_ = true;
       }
       const bool definite = llt_.info() == Eigen::Success;
@@ -184,13 +183,13 @@ class Preconditioner {
       if (sh >= 0.5 * max_shift) {  // (100 * 1e-6 rounds below 1e-4)
         gave_up_ = true;            // no factor now: the caller factorises another tangent
         ++n_gave_up;
-        if (shifted_) --n_shifted;  // counted as given up, not as a shifted factor
         single_factor_.clear();
         double_factor_.clear();
         return false;
       }
       sh = sh == 0.0 ? 1e-6 : 100.0 * sh;
     }
+    n_shifted += shifted_ ? 1 : 0;
     needed_shift_ = needed_shift_ || (shifted_ && llt_.info() == Eigen::Success);
     shift_ = sh;
     had_definite_ = had_definite_ || (!shifted_ && llt_.info() == Eigen::Success);
@@ -199,8 +198,9 @@ class Preconditioner {
     double_factor_.clear();
     if (!use_ldlt_) {  // the substitutions by supernodes, on threads (QS-3c, QS-3e)
       const detail::SupernodalView v = llt_.view();
-      if (v.nsuper > 0) double_factor_.assign(v);
-      if (v.nsuper > 0 && single_) single_factor_.assign(v);  // in single precision
+      // in single precision where asked (its exact solves are CHOLMOD's), else in double
+      if (v.nsuper > 0 && single_) single_factor_.assign(v);
+      if (v.nsuper > 0 && !single_) double_factor_.assign(v);
     }
     if (use_ldlt_) {
       ++n_ldlt;
@@ -382,9 +382,10 @@ struct QuasiStaticSolver::Impl {
   long reuse_limit = 10;
   double fnorm_at_setup = -1.0;   // the residual's max-norm at the last psetup kept the factor
   bool factored_in_step = false;  // the factor is of a tangent of this load step
-  // the step's converged start: all dofs, the unknowns, its time (psetup's fallback, QS-3b)
-  std::vector<double> u_step, uf_step;
-  double t_step = 0.0;
+  // the last converged state (all dofs) and its time; the unknowns at the step's start
+  // (psetup's fallback, QS-3b)
+  std::vector<double> u_conv, uf_step;
+  double t_conv = 0.0;
   bool strong_shift_in_step = false;  // and one of this step's needed a shift >= 1e-2
   bool cost_based_reuse = false;      // the pseudo-transient continuation's refactoring rule
   std::string err;
@@ -1106,8 +1107,8 @@ struct QuasiStaticSolver::Impl {
     if (!s->factor_valid && s->prec.gave_up()) {
       const std::vector<double> u_iterate = s->u;
       const double t_iterate = s->t_contact;
-      s->u = s->u_step;  // the prescribed dofs too
-      s->t_contact = s->t_step;
+      s->u = s->u_conv;  // the prescribed dofs too
+      s->t_contact = s->t_conv;
       std::vector<double> Rs(s->neq);
       s->factor_valid = s->residual(s->uf_step.data(), Rs.data(), true) &&
                         s->prec.factor(s->tangent(), shiftable);
@@ -1308,10 +1309,14 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   KINSetEtaConstValue(kmem, s.disc.bodies.empty() ? s.opt.linear_tolerance
                                                   : std::min(s.opt.linear_tolerance, 1e-6));
 
-  std::vector<double> u_conv = s.u, R(s.neq), fext_old(ndof, 0.0), fpress_old(ndof, 0.0);
+  s.u_conv = s.u;
+  std::vector<double>& u_conv = s.u_conv;
+  std::vector<double> R(s.neq), fext_old(ndof, 0.0), fpress_old(ndof, 0.0);
   std::vector<double> react(ndof, 0.0), react_old(ndof, 0.0);
   const double dt_max = s.t_end / std::max(1, s.opt.initial_steps);
-  double t = s.t_start, dt = dt_max, dt_prev = 0.0;
+  s.t_conv = s.t_start;
+  double& t = s.t_conv;
+  double dt = dt_max, dt_prev = 0.0;
   std::vector<double> du_prev;  // the last step's increment and its length (QS-4a)
   double dts_prev = 0.0;
   std::vector<double> dload_prev;  // its increments of loads and prescribed displacements
@@ -1409,9 +1414,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
     s.u = u_conv;
     for (int k = 0; k < s.nfree; ++k) uf[k] = u_conv[s.free_dofs[k]];
     s.start_bodies(uf);
-    s.u_step = s.u;
     s.uf_step.assign(uf, uf + s.neq);
-    s.t_step = t;
     // each slave node keeps its master facet through the step unless it leaves it (CT-2b)
     if (s.contact) s.contact->hold_pairs(s.opt.hold_contact_pairs);
     s.eta = 0.0;
