@@ -220,6 +220,9 @@ int main(int argc, char** argv) {
     sxy += (logn[i] - mn) * (logt[i] - mt);
     sxx += (logn[i] - mn) * (logn[i] - mn);
   }
-  std::printf("\nseatfe time grows as unknowns^%.2f (goal <= 1.3)\n", sxy / sxx);
+  if (logn.size() < 2)
+    std::printf("\none mesh: no exponent (--levels 2 or more for how time grows)\n");
+  else
+    std::printf("\nseatfe time grows as unknowns^%.2f (goal <= 1.3)\n", sxy / sxx);
   return 0;
 }

@@ -1,7 +1,7 @@
-// The supernodal substitutions (quasi_static.md QS-3c), in single precision, against a dense solve
-// in double: a factor laid out as CHOLMOD lays out a supernodal one (three supernodes, rows
-// below the diagonal blocks not contiguous, a permutation), A = P^T L L^T P; and on two threads
-// (QS-3e), the elimination tree split, in single and double precision, on a
+// The supernodal substitutions (quasi_static.md QS-3c), with the values in single precision,
+// against a dense solve in double: a factor laid out as CHOLMOD lays out a supernodal one (three
+// supernodes, rows below the diagonal blocks not contiguous, a permutation), A = P^T L L^T P; and
+// on two threads (QS-3e), the elimination tree split, in single and double precision, on a
 // nested-dissection-like factor.
 #include <gtest/gtest.h>
 
@@ -162,6 +162,40 @@ TEST(SupernodalSubstitution, TwoThreadsOnTheSplitTreeSolveAsOneInFloat) {
 
 TEST(SupernodalSubstitution, TwoThreadsOnTheSplitTreeSolveAsOneInDouble) {
   two_threads_solve_as_one<double>(1e-13);
+}
+
+// The single-precision factor's substitutions store the values in float and compute in double
+// (QS-3c): the preconditioner is the fixed linear operator (P^T L_f L_f^T P)^-1 of the rounded
+// factor L_f, so GMRES meets no rounding that changes from one solve to the next. Against
+// that operator formed densely, and linear to double precision, on one and two threads.
+TEST(FloatSubstitution, IsTheExactInverseOfTheRoundedFactor) {
+  const TreeFactor tf(6);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(tf.n, tf.n);
+  for (int k = 0; k < tf.n; ++k) P(k, tf.perm[k]) = 1.0;
+  const Eigen::MatrixXd Lf = tf.L.cast<float>().cast<double>();
+  const Eigen::MatrixXd Af = P.transpose() * Lf * Lf.transpose() * P;
+  const Eigen::MatrixXd A = P.transpose() * tf.L * tf.L.transpose() * P;
+  for (int threads = 1; threads <= 2; ++threads) {
+    seatfe::solve::detail::FloatSubstitution f;
+    f.assign(tf.view(), threads, 0);
+    ASSERT_EQ(f.threads(), threads);
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int trial = 0; trial < 5; ++trial) {
+      Eigen::VectorXd a(tf.n), b(tf.n);
+      for (int k = 0; k < tf.n; ++k) a[k] = u(gen), b[k] = u(gen);
+      const double ca = u(gen), cb = u(gen);
+      Eigen::VectorXd za = a, zb = b, zc = ca * a + cb * b;
+      f.solve(za.data());
+      f.solve(zb.data());
+      f.solve(zc.data());
+      const Eigen::VectorXd expect = Af.ldlt().solve(a);
+      EXPECT_LT((za - expect).norm(), 1e-12 * expect.norm()) << threads << " " << trial;
+      // the rounded factor's operator differs from the double one by about 1e-7
+      EXPECT_GT((za - A.ldlt().solve(a)).norm(), 1e-10 * expect.norm());
+      EXPECT_LT((zc - ca * za - cb * zb).norm(), 1e-13 * zc.norm()) << threads << " " << trial;
+    }
+  }
 }
 
 }  // namespace

@@ -198,7 +198,8 @@ class Preconditioner {
     double_factor_.clear();
     if (!use_ldlt_) {  // the substitutions by supernodes, on threads (QS-3c, QS-3e)
       const detail::SupernodalView v = llt_.view();
-      // in single precision where asked (its exact solves are CHOLMOD's), else in double
+      // its values in float where asked (the default; its exact solves are CHOLMOD's), else
+      // the double factor where it lies
       if (v.nsuper > 0 && single_) single_factor_.assign(v);
       if (v.nsuper > 0 && !single_) double_factor_.assign(v);
     }

@@ -1,6 +1,7 @@
 // Supernodal substitutions (docs/theory/quasi_static.md, QS-3c): the forward L y = P b and
-// back L^T z = y solves, supernode by supernode, of a CHOLMOD factor, in double or with its
-// values rounded to float (memory-bound, so half the bytes is about half the time). On
+// back L^T z = y solves, supernode by supernode, of a CHOLMOD factor, its values in double or
+// rounded to float (memory-bound, so half the bytes is less time), the arithmetic in double
+// either way (the rounded factor's solve is then one fixed linear operator). On
 // several threads (QS-3e) the supernodal elimination tree is split into subtrees, one set per
 // thread, below a shared top solved on one.
 #include "supernodal_substitution.hpp"
@@ -34,9 +35,9 @@ void SupernodalSubstitution<T>::assign(const SupernodalView& L, int threads, lon
   split(static_cast<long>(nx) >= min_parallel ? threads : 1);
   int maxrows = 0;
   for (int s = 0; s < nsuper_; ++s) maxrows = std::max(maxrows, pi_[s + 1] - pi_[s]);
-  w_.assign(static_cast<std::size_t>(nthreads_), std::vector<T>(std::size_t(maxrows)));
+  w_.assign(static_cast<std::size_t>(nthreads_), std::vector<double>(std::size_t(maxrows)));
   ytop_.assign(nthreads_ > 1 ? static_cast<std::size_t>(nthreads_) : 0,
-               std::vector<T>(static_cast<std::size_t>(n_), T(0)));
+               std::vector<double>(static_cast<std::size_t>(n_), 0.0));
 }
 
 // The split (QS-3e): supernode s's parent is the supernode of the first row below its
@@ -135,13 +136,14 @@ namespace {
 // columns (a gemv's blocking) instead of once per column. Compiled twice, the AVX2/FMA clone
 // chosen at load time where the processor has them (elements.md EL-9 does the same).
 
-// forward: D z = w[0..nc) in place, then w[nc..ns) -= B z
+// forward: D z = w[0..nc) in place, then w[nc..ns) -= B z; the values stored as T, the
+// arithmetic in double (QS-3c)
 template <typename T>
 __attribute__((target_clones("avx2,fma", "default"))) void forward_kernel(const T* A, int nc,
-                                                                          int ns, T* w) {
+                                                                          int ns, double* w) {
   for (int j = 0; j < nc; ++j) {
     const T* c = A + static_cast<std::size_t>(j) * ns;
-    const T wj = w[j] / c[j];
+    const double wj = w[j] / c[j];
     w[j] = wj;
     for (int i = j + 1; i < nc; ++i) w[i] -= c[i] * wj;
   }
@@ -149,47 +151,48 @@ __attribute__((target_clones("avx2,fma", "default"))) void forward_kernel(const 
   for (; j + 4 <= nc; j += 4) {
     const T* c0 = A + static_cast<std::size_t>(j) * ns;
     const T *c1 = c0 + ns, *c2 = c1 + ns, *c3 = c2 + ns;
-    const T w0 = w[j], w1 = w[j + 1], w2 = w[j + 2], w3 = w[j + 3];
+    const double w0 = w[j], w1 = w[j + 1], w2 = w[j + 2], w3 = w[j + 3];
 #pragma omp simd
-    for (int i = nc; i < ns; ++i) w[i] -= c0[i] * w0 + c1[i] * w1 + c2[i] * w2 + c3[i] * w3;
+    for (int i = nc; i < ns; ++i)
+      w[i] -= double(c0[i]) * w0 + double(c1[i]) * w1 + double(c2[i]) * w2 + double(c3[i]) * w3;
   }
   for (; j < nc; ++j) {
     const T* c = A + static_cast<std::size_t>(j) * ns;
-    const T wj = w[j];
+    const double wj = w[j];
 #pragma omp simd
-    for (int i = nc; i < ns; ++i) w[i] -= c[i] * wj;
+    for (int i = nc; i < ns; ++i) w[i] -= double(c[i]) * wj;
   }
 }
 
 // back: w[0..nc) -= B^T w[nc..ns), then D^T z = w[0..nc) in place
 template <typename T>
 __attribute__((target_clones("avx2,fma", "default"))) void back_kernel(const T* A, int nc, int ns,
-                                                                       T* w) {
+                                                                       double* w) {
   int j = 0;
   for (; j + 4 <= nc; j += 4) {
     const T* c0 = A + static_cast<std::size_t>(j) * ns;
     const T *c1 = c0 + ns, *c2 = c1 + ns, *c3 = c2 + ns;
-    T a0 = T(0), a1 = T(0), a2 = T(0), a3 = T(0);
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
 #pragma omp simd reduction(+ : a0, a1, a2, a3)
     for (int i = nc; i < ns; ++i) {
-      a0 += c0[i] * w[i];
-      a1 += c1[i] * w[i];
-      a2 += c2[i] * w[i];
-      a3 += c3[i] * w[i];
+      a0 += double(c0[i]) * w[i];
+      a1 += double(c1[i]) * w[i];
+      a2 += double(c2[i]) * w[i];
+      a3 += double(c3[i]) * w[i];
     }
     w[j] -= a0, w[j + 1] -= a1, w[j + 2] -= a2, w[j + 3] -= a3;
   }
   for (; j < nc; ++j) {
     const T* c = A + static_cast<std::size_t>(j) * ns;
-    T a = T(0);
+    double a = 0.0;
 #pragma omp simd reduction(+ : a)
-    for (int i = nc; i < ns; ++i) a += c[i] * w[i];
+    for (int i = nc; i < ns; ++i) a += double(c[i]) * w[i];
     w[j] -= a;
   }
   for (int jj = nc - 1; jj >= 0; --jj) {
     const T* c = A + static_cast<std::size_t>(jj) * ns;
-    T a = T(0);
-    for (int i = jj + 1; i < nc; ++i) a += c[i] * w[i];
+    double a = 0.0;
+    for (int i = jj + 1; i < nc; ++i) a += double(c[i]) * w[i];
     w[jj] = (w[jj] - a) / c[jj];
   }
 }
@@ -197,13 +200,13 @@ __attribute__((target_clones("avx2,fma", "default"))) void back_kernel(const T* 
 }  // namespace
 
 template <typename T>
-void SupernodalSubstitution<T>::forward(int s, T* y, T* w, T* ytop, int top) const {
+void SupernodalSubstitution<T>::forward(int s, double* y, double* w, double* ytop, int top) const {
   // the supernode's columns of y solved; the rows below it updated through w: in y where this
   // thread owns them, from `top` on into ytop
   const int k1 = super_[s], nc = super_[s + 1] - k1, ns = pi_[s + 1] - pi_[s];
   const int* r = rows_.data() + pi_[s];
   std::copy(y + k1, y + k1 + nc, w);
-  std::fill(w + nc, w + ns, T(0));
+  std::fill(w + nc, w + ns, 0.0);
   forward_kernel(x_ + px_[s], nc, ns, w);
   std::copy(w, w + nc, y + k1);
   for (int i = nc; i < top; ++i) y[r[i]] += w[i];
@@ -211,7 +214,7 @@ void SupernodalSubstitution<T>::forward(int s, T* y, T* w, T* ytop, int top) con
 }
 
 template <typename T>
-void SupernodalSubstitution<T>::back(int s, T* y, T* w) const {
+void SupernodalSubstitution<T>::back(int s, double* y, double* w) const {
   // L^T z = y: the supernode's columns from the solved rows below it
   const int k1 = super_[s], nc = super_[s + 1] - k1, ns = pi_[s + 1] - pi_[s];
   const int* r = rows_.data() + pi_[s];
@@ -223,10 +226,10 @@ void SupernodalSubstitution<T>::back(int s, T* y, T* w) const {
 
 template <typename T>
 void SupernodalSubstitution<T>::solve(double* v) const {
-  T* y = y_.data();
-  for (int k = 0; k < n_; ++k) y[k] = static_cast<T>(v[perm_[k]]);  // y = P v
+  double* y = y_.data();
+  for (int k = 0; k < n_; ++k) y[k] = v[perm_[k]];  // y = P v
   if (nthreads_ == 1) {
-    T* w = w_[0].data();
+    double* w = w_[0].data();
     for (int s = 0; s < nsuper_; ++s) forward(s, y, w, nullptr, top_from_[s]);
     for (int s = nsuper_ - 1; s >= 0; --s) back(s, y, w);
   } else {
@@ -244,9 +247,9 @@ void SupernodalSubstitution<T>::solve(double* v) const {
       for (int k = super_[s]; k < super_[s + 1]; ++k)
         for (int t = 0; t < nthreads_; ++t) {
           y[k] += ytop_[t][k];
-          ytop_[t][k] = T(0);
+          ytop_[t][k] = 0.0;
         }
-    T* w = w_[0].data();
+    double* w = w_[0].data();
     for (int s : top_) forward(s, y, w, nullptr, pi_[s + 1] - pi_[s]);
     for (auto it = top_.rbegin(); it != top_.rend(); ++it) back(*it, y, w);
 #pragma omp parallel num_threads(nthreads_)
@@ -256,7 +259,7 @@ void SupernodalSubstitution<T>::solve(double* v) const {
         for (auto it = part_[p].rbegin(); it != part_[p].rend(); ++it) back(*it, y, w_[p].data());
     }
   }
-  for (int k = 0; k < n_; ++k) v[perm_[k]] = static_cast<double>(y[k]);  // v = P^T z
+  for (int k = 0; k < n_; ++k) v[perm_[k]] = y[k];  // v = P^T z
 }
 
 template class SupernodalSubstitution<float>;

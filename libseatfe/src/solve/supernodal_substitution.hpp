@@ -1,6 +1,7 @@
 #pragma once
-// Private: the forward and back substitutions of a supernodal Cholesky factor, in single
-// precision as a preconditioner (docs/theory/quasi_static.md, QS-3c) or in double, on several
+// Private: the forward and back substitutions of a supernodal Cholesky factor, its values in
+// single precision as a preconditioner (docs/theory/quasi_static.md, QS-3c) or in double (the
+// arithmetic in double either way), on several
 // threads where the factor is large (QS-3e). CHOLMOD stays behind this header: the factor is
 // handed over as its arrays.
 #include <vector>
@@ -21,7 +22,8 @@ struct SupernodalView {
 };
 
 /// T = float: the factor's values rounded to a copy of their own; T = double: the values read
-/// where the view has them (the factor must outlive the next assign or clear).
+/// where the view has them (the factor must outlive the next assign or clear). The vectors and
+/// the arithmetic are double for both: the solve is that of the stored factor's values.
 template <typename T>
 class SupernodalSubstitution {
  public:
@@ -40,8 +42,8 @@ class SupernodalSubstitution {
   void split(int threads);
   // supernode s's forward elimination: y's columns of s solved, the rows below updated, those
   // from `top` on (rows of supernodes another thread's subtree shares) into `ytop` instead
-  void forward(int s, T* y, T* w, T* ytop, int top) const;
-  void back(int s, T* y, T* w) const;
+  void forward(int s, double* y, double* w, double* ytop, int top) const;
+  void back(int s, double* y, double* w) const;
   int n_ = 0, nsuper_ = 0, nthreads_ = 1;
   std::vector<int> perm_, super_, pi_, px_, rows_;
   std::vector<T> own_;    // the values' copy (float)
@@ -50,8 +52,8 @@ class SupernodalSubstitution {
   // per supernode of a thread's subtree the first entry of its row list past that subtree
   std::vector<std::vector<int>> part_;
   std::vector<int> top_, top_from_;
-  mutable std::vector<T> y_;
-  mutable std::vector<std::vector<T>> w_, ytop_;
+  mutable std::vector<double> y_;  // the arithmetic in double whatever T (QS-3c)
+  mutable std::vector<std::vector<double>> w_, ytop_;
 };
 
 using FloatSubstitution = SupernodalSubstitution<float>;

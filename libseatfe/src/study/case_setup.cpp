@@ -55,10 +55,6 @@ solve::QuasiStaticOptions static_equilibrium_options() {
   // calibration of 2026-12-15: 1e-4 after 12 pseudo-time steps, 60 s; 1.5e-5 after 28 more;
   // study.md ST-2)
   o.tolerance = 1e-4;
-  // GMRES's preconditioner solves in single precision (quasi_static.md QS-3c): on the full
-  // body at SPA0 the same 95 Newton iterations, 939 solves of 0.053 s against 1031 of 0.067 s
-  // in double (2026-12-23; the float run on a busier VM, its factorisations 35 % slower)
-  o.single_precision_substitution = true;
   return o;
 }
 

@@ -32,13 +32,14 @@ struct QuasiStaticOptions {
   bool extrapolate = true;
   int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::Direct;
-  /// GMRES applies the direct solver's factor in single precision (QS-3c): a copy of the
-  /// supernodal Cholesky factor rounded to float, half the bytes each substitution reads, GMRES
-  /// on the exact tangent keeping the Newton step's accuracy. Off by default: on the nearly
-  /// incompressible peer block the rounding (1e-6 of a solve, up to 1e-5) raised the GMRES
-  /// iterations and one load step met an indefinite tangent (127 -> 206 solves); the seated
-  /// body's study turns it on (the same Newton path, each solve about 40 % cheaper)
-  bool single_precision_substitution = false;
+  /// GMRES applies the direct solver's factor stored in single precision (QS-3c): a copy of
+  /// the supernodal Cholesky factor's values rounded to float, half the bytes each (memory-bound)
+  /// substitution reads, the arithmetic in double, so the preconditioner stays one fixed linear
+  /// operator; GMRES on the exact tangent keeps the Newton step's accuracy. Peer block: the same
+  /// Newton path and factorisations on every mesh, solves 20-30 % cheaper (2026-12-24; with the
+  /// arithmetic in float too, as before that day, the rounding noise had raised the solves
+  /// 127 -> 206 and one load step met an indefinite tangent). false: the double factor itself
+  bool single_precision_substitution = true;
   /// GMRES stops each Newton step at this residual relative to the step's right-hand side
   /// (inexact Newton, QS-3): 1e-2 keeps Newton's two or three iterations per load step and
   /// needs about a third of the preconditioner solves of 1e-6 on the peer benchmark. Models
