@@ -189,11 +189,39 @@ __attribute__((target_clones("avx2,fma", "default"))) void back_kernel(const T* 
     for (int i = nc; i < ns; ++i) a += double(c[i]) * w[i];
     w[j] -= a;
   }
-  for (int jj = nc - 1; jj >= 0; --jj) {
-    const T* c = A + static_cast<std::size_t>(jj) * ns;
-    double a = 0.0;
-    for (int i = jj + 1; i < nc; ++i) a += double(c[i]) * w[i];
-    w[jj] = (w[jj] - a) / c[jj];
+  // the diagonal block from its last column, four at a time: the four columns' products with
+  // the rows already solved below them together (four independent sums, as above: one sum
+  // alone waits on each addition), then their own 4 x 4 triangle
+  for (int hi = nc; hi > 0;) {
+    const int lo = std::max(0, hi - 4);
+    if (hi - lo == 4) {
+      const T* c0 = A + static_cast<std::size_t>(lo) * ns;
+      const T *c1 = c0 + ns, *c2 = c1 + ns, *c3 = c2 + ns;
+      double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+#pragma omp simd reduction(+ : a0, a1, a2, a3)
+      for (int i = hi; i < nc; ++i) {
+        a0 += double(c0[i]) * w[i];
+        a1 += double(c1[i]) * w[i];
+        a2 += double(c2[i]) * w[i];
+        a3 += double(c3[i]) * w[i];
+      }
+      w[lo] -= a0, w[lo + 1] -= a1, w[lo + 2] -= a2, w[lo + 3] -= a3;
+    } else {
+      for (int k = lo; k < hi; ++k) {
+        const T* c = A + static_cast<std::size_t>(k) * ns;
+        double a = 0.0;
+#pragma omp simd reduction(+ : a)
+        for (int i = hi; i < nc; ++i) a += double(c[i]) * w[i];
+        w[k] -= a;
+      }
+    }
+    for (int k = hi - 1; k >= lo; --k) {
+      const T* c = A + static_cast<std::size_t>(k) * ns;
+      double a = 0.0;
+      for (int i = k + 1; i < hi; ++i) a += double(c[i]) * w[i];
+      w[k] = (w[k] - a) / c[k];
+    }
+    hi = lo;
   }
 }
 
