@@ -1062,10 +1062,11 @@ struct QuasiStaticSolver::Impl {
     // refactor once the last Newton step's preconditioner solves cost half a factorisation,
     // by CHOLMOD's operation counts (so the path does not depend on the machine's load) with
     // the substitutions at a third of the factorisation's flop rate, and a factorisation at
-    // most 20 substitutions: the dense kernels run faster on larger factors, the memory-bound
-    // substitutions do not (measured: coarse seated body 22 solves per factorisation against
-    // 71 by flops, full body 20 against 230, peer block 17 against 190; QS-6a)
-    const double per_factor = std::min(s->prec.solves_per_factor() / 3.0, 20.0);
+    // most 60 substitutions: the dense kernels run faster on larger factors, the memory-bound
+    // substitutions do not (measured with this project's substitutions, float values on two
+    // threads: full body 62 solves per factorisation against 237 by flops, peer block 77 against
+    // 190; with CHOLMOD's solves, before 2026-12-24, 20 and 17, the cap 20; QS-6a)
+    const double per_factor = std::min(s->prec.solves_per_factor() / 3.0, 60.0);
     if (s->cost_based_reuse && s->factor_valid && per_factor > 0.0) {
       if (double(its) < 0.5 * per_factor) return 0;
     } else if (s->factor_valid && (its <= s->reuse_limit || s->strong_shift_in_step)) {

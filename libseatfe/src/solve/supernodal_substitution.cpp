@@ -164,17 +164,19 @@ __attribute__((target_clones("avx2,fma", "default"))) void forward_kernel(const 
   }
 }
 
-// back: w[0..nc) -= B^T w[nc..ns), then D^T z = w[0..nc) in place
+// w[j] -= sum over rows [from, to) of A(i, j) w[i], for the columns j in [j0, j1): four
+// columns at a time, four independent sums (one sum alone waits on each of its additions);
+// inlined into the kernels' clones
 template <typename T>
-__attribute__((target_clones("avx2,fma", "default"))) void back_kernel(const T* A, int nc, int ns,
-                                                                       double* w) {
-  int j = 0;
-  for (; j + 4 <= nc; j += 4) {
+__attribute__((always_inline)) inline void subtract_products(const T* A, int ns, int j0, int j1,
+                                                             int from, int to, double* w) {
+  int j = j0;
+  for (; j + 4 <= j1; j += 4) {
     const T* c0 = A + static_cast<std::size_t>(j) * ns;
     const T *c1 = c0 + ns, *c2 = c1 + ns, *c3 = c2 + ns;
     double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
 #pragma omp simd reduction(+ : a0, a1, a2, a3)
-    for (int i = nc; i < ns; ++i) {
+    for (int i = from; i < to; ++i) {
       a0 += double(c0[i]) * w[i];
       a1 += double(c1[i]) * w[i];
       a2 += double(c2[i]) * w[i];
@@ -182,39 +184,25 @@ __attribute__((target_clones("avx2,fma", "default"))) void back_kernel(const T* 
     }
     w[j] -= a0, w[j + 1] -= a1, w[j + 2] -= a2, w[j + 3] -= a3;
   }
-  for (; j < nc; ++j) {
+  for (; j < j1; ++j) {
     const T* c = A + static_cast<std::size_t>(j) * ns;
     double a = 0.0;
 #pragma omp simd reduction(+ : a)
-    for (int i = nc; i < ns; ++i) a += double(c[i]) * w[i];
+    for (int i = from; i < to; ++i) a += double(c[i]) * w[i];
     w[j] -= a;
   }
-  // the diagonal block from its last column, four at a time: the four columns' products with
-  // the rows already solved below them together (four independent sums, as above: one sum
-  // alone waits on each addition), then their own 4 x 4 triangle
+}
+
+// back: w[0..nc) -= B^T w[nc..ns), then D^T z = w[0..nc) in place, the diagonal block from its
+// last column four at a time: the four columns' products with the rows solved below them
+// together, then their own 4 x 4 triangle
+template <typename T>
+__attribute__((target_clones("avx2,fma", "default"))) void back_kernel(const T* A, int nc, int ns,
+                                                                       double* w) {
+  subtract_products(A, ns, 0, nc, nc, ns, w);
   for (int hi = nc; hi > 0;) {
     const int lo = std::max(0, hi - 4);
-    if (hi - lo == 4) {
-      const T* c0 = A + static_cast<std::size_t>(lo) * ns;
-      const T *c1 = c0 + ns, *c2 = c1 + ns, *c3 = c2 + ns;
-      double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
-#pragma omp simd reduction(+ : a0, a1, a2, a3)
-      for (int i = hi; i < nc; ++i) {
-        a0 += double(c0[i]) * w[i];
-        a1 += double(c1[i]) * w[i];
-        a2 += double(c2[i]) * w[i];
-        a3 += double(c3[i]) * w[i];
-      }
-      w[lo] -= a0, w[lo + 1] -= a1, w[lo + 2] -= a2, w[lo + 3] -= a3;
-    } else {
-      for (int k = lo; k < hi; ++k) {
-        const T* c = A + static_cast<std::size_t>(k) * ns;
-        double a = 0.0;
-#pragma omp simd reduction(+ : a)
-        for (int i = hi; i < nc; ++i) a += double(c[i]) * w[i];
-        w[k] -= a;
-      }
-    }
+    subtract_products(A, ns, lo, hi, hi, nc, w);
     for (int k = hi - 1; k >= lo; --k) {
       const T* c = A + static_cast<std::size_t>(k) * ns;
       double a = 0.0;
