@@ -143,8 +143,6 @@ SeatfeRun run_seatfe(const std::string& deck) {
   if (!r.ok) std::fprintf(stderr, "seatfe failed: %s\n", r.error.c_str());
   int its = 0;
   for (const auto& st : s.steps()) its += st.iterations;
-  int neq = 0;
-  (void)neq;
   return {wall, r.reactions.back().force.z(), static_cast<int>(3 * m.num_nodes()), its};
 }
 }  // namespace

@@ -127,14 +127,18 @@ struct TreeFactor {
   seatfe::solve::detail::SupernodalView view() const {
     return view_of(n, nsuper, perm, super, pi, px, rows, x);
   }
+  // the matrix P^T F F^T P a factor F of this layout and permutation stands for
+  Eigen::MatrixXd matrix(const Eigen::MatrixXd& F) const {
+    Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
+    for (int k = 0; k < n; ++k) P(k, perm[k]) = 1.0;
+    return P.transpose() * F * F.transpose() * P;
+  }
 };
 
 template <typename T>
 void two_threads_solve_as_one(double tol) {
   const TreeFactor tf(6);  // 63 supernodes, 126 columns
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(tf.n, tf.n);
-  for (int k = 0; k < tf.n; ++k) P(k, tf.perm[k]) = 1.0;
-  const Eigen::MatrixXd A = P.transpose() * tf.L * tf.L.transpose() * P;
+  const Eigen::MatrixXd A = tf.matrix(tf.L);
   seatfe::solve::detail::SupernodalSubstitution<T> one, two;
   one.assign(tf.view(), 1, 0);
   two.assign(tf.view(), 2, 0);
@@ -170,11 +174,8 @@ TEST(SupernodalSubstitution, TwoThreadsOnTheSplitTreeSolveAsOneInDouble) {
 // that operator formed densely, and linear to double precision, on one and two threads.
 TEST(FloatSubstitution, IsTheExactInverseOfTheRoundedFactor) {
   const TreeFactor tf(6);
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(tf.n, tf.n);
-  for (int k = 0; k < tf.n; ++k) P(k, tf.perm[k]) = 1.0;
-  const Eigen::MatrixXd Lf = tf.L.cast<float>().cast<double>();
-  const Eigen::MatrixXd Af = P.transpose() * Lf * Lf.transpose() * P;
-  const Eigen::MatrixXd A = P.transpose() * tf.L * tf.L.transpose() * P;
+  const Eigen::MatrixXd Af = tf.matrix(tf.L.cast<float>().cast<double>());
+  const Eigen::MatrixXd A = tf.matrix(tf.L);
   for (int threads = 1; threads <= 2; ++threads) {
     seatfe::solve::detail::FloatSubstitution f;
     f.assign(tf.view(), threads, 0);

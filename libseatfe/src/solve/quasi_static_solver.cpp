@@ -222,8 +222,9 @@ class Preconditioner {
   /// solves one factorisation costs, from CHOLMOD's counts (flops of the factorisation over
   /// the 4 nnz(L) of a forward and back substitution); 0 when unknown (not the supernodal LLT)
   double solves_per_factor() const { return use_ldlt_ ? 0.0 : solves_per_factor_; }
-  /// v <- K^-1 v by the factor; `exact`: in double precision even where the substitutions
-  /// run in single (the linear predictor's step is taken as it comes, no GMRES behind it)
+  /// v <- K^-1 v by the factor; `exact`: by the double factor even where the substitutions
+  /// read its values rounded to float (the linear predictor's step is taken as it comes, no
+  /// GMRES behind it)
   void solve(Eigen::Map<Eigen::VectorXd> v, bool exact = false) {
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
@@ -1283,9 +1284,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   const int maxl = s.opt.linear_solver == LinearSolverKind::Direct ? 30 : 300;
   // flexible GMRES (Saad, SIAM J. Sci. Comput. 14 (1993) 461; QS-3c): the update is the
   // combination of the preconditioned vectors it kept, so a preconditioner that is not exactly
-  // linear (the single-precision substitutions round) still gives the step GMRES measured;
-  // plain right-preconditioned GMRES applies it once more to the combination (in double on
-  // the peer block: 127 solves against GMRES's 149)
+  // linear would still give the step GMRES measured (the float arithmetic's substitutions
+  // before 2026-12-24; those of float values in double arithmetic are linear); plain
+  // right-preconditioned GMRES applies it once more to the combination, and took 149 solves
+  // against flexible GMRES's 127 on the peer block in double
   SUNLinearSolver LS = SUNLinSol_SPFGMR(uv, SUN_PREC_RIGHT, maxl, ctx);
   KINInit(kmem, Impl::func, uv);
   KINSetUserData(kmem, &s);
