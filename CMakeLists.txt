@@ -25,6 +25,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS kinsol nvecserial sunlinsolspfgmr)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# LAPACK and the BLAS (OpenBLAS on Debian) for the single-precision factorisation's kernels
+find_package(LAPACK REQUIRED)
 # Embree (contact search) stays behind the contact module
 find_package(embree 3 REQUIRED)
 # CGAL (Mesh_3, header-only) stays behind the build module, in one translation unit

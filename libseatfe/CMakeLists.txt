@@ -56,6 +56,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/solve/tangent_assembly.cpp
   src/solve/body_map_product.cpp
   src/solve/supernodal_substitution.cpp
+  src/solve/float_supernodal_cholesky.cpp
   src/solve/blas_threads.cpp
   src/solve/quasi_static_solver.cpp
   src/io/card_reader.cpp
@@ -78,7 +79,7 @@ target_include_directories(seatfe
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated src)
 target_link_libraries(seatfe PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX
-  embree $<LINK_ONLY:CGAL::CGAL> SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspfgmr ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS}
+  embree $<LINK_ONLY:CGAL::CGAL> SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspfgmr ${CHOLMOD_LIBRARY} LAPACK::LAPACK ${CMAKE_DL_LIBS}
   $<BUILD_INTERFACE:seatfe_warnings>)
 target_include_directories(seatfe PRIVATE ${CHOLMOD_INCLUDE_DIR})
 # sqrt without the errno check (the library never reads errno; a negative argument still gives

@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PKGS=(libeigen3-dev liblcm-dev liblcm-bin liblcm-java libsundials-dev libembree-dev libcgal-dev
   libgtest-dev libgmock-dev libbenchmark-dev ninja-build cmake libgmp-dev libmpfr-dev
-  libboost-dev libsuitesparse-dev pkg-config g++ make python3 python3-venv clang-format)
+  libboost-dev libsuitesparse-dev libopenblas-dev liblapack-dev pkg-config g++ make python3
+  python3-venv clang-format)
 SUDO=""
 if [ "$(id -u)" != "0" ]; then SUDO="sudo"; fi
 missing=()

@@ -144,6 +144,25 @@ TEST(QuasiStatic, SinglePrecisionSubstitutionKeepsTheAnswer) {
   EXPECT_NEAR(F[1], F[0], 1e-6 * std::abs(F[0]));
 }
 
+// The factorisation in single precision (QS-3f) as the preconditioner: the same equilibrium,
+// the closed form's reaction to 1e-5 and the double factorisation's to 1e-6.
+TEST(QuasiStatic, FloatFactorisationKeepsTheAnswer) {
+  const Model m = compression_block(1);
+  double F[2] = {0.0, 0.0};
+  for (int single = 0; single < 2; ++single) {
+    solve::QuasiStaticOptions o;
+    o.tolerance = 1e-8;
+    o.float_factorisation = single == 1;
+    solve::QuasiStaticSolver qs(m, o);
+    const auto r = qs.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    F[single] = r.reactions.back().force.z();
+  }
+  const double expect = closed_form_reaction(0.001, 0.5, 0.6, 1e4);
+  EXPECT_NEAR(F[1], expect, 1e-5 * std::abs(expect));
+  EXPECT_NEAR(F[1], F[0], 1e-6 * std::abs(F[0]));
+}
+
 // Foam under a dead load: tau(eps) = m g / A (as the explicit test), within 1 %; with
 // hysteresis on (HU 0.65, SHAPE 8) since the loading is monotonic.
 TEST(QuasiStatic, FoamDeadLoad) {

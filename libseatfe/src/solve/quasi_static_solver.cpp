@@ -21,6 +21,7 @@
 #include "blas_threads.hpp"
 #include "body_map_product.hpp"
 #include "discretisation.hpp"
+#include "float_supernodal_cholesky.hpp"
 #include "seatfe/core/cross_matrix.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
@@ -65,6 +66,21 @@ class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
   const int* perm() const { return static_cast<const int*>(m_cholmodFactor->Perm); }
   /// the column where the last factorisation met a non-positive pivot (n when it did not)
   long minor() const { return m_cholmodFactor ? static_cast<long>(m_cholmodFactor->minor) : -1; }
+  /// the analysis's supernodes and rows (no values); nsuper 0 when it is not a supernodal one
+  /// with int indices
+  detail::SupernodalView symbolic() const {
+    detail::SupernodalView v;
+    const cholmod_factor* L = m_cholmodFactor;
+    if (!L || !L->is_super || L->itype != CHOLMOD_INT) return v;
+    v.n = static_cast<int>(L->n);
+    v.nsuper = static_cast<int>(L->nsuper);
+    v.perm = static_cast<const int*>(L->Perm);
+    v.super = static_cast<const int*>(L->super);
+    v.pi = static_cast<const int*>(L->pi);
+    v.px = static_cast<const int*>(L->px);
+    v.rows = static_cast<const int*>(L->s);
+    return v;
+  }
   /// the factor as arrays; nsuper 0 when it is not a supernodal LL^T of doubles with int indices
   detail::SupernodalView view() const {
     detail::SupernodalView v;
@@ -89,10 +105,12 @@ class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
 /// factorisation still gives the exact Newton step (docs/theory/quasi_static.md, QS-3).
 class Preconditioner {
  public:
-  Preconditioner(LinearSolverKind k, bool single) : kind_(k), single_(single) {}
+  Preconditioner(LinearSolverKind k, bool single, bool float_factor)
+      : kind_(k), single_(single), float_factor_(float_factor) {}
   double t_factor = 0, t_solve = 0, t_analyse = 0;
   long n_factor = 0, n_solve = 0, n_analyse = 0, n_lumped = 0, n_shifted = 0, n_ldlt = 0;
   long n_gave_up = 0;  // factorisations given up at max_shift (their tries counted as one)
+  long n_float = 0, n_refine = 0;  // factorisations in float (QS-3f); refinement sweeps
   /// `shift`: an indefinite tangent may be factorised shifted (regularised problems only: an
   /// unregularised singular one must reach the LDL^T, whose answer shows the free mode);
   /// `max_shift`: where that shift would not do, no factor and gave_up() (the caller
@@ -145,6 +163,13 @@ class Preconditioner {
       llt_.cholmod().print = 0;  // an indefinite tangent is handled below, not reported
       llt_.analyzePattern(padded_);
       ldlt_analysed_ = false;
+      // the numeric factorisation in float on CHOLMOD's analysis (QS-3f)
+      float_chol_.clear();
+      if (float_factor_) {
+        const detail::SupernodalView sym = llt_.symbolic();
+        if (sym.nsuper > 0)
+          float_chol_.analyse(sym, padded_.outerIndexPtr(), padded_.innerIndexPtr());
+      }
       const auto& c = llt_.cholmod();
       solves_per_factor_ = c.lnz > 0.0 ? c.fl / (4.0 * c.lnz) : 0.0;
       if (std::getenv("SEATFE_QS_STATS"))  // the factor's size and cost, for tuning
@@ -163,22 +188,41 @@ class Preconditioner {
     // stalled (its predictor, the shifted factor's solve, off in the soft mode; QS-3b)
     shifted_ = false;
     double sh = shift && needed_shift_ ? 1e-6 : 0.0;
+    bool definite = false;
+    in_float_ = false;
     for (;;) {
-      if (sh == 0.0) {
-        llt_.factorize(padded_);
-      } else {
-        SpMat S = padded_;
-        for (Eigen::Index j = 0; j < S.outerSize(); ++j)
-          for (SpMat::InnerIterator it(S, j); it; ++it)
-            if (it.row() == j) it.valueRef() += sh * std::abs(it.value());
-        llt_.factorize(S);
-        shifted_ = true;
+      const auto t_try = std::chrono::steady_clock::now();
+      shifted_ = sh > 0.0;
+      long minor = -1;
+      // in float where analysed (QS-3f); CHOLMOD's double factorisation where float's pivots
+      // fail at the last try (a tangent positive definite in double but not in float's rounding)
+      in_float_ = float_chol_.analysed();
+      if (in_float_) {
+        minor = float_chol_.factorize(padded_.valuePtr(), sh);
+        definite = minor == padded_.rows();
+        if (!definite && (!shift || sh >= 100.0)) in_float_ = false;
       }
-      const bool definite = llt_.info() == Eigen::Success;
-      if (std::getenv("SEATFE_QS_DEBUG") && (sh > 0.0 || !definite))  // with the equation
-        std::fprintf(stderr, "factor: shift %g %s (failed at column %ld of %ld, equation %d)\n", sh,
-                     definite ? "definite" : "indefinite", definite ? -1L : llt_.minor(),
-                     static_cast<long>(padded_.rows()), definite ? -1 : llt_.perm()[llt_.minor()]);
+      if (!in_float_) {
+        if (sh == 0.0) {
+          llt_.factorize(padded_);
+        } else {
+          SpMat S = padded_;
+          for (Eigen::Index j = 0; j < S.outerSize(); ++j)
+            for (SpMat::InnerIterator it(S, j); it; ++it)
+              if (it.row() == j) it.valueRef() += sh * std::abs(it.value());
+          llt_.factorize(S);
+        }
+        definite = llt_.info() == Eigen::Success;
+        minor = llt_.minor();
+      }
+      if (std::getenv("SEATFE_QS_DEBUG"))  // with the equation
+        std::fprintf(
+            stderr,
+            "factor: shift %g %s in %s (failed at column %ld of %ld, equation %d), %.2f s\n", sh,
+            definite ? "definite" : "indefinite", in_float_ ? "float" : "double",
+            definite ? -1L : minor, static_cast<long>(padded_.rows()),
+            definite ? -1 : llt_.perm()[minor],
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_try).count());
       if (definite || !shift || sh >= 100.0) break;
       if (sh >= 0.5 * max_shift) {  // (100 * 1e-6 rounds below 1e-4)
         gave_up_ = true;            // no factor now: the caller factorises another tangent
@@ -190,13 +234,16 @@ class Preconditioner {
       sh = sh == 0.0 ? 1e-6 : 100.0 * sh;
     }
     n_shifted += shifted_ ? 1 : 0;
-    needed_shift_ = needed_shift_ || (shifted_ && llt_.info() == Eigen::Success);
+    needed_shift_ = needed_shift_ || (shifted_ && definite);
     shift_ = sh;
-    had_definite_ = had_definite_ || (!shifted_ && llt_.info() == Eigen::Success);
-    use_ldlt_ = llt_.info() != Eigen::Success;  // still indefinite: LDL^T instead
+    had_definite_ = had_definite_ || (!shifted_ && definite);
+    use_ldlt_ = !definite;  // still indefinite: LDL^T instead
     single_factor_.clear();
     double_factor_.clear();
-    if (!use_ldlt_) {  // the substitutions by supernodes, on threads (QS-3c, QS-3e)
+    n_float += in_float_ && definite ? 1 : 0;
+    if (in_float_ && definite) {
+      single_factor_.assign(float_chol_.view());
+    } else if (!use_ldlt_) {  // the substitutions by supernodes, on threads (QS-3c, QS-3e)
       const detail::SupernodalView v = llt_.view();
       // its values in float where asked (the default; its exact solves are CHOLMOD's), else
       // the double factor where it lies
@@ -226,6 +273,10 @@ class Preconditioner {
   /// read its values rounded to float (the linear predictor's step is taken as it comes, no
   /// GMRES behind it)
   void solve(Eigen::Map<Eigen::VectorXd> v, bool exact = false) {
+    if (exact && in_float_ && single_factor_.valid()) {
+      refine(v);
+      return;
+    }
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
     if (kind_ != LinearSolverKind::Iterative && !use_ldlt_) {  // on their own threads (QS-3e)
@@ -251,8 +302,27 @@ class Preconditioner {
   }
 
  private:
+  /// v <- S^-1 v for the factorised S = K + s |diag K| by the float factor and iterative
+  /// refinement in double (QS-3f): x += M^-1 (v - S x) until the residual is 1e-10 of v's
+  /// (each sweep cuts it by the float factor's error), 12 sweeps at most
+  void refine(Eigen::Map<Eigen::VectorXd> v) {
+    const Eigen::VectorXd b = v;
+    Eigen::VectorXd x = b, r(b.size());
+    solve(Eigen::Map<Eigen::VectorXd>(x.data(), x.size()));
+    const double bn = b.norm();
+    Eigen::VectorXd d = padded_.diagonal().cwiseAbs() * (shifted_ ? shift_ : 0.0);
+    for (int it = 0; it < 12; ++it) {
+      r = b - padded_ * x - d.cwiseProduct(x);
+      ++n_refine;
+      if (r.norm() <= 1e-10 * bn) break;
+      solve(Eigen::Map<Eigen::VectorXd>(r.data(), r.size()));
+      x += r;
+    }
+    v = x;
+  }
   LinearSolverKind kind_;
-  bool single_;
+  bool single_, float_factor_, in_float_ = false;
+  detail::FloatSupernodalCholesky float_chol_;
   detail::FloatSubstitution single_factor_;
   detail::DoubleSubstitution double_factor_;  // reads llt_'s factor
   /// K's values into the analysed pattern padded_ (its other entries zero), an entry outside
@@ -402,7 +472,10 @@ struct QuasiStaticSolver::Impl {
   double t_start = 0.0;  // start_from: the load path begins here (QS-9)
 
   Impl(const Model& m, QuasiStaticOptions o)
-      : model(m), opt(o), disc(m), prec(o.linear_solver, o.single_precision_substitution) {
+      : model(m),
+        opt(o),
+        disc(m),
+        prec(o.linear_solver, o.single_precision_substitution, o.float_factorisation) {
     const std::size_t nn = model.num_nodes();
     for (const auto& b : blocks) hist.emplace_back(b.size() * b.ngp, 0.0);
     for (const auto& pm : model.motions)
@@ -690,13 +763,14 @@ struct QuasiStaticSolver::Impl {
     std::fprintf(
         stderr,
         "factor %ld x %.3f s (%ld analyses, %.1f s; %ld entries moved to the diagonal; %ld "
-        "shifted, %ld LDL^T, %ld given up for the step start's), solve %ld x %.4f s, residual "
+        "shifted, %ld LDL^T, %ld given up for the step start's; %ld in float), solve %ld x %.4f s "
+        "(%ld refinement sweeps), residual "
         "%ld x %.3f s (%ld with tangent, elements %.3f s each; contact %.1f s, the tangent's "
         "map to the equations %.1f s in all)\n",
         prec.n_factor, prec.t_factor / std::max(1L, prec.n_factor), prec.n_analyse, prec.t_analyse,
-        prec.n_lumped, prec.n_shifted, prec.n_ldlt, prec.n_gave_up, prec.n_solve,
-        prec.t_solve / std::max(1L, prec.n_solve), n_res, t_res / std::max(1L, n_res), n_asm,
-        t_asm / std::max(1L, n_asm), t_con, t_ktot);
+        prec.n_lumped, prec.n_shifted, prec.n_ldlt, prec.n_gave_up, prec.n_float, prec.n_solve,
+        prec.t_solve / std::max(1L, prec.n_solve), prec.n_refine, n_res,
+        t_res / std::max(1L, n_res), n_asm, t_asm / std::max(1L, n_asm), t_con, t_ktot);
   }
 
   /// R = f_int - f_ext (+ eta M (u - u_reg)) on the free equations (QS-2).

@@ -25,6 +25,9 @@ void SupernodalSubstitution<T>::assign(const SupernodalView& L, int threads, lon
   const std::size_t nx = static_cast<std::size_t>(L.px[L.nsuper]);
   if constexpr (std::is_same_v<T, double>) {
     x_ = L.x;
+  } else if (L.xf) {
+    own_.clear();
+    x_ = L.xf;
   } else {
     own_.resize(nx);
     std::transform(L.x, L.x + nx, own_.begin(), [](double a) { return static_cast<T>(a); });

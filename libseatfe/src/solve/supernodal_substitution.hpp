@@ -19,10 +19,12 @@ struct SupernodalView {
   const int* px = nullptr;
   const int* rows = nullptr;
   const double* x = nullptr;
+  const float* xf = nullptr;  // values computed in float (QS-3f), read in place of x's
 };
 
-/// T = float: the factor's values rounded to a copy of their own; T = double: the values read
-/// where the view has them (the factor must outlive the next assign or clear). The vectors and
+/// T = float: the factor's values rounded to a copy of their own, or read where the view has
+/// them in float (xf); T = double: the values read where the view has them (a factor read in
+/// place must outlive the next assign or clear). The vectors and
 /// the arithmetic are double for both: the solve is that of the stored factor's values.
 template <typename T>
 class SupernodalSubstitution {

@@ -40,6 +40,17 @@ struct QuasiStaticOptions {
   /// arithmetic in float too, as before that day, the rounding noise had raised the solves
   /// 127 -> 206 and one load step met an indefinite tangent). false: the double factor itself
   bool single_precision_substitution = true;
+  /// The direct preconditioner's numeric factorisation in single precision on CHOLMOD's
+  /// analysis (QS-3f): half the factor's memory and its dense kernels faster (peer block 48 x
+  /// 48 x 24: 15.5 s against 20-26 s); its solves are the substitutions above, an exact solve
+  /// (the linear predictor's) refined in double against the tangent; a tangent whose float
+  /// pivots fail where no shift is allowed, or at the largest shift, goes to CHOLMOD in double.
+  /// Off by default: a float-computed factor of a nearly incompressible block (K / mu = 500) is
+  /// a far weaker preconditioner than the double factor rounded to float (peer block 24 x 24 x
+  /// 12: 201 solves against 128; 48 x 48 x 24: 323 against 112, 30 Newton iterations against
+  /// 21, 159 s against 97 s); on the seated body the same Newton path, factorisations 2.75 ->
+  /// 2.09 s (2026-12-24).
+  bool float_factorisation = false;
   /// GMRES stops each Newton step at this residual relative to the step's right-hand side
   /// (inexact Newton, QS-3): 1e-2 keeps Newton's two or three iterations per load step and
   /// needs about a third of the preconditioner solves of 1e-6 on the peer benchmark. Models
