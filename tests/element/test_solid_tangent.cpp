@@ -14,10 +14,10 @@ namespace {
 struct Case {
   ElementType type;
   int elform;
-  int law;  // 0 NH, 1 foam (loading branch), 2 linear elastic
+  int law;  // 0 NH, 1 foam (loading branch), 2 linear elastic, 3 NH logarithmic (FEBio's)
 };
 std::string CaseName(const ::testing::TestParamInfo<Case>& i) {
-  static const char* laws[] = {"neohookean", "foam", "elastic"};
+  static const char* laws[] = {"neohookean", "foam", "elastic", "neohookean_log"};
   return std::string(to_string(i.param.type)) + "_elform" + std::to_string(i.param.elform) + "_" +
          laws[i.param.law];
 }
@@ -38,6 +38,8 @@ TEST_P(SolidTangent, MatchesFiniteDifferences) {
     law = f;
   } else if (c.law == 2) {
     law = LinearElastic{1.0, 0.3};
+  } else if (c.law == 3) {
+    law = NeoHookean::from_moduli(0.003, 0.1, NeoHookean::Form::Logarithmic);
   }
   Model m = test::box_model(s, law, 1e-9, c.elform);
   m.curves.push_back(test::physics_foam_curve());
@@ -84,5 +86,6 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{ElementType::Hex8, 1, 0}, Case{ElementType::Hex8, 2, 0},
                       Case{ElementType::Tet4, 10, 0}, Case{ElementType::Hex8, 1, 1},
                       Case{ElementType::Hex8, 2, 1}, Case{ElementType::Tet4, 10, 1},
-                      Case{ElementType::Hex8, 1, 2}, Case{ElementType::Tet4, 10, 2}),
+                      Case{ElementType::Hex8, 1, 2}, Case{ElementType::Tet4, 10, 2},
+                      Case{ElementType::Hex8, 2, 3}, Case{ElementType::Tet4, 10, 3}),
     CaseName);

@@ -12,12 +12,10 @@
 namespace seatfe::test {
 
 /// the arrays as the substitutions take them (CHOLMOD's layout)
-inline seatfe::solve::detail::SupernodalView view_of(int n, int nsuper, const std::vector<int>& perm,
-                                              const std::vector<int>& super,
-                                              const std::vector<int>& pi,
-                                              const std::vector<int>& px,
-                                              const std::vector<int>& rows,
-                                              const std::vector<double>& x) {
+inline seatfe::solve::detail::SupernodalView view_of(
+    int n, int nsuper, const std::vector<int>& perm, const std::vector<int>& super,
+    const std::vector<int>& pi, const std::vector<int>& px, const std::vector<int>& rows,
+    const std::vector<double>& x) {
   seatfe::solve::detail::SupernodalView v;
   v.n = n;
   v.nsuper = nsuper;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "seatfe/core/error.hpp"
 #include "solid_kernel.hpp"
@@ -192,6 +193,42 @@ __attribute__((target_clones("avx2,fma", "default"))) void tangent_blocks(
     double (&Kb)[NPE * (NPE + 1) / 2][9]) {
   for (auto& blk : Kb)
     for (double& v : blk) v = 0.0;
+  if constexpr (std::is_same_v<Law, material::NeoHookeanLaw>) {
+    // the Neo-Hookean terms contracted with the gradients (EL-9a): with g_a = F B_a and
+    // h_a = H B_a, block (a, c) += w [c (B_a . B_c) I + (s_g g_a + s_h h_a) h_c^T
+    // + s_g h_a g_c^T + gamma h_c h_a^T]
+    for (int g = 0; g < b.ngp; ++g) {
+      const double* Bg = detail::grad(b, e, g);
+      const Mat3 F = detail::def_grad(Bg, xe, NPE);
+      const auto t = law.tangent_terms(F);
+      const double w = b.wJ[e * b.ngp + g];
+      double gv[NPE][3], hv[NPE][3], pw[NPE][3], qw[NPE][3], rw[NPE][3];
+      for (int a = 0; a < NPE; ++a)
+        for (int i = 0; i < 3; ++i) {
+          const double* B = Bg + 3 * a;
+          gv[a][i] = F(i, 0) * B[0] + F(i, 1) * B[1] + F(i, 2) * B[2];
+          hv[a][i] = t.H(i, 0) * B[0] + t.H(i, 1) * B[1] + t.H(i, 2) * B[2];
+        }
+      for (int a = 0; a < NPE; ++a)
+        for (int i = 0; i < 3; ++i) {
+          pw[a][i] = w * (t.s_g * gv[a][i] + t.s_h * hv[a][i]);
+          qw[a][i] = w * t.s_g * hv[a][i];
+          rw[a][i] = w * t.gamma * hv[a][i];
+        }
+      int p = 0;
+      for (int a = 0; a < NPE; ++a)
+        for (int c = 0; c <= a; ++c, ++p) {
+          const double* Ba = Bg + 3 * a;
+          const double* Bc = Bg + 3 * c;
+          const double d = w * t.c * (Ba[0] * Bc[0] + Ba[1] * Bc[1] + Ba[2] * Bc[2]);
+          for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k)
+              Kb[p][3 * i + k] += pw[a][i] * hv[c][k] + qw[a][i] * gv[c][k] + hv[c][i] * rw[a][k] +
+                                  (i == k ? d : 0.0);
+        }
+    }
+    return;
+  }
   Mat9 A;
   for (int g = 0; g < b.ngp; ++g) {
     const double* Bg = detail::grad(b, e, g);

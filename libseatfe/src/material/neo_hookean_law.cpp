@@ -27,37 +27,40 @@ double NeoHookeanLaw::energy(const Mat3& F) const {
   return 0.5 * mu_ * (I1 - 3.0) - mu_ * lnJ + 0.5 * lambda_ * lnJ * lnJ;
 }
 
-void NeoHookeanLaw::tangent(const Mat3& F, Mat9& A) const {
+NeoHookeanLaw::TangentTerms NeoHookeanLaw::tangent_terms(const Mat3& F) const {
   const double J = F.determinant();
-  const Mat3 H = F.inverse().transpose();
-  A.setZero();
-  auto idx = [](int i, int Jc) { return i + 3 * Jc; };
+  TangentTerms t;
+  t.H = F.inverse().transpose();
   if (form_ == NeoHookean::Form::Decoupled) {
-    // dP/dF of eq. NH-2 (docs/theory/materials.md, eq. NH-3)
+    // dP/dF of eq. NH-2 (docs/theory/materials.md, eqs. NH-3, NH-3a)
     const double I1 = F.squaredNorm();
     const double c = mu_ * std::pow(J, -2.0 / 3.0);
-    const double a1 = K_ * (2.0 * J - 1.0) * J, a2 = K_ * (J - 1.0) * J;
-    for (int i = 0; i < 3; ++i)
-      for (int Jc = 0; Jc < 3; ++Jc)
-        for (int k = 0; k < 3; ++k)
-          for (int L = 0; L < 3; ++L) {
-            double v = c * (-2.0 / 3.0 * (F(i, Jc) * H(k, L) + H(i, Jc) * F(k, L)) +
-                            2.0 / 9.0 * I1 * H(i, Jc) * H(k, L) + I1 / 3.0 * H(i, L) * H(k, Jc));
-            if (i == k && Jc == L) v += c;
-            v += a1 * H(i, Jc) * H(k, L) - a2 * H(i, L) * H(k, Jc);
-            A(idx(i, Jc), idx(k, L)) = v;
-          }
-    return;
+    t.c = c;
+    t.s_g = -2.0 / 3.0 * c;
+    t.s_h = 2.0 / 9.0 * c * I1 + K_ * (2.0 * J - 1.0) * J;
+    t.gamma = c * I1 / 3.0 - K_ * (J - 1.0) * J;
+    return t;
   }
-  // dP/dF of eq. NH-5 (docs/theory/materials.md, eq. NH-6)
-  const double b = lambda_ * std::log(J) - mu_;
+  // dP/dF of eq. NH-5 (docs/theory/materials.md, eqs. NH-6, NH-3a)
+  t.c = mu_;
+  t.s_g = 0.0;
+  t.s_h = lambda_;
+  t.gamma = mu_ - lambda_ * std::log(J);
+  return t;
+}
+
+void NeoHookeanLaw::tangent(const Mat3& F, Mat9& A) const {
+  // A_iJkL from its terms (NH-3a), index i + 3 J
+  const TangentTerms t = tangent_terms(F);
+  const Mat3& H = t.H;
   for (int i = 0; i < 3; ++i)
     for (int Jc = 0; Jc < 3; ++Jc)
       for (int k = 0; k < 3; ++k)
         for (int L = 0; L < 3; ++L) {
-          double v = lambda_ * H(i, Jc) * H(k, L) - b * H(i, L) * H(k, Jc);
-          if (i == k && Jc == L) v += mu_;
-          A(idx(i, Jc), idx(k, L)) = v;
+          double v = t.s_g * (F(i, Jc) * H(k, L) + H(i, Jc) * F(k, L)) +
+                     t.s_h * H(i, Jc) * H(k, L) + t.gamma * H(i, L) * H(k, Jc);
+          if (i == k && Jc == L) v += t.c;
+          A(i + 3 * Jc, k + 3 * L) = v;
         }
 }
 

@@ -122,8 +122,8 @@ long FloatSupernodalCholesky::factorize(const double* Ax, double shift) {
         float* C = c_.data();
         ssyrk_("L", "N", &m1, &ndcol, &one, A1, &ndrow, &zero, C, &m2);
         const int mb = m2 - m1;
-        if (mb > 0) sgemm_("N", "T", &mb, &m1, &ndcol, &one, A1 + m1, &ndrow, A1, &ndrow, &zero,
-                           C + m1, &m2);
+        if (mb > 0)
+          sgemm_("N", "T", &mb, &m1, &ndcol, &one, A1 + m1, &ndrow, A1, &ndrow, &zero, C + m1, &m2);
         for (int jj = 0; jj < m1; ++jj) {
           float* col = Xs + static_cast<long>(Ld[p + jj] - k1) * nsrow;
           const float* cj = C + static_cast<long>(jj) * m2;

@@ -39,6 +39,13 @@ class NeoHookeanLaw {
   }
   /// dP_iJ/dF_kL as 9x9 with index i + 3 J.
   void tangent(const Mat3& F, Mat9& A) const;
+  /// The tangent's terms: A_iJkL = c d_ik d_JL + s_g (F_iJ H_kL + H_iJ F_kL) + s_h H_iJ H_kL
+  /// + gamma H_iL H_kJ with H = F^-T (docs/theory/materials.md, NH-3a), both forms.
+  struct TangentTerms {
+    Mat3 H;
+    double c, s_g, s_h, gamma;
+  };
+  TangentTerms tangent_terms(const Mat3& F) const;
   /// Largest eigenvalue c_max of the tangent on strains at F, for the stable step (explicit.md,
   /// EX-2).
   double stability_modulus(const Mat3& F) const;
