@@ -30,7 +30,7 @@ seatfe_test(test_material unit
 seatfe_test(test_element unit element/test_solid_patch.cpp element/test_solid_tangent.cpp
   element/test_solid_batch.cpp element/test_foam_batch.cpp element/test_batch_chunk.cpp
   element/test_cavity_load.cpp element/test_membrane.cpp)
-seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp)
+seatfe_test(test_mesh unit mesh/test_curve.cpp mesh/test_box_mesh.cpp mesh/test_exterior_faces.cpp)
 seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_support_forces.cpp
   measure/test_pressure_metrics.cpp measure/test_pressure_map.cpp measure/test_tissue_roi.cpp
   measure/test_frame_comparison.cpp measure/test_map_comparison.cpp)

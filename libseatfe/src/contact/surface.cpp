@@ -87,10 +87,11 @@ Surface build_surface(const Model& model, const SurfaceRef& ref, const std::stri
     const SegmentSet* ss = model.find_segment_set(ref.id);
     if (!ss) throw InputError("", name + ": missing segment set " + std::to_string(ref.id));
     std::vector<const ShellElement*> shells;
+    std::vector<char> found;
+    const std::vector<ElementFace> f = find_element_faces(model, ss->segments, found);
     for (std::size_t k = 0; k < ss->segments.size(); ++k) {
-      ElementFace f;
-      if (find_element_face(model, ss->segments[k], f)) {
-        faces.push_back(f);
+      if (found[k]) {
+        faces.push_back(f[k]);
         continue;
       }
       if (const ShellElement* se = shell_with_nodes(model, ss->segments[k])) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 namespace seatfe {
 
@@ -88,26 +89,50 @@ std::vector<ElementFace> exterior_faces(const Model& model, const std::vector<Id
   return out;
 }
 
-bool find_element_face(const Model& model, const std::array<int, 4>& nodes, ElementFace& out) {
-  std::array<int, 4> s = nodes;
-  std::sort(s.begin(), s.end());
-  const int nn = std::unique(s.begin(), s.end()) - s.begin() == 3 ? 3 : 4;
-  const auto key = sorted_key(nodes, nn);
-  for (std::size_t k = 0; k < model.blocks.size(); ++k)
-    for (std::size_t e = 0; e < model.blocks[k].size(); ++e) {
-      bool hit = false;
-      for_each_face(model, k, e, [&](const ElementFace& f) {
-        if (!hit && f.num_nodes == nn && sorted_key(f.nodes, f.num_nodes) == key) {
-          out = f;
-          hit = true;
-        }
-      });
-      if (hit) {
-        orient(model, model.blocks[k], e, out);
-        return true;
-      }
+std::vector<ElementFace> find_element_faces(const Model& model,
+                                            const std::vector<std::array<int, 4>>& nodes,
+                                            std::vector<char>& found) {
+  // the requested faces by their sorted nodes (a triangle: three distinct nodes), then one
+  // pass over the elements in block and element order, the first element with a face taking it
+  struct KeyHash {
+    std::size_t operator()(const std::array<int, 4>& k) const {
+      std::size_t h = 0;
+      for (int v : k) h = h * 1000003u ^ static_cast<std::size_t>(v + 1);
+      return h;
     }
-  return false;
+  };
+  std::unordered_map<std::array<int, 4>, std::vector<std::size_t>, KeyHash> wanted;
+  std::vector<int> nn(nodes.size());
+  for (std::size_t q = 0; q < nodes.size(); ++q) {
+    std::array<int, 4> s = nodes[q];
+    std::sort(s.begin(), s.end());
+    nn[q] = std::unique(s.begin(), s.end()) - s.begin() == 3 ? 3 : 4;
+    wanted[sorted_key(nodes[q], nn[q])].push_back(q);
+  }
+  std::vector<ElementFace> out(nodes.size());
+  found.assign(nodes.size(), 0);
+  std::size_t left = nodes.size();
+  for (std::size_t k = 0; k < model.blocks.size() && left > 0; ++k)
+    for (std::size_t e = 0; e < model.blocks[k].size() && left > 0; ++e)
+      for_each_face(model, k, e, [&](const ElementFace& f) {
+        const auto it = wanted.find(sorted_key(f.nodes, f.num_nodes));
+        if (it == wanted.end()) return;
+        for (std::size_t q : it->second)
+          if (!found[q] && nn[q] == f.num_nodes) {
+            out[q] = f;
+            orient(model, model.blocks[k], e, out[q]);
+            found[q] = 1;
+            --left;
+          }
+      });
+  return out;
+}
+
+bool find_element_face(const Model& model, const std::array<int, 4>& nodes, ElementFace& out) {
+  std::vector<char> found;
+  const std::vector<ElementFace> f = find_element_faces(model, {nodes}, found);
+  if (found[0]) out = f[0];
+  return found[0] != 0;
 }
 
 double reference_volume(const Model& model, std::size_t block, std::size_t element) {

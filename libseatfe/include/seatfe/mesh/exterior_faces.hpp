@@ -28,6 +28,12 @@ std::vector<ElementFace> exterior_faces(const Model& model, const std::vector<Id
 /// oriented outward; false when no element has such a face.
 bool find_element_face(const Model& model, const std::array<int, 4>& nodes, ElementFace& out);
 
+/// find_element_face for each node list, in one pass over the elements (O(elements + lists));
+/// found[k] is false where no element has list k's face.
+std::vector<ElementFace> find_element_faces(const Model& model,
+                                            const std::vector<std::array<int, 4>>& nodes,
+                                            std::vector<char>& found);
+
 /// Volume of element e of block b in the reference configuration (tetrahedral split).
 double reference_volume(const Model& model, std::size_t block, std::size_t element);
 
