@@ -125,42 +125,33 @@ TEST(QuasiStatic, IndefiniteIteratesTakeTheStepStartsFactor) {
   EXPECT_NEAR(r.reactions.back().force.z(), expect, 1e-4 * std::abs(expect));
 }
 
-// GMRES preconditioned by the factor's single-precision substitutions (QS-3c) converges to the
-// same equilibrium: the reaction of the closed form to 1e-5 and the double run's to 1e-6.
-TEST(QuasiStatic, SinglePrecisionSubstitutionKeepsTheAnswer) {
+// The compression block with a precision option of the preconditioner off and on: the same
+// equilibrium, the reaction of the closed form to 1e-5 and the run without it to 1e-6.
+void keeps_the_answer(bool solve::QuasiStaticOptions::*option) {
   const Model m = compression_block(1);
   double F[2] = {0.0, 0.0};
-  for (int single = 0; single < 2; ++single) {
+  for (int on = 0; on < 2; ++on) {
     solve::QuasiStaticOptions o;
     o.tolerance = 1e-8;
-    o.single_precision_substitution = single == 1;
+    o.*option = on == 1;
     solve::QuasiStaticSolver qs(m, o);
     const auto r = qs.run();
     ASSERT_TRUE(r.ok) << r.error;
-    F[single] = r.reactions.back().force.z();
+    F[on] = r.reactions.back().force.z();
   }
   const double expect = closed_form_reaction(0.001, 0.5, 0.6, 1e4);
   EXPECT_NEAR(F[1], expect, 1e-5 * std::abs(expect));
   EXPECT_NEAR(F[1], F[0], 1e-6 * std::abs(F[0]));
 }
 
-// The factorisation in single precision (QS-3f) as the preconditioner: the same equilibrium,
-// the closed form's reaction to 1e-5 and the double factorisation's to 1e-6.
+// GMRES preconditioned by the factor's single-precision substitutions (QS-3c)
+TEST(QuasiStatic, SinglePrecisionSubstitutionKeepsTheAnswer) {
+  keeps_the_answer(&solve::QuasiStaticOptions::single_precision_substitution);
+}
+
+// the factorisation in single precision (QS-3f) as the preconditioner
 TEST(QuasiStatic, FloatFactorisationKeepsTheAnswer) {
-  const Model m = compression_block(1);
-  double F[2] = {0.0, 0.0};
-  for (int single = 0; single < 2; ++single) {
-    solve::QuasiStaticOptions o;
-    o.tolerance = 1e-8;
-    o.float_factorisation = single == 1;
-    solve::QuasiStaticSolver qs(m, o);
-    const auto r = qs.run();
-    ASSERT_TRUE(r.ok) << r.error;
-    F[single] = r.reactions.back().force.z();
-  }
-  const double expect = closed_form_reaction(0.001, 0.5, 0.6, 1e4);
-  EXPECT_NEAR(F[1], expect, 1e-5 * std::abs(expect));
-  EXPECT_NEAR(F[1], F[0], 1e-6 * std::abs(F[0]));
+  keeps_the_answer(&solve::QuasiStaticOptions::float_factorisation);
 }
 
 // Foam under a dead load: tau(eps) = m g / A (as the explicit test), within 1 %; with

@@ -85,16 +85,10 @@ class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
   detail::SupernodalView view() const {
     detail::SupernodalView v;
     const cholmod_factor* L = m_cholmodFactor;
-    if (!L || !L->is_super || !L->is_ll || L->xtype != CHOLMOD_REAL || L->dtype != CHOLMOD_DOUBLE ||
-        L->itype != CHOLMOD_INT || L->minor < L->n)
+    if (!L || !L->is_ll || L->xtype != CHOLMOD_REAL || L->dtype != CHOLMOD_DOUBLE ||
+        L->minor < L->n)
       return v;
-    v.n = static_cast<int>(L->n);
-    v.nsuper = static_cast<int>(L->nsuper);
-    v.perm = static_cast<const int*>(L->Perm);
-    v.super = static_cast<const int*>(L->super);
-    v.pi = static_cast<const int*>(L->pi);
-    v.px = static_cast<const int*>(L->px);
-    v.rows = static_cast<const int*>(L->s);
+    v = symbolic();
     v.x = static_cast<const double*>(L->x);
     return v;
   }
