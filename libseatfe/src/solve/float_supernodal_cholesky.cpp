@@ -38,35 +38,26 @@ void FloatSupernodalCholesky::analyse(const SupernodalView& L, const int* Ap, co
   std::vector<int> iperm(static_cast<std::size_t>(n_));
   for (int k = 0; k < n_; ++k) iperm[perm_[k]] = k;
   // A's entry (i, j), i >= j, is the permuted matrix's (iperm i, iperm j): in the factor's
-  // column min of the two, row max; grouped by supernode to find its row's place there
+  // column min of the two, row max, found in that column's supernode's row list (ascending)
   const long nnz = Ap[n_];
   dest_.assign(static_cast<std::size_t>(nnz), -1);
   diag_.assign(static_cast<std::size_t>(nnz), 0);
-  std::vector<long> start(static_cast<std::size_t>(nsuper_) + 1, 0), entry;
   for (int j = 0; j < n_; ++j)
-    for (int p = Ap[j]; p < Ap[j + 1]; ++p)
-      if (Ai[p] >= j) ++start[col_super_[std::min(iperm[Ai[p]], iperm[j])] + 1];
-  for (int s = 0; s < nsuper_; ++s) start[s + 1] += start[s];
-  entry.resize(static_cast<std::size_t>(start[nsuper_]));
-  std::vector<long> fill(start.begin(), start.end() - 1);
-  for (int j = 0; j < n_; ++j)
-    for (int p = Ap[j]; p < Ap[j + 1]; ++p)
-      if (Ai[p] >= j) entry[fill[col_super_[std::min(iperm[Ai[p]], iperm[j])]]++] = p;
-  map_.assign(static_cast<std::size_t>(n_), -1);
-  std::vector<int> colof(static_cast<std::size_t>(nnz));  // each entry's original column
-  for (int j = 0; j < n_; ++j)
-    for (int p = Ap[j]; p < Ap[j + 1]; ++p) colof[p] = j;
-  for (int s = 0; s < nsuper_; ++s) {
-    const int nsrow = pi_[s + 1] - pi_[s];
-    for (int i = 0; i < nsrow; ++i) map_[rows_[pi_[s] + i]] = i;
-    for (long q = start[s]; q < start[s + 1]; ++q) {
-      const long p = entry[q];
-      const int a = iperm[Ai[p]], b = iperm[colof[p]];
-      const int col = std::min(a, b), row = std::max(a, b);
-      dest_[p] = px_[s] + static_cast<long>(col - super_[s]) * nsrow + map_[row];
+    for (int p = Ap[j]; p < Ap[j + 1]; ++p) {
+      if (Ai[p] < j) continue;
+      const int a = iperm[Ai[p]], b = iperm[j];
+      const int col = std::min(a, b), row = std::max(a, b), s = col_super_[col];
+      const int* first = rows_.data() + pi_[s];
+      const int* last = rows_.data() + pi_[s + 1];
+      const int* at = std::lower_bound(first, last, row);
+      if (at == last || *at != row) {  // not this analysis's pattern: no float factor
+        clear();
+        return;
+      }
+      dest_[p] = px_[s] + static_cast<long>(col - super_[s]) * (last - first) + (at - first);
       diag_[p] = a == b;
     }
-  }
+  map_.assign(static_cast<std::size_t>(n_), -1);
   x_.assign(static_cast<std::size_t>(px_[nsuper_]), 0.0f);
   head_.assign(static_cast<std::size_t>(nsuper_), -1);
   next_.assign(static_cast<std::size_t>(nsuper_), -1);

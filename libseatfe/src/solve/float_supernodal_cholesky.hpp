@@ -15,6 +15,7 @@ class FloatSupernodalCholesky {
   /// Takes the symbolic factor L of A(P, P) (its x unused) and A's pattern (compressed
   /// columns, n x n, sorted or not; only the entries on and below the diagonal are read, as
   /// CHOLMOD reads a lower symmetric matrix): where each of A's entries goes in the factor.
+  /// An entry outside the factor's rows leaves it not analysed().
   void analyse(const SupernodalView& L, const int* Ap, const int* Ai);
   /// Factorises A + shift |diag A| (A's values in the analysed pattern's order). Returns L.n
   /// when every pivot was positive, else the factor column (of the permuted order) whose

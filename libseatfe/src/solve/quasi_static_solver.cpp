@@ -264,8 +264,8 @@ class Preconditioner {
   /// the 4 nnz(L) of a forward and back substitution); 0 when unknown (not the supernodal LLT)
   double solves_per_factor() const { return use_ldlt_ ? 0.0 : solves_per_factor_; }
   /// v <- K^-1 v by the factor; `exact`: by the double factor even where the substitutions
-  /// read its values rounded to float (the linear predictor's step is taken as it comes, no
-  /// GMRES behind it)
+  /// read its values rounded to float, or refined in double after a float factorisation (the
+  /// linear predictor's step is taken as it comes, no GMRES behind it)
   void solve(Eigen::Map<Eigen::VectorXd> v, bool exact = false) {
     if (exact && in_float_ && single_factor_.valid()) {
       refine(v);
