@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <map>
 #include <set>
-#include <unordered_map>
 
 namespace seatfe {
 
@@ -92,16 +91,10 @@ std::vector<ElementFace> exterior_faces(const Model& model, const std::vector<Id
 std::vector<ElementFace> find_element_faces(const Model& model,
                                             const std::vector<std::array<int, 4>>& nodes,
                                             std::vector<char>& found) {
-  // the requested faces by their sorted nodes (a triangle: three distinct nodes), then one
-  // pass over the elements in block and element order, the first element with a face taking it
-  struct KeyHash {
-    std::size_t operator()(const std::array<int, 4>& k) const {
-      std::size_t h = 0;
-      for (int v : k) h = h * 1000003u ^ static_cast<std::size_t>(v + 1);
-      return h;
-    }
-  };
-  std::unordered_map<std::array<int, 4>, std::vector<std::size_t>, KeyHash> wanted;
+  // the requested faces by their sorted nodes (as exterior_faces keys them; a triangle: three
+  // distinct nodes), then one pass over the elements in block and element order, the first
+  // element with a face taking it
+  std::map<std::array<int, 4>, std::vector<std::size_t>> wanted;
   std::vector<int> nn(nodes.size());
   for (std::size_t q = 0; q < nodes.size(); ++q) {
     std::array<int, 4> s = nodes[q];
