@@ -5,7 +5,8 @@
 // as a seatfe (LS-DYNA keyword) deck, runs both on this machine, checks the top reactions agree
 // within 1 % (closed form -21.766 N), and prints the wall-time ratio; then seatfe alone on 2x,
 // 4x and 8x the element count, with the exponent of time against unknowns.
-// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N] [--first N] (CalculiX from
+// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N] [--first N] [--iterative]
+// (--iterative: the multigrid-preconditioned GMRES instead of the factorisation; CalculiX from
 // the calculix-ccx package)
 #include <sys/utsname.h>
 
@@ -128,12 +129,13 @@ struct SeatfeRun {
   int unknowns, iterations;
 };
 
-SeatfeRun run_seatfe(const std::string& deck) {
+SeatfeRun run_seatfe(const std::string& deck, bool iterative) {
   const double t0 = now();
   const Model m = io::read_keyword_file(deck);
   const double t_read = now();
   solve::QuasiStaticOptions o;
   o.initial_steps = 10;
+  if (iterative) o.linear_solver = solve::LinearSolverKind::Iterative;
   solve::QuasiStaticSolver s(m, o);
   const double t_setup = now();
   const auto r = s.run();
@@ -148,13 +150,15 @@ SeatfeRun run_seatfe(const std::string& deck) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool ccx = true;
+  bool ccx = true, iterative = false;
   int ccx_levels = 1;
   std::size_t max_levels = 4, first_level = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-ccx")
       ccx = false;
+    else if (a == "--iterative")  // the multigrid-preconditioned GMRES (QS-3g)
+      iterative = true;
     else if (a == "--ccx-levels" && i + 1 < argc)
       ccx_levels = std::atoi(argv[++i]);
     else if (a == "--levels" && i + 1 < argc)
@@ -186,7 +190,7 @@ int main(int argc, char** argv) {
     std::snprintf(name, sizeof name, "block_%dx%dx%d", L.nx, L.ny, L.nz);
     const std::string deck = (dir / (std::string(name) + ".k")).string();
     io::write_keyword_file(m, deck);
-    const SeatfeRun sr = run_seatfe(deck);
+    const SeatfeRun sr = run_seatfe(deck, iterative);
     double cfz = NAN, cwall = NAN;
     if (ccx && static_cast<int>(k) < ccx_levels) {
       write_ccx(m, g, (dir / (std::string(name) + ".inp")).string());

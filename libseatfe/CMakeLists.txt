@@ -57,6 +57,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/solve/body_map_product.cpp
   src/solve/supernodal_substitution.cpp
   src/solve/float_supernodal_cholesky.cpp
+  src/solve/smoothed_aggregation.cpp
   src/solve/blas_threads.cpp
   src/solve/quasi_static_solver.cpp
   src/io/card_reader.cpp

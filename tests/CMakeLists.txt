@@ -51,7 +51,7 @@ seatfe_test(test_seating_validation validation study/test_seating_validation.cpp
 seatfe_test(test_study unit study/test_case_setup.cpp)
 seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp solve/test_cavity.cpp
   solve/test_body_map_product.cpp solve/test_supernodal_substitution.cpp solve/test_blas_threads.cpp
-  solve/test_float_supernodal_cholesky.cpp)
+  solve/test_float_supernodal_cholesky.cpp solve/test_smoothed_aggregation.cpp)
 if(SEATFE_BUILD_HARNESS)
   seatfe_test(test_cli harness harness/test_cli.cpp)
   add_dependencies(test_cli seatfe_cli)

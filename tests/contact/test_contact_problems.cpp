@@ -85,18 +85,24 @@ std::vector<double> interior_pressures(const Stack& s, const contact::ContactSys
   return p;
 }
 
+// with the factorisation and with the multigrid GMRES (QS-3g; the contact tangent comes as its
+// lower triangle)
 TEST(FlatPunch, UniformPressureOnMatchingMeshes) {
-  Stack s = stacked_blocks(false, 4);
-  solve::QuasiStaticSolver qs(s.m);
-  const auto r = qs.run();
-  ASSERT_TRUE(r.ok) << r.error;
-  ASSERT_EQ(r.contacts.size(), 1u);
-  // the resultant: p times the area, on the upper (slave) block upward
-  EXPECT_NEAR(r.contacts[0].force_on_slave.z(), s.p * 100.0, 1e-5 * s.p * 100.0);
-  EXPECT_NEAR(r.contacts[0].force_on_master.z(), -s.p * 100.0, 1e-5 * s.p * 100.0);
-  const auto p = interior_pressures(s, *qs.contact());
-  EXPECT_GE(p.size(), 18u);
-  for (double v : p) EXPECT_NEAR(v, s.p, 0.01 * s.p);
+  for (auto kind : {solve::LinearSolverKind::Direct, solve::LinearSolverKind::Iterative}) {
+    Stack s = stacked_blocks(false, 4);
+    solve::QuasiStaticOptions o;
+    o.linear_solver = kind;
+    solve::QuasiStaticSolver qs(s.m, o);
+    const auto r = qs.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.contacts.size(), 1u);
+    // the resultant: p times the area, on the upper (slave) block upward
+    EXPECT_NEAR(r.contacts[0].force_on_slave.z(), s.p * 100.0, 1e-5 * s.p * 100.0);
+    EXPECT_NEAR(r.contacts[0].force_on_master.z(), -s.p * 100.0, 1e-5 * s.p * 100.0);
+    const auto p = interior_pressures(s, *qs.contact());
+    EXPECT_GE(p.size(), 18u);
+    for (double v : p) EXPECT_NEAR(v, s.p, 0.01 * s.p);
+  }
 }
 
 // Node-to-segment penalty contact does not pass the contact patch test on non-matching meshes:

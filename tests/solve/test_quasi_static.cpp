@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "seatfe/core/error.hpp"
@@ -125,15 +126,15 @@ TEST(QuasiStatic, IndefiniteIteratesTakeTheStepStartsFactor) {
   EXPECT_NEAR(r.reactions.back().force.z(), expect, 1e-4 * std::abs(expect));
 }
 
-// The compression block with a precision option of the preconditioner off and on: the same
+// The compression block with an option of the linear solver off and on: the same
 // equilibrium, the reaction of the closed form to 1e-5 and the run without it to 1e-6.
-void keeps_the_answer(bool solve::QuasiStaticOptions::*option) {
+void keeps_the_answer(const std::function<void(solve::QuasiStaticOptions&, bool)>& option) {
   const Model m = compression_block(1);
   double F[2] = {0.0, 0.0};
   for (int on = 0; on < 2; ++on) {
     solve::QuasiStaticOptions o;
     o.tolerance = 1e-8;
-    o.*option = on == 1;
+    option(o, on == 1);
     solve::QuasiStaticSolver qs(m, o);
     const auto r = qs.run();
     ASSERT_TRUE(r.ok) << r.error;
@@ -146,12 +147,20 @@ void keeps_the_answer(bool solve::QuasiStaticOptions::*option) {
 
 // GMRES preconditioned by the factor's single-precision substitutions (QS-3c)
 TEST(QuasiStatic, SinglePrecisionSubstitutionKeepsTheAnswer) {
-  keeps_the_answer(&solve::QuasiStaticOptions::single_precision_substitution);
+  keeps_the_answer(
+      [](solve::QuasiStaticOptions& o, bool on) { o.single_precision_substitution = on; });
 }
 
 // the factorisation in single precision (QS-3f) as the preconditioner
 TEST(QuasiStatic, FloatFactorisationKeepsTheAnswer) {
-  keeps_the_answer(&solve::QuasiStaticOptions::float_factorisation);
+  keeps_the_answer([](solve::QuasiStaticOptions& o, bool on) { o.float_factorisation = on; });
+}
+
+// GMRES preconditioned by the multigrid V-cycle (QS-3g) instead of the factorisation
+TEST(QuasiStatic, MultigridKeepsTheAnswer) {
+  keeps_the_answer([](solve::QuasiStaticOptions& o, bool on) {
+    o.linear_solver = on ? solve::LinearSolverKind::Iterative : solve::LinearSolverKind::Direct;
+  });
 }
 
 // Foam under a dead load: tau(eps) = m g / A (as the explicit test), within 1 %; with

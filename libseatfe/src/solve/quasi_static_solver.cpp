@@ -26,6 +26,7 @@
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
 #include "seatfe/element/pressure_load.hpp"
+#include "smoothed_aggregation.hpp"
 #include "supernodal_substitution.hpp"
 #include "tangent_assembly.hpp"
 
@@ -94,9 +95,10 @@ class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
   }
 };
 
-/// The preconditioner: a factorisation of the tangent (direct) or an incomplete Cholesky
-/// (iterative). The Krylov solver (GMRES) works on the exact tangent, so a stale or approximate
-/// factorisation still gives the exact Newton step (docs/theory/quasi_static.md, QS-3).
+/// The preconditioner: a factorisation of the tangent (direct) or a smoothed-aggregation
+/// multigrid V-cycle (iterative, QS-3g). The Krylov solver (GMRES) works on the exact tangent, so a
+/// stale or approximate factorisation still gives the exact Newton step
+/// (docs/theory/quasi_static.md, QS-3).
 class Preconditioner {
  public:
   Preconditioner(LinearSolverKind k, bool single, bool float_factor)
@@ -112,22 +114,27 @@ class Preconditioner {
   bool factor(const SpMat& K_in, bool shift, double max_shift = 100.0) {
     gave_up_ = false;
     detail::ScopedTimer timer(t_factor);
-    const SerialOpenMP serial;
     ++n_factor;
-    if (kind_ == LinearSolverKind::Iterative) {
-      const SpMat& K = K_in;
-      // contact couples new pairs of nodes: a new sparsity pattern needs a new analysis
-      const bool same = K.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
-                        std::equal(inner_.begin(), inner_.end(), K.innerIndexPtr()) &&
-                        std::equal(outer_.begin(), outer_.end(), K.outerIndexPtr());
-      if (!same) {
-        inner_.assign(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros());
-        outer_.assign(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1);
-        ic_.analyzePattern(K);
-      }
-      ic_.factorize(K);
-      return ic_.info() == Eigen::Success;
+    if (kind_ == LinearSolverKind::Iterative) {  // the multigrid hierarchy, in parallel (QS-3g)
+      // the elements' tangent alone is stored whole, the extended one (contact, bodies) as its
+      // lower triangle
+      bool lower = true;
+      for (Eigen::Index j = 0; j < K_in.outerSize() && lower; ++j)
+        for (SpMat::InnerIterator it(K_in, j); it; ++it)
+          if (it.row() < j) {
+            lower = false;
+            break;
+          }
+      if (lower) amg_full_ = K_in.selfadjointView<Eigen::Lower>();
+      const SpMat& K = lower ? amg_full_ : K_in;
+      const bool ok = amg_.setup(K);
+      amg_K_ = ok ? &K : nullptr;  // for the exact solve that may follow
+      if (std::getenv("SEATFE_QS_DEBUG"))
+        std::fprintf(stderr, "multigrid: %d levels, operator complexity %.2f%s%s\n", amg_.levels(),
+                     amg_.operator_complexity(), ok ? "" : "; ", amg_.error().c_str());
+      return ok;
     }
+    const SerialOpenMP serial;
     // contact couples new pairs of nodes as slave nodes move between master facets (QS-3b):
     // the analysed pattern is the union of the tangents' patterns since the last analysis; a
     // tangent inside it is factorised with that analysis, its missing entries zero; the few
@@ -256,6 +263,11 @@ class Preconditioner {
   bool gave_up() const { return gave_up_; }
   /// a tangent of this run was positive definite, unshifted
   bool had_definite() const { return had_definite_; }
+  /// the equations' nodes and the nodes' positions, for the multigrid's aggregates and near
+  /// null space (QS-3g); node -1 for a rigid body's equation, its component 0-5
+  void set_nodes(std::vector<int> node, std::vector<int> component, std::vector<double> xyz) {
+    amg_.set_nodes(std::move(node), std::move(component), std::move(xyz));
+  }
   /// the last factorised tangent was not positive definite (LDL^T was used)
   bool indefinite() const { return use_ldlt_ || shifted_; }
   /// the shift s of the factor in use (K + s |diag K|; 0: none)
@@ -271,9 +283,19 @@ class Preconditioner {
       refine(v);
       return;
     }
+    if (kind_ == LinearSolverKind::Iterative) {
+      if (exact && amg_K_)
+        conjugate_gradients(v);
+      else {
+        ++n_solve;
+        detail::ScopedTimer timer(t_solve);
+        amg_.apply(v.data());
+      }
+      return;
+    }
     ++n_solve;
     detail::ScopedTimer timer(t_solve);
-    if (kind_ != LinearSolverKind::Iterative && !use_ldlt_) {  // on their own threads (QS-3e)
+    if (!use_ldlt_) {  // on their own threads (QS-3e)
       if (single_factor_.valid() && !exact) {
         single_factor_.solve(v.data());
         return;
@@ -287,15 +309,44 @@ class Preconditioner {
     // one right-hand side: memory-bound triangular solves, whose BLAS threads only wake to
     // compete with this process's own (QS-3d)
     const detail::ScopedBlasThreads blas(1);
-    if (kind_ == LinearSolverKind::Iterative)
-      v = ic_.solve(Eigen::VectorXd(v));
-    else if (use_ldlt_)
+    if (use_ldlt_)
       v = ldlt_.solve(Eigen::VectorXd(v));
     else
       v = llt_.solve(Eigen::VectorXd(v));
   }
 
  private:
+  /// v <- K^-1 v by conjugate gradients on the tangent given to the last factor(), each
+  /// iteration preconditioned by a V-cycle, to 1e-8 of v (the linear predictor's step,
+  /// QS-3g); stops at a non-positive curvature (an indefinite tangent) with what it has
+  void conjugate_gradients(Eigen::Map<Eigen::VectorXd> v) {
+    const SpMat& K = *amg_K_;
+    const Eigen::Index n = v.size();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), r = v, z = r, Kp(n);
+    auto precondition = [&](Eigen::VectorXd& w) {
+      ++n_solve;
+      detail::ScopedTimer timer(t_solve);
+      amg_.apply(w.data());
+    };
+    precondition(z);
+    Eigen::VectorXd p = z;
+    double rz = r.dot(z);
+    const double r0 = r.norm();
+    for (int it = 0; it < 1000 && r.norm() > 1e-8 * r0; ++it) {
+      Kp.noalias() = K * p;  // both triangles stored
+      const double pKp = p.dot(Kp);
+      if (!(pKp > 0.0)) break;
+      const double a = rz / pKp;
+      x += a * p;
+      r -= a * Kp;
+      z = r;
+      precondition(z);
+      const double rz1 = r.dot(z);
+      p = z + (rz1 / rz) * p;
+      rz = rz1;
+    }
+    v = x;
+  }
   /// v <- S^-1 v for the factorised S = K + s |diag K| by the float factor and iterative
   /// refinement in double (QS-3f): x += M^-1 (v - S x) until the residual is 1e-10 of v's
   /// (each sweep cuts it by the float factor's error), 12 sweeps at most
@@ -365,10 +416,11 @@ class Preconditioner {
   bool gave_up_ = false;
   bool needed_shift_ = false;  // a tangent of the run was factorised shifted
   double shift_ = 0.0;         // the last factorisation's shift
-  std::vector<int> inner_, outer_;
   SupernodalLLT llt_;
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt_;
-  Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
+  detail::SmoothedAggregation amg_;
+  const SpMat* amg_K_ = nullptr;
+  SpMat amg_full_;  // the tangent whole, where it came as its lower triangle
 };
 
 using detail::kFree;
@@ -514,6 +566,17 @@ struct QuasiStaticSolver::Impl {
     }
     conv_xc = xc0;
     conv_R = R_step;
+    if (o.linear_solver == LinearSolverKind::Iterative) {
+      std::vector<int> node(neq, -1), comp(neq, 0);
+      for (int k = 0; k < nfree; ++k) node[k] = free_dofs[k] / 3, comp[k] = free_dofs[k] % 3;
+      for (const auto& e : body_eq)
+        for (int c = 0; c < 6; ++c)
+          if (e[c] >= 0) comp[e[c]] = c;
+      std::vector<double> xyz(3 * nn);
+      for (std::size_t i = 0; i < nn; ++i)
+        for (int c = 0; c < 3; ++c) xyz[3 * i + c] = model.coords[i][c];
+      prec.set_nodes(std::move(node), std::move(comp), std::move(xyz));
+    }
     joint_moment.assign(disc.bodies.size(), Vec3::Zero());
     arm_stiffness.assign(disc.bodies.size(), Mat3::Zero());
     rot_map.assign(disc.bodies.size(), Mat3::Identity());
@@ -1364,7 +1427,10 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
   KINSetPreconditioner(kmem, Impl::psetup, Impl::psolve);
   KINSetNumMaxIters(kmem, s.opt.max_iterations);
   KINSetMaxSetupCalls(kmem, 1);  // psetup every Newton iteration; it decides to refactor
-  s.reuse_limit = s.opt.linear_solver == LinearSolverKind::Direct ? 25 : 0;
+  // the factor or the multigrid hierarchy kept while a Newton iteration needs at most 25 GMRES
+  // iterations with it (peer block 24 x 24 x 12, multigrid: rebuilt at every iteration 29
+  // set-ups and 21.9 s, kept so 4 and 12.3 s; QS-3, QS-3g)
+  s.reuse_limit = 25;
   {
     const char* dbg = std::getenv("SEATFE_QS_DEBUG");  // 2: KINSOL's own per-iteration lines
     KINSetPrintLevel(kmem, dbg && std::atoi(dbg) >= 2 ? 2 : 0);

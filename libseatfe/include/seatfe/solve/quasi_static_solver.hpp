@@ -14,8 +14,11 @@
 namespace seatfe::solve {
 
 enum class LinearSolverKind {
-  Direct,     ///< sparse Cholesky (CHOLMOD supernodal) of the tangent, reused as preconditioner
-  Iterative,  ///< preconditioned conjugate gradients with an incomplete Cholesky preconditioner
+  Direct,  ///< sparse Cholesky (CHOLMOD supernodal) of the tangent, reused as preconditioner
+  /// GMRES preconditioned by one V-cycle of smoothed-aggregation multigrid (QS-3g): memory
+  /// and set-up linear in the model's size, for models too large to factorise; slower than
+  /// Direct up to the peer benchmark's largest mesh (see bench/README.md)
+  Iterative,
 };
 
 struct QuasiStaticOptions {
