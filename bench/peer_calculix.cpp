@@ -5,7 +5,8 @@
 // as a seatfe (LS-DYNA keyword) deck, runs both on this machine, checks the top reactions agree
 // within 1 % (closed form -21.766 N), and prints the wall-time ratio; then seatfe alone on 2x,
 // 4x and 8x the element count, with the exponent of time against unknowns.
-// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N] [--first N] [--iterative]
+// Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N (1-5, default 4)]
+// [--first N] [--iterative]
 // (--iterative: the multigrid-preconditioned GMRES instead of the factorisation; CalculiX from
 // the calculix-ccx package)
 #include <sys/utsname.h>
@@ -179,7 +180,10 @@ int main(int argc, char** argv) {
   std::printf("closed form top reaction: -21.766 N (peers.md)\n\n");
   std::printf("%-10s %8s %9s %12s %12s %9s %10s %10s %8s\n", "mesh", "elements", "unknowns",
               "seatfe Fz", "ccx Fz", "diff %", "seatfe s", "ccx s", "ratio");
-  std::vector<Level> levels = {{24, 24, 12}, {30, 30, 15}, {38, 38, 19}, {48, 48, 24}};
+  // the four meshes (1x, 2x, 4x, 8x the elements), and with --levels 5 a fifth at 16x
+  // (past the direct and multigrid paths' crossover, QS-3g)
+  std::vector<Level> levels = {
+      {24, 24, 12}, {30, 30, 15}, {38, 38, 19}, {48, 48, 24}, {60, 60, 30}};
   levels.resize(std::clamp<std::size_t>(max_levels, 1, levels.size()));
   std::vector<double> logn, logt;
   for (std::size_t k = std::max<std::size_t>(first_level, 1) - 1; k < levels.size(); ++k) {
