@@ -6,9 +6,9 @@
 // within 1 % (closed form -21.766 N), and prints the wall-time ratio; then seatfe alone on 2x,
 // 4x and 8x the element count, with the exponent of time against unknowns.
 // Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N (1-5, default 4)]
-// [--first N] [--iterative]
-// (--iterative: the multigrid-preconditioned GMRES instead of the factorisation; CalculiX from
-// the calculix-ccx package)
+// [--first N] [--iterative | --direct]
+// (default: the solver's automatic choice, QS-3h; --iterative: the multigrid-preconditioned
+// GMRES on every mesh, --direct the factorisation; CalculiX from the calculix-ccx package)
 #include <sys/utsname.h>
 
 #include <algorithm>
@@ -128,16 +128,19 @@ double ccx_reaction(const std::string& dat) {
 struct SeatfeRun {
   double wall, reaction;
   int unknowns, iterations;
+  std::string solver;  // the linear solver used ("direct" or "multigrid")
 };
 
-SeatfeRun run_seatfe(const std::string& deck, bool iterative) {
+SeatfeRun run_seatfe(const std::string& deck, solve::LinearSolverKind kind) {
   const double t0 = now();
   const Model m = io::read_keyword_file(deck);
   const double t_read = now();
   solve::QuasiStaticOptions o;
   o.initial_steps = 10;
-  if (iterative) o.linear_solver = solve::LinearSolverKind::Iterative;
+  o.linear_solver = kind;
   solve::QuasiStaticSolver s(m, o);
+  if (!s.linear_solver_choice().empty())
+    std::fprintf(stderr, "seatfe: linear solver %s\n", s.linear_solver_choice().c_str());
   const double t_setup = now();
   const auto r = s.run();
   const double wall = now() - t0;
@@ -146,12 +149,16 @@ SeatfeRun run_seatfe(const std::string& deck, bool iterative) {
   if (!r.ok) std::fprintf(stderr, "seatfe failed: %s\n", r.error.c_str());
   int its = 0;
   for (const auto& st : s.steps()) its += st.iterations;
-  return {wall, r.reactions.back().force.z(), static_cast<int>(3 * m.num_nodes()), its};
+  return {wall, r.reactions.back().force.z(), static_cast<int>(3 * m.num_nodes()), its,
+          s.linear_solver() == solve::LinearSolverKind::Iterative ? "multigrid" : "direct"};
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool ccx = true, iterative = false;
+  bool ccx = true;
+  // the default: the direct solver unless the factor's predicted cost is past the multigrid's
+  // crossover (QS-3h)
+  solve::LinearSolverKind kind = solve::LinearSolverKind::Automatic;
   int ccx_levels = 1;
   std::size_t max_levels = 4, first_level = 1;
   for (int i = 1; i < argc; ++i) {
@@ -159,7 +166,9 @@ int main(int argc, char** argv) {
     if (a == "--no-ccx")
       ccx = false;
     else if (a == "--iterative")  // the multigrid-preconditioned GMRES (QS-3g)
-      iterative = true;
+      kind = solve::LinearSolverKind::Iterative;
+    else if (a == "--direct")  // the factorisation on every mesh
+      kind = solve::LinearSolverKind::Direct;
     else if (a == "--ccx-levels" && i + 1 < argc)
       ccx_levels = std::atoi(argv[++i]);
     else if (a == "--levels" && i + 1 < argc)
@@ -178,8 +187,8 @@ int main(int argc, char** argv) {
   std::printf("peer benchmark: Neo-Hookean block, 40 %% compression, 10 increments (%s %s)\n",
               u.sysname, u.release);
   std::printf("closed form top reaction: -21.766 N (peers.md)\n\n");
-  std::printf("%-10s %8s %9s %12s %12s %9s %10s %10s %8s\n", "mesh", "elements", "unknowns",
-              "seatfe Fz", "ccx Fz", "diff %", "seatfe s", "ccx s", "ratio");
+  std::printf("%-10s %8s %9s %12s %12s %9s %10s %10s %8s  %s\n", "mesh", "elements", "unknowns",
+              "seatfe Fz", "ccx Fz", "diff %", "seatfe s", "ccx s", "ratio", "linear solver");
   // the four meshes (1x, 2x, 4x, 8x the elements), and with --levels 5 a fifth at 16x
   // (past the direct and multigrid paths' crossover, QS-3g)
   std::vector<Level> levels = {
@@ -194,7 +203,7 @@ int main(int argc, char** argv) {
     std::snprintf(name, sizeof name, "block_%dx%dx%d", L.nx, L.ny, L.nz);
     const std::string deck = (dir / (std::string(name) + ".k")).string();
     io::write_keyword_file(m, deck);
-    const SeatfeRun sr = run_seatfe(deck, iterative);
+    const SeatfeRun sr = run_seatfe(deck, kind);
     double cfz = NAN, cwall = NAN;
     if (ccx && static_cast<int>(k) < ccx_levels) {
       write_ccx(m, g, (dir / (std::string(name) + ".inp")).string());
@@ -207,10 +216,11 @@ int main(int argc, char** argv) {
       }
     }
     std::printf(
-        "%-10s %8zu %9d %12.4f %12.4f %9.3f %10.3f %10.3f %8.1f\n",
+        "%-10s %8zu %9d %12.4f %12.4f %9.3f %10.3f %10.3f %8.1f  %s\n",
         (std::to_string(L.nx) + "x" + std::to_string(L.ny) + "x" + std::to_string(L.nz)).c_str(),
         m.num_elements(), sr.unknowns, sr.reaction, cfz,
-        100.0 * (sr.reaction - cfz) / std::abs(cfz), sr.wall, cwall, cwall / sr.wall);
+        100.0 * (sr.reaction - cfz) / std::abs(cfz), sr.wall, cwall, cwall / sr.wall,
+        sr.solver.c_str());
     std::fflush(stdout);
     logn.push_back(std::log(sr.unknowns));
     logt.push_back(std::log(sr.wall));

@@ -49,6 +49,9 @@ void help() {
       "  --iterative           quasi-static: GMRES with a smoothed-aggregation multigrid\n"
       "                        preconditioner instead of the sparse Cholesky (for models too\n"
       "                        large to factorise)\n"
+      "  --direct              quasi-static: the sparse Cholesky whatever the model's size\n"
+      "                        (default: the Cholesky unless its predicted cost or memory is\n"
+      "                        past the multigrid's crossover; the choice is reported)\n"
       "  --no-vtu              write only the summary\n"
       "  --lcm URL             publish solver status and support forces live over LCM\n"
       "                        (loopback only: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT)\n"
@@ -67,7 +70,8 @@ int solve_command(const std::vector<std::string>& args) {
   std::string deck, out;
   io::ReadOptions ro;
   int threads = 0;
-  bool quiet = false, vtu = true, force_qs = false, force_ex = false, iterative = false;
+  bool quiet = false, vtu = true, force_qs = false, force_ex = false, iterative = false,
+       direct = false;
   int steps = 0;
   std::string lcm_url, lcm_config, lcm_trial = "run";
   double lcm_rate = 10.0;
@@ -92,6 +96,8 @@ int solve_command(const std::vector<std::string>& args) {
         force_ex = true;
       } else if (a == "--iterative") {
         iterative = true;
+      } else if (a == "--direct") {
+        direct = true;
       } else if (a == "--steps") {
         steps = std::stoi(in.value("a number"));
         if (steps < 1) throw std::invalid_argument("--steps needs a positive number");
@@ -161,10 +167,15 @@ int solve_command(const std::vector<std::string>& args) {
     std::fprintf(stderr, "seatfe solve: --quasi-static and --explicit exclude each other\n");
     return kUsage;
   }
+  if (iterative && direct) {
+    std::fprintf(stderr, "seatfe solve: --iterative and --direct exclude each other\n");
+    return kUsage;
+  }
   const bool quasi_static = force_qs || (model.controls.implicit && !force_ex);
   try {
     solve::RunResult r;
     std::vector<double> u_final, v_final;
+    std::string linear_solver, linear_choice;  // quasi-static: the solver and why (QS-3h)
     // the live publisher, when asked for, beside the VTU sink
     auto run_with_lcm = [&](auto& solver, auto& sink) {
       if (lcm_url.empty()) return solver.run(&sink);
@@ -190,6 +201,8 @@ int solve_command(const std::vector<std::string>& args) {
       info.error = r.error;
       info.threads = omp_get_max_threads();
       info.solver = quasi_static ? "quasi-static" : "explicit";
+      info.linear_solver = linear_solver;
+      info.linear_solver_choice = linear_choice;
       info.pushed_out = pushed.size();
       if (const auto* cs = solver.contact()) info.initial_penetrations = cs->initial_penetrations();
       info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -234,14 +247,20 @@ int solve_command(const std::vector<std::string>& args) {
     if (quasi_static) {
       solve::QuasiStaticOptions qo;
       qo.threads = threads;
-      qo.linear_solver =
-          iterative ? solve::LinearSolverKind::Iterative : solve::LinearSolverKind::Direct;
+      qo.linear_solver = iterative ? solve::LinearSolverKind::Iterative
+                         : direct  ? solve::LinearSolverKind::Direct
+                                   : solve::LinearSolverKind::Automatic;
       qo.initial_steps = steps > 0 ? steps : solve::initial_steps_of(model);
       solve::QuasiStaticSolver solver(model, qo);
       Sink<solve::QuasiStaticSolver> sink(model, solver, out_dir, name, vtu, tp);
       if (!quiet)
         std::fprintf(stderr, "seatfe solve: %s: %zu nodes, %zu elements, quasi-static, %d steps\n",
                      deck.c_str(), model.num_nodes(), model.num_elements(), qo.initial_steps);
+      linear_solver =
+          solver.linear_solver() == solve::LinearSolverKind::Iterative ? "multigrid" : "direct";
+      linear_choice = solver.linear_solver_choice();
+      if (!quiet && !linear_choice.empty())
+        std::fprintf(stderr, "seatfe solve: linear solver %s\n", linear_choice.c_str());
       r = run_with_lcm(solver, sink);
       v_final.assign(solver.displacement().size(), 0.0);
       return report(solver, sink);

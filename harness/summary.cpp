@@ -80,6 +80,9 @@ void write_summary(const std::string& path, const Model& model, const solve::Run
     j.end_object();
   }
   j.end_array();
+  if (!info.linear_solver.empty()) j.value("linear_solver", info.linear_solver);
+  if (!info.linear_solver_choice.empty())
+    j.value("linear_solver_choice", info.linear_solver_choice);
   j.value("threads", static_cast<long>(info.threads));
   j.value("wall_time_s", info.wall_s);
   j.end_object();

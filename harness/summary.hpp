@@ -16,7 +16,9 @@ struct SummaryInfo {
   double wall_s = 0.0;
   int threads = 1;
   std::string solver = "explicit";
-  std::size_t pushed_out = 0;  ///< slave nodes moved onto their surface before the run
+  std::string linear_solver;         ///< quasi-static: "direct" or "multigrid"
+  std::string linear_solver_choice;  ///< why, where the solver chose (QS-3h)
+  std::size_t pushed_out = 0;        ///< slave nodes moved onto their surface before the run
   std::vector<contact::InitialPenetration> initial_penetrations;  ///< kept as the baseline
 };
 

@@ -93,7 +93,19 @@ TEST(Cli, QuasiStaticSolveOfTheExampleDeck) {
   const std::string js = slurp(out + "/summary.json");
   EXPECT_NE(js.find("\"solver\": \"quasi-static\""), std::string::npos) << js;
   EXPECT_NE(js.find("\"load_steps\": 10"), std::string::npos) << js;
+  // the automatic choice of the linear solver (QS-3h) and its reason
+  EXPECT_NE(js.find("\"linear_solver\": \"direct\""), std::string::npos) << js;
+  EXPECT_NE(js.find("\"linear_solver_choice\": \"direct: the factor "), std::string::npos) << js;
   EXPECT_EQ(run("solve " + deck + " --quasi-static --explicit").code, 1);
+  EXPECT_EQ(run("solve " + deck + " --quasi-static --iterative --direct").code, 1);
+  // forced, the multigrid: the same reaction, no reason
+  const CliRun mg =
+      run("solve " + deck + " --quasi-static --iterative --out " + out + " --quiet --no-vtu");
+  ASSERT_EQ(mg.code, 0) << mg.out;
+  EXPECT_NE(mg.out.find("spc set 1: (0, 0, 39.24) N"), std::string::npos) << mg.out;
+  const std::string jm = slurp(out + "/summary.json");
+  EXPECT_NE(jm.find("\"linear_solver\": \"multigrid\""), std::string::npos) << jm;
+  EXPECT_EQ(jm.find("linear_solver_choice"), std::string::npos) << jm;
 }
 
 TEST(Cli, SkipUnsupportedRunsAndListsThem) {

@@ -163,6 +163,36 @@ TEST(QuasiStatic, MultigridKeepsTheAnswer) {
   });
 }
 
+// Automatic (the default, QS-3h): the direct solver while CHOLMOD's analysis predicts a cheap
+// enough and small enough factor, the multigrid past either limit, and the same answer
+TEST(QuasiStatic, AutomaticChoosesBySizeOfTheFactor) {
+  EXPECT_EQ(solve::QuasiStaticOptions{}.linear_solver, solve::LinearSolverKind::Automatic);
+  const Model m = compression_block(1);
+  auto chosen = [&](double flops, double memory) {
+    solve::QuasiStaticOptions o;
+    o.direct_flops_per_equation = flops;
+    o.direct_memory_fraction = memory;
+    solve::QuasiStaticSolver qs(m, o);
+    return std::make_pair(qs.linear_solver(), qs.linear_solver_choice());
+  };
+  const auto by_default = chosen(solve::QuasiStaticOptions{}.direct_flops_per_equation, 0.5);
+  EXPECT_EQ(by_default.first, solve::LinearSolverKind::Direct) << by_default.second;
+  EXPECT_EQ(by_default.second.rfind("direct: the factor ", 0), 0u) << by_default.second;
+  EXPECT_EQ(chosen(1.0, 0.5).first, solve::LinearSolverKind::Iterative);     // too many flops
+  EXPECT_EQ(chosen(1e12, 1e-12).first, solve::LinearSolverKind::Iterative);  // too large
+  EXPECT_EQ(chosen(1.0, 0.5).second.rfind("multigrid: ", 0), 0u);
+  // an explicit kind is kept, whatever the limits, and gives no reason
+  solve::QuasiStaticOptions o;
+  o.linear_solver = solve::LinearSolverKind::Direct;
+  o.direct_flops_per_equation = 1.0;
+  solve::QuasiStaticSolver direct(m, o);
+  EXPECT_EQ(direct.linear_solver(), solve::LinearSolverKind::Direct);
+  EXPECT_TRUE(direct.linear_solver_choice().empty());
+  // the multigrid by the limit reaches the direct run's answer
+  keeps_the_answer(
+      [](solve::QuasiStaticOptions& q, bool on) { q.direct_flops_per_equation = on ? 1.0 : 1e12; });
+}
+
 // Foam under a dead load: tau(eps) = m g / A (as the explicit test), within 1 %; with
 // hysteresis on (HU 0.65, SHAPE 8) since the loading is monotonic.
 TEST(QuasiStatic, FoamDeadLoad) {

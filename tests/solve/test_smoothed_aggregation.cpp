@@ -147,9 +147,10 @@ TEST(SmoothedAggregation, IterationsDoNotGrowWithTheMesh) {
     }
   });
   EXPECT_GT(jacobi, 4 * jf) << "block Jacobi " << jacobi << ", multigrid " << jf;
-  std::printf("CG iterations to 1e-8: multigrid %d (8^3, %d levels), %d (16^3, %d levels); "
-              "block Jacobi %d (16^3)\n",
-              ic, lc, jf, lf, jacobi);
+  std::printf(
+      "CG iterations to 1e-8: multigrid %d (8^3, %d levels), %d (16^3, %d levels); "
+      "block Jacobi %d (16^3)\n",
+      ic, lc, jf, lf, jacobi);
 }
 
 TEST(SmoothedAggregation, VCycleIsSymmetricPositiveDefinite) {

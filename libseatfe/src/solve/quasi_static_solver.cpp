@@ -5,6 +5,7 @@
 #include <omp.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_spfgmr.h>
+#include <unistd.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
@@ -159,24 +160,7 @@ class Preconditioner {
       }
       padded_.makeCompressed();
       pad(K);
-      detail::ScopedTimer analysis(t_analyse);
-      ++n_analyse;
-      llt_.cholmod().print = 0;  // an indefinite tangent is handled below, not reported
-      llt_.analyzePattern(padded_);
-      ldlt_analysed_ = false;
-      // the numeric factorisation in float on CHOLMOD's analysis (QS-3f)
-      float_chol_.clear();
-      if (float_factor_) {
-        const detail::SupernodalView sym = llt_.symbolic();
-        if (sym.nsuper > 0)
-          float_chol_.analyse(sym, padded_.outerIndexPtr(), padded_.innerIndexPtr());
-      }
-      const auto& c = llt_.cholmod();
-      solves_per_factor_ = c.lnz > 0.0 ? c.fl / (4.0 * c.lnz) : 0.0;
-      if (std::getenv("SEATFE_QS_STATS"))  // the factor's size and cost, for tuning
-        std::fprintf(
-            stderr, "cholmod: %ld equations, %ld nonzeros, factor %.0f nonzeros, %.3g flop\n",
-            static_cast<long>(K.rows()), static_cast<long>(padded_.nonZeros()), c.lnz, c.fl);
+      analyse();
     }
     // an indefinite tangent: the supernodal Cholesky of K + s |diag K| for s = 1e-6, 1e-4,
     // 1e-2, 1, 100 (the last two turn negative diagonals positive): GMRES on the exact tangent
@@ -259,6 +243,37 @@ class Preconditioner {
     }
     return use_ldlt_ ? ldlt_.info() == Eigen::Success : true;
   }
+  /// Automatic (QS-3h): CHOLMOD's analysis of K's pattern (kept for the first factor() when
+  /// the direct solver is chosen) predicts the factorisation's flops and the factor's values;
+  /// past either limit the multigrid instead (docs/theory/quasi_static.md QS-3h: the
+  /// factorisation's flops grow as unknowns^2, the multigrid's work as the unknowns). Returns
+  /// the reason, for the report.
+  std::string choose(const SpMat& K, double flops_per_equation, double memory_fraction) {
+    if (kind_ != LinearSolverKind::Automatic) return "";
+    padded_ = K;
+    padded_.makeCompressed();
+    analyse();
+    const auto& c = llt_.cholmod();
+    const double n = std::max<double>(1.0, static_cast<double>(K.rows()));
+    // the factor's values in double, and their float copy that the substitutions read (QS-3c)
+    const double bytes = c.lnz * (single_ ? 12.0 : 8.0);
+    const double memory =
+        static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+    const bool too_slow = c.fl > flops_per_equation * n;
+    const bool too_big = memory > 0.0 && bytes > memory_fraction * memory;
+    kind_ = too_slow || too_big ? LinearSolverKind::Iterative : LinearSolverKind::Direct;
+    if (kind_ == LinearSolverKind::Iterative) padded_ = SpMat();  // no analysis kept
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "%s: the factor %.3g values (%.3g GB, %.0f %% of the memory), %.3g flop per "
+                  "equation (limits %.0f %%, %.3g)",
+                  kind_ == LinearSolverKind::Direct ? "direct" : "multigrid", c.lnz, bytes / 1e9,
+                  memory > 0.0 ? 100.0 * bytes / memory : 0.0, c.fl / n, 100.0 * memory_fraction,
+                  flops_per_equation);
+    return text;
+  }
+  /// Direct or Iterative (Automatic once choose() has run)
+  LinearSolverKind kind() const { return kind_; }
   /// the last factor() stopped at its largest shift, the tangent not factorised
   bool gave_up() const { return gave_up_; }
   /// a tangent of this run was positive definite, unshifted
@@ -274,7 +289,9 @@ class Preconditioner {
   double shift() const { return shifted_ ? shift_ : 0.0; }
   /// solves one factorisation costs, from CHOLMOD's counts (flops of the factorisation over
   /// the 4 nnz(L) of a forward and back substitution); 0 when unknown (not the supernodal LLT)
-  double solves_per_factor() const { return use_ldlt_ ? 0.0 : solves_per_factor_; }
+  double solves_per_factor() const {
+    return use_ldlt_ || kind_ == LinearSolverKind::Iterative ? 0.0 : solves_per_factor_;
+  }
   /// v <- K^-1 v by the factor; `exact`: by the double factor even where the substitutions
   /// read its values rounded to float, or refined in double after a float factorisation (the
   /// linear predictor's step is taken as it comes, no GMRES behind it)
@@ -364,6 +381,27 @@ class Preconditioner {
       x += r;
     }
     v = x;
+  }
+  /// CHOLMOD's symbolic analysis (METIS ordering, supernodes) of padded_'s pattern, and the
+  /// float factorisation's where asked (QS-3f)
+  void analyse() {
+    detail::ScopedTimer analysis(t_analyse);
+    ++n_analyse;
+    llt_.cholmod().print = 0;  // an indefinite tangent is handled in factor(), not reported
+    llt_.analyzePattern(padded_);
+    ldlt_analysed_ = false;
+    float_chol_.clear();
+    if (float_factor_) {
+      const detail::SupernodalView sym = llt_.symbolic();
+      if (sym.nsuper > 0)
+        float_chol_.analyse(sym, padded_.outerIndexPtr(), padded_.innerIndexPtr());
+    }
+    const auto& c = llt_.cholmod();
+    solves_per_factor_ = c.lnz > 0.0 ? c.fl / (4.0 * c.lnz) : 0.0;
+    if (std::getenv("SEATFE_QS_STATS"))  // the factor's size and cost, for tuning
+      std::fprintf(
+          stderr, "cholmod: %ld equations, %ld nonzeros, factor %.0f nonzeros, %.3g flop\n",
+          static_cast<long>(padded_.rows()), static_cast<long>(padded_.nonZeros()), c.lnz, c.fl);
   }
   LinearSolverKind kind_;
   bool single_, float_factor_, in_float_ = false;
@@ -483,6 +521,7 @@ struct QuasiStaticSolver::Impl {
   double t_contact = 0.0, dt_contact = 0.0;
   double t_load = 0.0;  ///< the pseudo-time of the current loads
   Preconditioner prec;
+  std::string linear_choice;  // why Automatic chose the solver (QS-3h)
   std::vector<StepReport> reports;
   // state of the current nonlinear solve
   double eta = 0.0;
@@ -566,17 +605,6 @@ struct QuasiStaticSolver::Impl {
     }
     conv_xc = xc0;
     conv_R = R_step;
-    if (o.linear_solver == LinearSolverKind::Iterative) {
-      std::vector<int> node(neq, -1), comp(neq, 0);
-      for (int k = 0; k < nfree; ++k) node[k] = free_dofs[k] / 3, comp[k] = free_dofs[k] % 3;
-      for (const auto& e : body_eq)
-        for (int c = 0; c < 6; ++c)
-          if (e[c] >= 0) comp[e[c]] = c;
-      std::vector<double> xyz(3 * nn);
-      for (std::size_t i = 0; i < nn; ++i)
-        for (int c = 0; c < 3; ++c) xyz[3 * i + c] = model.coords[i][c];
-      prec.set_nodes(std::move(node), std::move(comp), std::move(xyz));
-    }
     joint_moment.assign(disc.bodies.size(), Vec3::Zero());
     arm_stiffness.assign(disc.bodies.size(), Mat3::Zero());
     rot_map.assign(disc.bodies.size(), Mat3::Identity());
@@ -588,6 +616,20 @@ struct QuasiStaticSolver::Impl {
     u.assign(3 * nn, 0.0);
     x = fint = fext = u;
     asmb = std::make_unique<detail::TangentAssembly>(blocks, nn, eq_ext, next);
+    // the direct or the multigrid solver by the factor's predicted cost (QS-3h)
+    linear_choice =
+        prec.choose(asmb->matrix(), o.direct_flops_per_equation, o.direct_memory_fraction);
+    if (prec.kind() == LinearSolverKind::Iterative) {
+      std::vector<int> node(neq, -1), comp(neq, 0);
+      for (int k = 0; k < nfree; ++k) node[k] = free_dofs[k] / 3, comp[k] = free_dofs[k] % 3;
+      for (const auto& e : body_eq)
+        for (int c = 0; c < 6; ++c)
+          if (e[c] >= 0) comp[e[c]] = c;
+      std::vector<double> xyz(3 * nn);
+      for (std::size_t i = 0; i < nn; ++i)
+        for (int c = 0; c < 3; ++c) xyz[3 * i + c] = model.coords[i][c];
+      prec.set_nodes(std::move(node), std::move(comp), std::move(xyz));
+    }
     by_factor = model.controls.end_time <= 0.0;
     t_end = by_factor ? 1.0 : model.controls.end_time;
     Vec3 lo = model.coords.front(), hi = lo;
@@ -1292,6 +1334,8 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticOptions opti
 }
 QuasiStaticSolver::~QuasiStaticSolver() = default;
 const std::vector<StepReport>& QuasiStaticSolver::steps() const { return impl_->reports; }
+LinearSolverKind QuasiStaticSolver::linear_solver() const { return impl_->prec.kind(); }
+const std::string& QuasiStaticSolver::linear_solver_choice() const { return impl_->linear_choice; }
 const std::vector<double>& QuasiStaticSolver::displacement() const { return impl_->u; }
 const std::vector<element::SolidBlock>& QuasiStaticSolver::blocks() const { return impl_->blocks; }
 const element::Membranes& QuasiStaticSolver::membranes() const { return impl_->disc.membranes; }
@@ -1412,7 +1456,7 @@ RunResult QuasiStaticSolver::run(Observer* obs) {
       }
   }
   void* kmem = KINCreate(ctx);
-  const int maxl = s.opt.linear_solver == LinearSolverKind::Direct ? 30 : 300;
+  const int maxl = s.prec.kind() == LinearSolverKind::Iterative ? 300 : 30;
   // flexible GMRES (Saad, SIAM J. Sci. Comput. 14 (1993) 461; QS-3c): the update is the
   // combination of the preconditioned vectors it kept, so a preconditioner that is not exactly
   // linear would still give the step GMRES measured (the float arithmetic's substitutions

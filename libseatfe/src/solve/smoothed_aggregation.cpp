@@ -75,7 +75,7 @@ RowMat product(const RowMat& A, const RowMat& B) {
 }  // namespace
 
 struct SmoothedAggregation::Level {
-  RowMat A, P, R;  // R = P^T
+  RowMat A, P, R;         // R = P^T
   std::vector<float> Af;  // A's values in float, for the V-cycle's products
   int n = 0;
   // nodes: the equations of node i are dofs[ptr[i]] .. dofs[ptr[i + 1] - 1]
@@ -271,7 +271,8 @@ bool SmoothedAggregation::setup(const SpMat& K) {
     if (counted) c /= counted;
     for (int q = 0; q < n0; ++q)
       if (m.node[q] >= 0)
-        size = std::max(size, (Eigen::Map<const Eigen::Vector3d>(&m.xyz[3 * m.node[q]]) - c).norm());
+        size =
+            std::max(size, (Eigen::Map<const Eigen::Vector3d>(&m.xyz[3 * m.node[q]]) - c).norm());
     if (!(size > 0.0)) size = 1.0;
     L0.k = 6;
     L0.B.assign(std::size_t(n0) * 6, 0.0);
@@ -281,7 +282,8 @@ bool SmoothedAggregation::setup(const SpMat& K) {
         L0.B[std::size_t(cpt) * n0 + q] = 1.0;
         continue;
       }
-      const Eigen::Vector3d x = (Eigen::Map<const Eigen::Vector3d>(&m.xyz[3 * m.node[q]]) - c) / size;
+      const Eigen::Vector3d x =
+          (Eigen::Map<const Eigen::Vector3d>(&m.xyz[3 * m.node[q]]) - c) / size;
       L0.B[std::size_t(cpt) * n0 + q] = 1.0;
       // rotation about axis a: (e_a x x) has component cpt
       for (int a = 0; a < 3; ++a) {
@@ -302,7 +304,8 @@ bool SmoothedAggregation::setup(const SpMat& K) {
     // each node's diagonal block and its inverse
     std::vector<int> node_of(L.n), slot(L.n);
     for (int i = 0; i < nn; ++i)
-      for (int a = L.ptr[i]; a < L.ptr[i + 1]; ++a) node_of[L.dofs[a]] = i, slot[L.dofs[a]] = a - L.ptr[i];
+      for (int a = L.ptr[i]; a < L.ptr[i + 1]; ++a)
+        node_of[L.dofs[a]] = i, slot[L.dofs[a]] = a - L.ptr[i];
     L.dinv_at.assign(nn + 1, 0);
     for (int i = 0; i < nn; ++i) {
       const int b = L.ptr[i + 1] - L.ptr[i];
@@ -313,7 +316,8 @@ bool SmoothedAggregation::setup(const SpMat& K) {
       const int i = node_of[r];
       const int b = L.ptr[i + 1] - L.ptr[i];
       for (RowMat::InnerIterator it(L.A, r); it; ++it)
-        if (node_of[it.col()] == i) L.dinv[L.dinv_at[i] + slot[r] * b + slot[it.col()]] = it.value();
+        if (node_of[it.col()] == i)
+          L.dinv[L.dinv_at[i] + slot[r] * b + slot[it.col()]] = it.value();
     }
     std::vector<double> dnorm(nn, 0.0);
     for (int i = 0; i < nn; ++i) {

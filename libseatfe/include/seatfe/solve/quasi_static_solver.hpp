@@ -17,8 +17,12 @@ enum class LinearSolverKind {
   Direct,  ///< sparse Cholesky (CHOLMOD supernodal) of the tangent, reused as preconditioner
   /// GMRES preconditioned by one V-cycle of smoothed-aggregation multigrid (QS-3g): memory
   /// and set-up linear in the model's size, for models too large to factorise; slower than
-  /// Direct up to the peer benchmark's largest mesh (see bench/README.md)
+  /// Direct up to the peer benchmark's 8x mesh, faster from its 16x (see bench/README.md)
   Iterative,
+  /// Direct, unless CHOLMOD's analysis of the tangent's pattern (before any factorisation)
+  /// predicts a factorisation of more than direct_flops_per_equation flops per equation or a
+  /// factor larger than direct_memory_fraction of the machine's memory: then Iterative (QS-3h)
+  Automatic,
 };
 
 struct QuasiStaticOptions {
@@ -34,7 +38,14 @@ struct QuasiStaticOptions {
   /// rigid bodies, nor after a cut-back
   bool extrapolate = true;
   int easy_iterations = 4;
-  LinearSolverKind linear_solver = LinearSolverKind::Direct;
+  LinearSolverKind linear_solver = LinearSolverKind::Automatic;
+  /// Automatic's crossover: the peer block's factorisation costs 2.8e6 flops per equation on
+  /// its 48 x 48 x 24 mesh, where Direct was 1.2-1.4 times faster, and about 5e6 on 60 x 60 x
+  /// 30, where Iterative was 1.6 times faster (2-core AVX-512 VM, 2026-12-24; QS-3h)
+  double direct_flops_per_equation = 4e6;
+  /// Automatic: the factor's bytes (double, and its float copy for the substitutions) at most
+  /// this fraction of the machine's physical memory
+  double direct_memory_fraction = 0.5;
   /// GMRES applies the direct solver's factor stored in single precision (QS-3c): a copy of
   /// the supernodal Cholesky factor's values rounded to float, half the bytes each (memory-bound)
   /// substitution reads, the arithmetic in double, so the preconditioner stays one fixed linear
@@ -139,6 +150,10 @@ class QuasiStaticSolver {
   RunResult run(Observer* observer = nullptr);
 
   const std::vector<StepReport>& steps() const;
+  /// The linear solver in use: the options' kind, or what Automatic chose (QS-3h).
+  LinearSolverKind linear_solver() const;
+  /// Why: the factor's predicted size and cost beside the limits (empty unless Automatic).
+  const std::string& linear_solver_choice() const;
   const std::vector<double>& displacement() const;
   const std::vector<element::SolidBlock>& blocks() const;
   /// The membrane triangles of the model's shells, in shell order (elements.md, EL-M1).
