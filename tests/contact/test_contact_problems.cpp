@@ -105,6 +105,25 @@ TEST(FlatPunch, UniformPressureOnMatchingMeshes) {
   }
 }
 
+// the automatic choice (QS-3h) with contact: the flops limit does not apply (measured on the
+// block alone), the memory limit does, and the memory-chosen multigrid keeps the pressure
+TEST(FlatPunch, AutomaticChoiceWithContactGoesByMemoryAlone) {
+  Stack s = stacked_blocks(false, 4);
+  solve::QuasiStaticOptions o;
+  o.direct_flops_per_equation = 1.0;
+  {
+    solve::QuasiStaticSolver qs(s.m, o);
+    EXPECT_EQ(qs.linear_solver(), solve::LinearSolverKind::Direct) << qs.linear_solver_choice();
+    EXPECT_NE(qs.linear_solver_choice().find("none with contact"), std::string::npos);
+  }
+  o.direct_memory_fraction = 1e-12;
+  solve::QuasiStaticSolver qs(s.m, o);
+  EXPECT_EQ(qs.linear_solver(), solve::LinearSolverKind::Iterative) << qs.linear_solver_choice();
+  const auto r = qs.run();
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_NEAR(r.contacts[0].force_on_slave.z(), s.p * 100.0, 1e-5 * s.p * 100.0);
+}
+
 // Node-to-segment penalty contact does not pass the contact patch test on non-matching meshes:
 // the resultant is exact but nodal pressures scatter (measured up to 60 % here; a mortar
 // formulation is the cure, docs/theory/contact.md CT-8). The resultant and the mean are tested.

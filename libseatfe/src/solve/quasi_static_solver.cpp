@@ -248,7 +248,10 @@ class Preconditioner {
   /// past either limit the multigrid instead (docs/theory/quasi_static.md QS-3h: the
   /// factorisation's flops grow as unknowns^2, the multigrid's work as the unknowns). Returns
   /// the reason, for the report.
-  std::string choose(const SpMat& K, double flops_per_equation, double memory_fraction) {
+  /// `by_flops`: the flops limit applies (models without contact or rigid bodies, the kind
+  /// it was measured on); the memory limit always does
+  std::string choose(const SpMat& K, double flops_per_equation, double memory_fraction,
+                     bool by_flops) {
     if (kind_ != LinearSolverKind::Automatic) return "";
     padded_ = K;
     padded_.makeCompressed();
@@ -259,17 +262,19 @@ class Preconditioner {
     const double bytes = c.lnz * (single_ ? 12.0 : 8.0);
     const double memory =
         static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
-    const bool too_slow = c.fl > flops_per_equation * n;
+    const bool too_slow = by_flops && c.fl > flops_per_equation * n;
     const bool too_big = memory > 0.0 && bytes > memory_fraction * memory;
     kind_ = too_slow || too_big ? LinearSolverKind::Iterative : LinearSolverKind::Direct;
     if (kind_ == LinearSolverKind::Iterative) padded_ = SpMat();  // no analysis kept
-    char text[320];
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%.3g", flops_per_equation);
+    char text[400];
     std::snprintf(text, sizeof text,
                   "%s: the factor %.3g values (%.3g GB, %.0f %% of the memory), %.3g flop per "
-                  "equation (limits %.0f %%, %.3g)",
+                  "equation (limits %.0f %%, %s)",
                   kind_ == LinearSolverKind::Direct ? "direct" : "multigrid", c.lnz, bytes / 1e9,
                   memory > 0.0 ? 100.0 * bytes / memory : 0.0, c.fl / n, 100.0 * memory_fraction,
-                  flops_per_equation);
+                  by_flops ? limit : "none with contact or rigid bodies");
     return text;
   }
   /// Direct or Iterative (Automatic once choose() has run)
@@ -617,8 +622,11 @@ struct QuasiStaticSolver::Impl {
     x = fint = fext = u;
     asmb = std::make_unique<detail::TangentAssembly>(blocks, nn, eq_ext, next);
     // the direct or the multigrid solver by the factor's predicted cost (QS-3h)
+    // (the flops limit only without contact and rigid bodies: on the seated body the multigrid
+    // path took 504 s against the direct one's 74 s at a tenth of that limit)
+    const bool plain = model.contacts.empty() && model.rigid_walls.empty() && disc.bodies.empty();
     linear_choice =
-        prec.choose(asmb->matrix(), o.direct_flops_per_equation, o.direct_memory_fraction);
+        prec.choose(asmb->matrix(), o.direct_flops_per_equation, o.direct_memory_fraction, plain);
     if (prec.kind() == LinearSolverKind::Iterative) {
       std::vector<int> node(neq, -1), comp(neq, 0);
       for (int k = 0; k < nfree; ++k) node[k] = free_dofs[k] / 3, comp[k] = free_dofs[k] % 3;

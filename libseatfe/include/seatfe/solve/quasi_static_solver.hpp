@@ -20,8 +20,9 @@ enum class LinearSolverKind {
   /// Direct up to the peer benchmark's 8x mesh, faster from its 16x (see bench/README.md)
   Iterative,
   /// Direct, unless CHOLMOD's analysis of the tangent's pattern (before any factorisation)
-  /// predicts a factorisation of more than direct_flops_per_equation flops per equation or a
-  /// factor larger than direct_memory_fraction of the machine's memory: then Iterative (QS-3h)
+  /// predicts a factorisation of more than direct_flops_per_equation flops per equation (models
+  /// without contact or rigid bodies) or a factor larger than direct_memory_fraction of the
+  /// machine's memory: then Iterative (QS-3h)
   Automatic,
 };
 
@@ -40,8 +41,10 @@ struct QuasiStaticOptions {
   int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::Automatic;
   /// Automatic's crossover: the peer block's factorisation costs 2.8e6 flops per equation on
-  /// its 48 x 48 x 24 mesh, where Direct was 1.2-1.4 times faster, and about 5e6 on 60 x 60 x
-  /// 30, where Iterative was 1.6 times faster (2-core AVX-512 VM, 2026-12-24; QS-3h)
+  /// its 48 x 48 x 24 mesh, where Direct was 1.2-1.4 times faster, and 5.5e6 on 60 x 60 x
+  /// 30, where Iterative was 1.6 times faster (2-core AVX-512 VM, 2026-12-24; QS-3h). Not
+  /// applied to models with contact or rigid bodies (the seated body, at 3.5e5 flops per
+  /// equation: 74 s direct, 504 s multigrid), which switch by memory alone
   double direct_flops_per_equation = 4e6;
   /// Automatic: the factor's bytes (double, and its float copy for the substitutions) at most
   /// this fraction of the machine's physical memory
