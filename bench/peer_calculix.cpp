@@ -6,9 +6,10 @@
 // within 1 % (closed form -21.766 N), and prints the wall-time ratio; then seatfe alone on 2x,
 // 4x and 8x the element count, with the exponent of time against unknowns.
 // Usage: bench_peer_calculix [--no-ccx] [--ccx-levels N] [--levels N (1-5, default 4)]
-// [--first N] [--iterative | --direct]
-// (default: the solver's automatic choice, QS-3h; --iterative: the multigrid-preconditioned
-// GMRES on every mesh, --direct the factorisation; CalculiX from the calculix-ccx package)
+// [--first N] [--iterative | --direct] [--one-path]
+// (default: the solver's automatic choice, QS-3h, and beside it the multigrid-preconditioned
+// GMRES on every mesh; --iterative: the multigrid alone, --direct the factorisation and the
+// multigrid; --one-path: no second run; CalculiX from the calculix-ccx package)
 #include <sys/utsname.h>
 
 #include <algorithm>
@@ -159,6 +160,9 @@ int main(int argc, char** argv) {
   // the default: the direct solver unless the factor's predicted cost is past the multigrid's
   // crossover (QS-3h)
   solve::LinearSolverKind kind = solve::LinearSolverKind::Automatic;
+  // and the multigrid on every mesh where the path taken is the factorisation, for the time's
+  // growth on the path meant for large models (QS-3g); --one-path: only the one
+  bool also_multigrid = true;
   int ccx_levels = 1;
   std::size_t max_levels = 4, first_level = 1;
   for (int i = 1; i < argc; ++i) {
@@ -169,6 +173,8 @@ int main(int argc, char** argv) {
       kind = solve::LinearSolverKind::Iterative;
     else if (a == "--direct")  // the factorisation on every mesh
       kind = solve::LinearSolverKind::Direct;
+    else if (a == "--one-path")
+      also_multigrid = false;
     else if (a == "--ccx-levels" && i + 1 < argc)
       ccx_levels = std::atoi(argv[++i]);
     else if (a == "--levels" && i + 1 < argc)
@@ -187,14 +193,15 @@ int main(int argc, char** argv) {
   std::printf("peer benchmark: Neo-Hookean block, 40 %% compression, 10 increments (%s %s)\n",
               u.sysname, u.release);
   std::printf("closed form top reaction: -21.766 N (peers.md)\n\n");
-  std::printf("%-10s %8s %9s %12s %12s %9s %10s %10s %8s  %s\n", "mesh", "elements", "unknowns",
-              "seatfe Fz", "ccx Fz", "diff %", "seatfe s", "ccx s", "ratio", "linear solver");
+  std::printf("%-10s %8s %9s %12s %12s %9s %10s %10s %8s  %-13s %12s\n", "mesh", "elements",
+              "unknowns", "seatfe Fz", "ccx Fz", "diff %", "seatfe s", "ccx s", "ratio",
+              "linear solver", "multigrid s");
   // the four meshes (1x, 2x, 4x, 8x the elements), and with --levels 5 a fifth at 16x
   // (past the direct and multigrid paths' crossover, QS-3g)
   std::vector<Level> levels = {
       {24, 24, 12}, {30, 30, 15}, {38, 38, 19}, {48, 48, 24}, {60, 60, 30}};
   levels.resize(std::clamp<std::size_t>(max_levels, 1, levels.size()));
-  std::vector<double> logn, logt;
+  std::vector<double> logn, logt, logt_mg;
   for (std::size_t k = std::max<std::size_t>(first_level, 1) - 1; k < levels.size(); ++k) {
     const Level& L = levels[k];
     BoxGrid g;
@@ -204,6 +211,9 @@ int main(int argc, char** argv) {
     const std::string deck = (dir / (std::string(name) + ".k")).string();
     io::write_keyword_file(m, deck);
     const SeatfeRun sr = run_seatfe(deck, kind);
+    SeatfeRun mg = sr;
+    if (also_multigrid && sr.solver != "multigrid")
+      mg = run_seatfe(deck, solve::LinearSolverKind::Iterative);
     double cfz = NAN, cwall = NAN;
     if (ccx && static_cast<int>(k) < ccx_levels) {
       write_ccx(m, g, (dir / (std::string(name) + ".inp")).string());
@@ -216,29 +226,40 @@ int main(int argc, char** argv) {
       }
     }
     std::printf(
-        "%-10s %8zu %9d %12.4f %12.4f %9.3f %10.3f %10.3f %8.1f  %s\n",
+        "%-10s %8zu %9d %12.4f %12.4f %9.3f %10.3f %10.3f %8.1f  %-13s %12.3f\n",
         (std::to_string(L.nx) + "x" + std::to_string(L.ny) + "x" + std::to_string(L.nz)).c_str(),
         m.num_elements(), sr.unknowns, sr.reaction, cfz,
         100.0 * (sr.reaction - cfz) / std::abs(cfz), sr.wall, cwall, cwall / sr.wall,
-        sr.solver.c_str());
+        sr.solver.c_str(), also_multigrid || sr.solver == "multigrid" ? mg.wall : NAN);
+    if (mg.solver == "multigrid" &&
+        std::abs(mg.reaction - sr.reaction) > 1e-3 * std::abs(sr.reaction))
+      std::printf("  (the multigrid's top reaction %.4f N)\n", mg.reaction);
     std::fflush(stdout);
     logn.push_back(std::log(sr.unknowns));
     logt.push_back(std::log(sr.wall));
+    logt_mg.push_back(std::log(mg.wall));
   }
   // least-squares slope of log time against log unknowns
-  double mn = 0, mt = 0;
-  for (std::size_t i = 0; i < logn.size(); ++i) {
-    mn += logn[i] / logn.size();
-    mt += logt[i] / logt.size();
-  }
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < logn.size(); ++i) {
-    sxy += (logn[i] - mn) * (logt[i] - mt);
-    sxx += (logn[i] - mn) * (logn[i] - mn);
-  }
-  if (logn.size() < 2)
+  auto slope = [&](const std::vector<double>& lt) {
+    double mn = 0, mt = 0;
+    for (std::size_t i = 0; i < logn.size(); ++i) {
+      mn += logn[i] / logn.size();
+      mt += lt[i] / lt.size();
+    }
+    double sxy = 0, sxx = 0;
+    for (std::size_t i = 0; i < logn.size(); ++i) {
+      sxy += (logn[i] - mn) * (lt[i] - mt);
+      sxx += (logn[i] - mn) * (logn[i] - mn);
+    }
+    return sxy / sxx;
+  };
+  if (logn.size() < 2) {
     std::printf("\none mesh: no exponent (--levels 2 or more for how time grows)\n");
-  else
-    std::printf("\nseatfe time grows as unknowns^%.2f (goal <= 1.3)\n", sxy / sxx);
+  } else {
+    std::printf("\nseatfe time grows as unknowns^%.2f (goal <= 1.3) on the path taken\n",
+                slope(logt));
+    if (also_multigrid && logt_mg != logt)
+      std::printf("and as unknowns^%.2f on the multigrid path (QS-3g)\n", slope(logt_mg));
+  }
   return 0;
 }
