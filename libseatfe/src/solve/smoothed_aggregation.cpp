@@ -14,33 +14,27 @@ namespace {
 
 using RowMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-/// y = A x on the rows, in parallel
-void multiply(const RowMat& A, const double* x, double* y) {
+/// y = A x on the rows, in parallel, on A's pattern with the values `a` (A's own, or rounded to
+/// float: QS-3g, the V-cycle's products read 8 bytes an entry instead of 12)
+template <typename T>
+void multiply_values(const RowMat& A, const T* a, const double* x, double* y) {
   const int n = static_cast<int>(A.rows());
   const int* p = A.outerIndexPtr();
   const int* j = A.innerIndexPtr();
-  const double* a = A.valuePtr();
-#pragma omp parallel for schedule(static)
-  for (int r = 0; r < n; ++r) {
-    double s = 0.0;
-    for (int k = p[r]; k < p[r + 1]; ++k) s += a[k] * x[j[k]];
-    y[r] = s;
-  }
-}
-
-/// y = A x with A's values rounded to float (its pattern A's; QS-3g: the V-cycle's products
-/// read 8 bytes an entry instead of 12)
-void multiply(const RowMat& A, const std::vector<float>& values, const double* x, double* y) {
-  const int n = static_cast<int>(A.rows());
-  const int* p = A.outerIndexPtr();
-  const int* j = A.innerIndexPtr();
-  const float* a = values.data();
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < n; ++r) {
     double s = 0.0;
     for (int k = p[r]; k < p[r + 1]; ++k) s += double(a[k]) * x[j[k]];
     y[r] = s;
   }
+}
+
+void multiply(const RowMat& A, const double* x, double* y) {
+  multiply_values(A, A.valuePtr(), x, y);
+}
+
+void multiply(const RowMat& A, const std::vector<float>& values, const double* x, double* y) {
+  multiply_values(A, values.data(), x, y);
 }
 
 /// the product of two row-major matrices, its rows in two halves on two threads
