@@ -451,10 +451,11 @@ int run_command(const std::vector<std::string>& args) {
           int its = 0;
           for (const auto& st : qs->steps()) its += st.iterations;
           std::printf(
-              "  static equilibrium in %.1f s: %d Newton iterations, residual %.2g of the "
-              "reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
-              tq.lap(), its, qs->steps().empty() ? 0.0 : qs->steps().back().residual, after.sum_fx,
-              after.sum_fz);
+              "  static equilibrium in %.1f s: %d Newton iterations (%s linear solver), "
+              "residual %.2g of the reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
+              tq.lap(), its,
+              qs->linear_solver() == solve::LinearSolverKind::Iterative ? "multigrid" : "direct",
+              qs->steps().empty() ? 0.0 : qs->steps().back().residual, after.sum_fx, after.sum_fz);
           std::printf("  friction at the equilibrium: %s\n",
                       cs->sliding_summary().empty() ? "no contact node at the friction limit"
                                                     : cs->sliding_summary().c_str());
