@@ -388,6 +388,25 @@ void check_turned(const Model& m, const Solver& s, double pos_tol, double stress
   EXPECT_LT(smax, stress_tol);
 }
 
+// The multigrid (QS-3g) on rigid bodies with joints and contact, whose Newton steps are solved
+// to 1e-6: the direct path's bend and floor force
+TEST(Joints, ArticulatedBodyOnAFloorWithTheMultigrid) {
+  double s[2], f[2];
+  for (int k = 0; k < 2; ++k) {
+    Model m = articulated();
+    m.controls.end_time = 1.0;
+    solve::QuasiStaticOptions o;
+    o.linear_solver = k == 0 ? solve::LinearSolverKind::Direct : solve::LinearSolverKind::Iterative;
+    solve::QuasiStaticSolver qs(m, o);
+    const auto r = qs.run();
+    ASSERT_TRUE(r.ok) << r.error;
+    s[k] = sag(m, qs.displacement());
+    f[k] = r.contacts[0].force_on_master.z();
+  }
+  EXPECT_NEAR(s[1], s[0], 1e-4 * std::abs(s[0]));
+  EXPECT_NEAR(f[1], f[0], 1e-5 * std::abs(f[0]));
+}
+
 TEST(RigidExplicit, PrescribedQuarterTurnCarriesTheBlockUnstrained) {
   const Model m = turning_plate();
   solve::ExplicitSolver ex(m);
