@@ -151,7 +151,7 @@ SeatfeRun run_seatfe(const std::string& deck, solve::LinearSolverKind kind) {
   int its = 0;
   for (const auto& st : s.steps()) its += st.iterations;
   return {wall, r.reactions.back().force.z(), static_cast<int>(3 * m.num_nodes()), its,
-          s.linear_solver() == solve::LinearSolverKind::Iterative ? "multigrid" : "direct"};
+          solve::linear_solver_name(s.linear_solver())};
 }
 }  // namespace
 

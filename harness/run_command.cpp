@@ -453,8 +453,7 @@ int run_command(const std::vector<std::string>& args) {
           std::printf(
               "  static equilibrium in %.1f s: %d Newton iterations (%s linear solver), "
               "residual %.2g of the reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
-              tq.lap(), its,
-              qs->linear_solver() == solve::LinearSolverKind::Iterative ? "multigrid" : "direct",
+              tq.lap(), its, solve::linear_solver_name(qs->linear_solver()),
               qs->steps().empty() ? 0.0 : qs->steps().back().residual, after.sum_fx, after.sum_fz);
           std::printf("  friction at the equilibrium: %s\n",
                       cs->sliding_summary().empty() ? "no contact node at the friction limit"

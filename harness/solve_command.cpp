@@ -256,8 +256,7 @@ int solve_command(const std::vector<std::string>& args) {
       if (!quiet)
         std::fprintf(stderr, "seatfe solve: %s: %zu nodes, %zu elements, quasi-static, %d steps\n",
                      deck.c_str(), model.num_nodes(), model.num_elements(), qo.initial_steps);
-      linear_solver =
-          solver.linear_solver() == solve::LinearSolverKind::Iterative ? "multigrid" : "direct";
+      linear_solver = solve::linear_solver_name(solver.linear_solver());
       linear_choice = solver.linear_solver_choice();
       if (!quiet && !linear_choice.empty())
         std::fprintf(stderr, "seatfe solve: linear solver %s\n", linear_choice.c_str());

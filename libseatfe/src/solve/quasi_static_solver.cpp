@@ -272,7 +272,7 @@ class Preconditioner {
     std::snprintf(text, sizeof text,
                   "%s: the factor %.3g values (%.3g GB, %.0f %% of the memory), %.3g flop per "
                   "equation (limits %.0f %%, %s)",
-                  kind_ == LinearSolverKind::Direct ? "direct" : "multigrid", c.lnz, bytes / 1e9,
+                  linear_solver_name(kind_), c.lnz, bytes / 1e9,
                   memory > 0.0 ? 100.0 * bytes / memory : 0.0, c.fl / n, 100.0 * memory_fraction,
                   by_flops ? limit : "none with contact or rigid bodies");
     return text;
@@ -308,11 +308,8 @@ class Preconditioner {
     if (kind_ == LinearSolverKind::Iterative) {
       if (exact && amg_K_)
         conjugate_gradients(v);
-      else {
-        ++n_solve;
-        detail::ScopedTimer timer(t_solve);
-        amg_.apply(v.data());
-      }
+      else
+        v_cycle(v.data());
       return;
     }
     ++n_solve;
@@ -345,12 +342,7 @@ class Preconditioner {
     const SpMat& K = *amg_K_;
     const Eigen::Index n = v.size();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n), r = v, z = r, Kp(n);
-    auto precondition = [&](Eigen::VectorXd& w) {
-      ++n_solve;
-      detail::ScopedTimer timer(t_solve);
-      amg_.apply(w.data());
-    };
-    precondition(z);
+    v_cycle(z.data());
     Eigen::VectorXd p = z;
     double rz = r.dot(z);
     const double r0 = r.norm();
@@ -362,12 +354,18 @@ class Preconditioner {
       x += a * p;
       r -= a * Kp;
       z = r;
-      precondition(z);
+      v_cycle(z.data());
       const double rz1 = r.dot(z);
       p = z + (rz1 / rz) * p;
       rz = rz1;
     }
     v = x;
+  }
+  /// w <- M^-1 w by one V-cycle of the multigrid, counted and timed as a solve (QS-3g)
+  void v_cycle(double* w) {
+    ++n_solve;
+    detail::ScopedTimer timer(t_solve);
+    amg_.apply(w);
   }
   /// v <- S^-1 v for the factorised S = K + s |diag K| by the float factor and iterative
   /// refinement in double (QS-3f): x += M^-1 (v - S x) until the residual is 1e-10 of v's
@@ -1342,6 +1340,17 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticOptions opti
 }
 QuasiStaticSolver::~QuasiStaticSolver() = default;
 const std::vector<StepReport>& QuasiStaticSolver::steps() const { return impl_->reports; }
+const char* linear_solver_name(LinearSolverKind kind) {
+  switch (kind) {
+    case LinearSolverKind::Direct:
+      return "direct";
+    case LinearSolverKind::Iterative:
+      return "multigrid";
+    case LinearSolverKind::Automatic:
+      break;
+  }
+  return "automatic";
+}
 LinearSolverKind QuasiStaticSolver::linear_solver() const { return impl_->prec.kind(); }
 const std::string& QuasiStaticSolver::linear_solver_choice() const { return impl_->linear_choice; }
 const std::vector<double>& QuasiStaticSolver::displacement() const { return impl_->u; }

@@ -79,7 +79,7 @@ struct SmoothedAggregation::Level {
   std::vector<double> B;  // near null space, n x k, column-major
   int k = 0;
   double lmax = 1.0;  // of D^-1 A
-  mutable std::vector<double> r, d, z, bc, xc;
+  mutable std::vector<double> r, d, z;
 
   /// z = D^-1 r on the node blocks (QS-3g)
   void block_jacobi(const double* rin, double* zout) const {
@@ -147,7 +147,6 @@ struct SmoothedAggregation::Impl {
   std::vector<int> node, component;
   std::vector<double> xyz;
   double fine_nnz = 0.0, all_nnz = 0.0;
-  mutable std::vector<double> cv;
   mutable std::vector<std::vector<double>> vb, vx;  // each level's right-hand side and answer
 };
 
@@ -462,8 +461,6 @@ bool SmoothedAggregation::setup(const SpMat& K) {
     C.A = product(L.R, APs);
     C.A.makeCompressed();
     m.all_nnz += static_cast<double>(C.A.nonZeros());
-    L.bc.assign(nc, 0.0);
-    L.xc.assign(nc, 0.0);
     m.levels.push_back(std::move(C));
   }
   // the coarsest level by LDL^T (an iterate's tangent may be indefinite)
@@ -476,7 +473,6 @@ bool SmoothedAggregation::setup(const SpMat& K) {
     m.levels.clear();
     return false;
   }
-  m.cv.assign(last.n, 0.0);
   // the coarsest level is solved, not smoothed
   return true;
 }

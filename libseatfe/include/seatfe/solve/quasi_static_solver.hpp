@@ -26,6 +26,10 @@ enum class LinearSolverKind {
   Automatic,
 };
 
+/// "direct" or "multigrid" (Iterative; Automatic before its choice reads "automatic"), as the
+/// reports and summary.json name the linear solver
+const char* linear_solver_name(LinearSolverKind kind);
+
 struct QuasiStaticOptions {
   int initial_steps = 10;   ///< the load path is split into this many steps at first
   int max_steps = 1000;     ///< steps, all cut-backs included
