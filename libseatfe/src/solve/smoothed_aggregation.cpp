@@ -165,7 +165,7 @@ void SmoothedAggregation::set_nodes(std::vector<int> node, std::vector<int> comp
 }
 
 bool SmoothedAggregation::valid() const { return !impl_->levels.empty(); }
-int SmoothedAggregation::levels() const { return static_cast<int>(impl_->levels.size()) + 1; }
+int SmoothedAggregation::levels() const { return static_cast<int>(impl_->levels.size()); }
 double SmoothedAggregation::operator_complexity() const {
   return impl_->fine_nnz > 0.0 ? impl_->all_nnz / impl_->fine_nnz : 0.0;
 }
