@@ -495,6 +495,11 @@ int run_command(const std::vector<std::string>& args) {
     return kInputError;
   }
   if (quasi_static) finish_pub(run.settle);
+  if (!std::isnan(run.foot_support_raise_mm))
+    std::printf(
+        "  foot support: raised %.1f mm in the settle by the relaxed-leg rule, for the "
+        "lower legs' %.1f N (%.1f N at the settle's end; study.md ST-10)\n",
+        run.foot_support_raise_mm, run.foot_support_target_n, run.foot_support_settle_n);
   const solve::RunResult& rr = run.settle;
   bool equilibrium_failed = false;
   if (run.equilibrium_ran && run.equilibrium.ok) {

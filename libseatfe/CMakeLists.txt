@@ -47,6 +47,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/study/seating.cpp
   src/study/case_setup.cpp
   src/study/seating_run.cpp
+  src/study/foot_support_rule.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp

@@ -48,7 +48,7 @@ seatfe_test(test_rigid_explicit verification rigid/test_rigid_explicit.cpp rigid
 seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp
   solve/test_mass_scaling.cpp)
 seatfe_test(test_seating_validation validation study/test_seating_validation.cpp)
-seatfe_test(test_study unit study/test_case_setup.cpp)
+seatfe_test(test_study unit study/test_case_setup.cpp study/test_foot_support_rule.cpp)
 seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp solve/test_cavity.cpp
   solve/test_body_map_product.cpp solve/test_supernodal_substitution.cpp solve/test_blas_threads.cpp
   solve/test_float_supernodal_cholesky.cpp solve/test_smoothed_aggregation.cpp

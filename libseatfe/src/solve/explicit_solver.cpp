@@ -35,6 +35,9 @@ struct ExplicitSolver::Impl {
   std::vector<double>& mass = disc.mass;
   std::vector<int>& dof_kind = disc.dof_kind;  // kFree, kFixed, or index into model.motions
   std::map<Id, const Curve*>& curves = disc.curves;
+  // curves set by feedback (EX-13): their callbacks and their current values
+  std::vector<std::pair<Id, ExplicitSolver::CurveFeedback>> feedback;
+  std::map<Id, double> fed;
   std::vector<std::vector<double>> hist, hist_new;
   // per foam block in the batch kernel, each element's principal frame: the Jacobi warm start
   // (foam_batch.hpp; not state, only where the iteration starts)
@@ -289,6 +292,7 @@ struct ExplicitSolver::Impl {
 
   double curve(Id id, double t) const {
     if (id == 0) return 1.0;
+    if (const auto f = fed.find(id); f != fed.end()) return f->second;
     return (*curves.at(id))(t);
   }
 
@@ -564,6 +568,13 @@ const std::vector<double>& ExplicitSolver::history(std::size_t k) const { return
 const std::vector<std::vector<double>>& ExplicitSolver::histories() const { return impl_->hist; }
 const Model& ExplicitSolver::model() const { return impl_->model; }
 const contact::ContactSystem* ExplicitSolver::contact() const { return impl_->contact.get(); }
+void ExplicitSolver::add_curve_feedback(Id curve, CurveFeedback value) {
+  if (!impl_->curves.count(curve))
+    throw std::invalid_argument("add_curve_feedback: the model has no curve " +
+                                std::to_string(curve));
+  impl_->feedback.emplace_back(curve, std::move(value));
+}
+
 const std::vector<rigid::RigidBody>& ExplicitSolver::rigid_bodies() const {
   return impl_->disc.bodies;
 }
@@ -810,6 +821,7 @@ RunResult ExplicitSolver::run(Observer* obs) {
       E.damping += pdamp * dt;
       first = false;
       dt_prev = dt;
+      for (const auto& [id, value] : s.feedback) s.fed[id] = value(t, *this);  // EX-13
       if (cyc % std::max(1, s.opt.dt_update_cycles) == 0) dt = new_dt();
       if (obs && wall() - last_progress >= s.opt.progress_interval_s) {
         last_progress = wall();

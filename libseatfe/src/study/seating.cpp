@@ -19,15 +19,11 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   };
   const J joints[] = {{"spine", &b.spine}, {"neck", &b.neck},         {"hip", &b.hip},
                       {"knee", &b.knee},   {"shoulder", &b.shoulder}, {"elbow", &b.elbow}};
-  std::vector<std::string> keys{"flesh.c10_mpa",
-                                "flesh.pr",
-                                "flesh.elform",
-                                "foot_support.raise_mm",
-                                "release.backrest_gap_mm",
-                                "posture.knee_angle_deg",
-                                "foam.stress_scale",
-                                "body.thigh_girth_scale",
-                                "body.skin_thickness_mm"};
+  std::vector<std::string> keys{"flesh.c10_mpa",          "flesh.pr",
+                                "flesh.elform",           "foot_support.raise_mm",
+                                "foot_support.rule",      "release.backrest_gap_mm",
+                                "posture.knee_angle_deg", "foam.stress_scale",
+                                "body.thigh_girth_scale", "body.skin_thickness_mm"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   // the key's value (fallback when absent) if ok(value), else an error at its line
@@ -45,6 +41,23 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   const double raise = checked(
       "foot_support.raise_mm", c.foot_support_raise_mm,
       [](double v) { return std::abs(v) <= 100.0; }, "a height change within +-100 mm");
+  FootSupportRule rule_kind =
+      d.has("foot_support.raise_mm") ? FootSupportRule::Raise : c.foot_support_rule;
+  if (d.has("foot_support.rule")) {  // the foot support's height by a rule (ST-10)
+    const std::string rule = d.string("foot_support.rule", "");
+    const auto where = d.source + ":" + std::to_string(d.values.at("foot_support.rule").line);
+    if (d.has("foot_support.raise_mm"))
+      throw InputError(where, "foot_support.rule: a rule and a fixed raise_mm exclude each other");
+    if (rule == "lower-leg-weight")
+      rule_kind = FootSupportRule::LowerLegWeight;
+    else if (rule == "lower-leg-moment")
+      rule_kind = FootSupportRule::LowerLegMoment;
+    else
+      throw InputError(where,
+                       "foot_support.rule: expected \"lower-leg-weight\" or "
+                       "\"lower-leg-moment\", got \"" +
+                           rule + "\"");
+  }
   b.flesh_c10 = positive("flesh.c10_mpa", b.flesh_c10);
   b.flesh_pr = d.number("flesh.pr", b.flesh_pr);
   b.flesh_elform = static_cast<int>(checked(
@@ -53,6 +66,7 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   for (const J& j : joints)  // rotational joint stiffness, N mm/rad (BD-6)
     j.spec->k_rot = positive(std::string("joints.") + j.name + "_k_rot_nmm", j.spec->k_rot);
   c.foot_support_raise_mm = raise;
+  c.foot_support_rule = rule_kind;
   if (d.has("release.backrest_gap_mm"))  // the back's clearance at release (BD-8)
     b.backrest_gap = checked(
         "release.backrest_gap_mm", 0.0, [](double v) { return v >= 0.0 && v <= 100.0; },
@@ -104,16 +118,19 @@ SeatingModel build_seating_model(const SeatingCase& c) {
   g.o = {1.0, 1.0};
   s.model.curves.push_back(g);
   s.model.body_loads.push_back({2, g.id, c.gravity});
-  if (c.foot_support_raise_mm != 0.0 && s.seat.foot_wall) {
-    // the subject's foot support height (ST-4): the support rises along its normal over the
-    // first 0.2 s of the settling, then stays; a shorter run ends part of the way up (raised
-    // faster, 45 mm in 10 ms of a 20 ms run, the soles' elements inverted)
+  const bool rule = c.foot_support_rule != FootSupportRule::Raise && c.foot_support_from_body;
+  if ((rule || c.foot_support_raise_mm != 0.0) && s.seat.foot_wall) {
+    // the subject's foot support height (ST-10): by the relaxed-knee rule, a curve that the
+    // settle's servo sets (EX-13); or a fixed raise along the normal over the first 0.2 s of
+    // the settling, then held (a shorter run ends part of the way up: raised faster, 45 mm in
+    // 10 ms of a 20 ms run, the soles' elements inverted)
     Curve r;
     r.id = c.body.first_id + 96;
-    const double tr = 0.2;
+    const double tr = 0.2, h = rule ? 0.0 : c.foot_support_raise_mm;
     r.a = {0.0, tr, 1e6};
-    r.o = {0.0, c.foot_support_raise_mm, c.foot_support_raise_mm};
+    r.o = {0.0, h, h};
     s.model.curves.push_back(r);
+    if (rule) s.foot_rule_curve = r.id, s.foot_rule = c.foot_support_rule;
     for (RigidWall& w : s.model.rigid_walls)
       if (w.id == *s.seat.foot_wall) {
         w.motion_curve = r.id;

@@ -1,6 +1,7 @@
 #pragma once
 // Explicit central-difference integrator with lumped mass, mass-proportional damping,
 // dynamic relaxation and energy bookkeeping. Theory: docs/theory/explicit.md.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,14 @@ class ExplicitSolver {
   /// Runs dynamic relaxation (if the model asks for it) and the transient to END_TIME.
   /// A solver failure returns ok = false with the last good state kept in state().
   RunResult run(Observer* observer = nullptr);
+
+  /// A curve set by feedback from the state (a servo, e.g. a support that a subject adjusts;
+  /// explicit.md EX-13): `value` is called after every cycle with the time reached, and the
+  /// curve takes the value it returns from the next cycle on, in place of its points; before
+  /// the first call, the curve's points at t = 0. Throws std::invalid_argument for a curve the
+  /// model does not have.
+  using CurveFeedback = std::function<double(double t, const ExplicitSolver&)>;
+  void add_curve_feedback(Id curve, CurveFeedback value);
 
   /// Stable time step of the current configuration.
   double stable_dt() const;

@@ -13,13 +13,22 @@
 
 namespace seatfe::study {
 
+/// The subject's choice of the foot support's height (study.md ST-10; the study reports none).
+enum class FootSupportRule {
+  Raise,           ///< a fixed raise above the unloaded soles
+  LowerLegWeight,  ///< moved until the feet carry the lower legs' weight
+  LowerLegMoment   ///< moved until the feet carry what balances the lower legs about the knees
+};
+
 struct SeatingCase {
   std::string name = "custom";  ///< the configuration (compared with a measurement of that name)
   build::SeatSpec seat;         ///< angles, cushions (foam loaded), foot support angle, friction
   bool pan_length_from_body = true;    ///< front edge 40 mm behind the knee hollow
   bool foot_support_from_body = true;  ///< under the soles at the release gap
-  /// the foot support raised along its normal by this much over the first 0.2 s of the
-  /// settling (the subject's choice of height, calibrated; study.md ST-4), mm
+  /// how the foot support's height is set in the settle (study.md ST-10)
+  FootSupportRule foot_support_rule = FootSupportRule::Raise;
+  /// mm: the raise along the support's normal over the first 0.2 s (FootSupportRule::Raise;
+  /// the calibration's foot_support.raise_mm)
   double foot_support_raise_mm = 0.0;
   build::BodySpec body;
   double gravity = 9810.0;     ///< mm/s^2
@@ -34,6 +43,9 @@ struct SeatingModel {
   build::Seat seat;
   build::Body body;
   std::vector<measure::SupportLink> links;
+  /// the foot support's displacement curve that the relaxed-knee rule drives (0: none; ST-10)
+  Id foot_rule_curve = 0;
+  FootSupportRule foot_rule = FootSupportRule::Raise;
   double weight_n = 0.0;  ///< the body's weight, N
   double build_seconds = 0.0;
 };

@@ -5,6 +5,7 @@
 // alone; or the quasi-static load path from the release. Front ends attach their sinks through
 // hooks; the pipeline itself prints nothing.
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -42,6 +43,11 @@ struct StudyRun {
   solve::RunResult equilibrium;  ///< the Newton phase, where it ran
   bool equilibrium_ran = false;
   double equilibrium_wall_s = 0.0;
+  /// the foot support's raise the relaxed-leg rule set in the settle (mm), its target load and
+  /// the feet's load at the settle's end (N; NaN where the rule did not run, ST-10)
+  double foot_support_raise_mm = std::numeric_limits<double>::quiet_NaN();
+  double foot_support_target_n = std::numeric_limits<double>::quiet_NaN();
+  double foot_support_settle_n = std::numeric_limits<double>::quiet_NaN();
   /// The settle (or the load path) and the Newton phase, where it ran, both succeeded.
   bool ok() const { return settle.ok && (!equilibrium_ran || equilibrium.ok); }
   /// The final state: the equilibrium's where it was reached, else the settle's (its last good
