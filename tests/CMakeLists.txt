@@ -138,6 +138,18 @@ set_tests_properties(python_ctypes_example PROPERTIES LABELS harness
   ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
 
+# The validation report's generator (scripts/validation_report.py) on synthetic frames; it
+# needs numpy and matplotlib from the project's .venv (scripts/setup.sh installs them).
+if(EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python3)
+  add_test(NAME validation_report_on_synthetic_frames
+    COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python3
+      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_validation_report.py ${PROJECT_SOURCE_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/tmp/validation_report)
+  set_tests_properties(validation_report_on_synthetic_frames PROPERTIES LABELS unit TIMEOUT 120)
+else()
+  message(STATUS "seatfe: no .venv/bin/python3: the validation report's test is skipped")
+endif()
+
 # An outside CMake project finds the installed library with find_package(seatfe).
 add_test(NAME consumer_find_package
   COMMAND ${CMAKE_COMMAND}

@@ -120,11 +120,14 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   // --- pelvis and buttocks (BD-4: buttock depth, hip breadth, IT distance)
   const double hipw = 0.5 * A.hip_breadth_sitting;
   const double ity = 0.5 * A.it_distance;
-  const Vec3 br(0.55 * A.buttock_depth, hipw, 0.6 * A.thigh_clearance);
-  const double bz = g + br.z() * std::sqrt(1.0 - (ity / br.y()) * (ity / br.y()));
+  // two cheeks, each lowest under its IT, reaching the hip breadth outside; between them the
+  // skin rises (the gluteal cleft), so the ITs, not the midline, meet the seat first
+  const Vec3 br(0.55 * A.buttock_depth, hipw - ity, 0.6 * A.thigh_clearance);
+  const double bz = g + br.z();
   // rear point g in front of the backrest plane: (x - a) sin(beta) - z cos(beta) = g
   const double bx = br.x() + (g + bz * std::cos(beta)) / std::sin(beta);
-  fl.push_back(ellipsoid(Segment::Pelvis, Vec3(bx, 0, bz), Mat3::Identity(), br));
+  for (double sy : {1.0, -1.0})
+    fl.push_back(ellipsoid(Segment::Pelvis, Vec3(bx, sy * ity, bz), Mat3::Identity(), br));
   const double x_rear = bx - br.x();
   const double x_it = bx;
 

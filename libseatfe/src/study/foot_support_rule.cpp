@@ -86,16 +86,14 @@ double FootSupportServo::update(double t, const solve::ExplicitSolver& solver) {
     for (const auto& r : cs->results())
       if (r.kind == "rigid_wall" && r.id == wall_) load = -r.force_on_master.dot(n_);
   const double dt = std::max(0.0, t - t_);
-  // an integral servo (ST-10): the support rises while the feet carry less than the target;
-  // the wall's force comes in impulses of single cycles (the constraint, CT-12), which the
-  // integral averages
-  const double speed =
-      std::clamp(gain_mm_per_ns * (target_ - load), -max_speed_mm_s, max_speed_mm_s);
-  raise_ = std::clamp(raise_ + speed * dt, min_raise_mm, max_raise_mm);
-  // the reported load: the force averaged over the last ~20 ms (exponential, a = dt / tau)
-  const double a = std::min(1.0, dt / 0.02);
-  load_ += a * (load - load_);
   t_ = t;
+  // the wall's force averaged over about 20 ms (exponential, a = dt / tau): the servo follows
+  // the legs' settling, not the contact's cycle-to-cycle noise
+  load_ += std::min(1.0, dt / 0.02) * (load - load_);
+  // an integral servo (ST-10): the support rises while the feet carry less than the target
+  const double speed =
+      std::clamp(gain_mm_per_ns * (target_ - load_), -max_speed_mm_s, max_speed_mm_s);
+  raise_ = std::clamp(raise_ + speed * dt, min_raise_mm, max_raise_mm);
   return raise_;
 }
 

@@ -131,6 +131,10 @@ SeatingModel build_seating_model(const SeatingCase& c) {
     r.o = {0.0, h, h};
     s.model.curves.push_back(r);
     if (rule) s.foot_rule_curve = r.id, s.foot_rule = c.foot_support_rule;
+    // the servo's wall by penalty (RWPNAL -1, CT-12): a constraint wall moved every cycle makes
+    // the soles chatter (its force comes in single-cycle impulses, the settle does not come to
+    // rest), a penalty wall's force is a spring's; the Newton phase takes walls by penalty too
+    if (rule) s.model.controls.contact_rwpnal = -1.0;
     for (RigidWall& w : s.model.rigid_walls)
       if (w.id == *s.seat.foot_wall) {
         w.motion_curve = r.id;

@@ -27,7 +27,8 @@ Vec3 foot_support_normal(const SeatingModel& s);
 /// two knees, a shank no mass, or the sole lies on the knee's vertical (no lever).
 std::array<RelaxedLeg, 2> relaxed_legs(const SeatingModel& s);
 
-/// The servo: d raise / dt = gain (N_target - N), N the feet's force along the support's normal.
+/// The servo: d raise / dt = gain (N_target - N), N the feet's force along the support's normal
+/// averaged over the last ~20 ms.
 class FootSupportServo {
  public:
   FootSupportServo(Id wall, const Vec3& normal, double target_n);
