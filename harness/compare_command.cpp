@@ -2,6 +2,7 @@
 // by configuration and prints and publishes D = Sim - Exp and D % = 100 D / |Exp| for every
 // quantity both carry (comparison_result on SEATFE_COMPARISON). Malformed, duplicated,
 // out-of-order and missing (by sequence number) messages are counted, never fatal.
+#include <poll.h>
 #include <signal.h>
 
 #include <chrono>
@@ -210,13 +211,30 @@ int compare_command(const std::vector<std::string>& args) {
        {"SEATFE_FORCES_SIM", "SEATFE_FORCES_EXP", "SEATFE_METRICS_SIM", "SEATFE_METRICS_EXP"})
     in.subscribe(ch, &Comparator::on_message, &cmp);
   const auto t0 = std::chrono::steady_clock::now();
+  bool lost = false;
   while (g_stop_signal == 0) {
-    const int r = from_log ? in.handle() : in.handleTimeout(100);
-    if (r < 0) break;  // end of the log, or an error
+    int r = 0;
+    if (from_log) {
+      r = in.handle();
+    } else {
+      // waited on here with poll, not by lcm's handleTimeout: after the hub closes the
+      // connection, tcpq's descriptor is -1 and lcm's select on it aborts the process
+      const int fd = in.getFileno();
+      if (fd < 0) {
+        lost = true;
+        break;
+      }
+      pollfd p{fd, POLLIN, 0};
+      const int ready = poll(&p, 1, 100);
+      if (ready > 0) r = in.handle();
+      lost = r < 0 || in.getFileno() < 0;  // tcpq's read failed: the hub is gone
+    }
+    if (r < 0 || lost) break;  // end of the log, an error, or the hub gone
     if (!from_log &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds)
       break;
   }
+  if (lost) std::fprintf(stderr, "seatfe compare: lost the connection to %s\n", url.c_str());
   const Counters& n = cmp.counters();
   std::printf(
       "seatfe compare: %ld messages, %ld comparisons; malformed %ld, duplicated %ld, "
@@ -224,7 +242,7 @@ int compare_command(const std::vector<std::string>& args) {
       n.received, cmp.comparisons(), n.malformed, n.duplicated, n.out_of_order, n.missing,
       g_stop_signal ? (g_stop_signal == SIGINT ? " (stopped by SIGINT)" : " (stopped by SIGTERM)")
                     : "");
-  return kOk;
+  return lost ? kOutputError : kOk;
 }
 
 }  // namespace seatfe::cli

@@ -107,20 +107,22 @@ seatfe_lcm::pressure_frame pressure_message(const std::string& support,
   return m;
 }
 
-void publish_frame(lcm::LCM& lcm, const measure::Frame& f, FrameSequences& seq) {
+int publish_frame(lcm::LCM& lcm, const measure::Frame& f, FrameSequences& seq) {
   const std::string sfx = channel_suffix(f.source);
+  int failed = 0;  // lcm's publish returns non-zero where the message was not sent
   if (f.forces) {
     const auto m = force_message(*f.forces, frame_header(f, seq.forces++));
-    lcm.publish("SEATFE_FORCES" + sfx, &m);
+    failed += lcm.publish("SEATFE_FORCES" + sfx, &m) != 0;
   }
   if (!f.metrics.empty()) {
     const auto m = metrics_message(f, frame_header(f, seq.metrics++));
-    lcm.publish("SEATFE_METRICS" + sfx, &m);
+    failed += lcm.publish("SEATFE_METRICS" + sfx, &m) != 0;
   }
   for (const auto& [code, map] : f.maps) {
     const auto m = pressure_message(code, map, f.threshold_kpa, frame_header(f, seq.pressure++));
-    lcm.publish("SEATFE_PRESSURE" + sfx, &m);
+    failed += lcm.publish("SEATFE_PRESSURE" + sfx, &m) != 0;
   }
+  return failed;
 }
 
 }  // namespace seatfe::cli

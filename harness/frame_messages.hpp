@@ -42,7 +42,8 @@ struct FrameSequences {
   long forces = 0, metrics = 0, pressure = 0;
 };
 
-/// Publishes all of a frame (forces if it has them, metrics if any, every map).
-void publish_frame(lcm::LCM& lcm, const measure::Frame& f, FrameSequences& seq);
+/// Publishes all of a frame (forces if it has them, metrics if any, every map); returns how
+/// many of its messages LCM could not send.
+int publish_frame(lcm::LCM& lcm, const measure::Frame& f, FrameSequences& seq);
 
 }  // namespace seatfe::cli

@@ -83,9 +83,10 @@ bool take_lcm_option(const std::string& option, Args& in, std::string& url, doub
 
 struct LcmPublisher::Impl {
   std::vector<std::unique_ptr<lcm::LCM>> out;  // the live URL and/or the log, each gets all
+  long failed = 0;                             // messages LCM could not send (a hub gone)
   template <class M>
   void put(const char* channel, const M& m) {
-    for (auto& l : out) l->publish(channel, &m);
+    for (auto& l : out) failed += l->publish(channel, &m) != 0;
   }
 };
 
@@ -183,12 +184,14 @@ void LcmPublisher::publish(const measure::Frame& frame) {
   FrameSequences seq{force_seq_, metrics_seq_, pressure_seq_};
   for (auto& l : impl_->out) {  // the same sequence numbers on each
     seq = {force_seq_, metrics_seq_, pressure_seq_};
-    publish_frame(*l, frame, seq);
+    impl_->failed += publish_frame(*l, frame, seq);
   }
   force_seq_ = seq.forces;
   metrics_seq_ = seq.metrics;
   pressure_seq_ = seq.pressure;
 }
+
+long LcmPublisher::not_sent() const { return impl_->failed; }
 
 void LcmPublisher::finish(const solve::Progress& last, bool ok) {
   solve::Progress p = last;  // the Newton iterations counted on the way, when not given

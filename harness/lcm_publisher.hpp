@@ -52,6 +52,8 @@ class LcmPublisher : public solve::Observer {
   long forces_sent() const { return force_seq_; }
   long metrics_sent() const { return metrics_seq_; }
   long maps_sent() const { return pressure_seq_; }
+  /// Messages LCM could not send (their counts above include them): the hub went away.
+  long not_sent() const;
 
  private:
   long newton_iterations_ = 0;  // the most seen in progress reports

@@ -93,9 +93,13 @@ int replay_maps(const std::string& url, const std::string& path, const std::stri
         measure::add_pressure_metrics(fr, support, measure::pressure_metrics(map, threshold));
         if (normal_force > 0.0) fr.set("fcorr_" + support, fcorr);
         const auto pf = pressure_message(support, map, threshold, frame_header(fr, seq_p++));
-        lcm.publish("SEATFE_PRESSURE_EXP", &pf);
         const auto m = metrics_message(fr, frame_header(fr, seq_m++));
-        lcm.publish("SEATFE_METRICS_EXP", &m);
+        if (lcm.publish("SEATFE_PRESSURE_EXP", &pf) != 0 ||
+            lcm.publish("SEATFE_METRICS_EXP", &m) != 0) {
+          std::fprintf(stderr, "seatfe replay: publishing on %s failed (the hub went away?)\n",
+                       url.c_str());
+          return kOutputError;
+        }
         if (rate > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / rate));
       }
   } catch (const std::exception& e) {
@@ -223,7 +227,11 @@ int replay_command(const std::vector<std::string>& args) {
   for (int loop = 0; loop < loops; ++loop)
     for (measure::Frame f : frames) {
       f.trial_id = trial;
-      publish_frame(lcm, f, seq);
+      if (publish_frame(lcm, f, seq) > 0) {
+        std::fprintf(stderr, "seatfe replay: publishing on %s failed (the hub went away?)\n",
+                     url.c_str());
+        return kOutputError;
+      }
       if (rate > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / rate));
     }
   const long seq_f = seq.forces, seq_m = seq.metrics;

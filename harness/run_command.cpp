@@ -558,6 +558,11 @@ int run_command(const std::vector<std::string>& args) {
     std::printf("  published on %s: %ld status, %ld force, %ld metrics and %ld map messages\n",
                 where.c_str(), pub->status_sent(), pub->forces_sent(), pub->metrics_sent(),
                 pub->maps_sent());
+    if (pub->not_sent() > 0)
+      std::fprintf(stderr,
+                   "seatfe run: %ld of those messages could not be sent (the connection to %s "
+                   "was lost); the outputs are written\n",
+                   pub->not_sent(), where.c_str());
   }
   const double t_write = timer.lap();
   const auto& f = *frame.forces;

@@ -229,6 +229,11 @@ int solve_command(const std::vector<std::string>& args) {
                    (lcm_url + (lcm_url.empty() || lcm_log.empty() ? "" : " and ") +
                     (lcm_log.empty() ? "" : "the log " + lcm_log))
                        .c_str());
+      if (pub.not_sent() > 0)
+        std::fprintf(stderr,
+                     "seatfe solve: %ld of those messages could not be sent (the connection was "
+                     "lost); the outputs are written\n",
+                     pub.not_sent());
       return rr;
     };
     auto report = [&](auto& solver, auto& sink) {

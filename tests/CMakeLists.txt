@@ -71,6 +71,15 @@ if(SEATFE_BUILD_HARNESS)
   target_compile_definitions(test_dashboard PRIVATE
     SEATFE_DASHBOARD_PYTHON="${PROJECT_SOURCE_DIR}/.venv/bin/python3"
     SEATFE_LCM_PYTHON="${PROJECT_BINARY_DIR}/lcmtypes/python")
+  # compare and the dashboard against a hub that breaks off mid-message (a Python fake hub)
+  add_test(NAME consumers_survive_a_hub_that_breaks_off
+    COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python3
+      ${CMAKE_CURRENT_SOURCE_DIR}/harness/consumers_survive_dropped_hub.py
+      $<TARGET_FILE:seatfe_cli> ${PROJECT_SOURCE_DIR}/.venv/bin/python3
+      ${PROJECT_SOURCE_DIR}/harness/dashboard/seatfe_dashboard.py
+      ${CMAKE_CURRENT_BINARY_DIR}/tmp/dropped_hub)
+  set_tests_properties(consumers_survive_a_hub_that_breaks_off PROPERTIES LABELS harness
+    TIMEOUT 180 ENVIRONMENT "OMP_NUM_THREADS=1;LCM_DEFAULT_URL=memq://")
   seatfe_test(test_lcm_types harness harness/test_lcm_types.cpp harness/test_python_decode.cpp
     harness/test_message_check.cpp ${PROJECT_SOURCE_DIR}/harness/message_check.cpp
     harness/test_channel_pattern.cpp ${PROJECT_SOURCE_DIR}/harness/channel_pattern.cpp)

@@ -301,6 +301,7 @@ def main():
             plt.show()
         t0 = last = time.time()
         interval = 0.5  # between redraws, at least ten times a redraw's cost
+        lost = False
         try:
             while a.duration <= 0 or time.time() - t0 < a.duration:
                 lc.handle_timeout(100)
@@ -318,8 +319,14 @@ def main():
                     interval = max(0.5, 10.0 * (last - t_draw))
         except KeyboardInterrupt:
             pass
-        while lc.handle_timeout(0) > 0:  # the backlog, counted before the summary
-            pass
+        except OSError:  # tcpq's read failed: the hub closed the connection or is gone
+            lost = True
+            print("seatfe dashboard: lost the connection to %s" % a.lcm, file=sys.stderr)
+        try:
+            while not lost and lc.handle_timeout(0) > 0:  # the backlog, before the summary
+                pass
+        except OSError:
+            lost = True
     draw(fig, st)
     if a.png:
         fig.savefig(a.png)
@@ -327,7 +334,7 @@ def main():
                           forces=sorted({k[0] for k in st.forces}), status=len(st.status),
                           configuration=st.focus or "", redraws=st.redraws,
                           png=a.png or "")))
-    return 0
+    return 4 if a.lcm and lost else 0
 
 
 if __name__ == "__main__":

@@ -249,7 +249,7 @@ TEST(Incline, ExplicitSticksBelowTheFrictionAngle) {
 // at 15 degrees (tan 0.27 < 0.3), under mass damping: both carry the weight (the constraint's
 // force must not lose the damping factor: it read 12 % low at D = 800 /s before), nothing is
 // behind the constraint wall after a cycle, the penalty wall is penetrated, and the block
-// sticks. Measured 2026-12-14: slip 0.018 mm (constraint; a few edge nodes micro-slip, where
+// sticks. Measured: slip 0.018 mm (constraint; a few edge nodes micro-slip, where
 // per-node Coulomb says so) against 0.16 mm (penalty: the tangential load follows the spring
 // stiffness); sliding would travel about 8 mm.
 TEST(Incline, ExplicitConstraintAndPenaltyWallsBothHoldTheBlock) {
@@ -359,7 +359,7 @@ TEST(Incline, PseudoTransientLandsABlockReleasedAboveTheWall) {
 // (QS-9), the wall by penalty so the explicit friction lives in its springs: with the friction
 // forces carried over (ContactSystem::take_friction_from) the contact nodes hold where they
 // are; without them the friction is rebuilt by new elastic slip, m g sin t / k_t down-slope
-// (measured 2026-12-14: +3.4e-3 mm against -0.8e-3 mm with the forces carried; the block's top
+// (measured: +3.4e-3 mm against -0.8e-3 mm with the forces carried; the block's top
 // moves more, 0.12 mm up-slope in both, as the stiffer quasi-static wall lets it rock less).
 TEST(Incline, QuasiStaticFromTheExplicitStateKeepsItsFriction) {
   Model m = incline(10.0, 0.3, false);

@@ -1,11 +1,11 @@
 // Hertz (docs/reference/physics.md): a rigid sphere pressed into a thick Neo-Hookean block,
 // quasi-static with the augmented Lagrangian, force against indentation within 3 % and the pressure
-// profile p0 sqrt(1 - r^2/a^2) within 5 % of p0 inside 0.8 a (measured 2026-12-14: 2.6 % over 93
-// nodes, nothing beyond 1.2 a). Force measured 2026-12-13: +1.7 %
+// profile p0 sqrt(1 - r^2/a^2) within 5 % of p0 inside 0.8 a (measured: 2.6 % over 93
+// nodes, nothing beyond 1.2 a). Force measured: +1.7 %
 // at d = 0.05 mm and +2.6 % at d = 0.1 mm (R = 20 mm, E = 1 MPa, nu = 0.3; the block's finite
 // size and the mesh, 10 elements across the contact radius, make it stiffer). Bonded layer
 // (h = 5 mm, nu = 0.49, Dimitriadis factor 1.44 at d = 0.1 mm): -1.6 % and -1.7 %. Explicit
-// (kinematic wall, CT-12) against quasi-static on a 14^3 block, 2026-12-14: 0.216254 N against
+// (kinematic wall, CT-12) against quasi-static on a 14^3 block: 0.216254 N against
 // 0.21545 N (+0.37 %, goal 2 %), energy balance 6e-7, 7,654 cycles, 15 s.
 #include <gtest/gtest.h>
 

@@ -1255,7 +1255,7 @@ struct QuasiStaticSolver::Impl {
     // most 60 substitutions: the dense kernels run faster on larger factors, the memory-bound
     // substitutions do not (measured with this project's substitutions, float values on two
     // threads: full body 62 solves per factorisation against 237 by flops, peer block 77 against
-    // 190; with CHOLMOD's solves, before 2026-12-24, 20 and 17, the cap 20; QS-6a)
+    // 190; with CHOLMOD's solves 20 and 17, the cap 20; QS-6a)
     const double per_factor = std::min(s->prec.solves_per_factor() / 3.0, 60.0);
     if (s->cost_based_reuse && s->factor_valid && per_factor > 0.0) {
       if (double(its) < 0.5 * per_factor) return 0;

@@ -61,8 +61,8 @@ solve::QuasiStaticOptions static_equilibrium_options() {
   // body, whose reference force is 0.6-2.5 kN), fifty times tighter than the 5e-3 of the mean
   // force that CalculiX and Abaqus take by default; below it the full body's continuation
   // crawls where a foot is at the friction limit on the foot support (SPA0 with the
-  // calibration of 2026-12-15: 1e-4 after 12 pseudo-time steps, 60 s; 1.5e-5 after 28 more;
-  // study.md ST-2)
+  // calibration with a fixed foot support raise: 1e-4 after 12 pseudo-time steps, 60 s;
+  // 1.5e-5 after 28 more; study.md ST-2)
   o.tolerance = 1e-4;
   return o;
 }

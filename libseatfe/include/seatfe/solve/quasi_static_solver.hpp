@@ -46,7 +46,7 @@ struct QuasiStaticOptions {
   LinearSolverKind linear_solver = LinearSolverKind::Automatic;
   /// Automatic's crossover: the peer block's factorisation costs 2.8e6 flops per equation on
   /// its 48 x 48 x 24 mesh, where Direct was 1.2-1.4 times faster, and 5.5e6 on 60 x 60 x
-  /// 30, where Iterative was 1.6 times faster (2-core AVX-512 VM, 2026-12-24; QS-3h). Not
+  /// 30, where Iterative was 1.6 times faster (2-core AVX-512 machine; QS-3h). Not
   /// applied to models with contact or rigid bodies (the seated body, at 3.5e5 flops per
   /// equation: 74 s direct, 504 s multigrid), which switch by memory alone
   double direct_flops_per_equation = 4e6;
@@ -57,8 +57,8 @@ struct QuasiStaticOptions {
   /// the supernodal Cholesky factor's values rounded to float, half the bytes each (memory-bound)
   /// substitution reads, the arithmetic in double, so the preconditioner stays one fixed linear
   /// operator; GMRES on the exact tangent keeps the Newton step's accuracy. Peer block: the same
-  /// Newton path and factorisations on every mesh, solves 20-30 % cheaper (2026-12-24; with the
-  /// arithmetic in float too, as before that day, the rounding noise had raised the solves
+  /// Newton path and factorisations on every mesh, solves 20-30 % cheaper (with the
+  /// arithmetic in float too, the rounding noise had raised the solves
   /// 127 -> 206 and one load step met an indefinite tangent). false: the double factor itself
   bool single_precision_substitution = true;
   /// The direct preconditioner's numeric factorisation in single precision on CHOLMOD's
@@ -70,7 +70,7 @@ struct QuasiStaticOptions {
   /// a far weaker preconditioner than the double factor rounded to float (peer block 24 x 24 x
   /// 12: 201 solves against 128; 48 x 48 x 24: 323 against 112, 30 Newton iterations against
   /// 21, 159 s against 97 s); on the seated body the same Newton path, factorisations 2.75 ->
-  /// 2.09 s (2026-12-24).
+  /// 2.09 s.
   bool float_factorisation = false;
   /// GMRES stops each Newton step at this residual relative to the step's right-hand side
   /// (inexact Newton, QS-3): 1e-2 keeps Newton's two or three iterations per load step and
