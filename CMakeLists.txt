@@ -38,6 +38,8 @@ find_package(LAPACK REQUIRED)
 find_package(embree 3 REQUIRED)
 # CGAL (Mesh_3, header-only) stays behind the build module, in one translation unit
 find_package(CGAL REQUIRED)
+# zlib for the compressed VTU output (io module)
+find_package(ZLIB REQUIRED)
 
 add_library(seatfe_warnings INTERFACE)
 target_compile_options(seatfe_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

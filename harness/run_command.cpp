@@ -80,6 +80,8 @@ void help() {
       "  --threads N          OpenMP threads\n"
       "  --deck FILE          also write the built model as a keyword deck\n"
       "  --no-vtu             no ParaView files\n"
+      "  --vtu-format F       binary (appended, the default), zlib (appended, compressed)\n"
+      "                       or ascii\n"
       "  --recorded SUPPORT=FILE[,flip-rows][,flip-cols]\n"
       "                       a recorded map of the SP or SB mat (XSENSOR export, the mean of\n"
       "                       its frames; rows as the simulated map, row 0 at the pan's rear or\n"
@@ -203,6 +205,7 @@ int run_command(const std::vector<std::string>& args) {
   std::string scenario_path, out, calibration, experiments, deck, data = default_data_dir();
   study::SeatingCase sc;
   bool have_spa = false, quasi_static = false, coarse = false, vtu = true, equilibrium = false;
+  io::VtuEncoding vtu_format = io::VtuEncoding::Binary;
   double mesh_density = 1.0;
   // from the command line; empty: the scenario's ("quasi-static" without one)
   std::string method;
@@ -278,6 +281,8 @@ int run_command(const std::vector<std::string>& args) {
         recorded.push_back(parse_recorded(in.value("SUPPORT=FILE")));
       } else if (a == "--no-vtu") {
         vtu = false;
+      } else if (a == "--vtu-format") {
+        vtu_format = vtu_encoding(in.value("ascii, binary or zlib"));
       } else if (take_lcm_option(a, in, lcm_url, lcm_rate, lcm_log)) {
       } else if (a == "--trial") {
         trial = in.value("an id");
@@ -463,6 +468,7 @@ int run_command(const std::vector<std::string>& args) {
         100.0 * ex.added_mass() * 1e3 / B.mass_kg,
         s.model.controls.damping * std::sqrt(B.mass_kg / (B.mass_kg + ex.added_mass() * 1e3)));
     settle_sink = std::make_unique<SettleSink<solve::ExplicitSolver>>(s, ex, out, sc.name, vtu, tp);
+    settle_sink->set_encoding(vtu_format);
     return with_pub(*settle_sink, ex);
   };
   hooks.settled = [&](const solve::ExplicitSolver& ex, const solve::RunResult& r) {
@@ -480,6 +486,7 @@ int run_command(const std::vector<std::string>& args) {
   hooks.load_path = [&](const solve::QuasiStaticSolver& q) -> solve::Observer* {
     load_path_sink =
         std::make_unique<SettleSink<solve::QuasiStaticSolver>>(s, q, out, sc.name, vtu, tp);
+    load_path_sink->set_encoding(vtu_format);
     return with_pub(*load_path_sink, q);
   };
   hooks.equilibrium = pub ? &newton_status : nullptr;

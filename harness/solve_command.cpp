@@ -58,6 +58,8 @@ void help() {
       "                        (default: the Cholesky unless its predicted cost or memory is\n"
       "                        past the multigrid's crossover; the choice is reported)\n"
       "  --no-vtu              write only the summary\n"
+      "  --vtu-format F        binary (appended, the default), zlib (appended, compressed)\n"
+      "                        or ascii\n"
       "  --lcm URL             publish solver status and support forces live over LCM\n"
       "                        (loopback only: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT)\n"
       "  --lcm-rate HZ         status messages per second at most (default 10)\n"
@@ -90,6 +92,7 @@ int solve_command(const std::vector<std::string>& args) {
   std::string deck, out;
   io::ReadOptions ro;
   int threads = 0;
+  io::VtuEncoding vtu_format = io::VtuEncoding::Binary;
   bool quiet = false, vtu = true, force_qs = false, force_ex = false, iterative = false,
        direct = false;
   int steps = 0;
@@ -134,6 +137,8 @@ int solve_command(const std::vector<std::string>& args) {
         lcm_trial = in.value("an id");
       } else if (a == "--no-vtu") {
         vtu = false;
+      } else if (a == "--vtu-format") {
+        vtu_format = vtu_encoding(in.value("ascii, binary or zlib"));
       } else if (!a.empty() && a[0] == '-') {
         throw std::invalid_argument("unknown option " + a);
       } else if (deck.empty()) {
@@ -309,6 +314,7 @@ int solve_command(const std::vector<std::string>& args) {
       qo.initial_steps = steps > 0 ? steps : solve::initial_steps_of(model);
       solve::QuasiStaticSolver solver(model, qo);
       Sink<solve::QuasiStaticSolver> sink(model, solver, out_dir, name, vtu, tp);
+      sink.set_encoding(vtu_format);
       if (!quiet)
         std::fprintf(stderr, "seatfe solve: %s: %zu nodes, %zu elements, quasi-static, %d steps\n",
                      deck.c_str(), model.num_nodes(), model.num_elements(), qo.initial_steps);
@@ -325,6 +331,7 @@ int solve_command(const std::vector<std::string>& args) {
     eo.max_cycles = model.controls.end_cycles;
     solve::ExplicitSolver solver(model, eo);
     Sink<solve::ExplicitSolver> sink(model, solver, out_dir, name, vtu, tp);
+    sink.set_encoding(vtu_format);
     if (!quiet)
       std::fprintf(stderr,
                    "seatfe solve: %s: %zu nodes, %zu elements, explicit, stable dt %.4g s\n",

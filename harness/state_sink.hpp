@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,15 @@
 #include "terminal_progress.hpp"
 
 namespace seatfe::cli {
+
+/// `--vtu-format`'s value: ascii, binary (appended raw) or zlib (appended, compressed); throws
+/// std::invalid_argument for anything else.
+inline io::VtuEncoding vtu_encoding(const std::string& v) {
+  if (v == "ascii") return io::VtuEncoding::Ascii;
+  if (v == "binary") return io::VtuEncoding::Binary;
+  if (v == "zlib") return io::VtuEncoding::Compressed;
+  throw std::invalid_argument("--vtu-format: expected ascii, binary or zlib, got '" + v + "'");
+}
 
 // Writes the states a solver hands over (VTU + PVD) and shows its progress.
 template <class Solver>
@@ -27,6 +37,8 @@ class Sink : public solve::Observer {
         vtu_(vtu),
         pvd_((out_ / (name_ + ".pvd")).string()),
         tp_(tp) {}
+  /// How the VTU files store their arrays (appended binary unless set).
+  void set_encoding(io::VtuEncoding e) { encoding_ = e; }
   void progress(const solve::Progress& p) override { tp_.report(p); }
   void output(const solve::StateView& sv) override { write_state(sv.time, *sv.u, sv.v); }
 
@@ -39,7 +51,8 @@ class Sink : public solve::Observer {
     const std::string file = name_ + name;
     io::write_vtu((out_ / file).string(), model_,
                   {&u, v, &f.stress, f.contact_force.empty() ? nullptr : &f.contact_force,
-                   f.contact_pressure.empty() ? nullptr : &f.contact_pressure});
+                   f.contact_pressure.empty() ? nullptr : &f.contact_pressure},
+                  encoding_);
     pvd_.add(time, file);
     pvd_.write();
   }
@@ -50,6 +63,7 @@ class Sink : public solve::Observer {
   std::filesystem::path out_;
   std::string name_;
   bool vtu_;
+  io::VtuEncoding encoding_ = io::VtuEncoding::Binary;
   io::PvdWriter pvd_;
   TerminalProgress& tp_;
 };

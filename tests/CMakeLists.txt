@@ -36,6 +36,7 @@ seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_suppor
   measure/test_frame_comparison.cpp measure/test_map_comparison.cpp)
 seatfe_test(test_io unit io/test_png.cpp io/test_keyword_reader.cpp io/test_keyword_layouts.cpp io/test_deck_loader.cpp io/test_body_model_keywords.cpp io/test_unit_systems.cpp io/test_bad_decks.cpp io/test_writers.cpp
   io/test_frame_json.cpp io/test_xsensor.cpp io/test_scenario.cpp io/test_experiment_tables.cpp)
+target_link_libraries(test_io PRIVATE ZLIB::ZLIB)  # reads the compressed VTU back
 seatfe_test(test_build unit build/test_seat.cpp build/test_anthropometry.cpp
   build/test_tet_mesher.cpp build/test_body.cpp build/test_it_sliding.cpp)
 seatfe_test(test_seat_problems verification build/test_seat_problems.cpp)

@@ -16,8 +16,14 @@ struct VtuFields {
   const std::vector<double>* contact_pressure = nullptr;  ///< 1 per node, MPa
 };
 
+/// How the arrays are stored (VTK XML file formats): ASCII text; appended raw binary (the
+/// default: a third of the size, written in a fraction of the time); appended and compressed
+/// with zlib (vtkZLibDataCompressor, 1 MiB blocks). ParaView reads all three.
+enum class VtuEncoding { Ascii, Binary, Compressed };
+
 /// Writes the reference mesh with its fields; throws InputError if the file cannot be written.
-void write_vtu(const std::string& path, const Model& model, const VtuFields& fields);
+void write_vtu(const std::string& path, const Model& model, const VtuFields& fields,
+               VtuEncoding encoding = VtuEncoding::Binary);
 
 /// Collects time steps and writes a .pvd that points at the .vtu files (relative names).
 class PvdWriter {
