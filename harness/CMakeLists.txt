@@ -12,6 +12,7 @@ add_executable(seatfe_cli
   compare_command.cpp
   seat_command.cpp
   run_command.cpp
+  sweep_command.cpp
   tcpq_hub.cpp
   channel_pattern.cpp
   hub_command.cpp)

@@ -24,7 +24,8 @@ void usage(std::FILE* f) {
       "  compare        simulation against experiment, live (seatfe compare --help)\n"
       "  seat           build the seat and write it as a deck (seatfe seat --help)\n"
       "  run            the seating study of one configuration (seatfe run --help)\n"
-      "  hub            relay LCM between processes on 127.0.0.1 (seatfe hub --help)\n\n"
+      "  hub            relay LCM between processes on 127.0.0.1 (seatfe hub --help)\n"
+      "  sweep PLAN     every case of a plan of people and seats (seatfe sweep --help)\n\n"
       "options:\n"
       "  --help         this text\n"
       "  --version      the version\n\n"
@@ -50,7 +51,8 @@ int main(int argc, char** argv) {
   static const std::map<std::string, std::function<int(const std::vector<std::string>&)>> cmds = {
       {"solve", seatfe::cli::solve_command},     {"replay", seatfe::cli::replay_command},
       {"compare", seatfe::cli::compare_command}, {"seat", seatfe::cli::seat_command},
-      {"run", seatfe::cli::run_command},         {"hub", seatfe::cli::hub_command}};
+      {"run", seatfe::cli::run_command},         {"hub", seatfe::cli::hub_command},
+      {"sweep", seatfe::cli::sweep_command}};
   auto it = cmds.find(args[0]);
   if (it == cmds.end()) {
     std::fprintf(stderr, "seatfe: unknown command '%s' (seatfe --help lists them)\n",

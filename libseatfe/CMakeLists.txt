@@ -48,6 +48,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/study/case_setup.cpp
   src/study/seating_run.cpp
   src/study/foot_support_rule.cpp
+  src/study/sweep.cpp
   src/rigid/rigid_body.cpp
   src/rigid/joint.cpp
   src/contact/surface.cpp
@@ -80,6 +81,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/io/xsensor_reader.cpp
   src/io/toml_reader.cpp
   src/io/scenario.cpp
+  src/io/sweep_plan.cpp
   src/io/experiment_tables.cpp
   src/io/png_writer.cpp
 )

@@ -35,7 +35,7 @@ seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_suppor
   measure/test_pressure_metrics.cpp measure/test_pressure_map.cpp measure/test_tissue_roi.cpp
   measure/test_frame_comparison.cpp measure/test_map_comparison.cpp)
 seatfe_test(test_io unit io/test_png.cpp io/test_keyword_reader.cpp io/test_keyword_layouts.cpp io/test_deck_loader.cpp io/test_body_model_keywords.cpp io/test_unit_systems.cpp io/test_bad_decks.cpp io/test_writers.cpp
-  io/test_frame_json.cpp io/test_xsensor.cpp io/test_scenario.cpp io/test_experiment_tables.cpp)
+  io/test_frame_json.cpp io/test_xsensor.cpp io/test_scenario.cpp io/test_experiment_tables.cpp io/test_sweep_plan.cpp)
 target_link_libraries(test_io PRIVATE ZLIB::ZLIB)  # reads the compressed VTU back
 seatfe_test(test_build unit build/test_seat.cpp build/test_anthropometry.cpp
   build/test_tet_mesher.cpp build/test_body.cpp build/test_it_sliding.cpp)
@@ -49,7 +49,8 @@ seatfe_test(test_rigid_explicit verification rigid/test_rigid_explicit.cpp rigid
 seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp
   solve/test_mass_scaling.cpp)
 seatfe_test(test_seating_validation validation study/test_seating_validation.cpp)
-seatfe_test(test_study unit study/test_case_setup.cpp study/test_foot_support_rule.cpp)
+seatfe_test(test_study unit study/test_case_setup.cpp study/test_foot_support_rule.cpp
+  study/test_sweep.cpp)
 seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp solve/test_cavity.cpp
   solve/test_body_map_product.cpp solve/test_supernodal_substitution.cpp solve/test_blas_threads.cpp
   solve/test_float_supernodal_cholesky.cpp solve/test_smoothed_aggregation.cpp

@@ -57,6 +57,35 @@ TEST(Cli, HelpAndUsage) {
   EXPECT_EQ(run("--version").code, 0);
 }
 
+// `seatfe sweep`: a bad plan stops before any case with the file, line and what was expected;
+// a plan of one short case runs it, writes results.csv, and a second run reads it back.
+TEST(Cli, SweepStopsOnABadPlanAndSkipsFinishedCases) {
+  EXPECT_EQ(run("sweep --help").code, 0);
+  EXPECT_EQ(run("sweep").code, 1);
+  write(tmp("plan_bad.toml"),
+        "[people.a]\nstature_m = 1.74\nmass_kg = 80\n[seats]\n"
+        "spa_deg = [0, 45]\n");
+  const CliRun bad = run("sweep " + tmp("plan_bad.toml") + " --out " + tmp("sweep_bad"));
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("plan_bad.toml:5"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("seats.spa_deg"), std::string::npos) << bad.out;
+  EXPECT_FALSE(std::filesystem::exists(tmp("sweep_bad")));
+  write(tmp("plan_one.toml"),
+        "name = \"one\"\n[people.a]\nstature_m = 1.74\nmass_kg = 80\n"
+        "[body]\ncoarse = true\n[solver]\nmethod = \"explicit\"\n"
+        "settle_s = 0.002\n");
+  std::filesystem::remove_all(tmp("sweep_one"));
+  const std::string cmd = "sweep " + tmp("plan_one.toml") + " --out " + tmp("sweep_one") +
+                          " --data " + std::string(SEATFE_SOURCE_DIR) + "/data";
+  const CliRun first = run(cmd);
+  EXPECT_EQ(first.code, 0) << first.out;
+  EXPECT_NE(first.out.find("1 done, 0 done before"), std::string::npos) << first.out;
+  EXPECT_NE(slurp(tmp("sweep_one/results.csv")).find("a_SPA0_SP2BA100,a,"), std::string::npos);
+  const CliRun again = run(cmd);
+  EXPECT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("0 done, 1 done before"), std::string::npos) << again.out;
+}
+
 // Numbers on the command line are read whole: text after one, a fraction where a count is
 // asked, or a value out of range is a usage error naming the option and what it got.
 TEST(Cli, OptionValuesAreReadWhole) {

@@ -1,0 +1,55 @@
+#pragma once
+// A sweep: every case of a plan (io/sweep_plan.hpp) run by the study pipeline, each case's
+// frame written atomically into its own folder, finished cases skipped when the sweep runs
+// again, a failed case recorded without stopping the others, and one results table
+// (docs/theory/study.md ST-12).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seatfe/io/sweep_plan.hpp"
+#include "seatfe/measure/frame.hpp"
+
+namespace seatfe::study {
+
+struct SweepOptions {
+  std::string out_dir;      ///< DIR: DIR/<case>/<case>.json and maps, DIR/results.csv
+  std::string data_dir;     ///< the data folder (foam curve, calibration)
+  std::string calibration;  ///< empty: DATA/calibration/seatfe_calibration.toml
+  int threads = 0;          ///< per case (OpenMP); 0: its default
+  /// Polled between and inside cases (the settle's cycles): true stops the sweep, the case
+  /// running is abandoned (its folder holds no frame), finished ones stay.
+  std::function<bool()> stop;
+  /// Told when a case starts (done = false) and when it has ended (done = true).
+  std::function<void(const io::SweepCase&, bool done, const struct SweepCaseResult*)> report;
+};
+
+struct SweepCaseResult {
+  std::string name;
+  enum class Status { Done, Skipped, Failed, Cancelled } status = Status::Done;
+  std::string error;     ///< why it failed
+  double seconds = 0.0;  ///< wall time of the case (0 when skipped)
+  std::optional<measure::Frame> frame;
+};
+const char* to_string(SweepCaseResult::Status s);
+
+/// The frame file of a case: DIR/<case>/<case>.json.
+std::string sweep_frame_path(const SweepOptions& o, const io::SweepCase& c);
+
+/// Runs one case (build, study pipeline, frame); throws what the builder and solvers throw
+/// for unusable input, returns Failed for a solver failure, Cancelled when stopped.
+SweepCaseResult run_sweep_case(const io::SweepPlan& plan, const io::SweepCase& c,
+                               const SweepOptions& o);
+
+/// Runs the cases in `indices` (all when empty) in order; a case whose frame exists is read,
+/// not run again.
+std::vector<SweepCaseResult> run_sweep(const io::SweepPlan& plan, const SweepOptions& o,
+                                       const std::vector<std::size_t>& indices = {});
+
+/// DIR/results.csv: one row per case, the plan's inputs (case, person, label, stature, mass,
+/// SPA, SP2BA), the status and every measure of the frame by the experiment's field names.
+void write_sweep_results(const std::string& path, const std::vector<io::SweepCase>& cases,
+                         const std::vector<SweepCaseResult>& results);
+
+}  // namespace seatfe::study
