@@ -13,6 +13,7 @@ add_executable(seatfe_cli
   seat_command.cpp
   run_command.cpp
   sweep_command.cpp
+  sweep_mpi.cpp
   tcpq_hub.cpp
   channel_pattern.cpp
   hub_command.cpp)
@@ -23,3 +24,12 @@ target_link_libraries(seatfe_cli PRIVATE seatfe::seatfe seatfe_lcmtypes OpenMP::
   seatfe_warnings)
 target_include_directories(seatfe_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS seatfe_cli EXPORT seatfeTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# MPI (OpenMPI from Debian) for `seatfe sweep` under mpirun; without it the sweep runs serially
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(seatfe_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(seatfe_cli PRIVATE SEATFE_HAVE_MPI=1)
+else()
+  message(STATUS "seatfe: no MPI found: seatfe sweep runs its cases in one process")
+endif()
+

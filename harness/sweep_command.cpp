@@ -14,6 +14,7 @@
 #include "seatfe/core/error.hpp"
 #include "seatfe/io/sweep_plan.hpp"
 #include "seatfe/study/sweep.hpp"
+#include "sweep_mpi.hpp"
 
 namespace seatfe::cli {
 namespace {
@@ -81,6 +82,7 @@ int sweep_command(const std::vector<std::string>& args) {
     return kInputError;
   }
   const auto cases = io::sweep_cases(plan);
+  SweepRanks ranks;
   study::SweepOptions o;
   o.out_dir = out.empty() ? "out/sweep_" + plan.name : out;
   o.data_dir = data;
@@ -93,51 +95,69 @@ int sweep_command(const std::vector<std::string>& args) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  std::printf(
-      "seatfe sweep: %s, %zu cases (%zu people x %zu SPA x %zu SP2BA), %s body, "
-      "one case at a time (this build has no MPI); outputs in %s\n",
-      plan.name.c_str(), cases.size(), plan.people.size(), plan.spa_deg.size(),
-      plan.sp2ba_deg.size(), plan.coarse ? "coarse" : "default", o.out_dir.c_str());
+  const std::string who =
+      ranks.distributed() ? "[rank " + std::to_string(ranks.rank()) + "] " : std::string();
+  if (ranks.rank() == 0)
+    std::printf(
+        "seatfe sweep: %s, %zu cases (%zu people x %zu SPA x %zu SP2BA), %s body, %s; "
+        "outputs in %s\n",
+        plan.name.c_str(), cases.size(), plan.people.size(), plan.spa_deg.size(),
+        plan.sp2ba_deg.size(), plan.coarse ? "coarse" : "default",
+        ranks.distributed()
+            ? (std::to_string(ranks.size()) + " MPI ranks, each taking the next free case").c_str()
+        : SweepRanks::built_with_mpi() ? "one process (started without mpirun)"
+                                       : "one process (this build has no MPI)",
+        o.out_dir.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t ended = 0, ran = 0;
   double ran_s = 0.0;
   o.report = [&](const io::SweepCase& c, bool done, const study::SweepCaseResult* r) {
     if (!done) {
-      std::printf("  [%zu/%zu] %s ...\n", ended + 1, cases.size(), c.name.c_str());
+      std::printf("  %s%s ...\n", who.c_str(), c.name.c_str());
       return;
     }
     ++ended;
     if (r->status == study::SweepCaseResult::Status::Done) ++ran, ran_s += r->seconds;
-    const double left = ran > 0 ? ran_s / double(ran) * double(cases.size() - ended) : 0.0;
-    std::printf("  [%zu/%zu] %s: %s%s%s", ended, cases.size(), c.name.c_str(),
-                study::to_string(r->status), r->error.empty() ? "" : ": ", r->error.c_str());
-    if (r->status == study::SweepCaseResult::Status::Done)
+    std::printf("  %s%s: %s%s%s", who.c_str(), c.name.c_str(), study::to_string(r->status),
+                r->error.empty() ? "" : ": ", r->error.c_str());
+    if (r->status == study::SweepCaseResult::Status::Done) {
+      // this rank's mean case time over the cases not yet ended, shared among the ranks
+      const double left = ran_s / double(ran) *
+                          double(cases.size() > ended * std::size_t(ranks.size())
+                                     ? cases.size() - ended * std::size_t(ranks.size())
+                                     : 0) /
+                          double(ranks.size());
       std::printf(" in %.1f s; about %.0f s left", r->seconds, left);
+    }
     std::printf("\n");
   };
-  const auto results = study::run_sweep(plan, o);
+  study::run_sweep(plan, o, ranks.cases(cases.size()));
+  int code = g_sweep_stop ? kSolverFailure : kOk;
+  code = ranks.all_done(code);  // every rank has ended its cases
+  const long ran_all = ranks.sum(static_cast<long>(ran));
+  if (ranks.rank() != 0) return code;
+  const auto results = study::collect_sweep_results(plan, o);
   try {
     study::write_sweep_results(o.out_dir + "/results.csv", cases, results);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "seatfe sweep: %s\n", e.what());
     return kOutputError;
   }
-  std::size_t done = 0, skipped = 0, failed = 0;
+  std::size_t done = 0, failed = 0, not_run = 0;
   for (const auto& r : results) {
     done += r.status == study::SweepCaseResult::Status::Done;
-    skipped += r.status == study::SweepCaseResult::Status::Skipped;
     failed += r.status == study::SweepCaseResult::Status::Failed;
+    not_run += r.status == study::SweepCaseResult::Status::NotRun;
   }
-  const std::size_t missing = cases.size() - done - skipped - failed;
   std::printf(
-      "seatfe sweep: %zu done, %zu done before, %zu failed, %zu not run%s; %.1f s; "
-      "%s/results.csv\n",
-      done, skipped, failed, missing,
+      "seatfe sweep: %zu of %zu cases done (%zu in this run), %zu failed, %zu not run%s; "
+      "%.1f s; %s/results.csv\n",
+      done, cases.size(), static_cast<std::size_t>(ran_all), failed, not_run,
       g_sweep_stop ? (g_sweep_stop == SIGINT ? " (stopped by SIGINT)" : " (stopped by SIGTERM)")
                    : "",
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
       o.out_dir.c_str());
-  return failed > 0 || missing > 0 ? kSolverFailure : kOk;
+  return failed > 0 || not_run > 0 ? kSolverFailure : code;
 }
 
 }  // namespace seatfe::cli

@@ -73,6 +73,16 @@ if(SEATFE_BUILD_HARNESS)
   target_compile_definitions(test_dashboard PRIVATE
     SEATFE_DASHBOARD_PYTHON="${PROJECT_SOURCE_DIR}/.venv/bin/python3"
     SEATFE_LCM_PYTHON="${PROJECT_BINARY_DIR}/lcmtypes/python")
+  # the sweep distributed by mpirun over two ranks (skipped, with a message, without MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME sweep_under_mpirun
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/sweep_mpirun.sh ${MPIEXEC_EXECUTABLE}
+        $<TARGET_FILE:seatfe_cli> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/tmp/sweep_mpi)
+    set_tests_properties(sweep_under_mpirun PROPERTIES LABELS harness TIMEOUT 300)
+  else()
+    message(STATUS "seatfe: no MPI: the test of the sweep under mpirun is skipped")
+  endif()
   # compare and the dashboard against a hub that breaks off mid-message (a Python fake hub)
   add_test(NAME consumers_survive_a_hub_that_breaks_off
     COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python3

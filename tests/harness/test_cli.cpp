@@ -79,11 +79,11 @@ TEST(Cli, SweepStopsOnABadPlanAndSkipsFinishedCases) {
                           " --data " + std::string(SEATFE_SOURCE_DIR) + "/data";
   const CliRun first = run(cmd);
   EXPECT_EQ(first.code, 0) << first.out;
-  EXPECT_NE(first.out.find("1 done, 0 done before"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("1 of 1 cases done (1 in this run)"), std::string::npos) << first.out;
   EXPECT_NE(slurp(tmp("sweep_one/results.csv")).find("a_SPA0_SP2BA100,a,"), std::string::npos);
   const CliRun again = run(cmd);
   EXPECT_EQ(again.code, 0) << again.out;
-  EXPECT_NE(again.out.find("0 done, 1 done before"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("1 of 1 cases done (0 in this run)"), std::string::npos) << again.out;
 }
 
 // Numbers on the command line are read whole: text after one, a fraction where a count is

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
 
 #include "seatfe/core/error.hpp"
@@ -43,6 +44,8 @@ const char* to_string(SweepCaseResult::Status s) {
       return "failed";
     case SweepCaseResult::Status::Cancelled:
       return "cancelled";
+    case SweepCaseResult::Status::NotRun:
+      return "not run";
   }
   return "?";
 }
@@ -99,19 +102,27 @@ SweepCaseResult run_sweep_case(const io::SweepPlan& plan, const io::SweepCase& c
   return r;
 }
 
+NextCase all_cases_in_order(std::size_t count) {
+  auto i = std::make_shared<std::size_t>(0);
+  return [i, count]() -> std::optional<std::size_t> {
+    if (*i >= count) return std::nullopt;
+    return (*i)++;
+  };
+}
+
 std::vector<SweepCaseResult> run_sweep(const io::SweepPlan& plan, const SweepOptions& o,
-                                       const std::vector<std::size_t>& indices) {
+                                       NextCase next) {
   const auto cases = io::sweep_cases(plan);
-  std::vector<std::size_t> todo = indices;
-  if (todo.empty())
-    for (std::size_t i = 0; i < cases.size(); ++i) todo.push_back(i);
+  if (!next) next = all_cases_in_order(cases.size());
   std::vector<SweepCaseResult> out;
   fs::create_directories(o.out_dir);
-  for (std::size_t i : todo) {
-    const io::SweepCase& c = cases.at(i);
-    if (o.stop && o.stop()) break;
+  while (!(o.stop && o.stop())) {
+    const auto i = next();
+    if (!i) break;
+    const io::SweepCase& c = cases.at(*i);
     SweepCaseResult r;
     r.name = c.name;
+    const fs::path error_file = fs::path(o.out_dir) / c.name / "error.txt";
     if (fs::exists(sweep_frame_path(o, c))) {
       r.status = SweepCaseResult::Status::Skipped;
       r.frame = io::read_frame_json_file(sweep_frame_path(o, c));
@@ -123,10 +134,36 @@ std::vector<SweepCaseResult> run_sweep(const io::SweepPlan& plan, const SweepOpt
         r.status = SweepCaseResult::Status::Failed;
         r.error = e.what();
       }
+      fs::create_directories(error_file.parent_path());
+      fs::remove(error_file);
+      if (r.status == SweepCaseResult::Status::Failed)
+        atomically(error_file.string(),
+                   [&](const std::string& tmp) { std::ofstream(tmp) << r.error << "\n"; });
     }
     if (o.report) o.report(c, true, &r);
     out.push_back(std::move(r));
     if (out.back().status == SweepCaseResult::Status::Cancelled) break;
+  }
+  return out;
+}
+
+std::vector<SweepCaseResult> collect_sweep_results(const io::SweepPlan& plan,
+                                                   const SweepOptions& o) {
+  std::vector<SweepCaseResult> out;
+  for (const io::SweepCase& c : io::sweep_cases(plan)) {
+    SweepCaseResult r;
+    r.name = c.name;
+    const fs::path error_file = fs::path(o.out_dir) / c.name / "error.txt";
+    if (fs::exists(sweep_frame_path(o, c))) {
+      r.frame = io::read_frame_json_file(sweep_frame_path(o, c));
+    } else if (fs::exists(error_file)) {
+      r.status = SweepCaseResult::Status::Failed;
+      std::ifstream f(error_file);
+      std::getline(f, r.error);
+    } else {
+      r.status = SweepCaseResult::Status::NotRun;
+    }
+    out.push_back(std::move(r));
   }
   return out;
 }

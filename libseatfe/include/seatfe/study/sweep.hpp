@@ -27,7 +27,7 @@ struct SweepOptions {
 
 struct SweepCaseResult {
   std::string name;
-  enum class Status { Done, Skipped, Failed, Cancelled } status = Status::Done;
+  enum class Status { Done, Skipped, Failed, Cancelled, NotRun } status = Status::Done;
   std::string error;     ///< why it failed
   double seconds = 0.0;  ///< wall time of the case (0 when skipped)
   std::optional<measure::Frame> frame;
@@ -42,10 +42,21 @@ std::string sweep_frame_path(const SweepOptions& o, const io::SweepCase& c);
 SweepCaseResult run_sweep_case(const io::SweepPlan& plan, const io::SweepCase& c,
                                const SweepOptions& o);
 
-/// Runs the cases in `indices` (all when empty) in order; a case whose frame exists is read,
-/// not run again.
+/// The next case to run (an index into sweep_cases), or none when the sweep is done: in order
+/// for one process, the next free case for one of several (the MPI sweep's shared counter).
+using NextCase = std::function<std::optional<std::size_t>()>;
+/// Every case in order.
+NextCase all_cases_in_order(std::size_t count);
+
+/// Runs the cases `next` hands out (all, in order, by default); a case whose frame exists is
+/// read, not run again. A failed case's message is kept in DIR/<case>/error.txt.
 std::vector<SweepCaseResult> run_sweep(const io::SweepPlan& plan, const SweepOptions& o,
-                                       const std::vector<std::size_t>& indices = {});
+                                       NextCase next = {});
+
+/// The state of every case from its folder (whoever ran it): done (its frame, read back),
+/// failed (its error.txt) or not run.
+std::vector<SweepCaseResult> collect_sweep_results(const io::SweepPlan& plan,
+                                                   const SweepOptions& o);
 
 /// DIR/results.csv: one row per case, the plan's inputs (case, person, label, stature, mass,
 /// SPA, SP2BA), the status and every measure of the frame by the experiment's field names.
