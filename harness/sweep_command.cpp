@@ -157,6 +157,8 @@ int sweep_command(const std::vector<std::string>& args) {
                    : "",
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
       o.out_dir.c_str());
+  std::printf("seatfe sweep: plots by .venv/bin/python3 scripts/sweep_plots.py %s\n",
+              o.out_dir.c_str());
   return failed > 0 || not_run > 0 ? kSolverFailure : code;
 }
 

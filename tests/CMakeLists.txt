@@ -78,7 +78,8 @@ if(SEATFE_BUILD_HARNESS)
   if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     add_test(NAME sweep_under_mpirun
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/sweep_mpirun.sh ${MPIEXEC_EXECUTABLE}
-        $<TARGET_FILE:seatfe_cli> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/tmp/sweep_mpi)
+        $<TARGET_FILE:seatfe_cli> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/tmp/sweep_mpi
+        ${PROJECT_SOURCE_DIR}/.venv/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/sweep_plots.py)
     set_tests_properties(sweep_under_mpirun PROPERTIES LABELS harness TIMEOUT 300)
   else()
     message(STATUS "seatfe: no MPI: the test of the sweep under mpirun is skipped")

@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""The plots of a sweep (docs/user-guide.md "Sweeps"): every force and pressure measure of
+DIR/results.csv against the plan's varied seat angle, one line per person, the experiment's
+points where a case matches a measured configuration (the reference subject, 1.74 m and 80 kg,
+on a measured SPA and SP2BA), and a montage of the seat-pan maps. Writes DIR/plots/*.png.
+
+usage: sweep_plots.py DIR [--experiments data/experiments]   (numpy and matplotlib: .venv)
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+FORCES = ["Fx_SB_G", "Fz_SB_G", "Fx_SP_G", "Fz_SP_G", "Fx_FS_G", "Fz_FS_G"]
+PRESSURE = ["CA_SP_mm2", "PP_SP_kPa", "MP_SP_kPa", "P_I_pct", "P_II_pct", "P_III_pct",
+            "P_IV_pct", "CA_SB_mm2", "PP_SB_kPa", "MP_SB_kPa"]
+
+
+def read_rows(path):
+    with open(path) as f:
+        return [r for r in csv.DictReader(f)]
+
+
+def measured(folder):
+    """{(SPA, SP2BA): {quantity: value}} of the measured configurations."""
+    by_config = {}
+    for name in ("experiment_forces.csv", "experiment_pressure.csv"):
+        p = os.path.join(folder, name)
+        if os.path.exists(p):
+            with open(p) as f:
+                for r in csv.DictReader(f):
+                    by_config.setdefault(r["config"], {}).update(
+                        {k: float(v) for k, v in r.items() if k != "config"})
+    return {(d["SPA_deg"], d["SP2BA_deg"]): d for d in by_config.values() if "SPA_deg" in d}
+
+
+def is_reference_subject(row):
+    return abs(float(row["stature_m"]) - 1.74) < 1e-6 and abs(float(row["mass_kg"]) - 80.0) < 1e-6
+
+
+def plot_measures(rows, exp, keys, title, path):
+    done = [r for r in rows if r["status"].startswith("done")]
+    spa = sorted({float(r["SPA_deg"]) for r in done})
+    sp2ba = sorted({float(r["SP2BA_deg"]) for r in done})
+    x_key = "SPA_deg" if len(spa) >= len(sp2ba) else "SP2BA_deg"
+    people = sorted({r["person"] for r in done})
+    n = len(keys)
+    cols = 3
+    nrows = math.ceil(n / cols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 2.9 * nrows), squeeze=False)
+    for ax, k in zip(axes.flat, keys):
+        for p in people:
+            pts = sorted((float(r[x_key]), float(r[k])) for r in done
+                         if r["person"] == p and r.get(k, "") != "")
+            if pts:
+                ax.plot([a for a, _ in pts], [b for _, b in pts], "o-", label=p)
+        ex = [(a if x_key == "SPA_deg" else b, d[k]) for (a, b), d in exp.items() if k in d
+              and any(is_reference_subject(r) and float(r["SPA_deg"]) == a and
+                      float(r["SP2BA_deg"]) == b for r in done)]
+        if ex:
+            ax.plot([a for a, _ in ex], [b for _, b in ex], "ks", label="experiment")
+        ax.set_title(k, fontsize=9)
+        ax.set_xlabel(x_key.replace("_deg", ", deg"), fontsize=8)
+        ax.tick_params(labelsize=8)
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def montage(folder, rows, path):
+    done = [r for r in rows if r["status"].startswith("done")]
+    if not done:
+        return False
+    cols = min(4, len(done))
+    nrows = math.ceil(len(done) / cols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(3.0 * cols, 3.2 * nrows), squeeze=False)
+    maps = []
+    for r in done:
+        fr = json.load(open(os.path.join(folder, r["case"], r["case"] + ".json")))
+        m = fr["maps"]["SP"]
+        a = np.array(m["kPa"], dtype=float).reshape(m["rows"], m["cols"])
+        a[a < fr["threshold_kPa"]] = np.nan
+        maps.append((r["case"], a, m["rows"] * m["pitch_mm"], m["cols"] * m["pitch_mm"]))
+    top = max(np.nanmax(a) if np.isfinite(a).any() else 0.0 for _, a, _, _ in maps) or 1.0
+    im = None
+    for ax, (name, a, L, W) in zip(axes.flat, maps):
+        im = ax.imshow(a, origin="lower", extent=[-W / 2, W / 2, 0, L], cmap="jet", vmin=0,
+                       vmax=top)
+        ax.set_title(name, fontsize=7)
+        ax.tick_params(labelsize=6)
+        ax.text(0, L * 0.97, "front", ha="center", va="top", fontsize=6)
+        ax.text(0, L * 0.02, "rear", ha="center", va="bottom", fontsize=6)
+    for ax in list(axes.flat)[len(maps):]:
+        ax.axis("off")
+    fig.colorbar(im, ax=list(axes.flat), shrink=0.8, label="kPa")
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return True
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("dir")
+    ap.add_argument("--experiments", default="data/experiments")
+    a = ap.parse_args()
+    csv_path = os.path.join(a.dir, "results.csv")
+    if not os.path.exists(csv_path):
+        sys.exit("sweep_plots: no %s (run seatfe sweep first)" % csv_path)
+    rows = read_rows(csv_path)
+    exp = measured(a.experiments)
+    out = os.path.join(a.dir, "plots")
+    os.makedirs(out, exist_ok=True)
+    plot_measures(rows, exp, FORCES, "Support forces (global frame), N", os.path.join(out, "forces.png"))
+    plot_measures(rows, exp, PRESSURE, "Pressure metrics", os.path.join(out, "pressure.png"))
+    made = montage(a.dir, rows, os.path.join(out, "maps_SP.png"))
+    print("sweep_plots: wrote %s/forces.png, pressure.png%s" % (out, ", maps_SP.png" if made else ""))
+
+
+if __name__ == "__main__":
+    main()
