@@ -68,7 +68,7 @@ def unreachable(url):
 
 
 class Stream:
-    """Sequence bookkeeping of one (channel, source, configuration, trial) stream."""
+    """Sequence bookkeeping of one (channel, source, trial, run) stream."""
 
     def __init__(self):
         self.next = None
@@ -122,8 +122,11 @@ class State:
             self.counts["malformed"] += 1
             return
         h = msg.header
-        # a stream per publishing run: a publisher started again is new, not a duplicate
-        key = (channel, h.source, h.configuration, h.trial_id, h.run_id)
+        # a stream per publishing run and channel, as the header numbers them (frame_header.lcm:
+        # per publisher and channel, whatever the configuration: a replay of both measured
+        # configurations numbers them 0, 1, 2, ... on one channel); a publisher started again
+        # is a new stream, not a duplicate
+        key = (channel, h.source, h.trial_id, h.run_id)
         if not self.streams.setdefault(key, Stream()).take(h.sequence, self.counts):
             return
         src = "simulation" if h.source == "simulation" else "experiment"

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
@@ -188,4 +189,32 @@ TEST(Dashboard, RendersAReplayedLogHeadlessAndCountsFaults) {
   EXPECT_TRUE(WIFEXITED(qs) && WEXITSTATUS(qs) == 4) << said;
   EXPECT_NE(said.find("cannot reach tcpq://127.0.0.1:1"), std::string::npos) << said;
   EXPECT_EQ(said.find("Traceback"), std::string::npos) << said;
+}
+
+// A lossless looped replay of both measured configurations: the publisher numbers its messages
+// per channel, across configurations (0, 1, 2, ... for SPA0, SPA10, SPA0, ...), so the
+// dashboard counts nothing missing (it counted 12 when it kept a stream per configuration).
+TEST(Dashboard, ALoopedReplayIsNotMissingAnything) {
+  if (!fs::exists(SEATFE_DASHBOARD_PYTHON))
+    FAIL() << SEATFE_DASHBOARD_PYTHON << " is missing: bash scripts/setup.sh makes it";
+  const std::string log = tmp("dashboard_loop.lcmlog");
+  fs::remove(log);
+  const std::string replay = std::string(SEATFE_CLI) + " replay --lcm 'file://" + log +
+                             "?mode=w' --loop 3 --forces " + SEATFE_SOURCE_DIR +
+                             "/data/experiments/experiment_forces.csv --pressure " +
+                             SEATFE_SOURCE_DIR + "/data/experiments/experiment_pressure.csv";
+  ASSERT_EQ(std::system((replay + " > /dev/null 2>&1").c_str()), 0);
+  const std::string cmd = std::string(SEATFE_DASHBOARD_PYTHON) + " " + SEATFE_SOURCE_DIR +
+                          "/harness/dashboard/seatfe_dashboard.py --log " + log + " --png " +
+                          tmp("dashboard_loop.png") + " --types " + SEATFE_LCM_PYTHON + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  EXPECT_EQ(count(out, "received"), 12) << out;  // 2 configurations x 2 channels x 3 loops
+  EXPECT_EQ(count(out, "missing"), 0) << out;
+  EXPECT_EQ(count(out, "duplicated"), 0) << out;
+  EXPECT_EQ(count(out, "out_of_order"), 0) << out;
 }
