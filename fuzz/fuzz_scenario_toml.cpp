@@ -1,9 +1,11 @@
-// libFuzzer target: the TOML reader of scenario files and its typed accessors.
+// libFuzzer target: the TOML reader of scenario files, its typed accessors, and the sweep
+// plans read on top of it.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
 #include "seatfe/core/error.hpp"
+#include "seatfe/io/sweep_plan.hpp"
 #include "seatfe/io/toml_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -21,6 +23,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } catch (const seatfe::InputError&) {
       }
     }
+  } catch (const seatfe::InputError&) {
+  }
+  try {  // a plan: bad ones are InputErrors; a good one's cases are bounded by its lists
+    const seatfe::io::SweepPlan p = seatfe::io::parse_sweep_plan(text, "fuzz_plan.toml");
+    if (p.people.size() * p.spa_deg.size() * p.sp2ba_deg.size() < 100000)
+      (void)seatfe::io::sweep_cases(p);
   } catch (const seatfe::InputError&) {
   }
   return 0;

@@ -90,6 +90,9 @@ for name, text in what.items():
         print("sensitivity: no frame for", name, file=sys.stderr)
         continue
     fr = json.load(open(f[0]))
+    log = open(os.path.join(root, name + ".log")).read()
+    if "solver failure" in log:  # the outputs are the settled state's (seatfe run, exit 3)
+        text += " [Newton phase failed: the settled state]"
     runs[name] = {"what": text, "forces": fr["forces"], "metrics": fr["metrics"],
                   "maps": fr["maps"], "threshold_kPa": fr["threshold_kPa"]}
 json.dump(runs, open(os.path.join(root, "runs.json"), "w"))
