@@ -17,8 +17,9 @@ struct VtuFields {
 };
 
 /// How the arrays are stored (VTK XML file formats): ASCII text; appended raw binary (the
-/// default: a third of the size, written in a fraction of the time); appended and compressed
-/// with zlib (vtkZLibDataCompressor, 1 MiB blocks). ParaView reads all three.
+/// default: on the default seated body 0.07 s and 23.9 MB a state against ASCII's 0.58 s and
+/// 30.1 MB, bench/README.md); appended and compressed with zlib (vtkZLibDataCompressor, 1 MiB
+/// blocks: 12.5 MB, 0.35 s). ParaView reads all three.
 enum class VtuEncoding { Ascii, Binary, Compressed };
 
 /// Writes the reference mesh with its fields; throws InputError if the file cannot be written.
