@@ -11,16 +11,6 @@ rows=$(mktemp)
   ./build/bench/bench_study --elform 13 | head -1
   [ "${1:-}" = "--coarse-only" ] || ./build/bench/bench_study --full --elform 10 | head -1
 } > "$rows"
-python3 - "$rows" <<'PY'
-import re, sys
-rows = open(sys.argv[1]).read().strip()
-head = ("| machine | case | build and mesh, s | explicit settle, s | Newton phase, s | measure, s "
-        "| end to end, s | peak memory, GB |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n")
-p = "bench/README.md"
-s = open(p).read()
-s = re.sub(r"(<!-- study:begin -->\n).*?(<!-- study:end -->)",
-           lambda m: m.group(1) + head + rows + "\n" + m.group(2), s, flags=re.S)
-open(p, "w").write(s)
-print(head + rows)
-PY
+python3 bench/update_table.py study "machine | case | build and mesh, s | explicit settle, s | \
+Newton phase, s | measure, s | end to end, s | peak memory, GB" "$rows"
 rm -f "$rows"

@@ -26,7 +26,7 @@ OMP_NUM_THREADS=2 ./build/harness/seatfe sweep "$work/plan.toml" --out "$work/se
 OMP_NUM_THREADS=1 mpirun --oversubscribe -n 2 ./build/harness/seatfe sweep "$work/plan.toml" \
   --out "$work/mpi" > "$work/mpi.log" 2>&1
 machine="$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-python3 - "$work" "$machine" <<'PY'
+python3 - "$work" "$machine" > "$work/rows" <<'PY'
 import csv, re, sys
 work, machine = sys.argv[1], sys.argv[2]
 def run(name):
@@ -38,20 +38,10 @@ tm, rm = run("mpi")
 forces = ["Fx_SB_G", "Fz_SB_G", "Fx_SP_G", "Fz_SP_G", "Fx_FS_G", "Fz_FS_G"]
 diff = max(abs(float(rs[c][k]) - float(rm[c][k])) for c in rs for k in forces)
 n = len(rs)
-rows = ("| %s | 4 coarse cases, 1 process x 2 threads | %.1f | %.0f | |\n"
-        "| %s | 4 coarse cases, mpirun -n 2, 1 thread each | %.1f | %.0f | %.2f N |"
-        % (machine, ts, 3600 * n / ts, machine, tm, 3600 * n / tm, diff))
-head = ("| machine | sweep | wall, s | cases per hour | largest force difference from the first |\n"
-        "| --- | --- | --- | --- | --- |\n")
-p = "bench/README.md"
-s = open(p).read()
-if "<!-- sweep:begin -->" not in s:
-    s += ("\n## Sweeps: bash bench/run_sweep_benchmark.sh\nA sweep of four coarse cases by one "
-          "process with two OpenMP threads and by two MPI ranks with one each.\n\n"
-          "<!-- sweep:begin -->\n<!-- sweep:end -->\n")
-s = re.sub(r"(<!-- sweep:begin -->\n).*?(<!-- sweep:end -->)",
-           lambda m: m.group(1) + head + rows + "\n" + m.group(2), s, flags=re.S)
-open(p, "w").write(s)
-print(head + rows)
+print("| %s | 4 coarse cases, 1 process x 2 threads | %.1f | %.0f | |" % (machine, ts, 3600 * n / ts))
+print("| %s | 4 coarse cases, mpirun -n 2, 1 thread each | %.1f | %.0f | %.2f N |"
+      % (machine, tm, 3600 * n / tm, diff))
 PY
+python3 bench/update_table.py sweep \
+  "machine | sweep | wall, s | cases per hour | largest force difference from the first" "$work/rows"
 rm -rf "$work"

@@ -17,28 +17,15 @@ run() {  # run NAME OPTIONS...: prints the solve time
   sed -n 's/.*solve \([0-9.]*\) s.*/\1/p' "$work/$name.log"
 }
 base=$(run none --no-vtu)
-rows=""
+rows="$work/rows"
+: > "$rows"
 for f in ascii binary zlib; do
   t=$(run "$f" --vtu-format "$f")
   n=$(ls "$work/$f"/*.vtu | wc -l)
   size=$(du -b "$(ls "$work/$f"/*.vtu | tail -1)" | cut -f1)
-  rows+=$(python3 -c "print('| %s | %s | %s | %d | %.2f | %.1f |' % ('$machine', '${body:-default body}', '$f', $n, ($t - $base) / $n, $size / 1e6))")$'\n'
+  python3 -c "print('| %s | %s | %s | %d | %.2f | %.1f |' % ('$machine', '${body:-default body}', '$f', $n, ($t - $base) / $n, $size / 1e6))" >> "$rows"
 done
-python3 - "$rows" <<'PY'
-import re, sys
-rows = sys.argv[1].strip()
-head = ("| machine | body | --vtu-format | states | write time per state, s | MB per state |\n"
-        "| --- | --- | --- | --- | --- | --- |\n")
-p = "bench/README.md"
-s = open(p).read()
-if "<!-- vtu:begin -->" not in s:
-    s += ("\n## The ParaView output: bash bench/run_vtu_benchmark.sh\nThe default body's states "
-          "written by `seatfe run` in each `--vtu-format`: the time each state adds to the run "
-          "(against `--no-vtu`) and the size of one state.\n\n<!-- vtu:begin -->\n"
-          "<!-- vtu:end -->\n")
-s = re.sub(r"(<!-- vtu:begin -->\n).*?(<!-- vtu:end -->)",
-           lambda m: m.group(1) + head + rows + "\n" + m.group(2), s, flags=re.S)
-open(p, "w").write(s)
-print(head + rows)
-PY
+python3 bench/update_table.py vtu "machine | body | --vtu-format | states | write time per state, s | MB per state" \
+  "$rows" "The ParaView output: bash bench/run_vtu_benchmark.sh" \
+  "The default body's states written by \`seatfe run\` in each \`--vtu-format\`: the time each state adds to the run (against \`--no-vtu\`) and the size of one state."
 rm -rf "$work"

@@ -19,6 +19,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from validation_report import map_array, read_measured  # noqa: E402
+
 FORCES = ["Fx_SB_G", "Fz_SB_G", "Fx_SP_G", "Fz_SP_G", "Fx_FS_G", "Fz_FS_G"]
 PRESSURE = ["CA_SP_mm2", "PP_SP_kPa", "MP_SP_kPa", "P_I_pct", "P_II_pct", "P_III_pct",
             "P_IV_pct", "CA_SB_mm2", "PP_SB_kPa", "MP_SB_kPa"]
@@ -31,15 +34,8 @@ def read_rows(path):
 
 def measured(folder):
     """{(SPA, SP2BA): {quantity: value}} of the measured configurations."""
-    by_config = {}
-    for name in ("experiment_forces.csv", "experiment_pressure.csv"):
-        p = os.path.join(folder, name)
-        if os.path.exists(p):
-            with open(p) as f:
-                for r in csv.DictReader(f):
-                    by_config.setdefault(r["config"], {}).update(
-                        {k: float(v) for k, v in r.items() if k != "config"})
-    return {(d["SPA_deg"], d["SP2BA_deg"]): d for d in by_config.values() if "SPA_deg" in d}
+    return {(d["SPA_deg"], d["SP2BA_deg"]): d for d in read_measured(folder).values()
+            if "SPA_deg" in d}
 
 
 def is_reference_subject(row):
@@ -91,7 +87,7 @@ def montage(folder, rows, path):
     for r in done:
         fr = json.load(open(os.path.join(folder, r["case"], r["case"] + ".json")))
         m = fr["maps"]["SP"]
-        a = np.array(m["kPa"], dtype=float).reshape(m["rows"], m["cols"])
+        a = map_array(m)
         a[a < fr["threshold_kPa"]] = np.nan
         maps.append((r["case"], a, m["rows"] * m["pitch_mm"], m["cols"] * m["pitch_mm"]))
     top = max(np.nanmax(a) if np.isfinite(a).any() else 0.0 for _, a, _, _ in maps) or 1.0

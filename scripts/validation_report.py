@@ -314,7 +314,7 @@ def main():
           "line; the dip is the lowest pressure between them over the smaller peak (under 1: "
           "two separate peaks). The subject's ischial tuberosities are %s mm apart in the "
           "model (its pelvis, docs/theory/body.md)." % (
-              log_figure(a0 and runs["SPA0"][1], r"IT apexes ([0-9.]+) mm apart") or "?"), "",
+              log_figure(runs["SPA0"][1], r"IT apexes ([0-9.]+) mm apart") or "?"), "",
           "| configuration | peaks apart, mm | left / right peak, kPa | dip |", "| --- | --- | --- | --- |"]
     for c in CONFIGS:
         if c in runs:

@@ -967,7 +967,7 @@ void ContactSystem::exclude_from_frequency(std::vector<char> nodes) {
   impl_->w2_skip = std::move(nodes);
   impl_->max_w2 = impl_->spring_w2();
 }
-std::vector<InterfaceResult> ContactSystem::results() const { return impl_->results; }
+const std::vector<InterfaceResult>& ContactSystem::results() const { return impl_->results; }
 const std::vector<InitialPenetration>& ContactSystem::initial_penetrations() const {
   return impl_->initial;
 }

@@ -54,9 +54,7 @@ Scenario read_scenario(const std::string& path) {
   } catch (const InputError& e) {
     const bool mass = std::string(e.what()).find("mass:") != std::string::npos;
     const char* key = mass || !d.has("subject.stature_m") ? "subject.mass_kg" : "subject.stature_m";
-    const std::string where =
-        d.has(key) ? path + ":" + std::to_string(d.values.at(key).line) : path;
-    throw InputError(where, std::string(e.what()).substr(6));  // without "body: "
+    throw InputError(d.where(key), std::string(e.what()).substr(6));  // without "body: "
   }
   for (const auto& [key, value] : d.values)  // measured dimensions (BD-2)
     if (key.rfind(dim_prefix, 0) == 0) {
@@ -72,7 +70,7 @@ Scenario read_scenario(const std::string& path) {
     }
   s.method = d.string("solver.method", "quasi-static");
   if (s.method != "quasi-static" && s.method != "explicit" && s.method != "implicit-only")
-    throw InputError(path + ":" + std::to_string(d.values.at("solver.method").line),
+    throw InputError(d.where("solver.method"),
                      "solver.method: expected \"quasi-static\", \"explicit\" or "
                      "\"implicit-only\", found \"" +
                          s.method + "\"");

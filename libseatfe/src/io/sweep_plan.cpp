@@ -11,13 +11,6 @@
 namespace seatfe::io {
 namespace {
 
-std::string at(const TomlDocument& d, const std::string& key) {
-  const auto it = d.values.find(key);
-  std::string where = d.source;
-  if (it != d.values.end()) where.append(":").append(std::to_string(it->second.line));
-  return where;
-}
-
 /// A list of angles (one number or an array), each within [lo, hi].
 std::vector<double> angles(const TomlDocument& d, const std::string& key, double fallback,
                            double lo, double hi) {
@@ -28,12 +21,12 @@ std::vector<double> angles(const TomlDocument& d, const std::string& key, double
     out = *v;
   else
     out = {d.number(key)};
-  if (out.empty()) throw InputError(at(d, key), key + ": expected at least one angle");
+  if (out.empty()) throw InputError(d.where(key), key + ": expected at least one angle");
   for (double a : out)
     if (!(a >= lo && a <= hi))
-      throw InputError(at(d, key), key + ": expected angles from " + std::to_string(int(lo)) +
-                                       " to " + std::to_string(int(hi)) + " degrees, got " +
-                                       std::to_string(a));
+      throw InputError(d.where(key), key + ": expected angles from " + std::to_string(int(lo)) +
+                                         " to " + std::to_string(int(hi)) + " degrees, got " +
+                                         std::to_string(a));
   return out;
 }
 
@@ -49,9 +42,9 @@ SweepPlan plan_from(const TomlDocument& d) {
     if (key.rfind("people.", 0) == 0) {
       const std::size_t dot = key.find('.', 7);
       if (dot == std::string::npos)
-        throw InputError(at(d, key), key +
-                                         ": expected a table [people.ID] with stature_m and "
-                                         "mass_kg");
+        throw InputError(d.where(key), key +
+                                           ": expected a table [people.ID] with stature_m and "
+                                           "mass_kg");
       ids.insert(key.substr(7, dot - 7));
     }
   for (const std::string& id : ids)
@@ -68,14 +61,14 @@ SweepPlan plan_from(const TomlDocument& d) {
     const std::string k = "people." + id;
     q.label = d.string(k + ".label", "");
     if (!d.has(k + ".stature_m") || !d.has(k + ".mass_kg"))
-      throw InputError(at(d, d.has(k + ".stature_m") ? k + ".stature_m" : k + ".mass_kg"),
+      throw InputError(d.where(d.has(k + ".stature_m") ? k + ".stature_m" : k + ".mass_kg"),
                        std::string("[").append(k).append("]: expected both stature_m and mass_kg"));
     q.stature_m = d.number(k + ".stature_m");
     q.mass_kg = d.number(k + ".mass_kg");
     if (!(q.stature_m >= 1.3 && q.stature_m <= 2.2))
-      throw InputError(at(d, k + ".stature_m"), k + ".stature_m: expected 1.3 to 2.2 m");
+      throw InputError(d.where(k + ".stature_m"), k + ".stature_m: expected 1.3 to 2.2 m");
     if (!(q.mass_kg >= 35.0 && q.mass_kg <= 160.0))
-      throw InputError(at(d, k + ".mass_kg"), k + ".mass_kg: expected 35 to 160 kg");
+      throw InputError(d.where(k + ".mass_kg"), k + ".mass_kg: expected 35 to 160 kg");
     p.people.push_back(q);
   }
   p.spa_deg = angles(d, "seats.spa_deg", 0.0, -5.0, 30.0);
@@ -83,15 +76,15 @@ SweepPlan plan_from(const TomlDocument& d) {
   p.coarse = d.boolean("body.coarse", false);
   p.mesh_density = d.number("body.mesh_density", 1.0);
   if (!(p.mesh_density >= 0.01 && p.mesh_density <= 30.0))
-    throw InputError(at(d, "body.mesh_density"), "body.mesh_density: expected 0.01 to 30");
+    throw InputError(d.where("body.mesh_density"), "body.mesh_density: expected 0.01 to 30");
   p.method = d.string("solver.method", "quasi-static");
   if (p.method != "quasi-static" && p.method != "explicit")
     throw InputError(
-        at(d, "solver.method"),
+        d.where("solver.method"),
         "solver.method: expected \"quasi-static\" or \"explicit\", got \"" + p.method + "\"");
   p.settle_s = d.number("solver.settle_s", 1.0);
   if (!(p.settle_s > 0.0 && p.settle_s <= 10.0))
-    throw InputError(at(d, "solver.settle_s"), "solver.settle_s: expected 0 to 10 s");
+    throw InputError(d.where("solver.settle_s"), "solver.settle_s: expected 0 to 10 s");
   return p;
 }
 

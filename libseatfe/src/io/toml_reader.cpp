@@ -173,6 +173,13 @@ TomlDocument parse_toml(const std::string& text, const std::string& source) {
   return doc;
 }
 
+std::string TomlDocument::where(const std::string& key) const {
+  std::string w = source;
+  if (const auto it = values.find(key); it != values.end())
+    w.append(":").append(std::to_string(it->second.line));
+  return w;
+}
+
 TomlDocument read_toml_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the file for reading");

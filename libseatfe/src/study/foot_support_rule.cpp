@@ -27,10 +27,9 @@ void add_tet_moments(const Model& m, Id part, double& volume, Vec3& moment) {
 Vec3 sole_centre(const SeatingModel& s, double side_y) {
   Vec3 sum = Vec3::Zero();
   int n = 0;
-  for (const NodeSet& ns : s.model.node_sets)
-    if (ns.id == s.body.foot_node_set)
-      for (int i : ns.nodes)
-        if (s.model.coords[i].y() * side_y > 0.0) sum += s.model.coords[i], ++n;
+  if (const NodeSet* ns = s.model.find_node_set(s.body.foot_node_set))
+    for (int i : ns->nodes)
+      if (s.model.coords[i].y() * side_y > 0.0) sum += s.model.coords[i], ++n;
   if (n == 0) throw InputError("foot support rule", "a foot has no sole nodes");
   return sum / n;
 }
@@ -95,6 +94,25 @@ double FootSupportServo::update(double t, const solve::ExplicitSolver& solver) {
       std::clamp(gain_mm_per_ns * (target_ - load_), -max_speed_mm_s, max_speed_mm_s);
   raise_ = std::clamp(raise_ + speed * dt, min_raise_mm, max_raise_mm);
   return raise_;
+}
+
+std::shared_ptr<FootSupportServo> attach_foot_support_rule(const SeatingModel& s,
+                                                           solve::ExplicitSolver& settle) {
+  if (s.foot_rule_curve == 0) return nullptr;
+  double target = 0.0;
+  for (const RelaxedLeg& L : relaxed_legs(s))
+    target += s.foot_rule == FootSupportRule::LowerLegWeight ? L.weight_n : L.load_n;
+  auto servo =
+      std::make_shared<FootSupportServo>(*s.seat.foot_wall, foot_support_normal(s), target);
+  settle.add_curve_feedback(s.foot_rule_curve, [servo](double t, const solve::ExplicitSolver& sv) {
+    return servo->update(t, sv);
+  });
+  return servo;
+}
+
+void hold_foot_support(SeatingModel& s, const FootSupportServo& servo) {
+  for (Curve& c : s.model.curves)
+    if (c.id == s.foot_rule_curve) c.a = {0.0, 1e6}, c.o = {servo.raise_mm(), servo.raise_mm()};
 }
 
 }  // namespace seatfe::study

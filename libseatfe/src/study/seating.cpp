@@ -30,8 +30,7 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   auto checked = [&](const std::string& key, double fallback, auto ok, const char* expected) {
     const double v = d.number(key, fallback);
     if (!ok(v))
-      throw InputError(d.source + ":" + std::to_string(d.values.at(key).line),
-                       key + ": expected " + expected + ", got " + std::to_string(v));
+      throw InputError(d.where(key), key + ": expected " + expected + ", got " + std::to_string(v));
     return v;
   };
   auto positive = [&](const std::string& key, double fallback) {
@@ -45,7 +44,7 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
       d.has("foot_support.raise_mm") ? FootSupportRule::Raise : c.foot_support_rule;
   if (d.has("foot_support.rule")) {  // the foot support's height by a rule (ST-10)
     const std::string rule = d.string("foot_support.rule", "");
-    const auto where = d.source + ":" + std::to_string(d.values.at("foot_support.rule").line);
+    const std::string where = d.where("foot_support.rule");
     if (d.has("foot_support.raise_mm"))
       throw InputError(where, "foot_support.rule: a rule and a fixed raise_mm exclude each other");
     if (rule == "lower-leg-weight")

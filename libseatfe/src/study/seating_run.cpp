@@ -40,25 +40,15 @@ StudyRun run_seating_study(SeatingModel& s, StudyMethod method, const StudyHooks
   // the added mass of the mass scaling damped as the physical mass is (explicit.md EX-12, ST-2)
   eo.damping_follows_added_mass = true;
   r.settle_solver = std::make_unique<solve::ExplicitSolver>(s.model, eo);
-  std::shared_ptr<FootSupportServo> servo;
-  if (s.foot_rule_curve != 0) {  // the foot support's height by the relaxed-leg rule (ST-10)
-    double target = 0.0;
-    for (const RelaxedLeg& L : relaxed_legs(s))
-      target += s.foot_rule == FootSupportRule::LowerLegWeight ? L.weight_n : L.load_n;
-    servo = std::make_shared<FootSupportServo>(*s.seat.foot_wall, foot_support_normal(s), target);
-    r.settle_solver->add_curve_feedback(
-        s.foot_rule_curve,
-        [servo](double t, const solve::ExplicitSolver& sv) { return servo->update(t, sv); });
-  }
+  // the foot support's height by the calibration's rule (ST-10)
+  const auto servo = attach_foot_support_rule(s, *r.settle_solver);
   solve::Observer* obs = hooks.settle ? hooks.settle(*r.settle_solver) : nullptr;
   r.settle = r.settle_solver->run(obs);
   if (servo) {  // the support stays where the servo left it (the Newton phase reads the curve)
     r.foot_support_raise_mm = servo->raise_mm();
     r.foot_support_target_n = servo->target_n();
     r.foot_support_settle_n = servo->load_n();
-    for (Curve& cu : s.model.curves)
-      if (cu.id == s.foot_rule_curve)
-        cu.a = {0.0, 1e6}, cu.o = {servo->raise_mm(), servo->raise_mm()};
+    hold_foot_support(s, *servo);
   }
   if (hooks.settled) hooks.settled(*r.settle_solver, r.settle);
   if (method != StudyMethod::SettleThenEquilibrium || !r.settle.ok) return r;

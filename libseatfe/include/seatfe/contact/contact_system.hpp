@@ -170,7 +170,8 @@ class ContactSystem {
   /// inertia, not with their own lumped mass (CT-4).
   void exclude_from_frequency(std::vector<char> nodes);
 
-  std::vector<InterfaceResult> results() const;
+  /// Per interface and rigid wall, at the last evaluation (valid until the next one).
+  const std::vector<InterfaceResult>& results() const;
   /// Nodal forces and pressures per surface for the last evaluation (deformable interfaces).
   std::vector<SurfaceLoad> surface_loads() const;
   /// Nodal forces and pressures of every rigid wall (one entry per wall, model order).

@@ -20,6 +20,8 @@ struct TomlDocument {
   std::map<std::string, TomlValue> values;
 
   bool has(const std::string& key) const { return values.count(key) != 0; }
+  /// "source:line" of the key, or the source alone when the key is absent (for messages).
+  std::string where(const std::string& key) const;
   /// Typed access; InputError naming source:line, the key and what was expected.
   double number(const std::string& key) const;
   double number(const std::string& key, double fallback) const;

@@ -6,6 +6,7 @@
 // (shank and foot) about its knee with no moment at the knee and no push along the support.
 // A servo on the support's displacement curve (explicit.md EX-13).
 #include <array>
+#include <memory>
 
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/study/seating.hpp"
@@ -49,5 +50,14 @@ class FootSupportServo {
   Vec3 n_;
   double target_, raise_ = 0.0, t_ = 0.0, load_ = 0.0;
 };
+
+/// The rule of s (s.foot_rule) on the settle's solver: a servo driving s.foot_rule_curve
+/// toward the rule's load (ST-10); null when the model has no rule.
+std::shared_ptr<FootSupportServo> attach_foot_support_rule(const SeatingModel& s,
+                                                           solve::ExplicitSolver& settle);
+
+/// The support held at the servo's last height: the rule's curve made constant, for the
+/// phases that follow the settle.
+void hold_foot_support(SeatingModel& s, const FootSupportServo& servo);
 
 }  // namespace seatfe::study
