@@ -69,6 +69,7 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/solve/smoothed_aggregation.cpp
   src/solve/blas_threads.cpp
   src/solve/quasi_static_solver.cpp
+  src/solve/load_stepper.cpp
   src/io/card_reader.cpp
   src/io/deck_loader.cpp
   src/io/parameter_expression.cpp
