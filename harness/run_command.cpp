@@ -210,6 +210,9 @@ void print_model_summary(const study::SeatingModel& s, const study::SeatingCase&
     std::printf("  skin: %zu membrane triangles, %.1f mm thick, %.2f m^2, %.2f kg (BD-10)\n", n,
                 sc.body.skin_thickness, area * 1e-6, kg);
   }
+  if (B.cavity != 0)
+    std::printf("  abdominal cavity: %zu triangles, %.2f l of fluid, K %.3g MPa (BD-12)\n",
+                B.cavity_faces, B.cavity_volume_mm3 * 1e-6, sc.body.cavity_bulk);
   std::printf("  model: %zu elements (%zu of them skin membranes), %zu nodes\n",
               s.model.num_elements() + s.model.shells.size(), s.model.shells.size(),
               s.model.num_nodes());

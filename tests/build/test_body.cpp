@@ -304,3 +304,59 @@ TEST(Body, ThighGirthScaleWidensTheThighsAtTheHip) {
   Model m;
   EXPECT_THROW(build::add_body(m, s, {}), InputError);
 }
+
+TEST(Body, AbdominalCavityIsAClosedFluidWallInsideTheAbdomen) {
+  // BD-12: the hole the cavity's ellipsoid leaves in the abdomen, its wall an *AIRBAG_LINEAR_FLUID
+  build::BodySpec s = coarse_spec();
+  s.abdominal_cavity = true;
+  Model m;
+  build::BodyPosture p;
+  p.spa_deg = 10.0;
+  const auto body = build::add_body(m, s, p);
+  ASSERT_NE(body.cavity, 0);
+  ASSERT_EQ(m.cavities.size(), 1u);
+  EXPECT_DOUBLE_EQ(m.cavities[0].bulk, 20.0);
+  const SegmentSet* wall = m.find_segment_set(m.cavities[0].segment_set);
+  ASSERT_NE(wall, nullptr);
+  EXPECT_EQ(wall->segments.size(), body.cavity_faces);
+  // closed and consistently oriented: every directed edge meets its reverse exactly once
+  std::map<std::pair<int, int>, int> edges;
+  std::set<int> wall_nodes;
+  for (const auto& sg : wall->segments)
+    for (int k = 0; k < 3; ++k) {
+      ++edges[{sg[k], sg[(k + 1) % 3]}];
+      wall_nodes.insert(sg[k]);
+    }
+  for (const auto& [e, n] : edges) {
+    EXPECT_EQ(n, 1) << "edge " << e.first << "-" << e.second << " used " << n << " times";
+    EXPECT_EQ(edges.count({e.second, e.first}), 1u) << "open edge " << e.first << "-" << e.second;
+  }
+  // CV-1 by an independent sum, from two origins (a closed surface's volume does not depend
+  // on it), normals out of the cavity (positive), near the ellipsoid's 4/3 pi 65 x 110 x 65 mm
+  auto volume = [&](const Vec3& o) {
+    double v = 0.0;
+    for (const auto& sg : wall->segments)
+      v += (m.coords[std::size_t(sg[0])] - o)
+               .dot((m.coords[std::size_t(sg[1])] - o).cross(m.coords[std::size_t(sg[2])] - o)) /
+           6.0;
+    return v;
+  };
+  const double v0 = volume(Vec3::Zero());
+  EXPECT_NEAR(volume(Vec3(300.0, -120.0, 450.0)), v0, 1e-9 * v0);
+  EXPECT_NEAR(body.cavity_volume_mm3, v0, 1e-6 * v0);
+  const double ellipsoid = 4.0 / 3.0 * std::acos(-1.0) * 65.0 * 110.0 * 65.0;
+  EXPECT_NEAR(v0, ellipsoid, 0.1 * ellipsoid);
+  // no skin on the wall, which is inside the body; the segment masses still exact
+  for (const auto& sh : m.shells)
+    EXPECT_FALSE(wall_nodes.count(sh.nodes[0]) && wall_nodes.count(sh.nodes[1]) &&
+                 wall_nodes.count(sh.nodes[2]))
+        << "skin shell " << sh.id << " on the cavity's wall";
+  const auto pm = part_masses(m);
+  double kg = 0.0;
+  for (const auto& [id, t] : pm) kg += t * 1e3;
+  EXPECT_NEAR(kg, 80.0, 1e-6);
+  // without the cavity the same body has no hole
+  const auto& solid = spa10();
+  EXPECT_EQ(solid.body.cavity, 0);
+  EXPECT_TRUE(solid.model.cavities.empty());
+}

@@ -163,3 +163,38 @@ TEST(CaseSetup, QuasiStaticHasFullGravityAndRaisesTheFootSupportAfter) {
   EXPECT_TRUE(o.pseudo_transient);
   EXPECT_EQ(o.initial_steps, 4);  // the settling step, then the raise
 }
+
+TEST(Calibration, SetsFrictionBackProfileAndAbdominalCavity) {
+  seatfe::study::SeatingCase c;
+  ASSERT_TRUE(c.seat.seat_pan && c.seat.backrest);
+  EXPECT_DOUBLE_EQ(c.seat.backrest->friction, 0.1);  // the reference model's coefficients
+  EXPECT_DOUBLE_EQ(c.seat.seat_pan->friction, 0.1);
+  EXPECT_FALSE(c.body.abdominal_cavity);
+  seatfe::study::apply_calibration(
+      write_tmp("cal_back.toml",
+                "[friction]\nbackrest = 0.25\n[body]\nlumbar_setback_mm = 20\n"
+                "abdominal_cavity = true\ncavity_bulk_mpa = 5\n"),
+      c);
+  EXPECT_DOUBLE_EQ(c.seat.backrest->friction, 0.25);
+  EXPECT_DOUBLE_EQ(c.seat.seat_pan->friction, 0.1);  // not in the file: unchanged
+  EXPECT_DOUBLE_EQ(c.body.lumbar_setback, 20.0);
+  EXPECT_TRUE(c.body.abdominal_cavity);
+  EXPECT_DOUBLE_EQ(c.body.cavity_bulk, 5.0);
+  const struct {
+    const char *text, *key, *expected;
+  } bad[] = {{"[friction]\nseat_pan = 1.5\n", "friction.seat_pan", "0 to 1"},
+             {"[body]\nlumbar_setback_mm = -3\n", "body.lumbar_setback_mm", "0 to 60 mm"},
+             {"[body]\ncavity_bulk_mpa = 0\n", "body.cavity_bulk_mpa", "a positive number"}};
+  for (const auto& b : bad) {
+    try {
+      seatfe::study::apply_calibration(write_tmp("cal_back_bad.toml", b.text), c);
+      ADD_FAILURE() << b.key << ": accepted";
+    } catch (const seatfe::InputError& e) {  // the file, its line, the key and the range
+      const std::string w = e.what();
+      EXPECT_NE(w.find("cal_back_bad.toml:2"), std::string::npos) << w;
+      EXPECT_NE(w.find(b.key), std::string::npos) << w;
+      EXPECT_NE(w.find(b.expected), std::string::npos) << w;
+    }
+  }
+  EXPECT_DOUBLE_EQ(c.seat.seat_pan->friction, 0.1);  // the refused value was not taken
+}

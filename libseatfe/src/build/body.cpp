@@ -93,13 +93,41 @@ BodySpec::BodySpec() {
 }
 
 namespace {
+/// The abdominal cavity (BD-12): the mesh's faces on the hole the cavity's ellipsoid left in the
+/// abdomen (within half a fine element of its surface; the body's exterior is 25 mm or more
+/// away), turned to face out of the cavity (the faces' outward normals point into the hole), as
+/// a segment set under an *AIRBAG_LINEAR_FLUID (cavity.md). Returns the flag of each model node
+/// on that wall.
+std::vector<char> add_cavity(Model& m, const BodySpec& spec, const std::vector<Id>& body_parts,
+                             const detail::Ellipsoid& cavity, const Vec3& shift, Body& body) {
+  std::vector<char> on_wall(m.num_nodes(), 0);
+  SegmentSet wall{spec.first_id + 94, "abdominal cavity wall", {}};
+  for (const auto& f : exterior_faces(m, body_parts)) {
+    const Vec3 c = (m.coords[f.nodes[0]] + m.coords[f.nodes[1]] + m.coords[f.nodes[2]]) / 3.0;
+    if (std::abs(cavity.eval(c - shift)) > 0.5 * spec.fine_size) continue;
+    wall.segments.push_back({f.nodes[0], f.nodes[2], f.nodes[1], f.nodes[1]});
+    for (int k = 0; k < 3; ++k) on_wall[f.nodes[k]] = 1;
+  }
+  if (wall.segments.empty())
+    throw std::runtime_error("body: the abdominal cavity got no wall (mesh sizes too coarse)");
+  body.cavity = spec.first_id + 94;
+  body.cavity_faces = wall.segments.size();
+  for (const auto& sg : wall.segments) {  // CV-1: V = sum a . (b x c) / 6 over its triangles
+    const Vec3 &a = m.coords[sg[0]], &b = m.coords[sg[1]], &cc = m.coords[sg[2]];
+    body.cavity_volume_mm3 += a.dot(b.cross(cc)) / 6.0;
+  }
+  m.segment_sets.push_back(std::move(wall));
+  m.cavities.push_back({body.cavity, spec.first_id + 94, spec.cavity_bulk});
+  return on_wall;
+}
+
 /// Membrane skin on the body's exterior (BD-10): one triangle per exterior flesh face (bone
 /// faces and the sliding interface's flesh side, on nodes from `first_split_node` on, are
 /// inside the body), one part per segment; each segment's bone and flesh density gives up the
 /// skin's mass so the segment keeps its mass.
 void add_skin(Model& m, const BodySpec& spec, const std::vector<Id>& body_parts,
-              std::size_t first_split_node, const std::array<double, kSegments>& volume,
-              Id first_element, Body& body) {
+              std::size_t first_split_node, const std::vector<char>& cavity_node,
+              const std::array<double, kSegments>& volume, Id first_element, Body& body) {
   const Id sec = spec.first_id + 97, mat = spec.first_id + 59;
   Section sc;
   sc.id = sec;
@@ -122,6 +150,9 @@ void add_skin(Model& m, const BodySpec& spec, const std::vector<Id>& body_parts,
     if (std::any_of(f.nodes.begin(), f.nodes.begin() + 3,
                     [&](int q) { return static_cast<std::size_t>(q) >= first_split_node; }))
       continue;  // the sliding interface's flesh side, inside the body
+    if (!cavity_node.empty() && std::all_of(f.nodes.begin(), f.nodes.begin() + 3,
+                                            [&](int q) { return cavity_node[q] != 0; }))
+      continue;  // the abdominal cavity's wall (BD-12), inside the body
     const Vec3 a = m.coords[f.nodes[0]], b = m.coords[f.nodes[1]], c = m.coords[f.nodes[2]];
     const double area = 0.5 * (b - a).cross(c - a).norm();
     m.shells.push_back({eid++, it->skin_part, {f.nodes[0], f.nodes[1], f.nodes[2], f.nodes[2]}, 3});
@@ -151,9 +182,12 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   require(spec.skin_thickness >= 0 && spec.skin_thickness <= 5, "skin_thickness",
           "expected 0 (no skin) to 5 mm");
   require(spec.skin_c10 > 0, "skin_c10", "must be > 0 MPa");
+  require(spec.cavity_bulk > 0, "cavity_bulk", "must be > 0 MPa");
   require(spec.skin_density > 0, "skin_density", "must be > 0 t/mm^3");
   require(spec.thigh_girth_scale >= 0.7 && spec.thigh_girth_scale <= 1.5, "thigh_girth_scale",
           "expected 0.7 to 1.5");
+  require(spec.lumbar_setback >= 0 && spec.lumbar_setback <= 60, "lumbar_setback",
+          "expected 0 to 60 mm");
   require(posture.spa_deg >= -5 && posture.spa_deg <= 30, "spa_deg", "expected -5 to 30 degrees");
   require(posture.sp2ba_deg >= 90 && posture.sp2ba_deg <= 130, "sp2ba_deg",
           "expected 90 to 130 degrees");
@@ -174,6 +208,7 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   for (int s = 0; s < kSegments; ++s) dom.free_labels.push_back(2 + s);
   for (const auto* group : {&shape.bones, &shape.flesh})
     for (const auto& solid : *group) dom.seeds.push_back(solid.inside_point());
+  if (shape.has_cavity()) dom.seeds.push_back(shape.cavity.centre);  // its wall found from inside
   TetMesh mesh = mesh_labelled_domain(dom);
   // the smooth blends bulge the skin past the solids it was placed with: move the body (in
   // the sagittal plane) until its lowest point is the release gap above the seat pan and its
@@ -374,8 +409,12 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   // the skin: the exterior of every body part; the soles: its nodes near the foot support
   std::vector<Id> all = body.flesh_parts;
   all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
+  const std::vector<char> cavity_node = shape.has_cavity()
+                                            ? add_cavity(m, spec, all, shape.cavity, shift, body)
+                                            : std::vector<char>{};
   if (spec.skin_thickness > 0.0)
-    add_skin(m, spec, all, n0 + mesh.points.size() - sliding.new_nodes, volume, beam_id, body);
+    add_skin(m, spec, all, n0 + mesh.points.size() - sliding.new_nodes, cavity_node, volume,
+             beam_id, body);
   body.part_set = spec.first_id + 90;
   m.part_sets.push_back({body.part_set, "body", all});
   if (!sliding.flesh_faces.empty()) {

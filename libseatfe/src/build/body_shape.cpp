@@ -57,7 +57,7 @@ int BodyShape::label(const Vec3& p) const {
   if (flesh_value(p) >= 0.0) return 0;
   for (const auto& b : bones)
     if (b.eval(p) < 0.0) return 2 + static_cast<int>(b.segment);
-  return 1;
+  return has_cavity() && cavity.eval(p) < 0.0 ? 0 : 1;
 }
 
 Segment BodyShape::flesh_segment(const Vec3& p) const {
@@ -157,12 +157,18 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
 
   // --- trunk, neck, head along the backrest (trunk length, sitting height; BD-4)
   const double T = A.trunk_length;
-  fl.push_back(ellipsoid(Segment::Lumbar, st(0.43 * T, g + 115 * gl, 0), back_axes,
-                         Vec3(115 * gl, 160 * gl, 160 * sl)));
+  fl.push_back(ellipsoid(Segment::Lumbar, st(0.43 * T, g + spec.lumbar_setback + 115 * gl, 0),
+                         back_axes, Vec3(115 * gl, 160 * gl, 160 * sl)));
   fl.push_back(ellipsoid(Segment::Thorax, st(0.85 * T, g + 125 * gl, 0), back_axes,
                          Vec3(125 * gl, 172 * gl, 195 * sl)));
   fl.push_back(capsule(Segment::HeadNeck, st(1.12 * T, g + 100 * gl, 0),
                        st(1.30 * T, g + 105 * gl, 0), 55 * gl, 52 * gl));
+  // the abdominal cavity (BD-12): inside the abdomen's flesh, ahead of the lumbar spine (its
+  // bone ends 70 mm in front of the back), under the ribcage and over the pelvis, the flesh
+  // around it 25-50 mm thick
+  if (spec.abdominal_cavity)
+    b.cavity =
+        Ellipsoid{st(0.45 * T, g + 140 * gl, 0), back_axes, Vec3(65 * gl, 110 * gl, 65 * sl)};
   const Vec3 head = st(1.30 * T + 95 * sl, g + 115 * gl, 0);
   fl.push_back(ellipsoid(Segment::HeadNeck, head, back_axes, Vec3(100 * sl, 78 * sl, 115 * sl)));
 
@@ -215,8 +221,8 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
         capsule(femur, hjc[side] + 45 * sl * e, knee[side] - 30 * sl * e, 15 * gl, 15 * gl));
     bn.push_back(capsule(shank, knee[side] + 30 * sl * d_shank, ankle[side], 14 * gl, 14 * gl));
   }
-  bn.push_back(capsule(Segment::Lumbar, st(0.36 * T, g + 50 * gl, 0), st(0.52 * T, g + 50 * gl, 0),
-                       20 * gl, 20 * gl));
+  bn.push_back(capsule(Segment::Lumbar, st(0.36 * T, g + spec.lumbar_setback + 50 * gl, 0),
+                       st(0.52 * T, g + spec.lumbar_setback + 50 * gl, 0), 20 * gl, 20 * gl));
   bn.push_back(ellipsoid(Segment::Thorax, st(0.84 * T, g + 130 * gl, 0), back_axes,
                          Vec3(100 * gl, 140 * gl, 145 * sl)));
   bn.push_back(ellipsoid(Segment::HeadNeck, head, back_axes, Vec3(80 * sl, 62 * sl, 95 * sl)));
@@ -275,6 +281,8 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   for (auto& s : fl) turn(s);
   for (auto& s : bn) turn(s);
   for (auto& j : b.joints) j.position = R * j.position;
+  b.cavity.centre = R * b.cavity.centre;
+  b.cavity.axes = R * b.cavity.axes;
   b.it_apex = {R * Vec3(x_it, ity, z_it), R * Vec3(x_it, -ity, z_it)};
 
   // --- feet, in the global frame: soles parallel to the foot support (BD-4)

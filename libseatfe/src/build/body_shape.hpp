@@ -47,6 +47,9 @@ struct JointPoint {
 
 struct BodyShape {
   std::vector<Solid> flesh, bones;
+  /// the abdominal cavity (BD-12): a hole in the flesh; none when its radii are zero
+  Ellipsoid cavity{Vec3::Zero(), Mat3::Identity(), Vec3::Zero()};
+  bool has_cavity() const { return cavity.radii.minCoeff() > 0.0; }
   double blend = 25.0;  ///< smooth-union width of the flesh solids, mm
   std::vector<JointPoint> joints;
   std::array<Vec3, 2> it_apex{};
@@ -62,7 +65,7 @@ struct BodyShape {
   Vec3 u_back = Vec3::UnitZ(), n_back = Vec3::UnitX();  ///< pan frame
 
   double flesh_value(const Vec3& p) const;
-  /// 0 outside, 1 flesh, 2 + segment inside a bone.
+  /// 0 outside (and in the cavity), 1 flesh, 2 + segment inside a bone.
   int label(const Vec3& p) const;
   /// The flesh solid nearest inside: the segment a flesh point belongs to.
   Segment flesh_segment(const Vec3& p) const;

@@ -23,7 +23,10 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
                                 "flesh.elform",           "foot_support.raise_mm",
                                 "foot_support.rule",      "release.backrest_gap_mm",
                                 "posture.knee_angle_deg", "foam.stress_scale",
-                                "body.thigh_girth_scale", "body.skin_thickness_mm"};
+                                "body.thigh_girth_scale", "body.skin_thickness_mm",
+                                "friction.backrest",      "friction.seat_pan",
+                                "body.lumbar_setback_mm", "body.abdominal_cavity",
+                                "body.cavity_bulk_mpa"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   // the key's value (fallback when absent) if ok(value), else an error at its line
@@ -78,6 +81,16 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
     for (auto* cu : {&c.seat.seat_pan, &c.seat.backrest})
       if (*cu) (*cu)->foam.stress_scale = f;
   }
+  // the body-cushion Coulomb coefficients (CT-5; the reference model's 0.1 by default)
+  const struct {
+    const char* key;
+    std::optional<build::CushionSpec>* cushion;
+  } frictions[] = {{"friction.backrest", &c.seat.backrest},
+                   {"friction.seat_pan", &c.seat.seat_pan}};
+  for (const auto& f : frictions)
+    if (d.has(f.key) && *f.cushion)
+      (*f.cushion)->friction = checked(
+          f.key, 0.1, [](double v) { return v >= 0.0 && v <= 1.0; }, "0 to 1");
   // the shank's angle forward of the seat-pan normal, one for every configuration (BD-4)
   // the seated thigh section's girth over the thigh circumference (BD-4)
   b.thigh_girth_scale = checked(
@@ -87,6 +100,13 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   b.skin_thickness = checked(
       "body.skin_thickness_mm", b.skin_thickness, [](double v) { return v >= 0.0 && v <= 5.0; },
       "0 (no skin) to 5 mm");
+  // the lower back's clearance from the backrest beyond the upper back's (BD-4)
+  b.lumbar_setback = checked(
+      "body.lumbar_setback_mm", b.lumbar_setback, [](double v) { return v >= 0.0 && v <= 60.0; },
+      "0 to 60 mm");
+  // the abdominal cavity and its fluid's bulk modulus (BD-12)
+  b.abdominal_cavity = d.boolean("body.abdominal_cavity", b.abdominal_cavity);
+  b.cavity_bulk = positive("body.cavity_bulk_mpa", b.cavity_bulk);
   b.knee_angle_deg = checked(
       "posture.knee_angle_deg", b.knee_angle_deg, [](double v) { return v >= -10.0 && v <= 60.0; },
       "-10 to 60 degrees");

@@ -46,6 +46,13 @@ struct BodySpec {
   /// on the seat pan's contact area (data/calibration, study.md ST-4), 1: the ellipse of the
   /// circumference and the thigh clearance
   double thigh_girth_scale = 1.0;
+  /// mm: the abdomen's back (and the lumbar spine) this far in front of the chest's, so the
+  /// lower back clears the backrest by that much more than the upper back at release (BD-4)
+  double lumbar_setback = 0.0;
+  /// The abdominal cavity (BD-12): an ellipsoid of fluid inside the abdomen's flesh, its
+  /// surface a *AIRBAG_LINEAR_FLUID of bulk modulus cavity_bulk (MPa); false: solid flesh.
+  bool abdominal_cavity = false;
+  double cavity_bulk = 20.0;
   /// mm: the flesh on the pelvis within this distance of an IT apex slides on the bone
   /// (frictionless, the normal gap held: the reference model's sliding interface, BD-9);
   /// 0: every flesh node on a bone moves with it
@@ -128,6 +135,9 @@ struct Body {
   double mass_kg = 0.0;
   std::size_t nodes = 0, elements = 0;
   double min_quality = 0.0;  ///< the worst tetrahedron (tet_quality)
+  Id cavity = 0;             ///< the abdominal cavity's id (0: none, BD-12)
+  double cavity_volume_mm3 = 0.0;
+  std::size_t cavity_faces = 0;
   double mesh_seconds = 0.0;
 };
 
