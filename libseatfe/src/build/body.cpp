@@ -170,9 +170,8 @@ void add_skin(Model& m, const BodySpec& spec, const std::vector<Id>& body_parts,
       if (mt.id == bs.bone_part || mt.id == bs.flesh_part) mt.density = bs.density;
   }
 }
-}  // namespace
-
-Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
+/// Refuses impossible specs and ids already in the model (InputError, naming the parameter).
+void check_spec(const Model& m, const BodySpec& spec, const BodyPosture& posture) {
   require(
       spec.fine_size > 0 && spec.coarse_size >= spec.fine_size && spec.limb_size >= spec.fine_size,
       "mesh sizes", "need 0 < fine_size <= coarse_size, limb_size");
@@ -195,9 +194,10 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   for (const auto& p : m.parts)
     require(p.id < spec.first_id || p.id >= spec.first_id + 100, "first_id",
             "part " + std::to_string(p.id) + " is already in the model");
+}
 
-  const auto t0 = std::chrono::steady_clock::now();
-  const detail::BodyShape shape = detail::body_shape(spec, posture);
+/// The labelled domain of the body's shape meshed by CGAL (BD-5).
+TetMesh mesh_body(const detail::BodyShape& shape, const BodySpec& spec) {
   LabelledDomain dom;
   dom.label = [&shape](const Vec3& p) { return shape.label(p); };
   dom.size = [&shape](const Vec3& p) { return shape.size(p); };
@@ -209,37 +209,50 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   for (const auto* group : {&shape.bones, &shape.flesh})
     for (const auto& solid : *group) dom.seeds.push_back(solid.inside_point());
   if (shape.has_cavity()) dom.seeds.push_back(shape.cavity.centre);  // its wall found from inside
-  TetMesh mesh = mesh_labelled_domain(dom);
-  // the smooth blends bulge the skin past the solids it was placed with: move the body (in
-  // the sagittal plane) until its lowest point is the release gap above the seat pan and its
-  // rearmost the backrest gap (the release gap unless set) in front of the backrest (BD-8)
-  Vec3 shift = Vec3::Zero();
-  {
-    const Mat3& R = shape.pan_to_global;
-    const Vec3 ez = R.col(2), nb = R * shape.n_back;
-    for (int it = 0; it < 20; ++it) {
-      double zmin = 1e300, tmin = 1e300;
-      for (const Vec3& p : mesh.points) {
-        // the part of the body over the seat pan counts for the seat (not the legs beyond it)
-        if ((p + shift).dot(R.col(0)) < shape.knee_hollow_x - 40.0)
-          zmin = std::min(zmin, (p + shift).dot(ez));
-        // only the part of the body at the backrest's height counts for the back
-        if ((p + shift).dot(R * shape.u_back) > 60.0) tmin = std::min(tmin, (p + shift).dot(nb));
-      }
-      const double back = spec.backrest_gap >= 0.0 ? spec.backrest_gap : spec.release_gap;
-      const double dz = spec.release_gap - zmin, dt = back - tmin;
-      if (std::abs(dz) < 1e-3 && std::abs(dt) < 1e-3) break;
-      shift += dz * ez + dt * nb;
-    }
-    for (Vec3& p : mesh.points) p += shift;
-  }
+  return mesh_labelled_domain(dom);
+}
 
-  Body body;
-  body.mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // the segment of each tetrahedron: its bone's, or the flesh solid it lies deepest in
-  std::vector<Segment> seg(mesh.tets.size());
-  std::vector<bool> bone(mesh.tets.size());
+/// The smooth blends bulge the skin past the solids it was placed with: moves the body (in the
+/// sagittal plane) until its lowest point is the release gap above the seat pan and its rearmost
+/// the backrest gap (the release gap unless set) in front of the backrest (BD-8); returns the
+/// shift.
+Vec3 place_body(TetMesh& mesh, const detail::BodyShape& shape, const BodySpec& spec) {
+  Vec3 shift = Vec3::Zero();
+  const Mat3& R = shape.pan_to_global;
+  const Vec3 ez = R.col(2), nb = R * shape.n_back;
+  for (int it = 0; it < 20; ++it) {
+    double zmin = 1e300, tmin = 1e300;
+    for (const Vec3& p : mesh.points) {
+      // the part of the body over the seat pan counts for the seat (not the legs beyond it)
+      if ((p + shift).dot(R.col(0)) < shape.knee_hollow_x - 40.0)
+        zmin = std::min(zmin, (p + shift).dot(ez));
+      // only the part of the body at the backrest's height counts for the back
+      if ((p + shift).dot(R * shape.u_back) > 60.0) tmin = std::min(tmin, (p + shift).dot(nb));
+    }
+    const double back = spec.backrest_gap >= 0.0 ? spec.backrest_gap : spec.release_gap;
+    const double dz = spec.release_gap - zmin, dt = back - tmin;
+    if (std::abs(dz) < 1e-3 && std::abs(dt) < 1e-3) break;
+    shift += dz * ez + dt * nb;
+  }
+  for (Vec3& p : mesh.points) p += shift;
+  return shift;
+}
+
+/// Each tetrahedron's segment: its bone's, or the flesh solid it lies deepest in; flesh cells
+/// whose four nodes all lie on one bone join that bone. With the segments' volumes.
+struct CellSegments {
+  std::vector<Segment> seg;
+  std::vector<bool> bone;
   std::array<double, kSegments> volume{};
+};
+
+CellSegments assign_segments(const TetMesh& mesh, const detail::BodyShape& shape) {
+  CellSegments cells;
+  std::vector<Segment>& seg = cells.seg;
+  std::vector<bool>& bone = cells.bone;
+  std::array<double, kSegments>& volume = cells.volume;
+  seg.resize(mesh.tets.size());
+  bone.resize(mesh.tets.size());
   for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
     const auto& t = mesh.tets[e];
     const Vec3 c =
@@ -267,28 +280,33 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
       bone[e] = true;
     }
   }
-  // the flesh around the ITs slides on the pelvis (BD-9): its side of the interface gets its
-  // own nodes, joined to the bone by a frictionless tiebreak contact below
+  return cells;
+}
+
+/// The flesh around the ITs slides on the pelvis (BD-9): its side of the interface gets its own
+/// nodes, joined to the bone by a frictionless tiebreak contact (add_sliding_contact).
+detail::SlidingSplit split_at_its(TetMesh& mesh, const CellSegments& cells,
+                                  const detail::BodyShape& shape, const Vec3& shift,
+                                  const BodySpec& spec) {
   detail::SlidingSplit sliding;
-  if (spec.it_sliding_radius > 0.0) {
-    std::vector<int> label(seg.size());
-    for (std::size_t e = 0; e < seg.size(); ++e) label[e] = static_cast<int>(seg[e]);
-    sliding = detail::split_flesh_from_bone(mesh, bone, label, static_cast<int>(Segment::Pelvis),
-                                            {shape.it_apex[0] + shift, shape.it_apex[1] + shift},
-                                            spec.it_sliding_radius);
-  }
-  // segment masses: Huang's group shares normalised to the body mass (BD-3), split within a
-  // group after de Leva; one density per segment gives it exactly
+  if (spec.it_sliding_radius <= 0.0) return sliding;
+  std::vector<int> label(cells.seg.size());
+  for (std::size_t e = 0; e < cells.seg.size(); ++e) label[e] = static_cast<int>(cells.seg[e]);
+  return detail::split_flesh_from_bone(mesh, cells.bone, label, static_cast<int>(Segment::Pelvis),
+                                       {shape.it_apex[0] + shift, shape.it_apex[1] + shift},
+                                       spec.it_sliding_radius);
+}
+
+/// The sections, and each segment's bone and flesh part, material and element block; segment
+/// masses are Huang's group shares normalised to the body mass (BD-3), split within a group after
+/// de Leva, one density per segment giving each exactly. Returns the block of each segment's bone
+/// (2 s) and flesh (2 s + 1).
+std::array<std::size_t, 2 * kSegments> add_segments(Model& m, const BodySpec& spec,
+                                                    const CellSegments& cells, Body& body) {
   std::map<std::string, double> group_kg;
   for (const auto& sm : segment_masses(spec.dims.mass_kg)) {
     std::string g = sm.segment;
     group_kg[g] = sm.mass_kg;
-  }
-  const Id first_node = spec.first_node_id;
-  const std::size_t n0 = m.num_nodes();
-  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
-    m.node_ids.push_back(first_node + static_cast<Id>(i));
-    m.coords.push_back(mesh.points[i]);
   }
   const Id sec_tet = spec.first_id + 98, sec_beam = spec.first_id + 99;
   m.sections.push_back({sec_tet, spec.flesh_elform, 0.1});
@@ -310,10 +328,10 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     bs.segment = sg;
     bs.group = sh.group;
     bs.mass_kg = it->second * sh.of_group;
-    if (volume[s] <= 0.0)
+    if (cells.volume[s] <= 0.0)
       throw std::runtime_error(std::string("body: segment ") + to_string(sg) +
                                " got no elements (mesh sizes too coarse)");
-    bs.density = bs.mass_kg * 1e-3 / volume[s];  // t/mm^3
+    bs.density = bs.mass_kg * 1e-3 / cells.volume[s];  // t/mm^3
     bs.bone_part = spec.first_id + 2 * s;
     bs.flesh_part = spec.first_id + 2 * s + 1;
     m.materials.push_back({bs.bone_part, std::string(to_string(sg)) + " bone", bs.density,
@@ -339,8 +357,14 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     body.mass_kg += bs.mass_kg;
     body.segments.push_back(bs);
   }
-  // elements in Morton order of their centroids (5 mm cells): neighbours in the mesh are
-  // neighbours in memory, which the solvers' chunk colouring and caches need
+  return block_of;
+}
+
+/// The tetrahedra into their blocks in Morton order of their centroids (5 mm cells): neighbours
+/// in the mesh are neighbours in memory, which the solvers' chunk colouring and caches need.
+void add_elements(Model& m, const BodySpec& spec, const TetMesh& mesh, const CellSegments& cells,
+                  const std::array<std::size_t, 2 * kSegments>& block_of, std::size_t n0,
+                  const detail::BodyShape& shape, Body& body) {
   std::vector<std::pair<std::uint64_t, std::size_t>> order(mesh.tets.size());
   for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
     const auto& t = mesh.tets[e];
@@ -358,13 +382,13 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   Id eid = spec.first_element_id;
   body.min_quality = 1.0;
   for (const auto& [key, e] : order) {
-    const int s = static_cast<int>(seg[e]);
-    ElementBlock& eb = m.blocks[block_of[2 * s + (bone[e] ? 0 : 1)]];
+    const int s = static_cast<int>(cells.seg[e]);
+    ElementBlock& eb = m.blocks[block_of[2 * s + (cells.bone[e] ? 0 : 1)]];
     eb.element_ids.push_back(eid++);
     const auto& t = mesh.tets[e];
     for (int q = 0; q < 4; ++q) eb.connectivity.push_back(static_cast<int>(n0) + t[q]);
-    (bone[e] ? body.segments[s].bone_elements : body.segments[s].flesh_elements)++;
-    if (!bone[e])
+    (cells.bone[e] ? body.segments[s].bone_elements : body.segments[s].flesh_elements)++;
+    if (!cells.bone[e])
       body.min_quality = std::min(
           body.min_quality,
           tet_quality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]));
@@ -375,9 +399,13 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
                                " bone got no elements (fine_size too coarse for it)");
   // drop empty blocks (a segment without flesh elements)
   std::erase_if(m.blocks, [](const ElementBlock& eb) { return eb.element_ids.empty(); });
+}
 
-  // joints: two coincident nodes, each carried by one bone, joined by a discrete beam (BD-6)
-  Id nid = first_node + static_cast<Id>(mesh.points.size());
+/// The joints: two coincident nodes, each carried by one bone, joined by a discrete beam (BD-6).
+/// Returns the next free element id.
+Id add_joints(Model& m, const BodySpec& spec, const TetMesh& mesh, const detail::BodyShape& shape,
+              const Vec3& shift, Body& body) {
+  Id nid = spec.first_node_id + static_cast<Id>(mesh.points.size());
   Id beam_id = spec.first_element_id + static_cast<Id>(mesh.tets.size());
   std::map<const JointSpec*, Id> beam_part;
   for (const auto& jp : shape.joints) {
@@ -392,7 +420,7 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
       law.rk = Vec3(off, js.k_rot, off);  // frame global at t = 0 (RB-5): y is the lateral axis
       law.rd = Vec3::Constant(js.c_rot);
       m.materials.push_back({it->second, "joint " + jp.name, 0.0, law});
-      m.parts.push_back({it->second, "joints like " + jp.name, sec_beam, it->second});
+      m.parts.push_back({it->second, "joints like " + jp.name, spec.first_id + 99, it->second});
     }
     const int na = static_cast<int>(m.num_nodes());
     for (int k = 0; k < 2; ++k) {
@@ -405,44 +433,43 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     body.joints.push_back({jp.name, jp.a, jp.b, jp.position + shift, beam_id, it->second});
     ++beam_id;
   }
+  return beam_id;
+}
 
-  // the skin: the exterior of every body part; the soles: its nodes near the foot support
-  std::vector<Id> all = body.flesh_parts;
-  all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
-  const std::vector<char> cavity_node = shape.has_cavity()
-                                            ? add_cavity(m, spec, all, shape.cavity, shift, body)
-                                            : std::vector<char>{};
-  if (spec.skin_thickness > 0.0)
-    add_skin(m, spec, all, n0 + mesh.points.size() - sliding.new_nodes, cavity_node, volume,
-             beam_id, body);
-  body.part_set = spec.first_id + 90;
-  m.part_sets.push_back({body.part_set, "body", all});
-  if (!sliding.flesh_faces.empty()) {
-    const auto n0i = static_cast<int>(n0);
-    SegmentSet flesh{spec.first_id + 92, "flesh on the pelvis around the ITs", {}};
-    SegmentSet pelvis{spec.first_id + 93, "pelvis under the flesh around the ITs", {}};
-    for (std::size_t k = 0; k < sliding.flesh_faces.size(); ++k) {
-      const auto& f = sliding.flesh_faces[k];
-      const auto& b = sliding.bone_faces[k];
-      flesh.segments.push_back({n0i + f[0], n0i + f[1], n0i + f[2], n0i + f[2]});
-      pelvis.segments.push_back({n0i + b[0], n0i + b[1], n0i + b[2], n0i + b[2]});
-    }
-    m.segment_sets.push_back(std::move(flesh));
-    m.segment_sets.push_back(std::move(pelvis));
-    ContactInterface ci;
-    ci.id = 1;
-    for (const auto& c : m.contacts) ci.id = std::max(ci.id, c.id + 1);
-    ci.title = "flesh sliding on the pelvis at the ITs";
-    ci.slave = {SurfaceRef::Kind::SegmentSet, spec.first_id + 92};
-    ci.master = {SurfaceRef::Kind::SegmentSet, spec.first_id + 93};
-    ci.tiebreak = true;  // OPTION 4: the normal gap held, frictionless sliding (CT-9)
-    ci.sfs = ci.sfm = spec.it_sliding_penalty_scale;
-    m.contacts.push_back(ci);
-    body.it_sliding_contact = ci.id;
-    body.it_sliding_nodes = sliding.new_nodes;
-    body.it_sliding_faces = sliding.flesh_faces.size();
+/// The sliding interface's tiebreak contact (BD-9, CT-9): the flesh's faces on the pelvis
+/// slide on the bone's, frictionless, the normal gap held.
+void add_sliding_contact(Model& m, const BodySpec& spec, const detail::SlidingSplit& sliding,
+                         std::size_t n0, Body& body) {
+  if (sliding.flesh_faces.empty()) return;
+  const auto n0i = static_cast<int>(n0);
+  SegmentSet flesh{spec.first_id + 92, "flesh on the pelvis around the ITs", {}};
+  SegmentSet pelvis{spec.first_id + 93, "pelvis under the flesh around the ITs", {}};
+  for (std::size_t k = 0; k < sliding.flesh_faces.size(); ++k) {
+    const auto& f = sliding.flesh_faces[k];
+    const auto& b = sliding.bone_faces[k];
+    flesh.segments.push_back({n0i + f[0], n0i + f[1], n0i + f[2], n0i + f[2]});
+    pelvis.segments.push_back({n0i + b[0], n0i + b[1], n0i + b[2], n0i + b[2]});
   }
-  // the foot support plane: the release gap below the lowest sole node
+  m.segment_sets.push_back(std::move(flesh));
+  m.segment_sets.push_back(std::move(pelvis));
+  ContactInterface ci;
+  ci.id = 1;
+  for (const auto& c : m.contacts) ci.id = std::max(ci.id, c.id + 1);
+  ci.title = "flesh sliding on the pelvis at the ITs";
+  ci.slave = {SurfaceRef::Kind::SegmentSet, spec.first_id + 92};
+  ci.master = {SurfaceRef::Kind::SegmentSet, spec.first_id + 93};
+  ci.tiebreak = true;  // OPTION 4: the normal gap held, frictionless sliding (CT-9)
+  ci.sfs = ci.sfm = spec.it_sliding_penalty_scale;
+  m.contacts.push_back(ci);
+  body.it_sliding_contact = ci.id;
+  body.it_sliding_nodes = sliding.new_nodes;
+  body.it_sliding_faces = sliding.flesh_faces.size();
+}
+
+/// The foot support plane, the release gap below the lowest sole node, and the soles' node set
+/// (the feet's exterior nodes within 12 mm of the release gap above it); returns its centre.
+Vec3 add_soles(Model& m, const BodySpec& spec, const detail::BodyShape& shape, const Vec3& shift,
+               Body& body) {
   Vec3 sole_centre = shape.sole_centre + shift;
   {
     double lowest = 1e300;
@@ -463,7 +490,42 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
     }
   body.foot_node_set = spec.first_id + 91;
   m.node_sets.push_back({body.foot_node_set, "soles", {sole.begin(), sole.end()}});
+  return sole_centre;
+}
 
+}  // namespace
+
+Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
+  check_spec(m, spec, posture);
+  const auto t0 = std::chrono::steady_clock::now();
+  const detail::BodyShape shape = detail::body_shape(spec, posture);
+  TetMesh mesh = mesh_body(shape, spec);
+  const Vec3 shift = place_body(mesh, shape, spec);
+  Body body;
+  body.mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const CellSegments cells = assign_segments(mesh, shape);
+  const detail::SlidingSplit sliding = split_at_its(mesh, cells, shape, shift, spec);
+  const std::size_t n0 = m.num_nodes();
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+    m.node_ids.push_back(spec.first_node_id + static_cast<Id>(i));
+    m.coords.push_back(mesh.points[i]);
+  }
+  const auto block_of = add_segments(m, spec, cells, body);
+  add_elements(m, spec, mesh, cells, block_of, n0, shape, body);
+  const Id first_skin_element = add_joints(m, spec, mesh, shape, shift, body);
+  // the skin: the exterior of every body part; the soles: its nodes near the foot support
+  std::vector<Id> all = body.flesh_parts;
+  all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
+  const std::vector<char> cavity_node = shape.has_cavity()
+                                            ? add_cavity(m, spec, all, shape.cavity, shift, body)
+                                            : std::vector<char>{};
+  if (spec.skin_thickness > 0.0)
+    add_skin(m, spec, all, n0 + mesh.points.size() - sliding.new_nodes, cavity_node, cells.volume,
+             first_skin_element, body);
+  body.part_set = spec.first_id + 90;
+  m.part_sets.push_back({body.part_set, "body", all});
+  add_sliding_contact(m, spec, sliding, n0, body);
+  const Vec3 sole_centre = add_soles(m, spec, shape, shift, body);
   body.it_apex = {shape.it_apex[0] + shift, shape.it_apex[1] + shift};
   body.pan_to_global = shape.pan_to_global;
   body.placement_shift = shift;
