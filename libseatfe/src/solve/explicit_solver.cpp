@@ -28,6 +28,7 @@ using detail::kFree;
 using detail::kRigid;
 
 struct ExplicitSolver::Impl {
+  class Run;  // one run of the scheme (below)
   const Model& model;
   ExplicitOptions opt;
   detail::Discretisation disc;
@@ -605,296 +606,448 @@ const std::vector<rigid::RigidBody>& ExplicitSolver::rigid_bodies() const {
   return impl_->disc.bodies;
 }
 
-RunResult ExplicitSolver::run(Observer* obs) {
-  Impl& s = *impl_;
-  const Model& m = s.model;
-  const Controls& c = m.controls;
-  const auto wall0 = std::chrono::steady_clock::now();
-  auto wall = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  };
-  RunResult res;
-  s.contact_wall_s = 0.0;
-  const std::size_t ndof = 3 * s.nn;
-  std::vector<double> fint_old(ndof), fext_old(ndof), react(ndof, 0.0), react_old(ndof, 0.0);
-  std::vector<double> v_new(ndof, 0.0), a_presc(ndof, 0.0);
-  // the supported (fixed or prescribed) dofs: the only ones with a reaction (EX-7)
-  std::vector<long> supported;
-  for (std::size_t d = 0; d < ndof; ++d)
-    if (s.dof_kind[d] != kFree && s.dof_kind[d] != kRigid)
-      supported.push_back(static_cast<long>(d));
-  // loads without a curve are the same every cycle: computed once, f_ext^n = f_ext^{n+1}
-  bool fext_const = true;
-  for (const auto& l : m.body_loads) fext_const = fext_const && l.curve_id == 0;
-  for (const auto& l : m.nodal_loads) fext_const = fext_const && l.curve_id == 0;
-  std::vector<double> pm_value(m.motions.size(), 0.0);
-  std::vector<char> pm_alive(m.motions.size(), 0);
-  Energies E;
-  double ke0 = 0.0;
-  for (std::size_t d = 0; d < ndof; ++d) ke0 += 0.5 * s.mass[d / 3] * s.v[d] * s.v[d];
-  double last_progress = -1e9;
-  std::string err;
+/// One run of the central-difference scheme (explicit.md EX-5..EX-13): dynamic relaxation and
+/// the transient, each a loop of cycles; its members are the run's state across cycles.
+class ExplicitSolver::Impl::Run {
+ public:
+  Run(ExplicitSolver& solver, ExplicitSolver::Impl& impl, Observer* obs);
+  RunResult run();
 
-  // reactions at constrained dofs: R = f_int - f_ext + m a (explicit.md, EX-7)
-  auto reactions = [&](std::vector<double>& R) {
-    for (std::size_t d = 0; d < ndof; ++d)
-      R[d] = s.dof_kind[d] == kFree || s.dof_kind[d] == kRigid
-                 ? 0.0
-                 : s.fint[d] - s.fext[d] + s.mass[d / 3] * a_presc[d];
-  };
-  auto accelerations = [&] {
-    for (std::size_t d = 0; d < ndof; ++d)
-      s.a[d] = s.dof_kind[d] == kFree ? (s.fext[d] - s.fint[d]) / s.mass[d / 3] : 0.0;
-  };
-  auto collect_reactions = [&] {
-    res.reactions = detail::set_reactions(m, react);
-    if (s.contact) res.contacts = s.contact->results();
-  };
-
-  // One phase (dynamic relaxation or transient); false on a solver failure.
-  auto phase = [&](const std::string& name, bool dr, double t_end) -> bool {
-    s.in_dr = dr;
+ private:
+  /// The values of one phase (dynamic relaxation or transient).
+  struct Phase {
+    std::string name;
+    bool dr = false;
+    double t_end = 0.0;
     double t = 0.0;
     long cyc = 0;
-    const double tss = dr && c.dr_tssfac > 0 ? c.dr_tssfac : c.tssfac;
+    double tss = 0.0;
     long last_rescale = -1000000;
-    auto new_dt = [&] {
-      double stable = s.stable_dt();
-      // mass scaling during the run (EX-12): at most every 100 cycles, the pass costs about
-      // one element force evaluation
-      if (c.dt2ms < 0.0 && stable < 0.98 * -c.dt2ms && cyc - last_rescale >= 100) {
-        s.rescale_masses(-c.dt2ms);
-        if (s.contact) s.contact->set_masses(s.mass);
-        last_rescale = cyc;
-        stable = s.stable_dt();
-      }
-      double d = tss * stable;
-      if (c.dt_init > 0.0 && !dr) d = std::min(d, c.dt_init);
-      return d;
-    };
-    double dt = new_dt(), dt_prev = dt;
-    double next_out = c.output_interval > 0 ? c.output_interval : 1e300;
+    double dt = 0.0, dt_prev = 0.0;
+    double next_out = 1e300;
     double ke_peak = 0.0, ke_window = 0.0, ratio = 1.0;
-    double e_scale = std::max(ke0, 1e-300);  // largest energy so far: the balance's scale
+    double e_scale = 1e-300;  // largest energy so far: the balance's scale
     bool converged = false;
-    s.external_forces(0.0, dr);
-    s.update_x();
-    if (!s.internal_forces(s.v, false, err)) return false;
-    s.contact_forces(0.0, dt);
-    accelerations();
-    reactions(react);
-    if (obs && !dr) obs->output(StateView{t, cyc, &s.u, &s.v});
     bool first = true;
-    double ej_prev = s.joint_energy();
-    while (true) {
-      if (dr ? (converged || t >= c.dr_end_time) : t >= t_end * (1 - 1e-12)) break;
-      if (s.opt.max_cycles > 0 && res.cycles + cyc >= s.opt.max_cycles) break;
-      if (dr && s.opt.max_dr_cycles > 0 && cyc >= s.opt.max_dr_cycles) break;  // EX-8 bound
-      if (obs && obs->stop_requested()) {  // the state of time t is complete: keep it
-        std::ostringstream o;
-        o << "cancelled by the caller at time " << t << " (" << name << ", cycle " << cyc << ")";
-        err = o.str();
-        res.cancelled = true;
-        res.time = t;
-        res.cycles += cyc;
-        return false;
-      }
-      if (!dr && t + dt > t_end) dt = t_end - t;
-      const double dtavg = first ? 0.5 * dt : 0.5 * (dt + dt_prev);
-      const double D =
-          dr ? 0.0
-             : s.damping_factor *
-                   (c.damping_curve ? c.damping * s.curve(c.damping_curve, t) : c.damping);
-      const double tn = t + dt;
-      // prescribed values of this step, once per motion
-      for (std::size_t q = 0; q < m.motions.size(); ++q) {
-        const PrescribedMotion& pm = m.motions[q];
-        pm_alive[q] = tn >= pm.birth && tn <= pm.death;
-        pm_value[q] = pm.kind == PrescribedMotion::Kind::Displacement
-                          ? pm.sf * s.curve(pm.curve_id, tn)
-                      : pm.kind == PrescribedMotion::Kind::Velocity
-                          ? pm.sf * s.curve(pm.curve_id, t + 0.5 * dt)
-                          : pm.sf * s.curve(pm.curve_id, t);
-      }
-      const double c1 = 1.0 - 0.5 * D * dtavg, c2 = 1.0 / (1.0 + 0.5 * D * dtavg);
-      const double drf = dr ? c.dr_factor : 1.0;
-      s.rigid_kick(dtavg, drf, D, t, dt);  // bodies first: their node velocities enter the KE
-      const long nd = static_cast<long>(ndof);
-      double ke = 0.0, pdamp = 0.0;
-      // without rigid walls to correct v^{n+1/2}, u^{n+1} and x^{n+1} follow in the same pass
-      const bool fuse = !s.wall_constraint;
-      s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
-      const double* un = s.u_prev.data();
-#pragma omp parallel for schedule(static) reduction(+ : ke, pdamp)
-      for (long d = 0; d < nd; ++d) {
-        double vn = s.v[d];
-        const int kind = s.dof_kind[d];
-        const double md = s.mass[d / 3];
-        if (kind == kFree) {
-          // v^{n+1/2} = [(1 - D dt/2) v^{n-1/2} + dt a^n] / (1 + D dt/2) (EX-5); DR scaling (EX-8)
-          vn = (c1 * vn + dtavg * s.a[d]) * c2 * drf;
-        } else if (kind == kFixed) {
-          vn = 0.0;
-        } else if (kind == kRigid) {
-          vn = s.v_rigid[d];  // the body's velocity at the node; exact secant set below (RB-4)
-        } else {
-          const auto q = static_cast<std::size_t>(kind);
-          const PrescribedMotion::Kind pk = m.motions[q].kind;
-          if (!pm_alive[q])
-            vn += dtavg * (s.fext[d] - s.fint[d]) / md;
-          else if (pk == PrescribedMotion::Kind::Displacement)
-            vn = (pm_value[q] - un[d]) / dt;
-          else if (pk == PrescribedMotion::Kind::Velocity)
-            vn = pm_value[q];
-          else
-            vn += dtavg * pm_value[q];
-          a_presc[d] = (vn - s.v[d]) / dtavg;
-        }
-        v_new[d] = vn;
-        if (fuse) {  // u^{n+1} = u^n + dt v^{n+1/2} (EX-5)
-          s.u[d] = un[d] + dt * vn;
-          s.x[d] = s.X[d] + s.u[d];
-        }
-        // kinetic energy at t^n from the mean of the half-step velocities (EX-9)
-        const double vv = first ? s.v[d] : 0.5 * (s.v[d] + vn);
-        ke += 0.5 * md * vv * vv;
-        if (kind != kRigid) pdamp += D * md * vn * vn;  // bodies are not damped
-      }
-      if (s.wall_constraint) {  // nodes the step would put behind a rigid wall (CT-12)
-        detail::ScopedTimer timer(s.contact_wall_s);
-        s.contact->set_time(tn, [&](Id id, double tt) { return s.curve(id, tt); });
-        // a force f changes v^{n+1/2} by dtavg c2 drf f / m (EX-5, EX-8): the constraint's
-        // force is its velocity change over that factor
-        const auto w = s.contact->constrain_walls(dt, first ? 0.0 : dt_prev, dtavg * c2 * drf,
-                                                  s.x.data(), s.v.data(), v_new.data(), s.inv_mass);
-        E.external_work += w.work;  // the walls' work (EX-10)
-        if (!first) ke += w.kinetic_change;
-        pdamp += D * w.mv2_change;  // damping power with the corrected velocities (EX-10)
-      }
-      E.kinetic = ke;
-      if (dr) E.balance_error = std::numeric_limits<double>::quiet_NaN();  // not kept in DR
-      if (!dr) {
-        // balance at t^n: E_kin + E_int + E_damp - W_ext = E_kin(0) (EX-11)
-        const double total = E.kinetic + E.internal + E.damping - E.external_work - ke0;
-        e_scale = std::max({e_scale, std::abs(E.external_work), E.kinetic, std::abs(E.internal)});
-        E.balance_error = std::abs(total) / e_scale;
-      }
-      if (dr) {
-        ke_peak = std::max(ke_peak, ke);
-        ke_window = std::max(ke_window, ke);
-        if (cyc > 0 && cyc % std::max(1, c.dr_check_cycles) == 0 && ke_peak > 0.0) {
-          // largest kinetic energy of the last NRCYCK cycles over its peak (EX-8): a check that
-          // falls on a turning point of an oscillation cannot stop the relaxation early
-          ratio = ke_window / ke_peak;
-          if (ratio < c.dr_tolerance) converged = true;
-          ke_window = 0.0;
-        }
-      }
-      for (const auto& b : s.disc.bodies)  // the bodies' damping power (EX-10)
-        pdamp += D * (b.mass * b.vc.squaredNorm() + b.omega().dot(b.L));
-      if (!fuse) {  // u^{n+1} from the walls' corrected velocities (EX-5)
-#pragma omp parallel for schedule(static)
-        for (long d = 0; d < nd; ++d) {
-          s.u[d] = un[d] + dt * v_new[d];
-          s.x[d] = s.X[d] + s.u[d];
-        }
-      }
-      s.rigid_drift(dt, v_new);
-      fint_old.swap(s.fint);
-      react_old.swap(react);
-      if (!fext_const) {
-        fext_old.swap(s.fext);
-        s.external_forces(tn, dr);
-      }
-      if (!s.internal_forces(v_new, true, err)) {
-        s.u.swap(s.u_prev);  // keep the last good state (v is still v^{n-1/2})
-        s.fint.swap(fint_old);
-        s.update_x();
-        std::ostringstream o;
-        o << err << " at time " << tn << " (" << name << ", cycle " << cyc + 1 << ")";
-        err = o.str();
-        res.time = t;
-        res.cycles += cyc;
-        res.dt = dt;
-        return false;
-      }
-      s.contact_forces(tn, dt);
-      if (s.contact) s.contact->commit(s.x.data());
-      t = tn;
-      ++cyc;
-      for (std::size_t k = 0; k < s.blocks.size(); ++k) s.hist[k].swap(s.hist_new[k]);
-      s.v.swap(v_new);
-      // accelerations, reactions (EX-7) and the work increments, trapezoid in time (EX-10)
-      double dEi = 0.0, dW = 0.0;
-      const double* fo = fext_const ? s.fext.data() : fext_old.data();
-#pragma omp parallel for schedule(static) reduction(+ : dEi, dW)
-      for (long d = 0; d < nd; ++d) {
-        const double r = s.fext[d] - s.fint[d];
-        s.a[d] = r * s.inv_mass[d];
-        const double du = s.u[d] - s.u_prev[d];
-        dEi += 0.5 * (fint_old[d] + s.fint[d]) * du;
-        dW += 0.5 * (fo[d] + s.fext[d]) * du;
-      }
-      for (long d : supported) {  // the supports' reactions and their work
-        react[d] = s.mass[d / 3] * a_presc[d] - (s.fext[d] - s.fint[d]);
-        dW += 0.5 * (react_old[d] + react[d]) * (s.u[d] - s.u_prev[d]);
-      }
-      // joint springs store energy outside f_int (RB-5)
-      const double ej = s.joint_energy();
-      E.internal += dEi + ej - ej_prev;
-      ej_prev = ej;
-      E.external_work += dW;
-      E.damping += pdamp * dt;
-      first = false;
-      dt_prev = dt;
-      for (const auto& [id, value] : s.feedback) s.fed[id] = value(t, *this);  // EX-13
-      if (cyc % std::max(1, s.opt.dt_update_cycles) == 0) dt = new_dt();
-      if (obs && wall() - last_progress >= s.opt.progress_interval_s) {
-        last_progress = wall();
-        obs->progress(Progress{name, t, dr ? c.dr_end_time : t_end, cyc, dt, E, ratio});
-      }
-      if (obs && !dr && t >= next_out * (1 - 1e-12) && t < t_end * (1 - 1e-12)) {
-        next_out += c.output_interval;
-        obs->output(StateView{t, cyc, &s.u, &s.v});
-      }
-    }
-    if (dr) {
-      res.dr_converged = converged;
-      res.dr_cycles = cyc;
-      std::fill(s.v.begin(), s.v.end(), 0.0);
-      if (obs && c.end_time <= 0.0) obs->output(StateView{t, cyc, &s.u, &s.v});
-    }
-    res.time = t;
-    res.cycles += cyc;
-    res.dt = dt;
-    res.energy = E;
-    collect_reactions();
-    if (obs) {
-      obs->progress(Progress{name, t, dr ? t : t_end, cyc, dt, E, ratio});
-      if (!dr) obs->output(StateView{t, cyc, &s.u, &s.v});
-    }
-    return true;
+    double ej_prev = 0.0;
+  };
+  /// One cycle's step values.
+  struct Step {
+    double dt = 0.0, dtavg = 0.0, D = 0.0, tn = 0.0, c1 = 1.0, c2 = 1.0, drf = 1.0;
+    double ke = 0.0, pdamp = 0.0;
+    bool fuse = true;
   };
 
+  double wall() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  }
+  bool phase(const std::string& name, bool dr, double t_end);
+  bool start(Phase& p);
+  double new_dt(Phase& p);
+  bool ended(const Phase& p) const;
+  bool cancelled(const Phase& p);
+  bool cycle(Phase& p);
+  void prescribed_values(const Phase& p, const Step& st);
+  void velocities(const Phase& p, Step& st);
+  void wall_constraints(const Phase& p, Step& st);
+  void energies(Phase& p, const Step& st);
+  void positions(const Step& st);
+  bool forces(Phase& p, const Step& st);
+  void works(Phase& p, const Step& st);
+  void report(Phase& p);
+  void end(Phase& p);
+  void reactions(std::vector<double>& R) const;
+  void accelerations();
+  void collect_reactions();
+
+  ExplicitSolver& solver_;
+  ExplicitSolver::Impl& s;
+  const Model& m;
+  const Controls& c;
+  Observer* obs_;
+  std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
+  RunResult res_;
+  std::size_t ndof_;
+  std::vector<double> fint_old_, fext_old_, react_, react_old_, v_new_, a_presc_;
+  std::vector<long> supported_;  // the supported (fixed or prescribed) dofs (EX-7)
+  bool fext_const_ = true;       // loads without a curve: f_ext^n = f_ext^{n+1}
+  std::vector<double> pm_value_;
+  std::vector<char> pm_alive_;
+  Energies E_;
+  double ke0_ = 0.0;
+  double last_progress_ = -1e9;
+  std::string err_;
+};
+
+ExplicitSolver::Impl::Run::Run(ExplicitSolver& solver, ExplicitSolver::Impl& impl, Observer* obs)
+    : solver_(solver),
+      s(impl),
+      m(impl.model),
+      c(impl.model.controls),
+      obs_(obs),
+      ndof_(3 * impl.nn),
+      fint_old_(ndof_),
+      fext_old_(ndof_),
+      react_(ndof_, 0.0),
+      react_old_(ndof_, 0.0),
+      v_new_(ndof_, 0.0),
+      a_presc_(ndof_, 0.0),
+      pm_value_(impl.model.motions.size(), 0.0),
+      pm_alive_(impl.model.motions.size(), 0) {
+  s.contact_wall_s = 0.0;
+  for (std::size_t d = 0; d < ndof_; ++d)
+    if (s.dof_kind[d] != kFree && s.dof_kind[d] != kRigid)
+      supported_.push_back(static_cast<long>(d));
+  for (const auto& l : m.body_loads) fext_const_ = fext_const_ && l.curve_id == 0;
+  for (const auto& l : m.nodal_loads) fext_const_ = fext_const_ && l.curve_id == 0;
+  for (std::size_t d = 0; d < ndof_; ++d) ke0_ += 0.5 * s.mass[d / 3] * s.v[d] * s.v[d];
+}
+
+/// Reactions at constrained dofs: R = f_int - f_ext + m a (explicit.md, EX-7).
+void ExplicitSolver::Impl::Run::reactions(std::vector<double>& R) const {
+  for (std::size_t d = 0; d < ndof_; ++d)
+    R[d] = s.dof_kind[d] == kFree || s.dof_kind[d] == kRigid
+               ? 0.0
+               : s.fint[d] - s.fext[d] + s.mass[d / 3] * a_presc_[d];
+}
+
+void ExplicitSolver::Impl::Run::accelerations() {
+  for (std::size_t d = 0; d < ndof_; ++d)
+    s.a[d] = s.dof_kind[d] == kFree ? (s.fext[d] - s.fint[d]) / s.mass[d / 3] : 0.0;
+}
+
+void ExplicitSolver::Impl::Run::collect_reactions() {
+  res_.reactions = detail::set_reactions(m, react_);
+  if (s.contact) res_.contacts = s.contact->results();
+}
+
+RunResult ExplicitSolver::Impl::Run::run() {
   bool ok = true;
   if (c.dynamic_relaxation) ok = phase("dynamic relaxation", true, 0.0);
   if (ok && c.end_time > 0.0) {
     if (c.dynamic_relaxation) {  // transient starts from the relaxed state at rest
-      E = Energies{};
-      ke0 = 0.0;
-      std::fill(a_presc.begin(), a_presc.end(), 0.0);
+      E_ = Energies{};
+      ke0_ = 0.0;
+      std::fill(a_presc_.begin(), a_presc_.end(), 0.0);
     }
     ok = phase("transient", false, c.end_time);
   }
   if (!ok) {
-    res.ok = false;
-    res.error = err;
-    res.energy = E;
+    res_.ok = false;
+    res_.error = err_;
+    res_.energy = E_;
     collect_reactions();
   }
-  res.wall_s = wall();
-  res.contact_wall_s = s.contact_wall_s;
-  return res;
+  res_.wall_s = wall();
+  res_.contact_wall_s = s.contact_wall_s;
+  return res_;
+}
+
+/// One phase (dynamic relaxation or transient); false on a solver failure or a stop.
+bool ExplicitSolver::Impl::Run::phase(const std::string& name, bool dr, double t_end) {
+  Phase p;
+  p.name = name;
+  p.dr = dr;
+  p.t_end = t_end;
+  if (!start(p)) return false;
+  while (!ended(p)) {
+    if (cancelled(p)) return false;
+    if (!cycle(p)) return false;
+  }
+  end(p);
+  return true;
+}
+
+/// The phase's first step, forces and accelerations at t = 0.
+bool ExplicitSolver::Impl::Run::start(Phase& p) {
+  s.in_dr = p.dr;
+  p.tss = p.dr && c.dr_tssfac > 0 ? c.dr_tssfac : c.tssfac;
+  p.dt = new_dt(p);
+  p.dt_prev = p.dt;
+  p.next_out = c.output_interval > 0 ? c.output_interval : 1e300;
+  p.e_scale = std::max(ke0_, 1e-300);
+  s.external_forces(0.0, p.dr);
+  s.update_x();
+  if (!s.internal_forces(s.v, false, err_)) return false;
+  s.contact_forces(0.0, p.dt);
+  accelerations();
+  reactions(react_);
+  if (obs_ && !p.dr) obs_->output(StateView{p.t, p.cyc, &s.u, &s.v});
+  p.ej_prev = s.joint_energy();
+  return true;
+}
+
+/// The next step: the stable one times TSSFAC (DR's own where set), at most DT2MS's; mass
+/// scaling during the run (EX-12) at most every 100 cycles, the pass costing about one element
+/// force evaluation.
+double ExplicitSolver::Impl::Run::new_dt(Phase& p) {
+  double stable = s.stable_dt();
+  if (c.dt2ms < 0.0 && stable < 0.98 * -c.dt2ms && p.cyc - p.last_rescale >= 100) {
+    s.rescale_masses(-c.dt2ms);
+    if (s.contact) s.contact->set_masses(s.mass);
+    p.last_rescale = p.cyc;
+    stable = s.stable_dt();
+  }
+  double d = p.tss * stable;
+  if (c.dt_init > 0.0 && !p.dr) d = std::min(d, c.dt_init);
+  return d;
+}
+
+bool ExplicitSolver::Impl::Run::ended(const Phase& p) const {
+  if (p.dr ? (p.converged || p.t >= c.dr_end_time) : p.t >= p.t_end * (1 - 1e-12)) return true;
+  if (s.opt.max_cycles > 0 && res_.cycles + p.cyc >= s.opt.max_cycles) return true;
+  return p.dr && s.opt.max_dr_cycles > 0 && p.cyc >= s.opt.max_dr_cycles;  // EX-8 bound
+}
+
+/// The caller's stop: the state of time t is complete and kept.
+bool ExplicitSolver::Impl::Run::cancelled(const Phase& p) {
+  if (!obs_ || !obs_->stop_requested()) return false;
+  std::ostringstream o;
+  o << "cancelled by the caller at time " << p.t << " (" << p.name << ", cycle " << p.cyc << ")";
+  err_ = o.str();
+  res_.cancelled = true;
+  res_.time = p.t;
+  res_.cycles += p.cyc;
+  return true;
+}
+
+/// One cycle from t^n to t^{n+1}; false on a solver failure (the last good state kept).
+bool ExplicitSolver::Impl::Run::cycle(Phase& p) {
+  Step st;
+  if (!p.dr && p.t + p.dt > p.t_end) p.dt = p.t_end - p.t;
+  st.dt = p.dt;
+  st.dtavg = p.first ? 0.5 * p.dt : 0.5 * (p.dt + p.dt_prev);
+  st.D = p.dr ? 0.0
+              : s.damping_factor *
+                    (c.damping_curve ? c.damping * s.curve(c.damping_curve, p.t) : c.damping);
+  st.tn = p.t + p.dt;
+  prescribed_values(p, st);
+  st.c1 = 1.0 - 0.5 * st.D * st.dtavg;
+  st.c2 = 1.0 / (1.0 + 0.5 * st.D * st.dtavg);
+  st.drf = p.dr ? c.dr_factor : 1.0;
+  s.rigid_kick(st.dtavg, st.drf, st.D, p.t, p.dt);  // bodies first: their velocities enter the KE
+  // without rigid walls to correct v^{n+1/2}, u^{n+1} and x^{n+1} follow in the same pass
+  st.fuse = !s.wall_constraint;
+  s.u_prev.swap(s.u);  // u_prev = u^n, kept as the last good state
+  velocities(p, st);
+  if (s.wall_constraint) wall_constraints(p, st);
+  energies(p, st);
+  positions(st);
+  if (!forces(p, st)) return false;
+  works(p, st);
+  report(p);
+  return true;
+}
+
+/// Prescribed values of this step, once per motion.
+void ExplicitSolver::Impl::Run::prescribed_values(const Phase& p, const Step& st) {
+  for (std::size_t q = 0; q < m.motions.size(); ++q) {
+    const PrescribedMotion& pm = m.motions[q];
+    pm_alive_[q] = st.tn >= pm.birth && st.tn <= pm.death;
+    pm_value_[q] = pm.kind == PrescribedMotion::Kind::Displacement
+                       ? pm.sf * s.curve(pm.curve_id, st.tn)
+                   : pm.kind == PrescribedMotion::Kind::Velocity
+                       ? pm.sf * s.curve(pm.curve_id, p.t + 0.5 * p.dt)
+                       : pm.sf * s.curve(pm.curve_id, p.t);
+  }
+}
+
+/// v^{n+1/2} of every dof (and u^{n+1}, x^{n+1} where no wall corrects it), the kinetic energy
+/// at t^n and the damping power.
+void ExplicitSolver::Impl::Run::velocities(const Phase& p, Step& st) {
+  const long nd = static_cast<long>(ndof_);
+  double ke = 0.0, pdamp = 0.0;
+  const double* un = s.u_prev.data();
+  const double dt = st.dt, dtavg = st.dtavg, c1 = st.c1, c2 = st.c2, drf = st.drf, D = st.D;
+  const bool fuse = st.fuse, first = p.first;
+#pragma omp parallel for schedule(static) reduction(+ : ke, pdamp)
+  for (long d = 0; d < nd; ++d) {
+    double vn = s.v[d];
+    const int kind = s.dof_kind[d];
+    const double md = s.mass[d / 3];
+    if (kind == kFree) {
+      // v^{n+1/2} = [(1 - D dt/2) v^{n-1/2} + dt a^n] / (1 + D dt/2) (EX-5); DR scaling (EX-8)
+      vn = (c1 * vn + dtavg * s.a[d]) * c2 * drf;
+    } else if (kind == kFixed) {
+      vn = 0.0;
+    } else if (kind == kRigid) {
+      vn = s.v_rigid[d];  // the body's velocity at the node; exact secant set below (RB-4)
+    } else {
+      const auto q = static_cast<std::size_t>(kind);
+      const PrescribedMotion::Kind pk = m.motions[q].kind;
+      if (!pm_alive_[q])
+        vn += dtavg * (s.fext[d] - s.fint[d]) / md;
+      else if (pk == PrescribedMotion::Kind::Displacement)
+        vn = (pm_value_[q] - un[d]) / dt;
+      else if (pk == PrescribedMotion::Kind::Velocity)
+        vn = pm_value_[q];
+      else
+        vn += dtavg * pm_value_[q];
+      a_presc_[d] = (vn - s.v[d]) / dtavg;
+    }
+    v_new_[d] = vn;
+    if (fuse) {  // u^{n+1} = u^n + dt v^{n+1/2} (EX-5)
+      s.u[d] = un[d] + dt * vn;
+      s.x[d] = s.X[d] + s.u[d];
+    }
+    // kinetic energy at t^n from the mean of the half-step velocities (EX-9)
+    const double vv = first ? s.v[d] : 0.5 * (s.v[d] + vn);
+    ke += 0.5 * md * vv * vv;
+    if (kind != kRigid) pdamp += D * md * vn * vn;  // bodies are not damped
+  }
+  st.ke = ke;
+  st.pdamp = pdamp;
+}
+
+/// Nodes the step would put behind a rigid wall (CT-12): a force f changes v^{n+1/2} by
+/// dtavg c2 drf f / m (EX-5, EX-8), so the constraint's force is its velocity change over that
+/// factor; the walls' work (EX-10) and the kinetic energy and damping power with the corrected
+/// velocities.
+void ExplicitSolver::Impl::Run::wall_constraints(const Phase& p, Step& st) {
+  detail::ScopedTimer timer(s.contact_wall_s);
+  s.contact->set_time(st.tn, [&](Id id, double tt) { return s.curve(id, tt); });
+  const auto w =
+      s.contact->constrain_walls(st.dt, p.first ? 0.0 : p.dt_prev, st.dtavg * st.c2 * st.drf,
+                                 s.x.data(), s.v.data(), v_new_.data(), s.inv_mass);
+  E_.external_work += w.work;
+  if (!p.first) st.ke += w.kinetic_change;
+  st.pdamp += st.D * w.mv2_change;
+}
+
+/// The kinetic energy and the energy balance at t^n (EX-11), dynamic relaxation's convergence
+/// check (EX-8) and the bodies' damping power (EX-10).
+void ExplicitSolver::Impl::Run::energies(Phase& p, const Step& st) {
+  E_.kinetic = st.ke;
+  if (p.dr) {
+    E_.balance_error = std::numeric_limits<double>::quiet_NaN();  // not kept in DR
+    p.ke_peak = std::max(p.ke_peak, st.ke);
+    p.ke_window = std::max(p.ke_window, st.ke);
+    if (p.cyc > 0 && p.cyc % std::max(1, c.dr_check_cycles) == 0 && p.ke_peak > 0.0) {
+      // largest kinetic energy of the last NRCYCK cycles over its peak (EX-8): a check that
+      // falls on a turning point of an oscillation cannot stop the relaxation early
+      p.ratio = p.ke_window / p.ke_peak;
+      if (p.ratio < c.dr_tolerance) p.converged = true;
+      p.ke_window = 0.0;
+    }
+  } else {
+    // balance at t^n: E_kin + E_int + E_damp - W_ext = E_kin(0) (EX-11)
+    const double total = E_.kinetic + E_.internal + E_.damping - E_.external_work - ke0_;
+    p.e_scale =
+        std::max({p.e_scale, std::abs(E_.external_work), E_.kinetic, std::abs(E_.internal)});
+    E_.balance_error = std::abs(total) / p.e_scale;
+  }
+}
+
+/// u^{n+1} from the walls' corrected velocities where the velocity pass did not set it (EX-5),
+/// and the bodies' drift.
+void ExplicitSolver::Impl::Run::positions(const Step& st) {
+  if (!st.fuse) {
+    const long nd = static_cast<long>(ndof_);
+    const double* un = s.u_prev.data();
+    const double dt = st.dt;
+#pragma omp parallel for schedule(static)
+    for (long d = 0; d < nd; ++d) {
+      s.u[d] = un[d] + dt * v_new_[d];
+      s.x[d] = s.X[d] + s.u[d];
+    }
+  }
+  s.rigid_drift(st.dt, v_new_);
+}
+
+/// The forces at t^{n+1}; false where an element failed (an inverted one), the state of t^n
+/// restored and the error naming it and the time.
+bool ExplicitSolver::Impl::Run::forces(Phase& p, const Step& st) {
+  fint_old_.swap(s.fint);
+  react_old_.swap(react_);
+  if (!fext_const_) {
+    fext_old_.swap(s.fext);
+    s.external_forces(st.tn, p.dr);
+  }
+  if (!s.internal_forces(v_new_, true, err_)) {
+    s.u.swap(s.u_prev);  // keep the last good state (v is still v^{n-1/2})
+    s.fint.swap(fint_old_);
+    s.update_x();
+    std::ostringstream o;
+    o << err_ << " at time " << st.tn << " (" << p.name << ", cycle " << p.cyc + 1 << ")";
+    err_ = o.str();
+    res_.time = p.t;
+    res_.cycles += p.cyc;
+    res_.dt = p.dt;
+    return false;
+  }
+  s.contact_forces(st.tn, st.dt);
+  if (s.contact) s.contact->commit(s.x.data());
+  p.t = st.tn;
+  ++p.cyc;
+  for (std::size_t k = 0; k < s.blocks.size(); ++k) s.hist[k].swap(s.hist_new[k]);
+  s.v.swap(v_new_);
+  return true;
+}
+
+/// Accelerations, reactions (EX-7) and the work increments, trapezoid in time (EX-10).
+void ExplicitSolver::Impl::Run::works(Phase& p, const Step& st) {
+  const long nd = static_cast<long>(ndof_);
+  double dEi = 0.0, dW = 0.0;
+  const double* fo = fext_const_ ? s.fext.data() : fext_old_.data();
+#pragma omp parallel for schedule(static) reduction(+ : dEi, dW)
+  for (long d = 0; d < nd; ++d) {
+    const double r = s.fext[d] - s.fint[d];
+    s.a[d] = r * s.inv_mass[d];
+    const double du = s.u[d] - s.u_prev[d];
+    dEi += 0.5 * (fint_old_[d] + s.fint[d]) * du;
+    dW += 0.5 * (fo[d] + s.fext[d]) * du;
+  }
+  for (long d : supported_) {  // the supports' reactions and their work
+    react_[d] = s.mass[d / 3] * a_presc_[d] - (s.fext[d] - s.fint[d]);
+    dW += 0.5 * (react_old_[d] + react_[d]) * (s.u[d] - s.u_prev[d]);
+  }
+  // joint springs store energy outside f_int (RB-5)
+  const double ej = s.joint_energy();
+  E_.internal += dEi + ej - p.ej_prev;
+  p.ej_prev = ej;
+  E_.external_work += dW;
+  E_.damping += st.pdamp * st.dt;
+  p.first = false;
+  p.dt_prev = p.dt;
+}
+
+/// Curves set by feedback (EX-13), the next step, progress and output states.
+void ExplicitSolver::Impl::Run::report(Phase& p) {
+  for (const auto& [id, value] : s.feedback) s.fed[id] = value(p.t, solver_);
+  if (p.cyc % std::max(1, s.opt.dt_update_cycles) == 0) p.dt = new_dt(p);
+  if (obs_ && wall() - last_progress_ >= s.opt.progress_interval_s) {
+    last_progress_ = wall();
+    obs_->progress(Progress{p.name, p.t, p.dr ? c.dr_end_time : p.t_end, p.cyc, p.dt, E_, p.ratio});
+  }
+  if (obs_ && !p.dr && p.t >= p.next_out * (1 - 1e-12) && p.t < p.t_end * (1 - 1e-12)) {
+    p.next_out += c.output_interval;
+    obs_->output(StateView{p.t, p.cyc, &s.u, &s.v});
+  }
+}
+
+/// The phase's end: dynamic relaxation leaves the model at rest; the result's time, cycles,
+/// energies and reactions.
+void ExplicitSolver::Impl::Run::end(Phase& p) {
+  if (p.dr) {
+    res_.dr_converged = p.converged;
+    res_.dr_cycles = p.cyc;
+    std::fill(s.v.begin(), s.v.end(), 0.0);
+    if (obs_ && c.end_time <= 0.0) obs_->output(StateView{p.t, p.cyc, &s.u, &s.v});
+  }
+  res_.time = p.t;
+  res_.cycles += p.cyc;
+  res_.dt = p.dt;
+  res_.energy = E_;
+  collect_reactions();
+  if (obs_) {
+    obs_->progress(Progress{p.name, p.t, p.dr ? p.t : p.t_end, p.cyc, p.dt, E_, p.ratio});
+    if (!p.dr) obs_->output(StateView{p.t, p.cyc, &s.u, &s.v});
+  }
+}
+
+RunResult ExplicitSolver::run(Observer* obs) {
+  Impl::Run r(*this, *impl_, obs);
+  return r.run();
 }
 
 }  // namespace seatfe::solve
