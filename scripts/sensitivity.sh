@@ -2,7 +2,7 @@
 # The sensitivity study of the seated body (study.md ST-11): one configuration (default SPA0)
 # on the coarse body with each candidate parameter moved by a stated amount, every measure of
 # the frame, written to out/sensitivity/SPA<spa>/runs.json for scripts/validation_report.py
-# (its table and tornado chart). About a minute per run on a 2-core machine, 14 runs. A run
+# (its table and tornado chart). About a minute per run on a 2-core machine, 20 runs. A run
 # already done is kept (delete the folder to start again). Usage:
 #   bash scripts/sensitivity.sh [--spa DEG] [--full]   (--full: the default body, not coarse)
 set -euo pipefail
@@ -32,13 +32,6 @@ calib() {  # calib NAME SECTION KEY VALUE
   fi
   echo "$f"
 }
-# a scenario with the seat's friction on pan and backrest set
-friction() {  # friction NAME MU
-  local f="$root/$1_scenario.toml"
-  sed "s|^sp2ba_deg = \(.*\)|sp2ba_deg = \1\npan_friction = $2\nback_friction = $2|" "$scn" |
-    sed "s|\"\.\./foam/|\"$PWD/data/foam/|" > "$f"
-  echo "$f"
-}
 run() {  # run NAME SCENARIO [options...]
   local name=$1 s=$2
   shift 2
@@ -58,15 +51,25 @@ run skin_none "$scn" --skin 0
 run skin_2mm "$scn" --skin 2
 run mesh_half "$scn" --mesh-density 0.5
 run mesh_double "$scn" --mesh-density 2
-run friction_low "$(friction friction_low 0.05)"
-run friction_high "$(friction friction_high 0.2)"
+run pan_friction_low "$scn" --calibration "$(calib pan_friction_low friction seat_pan 0.05)"
+run pan_friction_high "$scn" --calibration "$(calib pan_friction_high friction seat_pan 0.2)"
+run back_friction_low "$scn" --calibration "$(calib back_friction_low friction backrest 0.1)"
+run back_friction_high "$scn" --calibration "$(calib back_friction_high friction backrest 0.3)"
+run setback_none "$scn" --calibration "$(calib setback_none body lumbar_setback_mm 0)"
+run setback_40 "$scn" --calibration "$(calib setback_40 body lumbar_setback_mm 40)"
+run hips_stiff "$scn" --calibration "$(calib hips_stiff joints hip_k_rot_nmm 60000)"
+run cavity "$scn" --calibration "$(calib cavity body abdominal_cavity true)"
 run girth_low "$scn" --calibration "$(calib girth_low body thigh_girth_scale "$(python3 -c "print(round($girth-0.1,3))")")"
 run girth_high "$scn" --calibration "$(calib girth_high body thigh_girth_scale "$(python3 -c "print(round($girth+0.1,3))")")"
 run knee_10 "$scn" --calibration "$(calib knee_10 posture knee_angle_deg 10)"
 run fixed_raise "$scn" --calibration "$(sed 's|^rule = .*|raise_mm = 45|' "$cal" > "$root/fixed_raise.toml"; echo "$root/fixed_raise.toml")"
-python3 - "$root" "$c10" "$girth" <<'PY'
+back=$(sed -n '/^\[friction\]/,/^\[/s/^backrest = //p' "$cal")
+setback=$(sed -n 's/^lumbar_setback_mm = //p' "$cal")
+hips=$(sed -n 's/^hip_k_rot_nmm = //p' "$cal")
+python3 - "$root" "$c10" "$girth" "${back:-0.1}" "${setback:-0}" "${hips:-60000}" <<'PY'
 import glob, json, os, sys
 root, c10, girth = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+back, setback, hips = float(sys.argv[4]), float(sys.argv[5]), float(sys.argv[6]) / 1000
 what = {
     "base": "the calibration as it is",
     "c10_low": "flesh C10 x 0.75 (%.5g MPa)" % (0.75 * c10),
@@ -76,8 +79,14 @@ what = {
     "skin_2mm": "2 mm skin",
     "mesh_half": "body mesh density x 0.5",
     "mesh_double": "body mesh density x 2",
-    "friction_low": "seat pan and backrest friction 0.05 (0.1)",
-    "friction_high": "seat pan and backrest friction 0.2 (0.1)",
+    "pan_friction_low": "seat pan friction 0.05 (0.1)",
+    "pan_friction_high": "seat pan friction 0.2 (0.1)",
+    "back_friction_low": "backrest friction 0.1 (%.2g)" % back,
+    "back_friction_high": "backrest friction 0.3 (%.2g)" % back,
+    "setback_none": "no lumbar setback (%g mm)" % setback,
+    "setback_40": "lumbar setback 40 mm (%g)" % setback,
+    "hips_stiff": "hips 60 N m/rad (%g)" % hips,
+    "cavity": "the abdominal cavity (none)",
     "girth_low": "thigh girth scale %.2f (%.2f)" % (girth - 0.1, girth),
     "girth_high": "thigh girth scale %.2f (%.2f)" % (girth + 0.1, girth),
     "knee_10": "knee angle 10 degrees (0)",
