@@ -539,12 +539,49 @@ struct ContactSystem::Impl {
     return k;
   }
 
+  /// What one pass's node loop needs besides the pass: its master surface, the slave side's
+  /// reference normals, its wall, the master's node normals (CT-2a).
+  struct PassView {
+    bool far_skip = false;  // far nodes skip the search (CT-3)
+    std::size_t msf = 0;
+    const std::vector<Vec3>* an = nullptr;
+    const RigidWall* w = nullptr;
+    const std::vector<Vec3>* vn = nullptr;
+  };
+
   void evaluate(const double* x, double dt, std::vector<double>& f, std::vector<StiffnessEntry>* K,
                 std::vector<StiffnessEntry>* K_rest) {
+    prepare(x);
+    for (auto& p : passes) {
+      const long np = static_cast<long>(p.nodes.size());
+      PassView v;
+      v.far_skip = p.interface >= 0 && !p.tiebreak;
+      v.msf = p.master_surface >= 0 ? std::size_t(p.master_surface) : 0;
+      v.an = p.slave_surface >= 0 ? &ref_normals[p.slave_surface]
+             : p.wall >= 0        ? &ref_normals[wall_surface]
+                                  : nullptr;
+      v.w = p.wall >= 0 ? &model.rigid_walls[p.wall] : nullptr;
+      v.vn = p.master_surface >= 0 && opt.smooth_normals ? &master_vn[v.msf] : nullptr;
+      long searched = 0, near = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : searched, near)
+      for (long ii = 0; ii < np; ++ii)
+        p.act[std::size_t(ii)] = pair_node(p, v, std::size_t(ii), x, dt, searched, near) ? 1 : 0;
+      InterfaceResult& res = results[p.result];
+      res.searched_nodes += searched;
+      res.near_nodes += near;
+      assemble(p, v, f, K, K_rest);  // serial: deterministic
+    }
+    if (kinematic) add_kinematic_results();
+    max_w2 = spring_w2();
+  }
+
+  /// The searches and snapshots at x, the master surfaces' node normals (CT-2a), the results
+  /// and the spring rows of the last evaluation cleared.
+  void prepare(const double* x) {
     for (auto& s : search)
       if (s) s->update(x);
     update_snapshots(x);
-    if (opt.smooth_normals) {  // the master surfaces' node normals at x (CT-2a)
+    if (opt.smooth_normals) {
       master_vn.resize(surfaces.size());
       std::vector<char> done(surfaces.size(), 0);
       for (const auto& p : passes)
@@ -561,218 +598,242 @@ struct ContactSystem::Impl {
     if (spring_k.size() != model.num_nodes()) spring_k.assign(model.num_nodes(), 0.0);
     for (int n : spring_nodes) spring_k[std::size_t(n)] = 0.0;  // only what the last one set
     spring_nodes.clear();
-    for (auto& p : passes) {
-      const long np = static_cast<long>(p.nodes.size());
-      const bool far_skip = p.interface >= 0 && !p.tiebreak;  // far nodes skip the search (CT-3)
-      const std::size_t msf = p.master_surface >= 0 ? std::size_t(p.master_surface) : 0;
-      const std::vector<Vec3>* an = p.slave_surface >= 0 ? &ref_normals[p.slave_surface]
-                                    : p.wall >= 0        ? &ref_normals[wall_surface]
-                                                         : nullptr;
-      const RigidWall* w = p.wall >= 0 ? &model.rigid_walls[p.wall] : nullptr;
-      const std::vector<Vec3>* vn =
-          p.master_surface >= 0 && opt.smooth_normals ? &master_vn[msf] : nullptr;
-      long searched = 0, near = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : searched, near)
-      for (long ii = 0; ii < np; ++ii) {
-        const auto i = static_cast<std::size_t>(ii);
-        p.act[i] = 0;
-        // a node still farther than the radius from every master segment: no search (CT-3);
-        // its pair is clean since the search that found nothing, so it is not touched
-        if (far_skip && p.far_epoch[i] == snap_epoch[msf] &&
-            (node_x(x, p.nodes[i]) - p.far_x[i]).norm() + snap_motion[msf] + p.far_motion[i] <
-                p.far_slack[i])
-          continue;
-        Pair& q = p.pair[i];
-        // reset only what the last evaluation wrote: a pair neither found nor faded is still
-        // Pair{} (walls write the normal first)
-        if (w || q.found || q.fade != 1.0) q = Pair{};
-        if (!p.enabled[i]) continue;
-        const int sn = p.nodes[i];
-        if (w && kinematic && kin_node[std::size_t(sn)]) continue;  // held by constraint (CT-12)
-        const Vec3 xp = node_x(x, sn);
-        double g = 0.0;
-        Vec3 slip = xp - node_x(xref.data(), sn);
-        if (w) {
-          Vec3 c;
-          if (!wall_gap(*w, wall_off[p.wall], xp, g, q.n, c, q.r)) continue;
-          slip -= wall_off[p.wall] - wall_off_ref[p.wall];
-        } else {
-          // only master facets facing the slave node's normal are candidates (CT-2)
-          SurfaceHit hit;
-          bool got = false;
-          if (!p.tie_seg.empty() && p.tie_seg[i] >= 0) {
-            hit = tie_hit(p, i, x);  // small sliding (CT-9a)
-            got = true;
-          } else if (hold && p.held[i] >= 0) {
-            // the held facet while the node stays over it (CT-2b)
-            hit = closest_on_segment(surfaces[msf], p.held[i], x, xp);
-            const Vec3 d = xp - hit.point;
-            const double e = (d - d.dot(hit.normal) * hit.normal).norm();
-            got = hit.distance2 <= p.radius * p.radius &&
-                  e <= hold_slack * surfaces[msf].seg_size[std::size_t(p.held[i])];
-          }
-          if (!got) {
-            const Vec3 ns = node_normal(surfaces[p.slave_surface], i, x);
-            ++searched;
-            got = search[msf]->closest(xp, p.radius, hit, sn, &ns);
-            if (hold) p.held[i] = got ? hit.segment : -1;
-          }
-          if (!got) {
-            if (!far_skip) continue;
-            // how far is it from any segment, facing or not, up to twice the radius?
-            SurfaceHit any;
-            const double R = 2.0 * p.radius;
-            const double d =
-                search[msf]->closest(xp, R, any, sn, nullptr) ? std::sqrt(any.distance2) : R;
-            p.far_epoch[i] = d > p.radius ? snap_epoch[msf] : -1;
-            p.far_slack[i] = d - p.radius;
-            p.far_x[i] = xp;
-            p.far_motion[i] = snap_motion[msf];
-            continue;
-          }
-          p.far_epoch[i] = -1;  // found: no skip until a search finds nothing again
-          // the gap along the outward normal (CT-2), interpolated over the facets (CT-2a)
-          const Vec3 nf = hit.normal;
-          if (opt.smooth_normals) hit.normal = smooth_normal(surfaces[msf], *vn, sharp[msf], hit);
-          q.dg = hit.feature == 0   ? Vec3(hit.normal.dot(nf) * nf)
-                 : hit.feature == 1 ? Vec3(hit.normal - hit.normal.dot(hit.edge) * hit.edge)
-                                    : hit.normal;
-          g = (xp - hit.point).dot(hit.normal);
-          // a node beside the surface's edge is not over it: its force fades out smoothly with
-          // the offset along the surface over a quarter of the segment size (CT-2)
-          if (!p.tiebreak) {
-            const double e = (xp - hit.point - g * hit.normal).norm();
-            const double sz =
-                std::min(1.0, e / (0.25 * surfaces[p.master_surface].seg_size[hit.segment]));
-            q.fade = 1.0 - sz * sz * (3.0 - 2.0 * sz);
-            if (q.fade <= 0.0) continue;
-          }
-          q.seg = hit.segment;
-          q.w = hit.w;
-          q.n = hit.normal;
-          const auto& mn = surfaces[p.master_surface].segments[q.seg];
-          for (int a = 0; a < 4; ++a)
-            if (q.w[a] != 0.0) slip -= q.w[a] * (node_x(x, mn[a]) - node_x(xref.data(), mn[a]));
-        }
-        q.found = true;
-        ++near;
-        q.pen = p.g0[i] - g;
-        const double pen_eff = q.pen + p.aug[i];  // with the multiplier's offset (CT-11)
-        // the slave area that faces the master: the stiffness per unit area times it (CT-1)
-        double A = p.node_area[i];
-        if (p.slave_surface >= 0)
-          A = facing_area(surfaces[p.slave_surface], *an, i, q.n);
-        else if (p.wall >= 0 && p.wall_local[i] >= 0)
-          A = facing_area(surfaces[wall_surface], *an, p.wall_local[i], q.n);
-        q.k = contact_stiffness(p, i, q.seg, A);
-        if (p.tiebreak) {  // gap held both ways (CT-9)
-          q.fn = q.k * pen_eff;
-          q.dF = q.k;
-        } else {
-          q.fn = detail::penalty_force(q.k, pen_eff, p.d0, q.dF);
-          if (q.fn <= 0.0) continue;
-          q.fn *= q.fade;
-          q.dF *= q.fade;
-        }
-        q.active = true;
-        p.act[i] = 1;
-        if (p.friction()) {
-          const Vec3 st = slip - slip.dot(q.n) * q.n;
-          Vec3 fo = p.ft_commit[i] - p.ft_commit[i].dot(q.n) * q.n;  // onto the new tangent plane
-          if (fo.norm() > 0.0) fo *= p.ft_commit[i].norm() / fo.norm();
-          const double mu =
-              detail::friction_coefficient(p.fs, p.fd, p.dc, dt > 0.0 ? st.norm() / dt : 0.0);
-          q.slide = detail::coulomb_return(fo, st, q.k * opt.tangential_scale, mu, std::abs(q.fn),
-                                           q.ft, q.trial);
+  }
+
+  /// Slave node i of pass p: its master point (or wall), gap, penalty force and friction;
+  /// true when it carries a force.
+  bool pair_node(Pass& p, const PassView& v, std::size_t i, const double* x, double dt,
+                 long& searched, long& near) {
+    // a node still farther than the radius from every master segment: no search (CT-3); its
+    // pair is clean since the search that found nothing, so it is not touched
+    if (v.far_skip && p.far_epoch[i] == snap_epoch[v.msf] &&
+        (node_x(x, p.nodes[i]) - p.far_x[i]).norm() + snap_motion[v.msf] + p.far_motion[i] <
+            p.far_slack[i])
+      return false;
+    Pair& q = p.pair[i];
+    // reset only what the last evaluation wrote: a pair neither found nor faded is still Pair{}
+    // (walls write the normal first)
+    if (v.w || q.found || q.fade != 1.0) q = Pair{};
+    if (!p.enabled[i]) return false;
+    const int sn = p.nodes[i];
+    if (v.w && kinematic && kin_node[std::size_t(sn)]) return false;  // held by constraint (CT-12)
+    const Vec3 xp = node_x(x, sn);
+    double g = 0.0;
+    Vec3 slip = xp - node_x(xref.data(), sn);
+    if (v.w) {
+      Vec3 c;
+      if (!wall_gap(*v.w, wall_off[p.wall], xp, g, q.n, c, q.r)) return false;
+      slip -= wall_off[p.wall] - wall_off_ref[p.wall];
+    } else if (!pair_on_surface(p, v, i, x, xp, g, slip, searched)) {
+      return false;
+    }
+    q.found = true;
+    ++near;
+    q.pen = p.g0[i] - g;
+    return contact_law(p, v, i, slip, dt);
+  }
+
+  /// The master facet of a slave node (held, tied or searched; only facets facing the node's
+  /// normal are candidates, CT-2), its gap along the interpolated normal (CT-2a), the edge fade
+  /// (CT-2) and the master's share of the slip; false where none is near or it faded out.
+  bool pair_on_surface(Pass& p, const PassView& v, std::size_t i, const double* x, const Vec3& xp,
+                       double& g, Vec3& slip, long& searched) {
+    Pair& q = p.pair[i];
+    const int sn = p.nodes[i];
+    const std::size_t msf = v.msf;
+    SurfaceHit hit;
+    bool got = false;
+    if (!p.tie_seg.empty() && p.tie_seg[i] >= 0) {
+      hit = tie_hit(p, i, x);  // small sliding (CT-9a)
+      got = true;
+    } else if (hold && p.held[i] >= 0) {
+      // the held facet while the node stays over it (CT-2b)
+      hit = closest_on_segment(surfaces[msf], p.held[i], x, xp);
+      const Vec3 d = xp - hit.point;
+      const double e = (d - d.dot(hit.normal) * hit.normal).norm();
+      got = hit.distance2 <= p.radius * p.radius &&
+            e <= hold_slack * surfaces[msf].seg_size[std::size_t(p.held[i])];
+    }
+    if (!got) {
+      const Vec3 ns = node_normal(surfaces[p.slave_surface], i, x);
+      ++searched;
+      got = search[msf]->closest(xp, p.radius, hit, sn, &ns);
+      if (hold) p.held[i] = got ? hit.segment : -1;
+    }
+    if (!got) {
+      if (v.far_skip) remember_far(p, i, xp);
+      return false;
+    }
+    p.far_epoch[i] = -1;  // found: no skip until a search finds nothing again
+    // the gap along the outward normal (CT-2), interpolated over the facets (CT-2a)
+    const Vec3 nf = hit.normal;
+    if (opt.smooth_normals) hit.normal = smooth_normal(surfaces[msf], *v.vn, sharp[msf], hit);
+    q.dg = hit.feature == 0   ? Vec3(hit.normal.dot(nf) * nf)
+           : hit.feature == 1 ? Vec3(hit.normal - hit.normal.dot(hit.edge) * hit.edge)
+                              : hit.normal;
+    g = (xp - hit.point).dot(hit.normal);
+    // a node beside the surface's edge is not over it: its force fades out smoothly with the
+    // offset along the surface over a quarter of the segment size (CT-2)
+    if (!p.tiebreak) {
+      const double e = (xp - hit.point - g * hit.normal).norm();
+      const double sz = std::min(1.0, e / (0.25 * surfaces[msf].seg_size[hit.segment]));
+      q.fade = 1.0 - sz * sz * (3.0 - 2.0 * sz);
+      if (q.fade <= 0.0) return false;
+    }
+    q.seg = hit.segment;
+    q.w = hit.w;
+    q.n = hit.normal;
+    const auto& mn = surfaces[msf].segments[q.seg];
+    for (int a = 0; a < 4; ++a)
+      if (q.w[a] != 0.0) slip -= q.w[a] * (node_x(x, mn[a]) - node_x(xref.data(), mn[a]));
+    return true;
+  }
+
+  /// A node the search did not find: how far it is from any segment, facing or not, up to twice
+  /// the radius, so the next evaluations may skip it while it cannot have come near (CT-3).
+  void remember_far(Pass& p, std::size_t i, const Vec3& xp) {
+    const std::size_t msf = std::size_t(p.master_surface);
+    SurfaceHit any;
+    const double R = 2.0 * p.radius;
+    const double d =
+        search[msf]->closest(xp, R, any, p.nodes[i], nullptr) ? std::sqrt(any.distance2) : R;
+    p.far_epoch[i] = d > p.radius ? snap_epoch[msf] : -1;
+    p.far_slack[i] = d - p.radius;
+    p.far_x[i] = xp;
+    p.far_motion[i] = snap_motion[msf];
+  }
+
+  /// The penalty force of a paired node (CT-1, CT-9, CT-11) and its Coulomb friction (CT-5);
+  /// false where it carries none.
+  bool contact_law(Pass& p, const PassView& v, std::size_t i, const Vec3& slip, double dt) {
+    Pair& q = p.pair[i];
+    const double pen_eff = q.pen + p.aug[i];  // with the multiplier's offset (CT-11)
+    // the slave area that faces the master: the stiffness per unit area times it (CT-1)
+    double A = p.node_area[i];
+    if (p.slave_surface >= 0)
+      A = facing_area(surfaces[p.slave_surface], *v.an, i, q.n);
+    else if (p.wall >= 0 && p.wall_local[i] >= 0)
+      A = facing_area(surfaces[wall_surface], *v.an, p.wall_local[i], q.n);
+    q.k = contact_stiffness(p, i, q.seg, A);
+    if (p.tiebreak) {  // gap held both ways (CT-9)
+      q.fn = q.k * pen_eff;
+      q.dF = q.k;
+    } else {
+      q.fn = detail::penalty_force(q.k, pen_eff, p.d0, q.dF);
+      if (q.fn <= 0.0) return false;
+      q.fn *= q.fade;
+      q.dF *= q.fade;
+    }
+    q.active = true;
+    if (p.friction()) {
+      const Vec3 st = slip - slip.dot(q.n) * q.n;
+      Vec3 fo = p.ft_commit[i] - p.ft_commit[i].dot(q.n) * q.n;  // onto the new tangent plane
+      if (fo.norm() > 0.0) fo *= p.ft_commit[i].norm() / fo.norm();
+      const double mu =
+          detail::friction_coefficient(p.fs, p.fd, p.dc, dt > 0.0 ? st.norm() / dt : 0.0);
+      q.slide = detail::coulomb_return(fo, st, q.k * opt.tangential_scale, mu, std::abs(q.fn), q.ft,
+                                       q.trial);
+    }
+    return true;
+  }
+
+  /// The pass's active pairs into the forces, the spring rows (CT-4), the results and, with K,
+  /// the stiffness (CT-10).
+  void assemble(const Pass& p, const PassView& v, std::vector<double>& f,
+                std::vector<StiffnessEntry>* K, std::vector<StiffnessEntry>* K_rest) {
+    InterfaceResult& res = results[p.result];
+    for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+      if (!p.act[i]) continue;  // a byte per node: the inactive pairs stay out of the cache
+      const Pair& q = p.pair[i];
+      const int sn = p.nodes[i];
+      const Vec3 F = q.fn * q.n + q.ft;  // on the slave node
+      for (int k = 0; k < 3; ++k) f[3 * sn + k] += F[k];
+      int nodes[5] = {sn, -1, -1, -1, -1};
+      double coef[5] = {1.0, 0, 0, 0, 0};
+      int nl = 1;
+      if (q.seg >= 0) {
+        const auto& mn = surfaces[p.master_surface].segments[q.seg];
+        for (int a = 0; a < 4; ++a) {
+          if (q.w[a] == 0.0) continue;
+          for (int k = 0; k < 3; ++k) f[3 * mn[a] + k] -= q.w[a] * F[k];
+          nodes[nl] = mn[a];
+          coef[nl++] = -q.w[a];
         }
       }
-      // serial assembly: deterministic
-      InterfaceResult& res = results[p.result];
-      res.searched_nodes += searched;
-      res.near_nodes += near;
-      for (std::size_t i = 0; i < p.nodes.size(); ++i) {
-        if (!p.act[i]) continue;  // a byte per node: the inactive pairs stay out of the cache
-        const Pair& q = p.pair[i];
-        const int sn = p.nodes[i];
-        const Vec3 F = q.fn * q.n + q.ft;  // on the slave node
-        for (int k = 0; k < 3; ++k) f[3 * sn + k] += F[k];
-        int nodes[5] = {sn, -1, -1, -1, -1};
-        double coef[5] = {1.0, 0, 0, 0, 0};
-        int nl = 1;
-        if (q.seg >= 0) {
-          const auto& mn = surfaces[p.master_surface].segments[q.seg];
-          for (int a = 0; a < 4; ++a) {
-            if (q.w[a] == 0.0) continue;
-            for (int k = 0; k < 3; ++k) f[3 * mn[a] + k] -= q.w[a] * F[k];
-            nodes[nl] = mn[a];
-            coef[nl++] = -q.w[a];
-          }
-        }
-        // the spring k b b^T: node a's Gershgorin row sum is k |b_a| sum_b |b_b| (CT-4)
-        double bsum = 0.0;
-        for (int a = 0; a < nl; ++a) bsum += std::abs(coef[a]);
-        for (int a = 0; a < nl; ++a) {
-          double& row = spring_k[std::size_t(nodes[a])];
-          if (row == 0.0) spring_nodes.push_back(nodes[a]);
-          row += q.k * std::abs(coef[a]) * bsum;
-        }
-        const bool slave_side = !p.reverse;
-        res.force_on_slave += slave_side ? F : Vec3(-F);
-        res.force_on_master += slave_side ? Vec3(-F) : F;
-        ++res.active_nodes;
-        res.sliding_nodes += q.slide;
-        res.max_penetration = std::max(res.max_penetration, q.pen);
-        if (!K) continue;
-        // M = dF n n^T + friction (stick: k P; slip: mu fn / |f*| k (P - t t^T)) (CT-10)
-        Mat3 M = q.dF * q.n * q.n.transpose();
-        Mat3 Mr = Mat3::Zero();  // the non-symmetric rest (below)
-        bool rest = false;
-        // the interpolated normal: the gap's gradient is q.dg, not n (CT-2a); the
-        // difference, dF n (dg - n)^T, goes with the rest
-        if (K_rest && q.seg >= 0 && opt.smooth_normals) {
-          const Vec3 dg = q.dg - q.n;
-          if (dg.squaredNorm() > 1e-24) {
-            Mr = q.dF * q.n * dg.transpose();
-            rest = true;
-          }
-        }
-        if (p.friction()) {
-          const Mat3 P = Mat3::Identity() - q.n * q.n.transpose();
-          if (!q.slide) {
-            M += q.k * opt.tangential_scale * P;
-          } else if (q.trial > 0.0) {
-            const Vec3 t = q.ft.normalized();
-            M += (q.ft.norm() / q.trial) * q.k * opt.tangential_scale * (P - t * t.transpose());
-            // sliding: f_t = mu |f_n| t also grows with f_n, (|f_t| / f_n) dF t n^T: not
-            // symmetric, returned apart for the products J v (CT-10)
-            if (K_rest && q.fn != 0.0) {
-              Mr += (q.ft.norm() / q.fn) * q.dF * t * q.n.transpose();
-              rest = true;
+      // the spring k b b^T: node a's Gershgorin row sum is k |b_a| sum_b |b_b| (CT-4)
+      double bsum = 0.0;
+      for (int a = 0; a < nl; ++a) bsum += std::abs(coef[a]);
+      for (int a = 0; a < nl; ++a) {
+        double& row = spring_k[std::size_t(nodes[a])];
+        if (row == 0.0) spring_nodes.push_back(nodes[a]);
+        row += q.k * std::abs(coef[a]) * bsum;
+      }
+      const bool slave_side = !p.reverse;
+      res.force_on_slave += slave_side ? F : Vec3(-F);
+      res.force_on_master += slave_side ? Vec3(-F) : F;
+      ++res.active_nodes;
+      res.sliding_nodes += q.slide;
+      res.max_penetration = std::max(res.max_penetration, q.pen);
+      if (!K) continue;
+      Mat3 M, Mr;
+      const bool rest = pair_stiffness(p, v, q, K_rest != nullptr, M, Mr);
+      for (int a = 0; a < nl; ++a)
+        for (int b = 0; b < nl; ++b)
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) {
+              const int row = 3 * nodes[a] + r, col = 3 * nodes[b] + c;
+              K->push_back({row, col, coef[a] * coef[b] * M(r, c)});
+              if (rest) K_rest->push_back({row, col, coef[a] * coef[b] * Mr(r, c)});
             }
-          }
-        }
-        if (w && w->shape == RigidWall::Shape::Sphere && q.r > 0.0)  // curvature term (CT-10)
-          M -= (q.fn / q.r) * (Mat3::Identity() - q.n * q.n.transpose());
-        for (int a = 0; a < nl; ++a)
-          for (int b = 0; b < nl; ++b)
-            for (int r = 0; r < 3; ++r)
-              for (int c = 0; c < 3; ++c) {
-                const int row = 3 * nodes[a] + r, col = 3 * nodes[b] + c;
-                K->push_back({row, col, coef[a] * coef[b] * M(r, c)});
-                if (rest) K_rest->push_back({row, col, coef[a] * coef[b] * Mr(r, c)});
-              }
+    }
+  }
+
+  /// A pair's 3 x 3 stiffness M = dF n n^T + friction (stick: k P; slip: mu fn / |f*| k (P -
+  /// t t^T)) and, where asked, its non-symmetric rest Mr (CT-10); true where Mr is not zero.
+  bool pair_stiffness(const Pass& p, const PassView& v, const Pair& q, bool with_rest, Mat3& M,
+                      Mat3& Mr) const {
+    M = q.dF * q.n * q.n.transpose();
+    Mr = Mat3::Zero();
+    bool rest = false;
+    // the interpolated normal: the gap's gradient is q.dg, not n (CT-2a); the difference, dF n
+    // (dg - n)^T, goes with the rest
+    if (with_rest && q.seg >= 0 && opt.smooth_normals) {
+      const Vec3 dg = q.dg - q.n;
+      if (dg.squaredNorm() > 1e-24) {
+        Mr = q.dF * q.n * dg.transpose();
+        rest = true;
       }
     }
-    if (kinematic)  // the constraint forces of this cycle (CT-12)
-      for (std::size_t r = 0; r < results.size(); ++r) {
-        const InterfaceResult& kr = kin_res[r];
-        results[r].force_on_slave += kr.force_on_slave;
-        results[r].force_on_master += kr.force_on_master;
-        results[r].active_nodes += kr.active_nodes;
-        results[r].sliding_nodes += kr.sliding_nodes;
-        results[r].max_penetration = std::max(results[r].max_penetration, kr.max_penetration);
+    if (p.friction()) {
+      const Mat3 P = Mat3::Identity() - q.n * q.n.transpose();
+      if (!q.slide) {
+        M += q.k * opt.tangential_scale * P;
+      } else if (q.trial > 0.0) {
+        const Vec3 t = q.ft.normalized();
+        M += (q.ft.norm() / q.trial) * q.k * opt.tangential_scale * (P - t * t.transpose());
+        // sliding: f_t = mu |f_n| t also grows with f_n, (|f_t| / f_n) dF t n^T: not symmetric,
+        // returned apart for the products J v (CT-10)
+        if (with_rest && q.fn != 0.0) {
+          Mr += (q.ft.norm() / q.fn) * q.dF * t * q.n.transpose();
+          rest = true;
+        }
       }
-    max_w2 = spring_w2();
+    }
+    if (v.w && v.w->shape == RigidWall::Shape::Sphere && q.r > 0.0)  // curvature term (CT-10)
+      M -= (q.fn / q.r) * (Mat3::Identity() - q.n * q.n.transpose());
+    return rest;
+  }
+
+  /// The constraint forces of this cycle (CT-12) into the results.
+  void add_kinematic_results() {
+    for (std::size_t r = 0; r < results.size(); ++r) {
+      const InterfaceResult& kr = kin_res[r];
+      results[r].force_on_slave += kr.force_on_slave;
+      results[r].force_on_master += kr.force_on_master;
+      results[r].active_nodes += kr.active_nodes;
+      results[r].sliding_nodes += kr.sliding_nodes;
+      results[r].max_penetration = std::max(results[r].max_penetration, kr.max_penetration);
+    }
   }
 
   double augment() {
