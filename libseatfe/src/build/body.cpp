@@ -14,6 +14,7 @@
 #include "it_sliding.hpp"
 #include "seatfe/build/tet_mesher.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/element/cavity_load.hpp"
 #include "seatfe/mesh/exterior_faces.hpp"
 
 namespace seatfe::build {
@@ -96,13 +97,14 @@ namespace {
 /// The abdominal cavity (BD-12): the mesh's faces on the hole the cavity's ellipsoid left in the
 /// abdomen (within half a fine element of its surface; the body's exterior is 25 mm or more
 /// away), turned to face out of the cavity (the faces' outward normals point into the hole), as
-/// a segment set under an *AIRBAG_LINEAR_FLUID (cavity.md). Returns the flag of each model node
-/// on that wall.
-std::vector<char> add_cavity(Model& m, const BodySpec& spec, const std::vector<Id>& body_parts,
+/// a segment set under an *AIRBAG_LINEAR_FLUID (cavity.md), among the body's exterior faces.
+/// Returns the flag of each model node on that wall.
+std::vector<char> add_cavity(Model& m, const BodySpec& spec,
+                             const std::vector<ElementFace>& exterior,
                              const detail::Ellipsoid& cavity, const Vec3& shift, Body& body) {
   std::vector<char> on_wall(m.num_nodes(), 0);
   SegmentSet wall{spec.first_id + 94, "abdominal cavity wall", {}};
-  for (const auto& f : exterior_faces(m, body_parts)) {
+  for (const auto& f : exterior) {
     const Vec3 c = (m.coords[f.nodes[0]] + m.coords[f.nodes[1]] + m.coords[f.nodes[2]]) / 3.0;
     if (std::abs(cavity.eval(c - shift)) > 0.5 * spec.fine_size) continue;
     wall.segments.push_back({f.nodes[0], f.nodes[2], f.nodes[1], f.nodes[1]});
@@ -112,20 +114,18 @@ std::vector<char> add_cavity(Model& m, const BodySpec& spec, const std::vector<I
     throw std::runtime_error("body: the abdominal cavity got no wall (mesh sizes too coarse)");
   body.cavity = spec.first_id + 94;
   body.cavity_faces = wall.segments.size();
-  for (const auto& sg : wall.segments) {  // CV-1: V = sum a . (b x c) / 6 over its triangles
-    const Vec3 &a = m.coords[sg[0]], &b = m.coords[sg[1]], &cc = m.coords[sg[2]];
-    body.cavity_volume_mm3 += a.dot(b.cross(cc)) / 6.0;
-  }
   m.segment_sets.push_back(std::move(wall));
   m.cavities.push_back({body.cavity, spec.first_id + 94, spec.cavity_bulk});
+  // the volume it encloses (CV-1), as the solvers take it
+  body.cavity_volume_mm3 = element::CavityLoad(m, m.cavities.back()).reference_volume();
   return on_wall;
 }
 
 /// Membrane skin on the body's exterior (BD-10): one triangle per exterior flesh face (bone
 /// faces and the sliding interface's flesh side, on nodes from `first_split_node` on, are
 /// inside the body), one part per segment; each segment's bone and flesh density gives up the
-/// skin's mass so the segment keeps its mass.
-void add_skin(Model& m, const BodySpec& spec, const std::vector<Id>& body_parts,
+/// skin's mass so the segment keeps its mass. `exterior`: the body's exterior faces.
+void add_skin(Model& m, const BodySpec& spec, const std::vector<ElementFace>& exterior,
               std::size_t first_split_node, const std::vector<char>& cavity_node,
               const std::array<double, kSegments>& volume, Id first_element, Body& body) {
   const Id sec = spec.first_id + 97, mat = spec.first_id + 59;
@@ -142,7 +142,7 @@ void add_skin(Model& m, const BodySpec& spec, const std::vector<Id>& body_parts,
     bs.skin_part = spec.first_id + 60 + static_cast<Id>(bs.segment);
     m.parts.push_back({bs.skin_part, std::string(to_string(bs.segment)) + " skin", sec, mat});
   }
-  for (const auto& f : exterior_faces(m, body_parts)) {
+  for (const auto& f : exterior) {
     const Id pid = m.blocks[f.block].part_id;
     const auto it = std::find_if(body.segments.begin(), body.segments.end(),
                                  [&](const BodySegment& b) { return b.flesh_part == pid; });
@@ -516,12 +516,16 @@ Body add_body(Model& m, const BodySpec& spec, const BodyPosture& posture) {
   // the skin: the exterior of every body part; the soles: its nodes near the foot support
   std::vector<Id> all = body.flesh_parts;
   all.insert(all.end(), body.bone_parts.begin(), body.bone_parts.end());
-  const std::vector<char> cavity_node = shape.has_cavity()
-                                            ? add_cavity(m, spec, all, shape.cavity, shift, body)
-                                            : std::vector<char>{};
+  // the exterior faces, once for the cavity's wall and the skin (the cavity adds no element)
+  const std::vector<ElementFace> exterior = shape.has_cavity() || spec.skin_thickness > 0.0
+                                                ? exterior_faces(m, all)
+                                                : std::vector<ElementFace>{};
+  const std::vector<char> cavity_node =
+      shape.has_cavity() ? add_cavity(m, spec, exterior, shape.cavity, shift, body)
+                         : std::vector<char>{};
   if (spec.skin_thickness > 0.0)
-    add_skin(m, spec, all, n0 + mesh.points.size() - sliding.new_nodes, cavity_node, cells.volume,
-             first_skin_element, body);
+    add_skin(m, spec, exterior, n0 + mesh.points.size() - sliding.new_nodes, cavity_node,
+             cells.volume, first_skin_element, body);
   body.part_set = spec.first_id + 90;
   m.part_sets.push_back({body.part_set, "body", all});
   add_sliding_contact(m, spec, sliding, n0, body);

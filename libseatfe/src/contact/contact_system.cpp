@@ -661,7 +661,7 @@ struct ContactSystem::Impl {
       if (hold) p.held[i] = got ? hit.segment : -1;
     }
     if (!got) {
-      if (v.far_skip) remember_far(p, i, xp);
+      if (v.far_skip) remember_far(p, v.msf, i, xp);
       return false;
     }
     p.far_epoch[i] = -1;  // found: no skip until a search finds nothing again
@@ -691,8 +691,7 @@ struct ContactSystem::Impl {
 
   /// A node the search did not find: how far it is from any segment, facing or not, up to twice
   /// the radius, so the next evaluations may skip it while it cannot have come near (CT-3).
-  void remember_far(Pass& p, std::size_t i, const Vec3& xp) {
-    const std::size_t msf = std::size_t(p.master_surface);
+  void remember_far(Pass& p, std::size_t msf, std::size_t i, const Vec3& xp) {
     SurfaceHit any;
     const double R = 2.0 * p.radius;
     const double d =

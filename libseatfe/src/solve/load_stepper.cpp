@@ -62,7 +62,7 @@ class QuasiStaticSolver::Impl::Stepper {
   void accept(const Step& st);
   void update_history();
   void reactions();
-  void energies(const Step& st);
+  void energies();
   void augment();
   RunResult finish();
 
@@ -687,7 +687,7 @@ void QuasiStaticSolver::Impl::Stepper::accept(const Step& st) {
   }
   react_old_ = react_;
   reactions();
-  energies(st);
+  energies();
   if (st.dts > 0.0) {  // for the next step's extrapolation (QS-4a)
     du_prev_.resize(ndof_);
     for (std::size_t d = 0; d < ndof_; ++d) du_prev_[d] = s.u[d] - s.u_conv[d];
@@ -743,7 +743,7 @@ void QuasiStaticSolver::Impl::Stepper::reactions() {
 
 /// The step's work of loads, supports and moving walls (the trapezoidal rule over the step,
 /// follower pressures too: LD-1) against the strain energy.
-void QuasiStaticSolver::Impl::Stepper::energies(const Step&) {
+void QuasiStaticSolver::Impl::Stepper::energies() {
   double dW = 0.0;
   for (std::size_t d = 0; d < ndof_; ++d)
     dW += 0.5 *
