@@ -36,7 +36,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_package(LAPACK REQUIRED)
 # Embree (contact search) stays behind the contact module
 find_package(embree 3 REQUIRED)
-# CGAL (Mesh_3, header-only) stays behind the build module, in one translation unit
+# CGAL (Mesh_3, header-only) stays behind the generate module, in one translation unit
 find_package(CGAL REQUIRED)
 # zlib for the compressed VTU output (io module)
 find_package(ZLIB REQUIRED)

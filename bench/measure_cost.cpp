@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "machine.hpp"
-#include "seatfe/build/seat.hpp"
 #include "seatfe/contact/surface.hpp"
+#include "seatfe/generate/seat.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
 #include "seatfe/io/frame_json.hpp"
 #include "seatfe/measure/pressure_metrics.hpp"
@@ -17,14 +17,14 @@ using namespace seatfe;
 
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::atoi(argv[1]) : 200;
-  build::SeatSpec spec;
+  generate::SeatSpec spec;
   Curve c;
   c.a = {0.1, 0.5};
   c.o = {0.002, 0.004};
   spec.seat_pan->foam.curve = c;
   spec.backrest->foam.curve = c;
-  build::Seat seat;
-  const Model m = build::build_seat_model(spec, &seat);
+  generate::Seat seat;
+  const Model m = generate::build_seat_model(spec, &seat);
   std::vector<contact::Surface> surfaces;
   std::vector<contact::SurfaceLoad> loads;
   surfaces.reserve(2);

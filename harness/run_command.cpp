@@ -18,14 +18,13 @@
 #include "data_dir.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
-#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/generate/anthropometry.hpp"
 #include "seatfe/io/experiment_tables.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
 #include "seatfe/io/frame_json.hpp"
 #include "seatfe/io/keyword_writer.hpp"
 #include "seatfe/io/png_writer.hpp"
-#include "seatfe/io/scenario.hpp"
 #include "seatfe/io/xsensor_reader.hpp"
 #include "seatfe/measure/frame_comparison.hpp"
 #include "seatfe/measure/map_comparison.hpp"
@@ -34,6 +33,7 @@
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "seatfe/study/case_setup.hpp"
+#include "seatfe/study/scenario.hpp"
 #include "seatfe/study/seating.hpp"
 #include "seatfe/study/seating_run.hpp"
 #include "state_sink.hpp"
@@ -143,7 +143,7 @@ void read_recorded(RecordedOption& r) {
 
 /// A recording must fit the simulated mat of its support: InputError naming the file otherwise.
 void check_recorded_fits(const RecordedOption& r, const study::SeatingModel& s) {
-  const build::Cushion* c =
+  const generate::Cushion* c =
       s.seat.find(r.support == "SP" ? measure::Support::SeatPan : measure::Support::SeatBack);
   if (!c) throw InputError(r.path, "the seat has no " + r.support + " cushion");
   const auto& m = c->mat;
@@ -269,7 +269,7 @@ class SettleSink : public Sink<Solver> {
 std::optional<measure::Frame> measurement_of(const std::vector<measure::Frame>& table, double spa,
                                              double sp2ba, double stature_m, double mass_kg,
                                              bool dims_given, std::string& why) {
-  const build::Anthropometry subject;  // the measured subject (BD-1)
+  const generate::Anthropometry subject;  // the measured subject (BD-1)
   for (const auto& e : table) {
     if (std::abs(e.spa_deg - spa) > 1e-9 || std::abs(e.sp2ba_deg - sp2ba) > 1e-9) continue;
     const bool same = std::abs(1000.0 * stature_m - subject.stature_mm) < 0.5 &&
@@ -423,7 +423,7 @@ int run_command(const std::vector<std::string>& args) {
   study::SeatingModel s;
   try {
     if (!scenario_path.empty()) {
-      const io::Scenario scn = io::read_scenario(scenario_path);
+      const study::Scenario scn = study::read_scenario(scenario_path);
       sc = study::case_from_scenario(scn);
       shown_dims = scn.dimensions;  // applied by case_from_scenario
       stature = scn.stature_m;
@@ -437,7 +437,7 @@ int run_command(const std::vector<std::string>& args) {
                                    data + "/foam/seat_foam_estimated.csv");
     }
     // the command line's after the scenario's: they win (BD-2)
-    for (const auto& [name, mm] : dims) build::set_dimension(sc.body.dims, name, mm);
+    for (const auto& [name, mm] : dims) generate::set_dimension(sc.body.dims, name, mm);
     shown_dims.insert(shown_dims.end(), dims.begin(), dims.end());
     sc.settle_time_s = settle;
     sc.dt2ms = dt2ms;

@@ -9,8 +9,8 @@
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "exit_codes.hpp"
-#include "seatfe/build/seat.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/generate/seat.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
 #include "seatfe/io/keyword_writer.hpp"
 
@@ -52,7 +52,7 @@ std::vector<double> numbers(const std::string& s, std::size_t n, const std::stri
 
 int seat_command(const std::vector<std::string>& args) {
   std::string out, foam = default_data_dir() + "/foam/seat_foam_estimated.csv";
-  build::SeatSpec spec;
+  generate::SeatSpec spec;
   try {
     for (Args in(args); in.more();) {
       const std::string& a = in.take();
@@ -84,13 +84,13 @@ int seat_command(const std::vector<std::string>& args) {
     return kUsage;
   }
   Model m;
-  build::Seat seat;
+  generate::Seat seat;
   try {
     const auto curve = io::read_foam_curve(foam);
     spec.seat_pan->foam.curve = curve.curve;
     spec.backrest->foam.curve = curve.curve;
     spec.backrest->foam.shape = 5.0;  // docs/reference/experiment.md: backrest SHAPE 5
-    m = build::build_seat_model(spec, &seat);
+    m = generate::build_seat_model(spec, &seat);
     std::printf("seatfe seat: foam %s (%s)\n", foam.c_str(), curve.status.c_str());
   } catch (const InputError& e) {
     std::fprintf(stderr, "seatfe seat: input error: %s\n", e.what());

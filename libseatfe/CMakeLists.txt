@@ -5,7 +5,7 @@ configure_file(src/core/seatfe_version_config.hpp.in
 # CGAL (Mesh_3) in its one translation unit, compiled apart: CGAL's -frounding-math (its interval
 # arithmetic needs it) stays there; elsewhere it would make every sqrt a call that blocks the
 # element lanes' vectorisation (foam_batch.hpp)
-add_library(seatfe_cgal OBJECT src/build/tet_mesher.cpp)
+add_library(seatfe_cgal OBJECT src/generate/tet_mesher.cpp)
 set_target_properties(seatfe_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(seatfe_cgal PRIVATE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> src)
@@ -38,12 +38,13 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/measure/frame.cpp
   src/measure/frame_comparison.cpp
   src/measure/map_comparison.cpp
-  src/build/seat.cpp
-  src/build/seat_frame.cpp
-  src/build/anthropometry.cpp
-  src/build/body_shape.cpp
-  src/build/body.cpp
-  src/build/it_sliding.cpp
+  src/generate/seat.cpp
+  src/generate/anthropometry.cpp
+  src/generate/body_shape.cpp
+  src/generate/body.cpp
+  src/generate/it_sliding.cpp
+  src/study/scenario.cpp
+  src/study/seat_frame.cpp
   src/study/seating.cpp
   src/study/case_setup.cpp
   src/study/seating_run.cpp
@@ -85,7 +86,6 @@ add_library(seatfe $<TARGET_OBJECTS:seatfe_cgal>
   src/io/foam_curve_file.cpp
   src/io/xsensor_reader.cpp
   src/io/toml_reader.cpp
-  src/io/scenario.cpp
   src/io/sweep_plan.cpp
   src/io/experiment_tables.cpp
   src/io/png_writer.cpp

@@ -35,11 +35,11 @@ seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_suppor
   measure/test_pressure_metrics.cpp measure/test_pressure_map.cpp measure/test_tissue_roi.cpp
   measure/test_frame_comparison.cpp measure/test_map_comparison.cpp)
 seatfe_test(test_io unit io/test_png.cpp io/test_keyword_reader.cpp io/test_keyword_layouts.cpp io/test_deck_loader.cpp io/test_body_model_keywords.cpp io/test_unit_systems.cpp io/test_bad_decks.cpp io/test_writers.cpp
-  io/test_frame_json.cpp io/test_xsensor.cpp io/test_scenario.cpp io/test_experiment_tables.cpp io/test_sweep_plan.cpp)
+  io/test_frame_json.cpp io/test_xsensor.cpp io/test_toml_reader.cpp io/test_experiment_tables.cpp io/test_sweep_plan.cpp)
 target_link_libraries(test_io PRIVATE ZLIB::ZLIB)  # reads the compressed VTU back
-seatfe_test(test_build unit build/test_seat.cpp build/test_anthropometry.cpp
-  build/test_tet_mesher.cpp build/test_body.cpp build/test_it_sliding.cpp)
-seatfe_test(test_seat_problems verification build/test_seat_problems.cpp)
+seatfe_test(test_generate unit generate/test_seat.cpp generate/test_anthropometry.cpp
+  generate/test_tet_mesher.cpp generate/test_body.cpp generate/test_it_sliding.cpp)
+seatfe_test(test_seat_problems verification generate/test_seat_problems.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
   contact/test_contact_tangent.cpp contact/test_far_nodes.cpp)
 seatfe_test(test_contact_problems verification contact/test_contact_problems.cpp)
@@ -50,7 +50,7 @@ seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_d
   solve/test_mass_scaling.cpp)
 seatfe_test(test_seating_validation validation study/test_seating_validation.cpp)
 seatfe_test(test_study unit study/test_case_setup.cpp study/test_foot_support_rule.cpp
-  study/test_sweep.cpp study/test_warm_start.cpp)
+  study/test_sweep.cpp study/test_warm_start.cpp study/test_scenario.cpp)
 seatfe_test(test_quasi_static verification solve/test_quasi_static.cpp solve/test_cavity.cpp
   solve/test_body_map_product.cpp solve/test_supernodal_substitution.cpp solve/test_blas_threads.cpp
   solve/test_float_supernodal_cholesky.cpp solve/test_smoothed_aggregation.cpp

@@ -22,7 +22,7 @@ TEST(Calibration, AppliesFleshAndJointKeys) {
                                   "[flesh]\nc10_mpa = 0.0015\npr = 0.495\n"
                                   "[joints]\nhip_k_rot_nmm = 12000\nspine_k_rot_nmm = 3e4\n");
   seatfe::study::SeatingCase c;
-  seatfe::build::BodySpec& b = c.body;
+  seatfe::generate::BodySpec& b = c.body;
   const double knee = b.knee.k_rot;
   seatfe::study::apply_calibration(p, c);
   EXPECT_DOUBLE_EQ(b.flesh_c10, 0.0015);

@@ -96,7 +96,7 @@ TEST(RelaxedLegs, BalanceEachLowerLegAboutItsKnee) {
     const Vec3 n = study::foot_support_normal(s);
     double total = 0.0;
     for (int k = 0; k < 2; ++k) {
-      const auto seg = k == 0 ? build::Segment::ShankL : build::Segment::ShankR;
+      const auto seg = k == 0 ? generate::Segment::ShankL : generate::Segment::ShankR;
       const double m = s.body.segments[static_cast<int>(seg)].mass_kg;
       EXPECT_NEAR(legs[k].weight_n, m * 9.81, 1e-9 * m);
       const Vec3 M = (legs[k].sole - legs[k].knee).cross(legs[k].load_n * n) +

@@ -11,9 +11,9 @@
 #include <map>
 
 #include "seatfe/io/experiment_tables.hpp"
-#include "seatfe/io/scenario.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/study/case_setup.hpp"
+#include "seatfe/study/scenario.hpp"
 #include "seatfe/study/seating.hpp"
 #include "seatfe/study/seating_run.hpp"
 
@@ -25,7 +25,7 @@ namespace {
 // pipeline (study/seating_run.hpp: the explicit settle, then Newton's method; study.md ST-2)
 measure::Frame settle(const std::string& name) {
   const auto scn =
-      io::read_scenario(std::string(SEATFE_SOURCE_DIR) + "/data/scenarios/" + name + ".toml");
+      study::read_scenario(std::string(SEATFE_SOURCE_DIR) + "/data/scenarios/" + name + ".toml");
   study::SeatingCase c = study::case_from_scenario(scn);
   study::use_coarse_body(c);
   study::apply_calibration(

@@ -2,7 +2,7 @@
 // Test helpers for seat problems: the shipped foam curve, a cushion spec and a rigid box.
 #include <string>
 
-#include "seatfe/build/seat.hpp"
+#include "seatfe/generate/seat.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
 #include "seatfe/mesh/box_mesh.hpp"
 
@@ -14,11 +14,11 @@ inline Curve shipped_foam_curve() {
 }
 
 /// A seat-pan-only seat (no backrest, no foot support) with a cushion of the given size.
-inline build::SeatSpec seat_pan_only(double spa, double length, double width, double h,
-                                     double friction) {
-  build::SeatSpec s;
+inline generate::SeatSpec seat_pan_only(double spa, double length, double width, double h,
+                                        double friction) {
+  generate::SeatSpec s;
   s.spa_deg = spa;
-  build::CushionSpec c;
+  generate::CushionSpec c;
   c.length = length;
   c.width = width;
   c.element_size = h;

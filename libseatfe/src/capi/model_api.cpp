@@ -5,12 +5,12 @@
 #include <string>
 
 #include "handle.hpp"
-#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/contact/contact_system.hpp"
+#include "seatfe/generate/anthropometry.hpp"
 #include "seatfe/io/keyword_reader.hpp"
-#include "seatfe/io/scenario.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
 #include "seatfe/study/case_setup.hpp"
+#include "seatfe/study/scenario.hpp"
 #include "seatfe/study/seating_run.hpp"
 
 namespace seatfe::capi {
@@ -131,7 +131,7 @@ seatfe_status seatfe_load_scenario(const char* path, const char* data_dir, int f
     *model = nullptr;
     if (auto s = need(path, "seatfe_load_scenario", "the scenario path")) return s;
     if (auto s = capi::check_flags(flags, "seatfe_load_scenario")) return s;
-    const io::Scenario scn = io::read_scenario(path);
+    const study::Scenario scn = study::read_scenario(path);
     auto m = capi::build_case(study::case_from_scenario(scn), capi::data_folder(data_dir), flags);
     m->default_solver = scn.method == "explicit"        ? SEATFE_SOLVER_EXPLICIT
                         : scn.method == "implicit-only" ? SEATFE_SOLVER_IMPLICIT_ONLY
@@ -173,7 +173,7 @@ seatfe_status build_seating(const char* fn, double spa_deg, double sp2ba_deg, do
       if (!names[k])
         return fail(SEATFE_ERROR_NULL_ARGUMENT,
                     std::string(fn) + ": dimension name " + std::to_string(k) + " is NULL");
-      build::set_dimension(c.body.dims, names[k], mm[k]);
+      generate::set_dimension(c.body.dims, names[k], mm[k]);
     }
     auto m = capi::build_case(std::move(c), data, flags);
     *model = capi::register_model(std::move(m));

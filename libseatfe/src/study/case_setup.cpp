@@ -3,19 +3,19 @@
 #include <cmath>
 #include <cstdio>
 
-#include "seatfe/build/anthropometry.hpp"
+#include "seatfe/generate/anthropometry.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
 
 namespace seatfe::study {
 
-SeatingCase case_from_scenario(const io::Scenario& scn) {
+SeatingCase case_from_scenario(const study::Scenario& scn) {
   SeatingCase c;
   c.name = scn.name;
   c.seat = scn.seat;
   c.pan_length_from_body = scn.pan_length_from_body;
   c.foot_support_from_body = scn.foot_support_from_body;
-  c.body.dims = build::scaled_anthropometry(scn.stature_m, scn.mass_kg);  // BD-1
-  for (const auto& [name, mm] : scn.dimensions) build::set_dimension(c.body.dims, name, mm);
+  c.body.dims = generate::scaled_anthropometry(scn.stature_m, scn.mass_kg);  // BD-1
+  for (const auto& [name, mm] : scn.dimensions) generate::set_dimension(c.body.dims, name, mm);
   return c;
 }
 
@@ -31,7 +31,7 @@ SeatingCase case_from_angles(double spa_deg, double sp2ba_deg, double stature_m,
   c.seat.seat_pan->foam.curve = curve.curve;
   c.seat.backrest->foam.curve = curve.curve;
   c.seat.backrest->foam.shape = 5.0;  // docs/reference/experiment.md: backrest SHAPE 5
-  c.body.dims = build::scaled_anthropometry(stature_m, mass_kg);  // BD-1
+  c.body.dims = generate::scaled_anthropometry(stature_m, mass_kg);  // BD-1
   return c;
 }
 

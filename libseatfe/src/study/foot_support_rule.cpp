@@ -48,11 +48,11 @@ std::array<RelaxedLeg, 2> relaxed_legs(const SeatingModel& s) {
   const double g = s.weight_n / s.body.mass_kg;  // N per kg
   const Vec3 n = foot_support_normal(s);
   int k = 0;
-  for (const build::BodyJoint& j : s.body.joints) {
-    const bool knee = (j.a == build::Segment::FemurL || j.a == build::Segment::FemurR) &&
-                      (j.b == build::Segment::ShankL || j.b == build::Segment::ShankR);
+  for (const generate::BodyJoint& j : s.body.joints) {
+    const bool knee = (j.a == generate::Segment::FemurL || j.a == generate::Segment::FemurR) &&
+                      (j.b == generate::Segment::ShankL || j.b == generate::Segment::ShankR);
     if (!knee || k == 2) continue;
-    const build::BodySegment& seg = s.body.segments[static_cast<int>(j.b)];
+    const generate::BodySegment& seg = s.body.segments[static_cast<int>(j.b)];
     RelaxedLeg& L = legs[k++];
     double v = 0.0;
     Vec3 mv = Vec3::Zero();

@@ -4,18 +4,18 @@
 #include <chrono>
 #include <cmath>
 
-#include "seatfe/build/seat_frame.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/io/toml_reader.hpp"
+#include "seatfe/study/seat_frame.hpp"
 
 namespace seatfe::study {
 
 void apply_calibration(const std::string& path, SeatingCase& c) {
-  build::BodySpec& b = c.body;
+  generate::BodySpec& b = c.body;
   const io::TomlDocument d = io::read_toml_file(path);
   struct J {
     const char* name;
-    build::JointSpec* spec;
+    generate::JointSpec* spec;
   };
   const J joints[] = {{"spine", &b.spine}, {"neck", &b.neck},         {"hip", &b.hip},
                       {"knee", &b.knee},   {"shoulder", &b.shoulder}, {"elbow", &b.elbow}};
@@ -84,7 +84,7 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   // the body-cushion Coulomb coefficients (CT-5; the reference model's 0.1 by default)
   const struct {
     const char* key;
-    std::optional<build::CushionSpec>* cushion;
+    std::optional<generate::CushionSpec>* cushion;
   } frictions[] = {{"friction.backrest", &c.seat.backrest},
                    {"friction.seat_pan", &c.seat.seat_pan}};
   for (const auto& f : frictions)
@@ -116,21 +116,21 @@ SeatingModel build_seating_model(const SeatingCase& c) {
   const auto t0 = std::chrono::steady_clock::now();
   SeatingModel s;
   s.name = c.name;
-  build::BodyPosture posture;
+  generate::BodyPosture posture;
   posture.spa_deg = c.seat.spa_deg;
   posture.sp2ba_deg = c.seat.sp2ba_deg;
   posture.foot_angle_deg = c.seat.foot_support ? c.seat.foot_support->angle_deg : 0.0;
-  s.body = build::add_body(s.model, c.body, posture);
+  s.body = generate::add_body(s.model, c.body, posture);
   s.body_node_count = s.model.coords.size();
-  build::SeatSpec seat = c.seat;
-  const build::SeatSpec fitted = build::seat_for_body(c.seat, s.body);
+  generate::SeatSpec seat = c.seat;
+  const generate::SeatSpec fitted = generate::seat_for_body(c.seat, s.body);
   if (c.pan_length_from_body && seat.seat_pan) seat.seat_pan->length = fitted.seat_pan->length;
   if (c.foot_support_from_body && seat.foot_support) seat.foot_support = fitted.foot_support;
-  s.seat = build::add_seat(s.model, seat);
-  build::BodyContact bc;
+  s.seat = generate::add_seat(s.model, seat);
+  generate::BodyContact bc;
   bc.surface = {SurfaceRef::Kind::PartSet, s.body.part_set};
   bc.foot_node_set = seat.foot_support ? s.body.foot_node_set : 0;
-  s.links = build::attach_body(s.model, s.seat, bc);
+  s.links = generate::attach_body(s.model, s.seat, bc);
   // gravity on everything (the seat's foam too; its bottom is fixed) (ST-1)
   Curve g;
   g.id = c.body.first_id + 95;
@@ -178,7 +178,7 @@ SeatingModel build_seating_model(const SeatingCase& c) {
 
 std::vector<TissueResult> measure_tissue_under_its(const SeatingModel& s,
                                                    const std::vector<double>& u) {
-  const Id pelvis = s.body.segments[static_cast<int>(build::Segment::Pelvis)].bone_part;
+  const Id pelvis = s.body.segments[static_cast<int>(generate::Segment::Pelvis)].bone_part;
   const auto flesh0 = measure::boundary_triangles(s.model, s.body.flesh_parts);
   const auto bone0 = measure::boundary_triangles(s.model, {pelvis});
   const auto flesh1 = measure::boundary_triangles(s.model, s.body.flesh_parts, &u);
@@ -214,7 +214,7 @@ std::vector<TissueResult> measure_tissue_under_its(const SeatingModel& s,
 
 measure::Frame seating_frame(const SeatingModel& s, const contact::ContactSystem& contact,
                              const std::vector<TissueResult>& tissue) {
-  build::SeatFrameInput in;
+  study::SeatFrameInput in;
   in.seat = &s.seat;
   in.links = &s.links;
   in.contact = &contact;
@@ -223,7 +223,7 @@ measure::Frame seating_frame(const SeatingModel& s, const contact::ContactSystem
   in.configuration = s.name;
   in.trial_id = "seatfe";
   in.time = s.model.controls.end_time;
-  measure::Frame f = build::seat_frame(in);
+  measure::Frame f = study::seat_frame(in);
   for (const auto& t : tissue) measure::add_tissue_metrics(f, t.diameter_mm, t.sides);
   return f;
 }

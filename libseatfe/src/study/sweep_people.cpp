@@ -1,8 +1,8 @@
 // The named people of sweep plans (docs/theory/body.md BD-11).
 #include <string>
 
-#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/generate/anthropometry.hpp"
 #include "seatfe/study/sweep.hpp"
 
 namespace seatfe::study {
@@ -10,10 +10,10 @@ namespace seatfe::study {
 void resolve_sweep_people(io::SweepPlan& plan) {
   auto resolve = [](io::SweepPerson& q) {
     if (q.percentile.empty()) return;
-    const build::NamedPerson* p = build::find_named_person(q.percentile);
+    const generate::NamedPerson* p = generate::find_named_person(q.percentile);
     if (!p) {
       std::string known;
-      for (const auto& n : build::named_people())
+      for (const auto& n : generate::named_people())
         known += std::string(known.empty() ? "" : ", ") + "\"" + n.name + "\"";
       throw InputError(q.where, "people." + q.id + ".percentile: expected one of " + known +
                                     ", got \"" + q.percentile + "\"");

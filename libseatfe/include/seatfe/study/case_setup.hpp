@@ -5,16 +5,16 @@
 #include <memory>
 #include <string>
 
-#include "seatfe/io/scenario.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
+#include "seatfe/study/scenario.hpp"
 #include "seatfe/study/seating.hpp"
 
 namespace seatfe::study {
 
 /// The case of a scenario file: its seat (foams loaded), subject (stature and mass turned into
 /// body dimensions, BD-1) and placement rules.
-SeatingCase case_from_scenario(const io::Scenario& scenario);
+SeatingCase case_from_scenario(const study::Scenario& scenario);
 
 /// A case named SPA<spa>_SP2BA<sp2ba> with both cushions of the given foam curve file (the
 /// backrest with SHAPE 5, docs/reference/experiment.md) and the body of that stature (m) and mass

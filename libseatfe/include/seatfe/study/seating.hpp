@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "seatfe/build/body.hpp"
-#include "seatfe/build/seat.hpp"
 #include "seatfe/contact/contact_system.hpp"
+#include "seatfe/generate/body.hpp"
+#include "seatfe/generate/seat.hpp"
 #include "seatfe/measure/frame.hpp"
 #include "seatfe/measure/tissue_roi.hpp"
 
@@ -22,7 +22,7 @@ enum class FootSupportRule {
 
 struct SeatingCase {
   std::string name = "custom";  ///< the configuration (compared with a measurement of that name)
-  build::SeatSpec seat;         ///< angles, cushions (foam loaded), foot support angle, friction
+  generate::SeatSpec seat;      ///< angles, cushions (foam loaded), foot support angle, friction
   bool pan_length_from_body = true;    ///< front edge 40 mm behind the knee hollow
   bool foot_support_from_body = true;  ///< under the soles at the release gap
   /// how the foot support's height is set in the settle (study.md ST-10)
@@ -30,7 +30,7 @@ struct SeatingCase {
   /// mm: the raise along the support's normal over the first 0.2 s (FootSupportRule::Raise;
   /// the calibration's foot_support.raise_mm)
   double foot_support_raise_mm = 0.0;
-  build::BodySpec body;
+  generate::BodySpec body;
   double gravity = 9810.0;     ///< mm/s^2
   double settle_time_s = 1.0;  ///< explicit: simulated settling time
   double damping = 0.0;        ///< explicit: mass damping, 1/s (0: ST-2's choice)
@@ -40,8 +40,8 @@ struct SeatingCase {
 struct SeatingModel {
   std::string name;
   Model model;
-  build::Seat seat;
-  build::Body body;
+  generate::Seat seat;
+  generate::Body body;
   std::vector<measure::SupportLink> links;
   /// the foot support's displacement curve that the relaxed-knee rule drives (0: none; ST-10)
   Id foot_rule_curve = 0;

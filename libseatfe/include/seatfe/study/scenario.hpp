@@ -5,21 +5,21 @@
 #include <utility>
 #include <vector>
 
-#include "seatfe/build/seat.hpp"
+#include "seatfe/generate/seat.hpp"
 
-namespace seatfe::io {
+namespace seatfe::study {
 
 struct Scenario {
   std::string name;  ///< the configuration name, e.g. "SPA10" (compared with that measurement)
   std::string path;
-  build::SeatSpec seat;  ///< with both cushions' foam curves loaded
+  generate::SeatSpec seat;  ///< with both cushions' foam curves loaded
   std::string foam_path, foam_status;
   double stature_m = 1.74, mass_kg = 80.0;
   /// [subject.dimensions] NAME_mm = value: measured dimensions replacing the scaled ones
-  /// (build::set_dimension; names from build::body_dimensions()), in file order of keys
+  /// (generate::set_dimension; names from generate::body_dimensions()), in file order of keys
   std::vector<std::pair<std::string, double>> dimensions;
   /// No seat.foot_support.x_mm / z_mm: placed under the body's soles; no seat.pan_length_mm:
-  /// the front edge 40 mm behind the knee hollow (build::seat_for_body).
+  /// the front edge 40 mm behind the knee hollow (generate::seat_for_body).
   bool foot_support_from_body = true, pan_length_from_body = true;
   /// "quasi-static": the static equilibrium, an explicit settle then Newton's method from it;
   /// "explicit": the settle only; "implicit-only": the quasi-static load path from the
@@ -34,4 +34,4 @@ struct Scenario {
 /// parameters the builder refuses.
 Scenario read_scenario(const std::string& path);
 
-}  // namespace seatfe::io
+}  // namespace seatfe::study

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "seatfe/build/seat.hpp"
 #include "seatfe/contact/surface.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/generate/seat.hpp"
 #include "seatfe/io/keyword_reader.hpp"
 #include "seatfe/io/keyword_writer.hpp"
 #include "support/seat_model.hpp"
@@ -15,8 +15,8 @@ using namespace seatfe;
 
 namespace {
 
-build::SeatSpec default_spec(double spa) {
-  build::SeatSpec s;
+generate::SeatSpec default_spec(double spa) {
+  generate::SeatSpec s;
   s.spa_deg = spa;
   s.seat_pan->foam.curve = test::shipped_foam_curve();
   s.backrest->foam.curve = test::shipped_foam_curve();
@@ -25,16 +25,16 @@ build::SeatSpec default_spec(double spa) {
 }
 
 TEST(Seat, DefaultSeatHasTheExperimentsCushions) {
-  build::Seat seat;
-  const Model m = build::build_seat_model(default_spec(10.0), &seat);
+  generate::Seat seat;
+  const Model m = generate::build_seat_model(default_spec(10.0), &seat);
   ASSERT_EQ(seat.cushions.size(), 2u);
   EXPECT_EQ(m.num_elements(), 2u * 48 * 48 * 4);  // 12.7 x 12.7 x 12.5 mm hexahedra
   EXPECT_EQ(m.num_nodes(), 2u * 49 * 49 * 5);
   const auto t = seat.tilts();
   EXPECT_DOUBLE_EQ(t.sp, 10.0);
   EXPECT_DOUBLE_EQ(t.sb, 20.0);  // SPA + SP2BA - 90
-  const build::Cushion& sp = *seat.find(measure::Support::SeatPan);
-  const build::Cushion& sb = *seat.find(measure::Support::SeatBack);
+  const generate::Cushion& sp = *seat.find(measure::Support::SeatPan);
+  const generate::Cushion& sb = *seat.find(measure::Support::SeatBack);
   // frames: seat pan x forward and up by SPA, backrest normal forward-up by 20 degrees
   EXPECT_NEAR(sp.ex.z(), std::sin(10 * M_PI / 180), 1e-12);
   EXPECT_NEAR(sb.normal.dot(Vec3(std::cos(20 * M_PI / 180), 0, std::sin(20 * M_PI / 180))), 1.0,
@@ -46,7 +46,7 @@ TEST(Seat, DefaultSeatHasTheExperimentsCushions) {
   for (const auto& eb : m.blocks)
     for (int n : eb.connectivity) {
       const Vec3 x = m.coords[std::size_t(n)];
-      const build::Cushion& c = eb.part_id == sp.part_id ? sp : sb;
+      const generate::Cushion& c = eb.part_id == sp.part_id ? sp : sb;
       if (&c == &sp) {
         EXPECT_GE(x.dot(sp.ex), -1e-9);
         EXPECT_LE(x.dot(sp.ex), 609.6 + 1e-9);
@@ -78,8 +78,8 @@ TEST(Seat, DefaultSeatHasTheExperimentsCushions) {
 TEST(Seat, TopSegmentsAreTheMatCells) {
   // every top segment of the seat pan covers exactly one sensor: its centroid in the mat's
   // frame falls at the centre of a distinct cell, and its outward normal is the mat's
-  build::Seat seat;
-  Model m = build::build_seat_model(default_spec(15.0), &seat);
+  generate::Seat seat;
+  Model m = generate::build_seat_model(default_spec(15.0), &seat);
   for (const auto& c : seat.cushions) {
     const SegmentSet* ss = m.find_segment_set(c.top_segment_set);
     ASSERT_NE(ss, nullptr);
@@ -105,7 +105,7 @@ TEST(Seat, TopSegmentsAreTheMatCells) {
 }
 
 TEST(Seat, KeywordDeckRoundTrip) {
-  const Model m = build::build_seat_model(default_spec(5.0));
+  const Model m = generate::build_seat_model(default_spec(5.0));
   const Model back = io::read_keyword_string(io::write_keyword_string(m), "seat.k");
   EXPECT_EQ(back.num_nodes(), m.num_nodes());
   EXPECT_EQ(back.num_elements(), m.num_elements());
@@ -127,10 +127,10 @@ TEST(Seat, KeywordDeckRoundTrip) {
 }
 
 TEST(Seat, AttachBodyAddsOneContactPerCushion) {
-  build::Seat seat;
-  Model m = build::build_seat_model(default_spec(0.0), &seat);
+  generate::Seat seat;
+  Model m = generate::build_seat_model(default_spec(0.0), &seat);
   m.node_sets.push_back({77, "feet", {0, 1}});
-  const auto links = build::attach_body(m, seat, {{SurfaceRef::Kind::Part, 1}, 77, 1.0});
+  const auto links = generate::attach_body(m, seat, {{SurfaceRef::Kind::Part, 1}, 77, 1.0});
   ASSERT_EQ(m.contacts.size(), 2u);
   EXPECT_DOUBLE_EQ(m.contacts[0].fs, 0.1);
   EXPECT_EQ(m.contacts[0].master.kind, SurfaceRef::Kind::SegmentSet);
@@ -141,15 +141,15 @@ TEST(Seat, AttachBodyAddsOneContactPerCushion) {
 }
 
 TEST(Seat, ImpossibleParametersAreNamed) {
-  auto message = [](build::SeatSpec s) {
+  auto message = [](generate::SeatSpec s) {
     try {
-      build::build_seat_model(s);
+      generate::build_seat_model(s);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
-  build::SeatSpec s = default_spec(0);
+  generate::SeatSpec s = default_spec(0);
   s.spa_deg = 70;
   EXPECT_EQ(message(s), "seat: SPA: expected -45 < SPA < 60 degrees");
   s = default_spec(0);

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace seatfe::build {
+namespace seatfe::generate {
 
 /// Dimensions in mm (mass in kg). Defaults: the reference subject, 1.74 m and 80 kg.
 struct Anthropometry {
@@ -83,4 +83,4 @@ struct SegmentMass {
 /// 100.1 %; they are divided by their sum so the total is the body mass exactly.
 std::vector<SegmentMass> segment_masses(double mass_kg);
 
-}  // namespace seatfe::build
+}  // namespace seatfe::generate

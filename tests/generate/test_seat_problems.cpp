@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <set>
 
-#include "seatfe/build/seat_frame.hpp"
 #include "seatfe/measure/pressure_metrics.hpp"
 #include "seatfe/measure/support_forces.hpp"
 #include "seatfe/measure/tissue_roi.hpp"
 #include "seatfe/solve/explicit_solver.hpp"
 #include "seatfe/solve/quasi_static_solver.hpp"
+#include "seatfe/study/seat_frame.hpp"
 #include "support/block_model.hpp"
 #include "support/foam_dead_load.hpp"
 #include "support/seat_model.hpp"
@@ -32,7 +32,7 @@ constexpr double kG = 9810.0;  // mm/s^2
 /// exact).
 struct ThreeMass {
   Model model;
-  build::Seat seat;
+  generate::Seat seat;
   double force_n;
 };
 
@@ -42,12 +42,12 @@ ThreeMass three_mass(double kg, bool quasi_static) {
   // a rough loading plate (mu 0.5): with the seat pan's 0.1 the foam's edge nodes, lightly
   // loaded, slipped in and out of the friction limit and the quasi-static steps cut back to a
   // standstill at 40 kg
-  build::SeatSpec spec = test::seat_pan_only(0.0, 200.0, 200.0, 12.5, 0.5);
-  p.seat = build::add_seat(p.model, spec);
+  generate::SeatSpec spec = test::seat_pan_only(0.0, 200.0, 200.0, 12.5, 0.5);
+  p.seat = generate::add_seat(p.model, spec);
   Model& m = p.model;
   const BoxGrid g = test::add_rigid_box(m, 1, kg * 1e-3, Vec3(-10, -110, 0), Vec3::UnitX(),
                                         Vec3::UnitZ(), Vec3(220, 220, 10), {5, 5, 1}, 4, 7);
-  build::attach_body(m, p.seat, {{SurfaceRef::Kind::Part, 1}, 0});
+  generate::attach_body(m, p.seat, {{SurfaceRef::Kind::Part, 1}, 0});
   Curve c;
   c.id = 1;
   if (quasi_static) {
@@ -129,12 +129,12 @@ TEST(SeatProblems, RigidBoxOnTheSeatPanReadThroughTheMat) {
   // standstill at 15 % of the load with a third of the contact nodes slipping at the box's
   // edges, where the foam surface turns (contact.md, CT-11)
   const double kg = 10.0, W = kg * 9.81, lx = 203.2, ly = 254.0;
-  build::SeatSpec spec = test::seat_pan_only(0.0, 609.6, 609.6, 12.7, 0.1);
+  generate::SeatSpec spec = test::seat_pan_only(0.0, 609.6, 609.6, 12.7, 0.1);
   Model m;
-  const build::Seat seat = build::add_seat(m, spec);
+  const generate::Seat seat = generate::add_seat(m, spec);
   test::add_rigid_box(m, 1, kg * 1e-3, Vec3(16.5 * 12.7, -127.0 + 6.35, 0), Vec3::UnitX(),
                       Vec3::UnitZ(), Vec3(lx, ly, 50), {5, 6, 1}, 4, 7);
-  const auto links = build::attach_body(m, seat, {{SurfaceRef::Kind::Part, 1}, 0});
+  const auto links = generate::attach_body(m, seat, {{SurfaceRef::Kind::Part, 1}, 0});
   Curve c;
   c.id = 1;
   c.a = {0.0, 0.5, 10.0};
@@ -179,7 +179,7 @@ TEST(SeatProblems, RigidBoxOnTheSeatPanReadThroughTheMat) {
   EXPECT_LT(pm.pp_kpa, 3.0 * W / A * 1e3);
   // the same through the seat's frame, with the experiment's field names
   const auto frame =
-      build::seat_frame({&seat, &links, ex.contact(), &m.coords, W, "box", "t1", r.time});
+      study::seat_frame({&seat, &links, ex.contact(), &m.coords, W, "box", "t1", r.time});
   EXPECT_DOUBLE_EQ(*frame.get("CA_SP_mm2"), pm.ca_mm2);
   EXPECT_DOUBLE_EQ(*frame.get("PP_SP_kPa"), pm.pp_kpa);
   EXPECT_NEAR(*frame.get("P_I_pct") + *frame.get("P_II_pct") + *frame.get("P_III_pct") +
@@ -193,19 +193,19 @@ TEST(SeatProblems, RigidBoxOnTheSeatPanReadThroughTheMat) {
 /// resting on its middle, free in the sagittal plane (x and z, no rotation).
 struct TiltedSeat {
   Model model;
-  build::Seat seat;
+  generate::Seat seat;
   std::vector<measure::SupportLink> links;
   double W = 9.81;
 };
 
 TiltedSeat tilted(double mu) {
   TiltedSeat p;
-  p.seat = build::add_seat(p.model, test::seat_pan_only(15.0, 304.8, 304.8, 12.7, mu));
-  const build::Cushion& cu = p.seat.cushions[0];
+  p.seat = generate::add_seat(p.model, test::seat_pan_only(15.0, 304.8, 304.8, 12.7, mu));
+  const generate::Cushion& cu = p.seat.cushions[0];
   const Vec3 origin = 101.6 * cu.ex - 50.8 * Vec3::UnitY();
   test::add_rigid_box(p.model, 1, 1e-3, origin, cu.ex, cu.ez, Vec3(101.6, 101.6, 25), {4, 4, 1}, 2,
                       7);
-  p.links = build::attach_body(p.model, p.seat, {{SurfaceRef::Kind::Part, 1}, 0});
+  p.links = generate::attach_body(p.model, p.seat, {{SurfaceRef::Kind::Part, 1}, 0});
   return p;
 }
 
@@ -214,7 +214,7 @@ TiltedSeat tilted(double mu) {
 /// e_x,L) comes on over 10 ms, as in the incline problem (contact tests).
 void tilted_gravity(TiltedSeat& p, double end_time) {
   const double t = 15.0 * M_PI / 180.0;
-  const build::Cushion& cu = p.seat.cushions[0];
+  const generate::Cushion& cu = p.seat.cushions[0];
   Curve normal, slope;
   normal.id = 1;
   normal.sidr = 2;
@@ -285,7 +285,7 @@ TEST(SeatProblems, TiltedSeatPanBlockSlidesWhenTanAboveMu) {
   double v[2];
   for (int k = 0; k < 2; ++k) {
     TiltedSeat p = tilted(mu);
-    const build::Cushion& cu = p.seat.cushions[0];
+    const generate::Cushion& cu = p.seat.cushions[0];
     tilted_gravity(p, 0.05 * (k + 1));
     solve::ExplicitSolver ex(p.model);
     const auto r = ex.run();

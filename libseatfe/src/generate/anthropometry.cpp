@@ -1,11 +1,11 @@
 // Body dimensions and segment masses (docs/theory/body.md, BD-1..3).
-#include "seatfe/build/anthropometry.hpp"
+#include "seatfe/generate/anthropometry.hpp"
 
 #include <cmath>
 
 #include "seatfe/core/error.hpp"
 
-namespace seatfe::build {
+namespace seatfe::generate {
 
 Anthropometry scaled_anthropometry(double stature_m, double mass_kg) {
   if (!(stature_m >= 1.40 && stature_m <= 2.10))
@@ -117,4 +117,4 @@ std::vector<SegmentMass> segment_masses(double mass_kg) {
   return s;
 }
 
-}  // namespace seatfe::build
+}  // namespace seatfe::generate

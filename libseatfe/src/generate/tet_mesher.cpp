@@ -1,6 +1,6 @@
 // CGAL Mesh_3 on a labelled implicit domain: the only CGAL translation unit of the library
 // (docs/theory/body.md, BD-5).
-#include "seatfe/build/tet_mesher.hpp"
+#include "seatfe/generate/tet_mesher.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-namespace seatfe::build {
+namespace seatfe::generate {
 
 namespace {
 
@@ -142,4 +142,4 @@ TetMesh mesh_labelled_domain(const LabelledDomain& d) {
   return m;
 }
 
-}  // namespace seatfe::build
+}  // namespace seatfe::generate

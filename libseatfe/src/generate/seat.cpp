@@ -1,6 +1,6 @@
 // The reconfigurable seat (docs/theory/seat.md; geometry and parameters from
 // docs/reference/experiment.md).
-#include "seatfe/build/seat.hpp"
+#include "seatfe/generate/seat.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "seatfe/mesh/box_mesh.hpp"
 #include "seatfe/mesh/exterior_faces.hpp"
 
-namespace seatfe::build {
+namespace seatfe::generate {
 
 namespace {
 
@@ -247,4 +247,4 @@ std::vector<measure::SupportLink> attach_body(Model& model, const Seat& seat,
   return links;
 }
 
-}  // namespace seatfe::build
+}  // namespace seatfe::generate

@@ -7,7 +7,7 @@
 
 #include "seatfe/core/types.hpp"
 
-namespace seatfe::build::detail {
+namespace seatfe::generate::detail {
 
 /// A capsule whose cross-section is an ellipse with half-axes (lateral, other) varying
 /// linearly from end a to end b; `lateral` is a unit vector across the axis (BD-4).
@@ -60,4 +60,4 @@ inline double smooth_min(double a, double b, double k) {
   return std::min(a, b) - h * h * k / 4.0;
 }
 
-}  // namespace seatfe::build::detail
+}  // namespace seatfe::generate::detail

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "seatfe/build/anthropometry.hpp"
-#include "seatfe/build/seat.hpp"
+#include "seatfe/generate/anthropometry.hpp"
+#include "seatfe/generate/seat.hpp"
 #include "seatfe/mesh/model.hpp"
 
-namespace seatfe::build {
+namespace seatfe::generate {
 
 /// One joint's spring and damper (a MAT_066 discrete beam, rigid.md RB-5): translational N/mm
 /// and N s/mm, the same on the three axes; rotational N mm/rad and N mm s/rad, k_rot about the
@@ -150,4 +150,4 @@ Body add_body(Model& model, const BodySpec& spec, const BodyPosture& posture);
 /// from the body (front edge 40 mm behind the knee hollow, the soles at the release gap).
 SeatSpec seat_for_body(const SeatSpec& base, const Body& body);
 
-}  // namespace seatfe::build
+}  // namespace seatfe::generate

@@ -1,17 +1,17 @@
 // Scenario files (docs/user-guide.md "Scenario files").
-#include "seatfe/io/scenario.hpp"
+#include "seatfe/study/scenario.hpp"
 
 #include <filesystem>
 
-#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/generate/anthropometry.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
 #include "seatfe/io/toml_reader.hpp"
 
-namespace seatfe::io {
+namespace seatfe::study {
 
 Scenario read_scenario(const std::string& path) {
-  const TomlDocument d = read_toml_file(path);
+  const io::TomlDocument d = io::read_toml_file(path);
   const std::string dim_prefix = "subject.dimensions.";
   std::vector<std::string> known{"name",
                                  "seat.spa_deg",
@@ -28,7 +28,7 @@ Scenario read_scenario(const std::string& path) {
                                  "subject.mass_kg",
                                  "solver.method",
                                  "output.dir"};
-  for (const build::Dimension& dim : build::body_dimensions())
+  for (const generate::Dimension& dim : generate::body_dimensions())
     known.push_back(dim_prefix + dim.name + "_mm");
   d.only(known);
   Scenario s;
@@ -50,7 +50,7 @@ Scenario read_scenario(const std::string& path) {
   s.stature_m = d.number("subject.stature_m", 1.74);
   s.mass_kg = d.number("subject.mass_kg", 80.0);
   try {  // the body builder's range, named after the scenario's line (BD-2)
-    build::scaled_anthropometry(s.stature_m, s.mass_kg);
+    generate::scaled_anthropometry(s.stature_m, s.mass_kg);
   } catch (const InputError& e) {
     const bool mass = std::string(e.what()).find("mass:") != std::string::npos;
     const char* key = mass || !d.has("subject.stature_m") ? "subject.mass_kg" : "subject.stature_m";
@@ -60,9 +60,9 @@ Scenario read_scenario(const std::string& path) {
     if (key.rfind(dim_prefix, 0) == 0) {
       const std::string name = key.substr(dim_prefix.size(), key.size() - dim_prefix.size() - 3);
       const double mm = d.number(key);
-      build::Anthropometry probe;
+      generate::Anthropometry probe;
       try {
-        build::set_dimension(probe, name, mm);
+        generate::set_dimension(probe, name, mm);
       } catch (const InputError& e) {
         throw InputError(path + ":" + std::to_string(value.line), key + ": " + e.what());
       }
@@ -77,7 +77,7 @@ Scenario read_scenario(const std::string& path) {
   s.out_dir = d.string("output.dir", "out/" + s.name);
   const std::string foam = d.string("seat.foam", "../foam/seat_foam_estimated.csv");
   s.foam_path = (std::filesystem::path(path).parent_path() / foam).lexically_normal().string();
-  const FoamCurveFile curve = read_foam_curve(s.foam_path);
+  const io::FoamCurveFile curve = io::read_foam_curve(s.foam_path);
   s.foam_status = curve.status;
   s.seat.seat_pan->foam.curve = curve.curve;
   s.seat.backrest->foam.curve = curve.curve;
@@ -85,14 +85,14 @@ Scenario read_scenario(const std::string& path) {
   // the builder's checks, named after the scenario file
   try {
     Model probe;
-    build::SeatSpec light = s.seat;  // a coarse copy: the checks, not the mesh
+    generate::SeatSpec light = s.seat;  // a coarse copy: the checks, not the mesh
     light.seat_pan->element_size = light.seat_pan->length;
     light.backrest->element_size = light.backrest->length;
-    build::add_seat(probe, light);
+    generate::add_seat(probe, light);
   } catch (const InputError& e) {
     throw InputError(path, e.what());
   }
   return s;
 }
 
-}  // namespace seatfe::io
+}  // namespace seatfe::study

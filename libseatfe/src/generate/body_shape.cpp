@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace seatfe::build::detail {
+namespace seatfe::generate::detail {
 
 namespace {
 
@@ -329,4 +329,4 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   return b;
 }
 
-}  // namespace seatfe::build::detail
+}  // namespace seatfe::generate::detail

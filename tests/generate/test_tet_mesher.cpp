@@ -5,20 +5,20 @@
 #include <cmath>
 #include <numbers>
 
-#include "seatfe/build/tet_mesher.hpp"
+#include "seatfe/generate/tet_mesher.hpp"
 
 using namespace seatfe;
 
 TEST(TetQuality, RegularTetrahedronIsSqrtTwoThirds) {
   const Vec3 a(1, 1, 1), b(1, -1, -1), c(-1, 1, -1), d(-1, -1, 1);
-  EXPECT_NEAR(build::tet_quality(a, b, c, d), std::sqrt(2.0 / 3.0), 1e-12);
-  EXPECT_NEAR(build::tet_quality(a, b, c, 0.5 * (a + b)), 0.0, 1e-12);  // flat
+  EXPECT_NEAR(generate::tet_quality(a, b, c, d), std::sqrt(2.0 / 3.0), 1e-12);
+  EXPECT_NEAR(generate::tet_quality(a, b, c, 0.5 * (a + b)), 0.0, 1e-12);  // flat
 }
 
 TEST(TetMesher, BallWithASmallInnerBallKeepsBothVolumes) {
   const double R = 50.0, r = 6.0;
   const Vec3 inner(12.0, -8.0, 5.0);
-  build::LabelledDomain d;
+  generate::LabelledDomain d;
   d.label = [&](const Vec3& p) {
     if (p.norm() >= R) return 0;
     return (p - inner).norm() < r ? 2 : 1;
@@ -28,7 +28,7 @@ TEST(TetMesher, BallWithASmallInnerBallKeepsBothVolumes) {
   d.size = [](const Vec3&) { return 8.0; };
   d.facet_distance = 0.3;
   d.seeds = {Vec3::Zero(), inner};
-  const build::TetMesh m = build::mesh_labelled_domain(d);
+  const generate::TetMesh m = generate::mesh_labelled_domain(d);
   double v1 = 0.0, v2 = 0.0;
   for (std::size_t e = 0; e < m.tets.size(); ++e) {
     const auto& t = m.tets[e];
@@ -47,8 +47,8 @@ TEST(TetMesher, BallWithASmallInnerBallKeepsBothVolumes) {
 }
 
 TEST(TetMesher, RefusesAnEmptyBox) {
-  build::LabelledDomain d;
+  generate::LabelledDomain d;
   d.label = [](const Vec3&) { return 1; };
   d.size = [](const Vec3&) { return 1.0; };
-  EXPECT_THROW(build::mesh_labelled_domain(d), std::invalid_argument);
+  EXPECT_THROW(generate::mesh_labelled_domain(d), std::invalid_argument);
 }

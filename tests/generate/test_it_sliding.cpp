@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "build/it_sliding.hpp"
+#include "generate/it_sliding.hpp"
 
 using namespace seatfe;
 
@@ -13,14 +13,14 @@ namespace {
 /// n x n x 2 unit cubes, six tetrahedra each (Kuhn split, positive volumes): the lower layer
 /// bone (label 0), the upper flesh; the interface is the plane z = 1.
 struct Box {
-  build::TetMesh mesh;
+  generate::TetMesh mesh;
   std::vector<bool> bone;
   std::vector<int> label;
   int n = 4;
   int node(int i, int j, int k) const { return (k * (n + 1) + j) * (n + 1) + i; }
 };
 
-double volume(const build::TetMesh& m, const std::array<int, 4>& t) {
+double volume(const generate::TetMesh& m, const std::array<int, 4>& t) {
   const Vec3 a = m.points[t[0]];
   return (m.points[t[1]] - a).dot((m.points[t[2]] - a).cross(m.points[t[3]] - a)) / 6.0;
 }
@@ -50,7 +50,7 @@ Box make_box() {
   return b;
 }
 
-Vec3 normal(const build::TetMesh& m, const std::array<int, 3>& f) {
+Vec3 normal(const generate::TetMesh& m, const std::array<int, 3>& f) {
   return (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
 }
 
@@ -60,7 +60,7 @@ TEST(ItSliding, TheWholeInterfaceSplitsWhenTheRegionCoversIt) {
   Box b = make_box();
   const auto before = b.mesh;
   const auto s =
-      build::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 0, {Vec3(2, 2, 1)}, 1e9);
+      generate::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 0, {Vec3(2, 2, 1)}, 1e9);
   // every node of the plane z = 1 gets a copy: 5 x 5; the plane's 16 squares are 32 triangles
   EXPECT_EQ(s.new_nodes, 25u);
   ASSERT_EQ(s.flesh_faces.size(), 32u);
@@ -103,7 +103,7 @@ TEST(ItSliding, TheRimStaysTiedAndNothingOutsideTheRegionSplits) {
   Box b = make_box();
   const std::size_t n_before = b.mesh.points.size();
   const auto s =
-      build::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 0, {Vec3(2, 2, 1)}, 1.5);
+      generate::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 0, {Vec3(2, 2, 1)}, 1.5);
   ASSERT_GT(s.new_nodes, 0u);
   // the region's own triangles: centroid within 1.5 of (2, 2, 1)
   std::set<int> copied_of;  // originals that got a copy, found through the copies' positions
@@ -133,13 +133,14 @@ TEST(ItSliding, TheRimStaysTiedAndNothingOutsideTheRegionSplits) {
 TEST(ItSliding, NoRegionNoSplit) {
   Box b = make_box();
   const auto before = b.mesh.tets;
-  auto s = build::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 0, {Vec3(2, 2, 1)}, 0.0);
+  auto s =
+      generate::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 0, {Vec3(2, 2, 1)}, 0.0);
   EXPECT_EQ(s.new_nodes, 0u);
   EXPECT_TRUE(s.flesh_faces.empty());
   // a region away from the interface, and a bone label that has no elements
-  s = build::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 0, {Vec3(2, 2, 9)}, 2.0);
+  s = generate::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 0, {Vec3(2, 2, 9)}, 2.0);
   EXPECT_EQ(s.new_nodes, 0u);
-  s = build::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 7, {Vec3(2, 2, 1)}, 1e9);
+  s = generate::detail::split_flesh_from_bone(b.mesh, b.bone, b.label, 7, {Vec3(2, 2, 1)}, 1e9);
   EXPECT_EQ(s.new_nodes, 0u);
   EXPECT_EQ(b.mesh.tets, before);
 }

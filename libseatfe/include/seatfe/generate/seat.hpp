@@ -9,7 +9,7 @@
 #include "seatfe/measure/support_forces.hpp"
 #include "seatfe/mesh/model.hpp"
 
-namespace seatfe::build {
+namespace seatfe::generate {
 
 /// MAT_57 foam of one cushion (docs/reference/experiment.md: HU 0.65, SHAPE 8 seat pan / 5
 /// backrest).
@@ -102,4 +102,4 @@ struct BodyContact {
 std::vector<measure::SupportLink> attach_body(Model& model, const Seat& seat,
                                               const BodyContact& body);
 
-}  // namespace seatfe::build
+}  // namespace seatfe::generate

@@ -3,15 +3,15 @@
 
 #include <cmath>
 
-#include "seatfe/build/anthropometry.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/generate/anthropometry.hpp"
 
 using namespace seatfe;
 
 namespace {
 
 TEST(Anthropometry, ReferenceSubjectIsTheAnsurMean) {
-  const auto a = build::scaled_anthropometry(1.74, 80.0);
+  const auto a = generate::scaled_anthropometry(1.74, 80.0);
   EXPECT_DOUBLE_EQ(a.sitting_height, 909.0);  // docs/reference/physics.md, ANSUR II
   EXPECT_DOUBLE_EQ(a.buttock_popliteal_length, 497.0);
   EXPECT_DOUBLE_EQ(a.it_distance, 112.0);
@@ -21,17 +21,17 @@ TEST(Anthropometry, ReferenceSubjectIsTheAnsurMean) {
 TEST(Anthropometry, ScalesLengthsWithStatureAndGirthsWithMass) {
   // 10 % taller at the same BMI (mass x 1.21): lengths x 1.1, girths x 1.1 x sqrt(1.21 / 1.1)
   const double S = 1.74 * 1.1, m = 80.0 * 1.21;
-  const auto a = build::scaled_anthropometry(S, m);
+  const auto a = generate::scaled_anthropometry(S, m);
   EXPECT_NEAR(a.sitting_height, 909.0 * 1.1, 1e-9);
   EXPECT_NEAR(a.thigh_circumference, 607.0 * 1.1 * std::sqrt(1.21 / 1.1), 1e-9);
   // heavier at the same stature: lengths unchanged, girths x sqrt(m / m0)
-  const auto b = build::scaled_anthropometry(1.74, 100.0);
+  const auto b = generate::scaled_anthropometry(1.74, 100.0);
   EXPECT_NEAR(b.buttock_knee_length, 609.0, 1e-9);
   EXPECT_NEAR(b.hip_breadth_sitting, 368.0 * std::sqrt(100.0 / 80.0), 1e-9);
 }
 
 TEST(Anthropometry, SegmentMassesAddToTheBodyMass) {
-  const auto s = build::segment_masses(80.0);
+  const auto s = generate::segment_masses(80.0);
   ASSERT_EQ(s.size(), 6u);
   double total = 0.0;
   for (const auto& x : s) total += x.mass_kg;
@@ -44,10 +44,10 @@ TEST(Anthropometry, SegmentMassesAddToTheBodyMass) {
 }
 
 TEST(Anthropometry, OutOfRangeBodiesAreRefused) {
-  EXPECT_THROW(build::scaled_anthropometry(2.5, 80), InputError);
-  EXPECT_THROW(build::scaled_anthropometry(1.74, 20), InputError);
+  EXPECT_THROW(generate::scaled_anthropometry(2.5, 80), InputError);
+  EXPECT_THROW(generate::scaled_anthropometry(1.74, 20), InputError);
   try {
-    build::scaled_anthropometry(1.50, 120);
+    generate::scaled_anthropometry(1.50, 120);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("BMI of 53.3"), std::string::npos) << e.what();
@@ -55,22 +55,22 @@ TEST(Anthropometry, OutOfRangeBodiesAreRefused) {
 }
 
 TEST(Anthropometry, AMeasuredDimensionReplacesTheScaledOne) {
-  auto a = build::scaled_anthropometry(1.74, 90.0);
+  auto a = generate::scaled_anthropometry(1.74, 90.0);
   const double hip = a.hip_breadth_sitting;
-  build::set_dimension(a, "thigh_circumference", 640.0);
+  generate::set_dimension(a, "thigh_circumference", 640.0);
   EXPECT_DOUBLE_EQ(a.thigh_circumference, 640.0);
   EXPECT_DOUBLE_EQ(a.hip_breadth_sitting, hip);  // the others keep their scaled values
   // every listed name reaches its own member
-  for (const auto& d : build::body_dimensions()) {
-    build::Anthropometry b;
-    build::set_dimension(b, d.name, 1234.5);
+  for (const auto& d : generate::body_dimensions()) {
+    generate::Anthropometry b;
+    generate::set_dimension(b, d.name, 1234.5);
     EXPECT_DOUBLE_EQ(b.*d.member, 1234.5) << d.name;
     int changed = 0;
-    for (const auto& e : build::body_dimensions()) changed += b.*e.member == 1234.5;
+    for (const auto& e : generate::body_dimensions()) changed += b.*e.member == 1234.5;
     EXPECT_EQ(changed, 1) << d.name;
   }
   try {
-    build::set_dimension(a, "thigh_girth", 600.0);
+    generate::set_dimension(a, "thigh_girth", 600.0);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown body dimension \"thigh_girth\" (known: "
@@ -78,8 +78,8 @@ TEST(Anthropometry, AMeasuredDimensionReplacesTheScaledOne) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(build::set_dimension(a, "it_distance", 0.0), InputError);
-  EXPECT_THROW(build::set_dimension(a, "it_distance", std::nan("")), InputError);
+  EXPECT_THROW(generate::set_dimension(a, "it_distance", 0.0), InputError);
+  EXPECT_THROW(generate::set_dimension(a, "it_distance", std::nan("")), InputError);
 }
 
 }  // namespace

@@ -4,14 +4,14 @@
 #include <string>
 #include <vector>
 
-#include "seatfe/build/seat.hpp"
 #include "seatfe/contact/contact_system.hpp"
+#include "seatfe/generate/seat.hpp"
 #include "seatfe/measure/frame.hpp"
 
-namespace seatfe::build {
+namespace seatfe::study {
 
 struct SeatFrameInput {
-  const Seat* seat = nullptr;
+  const generate::Seat* seat = nullptr;
   const std::vector<measure::SupportLink>* links = nullptr;
   const contact::ContactSystem* contact = nullptr;  ///< after the solver's last evaluation
   const std::vector<Vec3>* coords = nullptr;        ///< the model's reference coordinates
@@ -25,4 +25,4 @@ struct SeatFrameInput {
 /// std::invalid_argument when an input is missing or a link names an unknown interface.
 measure::Frame seat_frame(const SeatFrameInput& in);
 
-}  // namespace seatfe::build
+}  // namespace seatfe::study

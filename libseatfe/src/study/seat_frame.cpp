@@ -1,9 +1,9 @@
 // A seat's measured frame (docs/theory/measures.md, MS-2..6).
-#include "seatfe/build/seat_frame.hpp"
+#include "seatfe/study/seat_frame.hpp"
 
 #include <stdexcept>
 
-namespace seatfe::build {
+namespace seatfe::study {
 
 measure::Frame seat_frame(const SeatFrameInput& in) {
   if (!in.seat || !in.links || !in.contact || !in.coords)
@@ -21,7 +21,7 @@ measure::Frame seat_frame(const SeatFrameInput& in) {
   const auto loads = in.contact->surface_loads();
   for (const auto& link : *in.links) {
     if (link.kind != "contact") continue;
-    const Cushion* c = in.seat->find(link.support);
+    const generate::Cushion* c = in.seat->find(link.support);
     if (!c) continue;
     const std::string side = link.support_is_master ? "master" : "slave";
     for (const auto& L : loads) {
@@ -35,4 +35,4 @@ measure::Frame seat_frame(const SeatFrameInput& in) {
   return f;
 }
 
-}  // namespace seatfe::build
+}  // namespace seatfe::study

@@ -1,6 +1,6 @@
 // The seated body as a model: mesh, parts, segment masses, joints, skin and soles
 // (docs/theory/body.md, BD-4..8).
-#include "seatfe/build/body.hpp"
+#include "seatfe/generate/body.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,12 +12,12 @@
 
 #include "body_shape.hpp"
 #include "it_sliding.hpp"
-#include "seatfe/build/tet_mesher.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/cavity_load.hpp"
+#include "seatfe/generate/tet_mesher.hpp"
 #include "seatfe/mesh/exterior_faces.hpp"
 
-namespace seatfe::build {
+namespace seatfe::generate {
 
 namespace {
 
@@ -554,4 +554,4 @@ SeatSpec seat_for_body(const SeatSpec& base, const Body& body) {
   return s;
 }
 
-}  // namespace seatfe::build
+}  // namespace seatfe::generate

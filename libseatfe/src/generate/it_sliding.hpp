@@ -6,10 +6,10 @@
 #include <cstddef>
 #include <vector>
 
-#include "seatfe/build/tet_mesher.hpp"
 #include "seatfe/core/types.hpp"
+#include "seatfe/generate/tet_mesher.hpp"
 
-namespace seatfe::build::detail {
+namespace seatfe::generate::detail {
 
 struct SlidingSplit {
   /// The interface triangles, mesh node indices, each outward from its own side: flesh faces
@@ -28,4 +28,4 @@ SlidingSplit split_flesh_from_bone(TetMesh& mesh, const std::vector<bool>& is_bo
                                    const std::vector<int>& label, int bone_label,
                                    const std::vector<Vec3>& centres, double radius);
 
-}  // namespace seatfe::build::detail
+}  // namespace seatfe::generate::detail

@@ -6,7 +6,7 @@
 
 #include "seatfe/mesh/exterior_faces.hpp"
 
-namespace seatfe::build::detail {
+namespace seatfe::generate::detail {
 
 namespace {
 std::array<int, 3> sorted(std::array<int, 3> f) {
@@ -81,4 +81,4 @@ SlidingSplit split_flesh_from_bone(TetMesh& mesh, const std::vector<bool>& is_bo
   return out;
 }
 
-}  // namespace seatfe::build::detail
+}  // namespace seatfe::generate::detail

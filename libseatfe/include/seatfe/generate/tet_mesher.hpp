@@ -9,7 +9,7 @@
 
 #include "seatfe/core/types.hpp"
 
-namespace seatfe::build {
+namespace seatfe::generate {
 
 struct LabelledDomain {
   std::function<int(const Vec3&)> label;      ///< 0 outside; subdomain labels > 0
@@ -53,4 +53,4 @@ TetMesh mesh_labelled_domain(const LabelledDomain& domain);
 /// Shortest altitude over longest edge of a tetrahedron, 0 (flat) to sqrt(2/3) (regular).
 double tet_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
-}  // namespace seatfe::build
+}  // namespace seatfe::generate

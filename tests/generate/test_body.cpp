@@ -8,9 +8,9 @@
 #include <set>
 #include <utility>
 
-#include "seatfe/build/anthropometry.hpp"
-#include "seatfe/build/body.hpp"
 #include "seatfe/core/error.hpp"
+#include "seatfe/generate/anthropometry.hpp"
+#include "seatfe/generate/body.hpp"
 #include "seatfe/io/keyword_reader.hpp"
 #include "seatfe/io/keyword_writer.hpp"
 #include "seatfe/measure/tissue_roi.hpp"
@@ -21,8 +21,8 @@ using namespace seatfe;
 
 namespace {
 
-build::BodySpec coarse_spec() {
-  build::BodySpec s;
+generate::BodySpec coarse_spec() {
+  generate::BodySpec s;
   s.fine_size = 16.0;
   s.coarse_size = 36.0;
   s.limb_size = 48.0;
@@ -32,15 +32,15 @@ build::BodySpec coarse_spec() {
 
 struct Built {
   Model model;
-  build::Body body;
+  generate::Body body;
 };
 
 const Built& spa10() {
   static const Built b = [] {
     Built o;
-    build::BodyPosture p;
+    generate::BodyPosture p;
     p.spa_deg = 10.0;
-    o.body = build::add_body(o.model, coarse_spec(), p);
+    o.body = generate::add_body(o.model, coarse_spec(), p);
     return o;
   }();
   return b;
@@ -75,7 +75,7 @@ TEST(Body, TotalMassExactAndGroupSharesAsHuang) {
     double kg = 0.0;
     for (Id p : {s.bone_part, s.flesh_part, s.skin_part})
       if (pm.count(p)) kg += pm.at(p) * 1e3;
-    EXPECT_NEAR(kg, s.mass_kg, 1e-9 * 80.0) << build::to_string(s.segment);
+    EXPECT_NEAR(kg, s.mass_kg, 1e-9 * 80.0) << generate::to_string(s.segment);
     group[s.group] += kg;
     total += kg;
   }
@@ -123,7 +123,7 @@ TEST(Body, ReleasedTheGapAboveTheSeatAndFittedSeat) {
   // front edge 40 mm behind the knee hollow: the pan is shorter than buttock-popliteal length
   EXPECT_GT(b.body.pan_length_mm, 497.0 - 40.0 - 60.0);
   EXPECT_LT(b.body.pan_length_mm, 497.0 - 40.0);
-  build::SeatSpec seat = build::seat_for_body(build::SeatSpec{}, b.body);
+  generate::SeatSpec seat = generate::seat_for_body(generate::SeatSpec{}, b.body);
   EXPECT_DOUBLE_EQ(seat.seat_pan->length, b.body.pan_length_mm);
   EXPECT_DOUBLE_EQ(seat.foot_support->z, b.body.foot_support.z);
 }
@@ -132,7 +132,7 @@ TEST(Body, JointsAndBonesAreAcceptedByTheSolverAndTheDeckRoundTrips) {
   const auto& b = spa10();
   EXPECT_EQ(b.body.joints.size(), 11u);
   for (const auto& s : b.body.segments)
-    EXPECT_GT(s.bone_elements, 0u) << build::to_string(s.segment);
+    EXPECT_GT(s.bone_elements, 0u) << generate::to_string(s.segment);
   Model m = b.model;
   m.controls.end_time = 1e-3;
   solve::ExplicitSolver ex(m);  // validates bodies, extra nodes and beams
@@ -199,13 +199,13 @@ TEST(Body, FleshAroundTheItsSlidesOnThePelvis) {
 
 TEST(Body, RefusesImpossibleSpecs) {
   Model m;
-  build::BodySpec s = coarse_spec();
+  generate::BodySpec s = coarse_spec();
   s.fine_size = -1.0;
-  EXPECT_THROW(build::add_body(m, s, {}), InputError);
+  EXPECT_THROW(generate::add_body(m, s, {}), InputError);
   s = coarse_spec();
-  build::BodyPosture p;
+  generate::BodyPosture p;
   p.sp2ba_deg = 60.0;
-  EXPECT_THROW(build::add_body(m, s, p), InputError);
+  EXPECT_THROW(generate::add_body(m, s, p), InputError);
 }
 
 // BD-10: the 1 mm membrane skin covers the exterior flesh faces (not the bones, not the
@@ -246,12 +246,12 @@ TEST(Body, SkinCoversTheFleshExteriorAndKeepsTheMasses) {
   double skin_kg = 0.0;
   for (const auto& s : b.body.segments) skin_kg += pm.at(s.skin_part) * 1e3;
   EXPECT_NEAR(skin_kg, 1.03e-9 * 1.0 * area * 1e3, 1e-9);  // 1030 kg/m^3 x 1 mm x A
-  build::BodySpec none = coarse_spec();
+  generate::BodySpec none = coarse_spec();
   none.skin_thickness = 0.0;
   Model m;
-  build::BodyPosture p;
+  generate::BodyPosture p;
   p.spa_deg = 10.0;
-  const auto body = build::add_body(m, none, p);
+  const auto body = generate::add_body(m, none, p);
   EXPECT_TRUE(m.shells.empty());
   for (std::size_t k = 0; k < body.segments.size(); ++k)
     EXPECT_NEAR(body.segments[k].mass_kg, b.body.segments[k].mass_kg, 1e-12);
@@ -261,10 +261,10 @@ TEST(Body, TheSmallestAndLargestPeopleGetEveryBone) {
   // BD-5: cells of at most 2.5 radii near a capsule bone; with the coarse body's 48 mm cap
   // alone the 1.45 m, 45 kg subject's upper arm bone (radius 14 x 0.70 mm) got no cell
   for (const auto& [stature, mass] : {std::pair{1.45, 45.0}, std::pair{2.0, 140.0}}) {
-    build::BodySpec s = coarse_spec();
-    s.dims = build::scaled_anthropometry(stature, mass);
+    generate::BodySpec s = coarse_spec();
+    s.dims = generate::scaled_anthropometry(stature, mass);
     Model m;
-    const auto body = build::add_body(m, s, {});
+    const auto body = generate::add_body(m, s, {});
     for (const auto& seg : body.segments) EXPECT_GT(seg.bone_elements, 0u) << stature;
     EXPECT_NEAR(body.mass_kg, mass, 1e-9);
   }
@@ -272,9 +272,9 @@ TEST(Body, TheSmallestAndLargestPeopleGetEveryBone) {
 
 /// Largest lateral distance of the pelvis and femur segments' flesh nodes from the mid-plane
 /// (the buttocks and thighs: a node is in the segment whose solid it lies deepest in), mm.
-double thigh_half_breadth(const build::BodySpec& spec) {
+double thigh_half_breadth(const generate::BodySpec& spec) {
   Model m;
-  const auto body = build::add_body(m, spec, {});
+  const auto body = generate::add_body(m, spec, {});
   double y = 0.0;
   for (const auto& eb : m.blocks)
     for (int sg : {0, 4, 5})  // Pelvis, FemurL, FemurR
@@ -290,7 +290,7 @@ TEST(Body, ThighGirthScaleWidensTheThighsAtTheHip) {
   // The smooth union (k = 25 mm) bulges the surface by up to k / 4 = 6.25 mm where it meets the
   // buttocks within k; the coarse facets lie within 2.5 mm of the surface
   auto analytic = [](double s) { return 92.0 + s * 607.0 / M_PI - 88.0; };
-  build::BodySpec s = coarse_spec();
+  generate::BodySpec s = coarse_spec();
   const double base = thigh_half_breadth(s);
   EXPECT_GT(base, analytic(1.0) - 2.5);
   EXPECT_LT(base, analytic(1.0) + 6.25);
@@ -298,21 +298,21 @@ TEST(Body, ThighGirthScaleWidensTheThighsAtTheHip) {
   EXPECT_NEAR(thigh_half_breadth(s), analytic(1.15), 2.5);
   // a measured circumference (set_dimension) acts the same way
   s = coarse_spec();
-  build::set_dimension(s.dims, "thigh_circumference", 1.15 * 607.0);
+  generate::set_dimension(s.dims, "thigh_circumference", 1.15 * 607.0);
   EXPECT_NEAR(thigh_half_breadth(s), analytic(1.15), 2.5);
   s.thigh_girth_scale = 2.0;
   Model m;
-  EXPECT_THROW(build::add_body(m, s, {}), InputError);
+  EXPECT_THROW(generate::add_body(m, s, {}), InputError);
 }
 
 TEST(Body, AbdominalCavityIsAClosedFluidWallInsideTheAbdomen) {
   // BD-12: the hole the cavity's ellipsoid leaves in the abdomen, its wall an *AIRBAG_LINEAR_FLUID
-  build::BodySpec s = coarse_spec();
+  generate::BodySpec s = coarse_spec();
   s.abdominal_cavity = true;
   Model m;
-  build::BodyPosture p;
+  generate::BodyPosture p;
   p.spa_deg = 10.0;
-  const auto body = build::add_body(m, s, p);
+  const auto body = generate::add_body(m, s, p);
   ASSERT_NE(body.cavity, 0);
   ASSERT_EQ(m.cavities.size(), 1u);
   EXPECT_DOUBLE_EQ(m.cavities[0].bulk, 20.0);

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "implicit_shapes.hpp"
-#include "seatfe/build/body.hpp"
+#include "seatfe/generate/body.hpp"
 
-namespace seatfe::build::detail {
+namespace seatfe::generate::detail {
 
 struct Solid {
   enum class Kind { Capsule, Ellipsoid, RoundBox } kind = Kind::Capsule;
@@ -74,4 +74,4 @@ struct BodyShape {
 
 BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture);
 
-}  // namespace seatfe::build::detail
+}  // namespace seatfe::generate::detail
