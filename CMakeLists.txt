@@ -20,6 +20,10 @@ option(SEATFE_FUZZ "Build only the libFuzzer targets of the input readers (clang
 
 include(GNUInstallDirs)
 
+# toml++ (TOML files) and nlohmann/json (JSON frames), header-only, behind the io module
+find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
+find_path(NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp REQUIRED)
+
 if(SEATFE_FUZZ)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   add_subdirectory(fuzz)

@@ -17,7 +17,7 @@ add_library(seatfe_readers STATIC
   ${src}/io/toml_reader.cpp
   ${src}/io/sweep_plan.cpp
   ${src}/study/sweep_people.cpp
-  ${src}/build/anthropometry.cpp
+  ${src}/generate/anthropometry.cpp
   ${src}/io/json_reader.cpp
   ${src}/io/json_writer.cpp
   ${src}/io/frame_json.cpp
@@ -33,6 +33,7 @@ add_library(seatfe_readers STATIC
   ${src}/material/neo_hookean_law.cpp
   ${src}/material/law.cpp)
 target_include_directories(seatfe_readers PUBLIC ${PROJECT_SOURCE_DIR}/libseatfe/include ${src})
+target_include_directories(seatfe_readers SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR} ${NLOHMANN_JSON_INCLUDE_DIR})
 target_link_libraries(seatfe_readers PUBLIC Eigen3::Eigen)
 set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer -g -O1)

@@ -99,6 +99,7 @@ target_link_libraries(seatfe PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX
   embree $<LINK_ONLY:CGAL::CGAL> SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspfgmr ${CHOLMOD_LIBRARY} LAPACK::LAPACK ZLIB::ZLIB ${CMAKE_DL_LIBS}
   $<BUILD_INTERFACE:seatfe_warnings>)
 target_include_directories(seatfe PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_include_directories(seatfe SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR} ${NLOHMANN_JSON_INCLUDE_DIR})
 # sqrt without the errno check (the library never reads errno; a negative argument still gives
 # NaN): lets the element lanes' square roots vectorise (foam_batch.hpp)
 target_compile_options(seatfe PRIVATE -fno-math-errno)

@@ -69,9 +69,13 @@ TEST(FrameJson, MalformedFilesNameTheLineAndField) {
             "f.json:1:1: frame: missing field \"source\"");
   EXPECT_EQ(message("{\"configuration\": \"SPA0\",\n \"source\": \"exp\"}"),
             "f.json:2:12: source: expected \"simulation\" or \"experiment\", found \"exp\"");
-  EXPECT_EQ(message("{\"a\": [1, 2,, 3]}"),
-            "f.json:1:13: unexpected character ',', expected a JSON value");
-  EXPECT_EQ(message("{\"a\": 1"), "f.json:1:8: unexpected end of the file, expected a JSON value");
+  EXPECT_EQ(
+      message("{\"a\": [1, 2,, 3]}"),
+      "f.json:1:13: syntax error while parsing value - unexpected ','; expected '[', '{', or a "
+      "literal");
+  EXPECT_EQ(
+      message("{\"a\": 1"),
+      "f.json:1:8: syntax error while parsing object - unexpected end of input; expected '}'");
   EXPECT_EQ(message("{\"configuration\": \"x\", \"source\": \"simulation\", \"maps\": {\"SP\": "
                     "{\"rows\": 2, \"cols\": 2, \"pitch_mm\": 12.7, \"kPa\": [1, 2, 3]}}}"),
             "f.json:1:63: maps.SP: expected rows x cols = 2 x 2 values in kPa, found 3");
@@ -89,6 +93,41 @@ TEST(JsonReader, ValuesAndEscapes) {
   EXPECT_EQ(v.find("missing"), nullptr);
   EXPECT_THROW(io::parse_json("[1] 2", "x"), InputError);
   EXPECT_THROW(io::read_json_file("/nonexistent/frame.json"), InputError);
+}
+
+// RFC 8259's grammar, where hand-written readers tend to stray: numbers with a leading zero, a
+// bare point or out of a double's range, lone surrogates and bytes that are not UTF-8 are
+// errors; a byte-order mark is skipped; each value's line and column count characters.
+TEST(JsonReader, FollowsRfc8259) {
+  auto accepts = [](const std::string& text) {
+    try {
+      io::parse_json(text, "x");
+      return true;
+    } catch (const InputError&) {
+      return false;
+    }
+  };
+  for (const char* bad : {"01",       "1.",           "1.e1",
+                          ".1",       "2.",           "-",
+                          "[-]",      "+1",           "1e400",
+                          "-1e400",   "[1,]",         "{\"a\":1,}",
+                          "[1 2]",    "nul",          "true false",
+                          "\"\\x\"",  "\"\\ud800\"",  "\"\\udc00\\ud800\"",
+                          "\"\xff\"", "\"\xc0\xaf\"", "\"\xed\xa0\x80\"",
+                          "\"\t\"",   "\"a\nb\"",     "/*c*/1",
+                          "NaN",      "Infinity"})
+    EXPECT_FALSE(accepts(bad)) << bad;
+  for (const char* good : {"-0", "0e+1", "1E-2", "{\"\":0}", "[\"\xe2\x82\xac\"]", "\"\\/\"",
+                           "\xef\xbb\xbf{}", "  [ ]  ", "123456789012345678901234567890"})
+    EXPECT_TRUE(accepts(good)) << good;
+  const auto v = io::parse_json("{\"\xc3\xa9\": [true,\n  -2.5e1, \"s\"]}", "x");
+  const auto& a = v.find("\xc3\xa9")->array("a");
+  EXPECT_EQ(v.where, "x:1:1");
+  EXPECT_EQ(v.find("\xc3\xa9")->where, "x:1:7");
+  EXPECT_EQ(a[0].where, "x:1:8");
+  EXPECT_EQ(a[1].where, "x:2:3");
+  EXPECT_EQ(a[1].number("n"), -25.0);
+  EXPECT_EQ(a[2].where, "x:2:11");
 }
 
 TEST(FoamCurveFile, ShippedCurveAndBadRows) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "seatfe/core/error.hpp"
+#include "seatfe/io/json_reader.hpp"
 #include "seatfe/io/json_writer.hpp"
 #include "seatfe/io/vtu_writer.hpp"
 #include "support/block_model.hpp"
@@ -151,4 +152,8 @@ TEST(JsonWriter, NestedAndEscaped) {
   EXPECT_EQ(s.str(),
             "{\n  \"a\": 1.5,\n  \"s\": \"q\\\"uote\\n\",\n  \"v\": [\n    1,\n    2\n  ],\n"
             "  \"o\": {},\n  \"nan\": null\n}\n");
+  // control characters escaped, bytes that are not UTF-8 replaced: the output stays JSON
+  EXPECT_EQ(io::JsonWriter::escape(std::string("a\x01\tb\xff\xc3\xa9", 7)),
+            "\"a\\u0001\\tb\xef\xbf\xbd\xc3\xa9\"");
+  EXPECT_NO_THROW(io::parse_json(io::JsonWriter::escape("\xc0\xaf\xed\xa0\x80"), "x"));
 }

@@ -1,8 +1,10 @@
-// Recursive-descent JSON reader (grammar of RFC 8259).
+// JSON (RFC 8259) through nlohmann/json's SAX parser, built into JsonValue with the line and
+// column where each value starts (docs/user-guide.md "Frames").
 #include "seatfe/io/json_reader.hpp"
 
-#include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "seatfe/core/error.hpp"
@@ -11,194 +13,164 @@ namespace seatfe::io {
 
 namespace {
 
-class Parser {
+constexpr int kMaxDepth = 256;
+
+// The text as nlohmann's parser reads it, one character at a time, watching where each value
+// starts: the first character of a scalar outside a string (" - digit t f n) and each { and [.
+// The parser reads one character past a number, never past anything else, so at each SAX
+// event the value's start is the last one seen.
+class Tracker {
  public:
-  Parser(const std::string& t, const std::string& s) : text_(t), source_(s) {}
-
-  JsonValue document() {
-    JsonValue v = value(0);
-    skip();
-    if (pos_ < text_.size()) fail("unexpected text after the JSON value");
-    return v;
+  explicit Tracker(const std::string& t) : text_(t) {}
+  int next() {
+    if (pos_ >= text_.size()) return std::char_traits<char>::eof();
+    const char c = text_[pos_];
+    watch(c);
+    ++pos_;
+    return static_cast<unsigned char>(c);
   }
-
- private:
-  [[noreturn]] void fail(const std::string& what) const { throw InputError(here(), what); }
-
-  std::string here() const {
+  std::size_t value_start() const { return start_; }
+  std::string line_column(std::size_t at) const {
     int line = 1, col = 1;
-    for (std::size_t i = 0; i < pos_ && i < text_.size(); ++i) {
+    for (std::size_t i = 0; i < at && i < text_.size(); ++i) {
       if (text_[i] == '\n') {
         ++line;
         col = 1;
-      } else {
-        ++col;
+      } else if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) {
+        ++col;  // a column a character, not a byte of UTF-8
       }
     }
-    return source_ + ":" + std::to_string(line) + ":" + std::to_string(col);
+    return std::to_string(line) + ":" + std::to_string(col);
   }
 
-  void skip() {
-    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' ||
-                                   text_[pos_] == '\r' || text_[pos_] == '\t'))
-      ++pos_;
-  }
-
-  char peek() {
-    skip();
-    if (pos_ >= text_.size()) fail("unexpected end of the file, expected a JSON value");
-    return text_[pos_];
-  }
-
-  void expect(const char* word) {
-    for (const char* c = word; *c; ++c, ++pos_)
-      if (pos_ >= text_.size() || text_[pos_] != *c) fail(std::string("expected '") + word + "'");
-  }
-
-  JsonValue value(int depth) {
-    if (depth > 256) fail("nesting deeper than 256 levels");
-    const char c = peek();
-    const std::string at = here();
-    JsonValue v;
-    if (c == '{') {
-      v = object(depth);
-    } else if (c == '[') {
-      v = array(depth);
-    } else if (c == '"') {
-      v = JsonValue(string());
-    } else if (c == 't') {
-      expect("true");
-      v = JsonValue(true);
-    } else if (c == 'f') {
-      expect("false");
-      v = JsonValue(false);
-    } else if (c == 'n') {
-      expect("null");
-      v = JsonValue();
-    } else if (c == '-' || (c >= '0' && c <= '9')) {
-      v = JsonValue(number());
-    } else {
-      fail(std::string("unexpected character '") + c + "', expected a JSON value");
+ private:
+  void watch(char c) {
+    if (in_string_) {
+      if (escaped_)
+        escaped_ = false;
+      else if (c == '\\')
+        escaped_ = true;
+      else if (c == '"')
+        in_string_ = false;
+      return;
     }
-    v.where = at;
-    return v;
-  }
-
-  JsonValue object(int depth) {
-    ++pos_;
-    JsonValue::Object o;
-    if (peek() == '}') {
-      ++pos_;
-      return JsonValue(std::move(o));
+    const bool starts = c == '"' || c == '-' || (c >= '0' && c <= '9') || c == 't' || c == 'f' ||
+                        c == 'n' || c == '{' || c == '[';
+    if (starts && !in_scalar_) {
+      start_ = pos_;
+      in_string_ = c == '"';
+      in_scalar_ = c != '{' && c != '[' && c != '"';  // a number or a literal runs on
     }
-    for (;;) {
-      if (peek() != '"') fail("expected a member name in double quotes");
-      std::string key = string();
-      if (peek() != ':') fail("expected ':' after the member name \"" + key + "\"");
-      ++pos_;
-      o.emplace_back(std::move(key), value(depth + 1));
-      const char c = peek();
-      ++pos_;
-      if (c == '}') break;
-      if (c != ',') {
-        --pos_;
-        fail("expected ',' or '}' in an object");
-      }
-    }
-    return JsonValue(std::move(o));
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ',' || c == ':' || c == ']' ||
+        c == '}')
+      in_scalar_ = false;
   }
-
-  JsonValue array(int depth) {
-    ++pos_;
-    JsonValue::Array a;
-    if (peek() == ']') {
-      ++pos_;
-      return JsonValue(std::move(a));
-    }
-    for (;;) {
-      a.push_back(value(depth + 1));
-      const char c = peek();
-      ++pos_;
-      if (c == ']') break;
-      if (c != ',') {
-        --pos_;
-        fail("expected ',' or ']' in an array");
-      }
-    }
-    return JsonValue(std::move(a));
-  }
-
-  std::string string() {
-    ++pos_;  // opening quote
-    std::string s;
-    while (pos_ < text_.size() && text_[pos_] != '"') {
-      char c = text_[pos_++];
-      if (static_cast<unsigned char>(c) < 0x20) fail("control character inside a string");
-      if (c != '\\') {
-        s += c;
-        continue;
-      }
-      if (pos_ >= text_.size()) break;
-      c = text_[pos_++];
-      switch (c) {
-        case '"':
-        case '\\':
-        case '/':
-          s += c;
-          break;
-        case 'b':
-          s += '\b';
-          break;
-        case 'f':
-          s += '\f';
-          break;
-        case 'n':
-          s += '\n';
-          break;
-        case 'r':
-          s += '\r';
-          break;
-        case 't':
-          s += '\t';
-          break;
-        case 'u': {
-          if (pos_ + 4 > text_.size()) fail("short \\u escape");
-          const unsigned long cp = std::strtoul(text_.substr(pos_, 4).c_str(), nullptr, 16);
-          pos_ += 4;
-          // UTF-8 of a code point of the basic plane (surrogate pairs are kept as two)
-          if (cp < 0x80) {
-            s += char(cp);
-          } else if (cp < 0x800) {
-            s += char(0xC0 | (cp >> 6));
-            s += char(0x80 | (cp & 0x3F));
-          } else {
-            s += char(0xE0 | (cp >> 12));
-            s += char(0x80 | ((cp >> 6) & 0x3F));
-            s += char(0x80 | (cp & 0x3F));
-          }
-          break;
-        }
-        default:
-          fail(std::string("unknown escape '\\") + c + "'");
-      }
-    }
-    if (pos_ >= text_.size()) fail("unterminated string");
-    ++pos_;  // closing quote
-    return s;
-  }
-
-  double number() {
-    const char* begin = text_.c_str() + pos_;
-    char* end = nullptr;
-    const double d = std::strtod(begin, &end);
-    if (end == begin) fail("malformed number");
-    pos_ += static_cast<std::size_t>(end - begin);
-    return d;
-  }
-
   const std::string& text_;
+  std::size_t pos_ = 0, start_ = 0;
+  bool in_string_ = false, escaped_ = false, in_scalar_ = false;
+};
+
+// An iterator over the text that tells the tracker of each character nlohmann's parser reads
+// (its iterator input adapter advances one character at a time).
+class TrackedIterator {
+ public:
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+  TrackedIterator(Tracker* t, const std::string* text, std::size_t pos)
+      : t_(t), text_(text), pos_(pos) {}
+  reference operator*() const { return (*text_)[pos_]; }
+  TrackedIterator& operator++() {
+    t_->next();
+    ++pos_;
+    return *this;
+  }
+  bool operator==(const TrackedIterator& o) const { return pos_ == o.pos_; }
+  bool operator!=(const TrackedIterator& o) const { return pos_ != o.pos_; }
+
+ private:
+  Tracker* t_;
+  const std::string* text_;
+  std::size_t pos_;
+};
+
+// Builds the JsonValue tree from the parser's events.
+class Builder : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  Builder(const Tracker& t, std::string source) : t_(t), source_(std::move(source)) {}
+  JsonValue result() { return std::move(root_); }
+
+  bool null() override { return put(JsonValue()); }
+  bool boolean(bool b) override { return put(JsonValue(b)); }
+  bool number_integer(number_integer_t i) override { return put(JsonValue(double(i))); }
+  bool number_unsigned(number_unsigned_t u) override { return put(JsonValue(double(u))); }
+  bool number_float(number_float_t d, const string_t&) override { return put(JsonValue(d)); }
+  bool string(string_t& s) override { return put(JsonValue(std::move(s))); }
+  bool binary(binary_t&) override { return false; }  // not produced by the JSON grammar
+  bool start_object(std::size_t) override { return open(true); }
+  bool key(string_t& k) override {
+    keys_.push_back(std::move(k));
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(false); }
+  bool end_array() override { return close(); }
+  // `position`: the characters the parser read, the one it stopped at included (the end of the
+  // text counts as one)
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& e) override {
+    std::string what = e.what();
+    // "[json.exception.parse_error.101] parse error at line 1, column 8: syntax error while
+    // parsing value - ...": the reason alone, with our line and column
+    if (const auto k = what.find("syntax error"); k != std::string::npos) what = what.substr(k);
+    if (what.size() > 160) what = what.substr(0, 157) + "...";
+    throw InputError(source_ + ":" + t_.line_column(position > 0 ? position - 1 : 0), what);
+  }
+
+ private:
+  std::string here() const { return source_ + ":" + t_.line_column(t_.value_start()); }
+  bool put(JsonValue v) {
+    v.where = here();
+    attach(std::move(v));
+    return true;
+  }
+  struct Open {  // a container being read
+    std::string where;
+    bool is_object = false;
+    JsonValue::Array items;
+    JsonValue::Object members;
+  };
+  bool open(bool is_object) {
+    if (static_cast<int>(stack_.size()) >= kMaxDepth)
+      throw InputError(here(), "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+    stack_.push_back(Open{here(), is_object, {}, {}});
+    return true;
+  }
+  bool close() {
+    Open o = std::move(stack_.back());
+    stack_.pop_back();
+    JsonValue v = o.is_object ? JsonValue(std::move(o.members)) : JsonValue(std::move(o.items));
+    v.where = std::move(o.where);
+    attach(std::move(v));
+    return true;
+  }
+  void attach(JsonValue v) {
+    if (stack_.empty()) {
+      root_ = std::move(v);
+    } else if (!stack_.back().is_object) {
+      stack_.back().items.push_back(std::move(v));
+    } else {
+      stack_.back().members.emplace_back(std::move(keys_.back()), std::move(v));
+      keys_.pop_back();
+    }
+  }
+  const Tracker& t_;
   std::string source_;
-  std::size_t pos_ = 0;
+  std::vector<Open> stack_;
+  std::vector<std::string> keys_;
+  JsonValue root_;
 };
 
 std::string kind(const JsonValue& v) {
@@ -236,7 +208,11 @@ const JsonValue* JsonValue::find(const std::string& key) const {
 }
 
 JsonValue parse_json(const std::string& text, const std::string& source) {
-  return Parser(text, source).document();
+  Tracker tracker(text);
+  Builder builder(tracker, source);
+  nlohmann::json::sax_parse(TrackedIterator(&tracker, &text, 0),
+                            TrackedIterator(&tracker, &text, text.size()), &builder);
+  return builder.result();
 }
 
 JsonValue read_json_file(const std::string& path) {

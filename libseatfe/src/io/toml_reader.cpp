@@ -1,174 +1,92 @@
-// TOML subset reader (TOML v1.0.0 grammar for the parts used; docs/user-guide.md).
+// TOML files through toml++ (TOML v1.0.0; docs/user-guide.md "Scenario files"), flattened into
+// dotted keys with the line of each value.
 #include "seatfe/io/toml_reader.hpp"
 
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+
+#define TOML_HEADER_ONLY 1
+#define TOML_ENABLE_FORMATTERS 0
+#include <toml++/toml.h>
 
 #include "seatfe/core/error.hpp"
-#include "text.hpp"
 
 namespace seatfe::io {
 
 namespace {
 
-using detail::trim;
-
-bool bare_key(const std::string& k) {
-  if (k.empty()) return false;
-  for (char c : k)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
-  return true;
+// A key or text cut for an error message: the start of a long one is enough to find it.
+std::string shown(std::string_view s) {
+  return s.size() <= 80 ? std::string(s) : std::string(s.substr(0, 77)) + "...";
 }
 
-/// The line without its comment (a '#' outside a string).
-std::string strip_comment(const std::string& line) {
-  bool in = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    if (line[i] == '"' && (i == 0 || line[i - 1] != '\\')) in = !in;
-    if (line[i] == '#' && !in) return line.substr(0, i);
-  }
-  return line;
+std::string at_line(const std::string& source, const toml::node& n) {
+  return source + ":" + std::to_string(n.source().begin.line);
 }
 
-// Digits of `digit` with single underscores between them (TOML v1.0.0, "Integer"): advances
-// `i` past them; false when there is none or an underscore is not between two digits.
-bool digits(const std::string& s, std::size_t& i, int (*digit)(int)) {
-  const std::size_t b = i;
-  while (i < s.size() && (digit(static_cast<unsigned char>(s[i])) || s[i] == '_')) {
-    if (s[i] == '_' &&
-        (i == b || i + 1 >= s.size() || !digit(static_cast<unsigned char>(s[i + 1]))))
-      return false;
-    ++i;
-  }
-  return i > b;
-}
-
-// A number as TOML v1.0.0 writes it: decimal integers and floats (no leading zeros, no bare
-// point, underscores only between digits), 0x / 0o / 0b integers; inf and nan are refused here,
-// no seatfe value can be infinite.
-bool parse_number(const std::string& s, double& out) {
-  std::size_t i = 0;
-  std::string t;
-  auto plain = [](const std::string& a) {
-    std::string r;
-    for (char c : a)
-      if (c != '_') r += c;
-    return r;
+// A number, a string, a boolean or an array of numbers as a TomlValue; anything else (dates,
+// arrays of strings or tables) is refused with the key and its line.
+TomlValue value_of(const std::string& source, const std::string& key, const toml::node& n) {
+  TomlValue v;
+  v.line = static_cast<int>(n.source().begin.line);
+  const auto finite = [&](double x) {
+    if (!std::isfinite(x))
+      throw InputError(at_line(source, n), shown(key) + ": expected a finite number");
+    return x;
   };
-  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'o' || s[1] == 'b')) {
-    const int base = s[1] == 'x' ? 16 : s[1] == 'o' ? 8 : 2;
-    i = 2;
-    auto ok = base == 16  ? +[](int c) { return std::isxdigit(c); }
-              : base == 8 ? +[](int c) { return c >= '0' && c <= '7' ? 1 : 0; }
-                          : +[](int c) { return c == '0' || c == '1' ? 1 : 0; };
-    if (!digits(s, i, ok) || i != s.size()) return false;
-    out = static_cast<double>(std::strtoull(plain(s.substr(2)).c_str(), nullptr, base));
-    return std::isfinite(out);
+  if (const auto* i = n.as_integer()) {
+    v.v = static_cast<double>(i->get());
+  } else if (const auto* f = n.as_floating_point()) {
+    v.v = finite(f->get());
+  } else if (const auto* s = n.as_string()) {
+    v.v = s->get();
+  } else if (const auto* b = n.as_boolean()) {
+    v.v = b->get();
+  } else if (const auto* a = n.as_array()) {
+    std::vector<double> xs;
+    for (const auto& item : *a) {
+      if (const auto* ii = item.as_integer())
+        xs.push_back(static_cast<double>(ii->get()));
+      else if (const auto* ff = item.as_floating_point())
+        xs.push_back(finite(ff->get()));
+      else
+        throw InputError(at_line(source, item), shown(key) + ": array items must be numbers");
+    }
+    v.v = std::move(xs);
+  } else {
+    throw InputError(at_line(source, n),
+                     shown(key) +
+                         ": expected a number, a \"string\", true/false or an array of "
+                         "numbers (dates and times are not used by seatfe)");
   }
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-  const std::size_t int_start = i;
-  auto dec = +[](int c) { return std::isdigit(c); };
-  if (!digits(s, i, dec)) return false;
-  if (s[int_start] == '0' && i - int_start > 1) return false;  // leading zero
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    if (!digits(s, i, dec)) return false;
-  }
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    if (!digits(s, i, dec)) return false;
-  }
-  if (i != s.size()) return false;
-  t = plain(s);
-  char* end = nullptr;
-  out = std::strtod(t.c_str(), &end);
-  return end && *end == '\0' && std::isfinite(out);
+  return v;
 }
 
-// A line cut for an error message: the start of a long line is enough to find it.
-std::string shown(const std::string& s) { return s.size() <= 80 ? s : s.substr(0, 77) + "..."; }
+void flatten(const std::string& source, const toml::table& t, const std::string& prefix,
+             TomlDocument& doc) {
+  for (const auto& [k, node] : t) {
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = node.as_table())
+      flatten(source, *sub, key, doc);
+    else
+      doc.values[key] = value_of(source, key, node);
+  }
+}
 
 }  // namespace
 
 TomlDocument parse_toml(const std::string& text, const std::string& source) {
   TomlDocument doc;
   doc.source = source;
-  std::istringstream in(text);
-  std::string raw, table;
-  int n = 0;
-  while (std::getline(in, raw)) {
-    ++n;
-    const std::string where = source + ":" + std::to_string(n);
-    const std::string line = trim(strip_comment(raw));
-    if (line.empty()) continue;
-    if (line.front() == '[') {
-      if (line.back() != ']' || line.size() < 3 || line[1] == '[')
-        throw InputError(
-            where, "expected a table header [name] or [name.sub], found '" + shown(line) + "'");
-      table = trim(line.substr(1, line.size() - 2));
-      std::size_t pos = 0;
-      while (pos <= table.size()) {
-        const std::size_t d = table.find('.', pos);
-        if (!bare_key(table.substr(pos, d == std::string::npos ? std::string::npos : d - pos)))
-          throw InputError(where, "bad table name '" + shown(table) + "'");
-        if (d == std::string::npos) break;
-        pos = d + 1;
-      }
-      continue;
-    }
-    const auto eq = line.find('=');
-    if (eq == std::string::npos)
-      throw InputError(where, "expected key = value, found '" + shown(line) + "'");
-    const std::string key = trim(line.substr(0, eq));
-    const std::string val = trim(line.substr(eq + 1));
-    if (!bare_key(key))
-      throw InputError(where, "bad key '" + shown(key) + "' (letters, digits, _ and -)");
-    const std::string full = table.empty() ? key : table + "." + key;
-    if (doc.values.count(full))
-      throw InputError(where, "key '" + full + "' is defined twice (first on line " +
-                                  std::to_string(doc.values[full].line) + ")");
-    TomlValue v;
-    v.line = n;
-    double x = 0.0;
-    if (val.size() >= 2 && val.front() == '"' && val.back() == '"') {
-      std::string s;
-      for (std::size_t i = 1; i + 1 < val.size(); ++i) {
-        if (val[i] == '\\' && i + 2 < val.size()) {
-          const char c = val[++i];
-          s += c == 'n' ? '\n' : c == 't' ? '\t' : c;
-        } else {
-          s += val[i];
-        }
-      }
-      v.v = s;
-    } else if (val == "true" || val == "false") {
-      v.v = val == "true";
-    } else if (val.size() >= 2 && val.front() == '[' && val.back() == ']') {
-      std::vector<double> a;
-      std::stringstream ss(val.substr(1, val.size() - 2));
-      std::string item;
-      while (std::getline(ss, item, ',')) {
-        item = trim(item);
-        if (item.empty()) continue;
-        if (!parse_number(item, x))
-          throw InputError(
-              where, shown(full) + ": array items must be numbers, found '" + shown(item) + "'");
-        a.push_back(x);
-      }
-      v.v = a;
-    } else if (parse_number(val, x)) {
-      v.v = x;
-    } else {
-      throw InputError(where, shown(full) +
-                                  ": expected a number (TOML v1.0.0), a \"string\", true/false "
-                                  "or an array, found '" +
-                                  shown(val) + "'");
-    }
-    doc.values[full] = v;
+  try {
+    const toml::table t = toml::parse(text, source);
+    flatten(source, t, "", doc);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source + ":" + std::to_string(e.source().begin.line),
+                     shown(e.description()) + " (TOML v1.0.0)");
   }
   return doc;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// A small JSON reader (RFC 8259 values) for seatfe's own files: frames and results. Errors are
-// InputError naming the source and the line and column.
+// A JSON reader (RFC 8259, by nlohmann/json) for frames and results: every value keeps the line
+// and column where it starts. Errors are InputError naming the source, line and column.
 #include <string>
 #include <utility>
 #include <variant>

@@ -1,6 +1,6 @@
 #pragma once
 // A sweep plan (docs/user-guide.md "Sweeps"): the people, the seats and the solver of a study
-// of many configurations, in the TOML subset of the scenario files. The cases are the cross
+// of many configurations, in TOML as the scenario files. The cases are the cross
 // product of the people and the seats' lists (angles, foam stiffness, foot support) unless the
 // plan lists its cases.
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
-// The TOML subset seatfe's scenario files use (docs/user-guide.md "Scenario files"): comments,
-// [table] and [table.sub] headers, key = value with basic strings, numbers, booleans and
-// arrays of numbers. Every value remembers its line for messages.
+// TOML v1.0.0 files (scenarios, sweep plans, the calibration; docs/user-guide.md "Scenario
+// files") as the values seatfe uses, by dotted key: strings, finite numbers, booleans and arrays
+// of numbers. Every value remembers its line for messages.
 #include <map>
 #include <string>
 #include <variant>
