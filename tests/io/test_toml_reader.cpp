@@ -81,4 +81,45 @@ TEST(Toml, InlineTablesDottedKeysAndStringsAsTheStandardDefinesThem) {
   EXPECT_EQ(message("[[case]]\nspa = 1\n"), "t.toml:1: case: array items must be numbers");
 }
 
+// Characters that are not ASCII anywhere toml++ 3.3 would ask whether they are whitespace (its
+// undefined behaviour there; the fuzz target runs under UBSan): read where TOML allows them,
+// errors with the line elsewhere, and text that is not UTF-8 refused.
+TEST(Toml, CharactersThatAreNotAsciiWhereverTomlAllowsThem) {
+  const auto d = io::parse_toml(
+      "# 10\xc2\xb0 seat pan\ns = \"10\xc2\xb0\"\nl = '\xc2\xa7'\n"
+      "m = \"\"\"\n\xc2\xb0\"\"\"\"\n\"k\xc2\xb0\" = 1\nn = '''\xc2\xb0''''\n",
+      "t.toml");
+  EXPECT_EQ(d.string("s", ""), "10\xc2\xb0");
+  EXPECT_EQ(d.string("l", ""), "\xc2\xa7");
+  EXPECT_EQ(d.string("m", ""), "\xc2\xb0\"");
+  EXPECT_EQ(d.string("n", ""), "\xc2\xb0'");
+  EXPECT_DOUBLE_EQ(d.number("k\xc2\xb0"), 1.0);
+  auto message = [](const std::string& text) {
+    try {
+      io::parse_toml(text, "t.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("a = 1\nx = 1\xc2\xb0\n"),
+            "t.toml:2: Error while parsing decimal integer: expected digit, saw '\xc2\xb0' (TOML "
+            "v1.0.0)");
+  EXPECT_EQ(message("x = \"a\" \xc2\xb0\n"),
+            "t.toml:1: Error while parsing key-value pair: expected a comment or whitespace, saw "
+            "'\xc2\xb0' (TOML v1.0.0)");
+  EXPECT_EQ(message("s = \"\"\"\\\xc2\xa7\"\"\"\n"),
+            "t.toml:1: Error while parsing string: unknown escape sequence '\\\xc2\xa7' (TOML "
+            "v1.0.0)");
+  EXPECT_EQ(message("a = 1\n\nx = \"\xff\"\n"), "t.toml:3: the text is not UTF-8");
+  EXPECT_EQ(message("x = \"\xed\xa0\x80\"\n"), "t.toml:1: the text is not UTF-8");  // a surrogate
+  EXPECT_EQ(message("x = \"\xc0\xaf\"\n"), "t.toml:1: the text is not UTF-8");      // overlong
+  // a line-ending backslash trims the whitespace up to the next character, whatever it is
+  EXPECT_EQ(io::parse_toml("s = \"\"\"\\\n  \xc2\xa7\"\"\"\n", "t.toml").string("s", ""),
+            "\xc2\xa7");
+  // the private use area is read as itself
+  EXPECT_EQ(io::parse_toml("s = \"\xee\x80\x80\xc2\xb0\"\n", "t.toml").string("s", ""),
+            "\xee\x80\x80\xc2\xb0");
+}
+
 }  // namespace

@@ -3,6 +3,8 @@
 #include "seatfe/io/toml_reader.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -26,9 +28,91 @@ std::string at_line(const std::string& source, const toml::node& n) {
   return source + ":" + std::to_string(n.source().begin.line);
 }
 
+// toml++ 3.3 (Debian 12) reaches __builtin_unreachable when it asks whether certain non-ASCII
+// characters are whitespace, which it does after a value, in a bare word or after a line-ending
+// backslash (its issues 190 and 295, fixed after 3.3; U+00A1..U+0499 among them). So toml++ never
+// sees a character that is not ASCII: each distinct one becomes a character of the private use
+// area (U+E000 + k, which toml++ classifies safely), and the strings and keys it returns are
+// mapped back. The text is checked to be UTF-8 first.
+class StandIns {
+ public:
+  StandIns(const std::string& text, const std::string& source) : source_(source) {
+    int line = 1;
+    for (std::size_t i = 0; i < text.size();) {
+      const unsigned char c = static_cast<unsigned char>(text[i]);
+      if (c == '\n') ++line;
+      if (c < 0x80) {
+        ascii_ += text[i++];
+        continue;
+      }
+      const std::size_t n = sequence_length(text, i);
+      if (n == 0) throw InputError(source + ":" + std::to_string(line), "the text is not UTF-8");
+      ascii_ += stand_in(text.substr(i, n), line);
+      i += n;
+    }
+  }
+  const std::string& text() const { return ascii_; }
+  /// A string toml++ returned, with the original characters back.
+  std::string restore(std::string_view s) const {
+    std::string out;
+    for (std::size_t i = 0; i < s.size();) {
+      const auto c = static_cast<unsigned char>(s[i]);
+      if ((c == 0xEE || c == 0xEF) && i + 2 < s.size()) {  // U+E000..U+FFFF: three bytes
+        const std::uint32_t cp =
+            ((c & 0x0Fu) << 12) | ((s[i + 1] & 0x3Fu) << 6) | (s[i + 2] & 0x3Fu);
+        if (cp >= kBase && cp - kBase < originals_.size()) {
+          out += originals_[cp - kBase];
+          i += 3;
+          continue;
+        }
+      }
+      out += s[i++];
+    }
+    return out;
+  }
+
+ private:
+  static constexpr std::uint32_t kBase = 0xE000, kCount = 0x1900;  // U+E000..U+F8FF
+  // RFC 3629: the length of the UTF-8 sequence at i, 0 when it is not one (overlong forms,
+  // surrogates and code points past U+10FFFF included).
+  static std::size_t sequence_length(const std::string& t, std::size_t i) {
+    const auto b = [&](std::size_t k) { return static_cast<unsigned char>(t[i + k]); };
+    const auto cont = [&](std::size_t k) { return i + k < t.size() && (b(k) & 0xC0) == 0x80; };
+    const unsigned char c = b(0);
+    if (c >= 0xC2 && c <= 0xDF) return cont(1) ? 2 : 0;
+    if (c >= 0xE0 && c <= 0xEF) {
+      if (!cont(1) || !cont(2)) return 0;
+      if ((c == 0xE0 && b(1) < 0xA0) || (c == 0xED && b(1) > 0x9F)) return 0;
+      return 3;
+    }
+    if (c >= 0xF0 && c <= 0xF4) {
+      if (!cont(1) || !cont(2) || !cont(3)) return 0;
+      if ((c == 0xF0 && b(1) < 0x90) || (c == 0xF4 && b(1) > 0x8F)) return 0;
+      return 4;
+    }
+    return 0;
+  }
+  std::string stand_in(const std::string& original, int line) {
+    std::size_t k = 0;
+    while (k < originals_.size() && originals_[k] != original) ++k;
+    if (k == originals_.size()) {
+      if (k == kCount)
+        throw InputError(source_ + ":" + std::to_string(line),
+                         "more than 6400 distinct characters that are not ASCII");
+      originals_.push_back(original);
+    }
+    const std::uint32_t cp = kBase + static_cast<std::uint32_t>(k);
+    return {static_cast<char>(0xE0 | (cp >> 12)), static_cast<char>(0x80 | ((cp >> 6) & 0x3F)),
+            static_cast<char>(0x80 | (cp & 0x3F))};
+  }
+  std::string source_, ascii_;
+  std::vector<std::string> originals_;
+};
+
 // A number, a string, a boolean or an array of numbers as a TomlValue; anything else (dates,
 // arrays of strings or tables) is refused with the key and its line.
-TomlValue value_of(const std::string& source, const std::string& key, const toml::node& n) {
+TomlValue value_of(const std::string& source, const std::string& key, const toml::node& n,
+                   const StandIns& m) {
   TomlValue v;
   v.line = static_cast<int>(n.source().begin.line);
   const auto finite = [&](double x) {
@@ -41,7 +125,7 @@ TomlValue value_of(const std::string& source, const std::string& key, const toml
   } else if (const auto* f = n.as_floating_point()) {
     v.v = finite(f->get());
   } else if (const auto* s = n.as_string()) {
-    v.v = s->get();
+    v.v = m.restore(s->get());
   } else if (const auto* b = n.as_boolean()) {
     v.v = b->get();
   } else if (const auto* a = n.as_array()) {
@@ -65,14 +149,13 @@ TomlValue value_of(const std::string& source, const std::string& key, const toml
 }
 
 void flatten(const std::string& source, const toml::table& t, const std::string& prefix,
-             TomlDocument& doc) {
+             const StandIns& m, TomlDocument& doc) {
   for (const auto& [k, node] : t) {
-    const std::string key =
-        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const std::string key = prefix.empty() ? m.restore(k.str()) : prefix + "." + m.restore(k.str());
     if (const auto* sub = node.as_table())
-      flatten(source, *sub, key, doc);
+      flatten(source, *sub, key, m, doc);
     else
-      doc.values[key] = value_of(source, key, node);
+      doc.values[key] = value_of(source, key, node, m);
   }
 }
 
@@ -81,12 +164,13 @@ void flatten(const std::string& source, const toml::table& t, const std::string&
 TomlDocument parse_toml(const std::string& text, const std::string& source) {
   TomlDocument doc;
   doc.source = source;
+  const StandIns m(text, source);
   try {
-    const toml::table t = toml::parse(text, source);
-    flatten(source, t, "", doc);
+    const toml::table t = toml::parse(m.text(), source);
+    flatten(source, t, "", m, doc);
   } catch (const toml::parse_error& e) {
     throw InputError(source + ":" + std::to_string(e.source().begin.line),
-                     shown(e.description()) + " (TOML v1.0.0)");
+                     shown(m.restore(e.description())) + " (TOML v1.0.0)");
   }
   return doc;
 }
