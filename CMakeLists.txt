@@ -42,8 +42,9 @@ find_package(LAPACK REQUIRED)
 find_package(embree 3 REQUIRED)
 # CGAL (Mesh_3, header-only) stays behind the generate module, in one translation unit
 find_package(CGAL REQUIRED)
-# zlib for the compressed VTU output (io module)
+# zlib for the compressed VTU output, libpng for the pressure maps' images (io module)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
 
 add_library(seatfe_warnings INTERFACE)
 target_compile_options(seatfe_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

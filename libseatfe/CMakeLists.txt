@@ -96,7 +96,7 @@ target_include_directories(seatfe
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated src)
 target_link_libraries(seatfe PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX
-  embree $<LINK_ONLY:CGAL::CGAL> SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspfgmr ${CHOLMOD_LIBRARY} LAPACK::LAPACK ZLIB::ZLIB ${CMAKE_DL_LIBS}
+  embree $<LINK_ONLY:CGAL::CGAL> SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolspfgmr ${CHOLMOD_LIBRARY} LAPACK::LAPACK ZLIB::ZLIB PNG::PNG ${CMAKE_DL_LIBS}
   $<BUILD_INTERFACE:seatfe_warnings>)
 target_include_directories(seatfe PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_include_directories(seatfe SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR} ${NLOHMANN_JSON_INCLUDE_DIR})

@@ -36,7 +36,7 @@ seatfe_test(test_measure unit measure/test_support_frame.cpp measure/test_suppor
   measure/test_frame_comparison.cpp measure/test_map_comparison.cpp)
 seatfe_test(test_io unit io/test_png.cpp io/test_keyword_reader.cpp io/test_keyword_layouts.cpp io/test_deck_loader.cpp io/test_body_model_keywords.cpp io/test_unit_systems.cpp io/test_bad_decks.cpp io/test_writers.cpp
   io/test_frame_json.cpp io/test_xsensor.cpp io/test_toml_reader.cpp io/test_experiment_tables.cpp io/test_sweep_plan.cpp)
-target_link_libraries(test_io PRIVATE ZLIB::ZLIB)  # reads the compressed VTU back
+target_link_libraries(test_io PRIVATE ZLIB::ZLIB PNG::PNG)  # reads the compressed VTU and the PNGs back
 seatfe_test(test_generate unit generate/test_seat.cpp generate/test_anthropometry.cpp
   generate/test_tet_mesher.cpp generate/test_body.cpp generate/test_it_sliding.cpp)
 seatfe_test(test_seat_problems verification generate/test_seat_problems.cpp)

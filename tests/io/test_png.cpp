@@ -1,10 +1,10 @@
-// PNG writer: the CRC-32 check value, and a written file decoded by hand (signature, IHDR,
-// the stored zlib stream with its Adler-32, IEND), pixels as the colour ramp puts them.
+// PNG writer: written files decoded by libpng's reader (an independent decoder of the format),
+// pixels as the colour ramp puts them, and a failed write that leaves the earlier file whole.
 #include <gtest/gtest.h>
+#include <png.h>
 
-#include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include "seatfe/core/error.hpp"
 #include "seatfe/io/png_writer.hpp"
@@ -12,16 +12,33 @@
 using namespace seatfe;
 
 namespace {
-std::uint32_t be32(const std::vector<std::uint8_t>& b, std::size_t p) {
-  return (std::uint32_t(b[p]) << 24) | (std::uint32_t(b[p + 1]) << 16) |
-         (std::uint32_t(b[p + 2]) << 8) | b[p + 3];
+/// Width, height and the RGB pixels of a PNG file, rows top to bottom.
+struct Decoded {
+  std::uint32_t w = 0, h = 0;
+  std::vector<std::uint8_t> rgb;
+  std::vector<int> px(int x, int y) const {
+    const std::uint8_t* p = &rgb[(std::size_t(y) * w + std::size_t(x)) * 3];
+    return {p[0], p[1], p[2]};
+  }
+};
+Decoded decode(const std::string& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  Decoded d;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    ADD_FAILURE() << path << ": " << image.message;
+    return d;
+  }
+  EXPECT_EQ(image.format & PNG_FORMAT_FLAG_COLOR, PNG_FORMAT_FLAG_COLOR);
+  EXPECT_EQ(image.format & PNG_FORMAT_FLAG_ALPHA, 0u);
+  image.format = PNG_FORMAT_RGB;
+  d.w = image.width;
+  d.h = image.height;
+  d.rgb.resize(PNG_IMAGE_SIZE(image));
+  EXPECT_TRUE(png_image_finish_read(&image, nullptr, d.rgb.data(), 0, nullptr)) << image.message;
+  return d;
 }
 }  // namespace
-
-TEST(Png, Crc32CheckValue) {
-  const char* s = "123456789";  // the CRC-32/ISO-HDLC check value (ISO 3309)
-  EXPECT_EQ(io::crc32(reinterpret_cast<const std::uint8_t*>(s), 9), 0xCBF43926u);
-}
 
 TEST(Png, PressureMapDecodesToItsPixels) {
   measure::PressureMap m(2, 3, 12.7);
@@ -29,81 +46,16 @@ TEST(Png, PressureMapDecodesToItsPixels) {
   m.at(1, 2) = 0.5;   // below the threshold: white
   const std::string path = ::testing::TempDir() + "/map.png";
   io::write_pressure_png(path, m, 2, 0.0, 0.7);
-  std::ifstream f(path, std::ios::binary);
-  const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(f)), {});
-  const std::uint8_t sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
-  ASSERT_GT(b.size(), 8u + 25u + 12u + 12u);
-  EXPECT_EQ(std::memcmp(b.data(), sig, 8), 0);
-  // chunks: length, type, data, CRC over type and data
-  std::size_t p = 8;
-  std::vector<std::uint8_t> idat;
-  std::vector<std::string> types;
-  while (p + 12 <= b.size()) {
-    const std::uint32_t n = be32(b, p);
-    const std::string type(b.begin() + std::ptrdiff_t(p + 4), b.begin() + std::ptrdiff_t(p + 8));
-    types.push_back(type);
-    EXPECT_EQ(be32(b, p + 8 + n), io::crc32(&b[p + 4], n + 4)) << type;
-    if (type == "IHDR") {
-      EXPECT_EQ(be32(b, p + 8), 6u);  // 3 columns x 2 pixels
-      EXPECT_EQ(be32(b, p + 12), 4u);
-      EXPECT_EQ(b[p + 16], 8);
-      EXPECT_EQ(b[p + 17], 2);
-    }
-    if (type == "IDAT")
-      idat.assign(b.begin() + std::ptrdiff_t(p + 8), b.begin() + std::ptrdiff_t(p + 8 + n));
-    p += 12 + n;
-  }
-  EXPECT_EQ(p, b.size());
-  ASSERT_EQ(types, (std::vector<std::string>{"IHDR", "IDAT", "IEND"}));
-  // one stored block: header 0x78 0x01, BFINAL 1, LEN and NLEN, raw data, Adler-32
-  ASSERT_GE(idat.size(), 2u + 5u + 4u);
-  EXPECT_EQ(idat[0], 0x78);
-  EXPECT_EQ((idat[0] * 256 + idat[1]) % 31, 0);  // RFC 1950 check bits
-  EXPECT_EQ(idat[2], 1);
-  const std::size_t len = idat[3] | (idat[4] << 8);
-  EXPECT_EQ(len ^ 0xffffu, std::size_t(idat[5] | (idat[6] << 8)));
-  ASSERT_EQ(len, 4u * (1 + 6 * 3));
-  const std::uint8_t* raw = &idat[7];
-  std::uint32_t a = 1, s = 0;
-  for (std::size_t i = 0; i < len; ++i) a = (a + raw[i]) % 65521u, s = (s + a) % 65521u;
-  EXPECT_EQ(be32(idat, 7 + len), (s << 16) | a);
-  auto px = [&](int x, int y) { return &raw[y * 19 + 1 + 3 * x]; };
-  EXPECT_EQ(px(0, 0)[0], 255);  // peak: red
-  EXPECT_EQ(px(0, 0)[1], 0);
-  EXPECT_EQ(px(0, 0)[2], 0);
-  EXPECT_EQ(px(5, 3)[0], 255);  // below threshold: white
-  EXPECT_EQ(px(5, 3)[1], 255);
-  EXPECT_EQ(px(5, 3)[2], 255);
-  EXPECT_EQ(raw[0], 0);  // filter type 0
+  const Decoded d = decode(path);
+  EXPECT_EQ(d.w, 6u);  // 3 columns x 2 pixels
+  EXPECT_EQ(d.h, 4u);
+  ASSERT_EQ(d.rgb.size(), 6u * 4u * 3u);
+  for (int y : {0, 1})
+    for (int x : {0, 1}) EXPECT_EQ(d.px(x, y), (std::vector<int>{255, 0, 0}));  // peak: red
+  for (int y : {2, 3})
+    for (int x : {4, 5}) EXPECT_EQ(d.px(x, y), (std::vector<int>{255, 255, 255}));  // white
+  EXPECT_EQ(d.px(2, 0), (std::vector<int>{255, 255, 255}));                         // zero: white
 }
-
-namespace {
-/// Width, height and the raw (filter byte + RGB) rows of a small PNG of seatfe's writer (one
-/// stored deflate block, as the test above decodes it).
-struct Decoded {
-  std::uint32_t w = 0, h = 0;
-  std::vector<std::uint8_t> raw;
-  const std::uint8_t* px(int x, int y) const {
-    return &raw[std::size_t(y) * (1 + 3 * w) + 1 + 3 * std::size_t(x)];
-  }
-};
-Decoded decode(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(f)), {});
-  Decoded d;
-  for (std::size_t p = 8; p + 12 <= b.size();) {
-    const std::uint32_t n = be32(b, p);
-    const std::string type(b.begin() + std::ptrdiff_t(p + 4), b.begin() + std::ptrdiff_t(p + 8));
-    if (type == "IHDR") d.w = be32(b, p + 8), d.h = be32(b, p + 12);
-    if (type == "IDAT") {
-      const std::size_t len = b[p + 8 + 3] | (b[p + 8 + 4] << 8);
-      d.raw.assign(b.begin() + std::ptrdiff_t(p + 15), b.begin() + std::ptrdiff_t(p + 15 + len));
-    }
-    p += 12 + n;
-  }
-  return d;
-}
-}  // namespace
 
 TEST(Png, TwoMapsSideBySideShareOneScale) {
   measure::PressureMap sim(2, 3, 12.7), rec(2, 2, 12.7);
@@ -115,14 +67,27 @@ TEST(Png, TwoMapsSideBySideShareOneScale) {
   const Decoded d = decode(path);
   EXPECT_EQ(d.w, 3u + 2u + 2u);  // 3 columns, two sensors of gap, 2 columns
   EXPECT_EQ(d.h, 2u);
-  ASSERT_EQ(d.raw.size(), 2u * (1 + 3 * 7));
-  auto rgb = [&](int x, int y) { return std::vector<int>(d.px(x, y), d.px(x, y) + 3); };
-  EXPECT_EQ(rgb(0, 0), (std::vector<int>{255, 0, 0}));
-  EXPECT_EQ(rgb(6, 1), (std::vector<int>{255, 0, 0}));  // the recorded peak, same colour
-  EXPECT_NE(rgb(5, 0), (std::vector<int>{255, 0, 0}));
-  EXPECT_NE(rgb(5, 0), (std::vector<int>{255, 255, 255}));
-  EXPECT_EQ(rgb(3, 0), (std::vector<int>{255, 255, 255}));  // the gap
-  EXPECT_EQ(rgb(4, 1), (std::vector<int>{255, 255, 255}));
+  ASSERT_EQ(d.rgb.size(), 2u * 3 * 7);
+  EXPECT_EQ(d.px(0, 0), (std::vector<int>{255, 0, 0}));
+  EXPECT_EQ(d.px(6, 1), (std::vector<int>{255, 0, 0}));  // the recorded peak, same colour
+  EXPECT_NE(d.px(5, 0), (std::vector<int>{255, 0, 0}));
+  EXPECT_NE(d.px(5, 0), (std::vector<int>{255, 255, 255}));
+  EXPECT_EQ(d.px(3, 0), (std::vector<int>{255, 255, 255}));  // the gap
+  EXPECT_EQ(d.px(4, 1), (std::vector<int>{255, 255, 255}));
   measure::PressureMap tall(3, 2, 12.7);
   EXPECT_THROW(io::write_pressure_pair_png(path, sim, tall, 1, 0.7), InputError);
+}
+
+TEST(Png, AFailedWriteNamesTheFileAndKeepsTheEarlierOne) {
+  const std::string path = ::testing::TempDir() + "/kept.png";
+  io::write_png(path, 1, 1, {1, 2, 3});
+  EXPECT_THROW(io::write_png(path, 2, 1, {1, 2, 3}), InputError);  // pixels for one, not two
+  try {
+    io::write_png("/nonexistent/dir/x.png", 1, 1, {1, 2, 3});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.png"), std::string::npos);
+  }
+  EXPECT_EQ(decode(path).px(0, 0), (std::vector<int>{1, 2, 3}));
+  EXPECT_FALSE(std::filesystem::exists(path + ".part"));
 }

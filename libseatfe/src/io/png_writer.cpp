@@ -1,33 +1,19 @@
-// PNG writer (W3C PNG specification, 2nd ed.: signature, IHDR, IDAT with a zlib stream of
-// stored deflate blocks (RFC 1950, 1951), IEND; CRC-32 per chunk).
+// PNG images of pressure maps, written by libpng (its simplified write API: 8-bit RGB, deflate).
 #include "seatfe/io/png_writer.hpp"
+
+#include <png.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
+#include <filesystem>
 
 #include "seatfe/core/error.hpp"
 
 namespace seatfe::io {
 
 namespace {
-
-void put32(std::vector<std::uint8_t>& o, std::uint32_t v) {
-  for (int s = 24; s >= 0; s -= 8) o.push_back(static_cast<std::uint8_t>(v >> s));
-}
-
-void chunk(std::ofstream& f, const char* type, const std::vector<std::uint8_t>& data) {
-  std::vector<std::uint8_t> c(type, type + 4);
-  c.insert(c.end(), data.begin(), data.end());
-  std::vector<std::uint8_t> head;
-  put32(head, static_cast<std::uint32_t>(data.size()));
-  std::vector<std::uint8_t> tail;
-  put32(tail, crc32(c.data(), c.size()));
-  f.write(reinterpret_cast<const char*>(head.data()), 4);
-  f.write(reinterpret_cast<const char*>(c.data()), static_cast<std::streamsize>(c.size()));
-  f.write(reinterpret_cast<const char*>(tail.data()), 4);
-}
 
 /// Blue-green-yellow-red ramp over [0, 1] (piecewise linear).
 std::array<std::uint8_t, 3> ramp(double t) {
@@ -41,59 +27,29 @@ std::array<std::uint8_t, 3> ramp(double t) {
 
 }  // namespace
 
-std::uint32_t crc32(const std::uint8_t* data, std::size_t n, std::uint32_t crc) {
-  crc = ~crc;
-  for (std::size_t i = 0; i < n; ++i) {
-    crc ^= data[i];
-    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-  }
-  return ~crc;
-}
-
 void write_png(const std::string& path, int width, int height,
                const std::vector<std::uint8_t>& rgb) {
   if (width <= 0 || height <= 0 || rgb.size() != std::size_t(width) * height * 3)
     throw InputError(path, "PNG: the image size does not match its pixels");
-  // raw scanlines, filter type 0 each
-  std::vector<std::uint8_t> raw;
-  raw.reserve(std::size_t(height) * (1 + 3 * width));
-  for (int y = 0; y < height; ++y) {
-    raw.push_back(0);
-    raw.insert(raw.end(), rgb.begin() + std::ptrdiff_t(y) * 3 * width,
-               rgb.begin() + std::ptrdiff_t(y + 1) * 3 * width);
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(width);
+  image.height = static_cast<png_uint_32>(height);
+  image.format = PNG_FORMAT_RGB;
+  // written to a temporary name and renamed: a failed write leaves the earlier file whole
+  const std::string tmp = path + ".part";
+  if (!png_image_write_to_file(&image, tmp.c_str(), 0, rgb.data(), 3 * width, nullptr)) {
+    const std::string why = image.message;
+    png_image_free(&image);
+    std::remove(tmp.c_str());
+    throw InputError(path, "cannot write the PNG file (" + why + ")");
   }
-  // zlib: CMF 0x78, FLG 0x01 (no dictionary, check bits), stored blocks of <= 65535 bytes
-  std::vector<std::uint8_t> z{0x78, 0x01};
-  for (std::size_t p = 0; p < raw.size() || p == 0;) {
-    const std::size_t n = std::min<std::size_t>(65535, raw.size() - p);
-    const bool last = p + n == raw.size();
-    z.push_back(last ? 1 : 0);
-    z.push_back(static_cast<std::uint8_t>(n & 0xff));
-    z.push_back(static_cast<std::uint8_t>(n >> 8));
-    z.push_back(static_cast<std::uint8_t>(~n & 0xff));
-    z.push_back(static_cast<std::uint8_t>((~n >> 8) & 0xff));
-    z.insert(z.end(), raw.begin() + std::ptrdiff_t(p), raw.begin() + std::ptrdiff_t(p + n));
-    p += n;
-    if (last) break;
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw InputError(path, "cannot write the PNG file (" + ec.message() + ")");
   }
-  std::uint32_t a = 1, b = 0;  // Adler-32 (RFC 1950)
-  for (std::uint8_t c : raw) {
-    a = (a + c) % 65521u;
-    b = (b + a) % 65521u;
-  }
-  put32(z, (b << 16) | a);
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "cannot open the PNG file for writing");
-  const std::uint8_t sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
-  f.write(reinterpret_cast<const char*>(sig), 8);
-  std::vector<std::uint8_t> ihdr;
-  put32(ihdr, static_cast<std::uint32_t>(width));
-  put32(ihdr, static_cast<std::uint32_t>(height));
-  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8-bit, RGB, deflate, filter 0, no interlace
-  chunk(f, "IHDR", ihdr);
-  chunk(f, "IDAT", z);
-  chunk(f, "IEND", {});
-  if (!f) throw InputError(path, "write failed");
 }
 
 namespace {

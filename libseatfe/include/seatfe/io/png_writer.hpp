@@ -1,6 +1,5 @@
 #pragma once
-// PNG images of pressure maps (PNG 1.2: 8-bit RGB, zlib stored blocks, no compression
-// library needed). docs/user-guide.md "Outputs".
+// PNG images of pressure maps (8-bit RGB, by libpng). docs/user-guide.md "Outputs".
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,8 +24,5 @@ void write_pressure_png(const std::string& path, const measure::PressureMap& map
 void write_pressure_pair_png(const std::string& path, const measure::PressureMap& left,
                              const measure::PressureMap& right, int scale = 8,
                              double threshold_kpa = 0.0);
-
-/// CRC-32 of PNG chunks (ISO 3309 polynomial), exposed for tests.
-std::uint32_t crc32(const std::uint8_t* data, std::size_t n, std::uint32_t crc = 0);
 
 }  // namespace seatfe::io
