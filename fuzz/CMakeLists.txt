@@ -13,6 +13,17 @@ add_library(seatfe_readers STATIC
   ${src}/io/set_definitions.cpp
   ${src}/io/unit_systems.cpp
   ${src}/io/keyword_reader.cpp
+  ${src}/io/keywords/deck.cpp
+  ${src}/io/keywords/controls.cpp
+  ${src}/io/keywords/curves.cpp
+  ${src}/io/keywords/materials.cpp
+  ${src}/io/keywords/parts_sections.cpp
+  ${src}/io/keywords/nodes_elements.cpp
+  ${src}/io/keywords/sets.cpp
+  ${src}/io/keywords/boundaries_loads.cpp
+  ${src}/io/keywords/contacts_walls.cpp
+  ${src}/io/keywords/constraints.cpp
+  ${src}/io/keywords/registry.cpp
   ${src}/io/keyword_catalogue.cpp
   ${src}/io/toml_reader.cpp
   ${src}/io/sweep_plan.cpp
