@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -72,7 +73,18 @@ void help() {
       "  --quiet               no progress on the terminal\n"
       "  --help                this text\n\n"
       "exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure (the last good state is\n"
-      "written), 4 output error\n");
+      "written), 4 output error\n\n"
+      "keywords read (--keywords: the cards of each; _TITLE where the manual has it):\n");
+  // the reader's registry, wrapped at 92 columns
+  std::string line = " ";
+  for (const char* const* k = io::supported_keywords(); *k; ++k) {
+    if (line.size() + std::strlen(*k) + 1 > 92) {
+      std::printf("%s\n", line.c_str());
+      line = " ";
+    }
+    line += std::string(" ") + *k;
+  }
+  std::printf("%s\n", line.c_str());
 }
 
 // The user guide's keyword table, from the reader's own catalogue.

@@ -210,18 +210,30 @@ TEST(KeywordLayouts, EmptyDeckNamesTheFile) {
             "c.k: no keyword found: the deck is empty or not an LS-DYNA keyword deck");
 }
 
-// The catalogue behind `seatfe solve --keywords` and the user guide names every keyword the
-// registry reads (and the include loader's), and nothing else.
-TEST(KeywordLayouts, CatalogueNamesEveryRegisteredKeyword) {
-  std::set<std::string> registered{"INCLUDE", "INCLUDE_PATH", "INCLUDE_PATH_RELATIVE", "END"};
+// The catalogue behind `seatfe solve --keywords` and the user guide is the registry's: every
+// keyword the reader supports, with the cards it reads; and each keyword's _TITLE and _ID
+// options reach its reader (which then asks for the cards the empty block lacks) instead of
+// being refused as unknown keywords.
+TEST(KeywordLayouts, CatalogueAndOptionsComeFromTheRegistry) {
+  std::set<std::string> registered;
   for (const char* const* k = io::supported_keywords(); *k; ++k) registered.insert(*k + 1);
   std::set<std::string> catalogued;
   for (const auto& e : io::keyword_catalogue()) {
     if (e.refused) continue;
     catalogued.insert(e.keyword);
     EXPECT_FALSE(e.cards.empty()) << e.keyword;
+    if (!e.title) continue;
+    const std::string m = error_of("*KEYWORD\n*" + e.keyword + "_TITLE\n", "t.k");
+    EXPECT_EQ(m.find("not supported"), std::string::npos) << e.keyword << ": " << m;
+    EXPECT_NE(m.find("expected"), std::string::npos) << e.keyword << ": " << m;
   }
   EXPECT_EQ(catalogued, registered);
+  EXPECT_EQ(registered.count("INCLUDE"), 1u);  // the include loader's keywords are listed too
+  for (const char* k : {"BOUNDARY_SPC_SET", "BOUNDARY_PRESCRIBED_MOTION_SET", "RIGIDWALL_PLANAR"}) {
+    const std::string m = error_of(std::string("*KEYWORD\n*") + k + "_ID\n", "t.k");
+    EXPECT_NE(m.find("the ID card"), std::string::npos) << k << ": " << m;
+  }
+  EXPECT_NE(error_of("*KEYWORD\n*NODE_TITLE\n", "t.k").find("not supported"), std::string::npos);
 }
 
 // The second layout model: every other supported keyword, each field checked.

@@ -394,8 +394,7 @@ const char* const* supported_keywords() {
   static std::vector<const char*> names;
   static std::vector<std::string> store;
   if (names.empty()) {
-    for (const auto& k : keywords::registry())
-      if (k.read) store.push_back("*" + k.name);
+    for (const auto& k : keywords::registry()) store.push_back("*" + k.name);
     for (const auto& s : store) names.push_back(s.c_str());
     names.push_back(nullptr);
   }

@@ -27,7 +27,7 @@ Model read_keyword_file(const std::string& path, const ReadOptions& options = {}
 /// Reads a deck held in memory; `name` is used in messages and to resolve *INCLUDE paths.
 Model read_keyword_string(const std::string& text, const std::string& name = "<string>",
                           const ReadOptions& options = {});
-/// The keywords the reader supports, for --help.
+/// The keywords the reader (and its include loader) supports, in name order, for --help.
 const char* const* supported_keywords();
 
 /// One keyword of the catalogue: the cards it reads and what it refuses.

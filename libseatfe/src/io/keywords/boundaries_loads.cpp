@@ -1,7 +1,8 @@
 // Boundary conditions and loads: SPCs, prescribed motions of sets and rigid bodies, body
 // loads, nodal and segment loads, initial velocities.
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -131,6 +132,59 @@ void Reader::load_segment_set(Block& b) {
     if (c.real(3) != 0.0) c.fail(3, "arrival times are not supported (AT = 0)");
     pressure_loads.push_back({pl, l});
   }
+}
+
+void write_boundaries_and_loads(const Model& m, std::ostream& out) {
+  for (const auto& s : m.spcs) {
+    auto flags = [&] {
+      return std::to_string(s.dof[0]) + "," + std::to_string(s.dof[1]) + "," +
+             std::to_string(s.dof[2]);
+    };
+    if (s.set_id) {
+      out << "*BOUNDARY_SPC_SET\n" << id(s.set_id) << ",0," << flags() << "\n";
+    } else {
+      out << "*BOUNDARY_SPC_NODE\n";
+      for (int n : s.nodes) out << id(m.node_ids[n]) << ",0," << flags() << "\n";
+    }
+  }
+  for (const auto& pm : m.motions)
+    out << "*BOUNDARY_PRESCRIBED_MOTION_SET\n"
+        << id(pm.set_id) << "," << pm.dof << "," << static_cast<int>(pm.kind) << ","
+        << id(pm.curve_id) << "," << num(pm.sf) << ",0," << num(pm.death) << "," << num(pm.birth)
+        << "\n";
+  static const char* dirs[3] = {"X", "Y", "Z"};
+  for (const auto& l : m.body_loads)
+    out << "*LOAD_BODY_" << dirs[l.direction] << "\n" << id(l.curve_id) << "," << num(l.sf) << "\n";
+  for (const auto& l : m.pressure_loads)
+    out << "*LOAD_SEGMENT_SET\n"
+        << id(l.segment_set) << "," << id(l.curve_id) << "," << num(l.sf) << "\n";
+  for (const auto& l : m.nodal_loads) {
+    if (l.set_id) {
+      out << "*LOAD_NODE_SET\n"
+          << id(l.set_id) << "," << l.dof << "," << id(l.curve_id) << "," << num(l.sf) << "\n";
+    } else {
+      out << "*LOAD_NODE_POINT\n";
+      for (int n : l.nodes)
+        out << id(m.node_ids[n]) << "," << l.dof << "," << id(l.curve_id) << "," << num(l.sf)
+            << "\n";
+    }
+  }
+}
+
+void write_rigid_motions(const Model& m, std::ostream& out) {
+  if (!m.rigid_motions.empty()) out << "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n";
+  for (const auto& rm : m.rigid_motions)
+    out << id(rm.part_id) << "," << rm.dof << "," << rm.vad << "," << id(rm.curve_id) << ","
+        << num(rm.sf) << "\n";
+}
+
+void write_initial_velocities(const Model& m, std::ostream& out) {
+  for (const auto& iv : m.initial_velocities)
+    out << "*INITIAL_VELOCITY_GENERATION\n"
+        << id(iv.part_id) << ",2," << num(iv.omega) << "," << num(iv.v.x()) << "," << num(iv.v.y())
+        << "," << num(iv.v.z()) << "\n"
+        << num(iv.centre.x()) << "," << num(iv.centre.y()) << "," << num(iv.centre.z()) << ","
+        << num(iv.axis.x()) << "," << num(iv.axis.y()) << "," << num(iv.axis.z()) << "\n";
 }
 
 std::vector<Keyword> boundaries_loads_keywords() {

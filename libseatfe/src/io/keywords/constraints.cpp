@@ -1,7 +1,8 @@
 // Constraints between bodies: extra nodes of rigid bodies, merged rigid bodies, and the
 // fluid cavities of *AIRBAG_LINEAR_FLUID.
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -46,6 +47,27 @@ void Reader::constrained_rigid_bodies(Block& b) {
     Card c(*l, b.name, k8x10, {"PIDM", "PIDS", "IFLAG"});
     if (c.integer(2) != 0) c.fail(2, "IFLAG 1 (merged inertia given) is not supported");
     raw_merges.push_back({{c.integer_required(0), c.integer_required(1)}, l});
+  }
+}
+
+void write_cavities(const Model& m, std::ostream& out) {
+  for (const auto& cv : m.cavities) {
+    out << "*AIRBAG_LINEAR_FLUID_ID\n";
+    id_card(out, cv.id, "");
+    out << id(cv.segment_set) << ",0\n" << num(cv.bulk) << "\n";
+  }
+}
+
+void write_rigid_constraints(const Model& m, std::ostream& out) {
+  if (!m.merged_rigid_bodies.empty()) out << "*CONSTRAINED_RIGID_BODIES\n";
+  for (const auto& mr : m.merged_rigid_bodies) out << id(mr.master) << "," << id(mr.slave) << "\n";
+  for (const auto& en : m.extra_nodes) {
+    if (en.set_id) {
+      out << "*CONSTRAINED_EXTRA_NODES_SET\n" << id(en.part_id) << "," << id(en.set_id) << "\n";
+    } else {
+      out << "*CONSTRAINED_EXTRA_NODES_NODE\n";
+      for (int n : en.nodes) out << id(en.part_id) << "," << id(m.node_ids[n]) << "\n";
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // Contact interfaces and rigid walls.
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -149,6 +150,64 @@ void Reader::rigidwall_geometric(Block& b, RigidWall::Shape shape, bool motion) 
     if (w.motion_dir.norm() == 0.0) c4.fail(2, "the direction (VX, VY, VZ) must not be zero");
   }
   walls.push_back({w, b.head});
+}
+
+void write_contacts(const Model& m, std::ostream& out) {
+  for (const auto& ci : m.contacts) {
+    out << "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE" << (ci.tiebreak ? "_TIEBREAK" : "") << "_ID\n";
+    id_card(out, ci.id, ci.title);
+    out << id(ci.slave.id) << "," << id(ci.master.id) << "," << static_cast<int>(ci.slave.kind)
+        << "," << static_cast<int>(ci.master.kind) << "\n"
+        << num(ci.fs) << "," << num(ci.fd) << "," << num(ci.dc) << "\n"
+        << num(ci.sfs) << "," << num(ci.sfm) << "\n";
+    if (ci.tiebreak) out << "4\n";
+    out << ci.soft << "," << num(ci.sofscl) << "\n"
+        << "0\n"  // optional card B (thickness options, unused by solids)
+        << "0," << (ci.initial == InitialPenetration::Baseline ? 1 : 0) << "\n";
+  }
+}
+
+void write_walls(const Model& m, std::ostream& out) {
+  for (const auto& w : m.rigid_walls) {
+    const bool moving = w.motion_curve != 0;
+    const auto v3 = [&](const Vec3& v) { return num(v.x()) + "," + num(v.y()) + "," + num(v.z()); };
+    if (w.shape == RigidWall::Shape::Plane) {
+      if (moving)
+        throw InputError("", "rigid wall " + id(w.id) +
+                                 ": a moving infinite plane has no "
+                                 "keyword; use a finite flat wall");
+      out << "*RIGIDWALL_PLANAR\n"
+          << id(w.node_set) << ",0,0,0,0,0," << num(w.stiffness_scale) << "\n"
+          << v3(w.tail) << "," << v3(w.head) << "," << num(w.friction >= 1.0 ? 1.0 : w.friction)
+          << "\n";
+      continue;
+    }
+    if (w.shape == RigidWall::Shape::FlatFinite && !moving &&
+        (w.friction != 0.0 || w.stiffness_scale != 1.0)) {  // the finite plane with friction
+      out << "*RIGIDWALL_PLANAR_FINITE\n"
+          << id(w.node_set) << ",0,0,0,0,0," << num(w.stiffness_scale) << "\n"
+          << v3(w.tail) << "," << v3(w.head) << "," << num(w.friction >= 1.0 ? 1.0 : w.friction)
+          << "\n"
+          << v3(w.edge) << "," << num(w.len_l) << "," << num(w.len_m) << "\n";
+      continue;
+    }
+    if (w.stiffness_scale != 1.0)
+      throw InputError("", "rigid wall " + id(w.id) +
+                               ": *RIGIDWALL_GEOMETRIC has no stiffness scale to write it in");
+    const bool sphere = w.shape == RigidWall::Shape::Sphere;
+    out << "*RIGIDWALL_GEOMETRIC_" << (sphere ? "SPHERE" : "FLAT") << (moving ? "_MOTION" : "")
+        << "\n"
+        << id(w.node_set) << "\n"
+        << v3(w.tail) << "," << v3(w.head);
+    if (w.friction != 0.0) out << "," << num(w.friction >= 1.0 ? 1.0 : w.friction);  // FRIC
+    out << "\n";
+    if (sphere)
+      out << num(w.radius) << "\n";
+    else
+      out << v3(w.edge) << "," << num(w.len_l) << "," << num(w.len_m) << "\n";
+    if (moving)
+      out << id(w.motion_curve) << "," << w.motion_kind << "," << v3(w.motion_dir) << "\n";
+  }
 }
 
 std::vector<Keyword> contacts_walls_keywords() {

@@ -1,7 +1,8 @@
 // Controls: termination, time step, damping, dynamic relaxation, the implicit switch, output
 // interval and the contact controls.
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -87,6 +88,30 @@ void Reader::control_contact(Block& b) {
   if (f < 0.0) c.fail(0, "must be >= 0");
   model.controls.contact_slsfac = f == 0.0 ? 0.1 : f;
   model.controls.contact_rwpnal = c.real(1);  // blank: 0, the constraint method (CT-12)
+}
+
+void write_controls(const Model& m, std::ostream& out) {
+  const Controls& c = m.controls;
+  out << "*CONTROL_TERMINATION\n" << num(c.end_time) << "," << c.end_cycles << "\n";
+  out << "*CONTROL_TIMESTEP\n" << num(c.dt_init) << "," << num(c.tssfac);
+  if (c.dt2ms != 0.0) out << ",0,0," << num(c.dt2ms);
+  out << "\n";
+  if (c.damping != 0.0 || c.damping_curve != 0)
+    out << "*DAMPING_GLOBAL\n" << id(c.damping_curve) << "," << num(c.damping) << "\n";
+  if (c.dynamic_relaxation)
+    out << "*CONTROL_DYNAMIC_RELAXATION\n"
+        << c.dr_check_cycles << "," << num(c.dr_tolerance) << "," << num(c.dr_factor) << ","
+        << num(c.dr_end_time) << "," << num(c.dr_tssfac) << ",0,0,1\n";
+  if (c.implicit || c.implicit_dt0 != 0.0)
+    out << "*CONTROL_IMPLICIT_GENERAL\n"
+        << (c.implicit ? 1 : 0) << "," << num(c.implicit_dt0) << "\n";
+  if (c.output_interval > 0.0) out << "*DATABASE_BINARY_D3PLOT\n" << num(c.output_interval) << "\n";
+}
+
+void write_control_contact(const Model& m, std::ostream& out) {
+  const Controls& c = m.controls;
+  if (c.contact_slsfac != 0.1 || c.contact_rwpnal != 0.0)
+    out << "*CONTROL_CONTACT\n" << num(c.contact_slsfac) << "," << num(c.contact_rwpnal) << "\n";
 }
 
 std::vector<Keyword> controls_keywords() {

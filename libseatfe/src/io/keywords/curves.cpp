@@ -1,6 +1,7 @@
 // Load curves (*DEFINE_CURVE).
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -35,6 +36,17 @@ void Reader::define_curve(Block& b) {
          "duplicate curve id " + id_str(cv.id) + " (first at " + curve_where[cv.id]->where() + ")");
   curve_where[cv.id] = b.cards[s];
   model.curves.push_back(std::move(cv));
+}
+
+void write_curves(const Model& m, std::ostream& out) {
+  for (const auto& cv : m.curves) {
+    out << (cv.title.empty() ? "*DEFINE_CURVE\n" : "*DEFINE_CURVE_TITLE\n");
+    if (!cv.title.empty()) title_line(out, cv.title);
+    out << id(cv.id) << "," << cv.sidr << "," << num(cv.sfa) << "," << num(cv.sfo) << ","
+        << num(cv.offa) << "," << num(cv.offo) << "\n";
+    for (std::size_t k = 0; k < cv.a.size(); ++k)
+      out << num(cv.a[k]) << "," << num(cv.o[k]) << "\n";
+  }
 }
 
 std::vector<Keyword> curves_keywords() {

@@ -1,7 +1,8 @@
 // The deck's own keywords: *KEYWORD, *TITLE and the parameters (*INCLUDE and *END are
 // the include loader's, deck_loader.cpp; listed here for the catalogue).
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -56,6 +57,14 @@ void Reader::parameter_expression(Block& b) {
         name, type == 'I' ? std::to_string(static_cast<Id>(std::llround(v))) : number_text(v), l);
   }
 }
+
+void write_deck_head(const Model& m, std::ostream& out) {
+  out << "*KEYWORD LONG=Y\n";
+  out << "$ written by seatfe in the long format (fields of 20 columns)\n";
+  if (!m.title.empty()) out << "*TITLE\n" << kRaw << m.title << "\n";
+}
+
+void write_deck_end(const Model&, std::ostream& out) { out << "*END\n"; }
 
 std::vector<Keyword> deck_keywords() {
   return {

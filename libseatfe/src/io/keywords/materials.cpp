@@ -1,7 +1,8 @@
 // Materials: elastic, hyperelastic rubber (Neo-Hookean), low-density foam, rigid and the
 // discrete beams' materials.
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -160,6 +161,58 @@ void Reader::mat_discrete_beam(Block& b) {
   Material m{c.integer_required(0), title, c.real(1), l};
   if (m.density < 0.0) c.fail(1, "density RO must be >= 0");
   add_material(m, b.cards[0]);
+}
+
+void write_materials(const Model& m, std::ostream& out) {
+  for (const auto& mat : m.materials) {
+    const bool t = !mat.title.empty();
+    if (const auto* le = std::get_if<LinearElastic>(&mat.law)) {
+      out << (t ? "*MAT_ELASTIC_TITLE\n" : "*MAT_ELASTIC\n");
+      if (t) title_line(out, mat.title);
+      out << id(mat.id) << "," << num(mat.density) << "," << num(le->E) << "," << num(le->nu)
+          << "\n";
+    } else if (const auto* nh = std::get_if<NeoHookean>(&mat.law)) {
+      if (nh->form != NeoHookean::Form::Decoupled)
+        throw InputError("", "material " + id(mat.id) +
+                                 ": the logarithmic Neo-Hookean form has no LS-DYNA keyword");
+      out << (t ? "*MAT_HYPERELASTIC_RUBBER_TITLE\n" : "*MAT_HYPERELASTIC_RUBBER\n");
+      if (t) title_line(out, mat.title);
+      out << id(mat.id) << "," << num(mat.density) << "," << num(nh->pr) << ",0\n"
+          << num(nh->c10) << "\n";
+    } else if (const auto* db = std::get_if<LinearDiscreteBeam>(&mat.law)) {
+      if (std::any_of(db->curve.begin(), db->curve.end(), [](Id cid) { return cid != 0; })) {
+        out << (t ? "*MAT_NONLINEAR_ELASTIC_DISCRETE_BEAM_TITLE\n"
+                  : "*MAT_NONLINEAR_ELASTIC_DISCRETE_BEAM\n");
+        if (t) title_line(out, mat.title);
+        out << id(mat.id) << "," << num(mat.density);
+        for (Id cid : db->curve) out << "," << id(cid);
+        out << "\n";
+        continue;
+      }
+      out << (t ? "*MAT_LINEAR_ELASTIC_DISCRETE_BEAM_TITLE\n"
+                : "*MAT_LINEAR_ELASTIC_DISCRETE_BEAM\n");
+      if (t) title_line(out, mat.title);
+      const auto v = [&](const Vec3& a) {
+        return num(a.x()) + "," + num(a.y()) + "," + num(a.z());
+      };
+      out << id(mat.id) << "," << num(mat.density) << "," << v(db->tk) << "," << v(db->rk) << "\n"
+          << v(db->td) << "," << v(db->rd) << "\n";
+    } else if (const auto* rm = std::get_if<RigidMaterial>(&mat.law)) {
+      out << (t ? "*MAT_RIGID_TITLE\n" : "*MAT_RIGID\n");
+      if (t) title_line(out, mat.title);
+      out << id(mat.id) << "," << num(mat.density) << "," << num(rm->E) << "," << num(rm->nu)
+          << "\n"
+          << rm->cmo << "," << rm->con1 << "," << rm->con2 << "\n";
+    } else {
+      const auto& f = std::get<LowDensityFoam>(mat.law);
+      out << (t ? "*MAT_LOW_DENSITY_FOAM_TITLE\n" : "*MAT_LOW_DENSITY_FOAM\n");
+      if (t) title_line(out, mat.title);
+      out << id(mat.id) << "," << num(mat.density) << "," << num(f.E) << "," << id(f.curve_id)
+          << "," << num(f.tc) << "," << num(f.hu) << "," << num(f.beta) << "," << num(f.damp)
+          << "\n"
+          << num(f.shape) << "\n";
+    }
+  }
 }
 
 std::vector<Keyword> materials_keywords() {

@@ -1,6 +1,7 @@
 // Nodes and elements: *NODE, *ELEMENT_SOLID, *ELEMENT_SHELL, *ELEMENT_BEAM.
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -86,6 +87,42 @@ void Reader::element_beam(Block& b) {
     raw_beams.push_back({c.integer_required(0), c.integer_required(1), c.integer_required(2),
                          c.integer_required(3), l});
   }
+}
+
+void write_nodes(const Model& m, std::ostream& out) {
+  out << "*NODE\n";
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    out << id(m.node_ids[i]) << "," << num(m.coords[i].x()) << "," << num(m.coords[i].y()) << ","
+        << num(m.coords[i].z()) << "\n";
+}
+
+void write_solids(const Model& m, std::ostream& out) {
+  out << "*ELEMENT_SOLID\n";
+  for (const auto& b : m.blocks) {
+    const int npe = nodes_per_element(b.type);
+    for (std::size_t e = 0; e < b.size(); ++e) {
+      out << id(b.element_ids[e]) << "," << id(b.part_id);
+      for (int q = 0; q < 8; ++q)
+        out << "," << id(m.node_ids[b.connectivity[e * npe + std::min(q, npe - 1)]]);
+      out << "\n";
+    }
+  }
+}
+
+void write_shells(const Model& m, std::ostream& out) {
+  if (!m.shells.empty()) out << "*ELEMENT_SHELL\n";
+  for (const auto& se : m.shells) {
+    out << id(se.id) << "," << id(se.part_id);
+    for (int q = 0; q < 4; ++q) out << "," << id(q < se.nn ? m.node_ids[se.nodes[q]] : 0);
+    out << "\n";
+  }
+}
+
+void write_beams(const Model& m, std::ostream& out) {
+  if (!m.beams.empty()) out << "*ELEMENT_BEAM\n";
+  for (const auto& be : m.beams)
+    out << id(be.id) << "," << id(be.part_id) << "," << id(m.node_ids[be.n1]) << ","
+        << id(m.node_ids[be.n2]) << "\n";
 }
 
 std::vector<Keyword> nodes_elements_keywords() {

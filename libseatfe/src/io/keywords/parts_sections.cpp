@@ -1,7 +1,8 @@
 // Parts and sections: *PART, *PART_INERTIA, *PART_CONTACT, *HOURGLASS, the solid, shell and
 // beam sections.
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -192,6 +193,35 @@ void Reader::section_shell(Block& b) {
   }
   if (b.cards.size() % 2 != 0)
     fail(b.cards.back(), "*SECTION_SHELL: card 2 (T1 T2 T3 T4) missing (truncated keyword)");
+}
+
+void write_sections(const Model& m, std::ostream& out) {
+  for (const auto& s : m.sections) {
+    if (s.shell) {
+      out << "*SECTION_SHELL\n" << id(s.id) << "," << s.elform << "\n" << num(s.thickness) << "\n";
+      continue;
+    }
+    out << (s.beam ? "*SECTION_BEAM\n" : "*SECTION_SOLID\n") << id(s.id) << "," << s.elform << "\n";
+  }
+  for (const auto& h : m.hourglasses)
+    out << "*HOURGLASS\n" << id(h.id) << "," << h.ihq << "," << num(h.qm) << "\n";
+}
+
+void write_parts(const Model& m, std::ostream& out) {
+  for (const auto& p : m.parts) {
+    out << (p.inertia ? "*PART_INERTIA\n" : "*PART\n") << kRaw << p.title << "\n"
+        << id(p.id) << "," << id(p.section_id) << "," << id(p.material_id);
+    if (p.hourglass_id) out << ",0," << id(p.hourglass_id);  // EOSID, HGID
+    out << "\n";
+    if (p.inertia) {
+      const GivenInertia& g = *p.inertia;
+      const Mat3& I = g.inertia;
+      out << num(g.xc.x()) << "," << num(g.xc.y()) << "," << num(g.xc.z()) << "," << num(g.mass)
+          << ",0,0\n"
+          << num(I(0, 0)) << "," << num(I(0, 1)) << "," << num(I(0, 2)) << "," << num(I(1, 1))
+          << "," << num(I(1, 2)) << "," << num(I(2, 2)) << "\n0,0,0,0,0,0\n";
+    }
+  }
 }
 
 std::vector<Keyword> parts_sections_keywords() {

@@ -1,7 +1,8 @@
 // Node, part and segment sets (lists, ranges, unions and general sets; set_definitions.hpp
 // resolves them at the end of the read).
-// Each keyword: its reading (Reader::...), the cards it reads and what it refuses (the user
-// guide's table), its options. Registered by name in registry.cpp.
+// Each keyword: its reading (Reader::...), its writing (write_...), the cards it reads and what
+// it refuses (the user guide's table), its options. Registered by name in registry.cpp.
+#include "io/keywords/card_writer.hpp"
 #include "io/keywords/reader.hpp"
 #include "io/keywords/registry.hpp"
 
@@ -117,6 +118,37 @@ void Reader::set_segment(Block& b) {
   }
   if (set.segments.empty()) fail(b.head, "*SET_SEGMENT " + id_str(set.id) + " has no segments");
   segment_sets.push_back(std::move(set));
+}
+
+void write_node_sets(const Model& m, std::ostream& out) {
+  for (const auto& s : m.node_sets) {
+    out << (s.title.empty() ? "*SET_NODE_LIST\n" : "*SET_NODE_LIST_TITLE\n");
+    if (!s.title.empty()) title_line(out, s.title);
+    out << id(s.id) << "\n";
+    for (std::size_t k = 0; k < s.nodes.size(); ++k)
+      out << id(m.node_ids[s.nodes[k]]) << ((k % 8 == 7 || k + 1 == s.nodes.size()) ? "\n" : ",");
+  }
+}
+
+void write_segment_sets(const Model& m, std::ostream& out) {
+  for (const auto& ss : m.segment_sets) {
+    out << (ss.title.empty() ? "*SET_SEGMENT\n" : "*SET_SEGMENT_TITLE\n");
+    if (!ss.title.empty()) title_line(out, ss.title);
+    out << id(ss.id) << "\n";
+    for (const auto& seg : ss.segments)
+      out << id(m.node_ids[seg[0]]) << "," << id(m.node_ids[seg[1]]) << ","
+          << id(m.node_ids[seg[2]]) << "," << id(m.node_ids[seg[3]]) << "\n";
+  }
+}
+
+void write_part_sets(const Model& m, std::ostream& out) {
+  for (const auto& ps : m.part_sets) {
+    out << (ps.title.empty() ? "*SET_PART_LIST\n" : "*SET_PART_LIST_TITLE\n");
+    if (!ps.title.empty()) title_line(out, ps.title);
+    out << id(ps.id) << "\n";
+    for (std::size_t k = 0; k < ps.parts.size(); ++k)
+      out << id(ps.parts[k]) << ((k % 8 == 7 || k + 1 == ps.parts.size()) ? "\n" : ",");
+  }
 }
 
 std::vector<Keyword> sets_keywords() {
