@@ -17,3 +17,16 @@ endif()
 add_executable(bench_study study_cost.cpp)
 target_link_libraries(bench_study PRIVATE seatfe::seatfe seatfe_warnings)
 target_compile_definitions(bench_study PRIVATE SEATFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the multigrid comparison with hypre's BoomerAMG (Debian's hypre is built with MPI: the
+# program starts MPI for it); built where hypre and MPI are found
+find_package(MPI COMPONENTS C CXX)
+find_library(HYPRE_LIBRARY HYPRE)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+if(MPI_C_FOUND AND MPI_CXX_FOUND AND HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR)
+  add_executable(bench_multigrid multigrid_cost.cpp)
+  target_include_directories(bench_multigrid PRIVATE ${PROJECT_SOURCE_DIR}/libseatfe/src)
+  target_include_directories(bench_multigrid SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
+  target_link_libraries(bench_multigrid PRIVATE seatfe::seatfe OpenMP::OpenMP_CXX MPI::MPI_C MPI::MPI_CXX
+    ${HYPRE_LIBRARY} seatfe_warnings)
+  target_compile_definitions(bench_multigrid PRIVATE SEATFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PKGS=(libeigen3-dev liblcm-dev liblcm-bin liblcm-java libsundials-dev libembree-dev libcgal-dev
   libgtest-dev libgmock-dev libbenchmark-dev ninja-build cmake libgmp-dev libmpfr-dev
-  libboost-dev libsuitesparse-dev libopenblas-dev liblapack-dev zlib1g-dev libpng-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libopenmpi-dev openmpi-bin pkg-config g++ make python3
+  libboost-dev libsuitesparse-dev libopenblas-dev liblapack-dev zlib1g-dev libpng-dev libhypre-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libopenmpi-dev openmpi-bin pkg-config g++ make python3
   python3-venv clang-format clang libclang-rt-14-dev default-jdk-headless libjchart2d-java)
 SUDO=""
 if [ "$(id -u)" != "0" ]; then SUDO="sudo"; fi
