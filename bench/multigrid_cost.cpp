@@ -195,7 +195,8 @@ Result boomeramg_on(const System& s, const Vec& b, const Vec& u, Amg variant) {
   HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &ij);
   HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
   std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) sizes[i] = static_cast<HYPRE_Int>(A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i]);
+  for (int i = 0; i < n; ++i)
+    sizes[i] = static_cast<HYPRE_Int>(A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i]);
   HYPRE_IJMatrixSetRowSizes(ij, sizes.data());
   HYPRE_IJMatrixInitialize(ij);
   for (int i = 0; i < n; ++i) {
@@ -228,8 +229,8 @@ Result boomeramg_on(const System& s, const Vec& b, const Vec& u, Amg variant) {
   auto* dof_func = static_cast<HYPRE_Int*>(std::malloc(sizeof(HYPRE_Int) * std::size_t(n)));
   for (int i = 0; i < n; ++i) dof_func[i] = s.component[i];
   HYPRE_BoomerAMGSetDofFunc(amg, dof_func);  // hypre frees it with the solver
-  HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
-  HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
+  HYPRE_BoomerAMGSetCoarsenType(amg, 10);    // HMIS
+  HYPRE_BoomerAMGSetInterpType(amg, 6);      // extended+i
   HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
   std::vector<HYPRE_IJVector> modes_ij;
   std::vector<HYPRE_ParVector> modes;
@@ -241,7 +242,8 @@ Result boomeramg_on(const System& s, const Vec& b, const Vec& u, Amg variant) {
     // the three rotations about the centroid (the translations are in the interpolation
     // already): hypre's interpolation vectors
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int q = 0; q < n; ++q) c += Eigen::Map<const Eigen::Vector3d>(&s.xyz[3 * std::size_t(s.node[q])]);
+    for (int q = 0; q < n; ++q)
+      c += Eigen::Map<const Eigen::Vector3d>(&s.xyz[3 * std::size_t(s.node[q])]);
     c /= n;
     for (int axis = 0; axis < 3; ++axis) {
       Vec mode(n);
@@ -268,7 +270,7 @@ Result boomeramg_on(const System& s, const Vec& b, const Vec& u, Amg variant) {
                       reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
   HYPRE_ParCSRPCGSetup(pcg, par, pb, px);
   r.setup = now() - t0;  // the matrix's copy into hypre included
-  r.levels = 0;  // hypre 2.26 has no getter for the number of levels: printed as -
+  r.levels = 0;          // hypre 2.26 has no getter for the number of levels: printed as -
   t0 = now();
   HYPRE_ParCSRPCGSolve(pcg, par, pb, px);
   r.solve = now() - t0;
@@ -300,11 +302,12 @@ Result with_boomeramg(const System& s, const Vec& b, const Vec& u, Amg variant) 
   return boomeramg_on(w.s, bw, uw, variant);
 }
 
-void row(const std::string& machine, const System& s, const char* pc, const Result& r, int threads) {
+void row(const std::string& machine, const System& s, const char* pc, const Result& r,
+         int threads) {
   const std::string levels = r.levels > 0 ? std::to_string(r.levels) : "-";
-  std::printf("| %s | %s | %ld | %d | %s | %s | %.2f | %d | %.2f | %.2f | %.1e |\n", machine.c_str(),
-              s.name.c_str(), static_cast<long>(s.K.rows()), threads, pc, levels.c_str(), r.setup,
-              r.iterations, r.solve, r.setup + r.solve, r.error);
+  std::printf("| %s | %s | %ld | %d | %s | %s | %.2f | %d | %.2f | %.2f | %.1e |\n",
+              machine.c_str(), s.name.c_str(), static_cast<long>(s.K.rows()), threads, pc,
+              levels.c_str(), r.setup, r.iterations, r.solve, r.setup + r.solve, r.error);
   if (!r.ok) std::printf("(%s did not reach the tolerance on %s)\n", pc, s.name.c_str());
   std::fflush(stdout);
 }
@@ -323,8 +326,8 @@ int main(int argc, char** argv) {
   omp_set_num_threads(threads);
   const std::string machine = bench::cpu_name();
   std::vector<System> systems;
-  for (const bench::Level& L : {bench::Level{24, 24, 12}, bench::Level{38, 38, 19},
-                                bench::Level{48, 48, 24}}) {
+  for (const bench::Level& L :
+       {bench::Level{24, 24, 12}, bench::Level{38, 38, 19}, bench::Level{48, 48, 24}}) {
     BoxGrid g;
     const Model m = bench::block_model(L, g);
     systems.push_back(tangent_of(m, "peer block " + std::to_string(L.nx) + "x" +
@@ -332,9 +335,11 @@ int main(int argc, char** argv) {
   }
   if (body) {
     study::SeatingCase c = study::case_from_angles(
-        0.0, 100.0, 1.74, 80.0, std::string(SEATFE_SOURCE_DIR) + "/data/foam/seat_foam_estimated.csv");
+        0.0, 100.0, 1.74, 80.0,
+        std::string(SEATFE_SOURCE_DIR) + "/data/foam/seat_foam_estimated.csv");
     study::use_coarse_body(c);
-    study::apply_calibration(std::string(SEATFE_SOURCE_DIR) + "/data/calibration/seatfe_calibration.toml", c);
+    study::apply_calibration(
+        std::string(SEATFE_SOURCE_DIR) + "/data/calibration/seatfe_calibration.toml", c);
     const study::SeatingModel sm = study::build_seating_model(c);
     systems.push_back(tangent_of(sm.model, "coarse seated body SPA0"));
   }
@@ -342,8 +347,7 @@ int main(int argc, char** argv) {
     const Vec u = exact_solution(s);
     const Vec b = s.K * u;
     row(machine, s, "smoothed aggregation (seatfe)", with_smoothed_aggregation(s, b, u), threads);
-    row(machine, s, "BoomerAMG, unknown approach", with_boomeramg(s, b, u, Amg::Unknown),
-        threads);
+    row(machine, s, "BoomerAMG, unknown approach", with_boomeramg(s, b, u, Amg::Unknown), threads);
     row(machine, s, "BoomerAMG, nodal with rigid-body modes",
         with_boomeramg(s, b, u, Amg::NodalRigidModes), threads);
   }

@@ -1,5 +1,6 @@
 # Command-line tools on top of libseatfe; LCM (the live publisher) is linked here only.
 add_executable(seatfe_cli
+  options.cpp
   main.cpp
   data_dir.cpp
   message_check.cpp

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "options.hpp"
 #include "tcpq_hub.hpp"
 
 namespace seatfe::cli {
@@ -18,22 +18,6 @@ std::atomic<bool> g_stop{false};
 
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-void help() {
-  std::printf(
-      "usage: seatfe hub [--port N] [--port-file FILE] [--quiet]\n\n"
-      "Relays LCM messages between processes that open tcpq://127.0.0.1:PORT (seatfe run,\n"
-      "solve and replay --lcm, seatfe compare, the dashboard, any LCM 1.3+ program). Listens\n"
-      "on 127.0.0.1 only; nothing outside this machine can connect. Runs until SIGINT or\n"
-      "SIGTERM, then prints what it relayed.\n\n"
-      "options:\n"
-      "  --port N          TCP port (default 7700; 0: a free port, printed and written to\n"
-      "                    --port-file)\n"
-      "  --port-file FILE  write the port there once listening (for scripts and tests)\n"
-      "  --max-queue MB    a client's unsent bytes at most (default 512): one that stops\n"
-      "                    reading is closed there, the others are not held up\n"
-      "  --quiet           no line per connection summary at the end\n");
-}
-
 }  // namespace
 
 int hub_command(const std::vector<std::string>& args) {
@@ -41,31 +25,30 @@ int hub_command(const std::vector<std::string>& args) {
   long max_queue_mb = 512;
   std::string port_file;
   bool quiet = false;
-  try {
-    for (Args in(args); in.more();) {
-      const std::string& a = in.take();
-      if (a == "--help" || a == "-h") {
-        help();
-        return kOk;
-      } else if (a == "--port") {
-        port = static_cast<int>(in.integer("a port number", 0, 65535));
-      } else if (a == "--max-queue") {
-        max_queue_mb = in.integer("a size in MB", 1, 1 << 20);
-      } else if (a == "--port-file") {
-        port_file = in.value("a file");
-      } else if (a == "--quiet") {
-        quiet = true;
-      } else {
-        throw std::invalid_argument("unknown option " + a +
-                                    (a == "--bind" || a == "--host"
-                                         ? " (the hub listens on 127.0.0.1 only, by design)"
-                                         : ""));
-      }
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "seatfe hub: %s (seatfe hub --help)\n", e.what());
-    return kUsage;
-  }
+  const auto app =
+      make_app("seatfe hub",
+               "Relays LCM messages between processes that open tcpq://127.0.0.1:PORT "
+               "(seatfe run, solve and replay --lcm, seatfe compare, the dashboard, any "
+               "LCM 1.3+ program). Listens on 127.0.0.1 only; nothing outside this "
+               "machine can connect. Runs until SIGINT or SIGTERM, then prints what it "
+               "relayed.");
+  app->add_option("--port", port, "TCP port (0: a free port, printed and written to --port-file)")
+      ->check(whole_in(0, 65535))
+      ->type_name("N");
+  app->add_option("--port-file", port_file,
+                  "write the port there once listening (for scripts and tests)")
+      ->type_name("FILE");
+  app->add_option("--max-queue", max_queue_mb,
+                  "a client's unsent bytes at most, MB: one that stops reading is closed there, "
+                  "the others are not held up")
+      ->check(whole_in(1, 1L << 20))
+      ->type_name("MB");
+  app->add_flag("--quiet", quiet, "no summary of the connections at the end");
+  app->footer("The hub listens on 127.0.0.1 only, by design: it has no --bind or --host.");
+  const auto hint = [](const std::string& a) -> std::string {
+    return a == "--bind" || a == "--host" ? "the hub listens on 127.0.0.1 only, by design" : "";
+  };
+  if (const int code = parse(*app, args, hint); code >= 0) return code;
   try {
     TcpqHub hub(port, static_cast<std::size_t>(max_queue_mb) << 20);
     std::signal(SIGINT, on_signal);

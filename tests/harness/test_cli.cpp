@@ -146,7 +146,7 @@ TEST(Cli, SweepPublishesAStreamPerCaseAndOneForTheSweep) {
 TEST(Cli, OptionValuesAreReadWhole) {
   const auto port = run("hub --port 17712x");
   EXPECT_EQ(port.code, 1);
-  EXPECT_NE(port.out.find("--port: expected a port number (0 to 65535), got '17712x'"),
+  EXPECT_NE(port.out.find("--port: expected a whole number from 0 to 65535, got '17712x'"),
             std::string::npos)
       << port.out;
   const auto word = run("hub --port abc");

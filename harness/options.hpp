@@ -1,0 +1,38 @@
+#pragma once
+// The commands' command lines through CLI11: each command declares its options (the variable
+// each sets, what it takes, one line of help) on a CLI::App; parse() prints the generated help
+// for --help and turns any error into one line naming the option and what it got, with the
+// usage exit code. Numbers must be finite and whole (CLI11 reads "inf" and "nan" as numbers).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace seatfe::cli {
+
+/// A number that is finite (the whole text of it).
+CLI::Validator finite();
+/// A whole number in [lo, hi].
+CLI::Validator whole_in(long lo, long hi);
+/// A finite number in [lo, hi].
+CLI::Validator finite_in(double lo, double hi);
+
+/// A command's App: its name ("seatfe run"), a description, the help flag, the layout.
+std::unique_ptr<CLI::App> make_app(const std::string& command, const std::string& description);
+
+/// Parses `args` (the command's own, without its name). Returns -1 to go on, else the exit
+/// code: 0 after --help (the help printed on stdout), kUsage after an error (the message on
+/// stderr, naming the command and pointing at --help).
+/// `hint`: what to add to the message of an unknown option (may be empty).
+int parse(CLI::App& app, const std::vector<std::string>& args,
+          const std::function<std::string(const std::string&)>& hint = {});
+
+/// The options that publish over LCM (run and solve): --lcm URL, --lcm-rate HZ, --lcm-log FILE.
+struct LcmOptions {
+  std::string url, log;
+  double rate_hz = 10.0;
+};
+void add_lcm_options(CLI::App& app, LcmOptions& o);
+
+}  // namespace seatfe::cli
