@@ -20,6 +20,7 @@
 #include "frame_messages.hpp"
 #include "lcm_publisher.hpp"
 #include "message_check.hpp"
+#include "options.hpp"
 #include "seatfe_lcm/comparison_result.hpp"
 #include "seatfe_lcm/force_frame.hpp"
 #include "seatfe_lcm/metrics_frame.hpp"
@@ -147,39 +148,25 @@ int compare_command(const std::vector<std::string>& args) {
   std::string url, out;
   double seconds = 10.0;
   bool quiet = false;
-  try {
-    for (Args in(args); in.more();) {
-      const std::string& a = in.take();
-      if (a == "--help" || a == "-h") {
-        std::printf(
-            "usage: seatfe compare --lcm URL [--out URL] [--for SECONDS] [--quiet]\n\n"
-            "Pairs SEATFE_FORCES_SIM / _EXP and SEATFE_METRICS_SIM / _EXP by configuration and\n"
-            "prints and publishes D and D %% (SEATFE_COMPARISON, on --out, default the input).\n"
-            "A file:// input is read to its end, as fast as it can (?speed=1 in the URL: at the\n"
-            "recorded pace); otherwise it listens for SECONDS (default 10). SIGINT or SIGTERM\n"
-            "stops it with its summary.\n");
-        return kOk;
-      } else if (a == "--lcm") {
-        url = in.value("a URL");
-      } else if (a == "--out") {
-        out = in.value("a URL");
-      } else if (a == "--for") {
-        seconds = in.number("seconds");
-      } else if (a == "--quiet") {
-        quiet = true;
-      } else {
-        throw std::invalid_argument("unknown option " + a);
-      }
-    }
-    if (url.empty()) throw std::invalid_argument("--lcm URL is required");
-    for (const std::string& u : {url, out.empty() ? url : out}) {
-      const std::string why = check_lcm_url(u);
-      if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "seatfe compare: %s (seatfe compare --help)\n", e.what());
-    return kUsage;
-  }
+  const auto app = make_app(
+      "seatfe compare",
+      "Pairs SEATFE_FORCES_SIM / _EXP and SEATFE_METRICS_SIM / _EXP by configuration and prints "
+      "and publishes D and D % (SEATFE_COMPARISON). A file:// input is read to its end, as fast "
+      "as it can (?speed=1 in the URL: at the recorded pace); otherwise it listens for SECONDS. "
+      "SIGINT or SIGTERM stops it with its summary.");
+  const CLI::Validator lcm_url([](std::string& u) { return check_lcm_url(u); }, "");
+  app->add_option("--lcm", url, "the LCM URL to read (loopback only)")
+      ->required()
+      ->check(lcm_url)
+      ->type_name("URL");
+  app->add_option("--out", out, "where to publish the comparison (default: the input)")
+      ->check(lcm_url)
+      ->type_name("URL");
+  app->add_option("--for", seconds, "how long to listen on a live URL, s")
+      ->check(finite_in(0.0, 1e9))
+      ->type_name("SECONDS");
+  app->add_flag("--quiet", quiet, "no line per comparison, only the summary");
+  if (const int code = parse(*app, args); code >= 0) return code;
   for (const std::string& u : {url, out.empty() ? url : out})
     if (const std::string why = reach_lcm_url(u); !why.empty()) {
       std::fprintf(stderr, "seatfe compare: %s\n", why.c_str());

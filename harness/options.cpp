@@ -24,8 +24,7 @@ CLI::Validator whole_in(long lo, long hi) {
       [lo, hi](std::string& s) -> std::string {
         long n = 0;
         const auto r = std::from_chars(s.data(), s.data() + s.size(), n);
-        if (!s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size() && n >= lo &&
-            n <= hi)
+        if (!s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size() && n >= lo && n <= hi)
           return "";
         return "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
                ", got '" + s + "'";
@@ -87,17 +86,19 @@ class Help : public CLI::Formatter {
     std::string head = "  " + o->get_name();
     if (o->get_expected_max() != 0) head += " " + o->get_type_name();
     std::string desc = o->get_description();
+    if (o->get_required()) desc += " (required)";
     if (o->get_expected_max() != 0 && !o->get_default_str().empty())
       desc += " (default " + o->get_default_str() + ")";
-    if (head.size() + 1 > kColumn) return head + "\n" + std::string(kColumn, ' ') + wrapped(desc, kColumn, kColumn) + "\n";
+    if (head.size() + 1 > kColumn)
+      return head + "\n" + std::string(kColumn, ' ') + wrapped(desc, kColumn, kColumn) + "\n";
     return head + std::string(kColumn - head.size(), ' ') + wrapped(desc, kColumn, kColumn) + "\n";
   }
   std::string make_help(const CLI::App* app, std::string name, CLI::AppFormatMode) const override {
-    return make_usage(app, name) + make_description(app) + make_groups(app, CLI::AppFormatMode::Normal) +
-           make_footer(app);
+    return make_usage(app, name) + make_description(app) +
+           make_groups(app, CLI::AppFormatMode::Normal) + make_footer(app);
   }
-  std::string make_group(std::string, bool positional, std::vector<const CLI::Option*> opts)
-      const override {
+  std::string make_group(std::string, bool positional,
+                         std::vector<const CLI::Option*> opts) const override {
     std::string out = positional ? "" : "options:\n";
     for (const CLI::Option* o : opts) out += make_option(o, positional);
     return out;
@@ -144,8 +145,7 @@ void add_lcm_options(CLI::App& app, LcmOptions& o) {
   app.add_option("--lcm", o.url,
                  "publish live over LCM; loopback only: memq://, file://LOG?mode=w, "
                  "tcpq://127.0.0.1:PORT")
-      ->check(CLI::Validator(
-          [](std::string& u) { return check_lcm_url(u); }, ""));
+      ->check(CLI::Validator([](std::string& u) { return check_lcm_url(u); }, ""));
   app.add_option("--lcm-rate", o.rate_hz, "status messages per second at most")
       ->check(finite_in(1e-6, 1e9));
   app.add_option("--lcm-log", o.log,

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "exit_codes.hpp"
+#include "options.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/generate/seat.hpp"
 #include "seatfe/io/foam_curve_file.hpp"
@@ -17,22 +18,6 @@
 namespace seatfe::cli {
 
 namespace {
-
-void help() {
-  std::printf(
-      "usage: seatfe seat --out DECK [options]\n\n"
-      "Builds the experiment's reconfigurable seat (seat pan and backrest foam cushions on fixed\n"
-      "plates, a rigid foot support) and writes it as an LS-DYNA keyword deck. Prints each\n"
-      "support's local frame and pressure-mat placement.\n\n"
-      "options:\n"
-      "  --out DECK        the deck to write (required)\n"
-      "  --spa DEG         seat pan angle, front edge raised (default 0)\n"
-      "  --sp2ba DEG       seat pan to backrest angle (default 100)\n"
-      "  --foam CSV        foam curve (default data/foam/seat_foam_estimated.csv)\n"
-      "  --pan-length MM   seat pan cushion length (default 609.6)\n"
-      "  --foot X,Z,DEG    foot support centre forward of and above the seat reference point,\n"
-      "                    and its angle (default 800,-450,0)\n");
-}
 
 std::vector<double> numbers(const std::string& s, std::size_t n, const std::string& opt) {
   std::vector<double> v;
@@ -53,35 +38,38 @@ std::vector<double> numbers(const std::string& s, std::size_t n, const std::stri
 int seat_command(const std::vector<std::string>& args) {
   std::string out, foam = default_data_dir() + "/foam/seat_foam_estimated.csv";
   generate::SeatSpec spec;
-  try {
-    for (Args in(args); in.more();) {
-      const std::string& a = in.take();
-      if (a == "--help" || a == "-h") {
-        help();
-        return kOk;
-      } else if (a == "--out") {
-        out = in.value("a file");
-      } else if (a == "--spa") {
-        spec.spa_deg = in.number("an angle");
-      } else if (a == "--sp2ba") {
-        spec.sp2ba_deg = in.number("an angle");
-      } else if (a == "--foam") {
-        foam = in.value("a CSV file");
-      } else if (a == "--pan-length") {
-        spec.seat_pan->length = in.number("a length");
-      } else if (a == "--foot") {
-        const auto v = numbers(in.value("X,Z,DEG"), 3, a);
-        spec.foot_support->x = v[0];
-        spec.foot_support->z = v[1];
-        spec.foot_support->angle_deg = v[2];
-      } else {
-        throw std::invalid_argument("unknown option " + a);
-      }
+  std::string foot;
+  const auto app = make_app("seatfe seat",
+                            "Builds the experiment's reconfigurable seat (seat pan and backrest "
+                            "foam cushions on fixed plates, a rigid foot support) and writes it "
+                            "as an LS-DYNA keyword deck. Prints each support's local frame and "
+                            "pressure-mat placement.");
+  app->add_option("--out", out, "the deck to write")->required()->type_name("DECK");
+  app->add_option("--spa", spec.spa_deg, "seat pan angle, front edge raised, deg")
+      ->check(finite())
+      ->type_name("DEG");
+  app->add_option("--sp2ba", spec.sp2ba_deg, "seat pan to backrest angle, deg")
+      ->check(finite())
+      ->type_name("DEG");
+  app->add_option("--foam", foam, "the foam curve")->type_name("CSV");
+  app->add_option("--pan-length", spec.seat_pan->length, "seat pan cushion length, mm")
+      ->check(finite())
+      ->type_name("MM");
+  app->add_option("--foot", foot,
+                  "foot support centre forward of and above the seat reference point, mm, and "
+                  "its angle, deg (default 800,-450,0)")
+      ->type_name("X,Z,DEG");
+  if (const int code = parse(*app, args); code >= 0) return code;
+  if (!foot.empty()) {
+    try {
+      const auto v = numbers(foot, 3, "--foot");
+      spec.foot_support->x = v[0];
+      spec.foot_support->z = v[1];
+      spec.foot_support->angle_deg = v[2];
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "seatfe seat: %s (seatfe seat --help)\n", e.what());
+      return kUsage;
     }
-    if (out.empty()) throw std::invalid_argument("--out DECK is required");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "seatfe seat: %s (seatfe seat --help)\n", e.what());
-    return kUsage;
   }
   Model m;
   generate::Seat seat;
