@@ -97,9 +97,9 @@ class Help : public CLI::Formatter {
     return make_usage(app, name) + make_description(app) +
            make_groups(app, CLI::AppFormatMode::Normal) + make_footer(app);
   }
-  std::string make_group(std::string, bool positional,
+  std::string make_group(std::string group, bool positional,
                          std::vector<const CLI::Option*> opts) const override {
-    std::string out = positional ? "" : "options:\n";
+    std::string out = positional ? "" : (group == "Options" ? "options" : group) + ":\n";
     for (const CLI::Option* o : opts) out += make_option(o, positional);
     return out;
   }

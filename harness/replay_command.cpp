@@ -15,43 +15,14 @@
 #include "exit_codes.hpp"
 #include "frame_messages.hpp"
 #include "lcm_publisher.hpp"
+#include "options.hpp"
 #include "seatfe/io/experiment_tables.hpp"
 #include "seatfe/io/xsensor_reader.hpp"
 #include "seatfe/measure/frame.hpp"
 
 namespace seatfe::cli {
 
-namespace {
-
-void help() {
-  std::printf(
-      "usage: seatfe replay --lcm URL [options]\n\n"
-      "Publishes the measured support forces (force_frame on SEATFE_FORCES_EXP, global and local\n"
-      "frames, sums, body weight) and pressure metrics (metrics_frame on SEATFE_METRICS_EXP),\n"
-      "one pair per configuration.\n\n"
-      "options:\n"
-      "  --lcm URL         loopback transport: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT\n"
-      "  --forces CSV      default data/experiments/experiment_forces.csv\n"
-      "  --pressure CSV    default data/experiments/experiment_pressure.csv\n"
-      "  --rate HZ         configurations per second (default 0: as fast as possible)\n"
-      "  --loop N          publish the tables N times (default 1)\n"
-      "  --trial ID        trial id in the messages (default: measured)\n\n"
-      "recorded pressure maps (instead of the tables):\n"
-      "  --map FILE        an XSENSOR export (text or PRO 7 CSV): every frame is published as a\n"
-      "                    pressure_frame on SEATFE_PRESSURE_EXP with its metrics (CA, PP, MP,\n"
-      "                    P_I..P_IV for the seat pan) on SEATFE_METRICS_EXP\n"
-      "  --support SB|SP   which cushion the mat lay on (default SP)\n"
-      "  --normal-force N  the load cells' normal force on that support: each map is corrected\n"
-      "                    by f_corr = N / integrated pressure (Zemp et al. 2016), reported as\n"
-      "                    fcorr_SB / fcorr_SP\n"
-      "  --config NAME     configuration name of the map frames (default: recorded)\n\n"
-      "a recorded LCM log (a simulation's `--lcm file://LOG?mode=w`, or lcm-logger's):\n"
-      "  --log FILE        every event of the log is published again on its channel\n"
-      "  --speed X         1: the log's own timing, 2: twice as fast, 0 (default): as fast as\n"
-      "                    possible\n");
-}
-
-}  // namespace
+namespace {}  // namespace
 
 namespace {
 
@@ -159,51 +130,62 @@ int replay_command(const std::vector<std::string>& args) {
   std::string map_file, log_file, support = "SP", config = "recorded";
   double speed = 0.0;
   double normal_force = 0.0;
-  try {
-    for (Args in(args); in.more();) {
-      const std::string& a = in.take();
-      if (a == "--help" || a == "-h") {
-        help();
-        return kOk;
-      } else if (a == "--lcm") {
-        url = in.value("a URL");
-      } else if (a == "--forces") {
-        forces = in.value("a CSV file");
-      } else if (a == "--pressure") {
-        pressure = in.value("a CSV file");
-      } else if (a == "--rate") {
-        rate = in.number("a rate");
-      } else if (a == "--loop") {
-        loops = static_cast<int>(in.integer("a count", 0, 1000000));
-      } else if (a == "--trial") {
-        trial = in.value("an id");
-      } else if (a == "--map") {
-        map_file = in.value("an XSENSOR export");
-      } else if (a == "--support") {
-        support = in.value("SB or SP");
-        if (support != "SB" && support != "SP") throw std::invalid_argument("--support SB or SP");
-      } else if (a == "--normal-force") {
-        normal_force = in.number("a force in N");
-        if (!(normal_force > 0.0)) throw std::invalid_argument("--normal-force must be > 0 N");
-      } else if (a == "--config") {
-        config = in.value("a name");
-      } else if (a == "--log") {
-        log_file = in.value("an LCM log file");
-      } else if (a == "--speed") {
-        speed = in.number("a factor");
-        if (!(speed >= 0.0)) throw std::invalid_argument("--speed must be >= 0");
-      } else {
-        throw std::invalid_argument("unknown option " + a);
-      }
-    }
-    if (url.empty()) throw std::invalid_argument("--lcm URL is required");
-    const std::string why = check_lcm_url(url);
-    if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
-    if (loops < 1 || rate < 0.0) throw std::invalid_argument("--loop >= 1 and --rate >= 0");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "seatfe replay: %s (seatfe replay --help)\n", e.what());
-    return kUsage;
-  }
+  const auto app = make_app("seatfe replay",
+                            "Publishes the measured support forces (force_frame on "
+                            "SEATFE_FORCES_EXP, global and local frames, sums, body weight) and "
+                            "pressure metrics (metrics_frame on SEATFE_METRICS_EXP), one pair per "
+                            "configuration; or recorded pressure maps; or a recorded LCM log.");
+  app->add_option("--lcm", url,
+                  "loopback transport: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT")
+      ->required()
+      ->check(CLI::Validator([](std::string& u) { return check_lcm_url(u); }, ""))
+      ->type_name("URL");
+  app->add_option("--forces", forces, "the measured forces")->type_name("CSV");
+  app->add_option("--pressure", pressure, "the measured pressure metrics")->type_name("CSV");
+  app->add_option("--rate", rate, "configurations per second (0: as fast as possible)")
+      ->check(finite_in(0.0, 1e9))
+      ->type_name("HZ");
+  app->add_option("--loop", loops, "publish the tables N times")
+      ->check(whole_in(1, 1000000))
+      ->type_name("N");
+  app->add_option("--trial", trial, "trial id in the messages")->type_name("ID");
+  const std::string maps = "recorded pressure maps (instead of the tables)";
+  app->add_option("--map", map_file,
+                  "an XSENSOR export (text or PRO 7 CSV): every frame is published as a "
+                  "pressure_frame on SEATFE_PRESSURE_EXP with its metrics (CA, PP, MP, P_I..P_IV "
+                  "for the seat pan) on SEATFE_METRICS_EXP")
+      ->group(maps)
+      ->type_name("FILE");
+  app->add_option("--support", support, "which cushion the mat lay on")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            return v == "SB" || v == "SP" ? "" : "expected SB or SP, got '" + v + "'";
+          },
+          ""))
+      ->group(maps)
+      ->type_name("SB|SP");
+  app->add_option("--normal-force", normal_force,
+                  "the load cells' normal force on that support: each map is corrected by f_corr "
+                  "= N / integrated pressure (Zemp et al. 2016), reported as fcorr_SB / fcorr_SP")
+      ->check(finite_in(1e-9, 1e9))
+      ->group(maps)
+      ->type_name("N")
+      ->default_str("");
+  app->add_option("--config", config, "configuration name of the map frames")
+      ->group(maps)
+      ->type_name("NAME");
+  const std::string logs =
+      "a recorded LCM log (a simulation's --lcm file://LOG?mode=w, or "
+      "lcm-logger's)";
+  app->add_option("--log", log_file, "every event of the log is published again on its channel")
+      ->group(logs)
+      ->type_name("FILE");
+  app->add_option("--speed", speed,
+                  "1: the log's own timing, 2: twice as fast, 0: as fast as possible")
+      ->check(finite_in(0.0, 1e9))
+      ->group(logs)
+      ->type_name("X");
+  if (const int code = parse(*app, args); code >= 0) return code;
   if (const std::string why = reach_lcm_url(url); !why.empty()) {  // nothing would be sent
     std::fprintf(stderr, "seatfe replay: %s\n", why.c_str());
     return kOutputError;
