@@ -79,7 +79,14 @@ class Help : public CLI::Formatter {
     return wrapped(app->get_description(), 0, 0) + "\n\n";
   }
   std::string make_footer(const CLI::App* app) const override {
-    return app->get_footer().empty() ? "" : "\n" + wrapped(app->get_footer(), 0, 0) + "\n";
+    std::string out, text = app->get_footer();
+    for (std::size_t b = 0; b < text.size();) {  // paragraph by paragraph
+      std::size_t e = text.find("\n\n", b);
+      if (e == std::string::npos) e = text.size();
+      out += "\n" + wrapped(text.substr(b, e - b), 0, 0) + "\n";
+      b = e + 2;
+    }
+    return out;
   }
   std::string make_option(const CLI::Option* o, bool positional) const override {
     if (positional) return "";
@@ -133,9 +140,9 @@ int parse(CLI::App& app, const std::vector<std::string>& args,
   for (const std::string& a : args)  // the first one given that no option took
     if (std::find(extra.begin(), extra.end(), a) != extra.end()) {
       const std::string why = hint ? hint(a) : "";
-      std::fprintf(stderr, "%s: unknown option %s%s (%s --help)\n", app.get_name().c_str(),
-                   a.c_str(), why.empty() ? "" : (" (" + why + ")").c_str(),
-                   app.get_name().c_str());
+      std::fprintf(stderr, "%s: %s %s%s (%s --help)\n", app.get_name().c_str(),
+                   a.rfind('-', 0) == 0 ? "unknown option" : "unexpected argument", a.c_str(),
+                   why.empty() ? "" : (" (" + why + ")").c_str(), app.get_name().c_str());
       return kUsage;
     }
   return -1;

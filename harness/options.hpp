@@ -28,6 +28,22 @@ std::unique_ptr<CLI::App> make_app(const std::string& command, const std::string
 int parse(CLI::App& app, const std::vector<std::string>& args,
           const std::function<std::string(const std::string&)>& hint = {});
 
+/// A check that runs `parse` on the text (a function that throws on a bad value) and reports
+/// what it threw.
+template <class Parse>
+CLI::Validator parses_as(Parse parse) {
+  return CLI::Validator(
+      [parse](std::string& s) -> std::string {
+        try {
+          parse(s);
+          return "";
+        } catch (const std::exception& e) {
+          return e.what();
+        }
+      },
+      "");
+}
+
 /// The options that publish over LCM (run and solve): --lcm URL, --lcm-rate HZ, --lcm-log FILE.
 struct LcmOptions {
   std::string url, log;

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
+#include "options.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/element/solid_block.hpp"
 #include "seatfe/io/keyword_reader.hpp"
@@ -31,60 +32,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void help() {
-  std::printf(
-      "usage: seatfe solve DECK [options]\n\n"
-      "Runs an LS-DYNA keyword deck with the explicit solver (dynamic relaxation first when the\n"
-      "deck asks for it), or quasi-statically (Newton, KINSOL) when the deck has\n"
-      "*CONTROL_IMPLICIT_GENERAL with IMFLAG 1 or --quasi-static is given, and writes, in the\n"
-      "output folder:\n"
-      "  NAME.pvd + NAME_NNNN.vtu   states for ParaView (displacement, velocity, stress)\n"
-      "  summary.json               final time, energies, reaction forces per set, wall time\n\n"
-      "options:\n"
-      "  --out DIR             output folder (default: NAME_out beside the deck)\n"
-      "  --skip-unsupported    skip keywords seatfe does not support (each is listed)\n"
-      "  --keywords            the table of supported keywords and the cards read (Markdown)\n"
-      "  --units SYSTEM        the deck's units, converted on reading: mm-s-t-N (seatfe's own,\n"
-      "                        the default), mm-ms-kg-kN, mm-ms-g-N, mm-s-kg-mN, m-s-kg-N,\n"
-      "                        cm-s-g-dyn, in-s-lbfs2/in-lbf; outputs are in mm, s, t, N, MPa\n"
-      "  --threads N           OpenMP threads (default: all cores)\n"
-      "  --quasi-static        solve for static equilibrium (load steps, Newton)\n"
-      "  --explicit            explicit dynamics even if the deck asks for implicit\n"
-      "  --steps N             quasi-static: initial number of load steps (default: ENDTIM/DT0\n"
-      "                        or 10)\n"
-      "  --iterative           quasi-static: GMRES with a smoothed-aggregation multigrid\n"
-      "                        preconditioner instead of the sparse Cholesky (for models too\n"
-      "                        large to factorise)\n"
-      "  --direct              quasi-static: the sparse Cholesky whatever the model's size\n"
-      "                        (default: the Cholesky unless its predicted cost or memory is\n"
-      "                        past the multigrid's crossover; the choice is reported)\n"
-      "  --no-vtu              write only the summary\n"
-      "  --vtu-format F        binary (appended, the default), zlib (appended, compressed)\n"
-      "                        or ascii\n"
-      "  --lcm URL             publish solver status and support forces live over LCM\n"
-      "                        (loopback only: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT)\n"
-      "  --log LEVEL           the solvers' diagnostics on stderr: quiet (default), info,\n"
-      "                        stats (linear algebra costs), debug, trace (KINSOL's lines)\n"
-      "  --lcm-rate HZ         status messages per second at most (default 10)\n"
-      "  --lcm-log FILE        the same messages into an LCM log (as lcm-logger writes it),\n"
-      "                        with --lcm or alone\n"
-      "  --config NAME         configuration name in the messages (default: the deck's name)\n"
-      "  --trial ID            trial id in the messages (default: run)\n"
-      "  --quiet               no progress on the terminal\n"
-      "  --help                this text\n\n"
-      "exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure (the last good state is\n"
-      "written), 4 output error\n\n"
-      "keywords read (--keywords: the cards of each; _TITLE where the manual has it):\n");
-  // the reader's registry, wrapped at 92 columns
-  std::string line = " ";
-  for (const char* const* k = io::supported_keywords(); *k; ++k) {
-    if (line.size() + std::strlen(*k) + 1 > 92) {
-      std::printf("%s\n", line.c_str());
-      line = " ";
-    }
-    line += std::string(" ") + *k;
-  }
-  std::printf("%s\n", line.c_str());
+// The keywords of the reader's registry, for the help's footer.
+std::string keyword_list() {
+  std::string list =
+      "keywords read (--keywords: the cards of each; _TITLE where the manual has it):";
+  for (const char* const* k = io::supported_keywords(); *k; ++k) list += std::string(" ") + *k;
+  return list;
 }
 
 // The user guide's keyword table, from the reader's own catalogue.
@@ -110,65 +63,76 @@ int solve_command(const std::vector<std::string>& args) {
   bool quiet = false, vtu = true, force_qs = false, force_ex = false, iterative = false,
        direct = false;
   int steps = 0;
-  std::string lcm_url, lcm_log, lcm_config, lcm_trial = "run";
-  double lcm_rate = 10.0;
-  solve::LogLevel log_level = solve::LogLevel::Quiet;  // --log
-  for (Args in(args); in.more();) {
-    const std::string& a = in.take();
-    try {
-      if (a == "--help" || a == "-h") {
-        help();
-        return kOk;
-      } else if (a == "--keywords") {
-        print_keyword_table();
-        return kOk;
-      } else if (a == "--out") {
-        out = in.value("a folder");
-      } else if (a == "--skip-unsupported") {
-        ro.skip_unsupported = true;
-      } else if (a == "--units") {
-        ro.units = in.value("a unit system");
-        io::unit_system(ro.units);  // known, or the list of known ones
-      } else if (a == "--threads") {
-        threads = static_cast<int>(in.integer("a number", 1, 4096));
-        if (threads < 1) throw std::invalid_argument("--threads needs a positive number");
-      } else if (a == "--quiet") {
-        quiet = true;
-      } else if (a == "--quasi-static") {
-        force_qs = true;
-      } else if (a == "--explicit") {
-        force_ex = true;
-      } else if (a == "--iterative") {
-        iterative = true;
-      } else if (a == "--direct") {
-        direct = true;
-      } else if (a == "--steps") {
-        steps = static_cast<int>(in.integer("a number", 1, 100000000));
-        if (steps < 1) throw std::invalid_argument("--steps needs a positive number");
-      } else if (a == "--log") {
-        log_level = solve::parse_log_level(in.value("a log level"));
-      } else if (take_lcm_option(a, in, lcm_url, lcm_rate, lcm_log)) {
-      } else if (a == "--config") {
-        lcm_config = in.value("a name");
-      } else if (a == "--trial") {
-        lcm_trial = in.value("an id");
-      } else if (a == "--no-vtu") {
-        vtu = false;
-      } else if (a == "--vtu-format") {
-        vtu_format = vtu_encoding(in.value("ascii, binary or zlib"));
-      } else if (!a.empty() && a[0] == '-') {
-        throw std::invalid_argument("unknown option " + a);
-      } else if (deck.empty()) {
-        deck = a;
-      } else {
-        throw std::invalid_argument("only one deck can be given (got '" + deck + "' and '" + a +
-                                    "')");
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "seatfe solve: %s (seatfe solve --help)\n", e.what());
-      return kUsage;
-    }
+  std::string lcm_config, lcm_trial = "run", log_text = "quiet", vtu_text = "binary";
+  LcmOptions lcm;
+  bool keywords = false;
+  const auto app = make_app(
+      "seatfe solve",
+      "Runs an LS-DYNA keyword deck with the explicit solver (dynamic relaxation first when the "
+      "deck asks for it), or quasi-statically (Newton, KINSOL) when the deck has "
+      "*CONTROL_IMPLICIT_GENERAL with IMFLAG 1 or --quasi-static is given, and writes, in the "
+      "output folder, NAME.pvd + NAME_NNNN.vtu (states for ParaView: displacement, velocity, "
+      "stress) and summary.json (final time, energies, reaction forces per set, wall time).");
+  app->add_option("deck", deck, "the keyword deck")->type_name("DECK");
+  app->add_option("--out", out, "output folder (default: NAME_out beside the deck)")
+      ->type_name("DIR");
+  app->add_flag("--skip-unsupported", ro.skip_unsupported,
+                "skip keywords seatfe does not support (each is listed)");
+  app->add_flag("--keywords", keywords,
+                "the table of supported keywords and the cards read (Markdown)");
+  app->add_option("--units", ro.units,
+                  "the deck's units, converted on reading: mm-s-t-N (seatfe's own, the "
+                  "default), mm-ms-kg-kN, mm-ms-g-N, mm-s-kg-mN, m-s-kg-N, cm-s-g-dyn, "
+                  "in-s-lbfs2/in-lbf; outputs are in mm, s, t, N, MPa")
+      ->check(parses_as([](const std::string& u) { io::unit_system(u); }))
+      ->type_name("SYSTEM");
+  app->add_option("--threads", threads, "OpenMP threads (default: all cores)")
+      ->check(whole_in(1, 4096))
+      ->type_name("N")
+      ->default_str("");
+  app->add_flag("--quasi-static", force_qs, "solve for static equilibrium (load steps, Newton)");
+  app->add_flag("--explicit", force_ex, "explicit dynamics even if the deck asks for implicit");
+  app->add_option("--steps", steps,
+                  "quasi-static: initial number of load steps (default: ENDTIM/DT0 or 10)")
+      ->check(whole_in(1, 100000000))
+      ->type_name("N")
+      ->default_str("");
+  app->add_flag("--iterative", iterative,
+                "quasi-static: GMRES with a smoothed-aggregation multigrid preconditioner "
+                "instead of the sparse Cholesky (for models too large to factorise)");
+  app->add_flag("--direct", direct,
+                "quasi-static: the sparse Cholesky whatever the model's size (default: the "
+                "Cholesky unless its predicted cost or memory is past the multigrid's "
+                "crossover; the choice is reported)");
+  app->add_flag("!--no-vtu", vtu, "write only the summary");
+  app->add_option("--vtu-format", vtu_text,
+                  "binary (appended), zlib (appended, compressed) or ascii")
+      ->check(parses_as([](const std::string& v) { vtu_encoding(v); }))
+      ->type_name("F");
+  add_lcm_options(*app, lcm);
+  app->add_option("--log", log_text,
+                  "the solvers' diagnostics on stderr: quiet, info, stats (linear algebra "
+                  "costs), debug, trace (KINSOL's lines)")
+      ->check(parses_as([](const std::string& l) { solve::parse_log_level(l); }))
+      ->type_name("LEVEL");
+  app->add_option("--config", lcm_config,
+                  "configuration name in the messages (default: the deck's name)")
+      ->type_name("NAME");
+  app->add_option("--trial", lcm_trial, "trial id in the messages")->type_name("ID");
+  app->add_flag("--quiet", quiet, "no progress on the terminal");
+  app->footer(
+      "exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure (the last good state "
+      "is written), 4 output error\n\n" +
+      keyword_list());
+  if (const int code = parse(*app, args); code >= 0) return code;
+  if (keywords) {
+    print_keyword_table();
+    return kOk;
   }
+  const std::string lcm_url = lcm.url, lcm_log = lcm.log;
+  const double lcm_rate = lcm.rate_hz;
+  const solve::LogLevel log_level = solve::parse_log_level(log_text);
+  vtu_format = vtu_encoding(vtu_text);
   if (deck.empty()) {
     std::fprintf(stderr, "seatfe solve: no deck given (seatfe solve --help)\n");
     return kUsage;
