@@ -152,9 +152,11 @@ void add_lcm_options(CLI::App& app, LcmOptions& o) {
   app.add_option("--lcm", o.url,
                  "publish live over LCM; loopback only: memq://, file://LOG?mode=w, "
                  "tcpq://127.0.0.1:PORT")
-      ->check(CLI::Validator([](std::string& u) { return check_lcm_url(u); }, ""));
+      ->check(CLI::Validator([](std::string& u) { return check_lcm_url(u); }, ""))
+      ->type_name("URL");
   app.add_option("--lcm-rate", o.rate_hz, "status messages per second at most")
-      ->check(finite_in(1e-6, 1e9));
+      ->check(finite_in(1e-6, 1e9))
+      ->type_name("HZ");
   app.add_option("--lcm-log", o.log,
                  "the same messages into an LCM log (as lcm-logger writes it), with --lcm or "
                  "alone")
@@ -164,7 +166,8 @@ void add_lcm_options(CLI::App& app, LcmOptions& o) {
                        ? "expected a file name, got '" + f + "'"
                        : "";
           },
-          ""));
+          ""))
+      ->type_name("FILE");
 }
 
 }  // namespace seatfe::cli

@@ -13,6 +13,7 @@
 #include "data_dir.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
+#include "options.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/io/sweep_plan.hpp"
 #include "seatfe/study/sweep.hpp"
@@ -24,75 +25,58 @@ namespace {
 volatile sig_atomic_t g_sweep_stop = 0;
 extern "C" void on_sweep_signal(int s) { g_sweep_stop = s; }
 
-void sweep_usage(std::FILE* f) {
-  std::fprintf(
-      f,
-      "usage: seatfe sweep PLAN.toml [--out DIR] [--data DIR] [--calibration FILE] "
-      "[--threads N]\n"
-      "                    [--warm-start on|off] [--lcm URL] [--lcm-rate HZ] [--lcm-log FILE]\n\n"
-      "Runs every case of a plan (its people times its seats, or the cases it lists) by the\n"
-      "study pipeline of `seatfe run`, one after the other, or over the ranks under mpirun.\n"
-      "Each case writes DIR/CASE/CASE.json (its frame, whole or not at all) and its maps; a\n"
-      "case whose frame exists is not run again, a failed case is reported and the others go\n"
-      "on, SIGINT or SIGTERM stops after keeping every finished case. DIR/results.csv has one\n"
-      "row per case: the plan's inputs, the status, how it ran and every measure of the frame.\n"
-      "Plan format: docs/user-guide.md, \"Sweeps\".\n\n"
-      "options:\n"
-      "  --out DIR            output folder (default: the plan's outputs.dir, else\n"
-      "                       out/sweep_NAME, NAME the plan's)\n"
-      "  --data DIR           the data folder (foam curve, calibration)\n"
-      "  --calibration FILE   tuned parameters (default DIR/calibration/...)\n"
-      "  --threads N          OpenMP threads per case\n"
-      "  --warm-start on|off  start a case from a finished neighbour's settled state (default:\n"
-      "                       the plan's solver.warm_start)\n"
-      "  --lcm URL            live status over LCM, a stream per case and one for the sweep\n"
-      "                       (loopback: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT)\n"
-      "  --lcm-rate HZ        status messages per second at most (default 10)\n"
-      "  --lcm-log FILE       the same messages into an LCM log (under mpirun FILE.rankR, one\n"
-      "                       a rank)\n\n"
-      "exit codes: 0 every case done, 1 usage, 2 a bad plan, 3 a case failed or the sweep was\n"
-      "stopped, 4 the results could not be written\n");
-}
-
 struct SweepArgs {
   std::string plan, out, data = default_data_dir(), calibration;
   int threads = 0;
   int warm = -1;  // -1: the plan's choice
   std::string lcm_url, lcm_log;
   double lcm_rate = 10.0;
-  bool help = false;
 };
 
-SweepArgs parse_sweep_args(const std::vector<std::string>& args) {
-  SweepArgs a;
-  for (Args in(args); in.more();) {
-    const std::string o = in.take();
-    if (o == "--help" || o == "-h") {
-      a.help = true;
-    } else if (o == "--out") {
-      a.out = in.value("a folder");
-    } else if (o == "--data") {
-      a.data = in.value("a folder");
-    } else if (o == "--calibration") {
-      a.calibration = in.value("a file");
-    } else if (o == "--threads") {
-      a.threads = static_cast<int>(in.integer("a thread count", 1, 1024));
-    } else if (o == "--warm-start") {
-      const std::string v = in.value("on or off");
-      if (v != "on" && v != "off")
-        throw std::invalid_argument("--warm-start: expected on or off, got '" + v + "'");
-      a.warm = v == "on";
-    } else if (take_lcm_option(o, in, a.lcm_url, a.lcm_rate, a.lcm_log)) {
-    } else if (!o.empty() && o[0] == '-') {
-      throw std::invalid_argument("unknown option " + o);
-    } else if (a.plan.empty()) {
-      a.plan = o;
-    } else {
-      throw std::invalid_argument("one plan only, got also " + o);
-    }
-  }
-  if (a.plan.empty() && !a.help) throw std::invalid_argument("a plan file is needed");
-  return a;
+// The sweep's command line into `a`; -1 to go on, else the exit code (parse()).
+int parse_sweep_args(const std::vector<std::string>& args, SweepArgs& a) {
+  const auto app = make_app(
+      "seatfe sweep",
+      "Runs every case of a plan (its people times its seats, or the cases it lists) by the study "
+      "pipeline of `seatfe run`, one after the other, or over the ranks under mpirun. Each case "
+      "writes DIR/CASE/CASE.json (its frame, whole or not at all) and its maps; a case whose "
+      "frame exists is not run again, a failed case is reported and the others go on, SIGINT or "
+      "SIGTERM stops after keeping every finished case. DIR/results.csv has one row per case: "
+      "the plan's inputs, the status, how it ran and every measure of the frame. Plan format: "
+      "docs/user-guide.md, \"Sweeps\".");
+  app->add_option("plan", a.plan, "the plan")->required()->type_name("PLAN.toml");
+  app->add_option("--out", a.out,
+                  "output folder (default: the plan's outputs.dir, else out/sweep_NAME, NAME the "
+                  "plan's)")
+      ->type_name("DIR");
+  app->add_option("--data", a.data, "the data folder (foam curve, calibration)")->type_name("DIR");
+  app->add_option("--calibration", a.calibration,
+                  "tuned parameters (default DIR/calibration/seatfe_calibration.toml)")
+      ->type_name("FILE");
+  app->add_option("--threads", a.threads, "OpenMP threads per case")
+      ->check(whole_in(1, 1024))
+      ->type_name("N")
+      ->default_str("");
+  std::string warm;
+  app->add_option("--warm-start", warm,
+                  "start a case from a finished neighbour's settled state (default: the plan's "
+                  "solver.warm_start)")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            return v == "on" || v == "off" ? "" : "expected on or off, got '" + v + "'";
+          },
+          ""))
+      ->type_name("on|off");
+  LcmOptions lcm;
+  add_lcm_options(*app, lcm);
+  app->footer(
+      "Under mpirun --lcm-log FILE writes FILE.rankR, one a rank.\n\nexit codes: 0 "
+      "every case done, 1 usage, 2 a bad plan, 3 a case failed or the sweep was "
+      "stopped, 4 the results could not be written");
+  if (const int code = parse(*app, args); code >= 0) return code;
+  if (!warm.empty()) a.warm = warm == "on";
+  a.lcm_url = lcm.url, a.lcm_log = lcm.log, a.lcm_rate = lcm.rate_hz;
+  return -1;
 }
 
 /// What the ranks print and publish as cases start and end: each case's line, the estimated
@@ -232,16 +216,7 @@ int finish_sweep(const io::SweepPlan& plan, const study::SweepOptions& o, long r
 
 int sweep_command(const std::vector<std::string>& args) {
   SweepArgs a;
-  try {
-    a = parse_sweep_args(args);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "seatfe sweep: %s (seatfe sweep --help)\n", e.what());
-    return kUsage;
-  }
-  if (a.help) {
-    sweep_usage(stdout);
-    return kOk;
-  }
+  if (const int code = parse_sweep_args(args, a); code >= 0) return code;
   io::SweepPlan plan;
   try {  // a bad plan stops before any solve
     plan = io::read_sweep_plan(a.plan);
