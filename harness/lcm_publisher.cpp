@@ -59,28 +59,6 @@ std::string reach_lcm_url(const std::string& url) {
          std::to_string(port) + "` running?)";
 }
 
-bool take_lcm_option(const std::string& option, Args& in, std::string& url, double& rate_hz,
-                     std::string& log_path) {
-  if (option == "--lcm-log") {
-    log_path = in.value("a log file");
-    if (log_path.empty() || log_path.find('?') != std::string::npos)
-      throw std::invalid_argument("--lcm-log: expected a file name, got '" + log_path + "'");
-    return true;
-  }
-  if (option == "--lcm") {
-    url = in.value("a URL");
-    const std::string why = check_lcm_url(url);
-    if (!why.empty()) throw std::invalid_argument("--lcm: " + why);
-    return true;
-  }
-  if (option == "--lcm-rate") {
-    rate_hz = in.number("a rate in Hz");
-    if (!(rate_hz > 0.0)) throw std::invalid_argument("--lcm-rate needs a positive rate");
-    return true;
-  }
-  return false;
-}
-
 struct LcmPublisher::Impl {
   std::vector<std::unique_ptr<lcm::LCM>> out;  // the live URL and/or the log, each gets all
   long failed = 0;                             // messages LCM could not send (a hub gone)

@@ -26,13 +26,6 @@ std::string check_lcm_url(const std::string& url);
 /// retries for ever and then aborts inside select(), so every command asks this first.
 std::string reach_lcm_url(const std::string& url);
 
-/// The live-publishing options every publishing subcommand takes: `--lcm URL` (checked by
-/// check_lcm_url), `--lcm-rate HZ` (> 0) and `--lcm-log FILE` (the same messages into an LCM
-/// log, as lcm-logger writes it, with or without --lcm). True when `option` was one of them; a
-/// bad value throws std::invalid_argument naming it.
-bool take_lcm_option(const std::string& option, Args& in, std::string& url, double& rate_hz,
-                     std::string& log_path);
-
 class LcmPublisher : public solve::Observer {
  public:
   using Contacts = std::function<std::vector<contact::InterfaceResult>()>;

@@ -94,7 +94,7 @@ class Help : public CLI::Formatter {
     if (o->get_expected_max() != 0) head += " " + o->get_type_name();
     std::string desc = o->get_description();
     if (o->get_required()) desc += " (required)";
-    if (o->get_expected_max() != 0 && !o->get_default_str().empty())
+    if (o->get_expected_max() != 0 && !o->get_default_str().empty() && o->get_default_str() != "[]")
       desc += " (default " + o->get_default_str() + ")";
     if (head.size() + 1 > kColumn)
       return head + "\n" + std::string(kColumn, ' ') + wrapped(desc, kColumn, kColumn) + "\n";

@@ -18,6 +18,7 @@
 #include "data_dir.hpp"
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
+#include "options.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/generate/anthropometry.hpp"
 #include "seatfe/io/experiment_tables.hpp"
@@ -44,64 +45,6 @@ namespace seatfe::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-void help() {
-  std::printf(
-      "usage: seatfe run SCENARIO [options]\n"
-      "       seatfe run --spa DEG [--sp2ba DEG] [--stature M] [--mass KG] [options]\n\n"
-      "Builds the seated body (from stature and mass) and the seat of one configuration, lets\n"
-      "the body settle under gravity, measures support forces, pressure maps and tissue under\n"
-      "the ischial tuberosities, writes the outputs and compares them with the measurement of\n"
-      "the same configuration when data/experiments/ has one.\n\n"
-      "options:\n"
-      "  --out DIR            output folder (default out/NAME)\n"
-      "  --quasi-static       the static equilibrium (the default): an explicit settle, then\n"
-      "                       Newton's method (KINSOL) from the settled state (study.md ST-2)\n"
-      "  --explicit           the explicit settle only (dynamics, damped; no Newton's method)\n"
-      "  --implicit-only      the static equilibrium by a quasi-static load path from the\n"
-      "                       release, no explicit phase (slower; study.md ST-2)\n"
-      "  --dim NAME=MM        a measured body dimension replacing the one scaled from\n"
-      "                       stature and mass (repeatable; e.g. thigh_circumference=640;\n"
-      "                       names in docs/user-guide.md, \"Body dimensions\")\n"
-      "  --coarse             the coarse body (about 15k elements, for quick checks)\n"
-      "  --mesh-density D     about D times the body's elements (its element sizes times\n"
-      "                       D^(-1/3); the cushions keep theirs), for mesh studies\n"
-      "  --data DIR           the data folder (default: share/seatfe of the installation, or\n"
-      "                       the repository's data/ from a build tree)\n"
-      "  --calibration FILE   tuned parameters (default DIR/calibration/seatfe_calibration.toml)\n"
-      "  --experiments DIR    measured tables (default DIR/experiments)\n"
-      "  --settle S           settling time, s (default 1.0)\n"
-      "  --it-sliding MM      the flesh on the pelvis within MM of an IT apex slides on the\n"
-      "                       bone (frictionless, normal gap held; default 40; 0: tied)\n"
-      "  --skin MM            a membrane skin MM thick on the body (the reference model's\n"
-      "                       1 mm shells; default: the calibration file's, 0 none)\n"
-      "  --mass-scaling DT    explicit: elements below this step get mass without weight\n"
-      "                       (default 2e-4 s; 0: none)\n"
-      "  --threads N          OpenMP threads\n"
-      "  --deck FILE          also write the built model as a keyword deck\n"
-      "  --no-vtu             no ParaView files\n"
-      "  --vtu-format F       binary (appended, the default), zlib (appended, compressed)\n"
-      "                       or ascii\n"
-      "  --recorded SUPPORT=FILE[,flip-rows][,flip-cols]\n"
-      "                       a recorded map of the SP or SB mat (XSENSOR export, the mean of\n"
-      "                       its frames; rows as the simulated map, row 0 at the pan's rear or\n"
-      "                       the backrest's bottom edge, or flipped): written beside the\n"
-      "                       simulated one (NAME_SP_vs_recorded.png) and compared (repeatable)\n"
-      "  --lcm URL            publish live over LCM (loopback: memq://, file://LOG?mode=w,\n"
-      "                       tcpq://127.0.0.1:PORT with seatfe hub): solver_status on\n"
-      "                       SEATFE_STATUS, the supports' forces at every output state on\n"
-      "                       SEATFE_FORCES_SIM, and at the end the frame (forces, metrics on\n"
-      "                       SEATFE_METRICS_SIM, both maps on SEATFE_PRESSURE_SIM)\n"
-      "  --log LEVEL          the solvers' diagnostics on stderr: quiet (default), info,\n"
-      "                       stats (linear algebra costs), debug, trace (KINSOL's lines)\n"
-      "  --lcm-rate HZ        status messages per second at most (default 10)\n"
-      "  --lcm-log FILE       the same messages into an LCM log (as lcm-logger writes it),\n"
-      "                       with --lcm or alone\n"
-      "  --trial ID           trial id in the messages (default: run)\n\n"
-      "outputs in DIR: NAME.json (the frame: forces, pressure metrics and maps, tissue),\n"
-      "NAME.pvd + NAME_NNNN.vtu, NAME_SP.png and NAME_SB.png (simulated pressure maps),\n"
-      "NAME_SP_vs_recorded.png (with --recorded).\n");
-}
 
 /// --recorded SUPPORT=FILE[,flip-rows][,flip-cols]: a recorded map to put beside the simulation
 struct RecordedOption {
@@ -308,104 +251,143 @@ struct RunArgs {
 };
 
 /// Reads the command line; std::invalid_argument naming the option for a bad one.
-RunArgs parse_run_args(const std::vector<std::string>& args) {
-  RunArgs r;
-  auto& [help, scenario_path, out, calibration, experiments, deck, data, have_spa, coarse, vtu,
-         vtu_format, mesh_density, method, stature, mass, spa, sp2ba, settle, dt2ms, it_sliding,
-         skin, dims, recorded, threads, lcm_url, lcm_log, trial, lcm_rate, log_level] = r;
-  for (Args in(args); in.more();) {
-    const std::string& a = in.take();
-    if (a == "--help" || a == "-h") {
-      help = true;
-      return r;
-    } else if (a == "--out") {
-      out = in.value("a folder");
-    } else if (a == "--spa") {
-      spa = in.number("an angle");
-      have_spa = true;
-    } else if (a == "--sp2ba") {
-      sp2ba = in.number("an angle");
-    } else if (a == "--stature") {
-      stature = in.number("metres");
-    } else if (a == "--mass") {
-      mass = in.number("kilograms");
-    } else if (a == "--explicit") {
-      method = "explicit";
-    } else if (a == "--quasi-static" || a == "--polish") {  // --polish: its older name
-      method = "quasi-static";
-    } else if (a == "--implicit-only") {
-      method = "implicit-only";
-    } else if (a == "--dim") {
-      const std::string v = in.value("NAME=MM");
+// The command line into `r`; -1 to go on, else the exit code (parse()).
+int parse_run_args(const std::vector<std::string>& args, RunArgs& r) {
+  const auto app = make_app(
+      "seatfe run",
+      "Builds the seated body (from stature and mass) and the seat of one configuration, lets "
+      "the body settle under gravity, measures support forces, pressure maps and tissue under "
+      "the ischial tuberosities, writes the outputs and compares them with the measurement of "
+      "the same configuration when data/experiments/ has one. Give a SCENARIO file, or --spa "
+      "DEG with --sp2ba, --stature and --mass.");
+  app->add_option("scenario", r.scenario_path, "a scenario file (data/scenarios/)")
+      ->type_name("SCENARIO");
+  app->add_option("--spa", r.spa, "seat pan angle, deg (instead of a scenario)")
+      ->check(finite())
+      ->type_name("DEG");
+  app->add_option("--sp2ba", r.sp2ba, "seat pan to backrest angle, deg")
+      ->check(finite())
+      ->type_name("DEG");
+  app->add_option("--stature", r.stature, "the subject's stature, m")
+      ->check(finite())
+      ->type_name("M");
+  app->add_option("--mass", r.mass, "the subject's mass, kg")->check(finite())->type_name("KG");
+  app->add_option("--out", r.out, "output folder (default out/NAME)")->type_name("DIR");
+  app->add_flag_callback(
+      "--quasi-static,--polish", [&r] { r.method = "quasi-static"; },
+      "the static equilibrium (the default): an explicit settle, then "
+      "Newton's method (KINSOL) from the settled state (study.md ST-2)");
+  app->add_flag_callback(
+      "--explicit", [&r] { r.method = "explicit"; },
+      "the explicit settle only (dynamics, damped; no Newton's method)");
+  app->add_flag_callback(
+      "--implicit-only", [&r] { r.method = "implicit-only"; },
+      "the static equilibrium by a quasi-static load path from the release, "
+      "no explicit phase (slower; study.md ST-2)");
+  std::vector<std::string> dims, recorded;
+  app->add_option("--dim", dims,
+                  "a measured body dimension replacing the one scaled from stature and mass "
+                  "(repeatable; e.g. thigh_circumference=640; names in docs/user-guide.md, "
+                  "\"Body dimensions\")")
+      ->type_name("NAME=MM")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app->add_flag("--coarse", r.coarse, "the coarse body (about 15k elements, for quick checks)");
+  app->add_option("--mesh-density", r.mesh_density,
+                  "about D times the body's elements (its element sizes times D^(-1/3); the "
+                  "cushions keep theirs), for mesh studies")
+      ->check(finite_in(0.01, 30.0))
+      ->type_name("D");
+  app->add_option("--data", r.data,
+                  "the data folder (share/seatfe of the installation, or the repository's "
+                  "data/ from a build tree)")
+      ->type_name("DIR");
+  app->add_option("--calibration", r.calibration,
+                  "tuned parameters (default DIR/calibration/seatfe_calibration.toml)")
+      ->type_name("FILE");
+  app->add_option("--experiments", r.experiments, "measured tables (default DIR/experiments)")
+      ->type_name("DIR");
+  app->add_option("--settle", r.settle, "settling time, s")
+      ->check(finite_in(1e-9, 1e6))
+      ->type_name("S");
+  app->add_option("--it-sliding", r.it_sliding,
+                  "the flesh on the pelvis within MM of an IT apex slides on the bone "
+                  "(frictionless, normal gap held; default 40; 0: tied)")
+      ->check(finite_in(0.0, 200.0))
+      ->type_name("MM")
+      ->default_str("");
+  app->add_option("--skin", r.skin,
+                  "a membrane skin MM thick on the body (the reference model's 1 mm shells; "
+                  "default: the calibration file's, 0 none)")
+      ->check(finite_in(0.0, 5.0))
+      ->type_name("MM")
+      ->default_str("");
+  double dt2ms = -r.dt2ms;
+  app->add_option("--mass-scaling", dt2ms,
+                  "explicit: elements below this step get mass without weight (0: none)")
+      ->check(finite())
+      ->type_name("DT");
+  app->add_option("--threads", r.threads, "OpenMP threads")
+      ->check(whole_in(1, 4096))
+      ->type_name("N")
+      ->default_str("");
+  app->add_option("--deck", r.deck, "also write the built model as a keyword deck")
+      ->type_name("FILE");
+  app->add_flag("!--no-vtu", r.vtu, "no ParaView files");
+  std::string vtu = "binary", log = "quiet";
+  app->add_option("--vtu-format", vtu, "binary (appended), zlib (appended, compressed) or ascii")
+      ->check(parses_as([](const std::string& v) { vtu_encoding(v); }))
+      ->type_name("F");
+  app->add_option("--recorded", recorded,
+                  "a recorded map of the SP or SB mat (XSENSOR export, the mean of its frames; "
+                  "rows as the simulated map, row 0 at the pan's rear or the backrest's bottom "
+                  "edge, or flipped): written beside the simulated one "
+                  "(NAME_SP_vs_recorded.png) and compared (repeatable)")
+      ->type_name("SUPPORT=FILE[,flip-rows][,flip-cols]")
+      ->check(parses_as([](const std::string& v) { parse_recorded(v); }))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  LcmOptions lcm;
+  add_lcm_options(*app, lcm);
+  app->add_option("--log", log,
+                  "the solvers' diagnostics on stderr: quiet, info, stats (linear algebra "
+                  "costs), debug, trace (KINSOL's lines)")
+      ->check(parses_as([](const std::string& l) { solve::parse_log_level(l); }))
+      ->type_name("LEVEL");
+  app->add_option("--trial", r.trial, "trial id in the messages")->type_name("ID");
+  app->footer(
+      "--lcm publishes solver_status on SEATFE_STATUS, the supports' forces at every "
+      "output state on SEATFE_FORCES_SIM, and at the end the frame (forces, metrics on "
+      "SEATFE_METRICS_SIM, both maps on SEATFE_PRESSURE_SIM).\n\noutputs in DIR: "
+      "NAME.json (the frame: forces, pressure metrics and maps, tissue), NAME.pvd + "
+      "NAME_NNNN.vtu, NAME_SP.png and NAME_SB.png (simulated pressure maps), "
+      "NAME_SP_vs_recorded.png (with --recorded).");
+  if (const int code = parse(*app, args); code >= 0) return code;
+  try {
+    r.have_spa = app->count("--spa") > 0;
+    if (r.scenario_path.empty() == !r.have_spa)
+      throw std::invalid_argument("give a SCENARIO file or --spa DEG (not both)");
+    for (const std::string& v : dims) {
       const auto eq = v.find('=');
       if (eq == std::string::npos || eq == 0)
         throw std::invalid_argument("--dim: expected NAME=MM, got " + v);
-      dims.emplace_back(v.substr(0, eq), whole_number(v.substr(eq + 1), "--dim " + v));
-    } else if (a == "--coarse") {
-      coarse = true;
-    } else if (a == "--mesh-density") {
-      mesh_density = in.number("a factor on the body's element count");
-      if (!(mesh_density >= 0.01 && mesh_density <= 30.0))
-        throw std::invalid_argument("--mesh-density: expected 0.01 to 30, got " +
-                                    std::to_string(mesh_density));
-    } else if (a == "--data") {
-      data = in.value("a folder");
-    } else if (a == "--calibration") {
-      calibration = in.value("a file");
-    } else if (a == "--experiments") {
-      experiments = in.value("a folder");
-    } else if (a == "--settle") {
-      settle = in.number("seconds");
-    } else if (a == "--it-sliding") {
-      it_sliding = in.number("a radius in mm");
-      if (!(it_sliding >= 0.0 && it_sliding <= 200.0))
-        throw std::invalid_argument("--it-sliding: expected 0 to 200 mm");
-    } else if (a == "--skin") {
-      skin = in.number("a thickness in mm");
-      if (!(skin >= 0.0 && skin <= 5.0)) throw std::invalid_argument("--skin: expected 0 to 5 mm");
-    } else if (a == "--mass-scaling") {
-      dt2ms = -std::abs(in.number("a time step"));
-    } else if (a == "--threads") {
-      threads = static_cast<int>(in.integer("a count", 1, 4096));
-    } else if (a == "--deck") {
-      deck = in.value("a file");
-    } else if (a == "--recorded") {
-      recorded.push_back(parse_recorded(in.value("SUPPORT=FILE")));
-    } else if (a == "--no-vtu") {
-      vtu = false;
-    } else if (a == "--vtu-format") {
-      vtu_format = vtu_encoding(in.value("ascii, binary or zlib"));
-    } else if (a == "--log") {
-      log_level = solve::parse_log_level(in.value("a log level"));
-    } else if (take_lcm_option(a, in, lcm_url, lcm_rate, lcm_log)) {
-    } else if (a == "--trial") {
-      trial = in.value("an id");
-    } else if (!a.empty() && a[0] != '-' && scenario_path.empty()) {
-      scenario_path = a;
-    } else {
-      throw std::invalid_argument("unknown option " + a);
+      r.dims.emplace_back(v.substr(0, eq), whole_number(v.substr(eq + 1), "--dim " + v));
     }
-  }
-  if (scenario_path.empty() == !have_spa)
-    throw std::invalid_argument("give a SCENARIO file or --spa DEG (not both)");
-  if (!(settle > 0)) throw std::invalid_argument("--settle must be > 0");
-  if (calibration.empty()) calibration = data + "/calibration/seatfe_calibration.toml";
-  if (experiments.empty()) experiments = data + "/experiments";
-  return r;
-}
-
-int run_command(const std::vector<std::string>& args) {
-  RunArgs ra;
-  try {
-    ra = parse_run_args(args);
+    for (const std::string& v : recorded) r.recorded.push_back(parse_recorded(v));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "seatfe run: %s (seatfe run --help)\n", e.what());
     return kUsage;
   }
-  if (ra.help) {
-    help();
-    return kOk;
-  }
+  r.dt2ms = -std::abs(dt2ms);
+  r.vtu_format = vtu_encoding(vtu);
+  r.log_level = solve::parse_log_level(log);
+  r.lcm_url = lcm.url, r.lcm_log = lcm.log, r.lcm_rate = lcm.rate_hz;
+  if (r.calibration.empty()) r.calibration = r.data + "/calibration/seatfe_calibration.toml";
+  if (r.experiments.empty()) r.experiments = r.data + "/experiments";
+  return -1;
+}
+
+int run_command(const std::vector<std::string>& args) {
+  RunArgs ra;
+  if (const int code = parse_run_args(args, ra); code >= 0) return code;
   auto& [help_asked, scenario_path, out, calibration, experiments, deck, data, have_spa, coarse,
          vtu, vtu_format, mesh_density, method, stature, mass, spa, sp2ba, settle, dt2ms,
          it_sliding, skin, dims, recorded, threads, lcm_url, lcm_log, trial, lcm_rate, log_level] =

@@ -156,7 +156,7 @@ TEST(Cli, OptionValuesAreReadWhole) {
   EXPECT_EQ(run("hub --port 70000").code, 1);
   const auto angle = run("run --spa 5x");
   EXPECT_EQ(angle.code, 1);
-  EXPECT_NE(angle.out.find("--spa: expected an angle, got '5x'"), std::string::npos) << angle.out;
+  EXPECT_NE(angle.out.find("--spa: expected a number, got '5x'"), std::string::npos) << angle.out;
   EXPECT_EQ(run("run --spa nan").code, 1);
   EXPECT_EQ(run("solve a.k --threads 2.5").code, 1);
   const auto dim = run("run --spa 5 --dim thigh_circumference=6o0");
