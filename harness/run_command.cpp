@@ -385,24 +385,98 @@ int parse_run_args(const std::vector<std::string>& args, RunArgs& r) {
   return -1;
 }
 
-int run_command(const std::vector<std::string>& args) {
-  RunArgs ra;
-  if (const int code = parse_run_args(args, ra); code >= 0) return code;
+/// The Newton phase's outcome printed: its iterations, residual and sums of forces, or why it
+/// failed (the outputs are then the settled state's). False when it ran and failed.
+bool report_equilibrium(const study::StudyRun& run, const study::SeatingModel& s) {
+  if (run.equilibrium_ran && run.equilibrium.ok) {
+    const auto* q = run.static_solver.get();
+    const auto after =
+        measure::seat_forces(q->contact()->results(), s.links, s.seat.tilts(), s.weight_n);
+    std::printf(
+        "  static equilibrium in %.1f s: %d Newton iterations (%s linear solver), "
+        "residual %.2g of the reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
+        run.equilibrium_wall_s, run.newton_iterations(),
+        solve::linear_solver_name(q->linear_solver()),
+        q->steps().empty() ? 0.0 : q->steps().back().residual, after.sum_fx, after.sum_fz);
+    const std::string sliding = q->contact()->sliding_summary();
+    std::printf("  friction at the equilibrium: %s\n",
+                sliding.empty() ? "no contact node at the friction limit" : sliding.c_str());
+  } else if (run.equilibrium_ran) {
+    // the outputs are the settled state's; the exit status says the method failed
+    std::fprintf(stderr,
+                 "seatfe run: solver failure: the static equilibrium from the settled state "
+                 "failed (%s); the outputs are the settled state's\n",
+                 run.equilibrium.error.c_str());
+    return false;
+  }
+  return true;
+}
+
+/// Each recorded map beside its simulated one (MS-10), corrected to the load cells' normal force
+/// of the configuration when it was measured (f_corr, MS-5): the pair's image and its
+/// comparison printed. False, with the message printed, when an image cannot be written.
+bool compare_recorded_maps(const std::vector<RecordedOption>& recorded, const measure::Frame& frame,
+                           const std::optional<measure::Frame>& measured, const std::string& base) {
+  for (const RecordedOption& r : recorded) {
+    const auto it = frame.maps.find(r.support);
+    if (it == frame.maps.end()) continue;
+    const double th = std::max(frame.threshold_kpa, r.threshold_kpa);
+    measure::PressureMap rec = r.map;
+    double th_rec = th;  // corrected: the loaded sensors are the non-zero ones (MS-5)
+    std::string how = "not corrected: no measured force";
+    if (measured && measured->forces) {
+      const auto& sf = r.support == "SP" ? measured->forces->sp : measured->forces->sb;
+      const double fn = -sf.l.fz;  // the body presses along -z local (MS-1)
+      if (fn > 0.0 && measure::pressure_metrics(rec, th).force_n > 0.0) {
+        const double fc = measure::correction_factor(rec, fn, th);
+        rec = measure::corrected(rec, fn, th);
+        th_rec = 1e-12;
+        char b[96];
+        std::snprintf(b, sizeof b, "corrected to the load cells' %.1f N, f_corr %.2f", fn, fc);
+        how = b;
+      }
+    }
+    const auto pm = measure::pressure_metrics(rec, th_rec);
+    const auto c = measure::compare_maps(it->second, rec, th, th_rec);
+    const std::string png = base + "_" + r.support + "_vs_recorded.png";
+    try {
+      io::write_pressure_pair_png(png, it->second, rec, 8, th);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
+      return false;
+    }
+    std::printf(
+        "\n  recorded %s map %s (mean of %zu frames, threshold %.2f kPa, %s): CA %.0f mm^2, PP "
+        "%.2f kPa, MP %.2f kPa\n"
+        "    against the simulation: loaded sensors %d sim, %d recorded, %d both (overlap "
+        "%.2f); difference RMS %.2f kPa, mean %+.2f kPa; centres of pressure %.1f mm apart, "
+        "peaks %.1f mm; %s\n",
+        r.support.c_str(), r.path.c_str(), r.frames, th, how.c_str(), pm.ca_mm2, pm.pp_kpa,
+        pm.mp_kpa, c.loaded_sim, c.loaded_rec, c.loaded_both, c.overlap, c.rms_kpa, c.mean_kpa,
+        c.cop_offset_mm, c.peak_offset_mm, png.c_str());
+  }
+  return true;
+}
+
+/// What the command line and the scenario make of the case: the case with its calibration, the
+/// built model, the method, the measured dimensions shown.
+struct RunCase {
+  study::SeatingCase sc;
+  study::SeatingModel s;
+  bool quasi_static = false, equilibrium = false;
+  std::vector<std::pair<std::string, double>> shown_dims;  // the scenario's, then --dim's
+};
+
+/// Builds the case and its model (the scenario's or the angles', the command line's options
+/// over them, the calibration) and prints what it is; -1, or the exit code of an input error.
+int build_run_case(RunArgs& ra, RunCase& rc) {
   auto& [help_asked, scenario_path, out, calibration, experiments, deck, data, have_spa, coarse,
          vtu, vtu_format, mesh_density, method, stature, mass, spa, sp2ba, settle, dt2ms,
          it_sliding, skin, dims, recorded, threads, lcm_url, lcm_log, trial, lcm_rate, log_level] =
       ra;
-  (void)help_asked;
-  study::SeatingCase sc;
-  bool quasi_static = false, equilibrium = false;
-  std::vector<std::pair<std::string, double>> shown_dims;  // the scenario's, then --dim's
-  if (const std::string why = reach_lcm_url(lcm_url); !why.empty()) {  // before any work
-    std::fprintf(stderr, "seatfe run: output error: %s\n", why.c_str());
-    return kOutputError;
-  }
-  if (threads > 0) omp_set_num_threads(threads);
-  Timer timer;
-  study::SeatingModel s;
+  (void)help_asked, (void)deck, (void)have_spa, (void)vtu, (void)vtu_format, (void)experiments,
+      (void)threads, (void)lcm_url, (void)lcm_log, (void)trial, (void)lcm_rate, (void)log_level;
+  auto& [sc, s, quasi_static, equilibrium, shown_dims] = rc;
   try {
     if (!scenario_path.empty()) {
       const study::Scenario scn = study::read_scenario(scenario_path);
@@ -454,6 +528,26 @@ int run_command(const std::vector<std::string>& args) {
     std::fprintf(stderr, "seatfe run: model error: %s\n", e.what());
     return kInputError;
   }
+  return -1;
+}
+
+int run_command(const std::vector<std::string>& args) {
+  RunArgs ra;
+  if (const int code = parse_run_args(args, ra); code >= 0) return code;
+  auto& [help_asked, scenario_path, out, calibration, experiments, deck, data, have_spa, coarse,
+         vtu, vtu_format, mesh_density, method, stature, mass, spa, sp2ba, settle, dt2ms,
+         it_sliding, skin, dims, recorded, threads, lcm_url, lcm_log, trial, lcm_rate, log_level] =
+      ra;
+  (void)help_asked;
+  if (const std::string why = reach_lcm_url(lcm_url); !why.empty()) {  // before any work
+    std::fprintf(stderr, "seatfe run: output error: %s\n", why.c_str());
+    return kOutputError;
+  }
+  if (threads > 0) omp_set_num_threads(threads);
+  Timer timer;
+  RunCase rc;
+  if (const int code = build_run_case(ra, rc); code >= 0) return code;
+  auto& [sc, s, quasi_static, equilibrium, shown_dims] = rc;
   const double t_build = timer.lap();
   print_model_summary(s, sc);
   const auto& B = s.body;
@@ -563,28 +657,7 @@ int run_command(const std::vector<std::string>& args) {
         "lower legs' %.1f N (%.1f N at the settle's end; study.md ST-10)\n",
         run.foot_support_raise_mm, run.foot_support_target_n, run.foot_support_settle_n);
   const solve::RunResult& rr = run.settle;
-  bool equilibrium_failed = false;
-  if (run.equilibrium_ran && run.equilibrium.ok) {
-    const auto* q = run.static_solver.get();
-    const auto after =
-        measure::seat_forces(q->contact()->results(), s.links, s.seat.tilts(), s.weight_n);
-    std::printf(
-        "  static equilibrium in %.1f s: %d Newton iterations (%s linear solver), "
-        "residual %.2g of the reference force; Sum_Fx %.2g, Sum_Fz %.2g N\n",
-        run.equilibrium_wall_s, run.newton_iterations(),
-        solve::linear_solver_name(q->linear_solver()),
-        q->steps().empty() ? 0.0 : q->steps().back().residual, after.sum_fx, after.sum_fz);
-    const std::string sliding = q->contact()->sliding_summary();
-    std::printf("  friction at the equilibrium: %s\n",
-                sliding.empty() ? "no contact node at the friction limit" : sliding.c_str());
-  } else if (run.equilibrium_ran) {
-    // the outputs are the settled state's; the exit status says the method failed
-    std::fprintf(stderr,
-                 "seatfe run: solver failure: the static equilibrium from the settled state "
-                 "failed (%s); the outputs are the settled state's\n",
-                 run.equilibrium.error.c_str());
-    equilibrium_failed = true;
-  }
+  const bool equilibrium_failed = !report_equilibrium(run, s);
   const std::vector<double>& u = run.displacement();
   const contact::ContactSystem* cs = run.contact();
   tp.finish();
@@ -639,46 +712,7 @@ int run_command(const std::vector<std::string>& args) {
   } catch (const InputError& e) {
     tables_error = e.what();
   }
-  // recorded maps beside the simulated ones (MS-10), corrected to the load cells' normal force
-  // of the configuration when it was measured (f_corr, MS-5)
-  for (const RecordedOption& r : recorded) {
-    const auto it = frame.maps.find(r.support);
-    if (it == frame.maps.end()) continue;
-    const double th = std::max(frame.threshold_kpa, r.threshold_kpa);
-    measure::PressureMap rec = r.map;
-    double th_rec = th;  // corrected: the loaded sensors are the non-zero ones (MS-5)
-    std::string how = "not corrected: no measured force";
-    if (measured && measured->forces) {
-      const auto& sf = r.support == "SP" ? measured->forces->sp : measured->forces->sb;
-      const double fn = -sf.l.fz;  // the body presses along -z local (MS-1)
-      if (fn > 0.0 && measure::pressure_metrics(rec, th).force_n > 0.0) {
-        const double fc = measure::correction_factor(rec, fn, th);
-        rec = measure::corrected(rec, fn, th);
-        th_rec = 1e-12;
-        char b[96];
-        std::snprintf(b, sizeof b, "corrected to the load cells' %.1f N, f_corr %.2f", fn, fc);
-        how = b;
-      }
-    }
-    const auto pm = measure::pressure_metrics(rec, th_rec);
-    const auto c = measure::compare_maps(it->second, rec, th, th_rec);
-    const std::string png = base + "_" + r.support + "_vs_recorded.png";
-    try {
-      io::write_pressure_pair_png(png, it->second, rec, 8, th);
-    } catch (const InputError& e) {
-      std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
-      return kOutputError;
-    }
-    std::printf(
-        "\n  recorded %s map %s (mean of %zu frames, threshold %.2f kPa, %s): CA %.0f mm^2, PP "
-        "%.2f kPa, MP %.2f kPa\n"
-        "    against the simulation: loaded sensors %d sim, %d recorded, %d both (overlap "
-        "%.2f); difference RMS %.2f kPa, mean %+.2f kPa; centres of pressure %.1f mm apart, "
-        "peaks %.1f mm; %s\n",
-        r.support.c_str(), r.path.c_str(), r.frames, th, how.c_str(), pm.ca_mm2, pm.pp_kpa,
-        pm.mp_kpa, c.loaded_sim, c.loaded_rec, c.loaded_both, c.overlap, c.rms_kpa, c.mean_kpa,
-        c.cop_offset_mm, c.peak_offset_mm, png.c_str());
-  }
+  if (!compare_recorded_maps(recorded, frame, measured, base)) return kOutputError;
   // compare with the measurement of the same configuration
   if (!tables_error.empty())
     std::printf("\n  measured tables not read (%s): no comparison\n", tables_error.c_str());
