@@ -32,6 +32,55 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// What a run of a deck ended with: status, time, dynamic relaxation, energies, the largest
+/// displacement, reactions and contact forces, wall time and the output folder.
+void print_report(const Model& model, const solve::RunResult& r, const SummaryInfo& info,
+                  bool quasi_static, const std::vector<double>& u, long max_dr_cycles,
+                  const fs::path& out_dir) {
+  std::printf("seatfe solve: %s (%s)\n", r.ok ? "finished" : "FAILED", info.solver.c_str());
+  std::printf("  units           %s\n", info.units.c_str());
+  if (!r.ok)
+    std::fprintf(stderr,
+                 "seatfe solve: solver failure: %s\n  last good state written (time %.6g)\n",
+                 r.error.c_str(), r.time);
+  if (quasi_static)
+    std::printf("  final time      %.6g in %ld load steps\n", r.time, r.cycles);
+  else
+    std::printf("  final time      %.6g s in %ld cycles (last dt %.4g s)\n", r.time, r.cycles,
+                r.dt);
+  if (model.controls.dynamic_relaxation && !quasi_static) {
+    std::printf("  dyn. relaxation %s after %ld cycles\n",
+                r.dr_converged ? "converged" : "NOT converged", r.dr_cycles);
+    if (!r.dr_converged && r.dr_cycles >= max_dr_cycles)
+      std::fprintf(stderr,
+                   "seatfe solve: dynamic relaxation stopped unconverged at its bound of %ld "
+                   "cycles (DRTERM not reached; loosen DRTOL or set DRTERM)\n",
+                   max_dr_cycles);
+  }
+  std::printf("  energy          kinetic %.6g  internal %.6g  external work %.6g  damping %.6g",
+              r.energy.kinetic, r.energy.internal, r.energy.external_work, r.energy.damping);
+  if (std::isfinite(r.energy.balance_error))
+    std::printf("  (balance error %.3g)\n", r.energy.balance_error);
+  else
+    std::printf("  (balance not computed in dynamic relaxation)\n");
+  double umax = 0.0;
+  for (std::size_t i = 0; i + 2 < u.size(); i += 3)
+    umax = std::max(umax, std::sqrt(u[i] * u[i] + u[i + 1] * u[i + 1] + u[i + 2] * u[i + 2]));
+  std::printf("  max displacement %.6g mm\n", umax);
+  for (const auto& rr : r.reactions)
+    std::printf("  reaction        %s set %lld: (%.6g, %.6g, %.6g) N\n", rr.kind.c_str(),
+                static_cast<long long>(rr.set_id), rr.force.x(), rr.force.y(), rr.force.z());
+  for (const auto& c : r.contacts)
+    std::printf(
+        "  %-15s %lld: force on master (%.6g, %.6g, %.6g) N, %d nodes in contact, "
+        "%d sliding, max penetration %.3g mm\n",
+        c.kind == "contact" ? "contact" : "rigid wall", static_cast<long long>(c.id),
+        c.force_on_master.x(), c.force_on_master.y(), c.force_on_master.z(), c.active_nodes,
+        c.sliding_nodes, c.max_penetration);
+  std::printf("  wall time       %.3f s on %d thread(s)\n  output          %s\n", info.wall_s,
+              info.threads, out_dir.string().c_str());
+}
+
 // The keywords of the reader's registry, for the help's footer.
 std::string keyword_list() {
   std::string list =
@@ -55,7 +104,8 @@ void print_keyword_table() {
 
 }  // namespace
 
-int solve_command(const std::vector<std::string>& args) {
+/// The command line of `seatfe solve`.
+struct SolveArgs {
   std::string deck, out;
   io::ReadOptions ro;
   int threads = 0;
@@ -66,6 +116,13 @@ int solve_command(const std::vector<std::string>& args) {
   std::string lcm_config, lcm_trial = "run", log_text = "quiet", vtu_text = "binary";
   LcmOptions lcm;
   bool keywords = false;
+};
+
+/// The command line into `a`; -1 to go on, else the exit code (parse()).
+int parse_solve_args(const std::vector<std::string>& args, SolveArgs& a) {
+  auto& [deck, out, ro, threads, vtu_format, quiet, vtu, force_qs, force_ex, iterative, direct,
+         steps, lcm_config, lcm_trial, log_text, vtu_text, lcm, keywords] = a;
+  (void)vtu_format;
   const auto app = make_app(
       "seatfe solve",
       "Runs an LS-DYNA keyword deck with the explicit solver (dynamic relaxation first when the "
@@ -124,7 +181,14 @@ int solve_command(const std::vector<std::string>& args) {
       "exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure (the last good state "
       "is written), 4 output error\n\n" +
       keyword_list());
-  if (const int code = parse(*app, args); code >= 0) return code;
+  return parse(*app, args);
+}
+
+int solve_command(const std::vector<std::string>& args) {
+  SolveArgs sa;
+  if (const int code = parse_solve_args(args, sa); code >= 0) return code;
+  auto& [deck, out, ro, threads, vtu_format, quiet, vtu, force_qs, force_ex, iterative, direct,
+         steps, lcm_config, lcm_trial, log_text, vtu_text, lcm, keywords] = sa;
   if (keywords) {
     print_keyword_table();
     return kOk;
@@ -242,49 +306,7 @@ int solve_command(const std::vector<std::string>& args) {
       info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       if (!r.ok) sink.write_state(r.time, solver.displacement(), quasi_static ? nullptr : &v_final);
       write_summary((out_dir / "summary.json").string(), model, r, info);
-      std::printf("seatfe solve: %s (%s)\n", r.ok ? "finished" : "FAILED", info.solver.c_str());
-      std::printf("  units           %s\n", info.units.c_str());
-      if (!r.ok)
-        std::fprintf(stderr,
-                     "seatfe solve: solver failure: %s\n  last good state written (time %.6g)\n",
-                     r.error.c_str(), r.time);
-      if (quasi_static)
-        std::printf("  final time      %.6g in %ld load steps\n", r.time, r.cycles);
-      else
-        std::printf("  final time      %.6g s in %ld cycles (last dt %.4g s)\n", r.time, r.cycles,
-                    r.dt);
-      if (model.controls.dynamic_relaxation && !quasi_static) {
-        std::printf("  dyn. relaxation %s after %ld cycles\n",
-                    r.dr_converged ? "converged" : "NOT converged", r.dr_cycles);
-        if (!r.dr_converged && r.dr_cycles >= eo_max_dr)
-          std::fprintf(stderr,
-                       "seatfe solve: dynamic relaxation stopped unconverged at its bound of %ld "
-                       "cycles (DRTERM not reached; loosen DRTOL or set DRTERM)\n",
-                       eo_max_dr);
-      }
-      std::printf("  energy          kinetic %.6g  internal %.6g  external work %.6g  damping %.6g",
-                  r.energy.kinetic, r.energy.internal, r.energy.external_work, r.energy.damping);
-      if (std::isfinite(r.energy.balance_error))
-        std::printf("  (balance error %.3g)\n", r.energy.balance_error);
-      else
-        std::printf("  (balance not computed in dynamic relaxation)\n");
-      double umax = 0.0;
-      const auto& u = solver.displacement();
-      for (std::size_t i = 0; i + 2 < u.size(); i += 3)
-        umax = std::max(umax, std::sqrt(u[i] * u[i] + u[i + 1] * u[i + 1] + u[i + 2] * u[i + 2]));
-      std::printf("  max displacement %.6g mm\n", umax);
-      for (const auto& rr : r.reactions)
-        std::printf("  reaction        %s set %lld: (%.6g, %.6g, %.6g) N\n", rr.kind.c_str(),
-                    static_cast<long long>(rr.set_id), rr.force.x(), rr.force.y(), rr.force.z());
-      for (const auto& c : r.contacts)
-        std::printf(
-            "  %-15s %lld: force on master (%.6g, %.6g, %.6g) N, %d nodes in contact, "
-            "%d sliding, max penetration %.3g mm\n",
-            c.kind == "contact" ? "contact" : "rigid wall", static_cast<long long>(c.id),
-            c.force_on_master.x(), c.force_on_master.y(), c.force_on_master.z(), c.active_nodes,
-            c.sliding_nodes, c.max_penetration);
-      std::printf("  wall time       %.3f s on %d thread(s)\n  output          %s\n", info.wall_s,
-                  info.threads, out_dir.string().c_str());
+      print_report(model, r, info, quasi_static, solver.displacement(), eo_max_dr, out_dir);
       return r.ok ? kOk : kSolverFailure;
     };
     if (quasi_static) {
