@@ -51,27 +51,36 @@ void Reader::resolve_sets(const std::unordered_map<Id, int>& node_index, NodeInd
     model.node_sets.push_back(std::move(ns));
   }
 }
-void Reader::resolve() {
-  std::unordered_map<Id, int> node_index;
-  node_index.reserve(node_ids.size());
+int Reader::node_of(Id id, const Line* l, const std::string& who) const {
+  auto it = node_index_.find(id);
+  if (it == node_index_.end())
+    fail(l, who + " refers to node " + id_str(id) + ", which is not defined");
+  return it->second;
+}
+
+std::vector<int> Reader::set_nodes_of(Id sid, const Line* l, const std::string& who) const {
+  const NodeSet* s = model.find_node_set(sid);
+  if (!s) fail(l, who + " refers to node set " + id_str(sid) + ", which is not defined");
+  return s->nodes;
+}
+
+// Node ids to indices, each id once.
+void Reader::index_nodes() {
+  node_index_.reserve(node_ids.size());
   for (std::size_t i = 0; i < node_ids.size(); ++i) {
-    auto [it, ok] = node_index.emplace(node_ids[i], static_cast<int>(i));
+    auto [it, ok] = node_index_.emplace(node_ids[i], static_cast<int>(i));
     if (!ok)
       fail(node_where[i], "*NODE: duplicate node id " + id_str(node_ids[i]) + " (first at " +
                               node_where[static_cast<std::size_t>(it->second)]->where() + ")");
   }
   model.node_ids = node_ids;
-  auto nidx = [&](Id id, const Line* l, const std::string& who) {
-    auto it = node_index.find(id);
-    if (it == node_index.end())
-      fail(l, who + " refers to node " + id_str(id) + ", which is not defined");
-    return it->second;
-  };
-  // elements into blocks by (part, type), in order of first appearance
-  std::unordered_map<Id, const Line*> elem_where;
+}
+
+// Elements into blocks by (part, type), in order of first appearance.
+void Reader::resolve_elements() {
   std::map<std::pair<Id, int>, std::size_t> block_of;
   for (const auto& e : elements) {
-    auto [it, ok] = elem_where.emplace(e.id, e.where);
+    auto [it, ok] = elem_where_.emplace(e.id, e.where);
     if (!ok)
       fail(e.where, "*ELEMENT_SOLID: duplicate element id " + id_str(e.id) + " (first at " +
                         it->second->where() + ")");
@@ -88,8 +97,12 @@ void Reader::resolve() {
     ElementBlock& blk = model.blocks[bit->second];
     blk.element_ids.push_back(e.id);
     for (int q = 0; q < e.nn; ++q)
-      blk.connectivity.push_back(nidx(e.n[q], e.where, "element " + id_str(e.id)));
+      blk.connectivity.push_back(node_of(e.n[q], e.where, "element " + id_str(e.id)));
   }
+}
+
+// Each part's section, hourglass and material, each material's curves, defined.
+void Reader::check_parts_and_materials() {
   for (const auto& p : model.parts) {
     if (!section_where.count(p.section_id))
       fail(part_where[p.id], "part " + id_str(p.id) + " refers to section " + id_str(p.section_id) +
@@ -112,22 +125,21 @@ void Reader::resolve() {
       if (!curve_where.count(f->curve_id))
         fail(material_where[m.id], "material " + id_str(m.id) + " refers to curve " +
                                        id_str(f->curve_id) + ", which is not defined");
-  resolve_sets(node_index, nidx);
-  auto set_nodes = [&](Id sid, const Line* l, const std::string& who) {
-    const NodeSet* s = model.find_node_set(sid);
-    if (!s) fail(l, who + " refers to node set " + id_str(sid) + ", which is not defined");
-    return s->nodes;
-  };
+}
+
+// SPCs, prescribed motions, body, nodal and segment loads, the damping curve: their nodes and
+// curves.
+void Reader::resolve_boundaries_and_loads() {
   for (const auto& s : spcs) {
     Spc out{s.set_id, {}, s.dof};
     if (s.set_id)
-      out.nodes = set_nodes(s.set_id, s.where, "*BOUNDARY_SPC_SET");
+      out.nodes = set_nodes_of(s.set_id, s.where, "*BOUNDARY_SPC_SET");
     else
-      out.nodes = {nidx(s.node_id, s.where, "*BOUNDARY_SPC_NODE")};
+      out.nodes = {node_of(s.node_id, s.where, "*BOUNDARY_SPC_NODE")};
     model.spcs.push_back(std::move(out));
   }
   for (auto& [m, l] : motions) {
-    m.nodes = set_nodes(m.set_id, l, "*BOUNDARY_PRESCRIBED_MOTION_SET");
+    m.nodes = set_nodes_of(m.set_id, l, "*BOUNDARY_PRESCRIBED_MOTION_SET");
     if (!curve_where.count(m.curve_id))
       fail(l, "*BOUNDARY_PRESCRIBED_MOTION_SET refers to curve " + id_str(m.curve_id) +
                   ", which is not defined");
@@ -140,9 +152,9 @@ void Reader::resolve() {
   }
   for (auto& [nl, nid, l] : nodal_loads) {
     if (nl.set_id)
-      nl.nodes = set_nodes(nl.set_id, l, "*LOAD_NODE_SET");
+      nl.nodes = set_nodes_of(nl.set_id, l, "*LOAD_NODE_SET");
     else
-      nl.nodes = {nidx(nid, l, "*LOAD_NODE_POINT")};
+      nl.nodes = {node_of(nid, l, "*LOAD_NODE_POINT")};
     if (!curve_where.count(nl.curve_id))
       fail(l, "*LOAD_NODE refers to curve " + id_str(nl.curve_id) + ", which is not defined");
     model.nodal_loads.push_back(nl);
@@ -161,12 +173,16 @@ void Reader::resolve() {
   if (model.controls.damping_curve && !curve_where.count(model.controls.damping_curve))
     fail(damping_where, "*DAMPING_GLOBAL refers to curve " + id_str(model.controls.damping_curve) +
                             ", which is not defined");
+}
+
+// Segment sets, contact interfaces and rigid walls: their nodes and sets.
+void Reader::resolve_contacts_and_walls() {
   for (const auto& rs : segment_sets) {
     SegmentSet ss{rs.id, rs.title, {}};
     for (std::size_t k = 0; k < rs.segments.size(); ++k) {
       std::array<int, 4> seg{};
       for (int a = 0; a < 4; ++a)
-        seg[a] = nidx(rs.segments[k][a], rs.where[k], "segment set " + id_str(rs.id));
+        seg[a] = node_of(rs.segments[k][a], rs.where[k], "segment set " + id_str(rs.id));
       ss.segments.push_back(seg);
     }
     model.segment_sets.push_back(std::move(ss));
@@ -198,12 +214,16 @@ void Reader::resolve() {
       fail(l, "rigid wall " + id_str(w.id) + ": tail and head coincide, the normal is undefined");
     model.rigid_walls.push_back(w);
   }
+}
+
+// Beams, shells, rigid-body motions and merges, extra nodes, cavities, initial velocities.
+void Reader::resolve_bodies_and_constraints() {
   for (const auto& rb : raw_beams) {
     if (!part_where.count(rb.pid))
       fail(rb.where, "beam " + id_str(rb.id) + " refers to part " + id_str(rb.pid) +
                          ", which is not defined");
-    model.beams.push_back({rb.id, rb.pid, nidx(rb.n1, rb.where, "beam " + id_str(rb.id)),
-                           nidx(rb.n2, rb.where, "beam " + id_str(rb.id))});
+    model.beams.push_back({rb.id, rb.pid, node_of(rb.n1, rb.where, "beam " + id_str(rb.id)),
+                           node_of(rb.n2, rb.where, "beam " + id_str(rb.id))});
   }
   for (const auto& rs : raw_shells) {
     if (!part_where.count(rs.pid))
@@ -213,7 +233,8 @@ void Reader::resolve() {
     se.id = rs.id;
     se.part_id = rs.pid;
     se.nn = (rs.n[3] == 0 || rs.n[3] == rs.n[2]) ? 3 : 4;
-    for (int q = 0; q < se.nn; ++q) se.nodes[q] = nidx(rs.n[q], rs.where, "shell " + id_str(rs.id));
+    for (int q = 0; q < se.nn; ++q)
+      se.nodes[q] = node_of(rs.n[q], rs.where, "shell " + id_str(rs.id));
     model.shells.push_back(se);
   }
   for (const auto& [rm, l] : raw_rigid_motions) {
@@ -250,9 +271,9 @@ void Reader::resolve() {
       fail(re.where, "extra nodes: part " + id_str(re.pid) + " is not rigid (*MAT_RIGID)");
     ExtraNodes en{re.pid, re.by_set ? re.id : 0, {}};
     if (re.by_set)
-      en.nodes = set_nodes(re.id, re.where, "*CONSTRAINED_EXTRA_NODES_SET");
+      en.nodes = set_nodes_of(re.id, re.where, "*CONSTRAINED_EXTRA_NODES_SET");
     else
-      en.nodes = {nidx(re.id, re.where, "*CONSTRAINED_EXTRA_NODES_NODE")};
+      en.nodes = {node_of(re.id, re.where, "*CONSTRAINED_EXTRA_NODES_NODE")};
     model.extra_nodes.push_back(std::move(en));
   }
   for (auto& [iv, l] : initial_velocities) {
@@ -261,9 +282,21 @@ void Reader::resolve() {
                   ", which is not defined");
     model.initial_velocities.push_back(iv);
   }
+}
+
+void Reader::resolve() {
+  index_nodes();
+  resolve_elements();
+  check_parts_and_materials();
+  resolve_sets(node_index_, [this](Id id, const Line* l, const std::string& who) {
+    return node_of(id, l, who);
+  });
+  resolve_boundaries_and_loads();
+  resolve_contacts_and_walls();
+  resolve_bodies_and_constraints();
   for (const auto& c : model.curves)
     if (c.sidr >= 1) model.controls.dynamic_relaxation = true;
-  check_geometry(elem_where);
+  check_geometry(elem_where_);
 }
 // An element inverted or degenerate in the input is reported at its card.
 void Reader::check_geometry(const std::unordered_map<Id, const Line*>& where) {

@@ -279,6 +279,18 @@ struct Reader {
   void resolve_sets(const std::unordered_map<Id, int>& node_index, NodeIndex nidx);
 
   void resolve();
+  std::unordered_map<Id, int> node_index_;          ///< node id -> index, from index_nodes()
+  std::unordered_map<Id, const Line*> elem_where_;  ///< solid element id -> its card
+  void index_nodes();
+  void resolve_elements();
+  void check_parts_and_materials();
+  void resolve_boundaries_and_loads();
+  void resolve_contacts_and_walls();
+  void resolve_bodies_and_constraints();
+  /// The index of node `id`; `who` refers to it at `l` (the error when it is not defined).
+  int node_of(Id id, const Line* l, const std::string& who) const;
+  /// The nodes of node set `sid`; `who` refers to it at `l`.
+  std::vector<int> set_nodes_of(Id sid, const Line* l, const std::string& who) const;
 
   // An element inverted or degenerate in the input is reported at its card.
   void check_geometry(const std::unordered_map<Id, const Line*>& where);
