@@ -11,6 +11,16 @@ using namespace seatfe;
 
 namespace {
 
+// The message of the InputError that reading `text` as t.toml throws, or "no error".
+std::string message(const std::string& text) {
+  try {
+    io::parse_toml(text, "t.toml");
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(Toml, ValuesTablesAndCommentsWithTheirLines) {
   const auto d = io::parse_toml(
       "# c\nname = \"a # not a comment\"  # a comment\n[seat]\nspa_deg = 1_0.5\n"
@@ -22,14 +32,6 @@ TEST(Toml, ValuesTablesAndCommentsWithTheirLines) {
   EXPECT_TRUE(d.boolean("seat.foot_support.flag", false));
   EXPECT_EQ(std::get<std::vector<double>>(d.values.at("seat.foot_support.v").v),
             (std::vector<double>{1, 2.5, 3}));
-  auto message = [](const std::string& text) {
-    try {
-      io::parse_toml(text, "t.toml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(message("a = 1\na = 2\n"),
             "t.toml:2: Error while parsing key-value pair: cannot redefine existing integer 'a' "
             "(TOML v1.0.0)");
@@ -68,14 +70,6 @@ TEST(Toml, InlineTablesDottedKeysAndStringsAsTheStandardDefinesThem) {
   EXPECT_EQ(d.string("solver.method", ""), "quasi-static");
   EXPECT_EQ(d.string("note", ""), "two\nlines");
   EXPECT_EQ(d.where("solver.method"), "t.toml:2");
-  auto message = [](const std::string& text) {
-    try {
-      io::parse_toml(text, "t.toml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(message("a = 1\nday = 2026-12-25\n").rfind("t.toml:2: day: expected a number", 0), 0u);
   EXPECT_EQ(message("names = [\"a\", \"b\"]\n"), "t.toml:1: names: array items must be numbers");
   EXPECT_EQ(message("[[case]]\nspa = 1\n"), "t.toml:1: case: array items must be numbers");
@@ -94,14 +88,6 @@ TEST(Toml, CharactersThatAreNotAsciiWhereverTomlAllowsThem) {
   EXPECT_EQ(d.string("m", ""), "\xc2\xb0\"");
   EXPECT_EQ(d.string("n", ""), "\xc2\xb0'");
   EXPECT_DOUBLE_EQ(d.number("k\xc2\xb0"), 1.0);
-  auto message = [](const std::string& text) {
-    try {
-      io::parse_toml(text, "t.toml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(message("a = 1\nx = 1\xc2\xb0\n"),
             "t.toml:2: Error while parsing decimal integer: expected digit, saw '\xc2\xb0' (TOML "
             "v1.0.0)");
