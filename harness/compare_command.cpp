@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "frame_messages.hpp"

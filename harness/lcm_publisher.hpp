@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "seatfe/contact/contact_system.hpp"
 #include "seatfe/measure/frame.hpp"
 #include "seatfe/solve/observer.hpp"

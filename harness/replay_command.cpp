@@ -9,7 +9,6 @@
 #include <thread>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "exit_codes.hpp"

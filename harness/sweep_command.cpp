@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "exit_codes.hpp"
