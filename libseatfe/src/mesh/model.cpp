@@ -54,16 +54,20 @@ bool Model::is_rigid_part(Id id) const {
   return m && m->rigid();
 }
 
-void Model::validate() const {
-  auto fail = [](const std::string& msg) { throw InputError("", msg); };
+namespace {
+[[noreturn]] void fail(const std::string& msg) { throw InputError("", msg); }
+}  // namespace
+
+void Model::check_node_list(const std::vector<int>& v, const std::string& what) const {
   const int nn = static_cast<int>(num_nodes());
-  if (node_ids.size() != coords.size()) fail("model: node id and coordinate counts differ");
-  auto check_nodes = [&](const std::vector<int>& v, const std::string& what) {
-    for (int i : v)
-      if (i < 0 || i >= nn)
-        fail(what + " refers to node index " + std::to_string(i) + " outside 0.." +
-             std::to_string(nn - 1));
-  };
+  for (int i : v)
+    if (i < 0 || i >= nn)
+      fail(what + " refers to node index " + std::to_string(i) + " outside 0.." +
+           std::to_string(nn - 1));
+}
+
+// Element blocks and parts: their parts, sections and node indices.
+void Model::validate_elements() const {
   for (const auto& b : blocks) {
     const Part* p = find_part(b.part_id);
     if (!p) fail("element block refers to missing part " + std::to_string(b.part_id));
@@ -71,7 +75,7 @@ void Model::validate() const {
     if (b.connectivity.size() != npe * b.size())
       fail("element block of part " + std::to_string(b.part_id) + ": connectivity size " +
            std::to_string(b.connectivity.size()) + ", expected " + std::to_string(npe * b.size()));
-    check_nodes(b.connectivity, "element block of part " + std::to_string(b.part_id));
+    check_node_list(b.connectivity, "element block of part " + std::to_string(b.part_id));
   }
   for (const auto& b : blocks) {
     const Part* p = find_part(b.part_id);
@@ -91,6 +95,10 @@ void Model::validate() const {
       fail("part " + std::to_string(p.id) +
            ": *PART_INERTIA gives a rigid body's mass and inertia; the part needs *MAT_RIGID");
   }
+}
+
+// Shells, beams, rigid-body motions, cavities, merged rigid bodies, extra nodes.
+void Model::validate_bodies() const {
   for (const auto& se : shells) {  // membranes (elements.md, EL-M1)
     const std::string who = "shell " + std::to_string(se.id);
     const Part* p = find_part(se.part_id);
@@ -106,7 +114,7 @@ void Model::validate() const {
       fail(who + ": membranes take *MAT_ELASTIC or *MAT_HYPERELASTIC_RUBBER (part " +
            std::to_string(se.part_id) + ")");
     if (se.nn != 3 && se.nn != 4) fail(who + ": 3 or 4 nodes");
-    check_nodes(std::vector<int>(se.nodes.begin(), se.nodes.begin() + se.nn), who);
+    check_node_list(std::vector<int>(se.nodes.begin(), se.nodes.begin() + se.nn), who);
   }
   for (const auto& be : beams) {
     const Part* p = find_part(be.part_id);
@@ -121,7 +129,7 @@ void Model::validate() const {
     if (m && !std::holds_alternative<LinearDiscreteBeam>(m->law))
       fail("beam " + std::to_string(be.id) + ": part " + std::to_string(p->id) +
            " needs a discrete-beam material (*MAT_LINEAR_ELASTIC_DISCRETE_BEAM)");
-    check_nodes({be.n1, be.n2}, "beam " + std::to_string(be.id));
+    check_node_list({be.n1, be.n2}, "beam " + std::to_string(be.id));
   }
   for (const auto& rm : rigid_motions) {
     const std::string who = "prescribed rigid motion of part " + std::to_string(rm.part_id);
@@ -145,8 +153,12 @@ void Model::validate() const {
   for (const auto& en : extra_nodes) {
     if (!is_rigid_part(en.part_id))
       fail("extra nodes: part " + std::to_string(en.part_id) + " is not rigid (*MAT_RIGID)");
-    check_nodes(en.nodes, "extra nodes of part " + std::to_string(en.part_id));
+    check_node_list(en.nodes, "extra nodes of part " + std::to_string(en.part_id));
   }
+}
+
+// Parts' materials, the materials' curves, the curves.
+void Model::validate_materials_and_curves() const {
   for (const auto& p : parts) {
     if (!find_section(p.section_id))
       fail("part " + std::to_string(p.id) + " refers to missing section " +
@@ -175,10 +187,14 @@ void Model::validate() const {
         fail("curve " + std::to_string(c.id) + ": abscissa not increasing at point " +
              std::to_string(k + 1));
   }
-  for (const auto& s : node_sets) check_nodes(s.nodes, "node set " + std::to_string(s.id));
-  for (const auto& s : spcs) check_nodes(s.nodes, "SPC on set " + std::to_string(s.set_id));
+}
+
+// Node sets, SPCs, prescribed motions, loads, the damping curve.
+void Model::validate_loads() const {
+  for (const auto& s : node_sets) check_node_list(s.nodes, "node set " + std::to_string(s.id));
+  for (const auto& s : spcs) check_node_list(s.nodes, "SPC on set " + std::to_string(s.set_id));
   for (const auto& m : motions) {
-    check_nodes(m.nodes, "prescribed motion on set " + std::to_string(m.set_id));
+    check_node_list(m.nodes, "prescribed motion on set " + std::to_string(m.set_id));
     if (!find_curve(m.curve_id))
       fail("prescribed motion on set " + std::to_string(m.set_id) + " refers to missing curve " +
            std::to_string(m.curve_id));
@@ -190,7 +206,7 @@ void Model::validate() const {
     if (l.curve_id != 0 && !find_curve(l.curve_id))
       fail("body load refers to missing curve " + std::to_string(l.curve_id));
   for (const auto& l : nodal_loads) {
-    check_nodes(l.nodes, "nodal load on set " + std::to_string(l.set_id));
+    check_node_list(l.nodes, "nodal load on set " + std::to_string(l.set_id));
     if (l.curve_id != 0 && !find_curve(l.curve_id))
       fail("nodal load refers to missing curve " + std::to_string(l.curve_id));
     if (l.dof < 1 || l.dof > 3) fail("nodal load: DOF must be 1, 2 or 3");
@@ -203,9 +219,14 @@ void Model::validate() const {
   }
   if (controls.damping_curve != 0 && !find_curve(controls.damping_curve))
     fail("*DAMPING_GLOBAL refers to missing curve " + std::to_string(controls.damping_curve));
+}
+
+// Segment and part sets, contact interfaces, rigid walls.
+void Model::validate_sets_and_interfaces() const {
   for (const auto& s : segment_sets)
     for (const auto& seg : s.segments)
-      check_nodes(std::vector<int>(seg.begin(), seg.end()), "segment set " + std::to_string(s.id));
+      check_node_list(std::vector<int>(seg.begin(), seg.end()),
+                      "segment set " + std::to_string(s.id));
   for (const auto& s : part_sets)
     for (Id p : s.parts)
       if (!find_part(p))
@@ -244,6 +265,15 @@ void Model::validate() const {
       fail(who + " refers to missing curve " + std::to_string(w.motion_curve));
     if (w.friction < 0.0) fail(who + ": FRIC must not be negative");
   }
+}
+
+void Model::validate() const {
+  if (node_ids.size() != coords.size()) fail("model: node id and coordinate counts differ");
+  validate_elements();
+  validate_bodies();
+  validate_materials_and_curves();
+  validate_loads();
+  validate_sets_and_interfaces();
 }
 
 }  // namespace seatfe

@@ -355,6 +355,15 @@ struct Model {
   /// InputError naming the entity when one is broken.
   void validate() const;
   bool operator==(const Model&) const = default;
+
+ private:
+  void validate_elements() const;
+  void validate_bodies() const;
+  void validate_materials_and_curves() const;
+  void validate_loads() const;
+  void validate_sets_and_interfaces() const;
+  /// Throws when an index of `v` is not a node's; `what` names the list.
+  void check_node_list(const std::vector<int>& v, const std::string& what) const;
 };
 
 }  // namespace seatfe
