@@ -153,13 +153,12 @@ int compare_command(const std::vector<std::string>& args) {
       "and publishes D and D % (SEATFE_COMPARISON). A file:// input is read to its end, as fast "
       "as it can (?speed=1 in the URL: at the recorded pace); otherwise it listens for SECONDS. "
       "SIGINT or SIGTERM stops it with its summary.");
-  const CLI::Validator lcm_url([](std::string& u) { return check_lcm_url(u); }, "");
   app->add_option("--lcm", url, "the LCM URL to read (loopback only)")
       ->required()
-      ->check(lcm_url)
+      ->check(lcm_url())
       ->type_name("URL");
   app->add_option("--out", out, "where to publish the comparison (default: the input)")
-      ->check(lcm_url)
+      ->check(lcm_url())
       ->type_name("URL");
   app->add_option("--for", seconds, "how long to listen on a live URL, s")
       ->check(finite_in(0.0, 1e9))

@@ -44,6 +44,18 @@ CLI::Validator finite_in(double lo, double hi) {
       "");
 }
 
+CLI::Validator one_of(const std::string& a, const std::string& b) {
+  return CLI::Validator(
+      [a, b](std::string& v) -> std::string {
+        return v == a || v == b ? "" : "expected " + a + " or " + b + ", got '" + v + "'";
+      },
+      "");
+}
+
+CLI::Validator lcm_url() {
+  return CLI::Validator([](std::string& u) { return check_lcm_url(u); }, "");
+}
+
 namespace {
 
 constexpr std::size_t kWidth = 92, kColumn = 24;
@@ -152,7 +164,7 @@ void add_lcm_options(CLI::App& app, LcmOptions& o) {
   app.add_option("--lcm", o.url,
                  "publish live over LCM; loopback only: memq://, file://LOG?mode=w, "
                  "tcpq://127.0.0.1:PORT")
-      ->check(CLI::Validator([](std::string& u) { return check_lcm_url(u); }, ""))
+      ->check(lcm_url())
       ->type_name("URL");
   app.add_option("--lcm-rate", o.rate_hz, "status messages per second at most")
       ->check(finite_in(1e-6, 1e9))

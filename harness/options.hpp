@@ -17,6 +17,10 @@ CLI::Validator finite();
 CLI::Validator whole_in(long lo, long hi);
 /// A finite number in [lo, hi].
 CLI::Validator finite_in(double lo, double hi);
+/// `a` or `b` ("expected A or B, got 'X'").
+CLI::Validator one_of(const std::string& a, const std::string& b);
+/// An LCM URL on loopback (check_lcm_url).
+CLI::Validator lcm_url();
 
 /// A command's App: its name ("seatfe run"), a description, the help flag, the layout.
 std::unique_ptr<CLI::App> make_app(const std::string& command, const std::string& description);
@@ -44,7 +48,7 @@ CLI::Validator parses_as(Parse parse) {
       "");
 }
 
-/// The options that publish over LCM (run and solve): --lcm URL, --lcm-rate HZ, --lcm-log FILE.
+/// The options that publish over LCM (run, solve, sweep): --lcm URL, --lcm-rate HZ, --lcm-log FILE.
 struct LcmOptions {
   std::string url, log;
   double rate_hz = 10.0;

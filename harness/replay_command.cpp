@@ -137,7 +137,7 @@ int replay_command(const std::vector<std::string>& args) {
   app->add_option("--lcm", url,
                   "loopback transport: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT")
       ->required()
-      ->check(CLI::Validator([](std::string& u) { return check_lcm_url(u); }, ""))
+      ->check(lcm_url())
       ->type_name("URL");
   app->add_option("--forces", forces, "the measured forces")->type_name("CSV");
   app->add_option("--pressure", pressure, "the measured pressure metrics")->type_name("CSV");
@@ -156,11 +156,7 @@ int replay_command(const std::vector<std::string>& args) {
       ->group(maps)
       ->type_name("FILE");
   app->add_option("--support", support, "which cushion the mat lay on")
-      ->check(CLI::Validator(
-          [](std::string& v) -> std::string {
-            return v == "SB" || v == "SP" ? "" : "expected SB or SP, got '" + v + "'";
-          },
-          ""))
+      ->check(one_of("SB", "SP"))
       ->group(maps)
       ->type_name("SB|SP");
   app->add_option("--normal-force", normal_force,

@@ -231,7 +231,6 @@ std::optional<measure::Frame> measurement_of(const std::vector<measure::Frame>& 
 /// The command line of `seatfe run` (run_usage); the case and method come from the scenario
 /// where the command line leaves them.
 struct RunArgs {
-  bool help = false;
   std::string scenario_path, out, calibration, experiments, deck, data = default_data_dir();
   bool have_spa = false, coarse = false, vtu = true;
   io::VtuEncoding vtu_format = io::VtuEncoding::Binary;
@@ -250,8 +249,7 @@ struct RunArgs {
   solve::LogLevel log_level = solve::LogLevel::Quiet;  // --log
 };
 
-/// Reads the command line; std::invalid_argument naming the option for a bad one.
-// The command line into `r`; -1 to go on, else the exit code (parse()).
+/// The command line into `r`; -1 to go on, else the exit code (parse()).
 int parse_run_args(const std::vector<std::string>& args, RunArgs& r) {
   const auto app = make_app(
       "seatfe run",
@@ -470,46 +468,40 @@ struct RunCase {
 /// Builds the case and its model (the scenario's or the angles', the command line's options
 /// over them, the calibration) and prints what it is; -1, or the exit code of an input error.
 int build_run_case(RunArgs& ra, RunCase& rc) {
-  auto& [help_asked, scenario_path, out, calibration, experiments, deck, data, have_spa, coarse,
-         vtu, vtu_format, mesh_density, method, stature, mass, spa, sp2ba, settle, dt2ms,
-         it_sliding, skin, dims, recorded, threads, lcm_url, lcm_log, trial, lcm_rate, log_level] =
-      ra;
-  (void)help_asked, (void)deck, (void)have_spa, (void)vtu, (void)vtu_format, (void)experiments,
-      (void)threads, (void)lcm_url, (void)lcm_log, (void)trial, (void)lcm_rate, (void)log_level;
   auto& [sc, s, quasi_static, equilibrium, shown_dims] = rc;
   try {
-    if (!scenario_path.empty()) {
-      const study::Scenario scn = study::read_scenario(scenario_path);
+    if (!ra.scenario_path.empty()) {
+      const study::Scenario scn = study::read_scenario(ra.scenario_path);
       sc = study::case_from_scenario(scn);
       shown_dims = scn.dimensions;  // applied by case_from_scenario
-      stature = scn.stature_m;
-      mass = scn.mass_kg;
-      if (method.empty()) method = scn.method;
-      if (out.empty()) out = scn.out_dir;
-      std::printf("seatfe run: scenario %s (foam: %s)\n", scenario_path.c_str(),
+      ra.stature = scn.stature_m;
+      ra.mass = scn.mass_kg;
+      if (ra.method.empty()) ra.method = scn.method;
+      if (ra.out.empty()) ra.out = scn.out_dir;
+      std::printf("seatfe run: scenario %s (foam: %s)\n", ra.scenario_path.c_str(),
                   scn.foam_status.c_str());
     } else {
-      sc = study::case_from_angles(spa, sp2ba, stature, mass,
-                                   data + "/foam/seat_foam_estimated.csv");
+      sc = study::case_from_angles(ra.spa, ra.sp2ba, ra.stature, ra.mass,
+                                   ra.data + "/foam/seat_foam_estimated.csv");
     }
     // the command line's after the scenario's: they win (BD-2)
-    for (const auto& [name, mm] : dims) generate::set_dimension(sc.body.dims, name, mm);
-    shown_dims.insert(shown_dims.end(), dims.begin(), dims.end());
-    sc.settle_time_s = settle;
-    sc.dt2ms = dt2ms;
-    if (method.empty()) method = "quasi-static";  // the angles' case: the default
+    for (const auto& [name, mm] : ra.dims) generate::set_dimension(sc.body.dims, name, mm);
+    shown_dims.insert(shown_dims.end(), ra.dims.begin(), ra.dims.end());
+    sc.settle_time_s = ra.settle;
+    sc.dt2ms = ra.dt2ms;
+    if (ra.method.empty()) ra.method = "quasi-static";  // the angles' case: the default
     // the command line wins over the scenario: the load path from the release, or the
     // explicit settle followed (by default) by Newton's method from the settled state
-    quasi_static = method == "implicit-only";
-    equilibrium = method == "quasi-static";
-    if (out.empty()) out = "out/" + sc.name;
-    if (coarse) study::use_coarse_body(sc);
-    if (mesh_density != 1.0) study::scale_body_mesh(sc, mesh_density);
-    if (it_sliding >= 0.0) sc.body.it_sliding_radius = it_sliding;
-    study::apply_calibration(calibration, sc);
-    if (skin >= 0.0) sc.body.skin_thickness = skin;  // the command line wins
-    std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", stature, mass,
-                sc.seat.spa_deg, sc.seat.sp2ba_deg,
+    quasi_static = ra.method == "implicit-only";
+    equilibrium = ra.method == "quasi-static";
+    if (ra.out.empty()) ra.out = "out/" + sc.name;
+    if (ra.coarse) study::use_coarse_body(sc);
+    if (ra.mesh_density != 1.0) study::scale_body_mesh(sc, ra.mesh_density);
+    if (ra.it_sliding >= 0.0) sc.body.it_sliding_radius = ra.it_sliding;
+    study::apply_calibration(ra.calibration, sc);
+    if (ra.skin >= 0.0) sc.body.skin_thickness = ra.skin;  // the command line wins
+    std::printf("  subject %.2f m, %.1f kg; SPA %.1f deg, SP2BA %.1f deg; %s\n", ra.stature,
+                ra.mass, sc.seat.spa_deg, sc.seat.sp2ba_deg,
                 quasi_static  ? "quasi-static load path from the release"
                 : equilibrium ? "explicit settle, then the static equilibrium (KINSOL)"
                               : "explicit settle");
@@ -518,9 +510,9 @@ int build_run_case(RunArgs& ra, RunCase& rc) {
       for (const auto& [name, mm] : shown_dims) std::printf(" %s %.1f mm", name.c_str(), mm);
       std::printf("\n");
     }
-    for (RecordedOption& r : recorded) read_recorded(r);  // before the solve: a bad file stops
+    for (RecordedOption& r : ra.recorded) read_recorded(r);  // before the solve: a bad file stops
     s = study::build_seating_model(sc);
-    for (const RecordedOption& r : recorded) check_recorded_fits(r, s);
+    for (const RecordedOption& r : ra.recorded) check_recorded_fits(r, s);
   } catch (const InputError& e) {
     std::fprintf(stderr, "seatfe run: input error: %s\n", e.what());
     return kInputError;
@@ -534,11 +526,9 @@ int build_run_case(RunArgs& ra, RunCase& rc) {
 int run_command(const std::vector<std::string>& args) {
   RunArgs ra;
   if (const int code = parse_run_args(args, ra); code >= 0) return code;
-  auto& [help_asked, scenario_path, out, calibration, experiments, deck, data, have_spa, coarse,
-         vtu, vtu_format, mesh_density, method, stature, mass, spa, sp2ba, settle, dt2ms,
-         it_sliding, skin, dims, recorded, threads, lcm_url, lcm_log, trial, lcm_rate, log_level] =
-      ra;
-  (void)help_asked;
+  auto& [scenario_path, out, calibration, experiments, deck, data, have_spa, coarse, vtu,
+         vtu_format, mesh_density, method, stature, mass, spa, sp2ba, settle, dt2ms, it_sliding,
+         skin, dims, recorded, threads, lcm_url, lcm_log, trial, lcm_rate, log_level] = ra;
   if (const std::string why = reach_lcm_url(lcm_url); !why.empty()) {  // before any work
     std::fprintf(stderr, "seatfe run: output error: %s\n", why.c_str());
     return kOutputError;

@@ -1,11 +1,9 @@
 // seatfe seat: builds the reconfigurable seat from parameters and writes it as an LS-DYNA
 // keyword deck (docs/theory/seat.md), for other solvers or to inspect in a pre-processor.
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "exit_codes.hpp"
@@ -17,28 +15,10 @@
 
 namespace seatfe::cli {
 
-namespace {
-
-std::vector<double> numbers(const std::string& s, std::size_t n, const std::string& opt) {
-  std::vector<double> v;
-  std::size_t pos = 0;
-  while (pos <= s.size()) {
-    const std::size_t c = s.find(',', pos);
-    v.push_back(
-        whole_number(s.substr(pos, c == std::string::npos ? std::string::npos : c - pos), opt));
-    if (c == std::string::npos) break;
-    pos = c + 1;
-  }
-  if (v.size() != n) throw std::invalid_argument(opt + " needs " + std::to_string(n) + " numbers");
-  return v;
-}
-
-}  // namespace
-
 int seat_command(const std::vector<std::string>& args) {
   std::string out, foam = default_data_dir() + "/foam/seat_foam_estimated.csv";
   generate::SeatSpec spec;
-  std::string foot;
+  std::vector<double> foot;
   const auto app = make_app("seatfe seat",
                             "Builds the experiment's reconfigurable seat (seat pan and backrest "
                             "foam cushions on fixed plates, a rigid foot support) and writes it "
@@ -58,19 +38,17 @@ int seat_command(const std::vector<std::string>& args) {
   app->add_option("--foot", foot,
                   "foot support centre forward of and above the seat reference point, mm, and "
                   "its angle, deg (default 800,-450,0)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(finite())
       ->type_name("X,Z,DEG");
   if (const int code = parse(*app, args); code >= 0) return code;
   if (!foot.empty()) {
-    try {
-      const auto v = numbers(foot, 3, "--foot");
-      spec.foot_support->x = v[0];
-      spec.foot_support->z = v[1];
-      spec.foot_support->angle_deg = v[2];
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "seatfe seat: %s (seatfe seat --help)\n", e.what());
-      return kUsage;
-    }
+    spec.foot_support->x = foot[0];
+    spec.foot_support->z = foot[1];
+    spec.foot_support->angle_deg = foot[2];
   }
+
   Model m;
   generate::Seat seat;
   try {

@@ -60,11 +60,7 @@ int parse_sweep_args(const std::vector<std::string>& args, SweepArgs& a) {
   app->add_option("--warm-start", warm,
                   "start a case from a finished neighbour's settled state (default: the plan's "
                   "solver.warm_start)")
-      ->check(CLI::Validator(
-          [](std::string& v) -> std::string {
-            return v == "on" || v == "off" ? "" : "expected on or off, got '" + v + "'";
-          },
-          ""))
+      ->check(one_of("on", "off"))
       ->type_name("on|off");
   LcmOptions lcm;
   add_lcm_options(*app, lcm);

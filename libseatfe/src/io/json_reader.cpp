@@ -27,9 +27,19 @@ class Tracker {
     const char c = text_[pos_];
     watch(c);
     ++pos_;
+    if (c == '\n') {
+      ++line_;
+      col_ = 1;
+    } else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) {
+      ++col_;  // a column a character, not a byte of UTF-8
+    }
     return static_cast<unsigned char>(c);
   }
-  std::size_t value_start() const { return start_; }
+  /// "line:column" where the last value seen starts.
+  std::string value_start() const {
+    return std::to_string(start_line_) + ":" + std::to_string(start_col_);
+  }
+  /// "line:column" of the character at byte `at` (for the one error of a parse).
   std::string line_column(std::size_t at) const {
     int line = 1, col = 1;
     for (std::size_t i = 0; i < at && i < text_.size(); ++i) {
@@ -57,7 +67,7 @@ class Tracker {
     const bool starts = c == '"' || c == '-' || (c >= '0' && c <= '9') || c == 't' || c == 'f' ||
                         c == 'n' || c == '{' || c == '[';
     if (starts && !in_scalar_) {
-      start_ = pos_;
+      start_line_ = line_, start_col_ = col_;
       in_string_ = c == '"';
       in_scalar_ = c != '{' && c != '[' && c != '"';  // a number or a literal runs on
     }
@@ -66,7 +76,9 @@ class Tracker {
       in_scalar_ = false;
   }
   const std::string& text_;
-  std::size_t pos_ = 0, start_ = 0;
+  std::size_t pos_ = 0;
+  int line_ = 1, col_ = 1;              // of the character at pos_
+  int start_line_ = 1, start_col_ = 1;  // of the last value's first character
   bool in_string_ = false, escaped_ = false, in_scalar_ = false;
 };
 
@@ -130,7 +142,7 @@ class Builder : public nlohmann::json_sax<nlohmann::json> {
   }
 
  private:
-  std::string here() const { return source_ + ":" + t_.line_column(t_.value_start()); }
+  std::string here() const { return source_ + ":" + t_.value_start(); }
   bool put(JsonValue v) {
     v.where = here();
     attach(std::move(v));

@@ -1,6 +1,6 @@
-// What the keyword reader reads of each keyword, for `seatfe solve --keywords` and the user
-// guide's table (docs/user-guide.md, "Supported keywords"). A test checks that it names every
-// keyword of the reader's registry and no other.
+// The keyword catalogue for `seatfe solve --keywords` and the user guide's table
+// (docs/user-guide.md, "Supported keywords"): the registry's keywords (io/keywords/), and the
+// keywords of body models the reader refuses by name, with the reason.
 #include <map>
 #include <string>
 

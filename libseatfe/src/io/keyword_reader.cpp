@@ -421,8 +421,6 @@ Model read_keyword_string(const std::string& text, const std::string& name,
   return read(name, &text, options);
 }
 
-bool takes_title_option(const std::string& keyword) { return takes_title(keyword); }
-
 const char* const* supported_keywords() {
   static std::vector<const char*> names;
   static std::vector<std::string> store;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string_view>
+#include <unordered_map>
 
 #define TOML_HEADER_ONLY 1
 #define TOML_ENABLE_FORMATTERS 0
@@ -93,20 +94,21 @@ class StandIns {
     return 0;
   }
   std::string stand_in(const std::string& original, int line) {
-    std::size_t k = 0;
-    while (k < originals_.size() && originals_[k] != original) ++k;
-    if (k == originals_.size()) {
-      if (k == kCount)
+    auto [it, added] = index_.emplace(original, originals_.size());
+    if (added) {
+      if (originals_.size() == kCount)
         throw InputError(source_ + ":" + std::to_string(line),
                          "more than 6400 distinct characters that are not ASCII");
       originals_.push_back(original);
     }
+    const std::size_t k = it->second;
     const std::uint32_t cp = kBase + static_cast<std::uint32_t>(k);
     return {static_cast<char>(0xE0 | (cp >> 12)), static_cast<char>(0x80 | ((cp >> 6) & 0x3F)),
             static_cast<char>(0x80 | (cp & 0x3F))};
   }
   std::string source_, ascii_;
-  std::vector<std::string> originals_;
+  std::vector<std::string> originals_;                  // by stand-in, from U+E000
+  std::unordered_map<std::string, std::size_t> index_;  // original -> its stand-in's number
 };
 
 // A number, a string, a boolean or an array of numbers as a TomlValue; anything else (dates,

@@ -42,7 +42,5 @@ std::vector<KeywordEntry> keyword_catalogue();
 /// Why a keyword the reader does not read is refused, and what to use instead ("" when no
 /// particular reason is recorded).
 std::string refusal_reason(const std::string& keyword);
-/// Whether the keyword takes the _TITLE option (a first card with the title).
-bool takes_title_option(const std::string& keyword);
 
 }  // namespace seatfe::io
