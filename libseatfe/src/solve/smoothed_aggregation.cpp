@@ -81,6 +81,16 @@ struct SmoothedAggregation::Level {
   double lmax = 1.0;  // of D^-1 A
   mutable std::vector<double> r, d, z;
 
+  void node_slots(std::vector<int>& node_of, std::vector<int>& slot) const;
+  bool invert_blocks(const std::vector<int>& node_of, const std::vector<int>& slot,
+                     std::vector<double>& dnorm, int& singular);
+  void estimate_lmax(std::mt19937& rng);
+  std::vector<std::vector<int>> strong_graph(const std::vector<int>& node_of,
+                                             const std::vector<double>& dnorm,
+                                             double strength) const;
+  RowMat tentative(const std::vector<int>& agg, int count, Level& C) const;
+  void smooth(const RowMat& Pt);
+
   /// z = D^-1 r on the node blocks (QS-3g)
   void block_jacobi(const double* rin, double* zout) const {
     const int nn = static_cast<int>(ptr.size()) - 1;
@@ -148,6 +158,10 @@ struct SmoothedAggregation::Impl {
   std::vector<double> xyz;
   double fine_nnz = 0.0, all_nnz = 0.0;
   mutable std::vector<std::vector<double>> vb, vx;  // each level's right-hand side and answer
+
+  Level finest_level(const SpMat& K) const;
+  std::vector<int> aggregates_of(int lev, const std::vector<int>& node_of,
+                                 const std::vector<double>& dnorm, double strength, int& count);
 };
 
 SmoothedAggregation::SmoothedAggregation() : SmoothedAggregation(Options{}) {}
@@ -209,16 +223,284 @@ std::vector<int> aggregate(const std::vector<std::vector<int>>& graph, int& coun
 
 }  // namespace
 
+namespace {
+
+/// model node -> level node for each equation (a body's equation is a node of its own), and the
+/// node count
+std::vector<int> equation_nodes(const std::vector<int>& node, int& nodes) {
+  const int n0 = static_cast<int>(node.size());
+  std::vector<int> id;  // model node -> level node
+  for (int q = 0; q < n0; ++q)
+    if (node[q] >= static_cast<int>(id.size())) id.resize(node[q] + 1, -1);
+  std::vector<int> of(n0);
+  nodes = 0;
+  for (int q = 0; q < n0; ++q) {
+    const int nd = node[q];
+    if (nd < 0)
+      of[q] = nodes++;
+    else {
+      if (id[nd] < 0) id[nd] = nodes++;
+      of[q] = id[nd];
+    }
+  }
+  return of;
+}
+
+/// the modified Gram-Schmidt thin QR of an aggregate's near null space rows Ba, columns of
+/// rank below 1e-10 of the largest dropped (QS-3g); Q's kept columns and R's kept rows
+int thin_qr(const Eigen::MatrixXd& Ba, Eigen::MatrixXd& Q, Eigen::MatrixXd& R) {
+  const int mrows = static_cast<int>(Ba.rows()), k = static_cast<int>(Ba.cols());
+  Q.resize(mrows, k);
+  R = Eigen::MatrixXd::Zero(k, k);
+  int rank = 0;
+  double scale = 0.0;
+  for (int c = 0; c < k; ++c) scale = std::max(scale, Ba.col(c).norm());
+  for (int c = 0; c < k; ++c) {
+    Eigen::VectorXd v = Ba.col(c);
+    for (int j = 0; j < rank; ++j) {
+      const double h = Q.col(j).dot(v);
+      R(j, c) = h;
+      v -= h * Q.col(j);
+    }
+    const double nv = v.norm();
+    if (nv > 1e-10 * scale && rank < mrows) {
+      Q.col(rank) = v / nv;
+      R(rank, c) = nv;
+      ++rank;
+    }
+  }
+  return rank;
+}
+
+}  // namespace
+
+/// the finest level: K, its nodes, and the rigid-body modes about the centroid in units of the
+/// model's size (translations and rotations, QS-3g)
+SmoothedAggregation::Level SmoothedAggregation::Impl::finest_level(const SpMat& K) const {
+  Level L0;
+  L0.A = K;  // symmetric: its compressed columns are its rows
+  L0.A.makeCompressed();
+  const int n0 = static_cast<int>(K.rows());
+  L0.n = n0;
+  int nodes = 0;
+  const std::vector<int> of = equation_nodes(node, nodes);
+  L0.ptr.assign(nodes + 1, 0);
+  for (int q = 0; q < n0; ++q) ++L0.ptr[of[q] + 1];
+  for (int i = 0; i < nodes; ++i) L0.ptr[i + 1] += L0.ptr[i];
+  L0.dofs.resize(n0);
+  std::vector<int> fill(L0.ptr.begin(), L0.ptr.end() - 1);
+  for (int q = 0; q < n0; ++q) L0.dofs[fill[of[q]]++] = q;
+  const auto at = [&](int q) { return Eigen::Map<const Eigen::Vector3d>(&xyz[3 * node[q]]); };
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  int counted = 0;
+  for (int q = 0; q < n0; ++q)
+    if (node[q] >= 0) c += at(q), ++counted;
+  if (counted) c /= counted;
+  double size = 0.0;
+  for (int q = 0; q < n0; ++q)
+    if (node[q] >= 0) size = std::max(size, (at(q) - c).norm());
+  if (!(size > 0.0)) size = 1.0;
+  L0.k = 6;
+  L0.B.assign(std::size_t(n0) * 6, 0.0);
+  for (int q = 0; q < n0; ++q) {
+    const int cpt = component[q];
+    L0.B[std::size_t(cpt) * n0 + q] = 1.0;
+    if (node[q] < 0) continue;  // a body's equation: its own mode
+    const Eigen::Vector3d x = (at(q) - c) / size;
+    for (int a = 0; a < 3; ++a)  // rotation about axis a: (e_a x x) has component cpt
+      L0.B[std::size_t(3 + a) * n0 + q] = Eigen::Vector3d::Unit(a).cross(x)[cpt];
+  }
+  return L0;
+}
+
+/// each equation's node and its place in the node's block
+void SmoothedAggregation::Level::node_slots(std::vector<int>& node_of,
+                                            std::vector<int>& slot) const {
+  node_of.resize(n);
+  slot.resize(n);
+  const int nn = static_cast<int>(ptr.size()) - 1;
+  for (int i = 0; i < nn; ++i)
+    for (int a = ptr[i]; a < ptr[i + 1]; ++a) node_of[dofs[a]] = i, slot[dofs[a]] = a - ptr[i];
+}
+
+/// each node's diagonal block inverted in place (dinv), its Frobenius norm in dnorm; false
+/// with the node when a block is singular
+bool SmoothedAggregation::Level::invert_blocks(const std::vector<int>& node_of,
+                                               const std::vector<int>& slot,
+                                               std::vector<double>& dnorm, int& singular) {
+  const int nn = static_cast<int>(ptr.size()) - 1;
+  dinv_at.assign(nn + 1, 0);
+  for (int i = 0; i < nn; ++i) {
+    const int b = ptr[i + 1] - ptr[i];
+    dinv_at[i + 1] = dinv_at[i] + b * b;
+  }
+  dinv.assign(dinv_at[nn], 0.0);
+  for (int row = 0; row < n; ++row) {
+    const int i = node_of[row];
+    const int b = ptr[i + 1] - ptr[i];
+    for (RowMat::InnerIterator it(A, row); it; ++it)
+      if (node_of[it.col()] == i) dinv[dinv_at[i] + slot[row] * b + slot[it.col()]] = it.value();
+  }
+  dnorm.assign(nn, 0.0);
+  for (int i = 0; i < nn; ++i) {
+    const int b = ptr[i + 1] - ptr[i];
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> D(
+        dinv.data() + dinv_at[i], b, b);
+    dnorm[i] = D.norm();
+    const Eigen::MatrixXd Dm = D;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(Dm);
+    if (!lu.isInvertible()) {
+      singular = i;
+      return false;
+    }
+    D = lu.inverse();
+  }
+  return true;
+}
+
+/// lambda_max of D^-1 A by power iteration (10 iterations, a tenth added; QS-3g)
+void SmoothedAggregation::Level::estimate_lmax(std::mt19937& rng) {
+  r.assign(n, 0.0);
+  d.assign(n, 0.0);
+  z.assign(n, 0.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> v(n), w(n);
+  for (double& x : v) x = u(rng);
+  double lam = 0.0;
+  for (int it = 0; it < 10; ++it) {
+    double nv = 0.0;
+    for (double x : v) nv += x * x;
+    nv = std::sqrt(nv);
+    if (!(nv > 0.0)) break;
+    for (double& x : v) x /= nv;
+    multiply(A, v.data(), w.data());
+    block_jacobi(w.data(), v.data());
+    lam = 0.0;
+    for (double x : v) lam += x * x;
+    lam = std::sqrt(lam);
+  }
+  lmax = 1.1 * std::max(lam, 1e-300);
+}
+
+/// the strong graph of the nodes: j is a strong neighbour of i when the norm of block (i, j)
+/// exceeds `strength` sqrt(|D_i| |D_j|) (Vanek, Mandel and Brezina 1996; QS-3g)
+std::vector<std::vector<int>> SmoothedAggregation::Level::strong_graph(
+    const std::vector<int>& node_of, const std::vector<double>& dnorm, double strength) const {
+  const int nn = static_cast<int>(ptr.size()) - 1;
+  std::vector<std::vector<std::pair<int, double>>> blocks(nn);
+  for (int row = 0; row < n; ++row)
+    for (RowMat::InnerIterator it(A, row); it; ++it)
+      blocks[node_of[row]].push_back({node_of[it.col()], it.value() * it.value()});
+  std::vector<std::vector<int>> graph(nn);
+  for (int i = 0; i < nn; ++i) {
+    std::sort(blocks[i].begin(), blocks[i].end());
+    for (std::size_t a = 0; a < blocks[i].size();) {
+      const int j = blocks[i][a].first;
+      double s = 0.0;
+      for (; a < blocks[i].size() && blocks[i][a].first == j; ++a) s += blocks[i][a].second;
+      if (j != i && std::sqrt(s) > strength * std::sqrt(dnorm[i] * dnorm[j])) graph[i].push_back(j);
+    }
+    std::vector<std::pair<int, double>>().swap(blocks[i]);
+  }
+  return graph;
+}
+
+/// the tentative prolongator: each aggregate's near null space orthonormalised (thin QR); the
+/// coarse level's nodes (one per aggregate) and near null space (the QR's R) set in C
+RowMat SmoothedAggregation::Level::tentative(const std::vector<int>& agg, int count,
+                                             Level& C) const {
+  const int nn = static_cast<int>(ptr.size()) - 1;
+  std::vector<std::vector<int>> members(count);
+  for (int i = 0; i < nn; ++i) members[agg[i]].push_back(i);
+  C.k = k;
+  std::vector<Eigen::Triplet<double>> tp;
+  tp.reserve(std::size_t(n) * k);
+  std::vector<std::vector<double>> cb;  // coarse rows of B
+  C.ptr.assign(1, 0);
+  int nc = 0;
+  for (int a = 0; a < count; ++a) {
+    std::vector<int> rows;
+    for (int i : members[a])
+      for (int s = ptr[i]; s < ptr[i + 1]; ++s) rows.push_back(dofs[s]);
+    const int mrows = static_cast<int>(rows.size());
+    Eigen::MatrixXd Ba(mrows, k), Q, Rr;
+    for (int row = 0; row < mrows; ++row)
+      for (int c = 0; c < k; ++c) Ba(row, c) = B[std::size_t(c) * n + rows[row]];
+    const int rank = thin_qr(Ba, Q, Rr);
+    for (int j = 0; j < rank; ++j) {
+      for (int row = 0; row < mrows; ++row)
+        if (Q(row, j) != 0.0) tp.emplace_back(rows[row], nc + j, Q(row, j));
+      cb.emplace_back(k);
+      for (int c = 0; c < k; ++c) cb.back()[c] = Rr(j, c);
+    }
+    nc += rank;
+    C.ptr.push_back(nc);
+  }
+  C.n = nc;
+  C.dofs.resize(nc);
+  for (int q = 0; q < nc; ++q) C.dofs[q] = q;
+  C.B.assign(std::size_t(nc) * C.k, 0.0);
+  for (int q = 0; q < nc; ++q)
+    for (int c = 0; c < C.k; ++c) C.B[std::size_t(c) * nc + q] = cb[q][c];
+  RowMat Pt(n, nc);
+  Pt.setFromTriplets(tp.begin(), tp.end());
+  return Pt;
+}
+
+/// P = (I - omega D^-1 A) P_tent, omega = 4 / (3 lambda_max) (Vanek et al. 1996; QS-3g), and
+/// R = P^T
+void SmoothedAggregation::Level::smooth(const RowMat& Pt) {
+  const int nn = static_cast<int>(ptr.size()) - 1;
+  std::vector<Eigen::Triplet<double>> dt;
+  dt.reserve(dinv.size());
+  for (int i = 0; i < nn; ++i) {
+    const int b = ptr[i + 1] - ptr[i];
+    for (int x = 0; x < b; ++x)
+      for (int y = 0; y < b; ++y)
+        dt.emplace_back(dofs[ptr[i] + x], dofs[ptr[i] + y], dinv[dinv_at[i] + x * b + y]);
+  }
+  RowMat Dinv(n, n);
+  Dinv.setFromTriplets(dt.begin(), dt.end());
+  const double omega = 4.0 / (3.0 * lmax);
+  const RowMat AP = product(A, Pt);
+  P = Pt - omega * RowMat(Dinv * AP);
+  P.prune(0.0);
+  R = P.transpose();
+}
+
+/// the aggregates of level `lev`: kept from the last setup on the same pattern, or new ones on
+/// its strong graph
+std::vector<int> SmoothedAggregation::Impl::aggregates_of(int lev, const std::vector<int>& node_of,
+                                                          const std::vector<double>& dnorm,
+                                                          double strength, int& count) {
+  Impl& m = *this;
+  const Level& L = m.levels[lev];
+  const int nn = static_cast<int>(L.ptr.size()) - 1;
+  if (static_cast<int>(m.aggregates.size()) > lev &&
+      static_cast<int>(m.aggregates[lev].size()) == nn) {
+    const std::vector<int>& agg = m.aggregates[lev];
+    count = agg.empty() ? 0 : *std::max_element(agg.begin(), agg.end()) + 1;
+    return agg;
+  }
+  std::vector<int> agg = aggregate(L.strong_graph(node_of, dnorm, strength), count);
+  if (static_cast<int>(m.aggregates.size()) <= lev) m.aggregates.resize(lev + 1);
+  m.aggregates[lev] = agg;
+  return agg;
+}
+
 bool SmoothedAggregation::setup(const SpMat& K) {
   Impl& m = *impl_;
   error_.clear();
   m.levels.clear();
-  const int n0 = static_cast<int>(K.rows());
-  if (static_cast<int>(m.node.size()) != n0) {
-    error_ = "multigrid: " + std::to_string(m.node.size()) + " equation nodes for " +
-             std::to_string(n0) + " equations";
+  const auto fail = [&](const std::string& message) {
+    error_ = "multigrid: " + message;
+    m.levels.clear();
     return false;
-  }
+  };
+  const int n0 = static_cast<int>(K.rows());
+  if (static_cast<int>(m.node.size()) != n0)
+    return fail(std::to_string(m.node.size()) + " equation nodes for " + std::to_string(n0) +
+                " equations");
   const bool same = K.nonZeros() == static_cast<Eigen::Index>(m.inner.size()) &&
                     std::equal(m.inner.begin(), m.inner.end(), K.innerIndexPtr()) &&
                     std::equal(m.outer.begin(), m.outer.end(), K.outerIndexPtr());
@@ -227,253 +509,39 @@ bool SmoothedAggregation::setup(const SpMat& K) {
     m.outer.assign(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1);
     m.aggregates.clear();
   }
-  // the finest level: its nodes, and the rigid-body modes about the centroid in units of the
-  // model's size (translations and rotations, QS-3g)
-  Level L0;
-  L0.A = K;  // symmetric: its compressed columns are its rows
-  L0.A.makeCompressed();
-  L0.n = n0;
-  {
-    std::vector<int> id;  // model node -> level node
-    int nodes = 0;
-    for (int q = 0; q < n0; ++q) {
-      const int nd = m.node[q];
-      if (nd >= 0 && nd >= static_cast<int>(id.size())) id.resize(nd + 1, -1);
-    }
-    std::vector<int> of(n0);
-    for (int q = 0; q < n0; ++q) {
-      const int nd = m.node[q];
-      if (nd < 0)
-        of[q] = nodes++;
-      else {
-        if (id[nd] < 0) id[nd] = nodes++;
-        of[q] = id[nd];
-      }
-    }
-    L0.ptr.assign(nodes + 1, 0);
-    for (int q = 0; q < n0; ++q) ++L0.ptr[of[q] + 1];
-    for (int i = 0; i < nodes; ++i) L0.ptr[i + 1] += L0.ptr[i];
-    L0.dofs.resize(n0);
-    std::vector<int> fill(L0.ptr.begin(), L0.ptr.end() - 1);
-    for (int q = 0; q < n0; ++q) L0.dofs[fill[of[q]]++] = q;
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    double size = 0.0;
-    int counted = 0;
-    for (int q = 0; q < n0; ++q)
-      if (m.node[q] >= 0) c += Eigen::Map<const Eigen::Vector3d>(&m.xyz[3 * m.node[q]]), ++counted;
-    if (counted) c /= counted;
-    for (int q = 0; q < n0; ++q)
-      if (m.node[q] >= 0)
-        size =
-            std::max(size, (Eigen::Map<const Eigen::Vector3d>(&m.xyz[3 * m.node[q]]) - c).norm());
-    if (!(size > 0.0)) size = 1.0;
-    L0.k = 6;
-    L0.B.assign(std::size_t(n0) * 6, 0.0);
-    for (int q = 0; q < n0; ++q) {
-      const int cpt = m.component[q];
-      if (m.node[q] < 0) {  // a body's equation: its own mode
-        L0.B[std::size_t(cpt) * n0 + q] = 1.0;
-        continue;
-      }
-      const Eigen::Vector3d x =
-          (Eigen::Map<const Eigen::Vector3d>(&m.xyz[3 * m.node[q]]) - c) / size;
-      L0.B[std::size_t(cpt) * n0 + q] = 1.0;
-      // rotation about axis a: (e_a x x) has component cpt
-      for (int a = 0; a < 3; ++a) {
-        Eigen::Vector3d e = Eigen::Vector3d::Zero();
-        e[a] = 1.0;
-        L0.B[std::size_t(3 + a) * n0 + q] = e.cross(x)[cpt];
-      }
-    }
-  }
-  m.levels.push_back(std::move(L0));
+  m.levels.push_back(m.finest_level(K));
   m.fine_nnz = static_cast<double>(m.levels[0].A.nonZeros());
   m.all_nnz = m.fine_nnz;
   std::mt19937 rng(12345);
   for (int lev = 0;; ++lev) {
     Level& L = m.levels[lev];
     L.Af.assign(L.A.valuePtr(), L.A.valuePtr() + L.A.nonZeros());
-    const int nn = static_cast<int>(L.ptr.size()) - 1;
-    // each node's diagonal block and its inverse
-    std::vector<int> node_of(L.n), slot(L.n);
-    for (int i = 0; i < nn; ++i)
-      for (int a = L.ptr[i]; a < L.ptr[i + 1]; ++a)
-        node_of[L.dofs[a]] = i, slot[L.dofs[a]] = a - L.ptr[i];
-    L.dinv_at.assign(nn + 1, 0);
-    for (int i = 0; i < nn; ++i) {
-      const int b = L.ptr[i + 1] - L.ptr[i];
-      L.dinv_at[i + 1] = L.dinv_at[i] + b * b;
-    }
-    L.dinv.assign(L.dinv_at[nn], 0.0);
-    for (int r = 0; r < L.n; ++r) {
-      const int i = node_of[r];
-      const int b = L.ptr[i + 1] - L.ptr[i];
-      for (RowMat::InnerIterator it(L.A, r); it; ++it)
-        if (node_of[it.col()] == i)
-          L.dinv[L.dinv_at[i] + slot[r] * b + slot[it.col()]] = it.value();
-    }
-    std::vector<double> dnorm(nn, 0.0);
-    for (int i = 0; i < nn; ++i) {
-      const int b = L.ptr[i + 1] - L.ptr[i];
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> D(
-          L.dinv.data() + L.dinv_at[i], b, b);
-      dnorm[i] = D.norm();
-      const Eigen::MatrixXd Dm = D;
-      Eigen::FullPivLU<Eigen::MatrixXd> lu(Dm);
-      if (!lu.isInvertible()) {
-        error_ = "multigrid: level " + std::to_string(lev) + " node block " + std::to_string(i) +
-                 " is singular";
-        m.levels.clear();
-        return false;
-      }
-      D = lu.inverse();
-    }
-    // lambda_max of D^-1 A by power iteration (10 iterations, a tenth added; QS-3g)
-    L.r.assign(L.n, 0.0);
-    L.d.assign(L.n, 0.0);
-    L.z.assign(L.n, 0.0);
-    {
-      std::uniform_real_distribution<double> u(-1.0, 1.0);
-      std::vector<double> v(L.n), w(L.n);
-      for (double& x : v) x = u(rng);
-      double lam = 0.0;
-      for (int it = 0; it < 10; ++it) {
-        double nv = 0.0;
-        for (double x : v) nv += x * x;
-        nv = std::sqrt(nv);
-        if (!(nv > 0.0)) break;
-        for (double& x : v) x /= nv;
-        multiply(L.A, v.data(), w.data());
-        L.block_jacobi(w.data(), v.data());
-        lam = 0.0;
-        for (double x : v) lam += x * x;
-        lam = std::sqrt(lam);
-      }
-      L.lmax = 1.1 * std::max(lam, 1e-300);
-    }
+    std::vector<int> node_of, slot;
+    std::vector<double> dnorm;
+    L.node_slots(node_of, slot);
+    int singular = -1;
+    if (!L.invert_blocks(node_of, slot, dnorm, singular))
+      return fail("level " + std::to_string(lev) + " node block " + std::to_string(singular) +
+                  " is singular");
+    L.estimate_lmax(rng);
     if (L.n <= opt_.max_coarse || lev + 1 >= opt_.max_levels) break;
-    // strong graph and aggregates (kept from the last setup on the same pattern)
     int count = 0;
-    std::vector<int> agg;
-    if (static_cast<int>(m.aggregates.size()) > lev &&
-        static_cast<int>(m.aggregates[lev].size()) == nn) {
-      agg = m.aggregates[lev];
-      count = agg.empty() ? 0 : *std::max_element(agg.begin(), agg.end()) + 1;
-    } else {
-      // the node graph's block norms, for the strength of connection
-      std::vector<std::vector<std::pair<int, double>>> blocks(nn);
-      for (int r = 0; r < L.n; ++r)
-        for (RowMat::InnerIterator it(L.A, r); it; ++it)
-          blocks[node_of[r]].push_back({node_of[it.col()], it.value() * it.value()});
-      std::vector<std::vector<int>> graph(nn);
-      for (int i = 0; i < nn; ++i) {
-        std::sort(blocks[i].begin(), blocks[i].end());
-        for (std::size_t a = 0; a < blocks[i].size();) {
-          const int j = blocks[i][a].first;
-          double s = 0.0;
-          for (; a < blocks[i].size() && blocks[i][a].first == j; ++a) s += blocks[i][a].second;
-          if (j != i && std::sqrt(s) > opt_.strength * std::sqrt(dnorm[i] * dnorm[j]))
-            graph[i].push_back(j);
-        }
-        std::vector<std::pair<int, double>>().swap(blocks[i]);
-      }
-      agg = aggregate(graph, count);
-      if (static_cast<int>(m.aggregates.size()) <= lev) m.aggregates.resize(lev + 1);
-      m.aggregates[lev] = agg;
-    }
-    if (count >= nn) break;  // no coarsening
-    // the tentative prolongator: each aggregate's near null space orthonormalised (thin QR,
-    // columns of a rank-deficient aggregate dropped); its R the coarse near null space
-    std::vector<std::vector<int>> members(count);
-    for (int i = 0; i < nn; ++i) members[agg[i]].push_back(i);
+    const std::vector<int> agg = m.aggregates_of(lev, node_of, dnorm, opt_.strength, count);
+    if (count >= static_cast<int>(L.ptr.size()) - 1) break;  // no coarsening
     Level C;
-    C.k = L.k;
-    std::vector<Eigen::Triplet<double>> tp;
-    tp.reserve(std::size_t(L.n) * L.k);
-    std::vector<std::vector<double>> cb;  // coarse rows of B
-    C.ptr.push_back(0);
-    int nc = 0;
-    for (int a = 0; a < count; ++a) {
-      std::vector<int> rows;
-      for (int i : members[a])
-        for (int s = L.ptr[i]; s < L.ptr[i + 1]; ++s) rows.push_back(L.dofs[s]);
-      const int mrows = static_cast<int>(rows.size());
-      Eigen::MatrixXd Ba(mrows, L.k);
-      for (int r = 0; r < mrows; ++r)
-        for (int c = 0; c < L.k; ++c) Ba(r, c) = L.B[std::size_t(c) * L.n + rows[r]];
-      // modified Gram-Schmidt with dropping
-      Eigen::MatrixXd Q(mrows, L.k), Rr = Eigen::MatrixXd::Zero(L.k, L.k);
-      int rank = 0;
-      std::vector<int> kept;
-      double scale = 0.0;
-      for (int c = 0; c < L.k; ++c) scale = std::max(scale, Ba.col(c).norm());
-      for (int c = 0; c < L.k; ++c) {
-        Eigen::VectorXd v = Ba.col(c);
-        for (int j = 0; j < rank; ++j) {
-          const double h = Q.col(j).dot(v);
-          Rr(j, c) = h;
-          v -= h * Q.col(j);
-        }
-        const double nv = v.norm();
-        if (nv > 1e-10 * scale && rank < mrows) {
-          Q.col(rank) = v / nv;
-          Rr(rank, c) = nv;
-          ++rank;
-        }
-      }
-      for (int j = 0; j < rank; ++j) {
-        for (int r = 0; r < mrows; ++r)
-          if (Q(r, j) != 0.0) tp.emplace_back(rows[r], nc + j, Q(r, j));
-        std::vector<double> row(L.k);
-        for (int c = 0; c < L.k; ++c) row[c] = Rr(j, c);
-        cb.push_back(std::move(row));
-      }
-      nc += rank;
-      C.ptr.push_back(nc);
-    }
-    C.n = nc;
-    C.dofs.resize(nc);
-    for (int q = 0; q < nc; ++q) C.dofs[q] = q;
-    C.B.assign(std::size_t(nc) * C.k, 0.0);
-    for (int q = 0; q < nc; ++q)
-      for (int c = 0; c < C.k; ++c) C.B[std::size_t(c) * nc + q] = cb[q][c];
-    RowMat Pt(L.n, nc);
-    Pt.setFromTriplets(tp.begin(), tp.end());
-    // P = (I - omega D^-1 A) P_tent, omega = 4 / (3 lambda_max) (Vanek et al. 1996; QS-3g)
-    std::vector<Eigen::Triplet<double>> dt;
-    dt.reserve(L.dinv.size());
-    for (int i = 0; i < nn; ++i) {
-      const int b = L.ptr[i + 1] - L.ptr[i];
-      for (int x = 0; x < b; ++x)
-        for (int y = 0; y < b; ++y)
-          dt.emplace_back(L.dofs[L.ptr[i] + x], L.dofs[L.ptr[i] + y],
-                          L.dinv[L.dinv_at[i] + x * b + y]);
-    }
-    RowMat Dinv(L.n, L.n);
-    Dinv.setFromTriplets(dt.begin(), dt.end());
-    const double omega = 4.0 / (3.0 * L.lmax);
-    const RowMat AP = product(L.A, Pt);
-    L.P = Pt - omega * RowMat(Dinv * AP);
-    L.P.prune(0.0);
-    L.R = L.P.transpose();
-    // the Galerkin coarse operator R A P
-    const RowMat APs = product(L.A, L.P);
-    C.A = product(L.R, APs);
+    L.smooth(L.tentative(agg, count, C));
+    C.A = product(L.R, product(L.A, L.P));  // the Galerkin coarse operator R A P
     C.A.makeCompressed();
     m.all_nnz += static_cast<double>(C.A.nonZeros());
     m.levels.push_back(std::move(C));
   }
-  // the coarsest level by LDL^T (an iterate's tangent may be indefinite)
+  // the coarsest level by LDL^T (an iterate's tangent may be indefinite); solved, not smoothed
   const Level& last = m.levels.back();
   m.coarse_A = SpMat(last.A);
   m.coarse.compute(m.coarse_A);
-  if (m.coarse.info() != Eigen::Success) {
-    error_ = "multigrid: the coarsest level (" + std::to_string(last.n) +
-             " equations) could not be factorised";
-    m.levels.clear();
-    return false;
-  }
-  // the coarsest level is solved, not smoothed
+  if (m.coarse.info() != Eigen::Success)
+    return fail("the coarsest level (" + std::to_string(last.n) +
+                " equations) could not be factorised");
   return true;
 }
 
