@@ -13,6 +13,7 @@ add_executable(seatfe_cli
   compare_command.cpp
   seat_command.cpp
   run_command.cpp
+  run_outputs.cpp
   sweep_command.cpp
   sweep_mpi.cpp
   tcpq_hub.cpp

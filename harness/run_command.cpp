@@ -19,6 +19,7 @@
 #include "exit_codes.hpp"
 #include "lcm_publisher.hpp"
 #include "options.hpp"
+#include "run_outputs.hpp"
 #include "seatfe/core/error.hpp"
 #include "seatfe/generate/anthropometry.hpp"
 #include "seatfe/io/experiment_tables.hpp"
@@ -30,9 +31,6 @@
 #include "seatfe/measure/frame_comparison.hpp"
 #include "seatfe/measure/map_comparison.hpp"
 #include "seatfe/measure/pressure_metrics.hpp"
-#include "seatfe/measure/support_forces.hpp"
-#include "seatfe/solve/explicit_solver.hpp"
-#include "seatfe/solve/quasi_static_solver.hpp"
 #include "seatfe/study/case_setup.hpp"
 #include "seatfe/study/scenario.hpp"
 #include "seatfe/study/seating.hpp"
@@ -180,29 +178,6 @@ void print_forces_and_metrics(const measure::Frame& frame, const study::SeatingM
           ir.max_penetration);
   for (const auto& [k, v] : frame.metrics) std::printf("  %s = %.2f\n", k.c_str(), v);
 }
-
-/// The state sink plus a line per output state with the support sums: how far the body is
-/// from equilibrium while it settles (ST-2).
-template <class Solver>
-class SettleSink : public Sink<Solver> {
- public:
-  SettleSink(const study::SeatingModel& s, const Solver& solver, const std::string& out,
-             const std::string& name, bool vtu, TerminalProgress& tp)
-      : Sink<Solver>(s.model, solver, out, name, vtu, tp), s_(s), solver_(solver) {}
-  void output(const solve::StateView& sv) override {
-    Sink<Solver>::output(sv);
-    if (const auto* cs = solver_.contact()) {
-      const auto f = measure::seat_forces(cs->results(), s_.links, s_.seat.tilts(), s_.weight_n);
-      std::printf("  t %.3f s: Fz SP %.1f SB %.1f FS %.1f N; Sum_Fx %.1f, Sum_Fz %.1f N\n", sv.time,
-                  f.sp.global.z(), f.sb.global.z(), f.fs.global.z(), f.sum_fx, f.sum_fz);
-      std::fflush(stdout);
-    }
-  }
-
- private:
-  const study::SeatingModel& s_;
-  const Solver& solver_;
-};
 
 }  // namespace
 
@@ -523,187 +498,50 @@ int build_run_case(RunArgs& ra, RunCase& rc) {
   return -1;
 }
 
-int run_command(const std::vector<std::string>& args) {
-  RunArgs ra;
-  if (const int code = parse_run_args(args, ra); code >= 0) return code;
-  auto& [scenario_path, out, calibration, experiments, deck, data, have_spa, coarse, vtu,
-         vtu_format, mesh_density, method, stature, mass, spa, sp2ba, settle, dt2ms, it_sliding,
-         skin, dims, recorded, threads, lcm_url, lcm_log, trial, lcm_rate, log_level] = ra;
-  if (const std::string why = reach_lcm_url(lcm_url); !why.empty()) {  // before any work
-    std::fprintf(stderr, "seatfe run: output error: %s\n", why.c_str());
-    return kOutputError;
-  }
-  if (threads > 0) omp_set_num_threads(threads);
-  Timer timer;
-  RunCase rc;
-  if (const int code = build_run_case(ra, rc); code >= 0) return code;
-  auto& [sc, s, quasi_static, equilibrium, shown_dims] = rc;
-  const double t_build = timer.lap();
-  print_model_summary(s, sc);
-  const auto& B = s.body;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) {
-    std::fprintf(stderr, "seatfe run: output error: cannot create %s\n", out.c_str());
-    return kOutputError;
-  }
-  if (!deck.empty()) {
-    try {
-      io::write_keyword_file(s.model, deck);
-    } catch (const InputError& e) {
-      std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
-      return kOutputError;
-    }
-  }
-  // solve by the study's pipeline (study/seating_run.hpp, ST-2), the state sink and the live
-  // publisher attached to its phases
-  TerminalProgress tp(false);
-  tp.set_log_level(log_level);
-  std::unique_ptr<LcmPublisher> pub;
-  if (!lcm_url.empty() || !lcm_log.empty()) {
-    try {
-      pub = std::make_unique<LcmPublisher>(lcm_url, sc.name, trial, lcm_rate,
-                                           s.model.controls.end_time, nullptr, lcm_log);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
-      return kOutputError;
-    }
-  }
-  std::unique_ptr<TeeObserver> tee;
-  auto with_pub = [&](solve::Observer& sink, const auto& solver) -> solve::Observer* {
-    if (!pub) return &sink;
-    pub->set_seat_forces([&s, &solver] {
-      return measure::seat_forces(solver.contact()->results(), s.links, s.seat.tilts(), s.weight_n);
-    });
-    tee = std::make_unique<TeeObserver>(std::vector<solve::Observer*>{&sink, pub.get()});
-    return tee.get();
-  };
-  auto finish_pub = [&](const solve::RunResult& r) {
-    if (pub)
-      pub->finish(solve::Progress{quasi_static ? "quasi-static" : "transient", r.time,
-                                  s.model.controls.end_time, r.cycles, r.dt, r.energy, 0.0},
-                  r.ok);
-  };
-  // the live stream follows the Newton iterations (their residual) when publishing; the
-  // terminal takes the solver's diagnostics (--log)
-  struct NewtonStatus : solve::Observer {
-    LcmPublisher* pub;
-    TerminalProgress& tp;
-    NewtonStatus(LcmPublisher* p, TerminalProgress& t) : pub(p), tp(t) {}
-    void progress(const solve::Progress& p) override {
-      if (pub) pub->progress(p);
-    }
-    solve::LogLevel log_level() const override { return tp.log_level(); }
-    void log(solve::LogLevel l, const std::string& line) override { tp.log(l, line); }
-  } newton_status(pub.get(), tp);
-  std::unique_ptr<SettleSink<solve::ExplicitSolver>> settle_sink;
-  std::unique_ptr<SettleSink<solve::QuasiStaticSolver>> load_path_sink;
-  study::StudyHooks hooks;
-  hooks.settle = [&](const solve::ExplicitSolver& ex) -> solve::Observer* {
-    std::printf(
-        "  explicit: step %.3g s, mass added by scaling %.3f kg (%.1f %% of the body's, "
-        "seat included), mass damping %.1f /s on the scaled mass\n",
-        ex.stable_dt() * s.model.controls.tssfac, ex.added_mass() * 1e3,
-        100.0 * ex.added_mass() * 1e3 / B.mass_kg,
-        s.model.controls.damping * std::sqrt(B.mass_kg / (B.mass_kg + ex.added_mass() * 1e3)));
-    settle_sink = std::make_unique<SettleSink<solve::ExplicitSolver>>(s, ex, out, sc.name, vtu, tp);
-    settle_sink->set_encoding(vtu_format);
-    return with_pub(*settle_sink, ex);
-  };
-  hooks.settled = [&](const solve::ExplicitSolver& ex, const solve::RunResult& r) {
-    finish_pub(r);
-    tp.finish();
-    // nodes still sliding at the end: the body creeps there, held by damping (study.md ST-2)
-    const std::string sliding = ex.contact()->sliding_summary();
-    std::printf("  friction at the end: %s\n",
-                sliding.empty() ? "no contact node sliding" : sliding.c_str());
-    if (equilibrium && r.ok) {
-      std::printf("  static equilibrium (KINSOL) from the settled state at t %.3f s ...\n", r.time);
-      std::fflush(stdout);
-    }
-  };
-  hooks.load_path = [&](const solve::QuasiStaticSolver& q) -> solve::Observer* {
-    load_path_sink =
-        std::make_unique<SettleSink<solve::QuasiStaticSolver>>(s, q, out, sc.name, vtu, tp);
-    load_path_sink->set_encoding(vtu_format);
-    return with_pub(*load_path_sink, q);
-  };
-  hooks.equilibrium = &newton_status;
-  const study::StudyMethod study_method = quasi_static  ? study::StudyMethod::LoadPath
-                                          : equilibrium ? study::StudyMethod::SettleThenEquilibrium
-                                                        : study::StudyMethod::SettleOnly;
-  study::StudyRun run;
-  try {
-    run = study::run_seating_study(s, study_method, hooks, threads);
-  } catch (const InputError& e) {
-    tp.finish();
-    std::fprintf(stderr, "seatfe run: input error: %s\n", e.what());
-    return kInputError;
-  }
-  if (quasi_static) finish_pub(run.settle);
-  if (!std::isnan(run.foot_support_raise_mm))
-    std::printf(
-        "  foot support: raised %.1f mm in the settle by the relaxed-leg rule, for the "
-        "lower legs' %.1f N (%.1f N at the settle's end; study.md ST-10)\n",
-        run.foot_support_raise_mm, run.foot_support_target_n, run.foot_support_settle_n);
-  const solve::RunResult& rr = run.settle;
-  const bool equilibrium_failed = !report_equilibrium(run, s);
-  const std::vector<double>& u = run.displacement();
-  const contact::ContactSystem* cs = run.contact();
-  tp.finish();
-  const double t_solve = timer.lap();
-  if (!rr.ok) std::fprintf(stderr, "seatfe run: solver failure: %s\n", rr.error.c_str());
-  std::printf("  solve: %ld %s, %.1f s\n", rr.cycles, quasi_static ? "steps" : "cycles", t_solve);
-  // measure
-  measure::Frame frame;
-  try {
-    const auto tissue = study::measure_tissue_under_its(s, u);
-    frame = study::seating_frame(s, *cs, tissue);
-    frame.trial_id = trial;
-    frame.time = rr.time;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "seatfe run: measuring failed: %s\n", e.what());
-    return kSolverFailure;
-  }
-  const double t_measure = timer.lap();
-  // write
-  const std::string base = (fs::path(out) / sc.name).string();
+namespace {
+
+/// Writes the frame (JSON, a PNG per map) and publishes it; false when a file cannot be written.
+bool write_frame(const measure::Frame& frame, const std::string& base, LcmPublisher* pub,
+                 const RunArgs& ra) {
   try {
     io::write_frame_json_file(frame, base + ".json");
     for (const auto& [code, map] : frame.maps)
       io::write_pressure_png(base + "_" + code + ".png", map, 8, 0.0, frame.threshold_kpa);
   } catch (const InputError& e) {
     std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
-    return kOutputError;
+    return false;
   }
-  if (pub) {
-    pub->publish(frame);
-    const std::string where = lcm_url + (lcm_url.empty() || lcm_log.empty() ? "" : " and ") +
-                              (lcm_log.empty() ? "" : "the log " + lcm_log);
-    std::printf("  published on %s: %ld status, %ld force, %ld metrics and %ld map messages\n",
-                where.c_str(), pub->status_sent(), pub->forces_sent(), pub->metrics_sent(),
-                pub->maps_sent());
-    if (pub->not_sent() > 0)
-      std::fprintf(stderr,
-                   "seatfe run: %ld of those messages could not be sent (the connection to %s "
-                   "was lost); the outputs are written\n",
-                   pub->not_sent(), where.c_str());
-  }
-  const double t_write = timer.lap();
-  print_forces_and_metrics(frame, s, rr);
-  // the measurement of the same configuration, if the tables have one
+  if (!pub) return true;
+  pub->publish(frame);
+  const std::string where = ra.lcm_url + (ra.lcm_url.empty() || ra.lcm_log.empty() ? "" : " and ") +
+                            (ra.lcm_log.empty() ? "" : "the log " + ra.lcm_log);
+  std::printf("  published on %s: %ld status, %ld force, %ld metrics and %ld map messages\n",
+              where.c_str(), pub->status_sent(), pub->forces_sent(), pub->metrics_sent(),
+              pub->maps_sent());
+  if (pub->not_sent() > 0)
+    std::fprintf(stderr,
+                 "seatfe run: %ld of those messages could not be sent (the connection to %s "
+                 "was lost); the outputs are written\n",
+                 pub->not_sent(), where.c_str());
+  return true;
+}
+
+/// The comparison with the measurement of the same configuration (seat and person), if the
+/// tables have one, and with the recorded maps; false when a recorded map cannot be written.
+bool compare_with_measurement(const measure::Frame& frame, const RunArgs& ra, const RunCase& rc,
+                              const std::string& base) {
   std::optional<measure::Frame> measured;
   std::string tables_error, not_measured;
   try {
-    measured = measurement_of(io::read_experiment_frames(experiments + "/experiment_forces.csv",
-                                                         experiments + "/experiment_pressure.csv"),
-                              sc.seat.spa_deg, sc.seat.sp2ba_deg, stature, mass,
-                              !shown_dims.empty(), not_measured);
+    measured =
+        measurement_of(io::read_experiment_frames(ra.experiments + "/experiment_forces.csv",
+                                                  ra.experiments + "/experiment_pressure.csv"),
+                       rc.sc.seat.spa_deg, rc.sc.seat.sp2ba_deg, ra.stature, ra.mass,
+                       !rc.shown_dims.empty(), not_measured);
   } catch (const InputError& e) {
     tables_error = e.what();
   }
-  if (!compare_recorded_maps(recorded, frame, measured, base)) return kOutputError;
-  // compare with the measurement of the same configuration
+  if (!compare_recorded_maps(ra.recorded, frame, measured, base)) return false;
   if (!tables_error.empty())
     std::printf("\n  measured tables not read (%s): no comparison\n", tables_error.c_str());
   else if (measured)
@@ -713,15 +551,121 @@ int run_command(const std::vector<std::string>& args) {
   else
     std::printf("\n  no measurement of %s: nothing to compare (a blind prediction)\n",
                 frame.configuration.c_str());
+  return true;
+}
+
+/// The phases' times, and the settle's share of contact.
+void print_times(const double (&t)[4], const std::string& out, const solve::RunResult& rr,
+                 bool quasi_static) {
   std::printf(
       "\n  time: build and mesh %.1f s, solve %.1f s, measure %.1f s, write %.1f s; "
       "outputs in %s\n",
-      t_build, t_solve, t_measure, t_write, out.c_str());
+      t[0], t[1], t[2], t[3], out.c_str());
   if (!quasi_static && rr.wall_s > 0.0)
     std::printf(
         "  contact: %.1f s of the solver's %.1f s (%.1f %%), %ld cycles, %.1f ms per cycle\n",
         rr.contact_wall_s, rr.wall_s, 100.0 * rr.contact_wall_s / rr.wall_s, rr.cycles,
         1e3 * rr.wall_s / std::max(1L, rr.cycles));
+}
+
+/// Solves by the study's pipeline (study/seating_run.hpp, ST-2) with the run's outputs attached
+/// to its phases; -1, or the exit code of an input or output error.
+int solve_case(const RunArgs& ra, RunCase& rc, TerminalProgress& tp, study::StudyRun& run,
+               std::unique_ptr<RunOutputs>& outputs) {
+  RunOutputOptions o;
+  o.out = ra.out;
+  o.name = rc.sc.name;
+  o.vtu = ra.vtu;
+  o.vtu_encoding = ra.vtu_format;
+  o.lcm_url = ra.lcm_url;
+  o.lcm_log = ra.lcm_log;
+  o.trial = ra.trial;
+  o.lcm_rate = ra.lcm_rate;
+  o.quasi_static = rc.quasi_static;
+  o.equilibrium = rc.equilibrium;
+  try {
+    outputs = std::make_unique<RunOutputs>(rc.s, o, tp);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
+    return kOutputError;
+  }
+  const study::StudyMethod method = rc.quasi_static  ? study::StudyMethod::LoadPath
+                                    : rc.equilibrium ? study::StudyMethod::SettleThenEquilibrium
+                                                     : study::StudyMethod::SettleOnly;
+  try {
+    run = study::run_seating_study(rc.s, method, outputs->hooks(), ra.threads);
+  } catch (const InputError& e) {
+    tp.finish();
+    std::fprintf(stderr, "seatfe run: input error: %s\n", e.what());
+    return kInputError;
+  }
+  if (rc.quasi_static) outputs->finish_load_path(run.settle);
+  if (!std::isnan(run.foot_support_raise_mm))
+    std::printf(
+        "  foot support: raised %.1f mm in the settle by the relaxed-leg rule, for the "
+        "lower legs' %.1f N (%.1f N at the settle's end; study.md ST-10)\n",
+        run.foot_support_raise_mm, run.foot_support_target_n, run.foot_support_settle_n);
+  return -1;
+}
+
+}  // namespace
+
+int run_command(const std::vector<std::string>& args) {
+  RunArgs ra;
+  if (const int code = parse_run_args(args, ra); code >= 0) return code;
+  if (const std::string why = reach_lcm_url(ra.lcm_url); !why.empty()) {  // before any work
+    std::fprintf(stderr, "seatfe run: output error: %s\n", why.c_str());
+    return kOutputError;
+  }
+  if (ra.threads > 0) omp_set_num_threads(ra.threads);
+  Timer timer;
+  double t[4];  // build, solve, measure, write
+  RunCase rc;
+  if (const int code = build_run_case(ra, rc); code >= 0) return code;
+  t[0] = timer.lap();
+  print_model_summary(rc.s, rc.sc);
+  std::error_code ec;
+  fs::create_directories(ra.out, ec);
+  if (ec) {
+    std::fprintf(stderr, "seatfe run: output error: cannot create %s\n", ra.out.c_str());
+    return kOutputError;
+  }
+  if (!ra.deck.empty()) {
+    try {
+      io::write_keyword_file(rc.s.model, ra.deck);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "seatfe run: output error: %s\n", e.what());
+      return kOutputError;
+    }
+  }
+  TerminalProgress tp(false);
+  tp.set_log_level(ra.log_level);
+  study::StudyRun run;
+  std::unique_ptr<RunOutputs> outputs;
+  if (const int code = solve_case(ra, rc, tp, run, outputs); code >= 0) return code;
+  const solve::RunResult& rr = run.settle;
+  const bool equilibrium_failed = !report_equilibrium(run, rc.s);
+  tp.finish();
+  t[1] = timer.lap();
+  if (!rr.ok) std::fprintf(stderr, "seatfe run: solver failure: %s\n", rr.error.c_str());
+  std::printf("  solve: %ld %s, %.1f s\n", rr.cycles, rc.quasi_static ? "steps" : "cycles", t[1]);
+  measure::Frame frame;
+  try {
+    const auto tissue = study::measure_tissue_under_its(rc.s, run.displacement());
+    frame = study::seating_frame(rc.s, *run.contact(), tissue);
+    frame.trial_id = ra.trial;
+    frame.time = rr.time;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seatfe run: measuring failed: %s\n", e.what());
+    return kSolverFailure;
+  }
+  t[2] = timer.lap();
+  const std::string base = (fs::path(ra.out) / rc.sc.name).string();
+  if (!write_frame(frame, base, outputs->publisher(), ra)) return kOutputError;
+  t[3] = timer.lap();
+  print_forces_and_metrics(frame, rc.s, rr);
+  if (!compare_with_measurement(frame, ra, rc, base)) return kOutputError;
+  print_times(t, ra.out, rr, rc.quasi_static);
   return rr.ok && !equilibrium_failed ? kOk : kSolverFailure;
 }
 

@@ -488,10 +488,21 @@ struct QuasiStaticSolver::Impl {
     cached.n_res = n_res;
   }
   double t_asm = 0, t_res = 0, t_con = 0, t_ktot = 0;
-  bool residual(const double* uf, double* R, bool tangent) {
-    ++n_res;
-    detail::ScopedTimer whole(t_res);
-    set_free(uf);
+  /// the bodies' map at this configuration as a sparse matrix, built on first use from its
+  /// rows (only the cavities' and the contact's rest products need one; RB-6, QS-3a)
+  struct LazyMap {
+    const Impl& p;
+    const std::vector<detail::BodyMapRow>& rows;
+    SpMat built;
+    const SpMat& operator()() {
+      if (built.rows() == 0) built = p.body_map(rows);
+      return built;
+    }
+  };
+
+  /// f_int of the elements, joints and membranes at x (EL-M4, EL-M5); their tangent entries
+  /// beside the elements' matrix in kc_entries
+  bool internal_forces(bool tangent) {
     const auto ta = std::chrono::steady_clock::now();
     const bool okk = asmb->evaluate(X.data(), x.data(), hist, fint, tangent, err);
     if (tangent) {
@@ -502,45 +513,44 @@ struct QuasiStaticSolver::Impl {
     joint_forces();
     kc_entries.clear();
     kc_rest.clear();
-    if (!disc.membranes.empty()) {  // membranes beside the solids (EL-M4, EL-M5)
-      if (!disc.membranes.add_forces(x.data(), fint.data(), err)) return false;
-      if (tangent) {
-        mem_entries.clear();
-        disc.membranes.tangent(x.data(), mem_entries);
-        for (const auto& e : mem_entries) kc_entries.push_back({e.row, e.col, e.value});
-      }
+    if (disc.membranes.empty()) return true;
+    if (!disc.membranes.add_forces(x.data(), fint.data(), err)) return false;
+    if (tangent) {
+      mem_entries.clear();
+      disc.membranes.tangent(x.data(), mem_entries);
+      for (const auto& e : mem_entries) kc_entries.push_back({e.row, e.col, e.value});
     }
-    if (contact) {  // contact resists like the elements: f_int - f_contact (CT-10)
-      contact->set_time(t_contact, [&](Id id, double tt) { return load_value(id, tt); });
-      std::fill(fcontact.begin(), fcontact.end(), 0.0);
-      detail::ScopedTimer ct(t_con);
-      contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr,
-                        tangent ? &kc_rest : nullptr);
-      for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
+    return true;
+  }
+
+  /// contact resists like the elements: f_int - f_contact (CT-10)
+  void contact_forces(bool tangent) {
+    contact->set_time(t_contact, [&](Id id, double tt) { return load_value(id, tt); });
+    std::fill(fcontact.begin(), fcontact.end(), 0.0);
+    detail::ScopedTimer ct(t_con);
+    contact->evaluate(x.data(), dt_contact, fcontact, tangent ? &kc_entries : nullptr,
+                      tangent ? &kc_rest : nullptr);
+    for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fcontact[d];
+  }
+
+  /// follower pressure at the step's load (LD-1..LD-3)
+  void pressure_forces(bool tangent) {
+    std::fill(fpress.begin(), fpress.end(), 0.0);
+    if (tangent) mem_entries.clear();
+    for (std::size_t k = 0; k < pressures.size(); ++k) {
+      const double p = pressures.scale(k) * load_value(pressures.curve(k), t_load);
+      pressures.add_forces(k, p, x.data(), fpress.data());
+      if (tangent) pressures.stiffness(k, p, x.data(), mem_entries);
     }
-    if (!pressures.empty()) {  // follower pressure at the step's load (LD-1..LD-3)
-      std::fill(fpress.begin(), fpress.end(), 0.0);
-      if (tangent) mem_entries.clear();
-      for (std::size_t k = 0; k < pressures.size(); ++k) {
-        const double p = pressures.scale(k) * load_value(pressures.curve(k), t_load);
-        pressures.add_forces(k, p, x.data(), fpress.data());
-        if (tangent) pressures.stiffness(k, p, x.data(), mem_entries);
-      }
-      for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fpress[d];
-      if (tangent)
-        for (const auto& e : mem_entries) kc_entries.push_back({e.row, e.col, e.value});
-    }
+    for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= fpress[d];
+    if (tangent)
+      for (const auto& e : mem_entries) kc_entries.push_back({e.row, e.col, e.value});
+  }
+
+  /// f_int - p dV/dx; K += (K/V) g g^T - p d2V/dx2, g through the bodies' map (CV-6, RB-6)
+  void cavity_forces(bool tangent, LazyMap& P) {
     if (tangent) cav_rank1.clear();
-    // the bodies' map at this configuration, for the tangent below (RB-6, QS-3a); as a sparse
-    // matrix only for the products that need one (the cavities, the contact's rest)
-    const std::vector<detail::BodyMapRow> map_rows =
-        tangent && !disc.bodies.empty() ? body_map_rows() : std::vector<detail::BodyMapRow>();
-    SpMat P_built;
-    auto P = [&]() -> const SpMat& {
-      if (P_built.rows() == 0) P_built = body_map(map_rows);
-      return P_built;
-    };
-    for (const auto& cv : cavities) {  // f_int - p dV/dx; K += (K/V) g g^T - p d2V/dx2 (CV-6)
+    for (const auto& cv : cavities) {
       const double V = cv.volume(x.data()), p = cv.pressure(V);
       cv.volume_gradient(x.data(), gcav);
       for (std::size_t d = 0; d < fint.size(); ++d) fint[d] -= p * gcav[d];
@@ -550,7 +560,7 @@ struct QuasiStaticSolver::Impl {
       for (const auto& e : h) kc_entries.push_back({e.row, e.col, e.value});
       Eigen::VectorXd gr = Eigen::VectorXd::Zero(neq);
       for (int k = 0; k < nfree; ++k) gr[k] = gcav[free_dofs[k]];
-      if (!disc.bodies.empty()) {  // through the bodies' map (RB-6)
+      if (!disc.bodies.empty()) {
         Eigen::VectorXd ge = Eigen::VectorXd::Zero(next);
         for (std::size_t d = 0; d < gcav.size(); ++d)
           if (eq_ext[d] >= 0) ge[eq_ext[d]] = gcav[d];
@@ -558,12 +568,22 @@ struct QuasiStaticSolver::Impl {
       }
       cav_rank1.emplace_back(cv.bulk() / V, gr);
     }
+  }
+
+  /// the free dofs' out-of-balance f_int - f_ext, with the regularisation eta m (u - u_reg)
+  /// (QS-6)
+  void free_residual(double* R) const {
     for (int k = 0; k < nfree; ++k) {
       const int d = free_dofs[k];
       R[k] = fint[d] - fext[d];
       if (eta > 0.0) R[k] += eta * mass[d / 3] * (u[d] - u_reg[d]);
     }
-    // rigid bodies: the force and moment of their nodes' out-of-balance (RB-6)
+  }
+
+  /// rigid bodies: the force and moment of their nodes' out-of-balance (RB-6), with the
+  /// regularisation on the centre and the rotation (QS-6); the arms' stiffness kept for the
+  /// tangent
+  void body_residuals(const double* uf, double* R, bool tangent) {
     for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
       const auto& body = disc.bodies[b];
       Vec3 F = Vec3::Zero(), M = -joint_moment[b];
@@ -594,7 +614,11 @@ struct QuasiStaticSolver::Impl {
         if (body_eq[b][3 + k] >= 0) R[body_eq[b][3 + k]] = M[k] + Mreg[k];
       }
     }
-    for (int k = 0; k < neq; ++k)  // a non-finite residual is a failed evaluation (QS-7)
+  }
+
+  /// a non-finite residual is a failed evaluation (QS-7)
+  bool finite_residual(const double* R) {
+    for (int k = 0; k < neq; ++k)
       if (!std::isfinite(R[k])) {
         err = "the residual is not finite (equation " + std::to_string(k) + ")";
         if (log.on(LogLevel::Debug)) {
@@ -605,88 +629,119 @@ struct QuasiStaticSolver::Impl {
         }
         return false;
       }
+    return true;
+  }
+
+  /// the tangent on the equations: the entries beside the elements' matrix (contact, membranes,
+  /// pressures, cavities, joint springs), through the bodies' map P^T K P with the bodies' own
+  /// blocks (RB-6, QS-3a); the contact's non-symmetric rest kept apart (CT-10)
+  /// the bodies' own tangent blocks: the joint rotation springs on the bodies' turns (their
+  /// non-symmetric part kept in joint_rot for J v), the arms' symmetric part and the
+  /// regularisation (RB-6, QS-6)
+  std::vector<Eigen::Triplet<double>> body_blocks() {
+    std::vector<Eigen::Triplet<double>> tb;
+    joint_rot.clear();
+    for (const auto& j : disc.joints) {  // joint rotation springs on the bodies' turns
+      // m = Q1 k theta on body 2 (minus on body 1), theta = log(Q1^T Q2): dm/dw2 = A,
+      // dm/dw1 = -A - [m]x with A = Q1 K T(theta)^-1 Q1^T (RB-6); the symmetric part of A
+      // is assembled, the rest is applied in J v
+      const auto& b1 = disc.bodies[j.body1];
+      const auto& b2 = disc.bodies[j.body2];
+      const Mat3 Q1 = b1.R * j.R1_0.transpose(), Q2 = b2.R * j.R2_0.transpose();
+      const Eigen::AngleAxisd aa(Mat3(Q1.transpose() * Q2));
+      const Vec3 th = aa.angle() * aa.axis();
+      Vec3 ml;
+      for (int k = 0; k < 3; ++k) ml[k] = rigid::axis_force(j, 3 + k, th[k]);
+      const Mat3 A = Q1 * joint_axis_stiffness(j, 3).asDiagonal() *
+                     rigid::exp_map_jacobian(th).inverse() * Q1.transpose();
+      const Mat3 As = 0.5 * (A + A.transpose());
+      joint_rot.push_back(
+          {std::size_t(j.body1), std::size_t(j.body2), A - As, cross_matrix(Q1 * ml)});
+      for (int a = 0; a < 2; ++a)
+        for (int bb = 0; bb < 2; ++bb)
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) {
+              const int ea = body_eq[a == 0 ? j.body1 : j.body2][3 + r];
+              const int eb = body_eq[bb == 0 ? j.body1 : j.body2][3 + c];
+              if (ea >= 0 && eb >= 0) tb.emplace_back(ea, eb, (a == bb ? 1.0 : -1.0) * As(r, c));
+            }
+    }
+    for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
+      // rotations: the arms' symmetric part (RB-6) and the regularisation (QS-6)
+      const Mat3 Kr = 0.5 * (arm_stiffness[b] + arm_stiffness[b].transpose()) + reg_rot[b];
+      for (int k = 0; k < 3; ++k) {
+        if (eta > 0.0 && body_eq[b][k] >= 0)
+          tb.emplace_back(body_eq[b][k], body_eq[b][k],
+                          eta * body_reg_scale[b] * disc.bodies[b].mass);
+        for (int c = 0; c < 3; ++c)
+          if (body_eq[b][3 + k] >= 0 && body_eq[b][3 + c] >= 0)
+            tb.emplace_back(body_eq[b][3 + k], body_eq[b][3 + c], Kr(k, c));
+      }
+    }
+    return tb;
+  }
+
+  void extended_tangent(const std::vector<detail::BodyMapRow>& map_rows, LazyMap& P) {
+    detail::ScopedTimer tk(t_ktot);
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(kc_entries.size());
+    for (const auto& e : kc_entries)
+      if (eq_ext[e.row] >= 0 && eq_ext[e.col] >= 0)
+        trip.emplace_back(eq_ext[e.row], eq_ext[e.col], e.value);
+    for (const auto& j : disc.joints) {  // joint translation springs on their nodes (RB-6)
+      const Mat3 Q1 = disc.bodies[j.body1].R * j.R1_0.transpose();
+      const Mat3 Kt = Q1 * joint_axis_stiffness(j, 0).asDiagonal() * Q1.transpose();
+      for (int a = 0; a < 2; ++a)
+        for (int b2 = 0; b2 < 2; ++b2)
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) {
+              const int na = a == 0 ? j.n1 : j.n2, nb = b2 == 0 ? j.n1 : j.n2;
+              const double sgn = a == b2 ? 1.0 : -1.0;
+              trip.emplace_back(eq_ext[3 * na + r], eq_ext[3 * nb + c], sgn * Kt(r, c));
+            }
+    }
+    SpMat Kc(next, next);
+    Kc.setFromTriplets(trip.begin(), trip.end());
+    K_rest = SpMat();
+    if (!kc_rest.empty()) {  // the contact's non-symmetric rest, on the equations (CT-10, RB-6)
+      std::vector<Eigen::Triplet<double>> tr;
+      for (const auto& e : kc_rest)
+        if (eq_ext[e.row] >= 0 && eq_ext[e.col] >= 0)
+          tr.emplace_back(eq_ext[e.row], eq_ext[e.col], e.value);
+      SpMat Kr(next, next);
+      Kr.setFromTriplets(tr.begin(), tr.end());
+      K_rest = disc.bodies.empty() ? Kr : SpMat(P().transpose() * Kr * P());
+    }
+    if (disc.bodies.empty()) {
+      K_total = asmb->matrix() + Kc;
+    } else {
+      const std::vector<Eigen::Triplet<double>> tb = body_blocks();
+      // P^T (K_elements + K_contact) P + K_bodies in one pass (QS-3a)
+      K_total = detail::body_map_product(asmb->matrix(), Kc, nfree, neq, map_rows, tb);
+    }
+  }
+
+  /// R(u) on the equations, and the tangent when asked; false with err when an evaluation fails
+  bool residual(const double* uf, double* R, bool tangent) {
+    ++n_res;
+    detail::ScopedTimer whole(t_res);
+    set_free(uf);
+    if (!internal_forces(tangent)) return false;
+    if (contact) contact_forces(tangent);
+    if (!pressures.empty()) pressure_forces(tangent);
+    // the bodies' map at this configuration, for the tangent (RB-6, QS-3a)
+    const std::vector<detail::BodyMapRow> map_rows =
+        tangent && !disc.bodies.empty() ? body_map_rows() : std::vector<detail::BodyMapRow>();
+    LazyMap P{*this, map_rows, SpMat()};
+    cavity_forces(tangent, P);
+    free_residual(R);
+    body_residuals(uf, R, tangent);
+    if (!finite_residual(R)) return false;
     if (tangent && eta > 0.0) {
       SpMat& K = asmb->matrix();
       for (int k = 0; k < nfree; ++k) K.coeffRef(k, k) += eta * mass[free_dofs[k] / 3];
     }
-    if (tangent && extended()) {
-      detail::ScopedTimer tk(t_ktot);
-      std::vector<Eigen::Triplet<double>> trip;
-      trip.reserve(kc_entries.size());
-      for (const auto& e : kc_entries)
-        if (eq_ext[e.row] >= 0 && eq_ext[e.col] >= 0)
-          trip.emplace_back(eq_ext[e.row], eq_ext[e.col], e.value);
-      for (const auto& j : disc.joints) {  // joint translation springs on their nodes (RB-6)
-        const Mat3 Q1 = disc.bodies[j.body1].R * j.R1_0.transpose();
-        const Mat3 Kt = Q1 * joint_axis_stiffness(j, 0).asDiagonal() * Q1.transpose();
-        for (int a = 0; a < 2; ++a)
-          for (int b2 = 0; b2 < 2; ++b2)
-            for (int r = 0; r < 3; ++r)
-              for (int c = 0; c < 3; ++c) {
-                const int na = a == 0 ? j.n1 : j.n2, nb = b2 == 0 ? j.n1 : j.n2;
-                const double sgn = a == b2 ? 1.0 : -1.0;
-                trip.emplace_back(eq_ext[3 * na + r], eq_ext[3 * nb + c], sgn * Kt(r, c));
-              }
-      }
-      SpMat Kc(next, next);
-      Kc.setFromTriplets(trip.begin(), trip.end());
-      K_rest = SpMat();
-      if (!kc_rest.empty()) {  // the contact's non-symmetric rest, on the equations (CT-10, RB-6)
-        std::vector<Eigen::Triplet<double>> tr;
-        for (const auto& e : kc_rest)
-          if (eq_ext[e.row] >= 0 && eq_ext[e.col] >= 0)
-            tr.emplace_back(eq_ext[e.row], eq_ext[e.col], e.value);
-        SpMat Kr(next, next);
-        Kr.setFromTriplets(tr.begin(), tr.end());
-        K_rest = disc.bodies.empty() ? Kr : SpMat(P().transpose() * Kr * P());
-      }
-      if (disc.bodies.empty()) {
-        K_total = asmb->matrix() + Kc;
-      } else {
-        std::vector<Eigen::Triplet<double>> tb;
-        joint_rot.clear();
-        for (const auto& j : disc.joints) {  // joint rotation springs on the bodies' turns
-          // m = Q1 k theta on body 2 (minus on body 1), theta = log(Q1^T Q2): dm/dw2 = A,
-          // dm/dw1 = -A - [m]x with A = Q1 K T(theta)^-1 Q1^T (RB-6); the symmetric part of A
-          // is assembled, the rest is applied in J v
-          const auto& b1 = disc.bodies[j.body1];
-          const auto& b2 = disc.bodies[j.body2];
-          const Mat3 Q1 = b1.R * j.R1_0.transpose(), Q2 = b2.R * j.R2_0.transpose();
-          const Eigen::AngleAxisd aa(Mat3(Q1.transpose() * Q2));
-          const Vec3 th = aa.angle() * aa.axis();
-          Vec3 ml;
-          for (int k = 0; k < 3; ++k) ml[k] = rigid::axis_force(j, 3 + k, th[k]);
-          const Mat3 A = Q1 * joint_axis_stiffness(j, 3).asDiagonal() *
-                         rigid::exp_map_jacobian(th).inverse() * Q1.transpose();
-          const Mat3 As = 0.5 * (A + A.transpose());
-          joint_rot.push_back(
-              {std::size_t(j.body1), std::size_t(j.body2), A - As, cross_matrix(Q1 * ml)});
-          for (int a = 0; a < 2; ++a)
-            for (int bb = 0; bb < 2; ++bb)
-              for (int r = 0; r < 3; ++r)
-                for (int c = 0; c < 3; ++c) {
-                  const int ea = body_eq[a == 0 ? j.body1 : j.body2][3 + r];
-                  const int eb = body_eq[bb == 0 ? j.body1 : j.body2][3 + c];
-                  if (ea >= 0 && eb >= 0)
-                    tb.emplace_back(ea, eb, (a == bb ? 1.0 : -1.0) * As(r, c));
-                }
-        }
-        for (std::size_t b = 0; b < disc.bodies.size(); ++b) {
-          // rotations: the arms' symmetric part (RB-6) and the regularisation (QS-6)
-          const Mat3 Kr = 0.5 * (arm_stiffness[b] + arm_stiffness[b].transpose()) + reg_rot[b];
-          for (int k = 0; k < 3; ++k) {
-            if (eta > 0.0 && body_eq[b][k] >= 0)
-              tb.emplace_back(body_eq[b][k], body_eq[b][k],
-                              eta * body_reg_scale[b] * disc.bodies[b].mass);
-            for (int c = 0; c < 3; ++c)
-              if (body_eq[b][3 + k] >= 0 && body_eq[b][3 + c] >= 0)
-                tb.emplace_back(body_eq[b][3 + k], body_eq[b][3 + c], Kr(k, c));
-          }
-        }
-        // P^T (K_elements + K_contact) P + K_bodies in one pass (QS-3a)
-        K_total = detail::body_map_product(asmb->matrix(), Kc, nfree, neq, map_rows, tb);
-      }
-    }
+    if (tangent && extended()) extended_tangent(map_rows, P);
     if (tangent) {
       last_assembled.assign(uf, uf + neq);
       assembled = true;
