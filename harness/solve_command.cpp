@@ -183,41 +183,21 @@ int parse_solve_args(const std::vector<std::string>& args, SolveArgs& a) {
   return parse(*app, args);
 }
 
-int solve_command(const std::vector<std::string>& args) {
-  SolveArgs sa;
-  if (const int code = parse_solve_args(args, sa); code >= 0) return code;
-  auto& [deck, out, ro, threads, vtu_format, quiet, vtu, force_qs, force_ex, iterative, direct,
-         steps, lcm_config, lcm_trial, log_text, vtu_text, lcm, keywords] = sa;
-  if (keywords) {
-    print_keyword_table();
-    return kOk;
-  }
-  const std::string lcm_url = lcm.url, lcm_log = lcm.log;
-  const double lcm_rate = lcm.rate_hz;
-  const solve::LogLevel log_level = solve::parse_log_level(log_text);
-  vtu_format = vtu_encoding(vtu_text);
-  if (deck.empty()) {
-    std::fprintf(stderr, "seatfe solve: no deck given (seatfe solve --help)\n");
-    return kUsage;
-  }
-  if (const std::string why = reach_lcm_url(lcm_url); !why.empty()) {  // before any work
-    std::fprintf(stderr, "seatfe solve: output error: %s\n", why.c_str());
-    return kOutputError;
-  }
-  const auto wall0 = std::chrono::steady_clock::now();
-  Model model;
+namespace {
+
+/// The deck read, and its initial penetrations of interfaces with IGNORE = 0 pushed out (slave
+/// nodes moved onto the surface); -1, or the exit code of an input error.
+int read_deck(SolveArgs& sa, Model& model, std::vector<contact::InitialPenetration>& pushed) {
   std::vector<SkippedKeyword> skipped;  // listed even when a later card stops the read
-  ro.skipped = &skipped;
+  sa.ro.skipped = &skipped;
   try {
-    model = io::read_keyword_file(deck, ro);
+    model = io::read_keyword_file(sa.deck, sa.ro);
   } catch (const InputError& e) {
     print_skipped("seatfe solve", skipped);
     std::fprintf(stderr, "seatfe solve: input error: %s\n", e.what());
     return kInputError;
   }
   print_skipped("seatfe solve", model.skipped);
-  // initial penetrations of interfaces with IGNORE = 0: slave nodes moved onto the surface
-  std::vector<contact::InitialPenetration> pushed;
   try {
     pushed = contact::push_out_initial_penetrations(model);
   } catch (const InputError& e) {
@@ -231,9 +211,143 @@ int solve_command(const std::vector<std::string>& args) {
   if (pushed.size() > 10)
     std::fprintf(stderr, "seatfe solve: ... %zu initially penetrating nodes moved in all\n",
                  pushed.size());
-  const std::string name = fs::path(deck).stem().string();
+  return -1;
+}
+
+/// One solve of a read deck: the model, where it writes, and what it reports.
+struct DeckRun {
+  const SolveArgs& sa;
+  const Model& model;
+  std::vector<contact::InitialPenetration> pushed;
+  std::string name;
+  fs::path out_dir;
+  bool quasi_static = false;
+  std::chrono::steady_clock::time_point wall0;
+  TerminalProgress& tp;
+  std::string linear_solver, linear_choice;  // quasi-static: the solver and why (QS-3h)
+
+  /// the solver's run with the sink, and the live publisher beside it when asked for
+  template <class Solver, class S>
+  solve::RunResult run(Solver& solver, S& sink) const {
+    const LcmOptions& lcm = sa.lcm;
+    if (lcm.url.empty() && lcm.log.empty()) return solver.run(&sink);
+    LcmPublisher pub(
+        lcm.url, sa.lcm_config.empty() ? name : sa.lcm_config, sa.lcm_trial, lcm.rate_hz,
+        model.controls.end_time,
+        [&solver] {
+          return solver.contact() ? solver.contact()->results()
+                                  : std::vector<contact::InterfaceResult>{};
+        },
+        lcm.log);
+    TeeObserver tee({&sink, &pub});
+    solve::RunResult rr = solver.run(&tee);
+    pub.finish(solve::Progress{quasi_static ? "quasi-static" : "transient", rr.time,
+                               model.controls.end_time, rr.cycles, rr.dt, rr.energy, 0.0},
+               rr.ok);
+    const std::string where = lcm.url + (lcm.url.empty() || lcm.log.empty() ? "" : " and ") +
+                              (lcm.log.empty() ? "" : "the log " + lcm.log);
+    std::fprintf(stderr, "seatfe solve: published %ld status and %ld force messages on %s\n",
+                 pub.status_sent(), pub.forces_sent(), where.c_str());
+    if (pub.not_sent() > 0)
+      std::fprintf(stderr,
+                   "seatfe solve: %ld of those messages could not be sent (the connection was "
+                   "lost); the outputs are written\n",
+                   pub.not_sent());
+    return rr;
+  }
+
+  /// the summary (summary.json and the terminal), the last state written where it failed
+  template <class Solver, class S>
+  int report(const solve::RunResult& r, const Solver& solver, S& sink,
+             const std::vector<double>& v_final) const {
+    tp.finish();
+    SummaryInfo info;
+    info.deck = sa.deck;
+    info.units = std::string("mm, s, t, N, MPa") +
+                 (sa.ro.units.empty() || sa.ro.units == "mm-s-t-N"
+                      ? ""
+                      : " (the deck in " + sa.ro.units + ", converted on reading)");
+    info.status = r.ok ? "ok" : "failed";
+    info.error = r.error;
+    info.threads = omp_get_max_threads();
+    info.solver = quasi_static ? "quasi-static" : "explicit";
+    info.linear_solver = linear_solver;
+    info.linear_solver_choice = linear_choice;
+    info.pushed_out = pushed.size();
+    if (const auto* cs = solver.contact()) info.initial_penetrations = cs->initial_penetrations();
+    info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (!r.ok) sink.write_state(r.time, solver.displacement(), quasi_static ? nullptr : &v_final);
+    write_summary((out_dir / "summary.json").string(), model, r, info);
+    print_report(model, r, info, quasi_static, solver.displacement(),
+                 solve::ExplicitOptions{}.max_dr_cycles, out_dir);
+    return r.ok ? kOk : kSolverFailure;
+  }
+
+  /// static equilibrium by load steps and Newton (QS-1)
+  int quasi_static_solve() {
+    solve::QuasiStaticOptions qo;
+    qo.threads = sa.threads;
+    qo.linear_solver = sa.iterative ? solve::LinearSolverKind::Iterative
+                       : sa.direct  ? solve::LinearSolverKind::Direct
+                                    : solve::LinearSolverKind::Automatic;
+    qo.initial_steps = sa.steps > 0 ? sa.steps : solve::initial_steps_of(model);
+    solve::QuasiStaticSolver solver(model, qo);
+    Sink<solve::QuasiStaticSolver> sink(model, solver, out_dir, name, sa.vtu, tp);
+    sink.set_encoding(sa.vtu_format);
+    if (!sa.quiet)
+      std::fprintf(stderr, "seatfe solve: %s: %zu nodes, %zu elements, quasi-static, %d steps\n",
+                   sa.deck.c_str(), model.num_nodes(), model.num_elements(), qo.initial_steps);
+    linear_solver = solve::linear_solver_name(solver.linear_solver());
+    linear_choice = solver.linear_solver_choice();
+    if (!sa.quiet && !linear_choice.empty())
+      std::fprintf(stderr, "seatfe solve: linear solver %s\n", linear_choice.c_str());
+    const solve::RunResult r = run(solver, sink);
+    return report(r, solver, sink, std::vector<double>(solver.displacement().size(), 0.0));
+  }
+
+  /// explicit dynamics to the deck's end time (EX-1)
+  int explicit_solve() {
+    solve::ExplicitOptions eo;
+    eo.threads = sa.threads;
+    eo.max_cycles = model.controls.end_cycles;
+    solve::ExplicitSolver solver(model, eo);
+    Sink<solve::ExplicitSolver> sink(model, solver, out_dir, name, sa.vtu, tp);
+    sink.set_encoding(sa.vtu_format);
+    if (!sa.quiet)
+      std::fprintf(stderr,
+                   "seatfe solve: %s: %zu nodes, %zu elements, explicit, stable dt %.4g s\n",
+                   sa.deck.c_str(), model.num_nodes(), model.num_elements(),
+                   model.controls.tssfac * solver.stable_dt());
+    const solve::RunResult r = run(solver, sink);
+    return report(r, solver, sink, solver.velocity());
+  }
+};
+
+}  // namespace
+
+int solve_command(const std::vector<std::string>& args) {
+  SolveArgs sa;
+  if (const int code = parse_solve_args(args, sa); code >= 0) return code;
+  if (sa.keywords) {
+    print_keyword_table();
+    return kOk;
+  }
+  sa.vtu_format = vtu_encoding(sa.vtu_text);
+  if (sa.deck.empty()) {
+    std::fprintf(stderr, "seatfe solve: no deck given (seatfe solve --help)\n");
+    return kUsage;
+  }
+  if (const std::string why = reach_lcm_url(sa.lcm.url); !why.empty()) {  // before any work
+    std::fprintf(stderr, "seatfe solve: output error: %s\n", why.c_str());
+    return kOutputError;
+  }
+  const auto wall0 = std::chrono::steady_clock::now();
+  Model model;
+  std::vector<contact::InitialPenetration> pushed;
+  if (const int code = read_deck(sa, model, pushed); code >= 0) return code;
+  const std::string name = fs::path(sa.deck).stem().string();
   const fs::path out_dir =
-      out.empty() ? fs::path(deck).parent_path() / (name + "_out") : fs::path(out);
+      sa.out.empty() ? fs::path(sa.deck).parent_path() / (name + "_out") : fs::path(sa.out);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) {
@@ -241,108 +355,21 @@ int solve_command(const std::vector<std::string>& args) {
                  out_dir.string().c_str(), ec.message().c_str());
     return kOutputError;
   }
-  if (threads > 0) omp_set_num_threads(threads);
-  TerminalProgress tp(quiet);
-  tp.set_log_level(log_level);
-  if (force_qs && force_ex) {
+  if (sa.threads > 0) omp_set_num_threads(sa.threads);
+  TerminalProgress tp(sa.quiet);
+  tp.set_log_level(solve::parse_log_level(sa.log_text));
+  if (sa.force_qs && sa.force_ex) {
     std::fprintf(stderr, "seatfe solve: --quasi-static and --explicit exclude each other\n");
     return kUsage;
   }
-  if (iterative && direct) {
+  if (sa.iterative && sa.direct) {
     std::fprintf(stderr, "seatfe solve: --iterative and --direct exclude each other\n");
     return kUsage;
   }
-  const bool quasi_static = force_qs || (model.controls.implicit && !force_ex);
-  const long eo_max_dr = solve::ExplicitOptions{}.max_dr_cycles;
+  DeckRun dr{sa, model, std::move(pushed), name, out_dir, false, wall0, tp, {}, {}};
+  dr.quasi_static = sa.force_qs || (model.controls.implicit && !sa.force_ex);
   try {
-    solve::RunResult r;
-    std::vector<double> u_final, v_final;
-    std::string linear_solver, linear_choice;  // quasi-static: the solver and why (QS-3h)
-    // the live publisher, when asked for, beside the VTU sink
-    auto run_with_lcm = [&](auto& solver, auto& sink) {
-      if (lcm_url.empty() && lcm_log.empty()) return solver.run(&sink);
-      LcmPublisher pub(
-          lcm_url, lcm_config.empty() ? name : lcm_config, lcm_trial, lcm_rate,
-          model.controls.end_time,
-          [&solver] {
-            return solver.contact() ? solver.contact()->results()
-                                    : std::vector<contact::InterfaceResult>{};
-          },
-          lcm_log);
-      TeeObserver tee({&sink, &pub});
-      solve::RunResult rr = solver.run(&tee);
-      pub.finish(solve::Progress{quasi_static ? "quasi-static" : "transient", rr.time,
-                                 model.controls.end_time, rr.cycles, rr.dt, rr.energy, 0.0},
-                 rr.ok);
-      std::fprintf(stderr, "seatfe solve: published %ld status and %ld force messages on %s\n",
-                   pub.status_sent(), pub.forces_sent(),
-                   (lcm_url + (lcm_url.empty() || lcm_log.empty() ? "" : " and ") +
-                    (lcm_log.empty() ? "" : "the log " + lcm_log))
-                       .c_str());
-      if (pub.not_sent() > 0)
-        std::fprintf(stderr,
-                     "seatfe solve: %ld of those messages could not be sent (the connection was "
-                     "lost); the outputs are written\n",
-                     pub.not_sent());
-      return rr;
-    };
-    auto report = [&](auto& solver, auto& sink) {
-      tp.finish();
-      SummaryInfo info;
-      info.deck = deck;
-      info.units = std::string("mm, s, t, N, MPa") +
-                   (ro.units.empty() || ro.units == "mm-s-t-N"
-                        ? ""
-                        : " (the deck in " + ro.units + ", converted on reading)");
-      info.status = r.ok ? "ok" : "failed";
-      info.error = r.error;
-      info.threads = omp_get_max_threads();
-      info.solver = quasi_static ? "quasi-static" : "explicit";
-      info.linear_solver = linear_solver;
-      info.linear_solver_choice = linear_choice;
-      info.pushed_out = pushed.size();
-      if (const auto* cs = solver.contact()) info.initial_penetrations = cs->initial_penetrations();
-      info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      if (!r.ok) sink.write_state(r.time, solver.displacement(), quasi_static ? nullptr : &v_final);
-      write_summary((out_dir / "summary.json").string(), model, r, info);
-      print_report(model, r, info, quasi_static, solver.displacement(), eo_max_dr, out_dir);
-      return r.ok ? kOk : kSolverFailure;
-    };
-    if (quasi_static) {
-      solve::QuasiStaticOptions qo;
-      qo.threads = threads;
-      qo.linear_solver = iterative ? solve::LinearSolverKind::Iterative
-                         : direct  ? solve::LinearSolverKind::Direct
-                                   : solve::LinearSolverKind::Automatic;
-      qo.initial_steps = steps > 0 ? steps : solve::initial_steps_of(model);
-      solve::QuasiStaticSolver solver(model, qo);
-      Sink<solve::QuasiStaticSolver> sink(model, solver, out_dir, name, vtu, tp);
-      sink.set_encoding(vtu_format);
-      if (!quiet)
-        std::fprintf(stderr, "seatfe solve: %s: %zu nodes, %zu elements, quasi-static, %d steps\n",
-                     deck.c_str(), model.num_nodes(), model.num_elements(), qo.initial_steps);
-      linear_solver = solve::linear_solver_name(solver.linear_solver());
-      linear_choice = solver.linear_solver_choice();
-      if (!quiet && !linear_choice.empty())
-        std::fprintf(stderr, "seatfe solve: linear solver %s\n", linear_choice.c_str());
-      r = run_with_lcm(solver, sink);
-      v_final.assign(solver.displacement().size(), 0.0);
-      return report(solver, sink);
-    }
-    solve::ExplicitOptions eo;
-    eo.threads = threads;
-    eo.max_cycles = model.controls.end_cycles;
-    solve::ExplicitSolver solver(model, eo);
-    Sink<solve::ExplicitSolver> sink(model, solver, out_dir, name, vtu, tp);
-    sink.set_encoding(vtu_format);
-    if (!quiet)
-      std::fprintf(stderr,
-                   "seatfe solve: %s: %zu nodes, %zu elements, explicit, stable dt %.4g s\n",
-                   deck.c_str(), model.num_nodes(), model.num_elements(),
-                   model.controls.tssfac * solver.stable_dt());
-    r = run_with_lcm(solver, sink);
-    v_final = solver.velocity();
-    return report(solver, sink);
+    return dr.quasi_static ? dr.quasi_static_solve() : dr.explicit_solve();
   } catch (const InputError& e) {
     tp.finish();
     std::fprintf(stderr, "seatfe solve: %s: %s\n",

@@ -25,13 +25,36 @@ std::string elem_name(Id eid, Id pid) {
 }
 }  // namespace
 
-SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
-  SolidBlock b;
-  b.type = eb.type;
-  b.part_id = eb.part_id;
-  b.ids = eb.element_ids;
-  b.conn = eb.connectivity;
-  b.npe = nodes_per_element(eb.type);
+namespace {
+
+using Xnodes = Eigen::Matrix<double, 8, 3>;
+
+/// B = dN/dX at one point from the shape functions' derivatives dN/dxi (EL-4), and det J
+void reference_gradients(const Xnodes& Xe, const double (*dN)[3], int npe, double* Bout,
+                         double& detJ) {
+  Mat3 J = Mat3::Zero();  // J_ij = dX_i / dxi_j
+  for (int a = 0; a < npe; ++a)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) J(i, j) += Xe(a, i) * dN[a][j];
+  detJ = J.determinant();
+  const Mat3 Jinv = J.inverse();
+  for (int a = 0; a < npe; ++a)
+    for (int j = 0; j < 3; ++j)  // dN/dX_j = sum_k dN/dxi_k (J^-1)_kj (EL-4)
+      Bout[3 * a + j] = dN[a][0] * Jinv(0, j) + dN[a][1] * Jinv(1, j) + dN[a][2] * Jinv(2, j);
+}
+
+/// "element E (part P) is inverted ..." for a non-positive reference Jacobian
+[[noreturn]] void inverted_in_input(Id element, Id part, double detJ) {
+  std::ostringstream s;
+  s << elem_name(element, part) << " is inverted or degenerate in the input (reference Jacobian "
+    << detJ << "); check its node order";
+  throw InputError("", s.str());
+}
+
+}  // namespace
+
+/// the part's section, formulation, density and material law
+void SolidBlock::set_part(const ElementBlock& eb, const Model& model) {
   const Part* part = model.find_part(eb.part_id);
   if (!part)
     throw InputError("", "element block refers to missing part " + std::to_string(eb.part_id));
@@ -39,19 +62,105 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
   const Material* mat = model.find_material(part->material_id);
   if (!sec || !mat)
     throw InputError("", "part " + std::to_string(part->id) + ": missing section or material");
-  b.formulation = sec->formulation();
-  if (eb.type == ElementType::Tet4 && b.formulation != SolidFormulation::NodalPressure)
-    b.formulation = SolidFormulation::Reduced;
-  if (eb.type == ElementType::Hex8 && b.formulation == SolidFormulation::NodalPressure)
+  formulation = sec->formulation();
+  if (eb.type == ElementType::Tet4 && formulation != SolidFormulation::NodalPressure)
+    formulation = SolidFormulation::Reduced;
+  if (eb.type == ElementType::Hex8 && formulation == SolidFormulation::NodalPressure)
     throw InputError("", "part " + std::to_string(part->id) +
                              ": ELFORM 13 (nodal-pressure tetrahedron) needs tet4 elements");
-  b.density = mat->density;
+  density = mat->density;
   if (const auto* rm = std::get_if<RigidMaterial>(&mat->law)) {
-    b.rigid = true;  // kept for output (zero strain); elastic constants for completeness only
-    b.law = material::LinearElasticLaw(LinearElastic{rm->E, rm->nu});
+    rigid = true;  // kept for output (zero strain); elastic constants for completeness only
+    law = material::LinearElasticLaw(LinearElastic{rm->E, rm->nu});
   } else {
-    b.law = material::make_law(*mat, model);
+    law = material::make_law(*mat, model);
   }
+}
+
+/// G0 = sum_g w_g sum_a B_a B_a^T / V, for the stable-step bound (explicit.md, EX-2)
+void SolidBlock::store_G0(std::size_t el) {
+  Mat3 G = Mat3::Zero();
+  for (int g = 0; g < ngp; ++g) {
+    const double* Bg = &B[(el * ngp + g) * npe * 3];
+    for (int a = 0; a < npe; ++a) {
+      const Vec3 ba(Bg[3 * a], Bg[3 * a + 1], Bg[3 * a + 2]);
+      G += wJ[el * ngp + g] * ba * ba.transpose();
+    }
+  }
+  G /= volume[el];
+  double* o = &G0[el * 6];
+  o[0] = G(0, 0);
+  o[1] = G(1, 1);
+  o[2] = G(2, 2);
+  o[3] = G(0, 1);
+  o[4] = G(1, 2);
+  o[5] = G(2, 0);
+}
+
+/// a hexahedron's reference gradients: at its 2x2x2 Gauss points, or (reduced) their
+/// volume mean; 2x2x2 Gauss is exact for the volume and for the mean gradient of a trilinear
+/// hex; its volume returned, false with det J where one is not positive
+bool SolidBlock::hex_reference(std::size_t e, const Xnodes& Xe, bool reduced, double& detJ) {
+  const double gp = 1.0 / std::sqrt(3.0);
+  double vol = 0.0;
+  double Bbar[24] = {};
+  for (int g = 0; g < 8; ++g) {
+    double dN[8][3];
+    hex8_dshape(kHexNodes[g][0] * gp, kHexNodes[g][1] * gp, kHexNodes[g][2] * gp, dN);
+    double Btmp[24];
+    double* Bg = reduced ? Btmp : &B[(e * 8 + g) * 24];
+    reference_gradients(Xe, dN, 8, Bg, detJ);
+    if (!(detJ > 0.0)) return false;
+    vol += detJ;
+    if (!reduced) wJ[e * 8 + g] = detJ;
+    for (int k = 0; k < 24; ++k) Bbar[k] += detJ * Bg[k];
+  }
+  volume[e] = vol;
+  if (reduced) {
+    // uniform gradient B_bar = (1/V) int grad N dV, Flanagan & Belytschko 1981 (EL-6)
+    double* Bc = &B[e * 24];
+    for (int k = 0; k < 24; ++k) Bc[k] = Bbar[k] / vol;
+    wJ[e] = vol;
+  }
+  return true;
+}
+
+/// a reduced hexahedron's hourglass base vectors and stiffness (Flanagan & Belytschko 1981)
+void SolidBlock::hourglass_base(std::size_t e, const Xnodes& Xe, double qm, double hgmod) {
+  const double* Bc = &B[e * 24];
+  const double V0 = volume[e];
+  // gamma_a^m = (h_a^m - (sum_b h_b^m X_bj) B_aj) / 8, Flanagan & Belytschko 1981 (EL-7)
+  double bb = 0.0;
+  for (int a = 0; a < 8; ++a)
+    for (int j = 0; j < 3; ++j) bb += Bc[3 * a + j] * Bc[3 * a + j];
+  for (int m = 0; m < 4; ++m) {
+    const double* hm = detail::kHourglassBase[m];
+    double hx[3] = {0, 0, 0};
+    for (int a = 0; a < 8; ++a)
+      for (int j = 0; j < 3; ++j) hx[j] += hm[a] * Xe(a, j);
+    for (int j = 0; j < 3; ++j) hX[e * 12 + m * 3 + j] = hx[j];
+    for (int a = 0; a < 8; ++a)
+      gamma[e * 32 + a * 4 + m] =
+          0.125 * (hm[a] - (hx[0] * Bc[3 * a] + hx[1] * Bc[3 * a + 1] + hx[2] * Bc[3 * a + 2]));
+  }
+  // k = QM M V0 (B:B) / 3 with gamma carrying the 1/8 (EL-8)
+  khg[e] = qm * hgmod * V0 * bb / 3.0 * 8.0;
+  for (int m = 0; m < 4; ++m)
+    for (int i = 0; i < 3; ++i) {
+      double q = 0.0;
+      for (int a = 0; a < 8; ++a) q += gamma[e * 32 + a * 4 + m] * Xe(a, i);
+      gammaX[e * 12 + m * 3 + i] = q;  // zero up to round-off (EL-7)
+    }
+}
+
+SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
+  SolidBlock b;
+  b.type = eb.type;
+  b.part_id = eb.part_id;
+  b.ids = eb.element_ids;
+  b.conn = eb.connectivity;
+  b.npe = nodes_per_element(eb.type);
+  b.set_part(eb, model);
   const bool hex = eb.type == ElementType::Hex8;
   const bool reduced = hex && b.formulation == SolidFormulation::Reduced;
   b.ngp = hex && !reduced ? 8 : 1;
@@ -68,104 +177,24 @@ SolidBlock SolidBlock::build(const ElementBlock& eb, const Model& model) {
   b.G0.resize(ne * 6);
   const double hgmod = std::visit([](const auto& l) { return l.hourglass_modulus(); }, b.law);
   // QM of the part's *HOURGLASS, else the section's (elements.md, EL-8)
+  const Part* part = model.find_part(eb.part_id);
   const Hourglass* hg = part->hourglass_id ? model.find_hourglass(part->hourglass_id) : nullptr;
-  const double qm = hg ? hg->qm : sec->hourglass_coefficient;
-  const double gp = 1.0 / std::sqrt(3.0);
-
+  const double qm = hg ? hg->qm : model.find_section(part->section_id)->hourglass_coefficient;
   for (std::size_t e = 0; e < ne; ++e) {
-    Eigen::Matrix<double, 8, 3> Xe;
+    Xnodes Xe;
     for (int a = 0; a < b.npe; ++a) Xe.row(a) = model.coords[b.conn[e * b.npe + a]].transpose();
-    auto compute = [&](const double(*dN)[3], int npe, double* Bout, double& detJ) {
-      Mat3 J = Mat3::Zero();  // J_ij = dX_i / dxi_j
-      for (int a = 0; a < npe; ++a)
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) J(i, j) += Xe(a, i) * dN[a][j];
-      detJ = J.determinant();
-      const Mat3 Jinv = J.inverse();
-      for (int a = 0; a < npe; ++a)
-        for (int j = 0; j < 3; ++j)  // dN/dX_j = sum_k dN/dxi_k (J^-1)_kj (EL-4)
-          Bout[3 * a + j] = dN[a][0] * Jinv(0, j) + dN[a][1] * Jinv(1, j) + dN[a][2] * Jinv(2, j);
-    };
-    // G0 = sum_g w_g sum_a B_a B_a^T / V, for the stable-step bound (explicit.md, EX-2)
-    auto store_G0 = [&](std::size_t el) {
-      Mat3 G = Mat3::Zero();
-      for (int g = 0; g < b.ngp; ++g) {
-        const double* Bg = &b.B[(el * b.ngp + g) * b.npe * 3];
-        for (int a = 0; a < b.npe; ++a) {
-          const Vec3 ba(Bg[3 * a], Bg[3 * a + 1], Bg[3 * a + 2]);
-          G += b.wJ[el * b.ngp + g] * ba * ba.transpose();
-        }
-      }
-      G /= b.volume[el];
-      double* o = &b.G0[el * 6];
-      o[0] = G(0, 0);
-      o[1] = G(1, 1);
-      o[2] = G(2, 2);
-      o[3] = G(0, 1);
-      o[4] = G(1, 2);
-      o[5] = G(2, 0);
-    };
-    auto fail = [&](double detJ) {
-      std::ostringstream s;
-      s << elem_name(eb.element_ids[e], eb.part_id)
-        << " is inverted or degenerate in the input (reference Jacobian " << detJ
-        << "); check its node order";
-      throw InputError("", s.str());
-    };
+    double detJ = 0.0;
     if (!hex) {
-      double detJ;
-      compute(kTetDN, 4, &b.B[e * 12], detJ);
-      if (!(detJ > 0.0)) fail(detJ);
+      reference_gradients(Xe, kTetDN, 4, &b.B[e * 12], detJ);
+      if (!(detJ > 0.0)) inverted_in_input(eb.element_ids[e], eb.part_id, detJ);
       b.wJ[e] = detJ / 6.0;
       b.volume[e] = detJ / 6.0;
-      store_G0(e);
-      continue;
+    } else {
+      if (!b.hex_reference(e, Xe, reduced, detJ))
+        inverted_in_input(eb.element_ids[e], eb.part_id, detJ);
+      if (reduced) b.hourglass_base(e, Xe, qm, hgmod);
     }
-    // 2x2x2 Gauss is exact for the volume and for the mean gradient of a trilinear hex.
-    double vol = 0.0;
-    double Bbar[24] = {};
-    for (int g = 0; g < 8; ++g) {
-      double dN[8][3], detJ;
-      hex8_dshape(kHexNodes[g][0] * gp, kHexNodes[g][1] * gp, kHexNodes[g][2] * gp, dN);
-      double Btmp[24];
-      double* Bg = reduced ? Btmp : &b.B[(e * 8 + g) * 24];
-      compute(dN, 8, Bg, detJ);
-      if (!(detJ > 0.0)) fail(detJ);
-      vol += detJ;
-      if (!reduced) b.wJ[e * 8 + g] = detJ;
-      for (int k = 0; k < 24; ++k) Bbar[k] += detJ * Bg[k];
-    }
-    b.volume[e] = vol;
-    if (reduced) {
-      // uniform gradient B_bar = (1/V) int grad N dV, Flanagan & Belytschko 1981 (EL-6)
-      double* Bc = &b.B[e * 24];
-      for (int k = 0; k < 24; ++k) Bc[k] = Bbar[k] / vol;
-      const double V0 = vol;
-      b.wJ[e] = V0;
-      // gamma_a^m = (h_a^m - (sum_b h_b^m X_bj) B_aj) / 8, Flanagan & Belytschko 1981 (EL-7)
-      double bb = 0.0;
-      for (int a = 0; a < 8; ++a)
-        for (int j = 0; j < 3; ++j) bb += Bc[3 * a + j] * Bc[3 * a + j];
-      for (int m = 0; m < 4; ++m) {
-        const double* hm = detail::kHourglassBase[m];
-        double hx[3] = {0, 0, 0};
-        for (int a = 0; a < 8; ++a)
-          for (int j = 0; j < 3; ++j) hx[j] += hm[a] * Xe(a, j);
-        for (int j = 0; j < 3; ++j) b.hX[e * 12 + m * 3 + j] = hx[j];
-        for (int a = 0; a < 8; ++a)
-          b.gamma[e * 32 + a * 4 + m] =
-              0.125 * (hm[a] - (hx[0] * Bc[3 * a] + hx[1] * Bc[3 * a + 1] + hx[2] * Bc[3 * a + 2]));
-      }
-      // k = QM M V0 (B:B) / 3 with gamma carrying the 1/8 (EL-8)
-      b.khg[e] = qm * hgmod * V0 * bb / 3.0 * 8.0;
-      for (int m = 0; m < 4; ++m)
-        for (int i = 0; i < 3; ++i) {
-          double q = 0.0;
-          for (int a = 0; a < 8; ++a) q += b.gamma[e * 32 + a * 4 + m] * Xe(a, i);
-          b.gammaX[e * 12 + m * 3 + i] = q;  // zero up to round-off (EL-7)
-        }
-    }
-    store_G0(e);
+    b.store_G0(e);
   }
   return b;
 }

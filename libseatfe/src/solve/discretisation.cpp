@@ -48,6 +48,16 @@ void give_inertia(const Part& p, const std::vector<int>& nodes, const std::vecto
 Discretisation::Discretisation(const Model& model) {
   model.validate();
   if (model.blocks.empty() && model.shells.empty()) throw InputError("", "model has no elements");
+  elements_and_masses(model);
+  const std::vector<int> body_of = rigid_owners(model);
+  make_bodies(model, body_of);
+  make_joints(model, body_of);
+  constrain_dofs(model, body_of);
+}
+
+/// the element blocks, their nodal-pressure corrections, the membranes and the lumped masses;
+/// nodes on no element fixed
+void Discretisation::elements_and_masses(const Model& model) {
   const std::size_t nn = model.num_nodes();
   for (const auto& c : model.curves) curves[c.id] = &c;
   X.resize(3 * nn);
@@ -69,26 +79,36 @@ Discretisation::Discretisation(const Model& model) {
   for (std::size_t i = 0; i < nn; ++i)
     if (mass[i] == 0.0)
       for (int k = 0; k < 3; ++k) dof_kind[3 * i + k] = kFixed;  // node on no element
-  // rigid bodies: the nodes of each *MAT_RIGID part (rigid.md, RB-1)
-  std::vector<int> body_of(nn, -1);
-  // merged bodies (*CONSTRAINED_RIGID_BODIES): a slave part's elements join its master's body
-  auto body_part = [&](Id pid) {
-    for (int guard = 0; guard < 100; ++guard) {
-      bool moved = false;
-      for (const auto& mr : model.merged_rigid_bodies)
-        if (mr.slave == pid) {
-          pid = mr.master;
-          moved = true;
-        }
-      if (!moved) return pid;
-    }
-    throw InputError("", "*CONSTRAINED_RIGID_BODIES: the merges of part " + std::to_string(pid) +
-                             " form a cycle");
-  };
+}
+
+namespace {
+
+/// the part whose rigid body `pid` joins: merged bodies (*CONSTRAINED_RIGID_BODIES) follow a
+/// slave part to its master (RB-1)
+Id body_part(const Model& model, Id pid) {
+  for (int guard = 0; guard < 100; ++guard) {
+    bool moved = false;
+    for (const auto& mr : model.merged_rigid_bodies)
+      if (mr.slave == pid) {
+        pid = mr.master;
+        moved = true;
+      }
+    if (!moved) return pid;
+  }
+  throw InputError(
+      "", "*CONSTRAINED_RIGID_BODIES: the merges of part " + std::to_string(pid) + " form a cycle");
+}
+
+}  // namespace
+
+/// each node's rigid body (-1: none): the nodes of each *MAT_RIGID part and the extra nodes a
+/// body carries (rigid.md, RB-1); the bodies created, empty, in order of their parts
+std::vector<int> Discretisation::rigid_owners(const Model& model) {
+  std::vector<int> body_of(model.num_nodes(), -1);
   for (std::size_t k = 0; k < model.blocks.size(); ++k) {
     const auto& eb = model.blocks[k];
     if (!model.is_rigid_part(eb.part_id)) continue;
-    const Id owner = body_part(eb.part_id);
+    const Id owner = body_part(model, eb.part_id);
     std::size_t bi = 0;
     while (bi < bodies.size() && bodies[bi].part_id != owner) ++bi;
     if (bi == bodies.size()) {
@@ -105,7 +125,7 @@ Discretisation::Discretisation(const Model& model) {
     }
   }
   for (const auto& en : model.extra_nodes) {  // nodes carried by a body without an element
-    const Id owner = body_part(en.part_id);
+    const Id owner = body_part(model, en.part_id);
     std::size_t bi = 0;
     while (bi < bodies.size() && bodies[bi].part_id != owner) ++bi;
     if (bi == bodies.size())
@@ -119,6 +139,13 @@ Discretisation::Discretisation(const Model& model) {
       body_of[n] = static_cast<int>(bi);
     }
   }
+  return body_of;
+}
+
+/// each rigid body's nodes, mass, centre and inertia (*PART_INERTIA where given, RB-9) and its
+/// constraints (MAT_020 CMO, CON1, CON2); its nodes' dofs rigid
+void Discretisation::make_bodies(const Model& model, const std::vector<int>& body_of) {
+  const std::size_t nn = model.num_nodes();
   for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
     std::vector<int> nodes;
     for (std::size_t i = 0; i < nn; ++i)
@@ -147,6 +174,11 @@ Discretisation::Discretisation(const Model& model) {
     for (int n : nodes)
       for (int k = 0; k < 3; ++k) dof_kind[3 * n + k] = kRigid;
   }
+}
+
+/// the joints: one per discrete beam, both its nodes carried by rigid bodies (RB-5), its
+/// MAT_067 curves (RB-8)
+void Discretisation::make_joints(const Model& model, const std::vector<int>& body_of) {
   for (const auto& be : model.beams) {  // joints: both nodes carried by rigid bodies (RB-5)
     rigid::Joint j;
     j.beam_id = be.id;
@@ -177,6 +209,11 @@ Discretisation::Discretisation(const Model& model) {
     j.d0 = model.coords[be.n2] - model.coords[be.n1];
     joints.push_back(j);
   }
+}
+
+/// the SPC'd dofs fixed and the prescribed ones given their motion; neither on a rigid body's
+/// node
+void Discretisation::constrain_dofs(const Model& model, const std::vector<int>& body_of) {
   auto not_rigid = [&](int n, const std::string& what) {
     if (body_of[n] >= 0)
       throw InputError("", what + " on node " + std::to_string(model.node_ids[n]) +

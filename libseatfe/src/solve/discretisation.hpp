@@ -36,6 +36,13 @@ struct Discretisation {
   Discretisation(const Discretisation&) = delete;
   Discretisation& operator=(const Discretisation&) = delete;
   std::size_t num_nodes() const { return mass.size(); }
+
+ private:
+  void elements_and_masses(const Model& model);
+  std::vector<int> rigid_owners(const Model& model);
+  void make_bodies(const Model& model, const std::vector<int>& body_of);
+  void make_joints(const Model& model, const std::vector<int>& body_of);
+  void constrain_dofs(const Model& model, const std::vector<int>& body_of);
 };
 
 /// "element E (part P) inverted (det F = J)".

@@ -40,6 +40,14 @@ struct SolidBlock {
 
   /// Builds the block; throws InputError naming the element when one is inverted or degenerate.
   static SolidBlock build(const ElementBlock& eb, const Model& model);
+
+ private:
+  void set_part(const ElementBlock& eb, const Model& model);
+  void store_G0(std::size_t el);
+  bool hex_reference(std::size_t e, const Eigen::Matrix<double, 8, 3>& Xe, bool reduced,
+                     double& detJ);
+  void hourglass_base(std::size_t e, const Eigen::Matrix<double, 8, 3>& Xe, double qm,
+                      double hgmod);
 };
 
 /// Hexahedron shape-function derivatives dN_a/dxi_j at natural point (xi, eta, zeta).
