@@ -240,80 +240,110 @@ struct ContactSystem::Impl {
 
   Impl(const Model& m, const std::vector<double>& ms, ContactOptions o)
       : model(m), mass(ms), opt(o) {
-    const std::size_t nn = m.num_nodes();
     surfaces.reserve(2 * m.contacts.size() + 1);
-    const double slsfac = m.controls.contact_slsfac;
-    for (std::size_t c = 0; c < m.contacts.size(); ++c) {
-      const ContactInterface& ci = m.contacts[c];
-      const std::string who = "contact " + std::to_string(ci.id);
-      // interfaces that name the same surface share it: one set of normals and one hierarchy
-      auto surface_of = [&](const SurfaceRef& r, const std::string& name) {
-        for (std::size_t k = 0; k < surface_refs.size(); ++k)
-          if (surface_refs[k] == r) {
-            surfaces[k].name += "; " + name;
-            return static_cast<int>(k);
-          }
-        surfaces.push_back(build_surface(m, r, name));
-        surface_refs.push_back(r);
-        return static_cast<int>(surfaces.size()) - 1;
-      };
-      const int sa = surface_of(ci.slave, who + " slave");
-      const int sb = surface_of(ci.master, who + " master");
-      iface_surface.push_back({sa, sb});
-      results.push_back({"contact", ci.id});
-      for (int dir = 0; dir < (ci.tiebreak ? 1 : 2); ++dir) {
-        Pass p;
-        p.result = static_cast<int>(results.size()) - 1;
-        p.reverse = dir == 1;
-        p.interface = static_cast<int>(c);
-        p.slave_surface = dir == 0 ? sa : sb;
-        p.master_surface = dir == 0 ? sb : sa;
-        const Surface& ss = surfaces[p.slave_surface];
-        p.nodes = ss.nodes;
-        p.node_k = ss.node_stiffness;
-        p.node_area = ss.node_area;
-        p.scale = slsfac * (dir == 0 ? ci.sfs : ci.sfm);
-        p.soft = ci.soft;
-        p.sofscl = ci.sofscl;
-        p.fs = ci.fs;
-        p.fd = ci.fd;
-        p.dc = ci.dc;
-        p.tiebreak = ci.tiebreak;
-        const Surface& ms2 = surfaces[p.master_surface];
-        const double hmax = *std::max_element(ms2.seg_size.begin(), ms2.seg_size.end());
-        double hmean = 0.0;
-        for (double h : ms2.seg_size) hmean += h / ms2.seg_size.size();
-        // search radius: half the largest master segment, at most the mean size (CT-3)
-        p.radius = std::max(std::min(0.5 * hmax, hmean), ci.tie_tolerance);
-        p.d0 = opt.scheme == Scheme::Implicit ? opt.smoothing * hmean : 0.0;
-        passes.push_back(std::move(p));
+    for (std::size_t c = 0; c < m.contacts.size(); ++c) add_interface(c);
+    add_walls();
+    make_searches();
+    reference_state();
+    for (auto& p : passes) reference_gaps(p);
+  }
+
+  /// the surface built from `r`: interfaces that name the same surface share it (one set of
+  /// normals and one hierarchy)
+  int shared_surface(const SurfaceRef& r, const std::string& name) {
+    for (std::size_t k = 0; k < surface_refs.size(); ++k)
+      if (surface_refs[k] == r) {
+        surfaces[k].name += "; " + name;
+        return static_cast<int>(k);
       }
+    surfaces.push_back(build_surface(model, r, name));
+    surface_refs.push_back(r);
+    return static_cast<int>(surfaces.size()) - 1;
+  }
+
+  static double mean_segment_size(const Surface& sf) {
+    double hmean = 0.0;
+    for (double h : sf.seg_size) hmean += h / sf.seg_size.size();
+    return hmean;
+  }
+
+  /// contact interface c: its surfaces, its result, and a pass each way (one for a tie)
+  void add_interface(std::size_t c) {
+    const ContactInterface& ci = model.contacts[c];
+    const std::string who = "contact " + std::to_string(ci.id);
+    const int sa = shared_surface(ci.slave, who + " slave");
+    const int sb = shared_surface(ci.master, who + " master");
+    iface_surface.push_back({sa, sb});
+    results.push_back({"contact", ci.id});
+    for (int dir = 0; dir < (ci.tiebreak ? 1 : 2); ++dir) {
+      Pass p;
+      p.result = static_cast<int>(results.size()) - 1;
+      p.reverse = dir == 1;
+      p.interface = static_cast<int>(c);
+      p.slave_surface = dir == 0 ? sa : sb;
+      p.master_surface = dir == 0 ? sb : sa;
+      const Surface& ss = surfaces[p.slave_surface];
+      p.nodes = ss.nodes;
+      p.node_k = ss.node_stiffness;
+      p.node_area = ss.node_area;
+      p.scale = model.controls.contact_slsfac * (dir == 0 ? ci.sfs : ci.sfm);
+      p.soft = ci.soft;
+      p.sofscl = ci.sofscl;
+      p.fs = ci.fs;
+      p.fd = ci.fd;
+      p.dc = ci.dc;
+      p.tiebreak = ci.tiebreak;
+      const Surface& ms2 = surfaces[p.master_surface];
+      const double hmax = *std::max_element(ms2.seg_size.begin(), ms2.seg_size.end());
+      const double hmean = mean_segment_size(ms2);
+      // search radius: half the largest master segment, at most the mean size (CT-3)
+      p.radius = std::max(std::min(0.5 * hmax, hmean), ci.tie_tolerance);
+      p.d0 = opt.scheme == Scheme::Implicit ? opt.smoothing * hmean : 0.0;
+      passes.push_back(std::move(p));
     }
-    // rigid walls: slave-node stiffness and facing areas from the exterior surface of the
-    // whole model
-    std::vector<double> k_all, h_all, a_all;
-    std::vector<int> local_all;
-    if (!m.rigid_walls.empty()) {
-      std::vector<Id> all;
-      for (const auto& p : m.parts) all.push_back(p.id);
-      surfaces.push_back(build_surface_of_parts(m, all, "model"));
-      wall_surface = static_cast<int>(surfaces.size()) - 1;
-      const Surface& ws = surfaces.back();
-      k_all.assign(nn, 0.0);
-      h_all.assign(nn, 0.0);
-      a_all.assign(nn, 0.0);
-      local_all.assign(nn, -1);
-      for (std::size_t i = 0; i < ws.nodes.size(); ++i) {
-        const int n = ws.nodes[i];
-        k_all[n] = ws.node_stiffness[i];
-        a_all[n] = ws.node_area[i];
-        local_all[n] = static_cast<int>(i);
-        for (int q = ws.adj_start[i]; q < ws.adj_start[i + 1]; ++q)
-          h_all[n] = std::max(h_all[n], ws.seg_size[ws.adj[q]]);
-      }
+  }
+
+  /// per model node, from the exterior surface of the whole model: penalty stiffness, largest
+  /// adjacent segment, area and place on that surface (-1: not on it)
+  struct ModelSurfaceNodes {
+    std::vector<double> k, h, area;
+    std::vector<int> local;
+  };
+  ModelSurfaceNodes model_surface_nodes() {
+    ModelSurfaceNodes out;
+    std::vector<Id> all;
+    for (const auto& part : model.parts) all.push_back(part.id);
+    surfaces.push_back(build_surface_of_parts(model, all, "model"));
+    wall_surface = static_cast<int>(surfaces.size()) - 1;
+    const Surface& ws = surfaces.back();
+    const std::size_t nn = model.num_nodes();
+    out.k.assign(nn, 0.0);
+    out.h.assign(nn, 0.0);
+    out.area.assign(nn, 0.0);
+    out.local.assign(nn, -1);
+    for (std::size_t i = 0; i < ws.nodes.size(); ++i) {
+      const int n = ws.nodes[i];
+      out.k[n] = ws.node_stiffness[i];
+      out.area[n] = ws.node_area[i];
+      out.local[n] = static_cast<int>(i);
+      for (int q = ws.adj_start[i]; q < ws.adj_start[i + 1]; ++q)
+        out.h[n] = std::max(out.h[n], ws.seg_size[ws.adj[q]]);
     }
-    for (std::size_t wdx = 0; wdx < m.rigid_walls.size(); ++wdx) {
-      const RigidWall& w = m.rigid_walls[wdx];
+    return out;
+  }
+
+  /// rigid walls: a pass each, its slave nodes' stiffness and facing areas from the exterior
+  /// surface of the whole model
+  void add_walls() {
+    if (model.rigid_walls.empty()) return;
+    const ModelSurfaceNodes all = model_surface_nodes();
+    double kmean = 0.0;
+    int nk = 0;
+    for (double kk : all.k)
+      if (kk > 0.0) kmean += kk, ++nk;
+    kmean /= std::max(1, nk);
+    for (std::size_t wdx = 0; wdx < model.rigid_walls.size(); ++wdx) {
+      const RigidWall& w = model.rigid_walls[wdx];
       if (opt.scheme == Scheme::Implicit && w.motion_curve != 0 && w.motion_kind != 1)
         throw InputError("", "rigid wall " + std::to_string(w.id) +
                                  ": the quasi-static solver takes displacement motion (OPT = 1)");
@@ -322,26 +352,22 @@ struct ContactSystem::Impl {
       p.result = static_cast<int>(results.size()) - 1;
       p.wall = static_cast<int>(wdx);
       if (w.node_set == 0) {
-        for (std::size_t i = 0; i < nn; ++i)
-          if (k_all[i] > 0.0) p.nodes.push_back(static_cast<int>(i));
+        for (std::size_t i = 0; i < all.k.size(); ++i)
+          if (all.k[i] > 0.0) p.nodes.push_back(static_cast<int>(i));
       } else {
-        p.nodes = m.find_node_set(w.node_set)->nodes;
+        p.nodes = model.find_node_set(w.node_set)->nodes;
       }
-      double hmean = 0.0, kmean = 0.0;
-      int nk = 0;
-      for (double kk : k_all)
-        if (kk > 0.0) kmean += kk, ++nk;
-      kmean /= std::max(1, nk);
+      double hmean = 0.0;
       for (int n : p.nodes) {
-        p.node_k.push_back(k_all[n] > 0.0 ? k_all[n] : kmean);  // interior node: a typical value
-        p.node_h.push_back(h_all[n]);
-        p.node_area.push_back(a_all[n] > 0.0 ? a_all[n] : 1.0);
-        p.wall_local.push_back(local_all[n]);
-        hmean += h_all[n] / std::max<std::size_t>(1, p.nodes.size());
+        p.node_k.push_back(all.k[n] > 0.0 ? all.k[n] : kmean);  // interior node: a typical value
+        p.node_h.push_back(all.h[n]);
+        p.node_area.push_back(all.area[n] > 0.0 ? all.area[n] : 1.0);
+        p.wall_local.push_back(all.local[n]);
+        hmean += all.h[n] / std::max<std::size_t>(1, p.nodes.size());
       }
       // RWPNAL scales the wall penalty when it is not 0 (CT-12)
-      const double rw = std::abs(m.controls.contact_rwpnal);
-      p.scale = slsfac * w.stiffness_scale * (rw > 0.0 ? rw : 1.0);
+      const double rw = std::abs(model.controls.contact_rwpnal);
+      p.scale = model.controls.contact_slsfac * w.stiffness_scale * (rw > 0.0 ? rw : 1.0);
       p.soft = 1;
       p.sofscl = 0.1;
       p.fs = p.fd = w.friction;
@@ -349,27 +375,35 @@ struct ContactSystem::Impl {
       p.d0 = opt.scheme == Scheme::Implicit ? opt.smoothing * hmean : 0.0;
       passes.push_back(std::move(p));
     }
-    // a search structure only for the surfaces that are searched: the model surface of the
-    // rigid walls is not (walls are analytic, CT-7), and refitting it every cycle cost more
-    // than all the walls' work
+  }
+
+  /// a search structure only for the surfaces that are searched: the model surface of the
+  /// rigid walls is not (walls are analytic, CT-7), and refitting it every cycle cost more than
+  /// all the walls' work; the walls' motion state
+  void make_searches() {
     for (std::size_t k = 0; k < surfaces.size(); ++k)
       search.push_back(static_cast<int>(k) == wall_surface ? nullptr
                        : opt.embree                        ? make_embree_search(surfaces[k])
                                                            : make_brute_force_search(surfaces[k]));
-    wall_off.assign(m.rigid_walls.size(), Vec3::Zero());
+    wall_off.assign(model.rigid_walls.size(), Vec3::Zero());
     wall_off_ref = wall_off;
-    wall_t.assign(m.rigid_walls.size(), 0.0);
-    wall_force_ref.assign(m.rigid_walls.size(), Vec3::Zero());
-    // reference configuration: baselines, tied nodes, initial penetrations
+    wall_t.assign(model.rigid_walls.size(), 0.0);
+    wall_force_ref.assign(model.rigid_walls.size(), Vec3::Zero());
+  }
+
+  /// the reference configuration: its normals, sharp nodes, search structures and snapshots
+  /// (the far-node bound's, CT-3), and each pass's per-node state
+  void reference_state() {
+    const std::size_t nn = model.num_nodes();
     xref.resize(3 * nn);
     for (std::size_t i = 0; i < nn; ++i)
-      for (int k = 0; k < 3; ++k) xref[3 * i + k] = m.coords[i][k];
+      for (int k = 0; k < 3; ++k) xref[3 * i + k] = model.coords[i][k];
     for (const auto& sf : surfaces) {
       ref_normals.push_back(segment_area_normals(sf, xref.data()));
       sharp.push_back(opt.smooth_normals ? sharp_nodes(sf, xref.data()) : std::vector<char>{});
     }
-    for (auto& s : search)
-      if (s) s->update(xref.data());
+    for (auto& sr : search)
+      if (sr) sr->update(xref.data());
     snap_x.resize(surfaces.size());
     snap_motion.assign(surfaces.size(), 0.0);
     snap_epoch.assign(surfaces.size(), 0);
@@ -381,86 +415,97 @@ struct ContactSystem::Impl {
       }
     for (std::size_t k = 0; k < surfaces.size(); ++k) take_snapshot(k, xref.data());
     for (auto& p : passes) {
-      p.far_slack.assign(p.nodes.size(), 0.0);
-      p.far_motion.assign(p.nodes.size(), 0.0);
-      p.far_x.assign(p.nodes.size(), Vec3::Zero());
-      p.far_epoch.assign(p.nodes.size(), -1);
-      p.act.assign(p.nodes.size(), 0);
-      p.held.assign(p.nodes.size(), -1);
-      p.g0.assign(p.nodes.size(), 0.0);
-      p.enabled.assign(p.nodes.size(), 1);
-      p.pair.assign(p.nodes.size(), Pair{});
-      p.ft_commit.assign(p.nodes.size(), Vec3::Zero());
-      p.aug.assign(p.nodes.size(), 0.0);
-      const ContactInterface* ci = p.interface >= 0 ? &m.contacts[p.interface] : nullptr;
-      std::vector<Vec3> ns0, vn0;
-      if (p.slave_surface >= 0) ns0 = node_normals(surfaces[p.slave_surface], xref.data());
-      if (p.master_surface >= 0 && opt.smooth_normals)
-        vn0 = node_normals(surfaces[p.master_surface], xref.data());
-      double tie_tol = 0.0;
-      if (ci && ci->tiebreak) {
-        const Surface& ms2 = surfaces[p.master_surface];
-        double hmean = 0.0;
-        for (double h : ms2.seg_size) hmean += h / ms2.seg_size.size();
-        tie_tol = ci->tie_tolerance > 0.0 ? ci->tie_tolerance : 0.1 * hmean;  // (CT-9)
+      const std::size_t n = p.nodes.size();
+      p.far_slack.assign(n, 0.0);
+      p.far_motion.assign(n, 0.0);
+      p.far_x.assign(n, Vec3::Zero());
+      p.far_epoch.assign(n, -1);
+      p.act.assign(n, 0);
+      p.held.assign(n, -1);
+      p.g0.assign(n, 0.0);
+      p.enabled.assign(n, 1);
+      p.pair.assign(n, Pair{});
+      p.ft_commit.assign(n, Vec3::Zero());
+      p.aug.assign(n, 0.0);
+    }
+  }
+
+  /// the master normal at a hit: smoothed from the node normals vn0, or the segment's own
+  Vec3 master_normal(const Pass& p, const std::vector<Vec3>& vn0, const SurfaceHit& hit) const {
+    return opt.smooth_normals
+               ? smooth_normal(surfaces[p.master_surface], vn0, sharp[p.master_surface], hit)
+               : hit.normal;
+  }
+
+  /// a tied node's master point in the reference configuration (implicit ties, CT-9a), and its
+  /// baseline on the gap as evaluate() measures it, so the tie starts unloaded
+  void tie_reference(Pass& p, std::size_t i, const Vec3& xp, double tie_tol,
+                     const std::vector<Vec3>& ns0, const std::vector<Vec3>& vn0) {
+    if (p.tie_seg.empty()) {
+      p.tie_seg.assign(p.nodes.size(), -1);
+      p.tie_w.assign(p.nodes.size(), {});
+    }
+    SurfaceHit hit;
+    search[p.master_surface]->closest(xp, std::max(p.radius, tie_tol), hit, p.nodes[i], &ns0[i]);
+    p.tie_seg[i] = hit.segment;
+    p.tie_w[i] = hit.w;
+    hit = tie_hit(p, i, xref.data());
+    p.g0[i] = (xp - hit.point).dot(master_normal(p, vn0, hit));
+  }
+
+  /// the pass's gaps in the reference configuration: ties enabled within their tolerance (CT-9),
+  /// initial penetrations recorded (IGNORE = 1 keeps them as baselines, CT-9), a
+  /// node that starts behind a wall not one of its slave nodes
+  void reference_gaps(Pass& p) {
+    const ContactInterface* ci = p.interface >= 0 ? &model.contacts[p.interface] : nullptr;
+    std::vector<Vec3> ns0, vn0;
+    if (p.slave_surface >= 0) ns0 = node_normals(surfaces[p.slave_surface], xref.data());
+    if (p.master_surface >= 0 && opt.smooth_normals)
+      vn0 = node_normals(surfaces[p.master_surface], xref.data());
+    const bool tie = ci && ci->tiebreak;
+    double tie_tol = 0.0;
+    if (tie)  // (CT-9)
+      tie_tol = ci->tie_tolerance > 0.0 ? ci->tie_tolerance
+                                        : 0.1 * mean_segment_size(surfaces[p.master_surface]);
+    for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+      const Vec3 xp = node_x(xref.data(), p.nodes[i]);
+      double g = 0.0;
+      bool found = false;
+      if (p.wall >= 0) {
+        Vec3 n, c;
+        double r;
+        found = wall_gap(model.rigid_walls[p.wall], Vec3::Zero(), xp, g, n, c, r);
+      } else {
+        SurfaceHit hit;
+        found = search[p.master_surface]->closest(xp, std::max(p.radius, tie_tol), hit, p.nodes[i],
+                                                  &ns0[i]);
+        if (found) {
+          const Vec3 n = master_normal(p, vn0, hit);
+          g = (xp - hit.point).dot(n);
+          found = (xp - hit.point - g * n).norm() <= std::abs(g) || tie;
+        }
       }
-      for (std::size_t i = 0; i < p.nodes.size(); ++i) {
-        const Vec3 xp = node_x(xref.data(), p.nodes[i]);
-        double g = 0.0;
-        bool found = false;
-        if (p.wall >= 0) {
-          Vec3 n, c;
-          double r;
-          found = wall_gap(m.rigid_walls[p.wall], Vec3::Zero(), xp, g, n, c, r);
-        } else {
-          SurfaceHit hit;
-          found = search[p.master_surface]->closest(xp, std::max(p.radius, tie_tol), hit,
-                                                    p.nodes[i], &ns0[i]);
-          if (found) {
-            const Vec3 n = opt.smooth_normals ? smooth_normal(surfaces[p.master_surface], vn0,
-                                                              sharp[p.master_surface], hit)
-                                              : hit.normal;
-            g = (xp - hit.point).dot(n);
-            found = (xp - hit.point - g * n).norm() <= std::abs(g) || (ci && ci->tiebreak);
-          }
-        }
-        if (ci && ci->tiebreak) {
-          p.enabled[i] = found && std::abs(g) <= tie_tol;
-          if (p.enabled[i]) p.g0[i] = g;
-          if (p.enabled[i] && p.wall < 0 && opt.scheme == Scheme::Implicit) {
-            if (p.tie_seg.empty()) {
-              p.tie_seg.assign(p.nodes.size(), -1);
-              p.tie_w.assign(p.nodes.size(), {});
-            }
-            SurfaceHit hit;
-            search[p.master_surface]->closest(xp, std::max(p.radius, tie_tol), hit, p.nodes[i],
-                                              &ns0[i]);
-            p.tie_seg[i] = hit.segment;
-            p.tie_w[i] = hit.w;
-            // the baseline on the gap as evaluate() measures it, so the tie starts unloaded
-            hit = tie_hit(p, i, xref.data());
-            const Vec3 n = opt.smooth_normals ? smooth_normal(surfaces[p.master_surface], vn0,
-                                                              sharp[p.master_surface], hit)
-                                              : hit.normal;
-            p.g0[i] = (xp - hit.point).dot(n);
-          }
-          continue;
-        }
-        if (!found || g >= 0.0) continue;
-        const double tol = 1e-9 * (1.0 + xp.norm());
-        if (g > -tol) continue;
-        std::ostringstream who;
-        if (ci)
-          who << "contact " << ci->id << (p.reverse ? " (master on slave)" : " (slave on master)");
-        else
-          who << "rigid wall " << m.rigid_walls[p.wall].id;
-        if (p.wall >= 0 && g < -p.node_h[i]) {
-          p.enabled[i] = 0;  // a node that starts behind a wall is not one of its slave nodes
-          continue;
-        }
-        initial.push_back({who.str(), m.node_ids[p.nodes[i]], -g});
-        if (ci && ci->initial == seatfe::InitialPenetration::Baseline) p.g0[i] = g;
+      if (tie) {
+        p.enabled[i] = found && std::abs(g) <= tie_tol;
+        if (p.enabled[i]) p.g0[i] = g;
+        if (p.enabled[i] && p.wall < 0 && opt.scheme == Scheme::Implicit)
+          tie_reference(p, i, xp, tie_tol, ns0, vn0);
+        continue;
       }
+      if (!found || g >= 0.0) continue;
+      const double tol = 1e-9 * (1.0 + xp.norm());
+      if (g > -tol) continue;
+      if (p.wall >= 0 && g < -p.node_h[i]) {
+        p.enabled[i] = 0;
+        continue;
+      }
+      std::ostringstream who;
+      if (ci)
+        who << "contact " << ci->id << (p.reverse ? " (master on slave)" : " (slave on master)");
+      else
+        who << "rigid wall " << model.rigid_walls[p.wall].id;
+      initial.push_back({who.str(), model.node_ids[p.nodes[i]], -g});
+      if (ci && ci->initial == seatfe::InitialPenetration::Baseline) p.g0[i] = g;
     }
   }
 

@@ -100,36 +100,69 @@ class Preconditioner {
     gave_up_ = false;
     ScopedTimer timer(t_factor);
     ++n_factor;
-    if (kind_ == LinearSolverKind::Iterative) {  // the multigrid hierarchy, in parallel (QS-3g)
-      // the elements' tangent alone is stored whole, the extended one (contact, bodies) as its
-      // lower triangle
-      bool lower = true;
-      for (Eigen::Index j = 0; j < K_in.outerSize() && lower; ++j)
-        for (SpMat::InnerIterator it(K_in, j); it; ++it)
-          if (it.row() < j) {
-            lower = false;
-            break;
-          }
-      if (lower) amg_full_ = K_in.selfadjointView<Eigen::Lower>();
-      const SpMat& K = lower ? amg_full_ : K_in;
-      const bool ok = amg_.setup(K);
-      amg_K_ = ok ? &K : nullptr;  // for the exact solve that may follow
-      (*log_)(LogLevel::Debug, "multigrid: %d levels, operator complexity %.2f%s%s", amg_.levels(),
-              amg_.operator_complexity(), ok ? "" : "; ", amg_.error().c_str());
-      return ok;
-    }
+    if (kind_ == LinearSolverKind::Iterative) return factor_multigrid(K_in);
     const SerialOpenMP serial;
-    // contact couples new pairs of nodes as slave nodes move between master facets (QS-3b):
-    // the analysed pattern is the union of the tangents' patterns since the last analysis; a
-    // tangent inside it is factorised with that analysis, its missing entries zero; the few
-    // entries of a tangent outside it are moved onto the diagonal (|k_ij| onto k_jj: the
-    // matrix changes by a positive semi-definite one, so an SPD tangent stays SPD), and GMRES
-    // on the exact tangent makes up the difference; a new analysis (METIS ordering) when more
-    // than a hundredth of the entries are outside, from that tangent's pattern once the union
-    // has grown by a fifth
     SpMat Kc;  // pad() reads a compressed matrix
     if (!K_in.isCompressed()) Kc = K_in, Kc.makeCompressed();
-    const SpMat& K = K_in.isCompressed() ? K_in : Kc;
+    update_pattern(K_in.isCompressed() ? K_in : Kc);
+    // an indefinite tangent: the supernodal Cholesky of K + s |diag K| for s = 1e-6, 1e-4,
+    // 1e-2, 1, 100 (the last two turn negative diagonals positive): GMRES on the exact tangent
+    // takes a shifted factor as preconditioner (QS-3b); the simplicial LDL^T only when even
+    // that fails (on the default seated body one LDL^T factorisation took a minute against
+    // 1 s for the supernodal one). Once a tangent of the run needed a shift, the next ones
+    // start at the smallest: one that turned indefinite in a soft global mode fails at the
+    // last supernodes, so the unshifted try costs a whole factorisation (peer block 48 x 48 x
+    // 24: 46 s); starting higher, at the last shift, left the 38 x 38 x 19 mesh's last step
+    // stalled (its predictor, the shifted factor's solve, off in the soft mode; QS-3b)
+    shifted_ = false;
+    double sh = shift && needed_shift_ ? 1e-6 : 0.0;
+    bool definite = false;
+    in_float_ = false;
+    for (;;) {
+      definite = try_factor(sh, shift);
+      if (definite || !shift || sh >= 100.0) break;
+      if (sh >= 0.5 * max_shift) {  // (100 * 1e-6 rounds below 1e-4)
+        gave_up_ = true;            // no factor now: the caller factorises another tangent
+        ++n_gave_up;
+        single_factor_.clear();
+        double_factor_.clear();
+        return false;
+      }
+      sh = sh == 0.0 ? 1e-6 : 100.0 * sh;
+    }
+    return keep_factor(sh, definite);
+  }
+
+ private:
+  /// the multigrid hierarchy, in parallel (QS-3g)
+  bool factor_multigrid(const SpMat& K_in) {
+    // the elements' tangent alone is stored whole, the extended one (contact, bodies) as its
+    // lower triangle
+    bool lower = true;
+    for (Eigen::Index j = 0; j < K_in.outerSize() && lower; ++j)
+      for (SpMat::InnerIterator it(K_in, j); it; ++it)
+        if (it.row() < j) {
+          lower = false;
+          break;
+        }
+    if (lower) amg_full_ = K_in.selfadjointView<Eigen::Lower>();
+    const SpMat& K = lower ? amg_full_ : K_in;
+    const bool ok = amg_.setup(K);
+    amg_K_ = ok ? &K : nullptr;  // for the exact solve that may follow
+    (*log_)(LogLevel::Debug, "multigrid: %d levels, operator complexity %.2f%s%s", amg_.levels(),
+            amg_.operator_complexity(), ok ? "" : "; ", amg_.error().c_str());
+    return ok;
+  }
+
+  /// contact couples new pairs of nodes as slave nodes move between master facets (QS-3b):
+  /// the analysed pattern is the union of the tangents' patterns since the last analysis; a
+  /// tangent inside it is factorised with that analysis, its missing entries zero; the few
+  /// entries of a tangent outside it are moved onto the diagonal (|k_ij| onto k_jj: the
+  /// matrix changes by a positive semi-definite one, so an SPD tangent stays SPD), and GMRES
+  /// on the exact tangent makes up the difference; a new analysis (METIS ordering) when more
+  /// than a hundredth of the entries are outside, from that tangent's pattern once the union
+  /// has grown by a fifth
+  void update_pattern(const SpMat& K) {
     const long outside = pad(K);
     n_lumped += outside > 0 ? outside : 0;
     if (outside < 0 || outside > K.nonZeros() / 100) {
@@ -145,60 +178,47 @@ class Preconditioner {
       pad(K);
       analyse();
     }
-    // an indefinite tangent: the supernodal Cholesky of K + s |diag K| for s = 1e-6, 1e-4,
-    // 1e-2, 1, 100 (the last two turn negative diagonals positive): GMRES on the exact tangent
-    // takes a shifted factor as preconditioner (QS-3b); the simplicial LDL^T only when even
-    // that fails (on the default seated body one LDL^T factorisation took a minute against
-    // 1 s for the supernodal one). Once a tangent of the run needed a shift, the next ones
-    // start at the smallest: one that turned indefinite in a soft global mode fails at the
-    // last supernodes, so the unshifted try costs a whole factorisation (peer block 48 x 48 x
-    // 24: 46 s); starting higher, at the last shift, left the 38 x 38 x 19 mesh's last step
-    // stalled (its predictor, the shifted factor's solve, off in the soft mode; QS-3b)
-    shifted_ = false;
-    double sh = shift && needed_shift_ ? 1e-6 : 0.0;
+  }
+
+  /// one factorisation of the padded tangent shifted by sh |diag K| (0: none): in float where
+  /// analysed (QS-3f), CHOLMOD's double factorisation where float's pivots fail at the last try
+  /// (a tangent positive definite in double but not in float's rounding); true when definite
+  bool try_factor(double sh, bool shift) {
+    const auto t_try = std::chrono::steady_clock::now();
     bool definite = false;
-    in_float_ = false;
-    for (;;) {
-      const auto t_try = std::chrono::steady_clock::now();
-      shifted_ = sh > 0.0;
-      long minor = -1;
-      // in float where analysed (QS-3f); CHOLMOD's double factorisation where float's pivots
-      // fail at the last try (a tangent positive definite in double but not in float's rounding)
-      in_float_ = float_chol_.analysed();
-      if (in_float_) {
-        minor = float_chol_.factorize(padded_.valuePtr(), sh);
-        definite = minor == padded_.rows();
-        if (!definite && (!shift || sh >= 100.0)) in_float_ = false;
-      }
-      if (!in_float_) {
-        if (sh == 0.0) {
-          llt_.factorize(padded_);
-        } else {
-          SpMat S = padded_;
-          for (Eigen::Index j = 0; j < S.outerSize(); ++j)
-            for (SpMat::InnerIterator it(S, j); it; ++it)
-              if (it.row() == j) it.valueRef() += sh * std::abs(it.value());
-          llt_.factorize(S);
-        }
-        definite = llt_.info() == Eigen::Success;
-        minor = llt_.minor();
-      }
-      (*log_)(LogLevel::Debug,  // with the equation
-              "factor: shift %g %s in %s (failed at column %ld of %ld, equation %d), %.2f s", sh,
-              definite ? "definite" : "indefinite", in_float_ ? "float" : "double",
-              definite ? -1L : minor, static_cast<long>(padded_.rows()),
-              definite ? -1 : llt_.perm()[minor],
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_try).count());
-      if (definite || !shift || sh >= 100.0) break;
-      if (sh >= 0.5 * max_shift) {  // (100 * 1e-6 rounds below 1e-4)
-        gave_up_ = true;            // no factor now: the caller factorises another tangent
-        ++n_gave_up;
-        single_factor_.clear();
-        double_factor_.clear();
-        return false;
-      }
-      sh = sh == 0.0 ? 1e-6 : 100.0 * sh;
+    shifted_ = sh > 0.0;
+    long minor = -1;
+    in_float_ = float_chol_.analysed();
+    if (in_float_) {
+      minor = float_chol_.factorize(padded_.valuePtr(), sh);
+      definite = minor == padded_.rows();
+      if (!definite && (!shift || sh >= 100.0)) in_float_ = false;
     }
+    if (!in_float_) {
+      if (sh == 0.0) {
+        llt_.factorize(padded_);
+      } else {
+        SpMat S = padded_;
+        for (Eigen::Index j = 0; j < S.outerSize(); ++j)
+          for (SpMat::InnerIterator it(S, j); it; ++it)
+            if (it.row() == j) it.valueRef() += sh * std::abs(it.value());
+        llt_.factorize(S);
+      }
+      definite = llt_.info() == Eigen::Success;
+      minor = llt_.minor();
+    }
+    (*log_)(LogLevel::Debug,  // with the equation
+            "factor: shift %g %s in %s (failed at column %ld of %ld, equation %d), %.2f s", sh,
+            definite ? "definite" : "indefinite", in_float_ ? "float" : "double",
+            definite ? -1L : minor, static_cast<long>(padded_.rows()),
+            definite ? -1 : llt_.perm()[minor],
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_try).count());
+    return definite;
+  }
+
+  /// the factor kept for the solves after the shift ladder ended at sh: the supernodal one (in
+  /// float or double), or the simplicial LDL^T where still indefinite
+  bool keep_factor(double sh, bool definite) {
     n_shifted += shifted_ ? 1 : 0;
     needed_shift_ = needed_shift_ || (shifted_ && definite);
     shift_ = sh;
@@ -224,6 +244,8 @@ class Preconditioner {
     }
     return use_ldlt_ ? ldlt_.info() == Eigen::Success : true;
   }
+
+ public:
   /// Automatic (QS-3h): CHOLMOD's analysis of K's pattern (kept for the first factor() when
   /// the direct solver is chosen) predicts the factorisation's flops and the factor's values;
   /// past either limit the multigrid instead (docs/theory/quasi_static.md QS-3h: the
