@@ -108,106 +108,151 @@ XsensorFile read_xsensor(const std::string& path) {
   return parse_xsensor(ss.str(), path);
 }
 
-XsensorFile parse_xsensor(const std::string& text, const std::string& path) {
-  std::istringstream in(text);
-  XsensorFile f;
-  std::string line;
-  int n = 0;
-  RecordedMap cur;
-  int rows = 0, cols = 0;
-  double width_cm = 0.0;
-  bool have_frame = false;
-  double raw_threshold = 0.0;
-  auto where = [&] { return path + ":" + std::to_string(n); };
-  while (next_line(in, line, n)) {
-    const std::string t = trim_q(line);
-    if (t.empty()) continue;
-    std::string key, value;
-    std::vector<std::string> vf;
-    if (line.find('"') != std::string::npos) {  // the CSV variant: "Key:","value"
-      auto fs = fields(line);
-      const auto colon = fs.empty() ? std::string::npos : fs[0].find(':');
-      if (colon != std::string::npos) {
-        key = lower(trim_q(fs[0].substr(0, colon)));
-        vf.assign(fs.begin() + 1, fs.end());
-        value = vf.empty() ? "" : vf[0];
-      }
-    } else {
-      const auto colon = t.find(':');
-      key = colon == std::string::npos ? "" : lower(trim_q(t.substr(0, colon)));
-      value = colon == std::string::npos ? "" : trim_q(t.substr(colon + 1));
-      vf = fields(value);
+namespace {
+
+/// One line's key (lower case, without its colon) and its values: `"Key:","value",...` (the
+/// CSV variant) or `Key: value, ...`; an empty key where the line has none.
+struct KeyLine {
+  std::string key, value;
+  std::vector<std::string> values;
+  std::string first() const { return values.empty() ? "" : values[0]; }
+};
+
+KeyLine key_line(const std::string& line, const std::string& t) {
+  KeyLine k;
+  if (line.find('"') != std::string::npos) {
+    auto fs = fields(line);
+    const auto colon = fs.empty() ? std::string::npos : fs[0].find(':');
+    if (colon != std::string::npos) {
+      k.key = lower(trim_q(fs[0].substr(0, colon)));
+      k.values.assign(fs.begin() + 1, fs.end());
+      k.value = k.values.empty() ? "" : k.values[0];
     }
-    const std::string v0 = vf.empty() ? "" : vf[0];
+  } else {
+    const auto colon = t.find(':');
+    k.key = colon == std::string::npos ? "" : lower(trim_q(t.substr(0, colon)));
+    k.value = colon == std::string::npos ? "" : trim_q(t.substr(colon + 1));
+    k.values = fields(k.value);
+  }
+  return k;
+}
+
+/// The export read line by line: the file's header (units, threshold), each frame's header
+/// and its sensel block.
+class XsensorParser {
+ public:
+  XsensorParser(const std::string& text, const std::string& path) : in_(text), path_(path) {}
+
+  XsensorFile parse() {
+    std::string line;
+    while (next_line(in_, line, n_)) {
+      const std::string t = trim_q(line);
+      if (t.empty()) continue;
+      const KeyLine k = key_line(line, t);
+      if (k.key == "sensels")
+        sensels();
+      else
+        header(k);
+    }
+    f_.threshold_kpa = raw_threshold_ * f_.to_kpa;
+    if (f_.frames.empty()) throw InputError(path_, "no frame with 'Sensels:' found");
+    return f_;
+  }
+
+ private:
+  std::string where() const { return path_ + ":" + std::to_string(n_); }
+  [[noreturn]] void expected(const std::string& what, const std::string& found) const {
+    throw InputError(where(), what + ", found '" + found.substr(0, 40) + "'");
+  }
+
+  /// a header line of the file or of the frame; unknown keys are skipped
+  void header(const KeyLine& k) {
+    const std::string v0 = k.first();
     double x = 0.0;
-    if (key == "units") {
-      f.units = v0;
-      if (!unit_factor(v0, f.to_kpa))
-        throw InputError(where(), "Units: expected N/cm2, kPa, mmHg, PSI or Pa, found '" +
-                                      v0.substr(0, 40) + "'");
-    } else if (key == "threshold") {
-      if (!number(v0, raw_threshold) || raw_threshold < 0.0)
-        throw InputError(where(),
-                         "Threshold: expected a number >= 0, found '" + v0.substr(0, 40) + "'");
-    } else if (key == "frame") {
-      cur = RecordedMap{};
-      // the frame's number as the export gives it; a count in file order where it has none
-      const bool numbered = number(v0, x);
-      if (numbered && !(x >= 0 && x <= 2e9 && x == std::floor(x)))
-        throw InputError(where(), "Frame: expected a frame number from 0 to 2e9, found '" +
-                                      v0.substr(0, 40) + "'");
-      cur.frame = numbered ? static_cast<int>(x) : static_cast<int>(f.frames.size() + 1);
-      rows = cols = 0;
-      width_cm = 0.0;
-      have_frame = true;
-    } else if (key == "date") {
-      cur.date = value;
-    } else if (key == "time") {
-      cur.time = value;
-    } else if (key == "sensor") {
-      cur.sensor = value;
-    } else if (key == "rows") {
-      rows = count("Rows", v0, where());
-    } else if (key == "columns") {
-      cols = count("Columns", v0, where());
-    } else if (key.rfind("sensel width", 0) == 0) {
-      if (!number(v0, width_cm) || !(width_cm > 0))
-        throw InputError(
-            where(), "Sensel Width (cm): expected a number > 0, found '" + v0.substr(0, 40) + "'");
-    } else if (key.rfind("contact area", 0) == 0) {
-      if (number(v0, x)) cur.declared_contact_area_mm2 = x * 100.0;  // cm^2 -> mm^2
-    } else if (key.rfind("peak pressure", 0) == 0) {
-      if (number(v0, x)) cur.declared_peak_kpa = x * f.to_kpa;
-    } else if (key == "sensels") {
-      if (!have_frame) have_frame = true, cur.frame = static_cast<int>(f.frames.size() + 1);
-      if (rows < 1 || cols < 1)
-        throw InputError(where(), "Sensels: the frame has no Rows and Columns lines before it");
-      const double pitch = width_cm > 0 ? 10.0 * width_cm : 12.7;  // cm -> mm
-      cur.map = measure::PressureMap(rows, cols, pitch);
-      for (int r = 0; r < rows; ++r) {
-        if (!next_line(in, line, n))
-          throw InputError(path + ":" + std::to_string(n + 1),
-                           "expected " + std::to_string(rows) +
-                               " sensel rows, the file ends after " + std::to_string(r));
-        const auto vals = fields(line);
-        if (static_cast<int>(vals.size()) != cols)
-          throw InputError(where(), "expected " + std::to_string(cols) + " sensel values, found " +
-                                        std::to_string(vals.size()));
-        for (int c = 0; c < cols; ++c) {
-          if (!number(vals[std::size_t(c)], x))
-            throw InputError(where(), "sensel " + std::to_string(c + 1) + ": '" +
-                                          vals[std::size_t(c)].substr(0, 40) +
-                                          "' is not a finite number");
-          cur.map.at(r, c) = x * f.to_kpa;
-        }
-      }
-      f.frames.push_back(cur);
-      have_frame = false;
+    if (k.key == "units") {
+      f_.units = v0;
+      if (!unit_factor(v0, f_.to_kpa)) expected("Units: expected N/cm2, kPa, mmHg, PSI or Pa", v0);
+    } else if (k.key == "threshold") {
+      if (!number(v0, raw_threshold_) || raw_threshold_ < 0.0)
+        expected("Threshold: expected a number >= 0", v0);
+    } else if (k.key == "frame") {
+      start_frame(v0);
+    } else if (k.key == "date") {
+      cur_.date = k.value;
+    } else if (k.key == "time") {
+      cur_.time = k.value;
+    } else if (k.key == "sensor") {
+      cur_.sensor = k.value;
+    } else if (k.key == "rows") {
+      rows_ = count("Rows", v0, where());
+    } else if (k.key == "columns") {
+      cols_ = count("Columns", v0, where());
+    } else if (k.key.rfind("sensel width", 0) == 0) {
+      if (!number(v0, width_cm_) || !(width_cm_ > 0))
+        expected("Sensel Width (cm): expected a number > 0", v0);
+    } else if (k.key.rfind("contact area", 0) == 0) {
+      if (number(v0, x)) cur_.declared_contact_area_mm2 = x * 100.0;  // cm^2 -> mm^2
+    } else if (k.key.rfind("peak pressure", 0) == 0) {
+      if (number(v0, x)) cur_.declared_peak_kpa = x * f_.to_kpa;
     }
   }
-  f.threshold_kpa = raw_threshold * f.to_kpa;
-  if (f.frames.empty()) throw InputError(path, "no frame with 'Sensels:' found");
-  return f;
+
+  /// a new frame: its number as the export gives it, a count in file order where it has none
+  void start_frame(const std::string& v0) {
+    cur_ = RecordedMap{};
+    double x = 0.0;
+    const bool numbered = number(v0, x);
+    if (numbered && !(x >= 0 && x <= 2e9 && x == std::floor(x)))
+      expected("Frame: expected a frame number from 0 to 2e9", v0);
+    cur_.frame = numbered ? static_cast<int>(x) : static_cast<int>(f_.frames.size() + 1);
+    rows_ = cols_ = 0;
+    width_cm_ = 0.0;
+    have_frame_ = true;
+  }
+
+  /// the frame's Rows lines of Columns values each, in the export's unit
+  void sensels() {
+    if (!have_frame_) have_frame_ = true, cur_.frame = static_cast<int>(f_.frames.size() + 1);
+    if (rows_ < 1 || cols_ < 1)
+      throw InputError(where(), "Sensels: the frame has no Rows and Columns lines before it");
+    const double pitch = width_cm_ > 0 ? 10.0 * width_cm_ : 12.7;  // cm -> mm
+    cur_.map = measure::PressureMap(rows_, cols_, pitch);
+    std::string line;
+    for (int r = 0; r < rows_; ++r) {
+      if (!next_line(in_, line, n_))
+        throw InputError(path_ + ":" + std::to_string(n_ + 1),
+                         "expected " + std::to_string(rows_) +
+                             " sensel rows, the file ends after " + std::to_string(r));
+      const auto vals = fields(line);
+      if (static_cast<int>(vals.size()) != cols_)
+        throw InputError(where(), "expected " + std::to_string(cols_) + " sensel values, found " +
+                                      std::to_string(vals.size()));
+      for (int c = 0; c < cols_; ++c) {
+        double x = 0.0;
+        if (!number(vals[std::size_t(c)], x))
+          throw InputError(where(), "sensel " + std::to_string(c + 1) + ": '" +
+                                        vals[std::size_t(c)].substr(0, 40) +
+                                        "' is not a finite number");
+        cur_.map.at(r, c) = x * f_.to_kpa;
+      }
+    }
+    f_.frames.push_back(cur_);
+    have_frame_ = false;
+  }
+
+  std::istringstream in_;
+  const std::string& path_;
+  XsensorFile f_;
+  RecordedMap cur_;
+  int n_ = 0, rows_ = 0, cols_ = 0;
+  double width_cm_ = 0.0, raw_threshold_ = 0.0;
+  bool have_frame_ = false;
+};
+
+}  // namespace
+
+XsensorFile parse_xsensor(const std::string& text, const std::string& path) {
+  return XsensorParser(text, path).parse();
 }
 
 }  // namespace seatfe::io

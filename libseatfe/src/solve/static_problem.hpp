@@ -157,6 +157,30 @@ struct QuasiStaticSolver::Impl {
       if (pm.kind != PrescribedMotion::Kind::Displacement)
         throw InputError("", "prescribed motion on set " + std::to_string(pm.set_id) +
                                  ": the quasi-static solver takes displacements only (VAD = 2)");
+    number_equations();
+    for (const auto& cv : model.cavities) cavities.emplace_back(model, cv);
+    pressures = element::PressureLoads(model);
+    fpress.assign(3 * model.num_nodes(), 0.0);
+    gcav.assign(3 * nn, 0.0);
+    u.assign(3 * nn, 0.0);
+    x = fint = fext = u;
+    asmb = std::make_unique<detail::TangentAssembly>(blocks, disc.nodal_pressure, nn, eq_ext, next);
+    choose_linear_solver();
+    by_factor = model.controls.end_time <= 0.0;
+    t_end = by_factor ? 1.0 : model.controls.end_time;
+    Vec3 lo = model.coords.front(), hi = lo;
+    for (const auto& c : model.coords) {
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+    size = std::max(1e-9, (hi - lo).norm());
+    if (!model.contacts.empty() || !model.rigid_walls.empty()) make_contact();
+  }
+
+  /// the unknowns: the free dofs, then each rigid body's free translations and rotations; the
+  /// extended numbering adds the rigid nodes' dofs after the free ones (RB-6)
+  void number_equations() {
+    const std::size_t nn = model.num_nodes();
     eq.assign(3 * nn, -1);
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == kFree) {
@@ -168,50 +192,52 @@ struct QuasiStaticSolver::Impl {
     next = neq;
     for (std::size_t d = 0; d < 3 * nn; ++d)
       if (dof_kind[d] == detail::kRigid) eq_ext[d] = next++;
-    for (auto& b : disc.bodies) {
-      std::array<int, 6> e{};
-      std::array<bool, 6> presc{};  // prescribed dofs are no unknowns (RB-7)
-      int nrot = 0;
-      for (const auto& rm : model.rigid_motions)
-        if (rm.part_id == b.part_id) {
-          if (rm.vad != 2)
-            throw InputError("", "prescribed rigid motion of part " + std::to_string(b.part_id) +
-                                     ": the quasi-static solver takes displacements only (VAD 2)");
-          presc[rm.dof <= 3 ? rm.dof - 1 : rm.dof - 2] = true;
-          nrot += rm.dof >= 5;
-        }
-      if (nrot > 1 ||
-          (nrot == 1 && !((presc[3] || b.fix_rotation[0]) && (presc[4] || b.fix_rotation[1]) &&
-                          (presc[5] || b.fix_rotation[2]))))
-        throw InputError("", "prescribed rigid motion of part " + std::to_string(b.part_id) +
-                                 ": the quasi-static solver takes a rotation about one axis with "
-                                 "the other two fixed (CON2)");
-      for (int k = 0; k < 3; ++k) e[k] = b.fix_translation[k] || presc[k] ? -1 : neq++;
-      for (int k = 0; k < 3; ++k) e[3 + k] = b.fix_rotation[k] || presc[3 + k] ? -1 : neq++;
-      body_eq.push_back(e);
-      xc0.push_back(b.xc);
-      R_step.push_back(b.R);
-      R0.push_back(b.R);
-    }
+    for (auto& b : disc.bodies) body_equations(b);
     conv_xc = xc0;
     conv_R = R_step;
     joint_moment.assign(disc.bodies.size(), Vec3::Zero());
     arm_stiffness.assign(disc.bodies.size(), Mat3::Zero());
     rot_map.assign(disc.bodies.size(), Mat3::Identity());
     reg_rot.assign(disc.bodies.size(), Mat3::Zero());
-    for (const auto& cv : model.cavities) cavities.emplace_back(model, cv);
-    pressures = element::PressureLoads(model);
-    fpress.assign(3 * model.num_nodes(), 0.0);
-    gcav.assign(3 * nn, 0.0);
-    u.assign(3 * nn, 0.0);
-    x = fint = fext = u;
-    asmb = std::make_unique<detail::TangentAssembly>(blocks, disc.nodal_pressure, nn, eq_ext, next);
-    // the direct or the multigrid solver by the factor's predicted cost (QS-3h)
+  }
+
+  /// a rigid body's unknowns: its translations and rotations neither fixed (CON1, CON2) nor
+  /// prescribed (prescribed dofs are no unknowns, RB-7)
+  void body_equations(const rigid::RigidBody& b) {
+    std::array<int, 6> e{};
+    std::array<bool, 6> presc{};  // prescribed dofs are no unknowns (RB-7)
+    int nrot = 0;
+    for (const auto& rm : model.rigid_motions)
+      if (rm.part_id == b.part_id) {
+        if (rm.vad != 2)
+          throw InputError("", "prescribed rigid motion of part " + std::to_string(b.part_id) +
+                                   ": the quasi-static solver takes displacements only (VAD 2)");
+        presc[rm.dof <= 3 ? rm.dof - 1 : rm.dof - 2] = true;
+        nrot += rm.dof >= 5;
+      }
+    if (nrot > 1 ||
+        (nrot == 1 && !((presc[3] || b.fix_rotation[0]) && (presc[4] || b.fix_rotation[1]) &&
+                        (presc[5] || b.fix_rotation[2]))))
+      throw InputError("", "prescribed rigid motion of part " + std::to_string(b.part_id) +
+                               ": the quasi-static solver takes a rotation about one axis with "
+                               "the other two fixed (CON2)");
+    for (int k = 0; k < 3; ++k) e[k] = b.fix_translation[k] || presc[k] ? -1 : neq++;
+    for (int k = 0; k < 3; ++k) e[3 + k] = b.fix_rotation[k] || presc[3 + k] ? -1 : neq++;
+    body_eq.push_back(e);
+    xc0.push_back(b.xc);
+    R_step.push_back(b.R);
+    R0.push_back(b.R);
+  }
+
+  /// the direct or the multigrid solver by the factor's predicted cost (QS-3h); the
+  /// multigrid's nodes and near null space
+  void choose_linear_solver() {
+    const std::size_t nn = model.num_nodes();
     // (the flops limit only without contact and rigid bodies: on the seated body the multigrid
     // path took 504 s against the direct one's 74 s at a tenth of that limit)
     const bool plain = model.contacts.empty() && model.rigid_walls.empty() && disc.bodies.empty();
-    linear_choice =
-        prec.choose(asmb->matrix(), o.direct_flops_per_equation, o.direct_memory_fraction, plain);
+    linear_choice = prec.choose(asmb->matrix(), opt.direct_flops_per_equation,
+                                opt.direct_memory_fraction, plain);
     if (prec.kind() == LinearSolverKind::Iterative) {
       std::vector<int> node(neq, -1), comp(neq, 0);
       for (int k = 0; k < nfree; ++k) node[k] = free_dofs[k] / 3, comp[k] = free_dofs[k] % 3;
@@ -223,25 +249,21 @@ struct QuasiStaticSolver::Impl {
         for (int c = 0; c < 3; ++c) xyz[3 * i + c] = model.coords[i][c];
       prec.set_nodes(std::move(node), std::move(comp), std::move(xyz));
     }
-    by_factor = model.controls.end_time <= 0.0;
-    t_end = by_factor ? 1.0 : model.controls.end_time;
-    Vec3 lo = model.coords.front(), hi = lo;
-    for (const auto& c : model.coords) {
-      lo = lo.cwiseMin(c);
-      hi = hi.cwiseMax(c);
-    }
-    size = std::max(1e-9, (hi - lo).norm());
-    if (!model.contacts.empty() || !model.rigid_walls.empty()) {
-      contact::ContactOptions co;
-      co.scheme = contact::Scheme::Implicit;
-      co.implicit_scale = o.contact_penalty_scale;
-      co.augment_deformable = o.augment_deformable;
-      co.smoothing = o.contact_smoothing;
-      co.smooth_normals = true;  // continuous across facet edges, for Newton (CT-2a)
-      co.tangential_scale = o.friction_stiffness_scale;
-      contact = std::make_unique<contact::ContactSystem>(model, mass, co);
-      fcontact.assign(3 * nn, 0.0);
-    }
+  }
+
+  /// the implicit contact system: smoothed normals, continuous across facet edges, for Newton
+  /// (CT-2a)
+  void make_contact() {
+    const std::size_t nn = model.num_nodes();
+    contact::ContactOptions co;
+    co.scheme = contact::Scheme::Implicit;
+    co.implicit_scale = opt.contact_penalty_scale;
+    co.augment_deformable = opt.augment_deformable;
+    co.smoothing = opt.contact_smoothing;
+    co.smooth_normals = true;  // continuous across facet edges, for Newton (CT-2a)
+    co.tangential_scale = opt.friction_stiffness_scale;
+    contact = std::make_unique<contact::ContactSystem>(model, mass, co);
+    fcontact.assign(3 * nn, 0.0);
   }
 
   bool extended() const {
