@@ -143,6 +143,40 @@ class Comparator {
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 
+namespace {
+
+/// Handles messages until the log ends, `seconds` pass on a live URL or a stop signal comes;
+/// false when the connection to the hub was lost.
+bool handle_messages(lcm::LCM& in, bool from_log, double seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  bool lost = false;
+  while (g_stop_signal == 0) {
+    int r = 0;
+    if (from_log) {
+      r = in.handle();
+    } else {
+      // waited on here with poll, not by lcm's handleTimeout: after the hub closes the
+      // connection, tcpq's descriptor is -1 and lcm's select on it aborts the process
+      const int fd = in.getFileno();
+      if (fd < 0) {
+        lost = true;
+        break;
+      }
+      pollfd p{fd, POLLIN, 0};
+      const int ready = poll(&p, 1, 100);
+      if (ready > 0) r = in.handle();
+      lost = r < 0 || in.getFileno() < 0;  // tcpq's read failed: the hub is gone
+    }
+    if (r < 0 || lost) break;  // end of the log, an error, or the hub gone
+    if (!from_log &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds)
+      break;
+  }
+  return !lost;
+}
+
+}  // namespace
+
 int compare_command(const std::vector<std::string>& args) {
   std::string url, out;
   double seconds = 10.0;
@@ -195,30 +229,7 @@ int compare_command(const std::vector<std::string>& args) {
   for (const char* ch :
        {"SEATFE_FORCES_SIM", "SEATFE_FORCES_EXP", "SEATFE_METRICS_SIM", "SEATFE_METRICS_EXP"})
     in.subscribe(ch, &Comparator::on_message, &cmp);
-  const auto t0 = std::chrono::steady_clock::now();
-  bool lost = false;
-  while (g_stop_signal == 0) {
-    int r = 0;
-    if (from_log) {
-      r = in.handle();
-    } else {
-      // waited on here with poll, not by lcm's handleTimeout: after the hub closes the
-      // connection, tcpq's descriptor is -1 and lcm's select on it aborts the process
-      const int fd = in.getFileno();
-      if (fd < 0) {
-        lost = true;
-        break;
-      }
-      pollfd p{fd, POLLIN, 0};
-      const int ready = poll(&p, 1, 100);
-      if (ready > 0) r = in.handle();
-      lost = r < 0 || in.getFileno() < 0;  // tcpq's read failed: the hub is gone
-    }
-    if (r < 0 || lost) break;  // end of the log, an error, or the hub gone
-    if (!from_log &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds)
-      break;
-  }
+  const bool lost = !handle_messages(in, from_log, seconds);
   if (lost) std::fprintf(stderr, "seatfe compare: lost the connection to %s\n", url.c_str());
   const Counters& n = cmp.counters();
   std::printf(

@@ -21,8 +21,6 @@
 
 namespace seatfe::cli {
 
-namespace {}  // namespace
-
 namespace {
 
 /// Publishes the frames of an XSENSOR export, corrected by f_corr when the load cells' normal
@@ -118,103 +116,117 @@ int replay_log(const std::string& url, const std::string& path, double speed, in
   return kOk;
 }
 
-}  // namespace
-
-int replay_command(const std::vector<std::string>& args) {
-  const std::string data = default_data_dir();
-  std::string url, forces = data + "/experiments/experiment_forces.csv",
-                   pressure = data + "/experiments/experiment_pressure.csv", trial = "measured";
-  double rate = 0.0;
+/// The command line of `seatfe replay`.
+struct ReplayArgs {
+  std::string url, forces, pressure, trial = "measured";
+  double rate = 0.0, speed = 0.0, normal_force = 0.0;
   int loops = 1;
   std::string map_file, log_file, support = "SP", config = "recorded";
-  double speed = 0.0;
-  double normal_force = 0.0;
+};
+
+/// The command line into `a`; -1 to go on, else the exit code (parse()).
+int parse_replay_args(const std::vector<std::string>& args, ReplayArgs& a) {
+  const std::string data = default_data_dir();
+  a.forces = data + "/experiments/experiment_forces.csv";
+  a.pressure = data + "/experiments/experiment_pressure.csv";
   const auto app = make_app("seatfe replay",
                             "Publishes the measured support forces (force_frame on "
                             "SEATFE_FORCES_EXP, global and local frames, sums, body weight) and "
                             "pressure metrics (metrics_frame on SEATFE_METRICS_EXP), one pair per "
                             "configuration; or recorded pressure maps; or a recorded LCM log.");
-  app->add_option("--lcm", url,
+  app->add_option("--lcm", a.url,
                   "loopback transport: memq://, file://LOG?mode=w, tcpq://127.0.0.1:PORT")
       ->required()
       ->check(lcm_url())
       ->type_name("URL");
-  app->add_option("--forces", forces, "the measured forces")->type_name("CSV");
-  app->add_option("--pressure", pressure, "the measured pressure metrics")->type_name("CSV");
-  app->add_option("--rate", rate, "configurations per second (0: as fast as possible)")
+  app->add_option("--forces", a.forces, "the measured forces")->type_name("CSV");
+  app->add_option("--pressure", a.pressure, "the measured pressure metrics")->type_name("CSV");
+  app->add_option("--rate", a.rate, "configurations per second (0: as fast as possible)")
       ->check(finite_in(0.0, 1e9))
       ->type_name("HZ");
-  app->add_option("--loop", loops, "publish the tables N times")
+  app->add_option("--loop", a.loops, "publish the tables N times")
       ->check(whole_in(1, 1000000))
       ->type_name("N");
-  app->add_option("--trial", trial, "trial id in the messages")->type_name("ID");
+  app->add_option("--trial", a.trial, "trial id in the messages")->type_name("ID");
   const std::string maps = "recorded pressure maps (instead of the tables)";
-  app->add_option("--map", map_file,
+  app->add_option("--map", a.map_file,
                   "an XSENSOR export (text or PRO 7 CSV): every frame is published as a "
                   "pressure_frame on SEATFE_PRESSURE_EXP with its metrics (CA, PP, MP, P_I..P_IV "
                   "for the seat pan) on SEATFE_METRICS_EXP")
       ->group(maps)
       ->type_name("FILE");
-  app->add_option("--support", support, "which cushion the mat lay on")
+  app->add_option("--support", a.support, "which cushion the mat lay on")
       ->check(one_of("SB", "SP"))
       ->group(maps)
       ->type_name("SB|SP");
-  app->add_option("--normal-force", normal_force,
+  app->add_option("--normal-force", a.normal_force,
                   "the load cells' normal force on that support: each map is corrected by f_corr "
                   "= N / integrated pressure (Zemp et al. 2016), reported as fcorr_SB / fcorr_SP")
       ->check(finite_in(1e-9, 1e9))
       ->group(maps)
       ->type_name("N")
       ->default_str("");
-  app->add_option("--config", config, "configuration name of the map frames")
+  app->add_option("--config", a.config, "configuration name of the map frames")
       ->group(maps)
       ->type_name("NAME");
   const std::string logs =
       "a recorded LCM log (a simulation's --lcm file://LOG?mode=w, or "
       "lcm-logger's)";
-  app->add_option("--log", log_file, "every event of the log is published again on its channel")
+  app->add_option("--log", a.log_file, "every event of the log is published again on its channel")
       ->group(logs)
       ->type_name("FILE");
-  app->add_option("--speed", speed,
+  app->add_option("--speed", a.speed,
                   "1: the log's own timing, 2: twice as fast, 0: as fast as possible")
       ->check(finite_in(0.0, 1e9))
       ->group(logs)
       ->type_name("X");
-  if (const int code = parse(*app, args); code >= 0) return code;
-  if (const std::string why = reach_lcm_url(url); !why.empty()) {  // nothing would be sent
-    std::fprintf(stderr, "seatfe replay: %s\n", why.c_str());
-    return kOutputError;
-  }
-  if (!log_file.empty()) return replay_log(url, log_file, speed, loops);
-  if (!map_file.empty())
-    return replay_maps(url, map_file, support, normal_force, config, trial, rate, loops);
+  return parse(*app, args);
+}
+
+/// The measured tables published as force and metrics frames, `loops` times at `rate`.
+int replay_tables(const ReplayArgs& a) {
   std::vector<measure::Frame> frames;
   try {
-    frames = io::read_experiment_frames(forces, pressure);
+    frames = io::read_experiment_frames(a.forces, a.pressure);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "seatfe replay: input error: %s\n", e.what());
     return kInputError;
   }
-  lcm::LCM lcm(url);
+  lcm::LCM lcm(a.url);
   if (!lcm.good()) {
-    std::fprintf(stderr, "seatfe replay: LCM cannot open '%s'\n", url.c_str());
+    std::fprintf(stderr, "seatfe replay: LCM cannot open '%s'\n", a.url.c_str());
     return kOutputError;
   }
   FrameSequences seq;
-  for (int loop = 0; loop < loops; ++loop)
+  for (int loop = 0; loop < a.loops; ++loop)
     for (measure::Frame f : frames) {
-      f.trial_id = trial;
+      f.trial_id = a.trial;
       if (publish_frame(lcm, f, seq) > 0) {
         std::fprintf(stderr, "seatfe replay: publishing on %s failed (the hub went away?)\n",
-                     url.c_str());
+                     a.url.c_str());
         return kOutputError;
       }
-      if (rate > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / rate));
+      if (a.rate > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / a.rate));
     }
-  const long seq_f = seq.forces, seq_m = seq.metrics;
-  std::printf("seatfe replay: published %ld force and %ld metrics frames on %s\n", seq_f, seq_m,
-              url.c_str());
+  std::printf("seatfe replay: published %ld force and %ld metrics frames on %s\n", seq.forces,
+              seq.metrics, a.url.c_str());
   return kOk;
+}
+
+}  // namespace
+
+int replay_command(const std::vector<std::string>& args) {
+  ReplayArgs a;
+  if (const int code = parse_replay_args(args, a); code >= 0) return code;
+  if (const std::string why = reach_lcm_url(a.url); !why.empty()) {  // nothing would be sent
+    std::fprintf(stderr, "seatfe replay: %s\n", why.c_str());
+    return kOutputError;
+  }
+  if (!a.log_file.empty()) return replay_log(a.url, a.log_file, a.speed, a.loops);
+  if (!a.map_file.empty())
+    return replay_maps(a.url, a.map_file, a.support, a.normal_force, a.config, a.trial, a.rate,
+                       a.loops);
+  return replay_tables(a);
 }
 
 }  // namespace seatfe::cli
