@@ -38,7 +38,8 @@ seatfe_test(test_io unit io/test_png.cpp io/test_keyword_reader.cpp io/test_keyw
   io/test_frame_json.cpp io/test_xsensor.cpp io/test_toml_reader.cpp io/test_experiment_tables.cpp io/test_sweep_plan.cpp)
 target_link_libraries(test_io PRIVATE ZLIB::ZLIB PNG::PNG)  # reads the compressed VTU and the PNGs back
 seatfe_test(test_generate unit generate/test_seat.cpp generate/test_anthropometry.cpp
-  generate/test_tet_mesher.cpp generate/test_body.cpp generate/test_it_sliding.cpp)
+  generate/test_tet_mesher.cpp generate/test_body.cpp generate/test_body_shape.cpp
+  generate/test_it_sliding.cpp)
 seatfe_test(test_seat_problems verification generate/test_seat_problems.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
   contact/test_contact_tangent.cpp contact/test_far_nodes.cpp)

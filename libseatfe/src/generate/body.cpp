@@ -187,6 +187,8 @@ void check_spec(const Model& m, const BodySpec& spec, const BodyPosture& posture
           "expected 0.7 to 1.5");
   require(spec.lumbar_setback >= 0 && spec.lumbar_setback <= 60, "lumbar_setback",
           "expected 0 to 60 mm");
+  require(spec.cleft_blend < 0 || (spec.cleft_blend >= 1 && spec.cleft_blend <= 50), "cleft_blend",
+          "expected 1 to 50 mm (or < 0: the flesh's blend)");
   require(posture.spa_deg >= -5 && posture.spa_deg <= 30, "spa_deg", "expected -5 to 30 degrees");
   require(posture.sp2ba_deg >= 90 && posture.sp2ba_deg <= 130, "sp2ba_deg",
           "expected 90 to 130 degrees");

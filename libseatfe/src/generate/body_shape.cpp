@@ -48,8 +48,10 @@ bool is_limb(Segment s) {
 }  // namespace
 
 double BodyShape::flesh_value(const Vec3& p) const {
+  // the cheeks first, with the cleft's own width; then the other solids (BD-4)
   double f = flesh.front().eval(p);
-  for (std::size_t i = 1; i < flesh.size(); ++i) f = smooth_min(f, flesh[i].eval(p), blend);
+  for (std::size_t i = 1; i < flesh.size(); ++i)
+    f = smooth_min(f, flesh[i].eval(p), i == 1 ? cleft_blend : blend);
   return f;
 }
 
@@ -204,11 +206,7 @@ void add_upper_flesh(Layout& L, BodyShape& b) {
 /// the height of the IT apex: `tissue_under_it` above the skin found straight below it by
 /// bisection between a point outside below and the buttock's centre (BD-4)
 double it_apex_height(const Layout& L, const BodyShape& b) {
-  auto flesh_only = [&b](const Vec3& p) {
-    double f = b.flesh.front().eval(p);
-    for (std::size_t i = 1; i < b.flesh.size(); ++i) f = smooth_min(f, b.flesh[i].eval(p), b.blend);
-    return f;
-  };
+  auto flesh_only = [&b](const Vec3& p) { return b.flesh_value(p); };
   double lo = -100.0, hi = L.bz;
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
@@ -378,6 +376,7 @@ BodyShape body_shape(const BodySpec& spec, const BodyPosture& posture) {
   b.coarse = spec.coarse_size;
   b.limb = spec.limb_size;
   b.blend = 25.0 * L.gl;
+  b.cleft_blend = spec.cleft_blend < 0.0 ? b.blend : spec.cleft_blend;
   b.u_back = L.ub;
   b.n_back = L.nb;
   add_lower_flesh(L, b);

@@ -50,7 +50,8 @@ struct BodyShape {
   /// the abdominal cavity (BD-12): a hole in the flesh; none when its radii are zero
   Ellipsoid cavity{Vec3::Zero(), Mat3::Identity(), Vec3::Zero()};
   bool has_cavity() const { return cavity.radii.minCoeff() > 0.0; }
-  double blend = 25.0;  ///< smooth-union width of the flesh solids, mm
+  double blend = 25.0;        ///< smooth-union width of the flesh solids, mm
+  double cleft_blend = 25.0;  ///< the two cheeks' (flesh[0] and flesh[1]) between them, mm
   std::vector<JointPoint> joints;
   std::array<Vec3, 2> it_apex{};
   double tissue_under_it = 0.0;

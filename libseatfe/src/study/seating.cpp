@@ -26,7 +26,7 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
                                 "body.thigh_girth_scale", "body.skin_thickness_mm",
                                 "friction.backrest",      "friction.seat_pan",
                                 "body.lumbar_setback_mm", "body.abdominal_cavity",
-                                "body.cavity_bulk_mpa"};
+                                "body.cleft_blend_mm",    "body.cavity_bulk_mpa"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   // the key's value (fallback when absent) if ok(value), else an error at its line
@@ -104,6 +104,11 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   b.lumbar_setback = checked(
       "body.lumbar_setback_mm", b.lumbar_setback, [](double v) { return v >= 0.0 && v <= 60.0; },
       "0 to 60 mm");
+  // the gluteal cleft's blend width between the cheeks (BD-4)
+  if (d.has("body.cleft_blend_mm"))
+    b.cleft_blend = checked(
+        "body.cleft_blend_mm", b.cleft_blend, [](double v) { return v >= 1.0 && v <= 50.0; },
+        "1 to 50 mm");
   // the abdominal cavity and its fluid's bulk modulus (BD-12)
   b.abdominal_cavity = d.boolean("body.abdominal_cavity", b.abdominal_cavity);
   b.cavity_bulk = positive("body.cavity_bulk_mpa", b.cavity_bulk);

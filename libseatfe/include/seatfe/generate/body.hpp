@@ -49,6 +49,9 @@ struct BodySpec {
   /// mm: the abdomen's back (and the lumbar spine) this far in front of the chest's, so the
   /// lower back clears the backrest by that much more than the upper back at release (BD-4)
   double lumbar_setback = 0.0;
+  /// mm: the smooth-union width between the two cheeks (the gluteal cleft's; BD-4), the flesh's
+  /// 25 mm elsewhere; < 0: the same 25 mm (times the breadth scale) as the other junctions
+  double cleft_blend = -1.0;
   /// The abdominal cavity (BD-12): an ellipsoid of fluid inside the abdomen's flesh, its
   /// surface a *AIRBAG_LINEAR_FLUID of bulk modulus cavity_bulk (MPa); false: solid flesh.
   bool abdominal_cavity = false;
