@@ -105,17 +105,17 @@ TEST(SeatingValidation, CoarseBodyOnSpa0AndSpa10AgainstTheMeasurements) {
     EXPECT_LT(h, 15.0) << name;
     EXPECT_LT(v, 11.0) << name;
     auto rel = [&](const char* k) { return d(f, e, k) / *e.get(k); };
-    EXPECT_LT(std::abs(rel("CA_SP_mm2")), 0.07) << name;  // -2.4 %, -4.0 %
-    EXPECT_LT(std::abs(rel("PP_SP_kPa")), 0.30) << name;  // -14.7 %, -24.5 %
-    EXPECT_LT(std::abs(rel("MP_SP_kPa")), 0.07) << name;  // +1.5 %, +3.0 %
+    EXPECT_LT(std::abs(rel("CA_SP_mm2")), 0.07) << name;  // -2.2 %, -4.0 %
+    EXPECT_LT(std::abs(rel("PP_SP_kPa")), 0.30) << name;  // -12.9 %, -24.8 %
+    EXPECT_LT(std::abs(rel("MP_SP_kPa")), 0.07) << name;  // +1.3 %, +2.9 %
     EXPECT_LT(std::abs(rel("CA_SB_mm2")), 0.35) << name;  // -29.1 %, -12.4 %
     for (const char* k : {"P_I_pct", "P_II_pct", "P_III_pct", "P_IV_pct"})
-      EXPECT_LT(std::abs(d(f, e, k)), 7.5) << name << " " << k;  // at most 5.8 points
+      EXPECT_LT(std::abs(d(f, e, k)), 7.5) << name << " " << k;  // at most 5.7 points
   }
   // from SPA0 to SPA10 these change the way they were measured: the backrest takes more of
   // the body (Fx_SB, Fz_SB more negative, its contact area larger) and the seat pan less of
   // its weight with more shear (Fx_SP up, Fz_SP less negative). The foot support's changes go
-  // the wrong way (Fx_FS_G -4.1 N against +2.2, Fz_FS_G +3.9 against -7.5 measured), so only
+  // the wrong way (Fx_FS_G -4.0 N against +2.2, Fz_FS_G +3.8 against -7.5 measured), so only
   // their size is checked below
   const auto& a = *frames().at("SPA0").forces;
   const auto& b = *frames().at("SPA10").forces;
@@ -128,12 +128,12 @@ TEST(SeatingValidation, CoarseBodyOnSpa0AndSpa10AgainstTheMeasurements) {
   // each change against the measured one (the coarse body's miss in the comment): within the
   // 15 N the model is meant to meet where it does, with a margin where it does not yet
   const Change changes[] = {
-      {"Fx_SB_G", b.sb.g.fx - a.sb.g.fx, eb.sb.g.fx - ea.sb.g.fx, 22.0},  // 16.2 N
-      {"Fz_SB_G", b.sb.g.fz - a.sb.g.fz, eb.sb.g.fz - ea.sb.g.fz, 22.0},  // 16.7 N
-      {"Fx_SP_G", b.sp.g.fx - a.sp.g.fx, eb.sp.g.fx - ea.sp.g.fx, 24.0},  // 18.3 N
-      {"Fz_SP_G", b.sp.g.fz - a.sp.g.fz, eb.sp.g.fz - ea.sp.g.fz, 15.0},  // 0.5 N
-      {"Fx_FS_G", b.fs.g.fx - a.fs.g.fx, eb.fs.g.fx - ea.fs.g.fx, 15.0},  // 6.3 N
-      {"Fz_FS_G", b.fs.g.fz - a.fs.g.fz, eb.fs.g.fz - ea.fs.g.fz, 15.0},  // 11.4 N
+      {"Fx_SB_G", b.sb.g.fx - a.sb.g.fx, eb.sb.g.fx - ea.sb.g.fx, 22.0},  // 17.5 N
+      {"Fz_SB_G", b.sb.g.fz - a.sb.g.fz, eb.sb.g.fz - ea.sb.g.fz, 22.0},  // 17.6 N
+      {"Fx_SP_G", b.sp.g.fx - a.sp.g.fx, eb.sp.g.fx - ea.sp.g.fx, 24.0},  // 19.6 N
+      {"Fz_SP_G", b.sp.g.fz - a.sp.g.fz, eb.sp.g.fz - ea.sp.g.fz, 15.0},  // 0.6 N
+      {"Fx_FS_G", b.fs.g.fx - a.fs.g.fx, eb.fs.g.fx - ea.fs.g.fx, 15.0},  // 6.2 N
+      {"Fz_FS_G", b.fs.g.fz - a.fs.g.fz, eb.fs.g.fz - ea.fs.g.fz, 15.0},  // 11.3 N
   };
   for (const Change& c : changes) {
     std::printf("%s SPA0 -> SPA10: %+.1f N (measured %+.1f)\n", c.name, c.sim, c.exp);
