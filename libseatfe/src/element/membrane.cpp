@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "seatfe/core/error.hpp"
+#include "symmetric_store.hpp"
 
 namespace seatfe::element {
 
@@ -223,12 +224,7 @@ void Membranes::cauchy(std::size_t k, const double* x, double s[6]) const {
     J = std::sqrt(C.determinant()) * std::sqrt(std::max(1e-12, 1.0 + 2.0 * E33));
   }
   const Mat3 sig = F * S * F.transpose() / J;
-  s[0] = sig(0, 0);
-  s[1] = sig(1, 1);
-  s[2] = sig(2, 2);
-  s[3] = sig(0, 1);
-  s[4] = sig(1, 2);
-  s[5] = sig(2, 0);
+  detail::store_symmetric(sig, s);
 }
 
 }  // namespace seatfe::element

@@ -9,6 +9,7 @@
 #include "hex8_nodes.hpp"
 #include "seatfe/core/error.hpp"
 #include "solid_kernel.hpp"
+#include "symmetric_store.hpp"
 
 namespace seatfe::element {
 
@@ -88,13 +89,7 @@ void SolidBlock::store_G0(std::size_t el) {
     }
   }
   G /= volume[el];
-  double* o = &G0[el * 6];
-  o[0] = G(0, 0);
-  o[1] = G(1, 1);
-  o[2] = G(2, 2);
-  o[3] = G(0, 1);
-  o[4] = G(1, 2);
-  o[5] = G(2, 0);
+  detail::store_symmetric(G, &G0[el * 6]);
 }
 
 /// a hexahedron's reference gradients: at its 2x2x2 Gauss points, or (reduced) their
@@ -378,12 +373,7 @@ void element_cauchy(const SolidBlock& b, std::size_t e, const double* x, const d
       },
       b.law);
   sig /= wsum;
-  s[0] = sig(0, 0);
-  s[1] = sig(1, 1);
-  s[2] = sig(2, 2);
-  s[3] = sig(0, 1);
-  s[4] = sig(1, 2);
-  s[5] = sig(2, 0);
+  detail::store_symmetric(sig, s);
 }
 
 double max_frequency_sq(const SolidBlock& b, std::size_t e, const double* x, const double* frame) {
