@@ -282,23 +282,43 @@ TEST(SeatProblems, TiltedSeatPanBlockSlidesWhenTanAboveMu) {
     ASSERT_FALSE(r.ok);
     EXPECT_NE(r.error.find("sliding at the friction limit"), std::string::npos) << r.error;
   }
+  // the seat pan's local forces averaged over the output states of the run's last 40 ms: the
+  // sliding block still rocks on the foam, so one instant's normal force is off W cos t by a
+  // few per cent either way (and by a different amount in each build)
+  struct Average : solve::Observer {
+    const solve::ExplicitSolver* ex = nullptr;
+    const TiltedSeat* p = nullptr;
+    double from = 0.0, fx = 0.0, fz = 0.0;
+    int n = 0;
+    void output(const solve::StateView& sv) override {
+      if (sv.time < from) return;
+      const auto f =
+          measure::seat_forces(ex->contact()->results(), p->links, p->seat.tilts(), p->W);
+      fx += f.sp.l.fx, fz += f.sp.l.fz, ++n;
+    }
+  };
   double v[2];
   for (int k = 0; k < 2; ++k) {
     TiltedSeat p = tilted(mu);
     const generate::Cushion& cu = p.seat.cushions[0];
     tilted_gravity(p, 0.05 * (k + 1));
+    p.model.controls.output_interval = 1e-3;
     solve::ExplicitSolver ex(p.model);
-    const auto r = ex.run();
+    Average avg;
+    avg.ex = &ex;
+    avg.p = &p;
+    avg.from = 0.06;
+    const auto r = ex.run(&avg);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_GT(r.contacts[0].sliding_nodes, 0);
     v[k] = -ex.rigid_bodies()[0].vc.dot(cu.ex);  // down the pan
     if (k == 1) {
-      const auto f = measure::seat_forces(r.contacts, p.links, p.seat.tilts(), p.W);
-      std::printf("slide: L (%.4f, %.4f) N, ratio %.4f\n", f.sp.l.fx, f.sp.l.fz,
-                  f.sp.l.fx / f.sp.l.fz);
+      ASSERT_GE(avg.n, 30) << "the output states of the last 40 ms were averaged";
+      const double fx = avg.fx / avg.n, fz = avg.fz / avg.n;
+      std::printf("slide: L (%.4f, %.4f) N over %d states, ratio %.4f\n", fx, fz, avg.n, fx / fz);
       // the block drags the pan down-slope (-x_L) with mu times the normal force
-      EXPECT_NEAR(f.sp.l.fx / f.sp.l.fz, mu, 0.1 * mu);
-      EXPECT_NEAR(f.sp.l.fz, -p.W * std::cos(t), 0.05 * p.W);
+      EXPECT_NEAR(fx / fz, mu, 0.1 * mu);
+      EXPECT_NEAR(fz, -p.W * std::cos(t), 0.01 * p.W);
     }
   }
   const double a =
