@@ -2,7 +2,7 @@
 # The sensitivity study of the seated body (study.md ST-11): one configuration (default SPA0)
 # on the coarse body with each candidate parameter moved by a stated amount, every measure of
 # the frame, written to out/sensitivity/SPA<spa>/runs.json for scripts/validation_report.py
-# (its table and tornado chart). About a minute per run on a 2-core machine, 20 runs. A run
+# (its table and tornado chart). About a minute per run on a 2-core machine, 21 runs. A run
 # already done is kept (delete the folder to start again). Usage:
 #   bash scripts/sensitivity.sh [--spa DEG] [--full]   (--full: the default body, not coarse)
 set -euo pipefail
@@ -61,15 +61,18 @@ run hips_stiff "$scn" --calibration "$(calib hips_stiff joints hip_k_rot_nmm 600
 run cavity "$scn" --calibration "$(calib cavity body abdominal_cavity true)"
 run girth_low "$scn" --calibration "$(calib girth_low body thigh_girth_scale "$(python3 -c "print(round($girth-0.1,3))")")"
 run girth_high "$scn" --calibration "$(calib girth_high body thigh_girth_scale "$(python3 -c "print(round($girth+0.1,3))")")"
+run cleft_wide "$scn" --calibration "$(calib cleft_wide body cleft_blend_mm 25)"
 run knee_10 "$scn" --calibration "$(calib knee_10 posture knee_angle_deg 10)"
 run fixed_raise "$scn" --calibration "$(sed 's|^rule = .*|raise_mm = 45|' "$cal" > "$root/fixed_raise.toml"; echo "$root/fixed_raise.toml")"
 back=$(sed -n '/^\[friction\]/,/^\[/s/^backrest = //p' "$cal")
 setback=$(sed -n 's/^lumbar_setback_mm = //p' "$cal")
 hips=$(sed -n 's/^hip_k_rot_nmm = //p' "$cal")
-python3 - "$root" "$c10" "$girth" "${back:-0.1}" "${setback:-0}" "${hips:-60000}" <<'PY'
+cleft=$(sed -n 's/^cleft_blend_mm = //p' "$cal")
+python3 - "$root" "$c10" "$girth" "${back:-0.1}" "${setback:-0}" "${hips:-60000}" "${cleft:-25}" <<'PY'
 import glob, json, os, sys
 root, c10, girth = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 back, setback, hips = float(sys.argv[4]), float(sys.argv[5]), float(sys.argv[6]) / 1000
+cleft = float(sys.argv[7])
 what = {
     "base": "the calibration as it is",
     "c10_low": "flesh C10 x 0.75 (%.5g MPa)" % (0.75 * c10),
@@ -89,6 +92,7 @@ what = {
     "cavity": "the abdominal cavity (none)",
     "girth_low": "thigh girth scale %.2f (%.2f)" % (girth - 0.1, girth),
     "girth_high": "thigh girth scale %.2f (%.2f)" % (girth + 0.1, girth),
+    "cleft_wide": "gluteal cleft blended as the flesh, 25 mm (%g)" % cleft,
     "knee_10": "knee angle 10 degrees (0)",
     "fixed_raise": "foot support raised a fixed 45 mm (constraint wall) instead of the rule",
 }
