@@ -366,8 +366,8 @@ int solve_command(const std::vector<std::string>& args) {
     std::fprintf(stderr, "seatfe solve: --iterative and --direct exclude each other\n");
     return kUsage;
   }
-  DeckRun dr{sa, model, std::move(pushed), name, out_dir, false, wall0, tp, {}, {}};
-  dr.quasi_static = sa.force_qs || (model.controls.implicit && !sa.force_ex);
+  const bool quasi_static = sa.force_qs || (model.controls.implicit && !sa.force_ex);
+  DeckRun dr{sa, model, std::move(pushed), name, out_dir, quasi_static, wall0, tp, {}, {}};
   try {
     return dr.quasi_static ? dr.quasi_static_solve() : dr.explicit_solve();
   } catch (const InputError& e) {

@@ -206,11 +206,10 @@ void add_upper_flesh(Layout& L, BodyShape& b) {
 /// the height of the IT apex: `tissue_under_it` above the skin found straight below it by
 /// bisection between a point outside below and the buttock's centre (BD-4)
 double it_apex_height(const Layout& L, const BodyShape& b) {
-  auto flesh_only = [&b](const Vec3& p) { return b.flesh_value(p); };
   double lo = -100.0, hi = L.bz;
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (flesh_only(Vec3(L.x_it, L.ity, mid)) < 0 ? hi : lo) = mid;
+    (b.flesh_value(Vec3(L.x_it, L.ity, mid)) < 0 ? hi : lo) = mid;
   }
   return hi + L.A.tissue_under_it;
 }

@@ -473,18 +473,16 @@ void SmoothedAggregation::Level::smooth(const RowMat& Pt) {
 std::vector<int> SmoothedAggregation::Impl::aggregates_of(int lev, const std::vector<int>& node_of,
                                                           const std::vector<double>& dnorm,
                                                           double strength, int& count) {
-  Impl& m = *this;
-  const Level& L = m.levels[lev];
+  const Level& L = levels[lev];
   const int nn = static_cast<int>(L.ptr.size()) - 1;
-  if (static_cast<int>(m.aggregates.size()) > lev &&
-      static_cast<int>(m.aggregates[lev].size()) == nn) {
-    const std::vector<int>& agg = m.aggregates[lev];
+  if (static_cast<int>(aggregates.size()) > lev && static_cast<int>(aggregates[lev].size()) == nn) {
+    const std::vector<int>& agg = aggregates[lev];
     count = agg.empty() ? 0 : *std::max_element(agg.begin(), agg.end()) + 1;
     return agg;
   }
   std::vector<int> agg = aggregate(L.strong_graph(node_of, dnorm, strength), count);
-  if (static_cast<int>(m.aggregates.size()) <= lev) m.aggregates.resize(lev + 1);
-  m.aggregates[lev] = agg;
+  if (static_cast<int>(aggregates.size()) <= lev) aggregates.resize(lev + 1);
+  aggregates[lev] = agg;
   return agg;
 }
 
