@@ -2,7 +2,7 @@
 # The sensitivity study of the seated body (study.md ST-11): one configuration (default SPA0)
 # on the coarse body with each candidate parameter moved by a stated amount, every measure of
 # the frame, written to out/sensitivity/SPA<spa>/runs.json for scripts/validation_report.py
-# (its table and tornado chart). About a minute per run on a 2-core machine, 21 runs. A run
+# (its table and tornado chart). About a minute per run on a 2-core machine, 23 runs. A run
 # already done is kept (delete the folder to start again). Usage:
 #   bash scripts/sensitivity.sh [--spa DEG] [--full]   (--full: the default body, not coarse)
 set -euo pipefail
@@ -51,8 +51,10 @@ run skin_none "$scn" --skin 0
 run skin_2mm "$scn" --skin 2
 run mesh_half "$scn" --mesh-density 0.5
 run mesh_double "$scn" --mesh-density 2
-run pan_friction_low "$scn" --calibration "$(calib pan_friction_low friction seat_pan 0.05)"
+run pan_friction_low "$scn" --calibration "$(calib pan_friction_low friction seat_pan 0.1)"
 run pan_friction_high "$scn" --calibration "$(calib pan_friction_high friction seat_pan 0.2)"
+run foot_friction_low "$scn" --calibration "$(calib foot_friction_low friction foot_support 0.08)"
+run foot_friction_ref "$scn" --calibration "$(calib foot_friction_ref friction foot_support 0.4)"
 run back_friction_low "$scn" --calibration "$(calib back_friction_low friction backrest 0.1)"
 run back_friction_high "$scn" --calibration "$(calib back_friction_high friction backrest 0.3)"
 run setback_none "$scn" --calibration "$(calib setback_none body lumbar_setback_mm 0)"
@@ -65,14 +67,16 @@ run cleft_wide "$scn" --calibration "$(calib cleft_wide body cleft_blend_mm 25)"
 run knee_10 "$scn" --calibration "$(calib knee_10 posture knee_angle_deg 10)"
 run fixed_raise "$scn" --calibration "$(sed 's|^rule = .*|raise_mm = 45|' "$cal" > "$root/fixed_raise.toml"; echo "$root/fixed_raise.toml")"
 back=$(sed -n '/^\[friction\]/,/^\[/s/^backrest = //p' "$cal")
+pan=$(sed -n '/^\[friction\]/,/^\[/s/^seat_pan = //p' "$cal")
+feet=$(sed -n '/^\[friction\]/,/^\[/s/^foot_support = //p' "$cal")
 setback=$(sed -n 's/^lumbar_setback_mm = //p' "$cal")
 hips=$(sed -n 's/^hip_k_rot_nmm = //p' "$cal")
 cleft=$(sed -n 's/^cleft_blend_mm = //p' "$cal")
-python3 - "$root" "$c10" "$girth" "${back:-0.1}" "${setback:-0}" "${hips:-60000}" "${cleft:-25}" <<'PY'
+python3 - "$root" "$c10" "$girth" "${back:-0.1}" "${setback:-0}" "${hips:-60000}" "${cleft:-25}" "${pan:-0.1}" "${feet:-0.4}" <<'PY'
 import glob, json, os, sys
 root, c10, girth = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 back, setback, hips = float(sys.argv[4]), float(sys.argv[5]), float(sys.argv[6]) / 1000
-cleft = float(sys.argv[7])
+cleft, pan, feet = float(sys.argv[7]), float(sys.argv[8]), float(sys.argv[9])
 what = {
     "base": "the calibration as it is",
     "c10_low": "flesh C10 x 0.75 (%.5g MPa)" % (0.75 * c10),
@@ -82,8 +86,10 @@ what = {
     "skin_2mm": "2 mm skin",
     "mesh_half": "body mesh density x 0.5",
     "mesh_double": "body mesh density x 2",
-    "pan_friction_low": "seat pan friction 0.05 (0.1)",
-    "pan_friction_high": "seat pan friction 0.2 (0.1)",
+    "pan_friction_low": "seat pan friction 0.1, the reference model's (%.2g)" % pan,
+    "pan_friction_high": "seat pan friction 0.2 (%.2g)" % pan,
+    "foot_friction_low": "foot support friction 0.08 (%.2g)" % feet,
+    "foot_friction_ref": "foot support friction 0.4, the reference model's (%.2g)" % feet,
     "back_friction_low": "backrest friction 0.1 (%.2g)" % back,
     "back_friction_high": "backrest friction 0.3 (%.2g)" % back,
     "setback_none": "no lumbar setback (%g mm)" % setback,

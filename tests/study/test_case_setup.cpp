@@ -169,13 +169,16 @@ TEST(Calibration, SetsFrictionBackProfileAndAbdominalCavity) {
   ASSERT_TRUE(c.seat.seat_pan && c.seat.backrest);
   EXPECT_DOUBLE_EQ(c.seat.backrest->friction, 0.1);  // the reference model's coefficients
   EXPECT_DOUBLE_EQ(c.seat.seat_pan->friction, 0.1);
+  ASSERT_TRUE(c.seat.foot_support);
+  EXPECT_DOUBLE_EQ(c.seat.foot_support->friction, 0.4);
   EXPECT_FALSE(c.body.abdominal_cavity);
   seatfe::study::apply_calibration(
       write_tmp("cal_back.toml",
-                "[friction]\nbackrest = 0.25\n[body]\nlumbar_setback_mm = 20\n"
+                "[friction]\nbackrest = 0.25\nfoot_support = 0.15\n[body]\nlumbar_setback_mm = 20\n"
                 "abdominal_cavity = true\ncavity_bulk_mpa = 5\n"),
       c);
   EXPECT_DOUBLE_EQ(c.seat.backrest->friction, 0.25);
+  EXPECT_DOUBLE_EQ(c.seat.foot_support->friction, 0.15);
   EXPECT_DOUBLE_EQ(c.seat.seat_pan->friction, 0.1);  // not in the file: unchanged
   EXPECT_DOUBLE_EQ(c.body.lumbar_setback, 20.0);
   EXPECT_TRUE(c.body.abdominal_cavity);
@@ -183,6 +186,7 @@ TEST(Calibration, SetsFrictionBackProfileAndAbdominalCavity) {
   const struct {
     const char *text, *key, *expected;
   } bad[] = {{"[friction]\nseat_pan = 1.5\n", "friction.seat_pan", "0 to 1"},
+             {"[friction]\nfoot_support = -0.1\n", "friction.foot_support", "0 to 1"},
              {"[body]\nlumbar_setback_mm = -3\n", "body.lumbar_setback_mm", "0 to 60 mm"},
              {"[body]\ncavity_bulk_mpa = 0\n", "body.cavity_bulk_mpa", "a positive number"}};
   for (const auto& b : bad) {
@@ -196,5 +200,6 @@ TEST(Calibration, SetsFrictionBackProfileAndAbdominalCavity) {
       EXPECT_NE(w.find(b.expected), std::string::npos) << w;
     }
   }
-  EXPECT_DOUBLE_EQ(c.seat.seat_pan->friction, 0.1);  // the refused value was not taken
+  EXPECT_DOUBLE_EQ(c.seat.seat_pan->friction, 0.1);  // the refused values were not taken
+  EXPECT_DOUBLE_EQ(c.seat.foot_support->friction, 0.15);
 }

@@ -26,7 +26,8 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
                                 "body.thigh_girth_scale", "body.skin_thickness_mm",
                                 "friction.backrest",      "friction.seat_pan",
                                 "body.lumbar_setback_mm", "body.abdominal_cavity",
-                                "body.cleft_blend_mm",    "body.cavity_bulk_mpa"};
+                                "body.cleft_blend_mm",    "body.cavity_bulk_mpa",
+                                "friction.foot_support"};
   for (const J& j : joints) keys.push_back(std::string("joints.") + j.name + "_k_rot_nmm");
   d.only(keys);
   // the key's value (fallback when absent) if ok(value), else an error at its line
@@ -91,6 +92,10 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
     if (d.has(f.key) && *f.cushion)
       (*f.cushion)->friction = checked(
           f.key, 0.1, [](double v) { return v >= 0.0 && v <= 1.0; }, "0 to 1");
+  // the feet-foot support Coulomb coefficient (CT-5; the reference model's 0.4 by default)
+  if (d.has("friction.foot_support") && c.seat.foot_support)
+    c.seat.foot_support->friction = checked(
+        "friction.foot_support", 0.4, [](double v) { return v >= 0.0 && v <= 1.0; }, "0 to 1");
   // the shank's angle forward of the seat-pan normal, one for every configuration (BD-4)
   // the seated thigh section's girth over the thigh circumference (BD-4)
   b.thigh_girth_scale = checked(
