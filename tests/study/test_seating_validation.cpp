@@ -107,7 +107,7 @@ TEST(SeatingValidation, CoarseBodyOnSpa0AndSpa10AgainstTheMeasurements) {
     auto rel = [&](const char* k) { return d(f, e, k) / *e.get(k); };
     EXPECT_LT(std::abs(rel("CA_SP_mm2")), 0.07) << name;  // -3.5 %, -4.6 %
     EXPECT_LT(std::abs(rel("PP_SP_kPa")), 0.24) << name;  // -5.8 %, -20.4 %
-    EXPECT_LT(std::abs(rel("MP_SP_kPa")), 0.08) << name;  // +3.3 %, +4.7 %
+    EXPECT_LT(std::abs(rel("MP_SP_kPa")), 0.07) << name;  // +3.3 %, +4.7 %
     EXPECT_LT(std::abs(rel("CA_SB_mm2")), 0.35) << name;  // -30.7 %, -16.0 %
     for (const char* k : {"P_I_pct", "P_II_pct", "P_III_pct", "P_IV_pct"})
       EXPECT_LT(std::abs(d(f, e, k)), 7.5) << name << " " << k;  // at most 5.1 points
@@ -133,7 +133,7 @@ TEST(SeatingValidation, CoarseBodyOnSpa0AndSpa10AgainstTheMeasurements) {
       {"Fx_SP_G", b.sp.g.fx - a.sp.g.fx, eb.sp.g.fx - ea.sp.g.fx, 15.0},  // 13.2 N
       {"Fz_SP_G", b.sp.g.fz - a.sp.g.fz, eb.sp.g.fz - ea.sp.g.fz, 15.0},  // 2.3 N
       {"Fx_FS_G", b.fs.g.fx - a.fs.g.fx, eb.fs.g.fx - ea.fs.g.fx, 15.0},  // 3.3 N
-      {"Fz_FS_G", b.fs.g.fz - a.fs.g.fz, eb.fs.g.fz - ea.fs.g.fz, 16.0},  // 13.6 N
+      {"Fz_FS_G", b.fs.g.fz - a.fs.g.fz, eb.fs.g.fz - ea.fs.g.fz, 15.0},  // 13.6 N
   };
   for (const Change& c : changes) {
     std::printf("%s SPA0 -> SPA10: %+.1f N (measured %+.1f)\n", c.name, c.sim, c.exp);
