@@ -16,6 +16,7 @@
 #include "seatfe/io/frame_json.hpp"
 #include "seatfe/io/keyword_reader.hpp"
 #include "seatfe/io/keyword_writer.hpp"
+#include "seatfe/io/toml_reader.hpp"
 #include "seatfe_lcm/comparison_result.hpp"
 #include "seatfe_lcm/force_frame.hpp"
 #include "seatfe_lcm/metrics_frame.hpp"
@@ -663,8 +664,10 @@ TEST(Cli, RunsTheSeatingStudyOnTheCoarseBody) {
     EXPECT_GT(deck.num_elements(), 10000u);
     EXPECT_GT(deck.shells.size(), 1000u);  // the skin's membranes (BD-10)
     ASSERT_EQ(deck.rigid_walls.size(), 1u);
-    EXPECT_DOUBLE_EQ(deck.rigid_walls[0].friction,
-                     0.4);  // docs/reference/experiment.md: foot support 0.4
+    // the feet's coefficient of the calibration file (the reference model's 0.4 without it)
+    const double feet = seatfe::io::read_toml_file(data + "/calibration/seatfe_calibration.toml")
+                            .number("friction.foot_support", 0.4);
+    EXPECT_DOUBLE_EQ(deck.rigid_walls[0].friction, feet);
     EXPECT_NE(deck.rigid_walls[0].motion_curve, 0);  // the raise (ST-4)
     EXPECT_EQ(seatfe::io::write_keyword_string(deck),
               seatfe::io::write_keyword_string(seatfe::io::read_keyword_string(
