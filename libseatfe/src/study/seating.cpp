@@ -82,21 +82,19 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
     for (auto* cu : {&c.seat.seat_pan, &c.seat.backrest})
       if (*cu) (*cu)->foam.stress_scale = f;
   }
-  // the body-cushion Coulomb coefficients (CT-5; the reference model's 0.1 by default)
+  // the Coulomb coefficients of the body on the cushions and of the feet on the foot support
+  // (CT-5; the reference model's 0.1 and 0.4 by default); a support the seat lacks is skipped
   const struct {
     const char* key;
-    std::optional<generate::CushionSpec>* cushion;
-  } frictions[] = {{"friction.backrest", &c.seat.backrest},
-                   {"friction.seat_pan", &c.seat.seat_pan}};
+    double* coefficient;
+  } frictions[] = {
+      {"friction.backrest", c.seat.backrest ? &c.seat.backrest->friction : nullptr},
+      {"friction.seat_pan", c.seat.seat_pan ? &c.seat.seat_pan->friction : nullptr},
+      {"friction.foot_support", c.seat.foot_support ? &c.seat.foot_support->friction : nullptr}};
   for (const auto& f : frictions)
-    if (d.has(f.key) && *f.cushion)
-      (*f.cushion)->friction = checked(
-          f.key, 0.1, [](double v) { return v >= 0.0 && v <= 1.0; }, "0 to 1");
-  // the feet-foot support Coulomb coefficient (CT-5; the reference model's 0.4 by default)
-  if (d.has("friction.foot_support") && c.seat.foot_support)
-    c.seat.foot_support->friction = checked(
-        "friction.foot_support", 0.4, [](double v) { return v >= 0.0 && v <= 1.0; }, "0 to 1");
-  // the shank's angle forward of the seat-pan normal, one for every configuration (BD-4)
+    if (d.has(f.key) && f.coefficient)
+      *f.coefficient = checked(
+          f.key, *f.coefficient, [](double v) { return v >= 0.0 && v <= 1.0; }, "0 to 1");
   // the seated thigh section's girth over the thigh circumference (BD-4)
   b.thigh_girth_scale = checked(
       "body.thigh_girth_scale", b.thigh_girth_scale, [](double v) { return v >= 0.7 && v <= 1.5; },
@@ -117,6 +115,7 @@ void apply_calibration(const std::string& path, SeatingCase& c) {
   // the abdominal cavity and its fluid's bulk modulus (BD-12)
   b.abdominal_cavity = d.boolean("body.abdominal_cavity", b.abdominal_cavity);
   b.cavity_bulk = positive("body.cavity_bulk_mpa", b.cavity_bulk);
+  // the shank's angle forward of the seat-pan normal, one for every configuration (BD-4)
   b.knee_angle_deg = checked(
       "posture.knee_angle_deg", b.knee_angle_deg, [](double v) { return v >= -10.0 && v <= 60.0; },
       "-10 to 60 degrees");
