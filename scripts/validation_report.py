@@ -207,6 +207,56 @@ def tornado(sens, figdir, rel):
     return os.path.join(rel, "sensitivity.png")
 
 
+def mesh_runs(table):
+    """The mesh study's runs beside its table.md: [(elements, frame)] by element count."""
+    root = os.path.dirname(table)
+    runs = []
+    for log_path in glob.glob(os.path.join(root, "d*.log")):
+        frames = glob.glob(os.path.join(log_path[:-4], "*.json"))
+        n = log_figure(open(log_path).read(), r"model: (\d+) elements", int)
+        if frames and n:
+            runs.append((n, json.load(open(frames[0]))))
+    return sorted(runs, key=lambda r: r[0])
+
+
+def mesh_figure(table, figdir, rel, default_elements=None):
+    """Each measure's difference from the finest mesh against the element count (ST-9), with
+    the study's criterion (2 N for the forces, 2 % for areas and pressures, 2 points for R) and
+    the report's default body's element count."""
+    runs = mesh_runs(table)
+    if len(runs) < 2:
+        return None
+    n = [r[0] for r in runs]
+    fin = runs[-1][1]
+    panels = (("global forces, N (criterion 2 N)", FORCES[:6], False, 2.0),
+              ("seat pan pressure, % (criterion 2 %)", ["CA_SP_mm2", "PP_SP_kPa", "MP_SP_kPa"],
+               True, 2.0),
+              ("backrest pressure, % (criterion 2 %)", ["CA_SB_mm2", "PP_SB_kPa", "MP_SB_kPa"],
+               True, 2.0),
+              ("tissue R, points (criterion 2)", ["ROI20_R_pct", "ROI50_R_pct"], False, 2.0))
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 3.2))
+    for ax, (title, keys, relative, crit) in zip(axes, panels):
+        for k in keys:
+            f = value(fin, k)
+            d = [(value(r[1], k) - f) * (100.0 / abs(f) if relative else 1.0) for r in runs]
+            ax.plot(n, d, "o-", label=k)
+        ax.axhspan(-crit, crit, color="tab:green", alpha=0.12)
+        if default_elements:
+            ax.axvline(default_elements, color="k", ls=":", lw=1.0, label="default body")
+        ax.set_xscale("log")
+        ax.set_xlabel("elements (body and seat)", fontsize=8)
+        ax.set_title(title, fontsize=9)
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6)
+    fig.suptitle("Mesh study: difference from the finest mesh (SPA0)", fontsize=10)
+    fig.tight_layout()
+    path = os.path.join(figdir, "mesh_study.png")
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return os.path.join(rel, "mesh_study.png")
+
+
 def sensitivity_table(sens):
     base = sens["base"]
     keys = ["CA_SP_mm2", "PP_SP_kPa", "MP_SP_kPa", "P_IV_pct", "CA_SB_mm2", "Fz_SP_G",
@@ -329,6 +379,11 @@ def main():
                   if "_coarse" in a.mesh else "`bash scripts/mesh_study.sh`")
         L += ["## Mesh study", "", "From %s (docs/theory/study.md ST-9), SPA0:" % family, ""]
         L += open(a.mesh).read().strip().splitlines() + [""]
+        default_n = log_figure(runs["SPA0"][1], r"model: (\d+) elements", int) \
+            if "SPA0" in runs else None
+        fig = mesh_figure(a.mesh, figdir, rel, default_n)
+        if fig:
+            L += ["![mesh study](%s)" % fig, ""]
     else:
         L += ["## Mesh study", "", "Not run for this report (`bash scripts/mesh_study.sh`).", ""]
     if a.sensitivity and os.path.exists(a.sensitivity):
