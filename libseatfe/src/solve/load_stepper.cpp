@@ -554,14 +554,28 @@ bool QuasiStaticSolver::Impl::Stepper::newton_from_iterate(Step& st, int k, int&
   void* kmem = kin_.kmem;
   const double eta_keep = s.eta;
   s.eta = 0.0;
-  // at most 8 iterations: from inside its basin Newton's method converges in a few (the seated
-  // body: 1 to 6); one that has not by then is not in it, and each iteration costs a
+  // at most 8 iterations, in rounds of two: from inside its basin Newton's method converges in a
+  // few (the seated body: 1 to 6), the residual at least halved by each round; a round that does
+  // not halve it is outside the basin and the attempt ends there, since each iteration costs a
   // pseudo-time step's factorisation (full body, SPA0: a failed tail of 25 iterations took as
-  // long as ten pseudo-time steps)
-  KINSetNumMaxIters(kmem, std::min(8, s.opt.max_iterations));
-  const auto [nflag, nits] = kinsol(KIN_LINESEARCH, st.nit);
-  double rn = 0.0, rn2 = 0.0;
-  const bool nok = unregularised(u, st.fref, rn, rn2);
+  // long as ten pseudo-time steps; coarse body, SPA0: two failed attempts of 8 iterations, 46 %
+  // of the phase; QS-6a)
+  const int max_its = std::min(8, s.opt.max_iterations);
+  int nflag = 0;
+  long nits = 0;
+  double rn = st.rnorm, rn2 = 0.0;
+  bool nok = true;
+  while (nits < max_its) {
+    KINSetNumMaxIters(kmem, std::min(2L, max_its - nits));
+    const double before = rn;
+    const auto [flag, its] = kinsol(KIN_LINESEARCH, st.nit);
+    nflag = flag;
+    nits += std::max(1L, its);
+    nok = unregularised(u, st.fref, rn, rn2);
+    if (!nok || rn <= s.opt.tolerance || (flag < 0 && flag != KIN_MAXITER_REACHED) ||
+        !(rn <= 0.5 * before))
+      break;
+  }
   s.log(LogLevel::Debug, "step %d Newton from pseudo-step %d: flag %d its %ld rnorm %g", step_ + 1,
         k, nflag, nits, rn);
   KINSetNumMaxIters(kmem, std::max(1, s.opt.pseudo_iterations));
