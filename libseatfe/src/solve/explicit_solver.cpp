@@ -68,6 +68,9 @@ struct ExplicitSolver::Impl {
   double contact_wall_s = 0.0;       ///< time in contact evaluations, this run
   bool wall_constraint = false;      ///< rigid walls by the constraint method (CT-12)
   std::vector<double> gcav;
+  // the membranes' largest omega^2 (EL-M6) and the estimates since it was evaluated (EX-3)
+  mutable double membrane_w2 = -1.0;
+  mutable int membrane_age = 0;
 
   Impl(const Model& m, ExplicitOptions o) : model(m), opt(o), disc(m) {
     for (const auto& b : blocks) {
@@ -504,8 +507,14 @@ struct ExplicitSolver::Impl {
       dt_elements = std::min(dt_elements, bdt);
     }
     if (!disc.membranes.empty()) {  // membranes, with their own lumped masses (EL-M6)
-      const double w2 = disc.membranes.max_frequency_sq(xc.data());
-      if (w2 > 0.0) dt_elements = std::min(dt_elements, 2.0 / std::sqrt(w2));
+      // evaluated at every tenth estimate while their step exceeds 1.5 times the solids', at
+      // every one nearer (EX-3): their 9 x 9 tangents cost more than the solids' bound
+      const bool near = membrane_w2 > 0.0 && 2.0 / std::sqrt(membrane_w2) < 1.5 * dt_elements;
+      if (membrane_w2 < 0.0 || near || ++membrane_age >= 10) {
+        membrane_w2 = disc.membranes.max_frequency_sq(xc.data());
+        membrane_age = 0;
+      }
+      if (membrane_w2 > 0.0) dt_elements = std::min(dt_elements, 2.0 / std::sqrt(membrane_w2));
     }
     dt = std::min(dt, dt_elements);
     for (const auto& cv : cavities) {  // the fluid's rank-one stiffness (K / V) g g^T (CV-6)
@@ -559,7 +568,10 @@ ExplicitSolver::ExplicitSolver(const Model& model, ExplicitOptions options)
 }
 ExplicitSolver::~ExplicitSolver() = default;
 
-double ExplicitSolver::stable_dt() const { return impl_->stable_dt(); }
+double ExplicitSolver::stable_dt() const {
+  impl_->membrane_w2 = -1.0;  // the caller's estimate evaluates every term
+  return impl_->stable_dt();
+}
 double ExplicitSolver::added_mass() const { return impl_->added_mass; }
 const std::vector<double>& ExplicitSolver::displacement() const { return impl_->u; }
 const std::vector<double>& ExplicitSolver::velocity() const { return impl_->v; }
@@ -577,6 +589,7 @@ void ExplicitSolver::start_from(const std::vector<double>& u) {
                              " displacements given, the model has " + std::to_string(s.u.size()));
   s.u = u;
   s.update_x();
+  s.membrane_w2 = -1.0;  // the membranes' step of the new state (EX-3)
   std::fill(s.v.begin(), s.v.end(), 0.0);
   for (std::size_t bi = 0; bi < s.disc.bodies.size(); ++bi) {  // each body on the rigid motion
     rigid::RigidBody& b = s.disc.bodies[bi];                   // of its nodes (RB-11)
