@@ -181,6 +181,15 @@ def ischial_peaks(frame):
     return abs(j1 - j0) * p, p0, p1, dip
 
 
+def save_figure(fig, title, figdir, rel, name):
+    """Titles, lays out and writes fig as figdir/name.png; its path relative to the report."""
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figdir, name + ".png"), dpi=90)
+    plt.close(fig)
+    return os.path.join(rel, name + ".png")
+
+
 def tornado(sens, figdir, rel):
     """Change of each key measure for each parameter move, against the base run."""
     base = sens["base"]
@@ -199,12 +208,7 @@ def tornado(sens, figdir, rel):
         ax.grid(axis="x", alpha=0.3)
     axes[0].set_yticks(range(len(names)))
     axes[0].set_yticklabels([sens[n]["what"] for n in names], fontsize=7)
-    fig.suptitle("Sensitivity: change from the base run, %", fontsize=10)
-    fig.tight_layout()
-    path = os.path.join(figdir, "sensitivity.png")
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return os.path.join(rel, "sensitivity.png")
+    return save_figure(fig, "Sensitivity: change from the base run, %", figdir, rel, "sensitivity")
 
 
 def mesh_runs(table):
@@ -249,12 +253,8 @@ def mesh_figure(table, figdir, rel, default_elements=None):
         ax.tick_params(labelsize=7)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6)
-    fig.suptitle("Mesh study: difference from the finest mesh (SPA0)", fontsize=10)
-    fig.tight_layout()
-    path = os.path.join(figdir, "mesh_study.png")
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return os.path.join(rel, "mesh_study.png")
+    return save_figure(fig, "Mesh study: difference from the finest mesh (SPA0)", figdir, rel,
+                       "mesh_study")
 
 
 def sensitivity_table(sens):
