@@ -558,7 +558,7 @@ bool QuasiStaticSolver::Impl::Stepper::newton_from_iterate(Step& st, int k, int&
   // few (the seated body: 1 to 6), the residual at least halved by each round; a round that does
   // not halve it is outside the basin and the attempt ends there, since each iteration costs a
   // pseudo-time step's factorisation (full body, SPA0: a failed tail of 25 iterations took as
-  // long as ten pseudo-time steps; coarse body, SPA0: two failed attempts of 8 iterations, 46 %
+  // long as ten pseudo-time steps; coarse body, SPA0: two failed attempts of 8 iterations, 27 %
   // of the phase; QS-6a)
   const int max_its = std::min(8, s.opt.max_iterations);
   int nflag = 0;
