@@ -115,12 +115,8 @@ def angle_plots(runs, measured, figdir, rel):
         for ax in list(axes.flat)[n:]:
             ax.axis("off")
         axes.flat[0].legend(fontsize=7)
-        fig.suptitle(title + " against the seat pan angle (SP2BA 100 deg)", fontsize=10)
-        fig.tight_layout()
-        path = os.path.join(figdir, name + ".png")
-        fig.savefig(path, dpi=90)
-        plt.close(fig)
-        figs.append((title, os.path.join(rel, name + ".png")))
+        figs.append((title, save_figure(fig, title + " against the seat pan angle (SP2BA 100 deg)",
+                                        figdir, rel, name)))
     return figs
 
 
@@ -227,24 +223,25 @@ def mesh_figure(table, figdir, rel, default_elements=None):
     """Each measure's difference from the finest mesh against the element count (ST-9), with
     the study's criterion (2 N for the forces, 2 % for areas and pressures, 2 points for R) and
     the report's default body's element count."""
+    criterion = 2.0
     runs = mesh_runs(table)
     if len(runs) < 2:
         return None
     n = [r[0] for r in runs]
     fin = runs[-1][1]
-    panels = (("global forces, N (criterion 2 N)", FORCES[:6], False, 2.0),
+    panels = (("global forces, N (criterion 2 N)", FORCES[:6], False),
               ("seat pan pressure, % (criterion 2 %)", ["CA_SP_mm2", "PP_SP_kPa", "MP_SP_kPa"],
-               True, 2.0),
+               True),
               ("backrest pressure, % (criterion 2 %)", ["CA_SB_mm2", "PP_SB_kPa", "MP_SB_kPa"],
-               True, 2.0),
-              ("tissue R, points (criterion 2)", ["ROI20_R_pct", "ROI50_R_pct"], False, 2.0))
+               True),
+              ("tissue R, points (criterion 2)", ["ROI20_R_pct", "ROI50_R_pct"], False))
     fig, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 3.2))
-    for ax, (title, keys, relative, crit) in zip(axes, panels):
+    for ax, (title, keys, relative) in zip(axes, panels):
         for k in keys:
             f = value(fin, k)
             d = [(value(r[1], k) - f) * (100.0 / abs(f) if relative else 1.0) for r in runs]
             ax.plot(n, d, "o-", label=k)
-        ax.axhspan(-crit, crit, color="tab:green", alpha=0.12)
+        ax.axhspan(-criterion, criterion, color="tab:green", alpha=0.12)
         if default_elements:
             ax.axvline(default_elements, color="k", ls=":", lw=1.0, label="default body")
         ax.set_xscale("log")
