@@ -374,6 +374,8 @@ bool report_equilibrium(const study::StudyRun& run, const study::SeatingModel& s
     const std::string sliding = q->contact()->sliding_summary();
     std::printf("  friction at the equilibrium: %s\n",
                 sliding.empty() ? "no contact node at the friction limit" : sliding.c_str());
+    if (!run.equilibrium.note.empty())
+      std::printf("  static equilibrium: %s\n", run.equilibrium.note.c_str());
   } else if (run.equilibrium_ran) {
     // the outputs are the settled state's; the exit status says the method failed
     std::fprintf(stderr,

@@ -42,7 +42,7 @@ seatfe_test(test_generate unit generate/test_seat.cpp generate/test_anthropometr
   generate/test_it_sliding.cpp)
 seatfe_test(test_seat_problems verification generate/test_seat_problems.cpp)
 seatfe_test(test_contact unit contact/test_search.cpp contact/test_penalty_law.cpp
-  contact/test_contact_tangent.cpp contact/test_far_nodes.cpp)
+  contact/test_contact_tangent.cpp contact/test_far_nodes.cpp contact/test_augment_undo.cpp)
 seatfe_test(test_contact_problems verification contact/test_contact_problems.cpp)
 seatfe_test(test_hertz verification contact/test_hertz.cpp)
 seatfe_test(test_rigid unit rigid/test_rigid_body.cpp rigid/test_rigid_fit.cpp)

@@ -169,6 +169,7 @@ struct Pass {
   std::vector<Pair> pair;
   std::vector<Vec3> ft_commit;
   std::vector<double> aug;         // augmented-Lagrangian penetration offsets (CT-11)
+  std::vector<double> aug_before;  // the offsets before the last update (undo_augment)
   std::vector<Vec3> kin_f, kin_n;  // walls by constraint: force and normal, last cycle (CT-12)
   // far nodes (CT-3): node i is more than radius + far_slack[i] from every master segment when
   // it was at far_x[i] and the master surface's nodes were within far_motion[i] of its snapshot
@@ -882,6 +883,7 @@ struct ContactSystem::Impl {
 
   double augment() {
     double worst = 0.0;
+    for (auto& p : passes) p.aug_before = p.aug;
     for (auto& p : passes)
       for (std::size_t i = 0; i < p.nodes.size(); ++i) {
         if (p.wall < 0 && !opt.augment_deformable) break;
@@ -1040,6 +1042,10 @@ void ContactSystem::hold_pairs(bool on) {
   for (auto& p : impl_->passes) std::fill(p.held.begin(), p.held.end(), -1);
 }
 double ContactSystem::augment() { return impl_->augment(); }
+void ContactSystem::undo_augment() {
+  for (auto& p : impl_->passes)
+    if (p.aug_before.size() == p.aug.size()) p.aug = p.aug_before;
+}
 double ContactSystem::wall_work() const { return impl_->wall_work_done; }
 double ContactSystem::typical_stiffness() const {
   double k = 0.0;

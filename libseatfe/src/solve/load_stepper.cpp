@@ -58,6 +58,7 @@ class QuasiStaticSolver::Impl::Stepper {
   bool newton_from_iterate(Step& st, int k, int& newton_next);
   bool regularisation_passes(Step& st);
   bool cut_back(const Step& st);
+  bool drop_round(const Step& st);
   std::string failure_message(const Step& st) const;
   void accept(const Step& st);
   void update_history();
@@ -90,6 +91,7 @@ class QuasiStaticSolver::Impl::Stepper {
   std::string failure_;
   bool repeat_ = false;
   int aug_round_ = 0;
+  double aug_pen_ = 0.0;  // the largest penetration the last round started from (CT-11)
 };
 
 QuasiStaticSolver::Impl::Stepper::Stepper(Impl& problem, Observer* obs)
@@ -232,7 +234,7 @@ RunResult QuasiStaticSolver::Impl::Stepper::run() {
     const Outcome o = solve_step(st);
     if (o == Outcome::Stop) break;
     if (o == Outcome::NotConverged) {
-      if (!cut_back(st)) break;
+      if (drop_round(st) || !cut_back(st)) break;
       continue;
     }
     accept(st);
@@ -657,6 +659,29 @@ bool QuasiStaticSolver::Impl::Stepper::cut_back(const Step& st) {
   return true;
 }
 
+/// An augmented-Lagrangian round that did not converge is dropped (CT-11): the equilibrium is
+/// the converged solve at the same load before it, with the penalty's penetration; the run ends
+/// there with a note instead of a failure. False for any other step.
+bool QuasiStaticSolver::Impl::Stepper::drop_round(const Step& st) {
+  if (!st.was_repeat || aug_round_ == 0 || step_ == 0 || !s.contact) return false;
+  std::ostringstream o;
+  o << "augmented-Lagrangian round " << aug_round_ << " dropped (" << failure_message(st)
+    << "); the equilibrium is the converged solve before it, penetration up to " << aug_pen_
+    << " mm";
+  res_.note = o.str();
+  s.contact->undo_augment();
+  double* u = uf();
+  s.u = s.u_conv;
+  for (int k = 0; k < s.nfree; ++k) u[k] = s.u_conv[s.free_dofs[k]];
+  s.start_bodies(u);
+  s.err.clear();
+  s.eta = 0.0;
+  s.residual(u, R_.data(), false);  // the contact's results at that state
+  aug_round_ = 0;
+  repeat_ = false;
+  return true;
+}
+
 /// The failed step, its time, the element or interface that stopped it, and the node or rigid
 /// part with the largest residual at the failed iterate.
 std::string QuasiStaticSolver::Impl::Stepper::failure_message(const Step& st) const {
@@ -781,7 +806,8 @@ void QuasiStaticSolver::Impl::Stepper::augment() {
   if (!s.contact || s.opt.augmentations <= 0) return;
   const double tol =
       s.opt.gap_tolerance > 0.0 ? s.opt.gap_tolerance : 0.01 * s.contact->length_scale();
-  if (s.contact->augment() > tol && aug_round_ < s.opt.augmentations) {
+  aug_pen_ = s.contact->augment();
+  if (aug_pen_ > tol && aug_round_ < s.opt.augmentations) {
     ++aug_round_;
     repeat_ = true;
   } else {

@@ -152,6 +152,9 @@ class ContactSystem {
   /// offset grows by its penetration, o <- max(0, o + delta), so the next solve carries the
   /// same force at a smaller penetration (CT-11). Returns the largest penetration before it.
   double augment();
+  /// The offsets back to what they were before the last augment() (a round that did not
+  /// converge is dropped, CT-11).
+  void undo_augment();
   /// Work done on the model by the moving rigid walls up to the last commit, N mm (EX-10).
   double wall_work() const;
   /// Mean penalty stiffness of a slave node with its full area, N/mm (a scale, QS-6).

@@ -39,6 +39,7 @@ struct RunResult {
   bool ok = true;
   bool cancelled = false;  ///< stopped because the observer asked (ok is false)
   std::string error;       ///< solver failure message (element, part, time)
+  std::string note;        ///< ok, with a caveat (e.g. an augmented-Lagrangian round dropped)
   double time = 0.0;       ///< final simulation time
   long cycles = 0;
   double dt = 0.0;  ///< last time step
