@@ -2,7 +2,7 @@
 # The sensitivity study of the seated body (study.md ST-11): one configuration (default SPA0)
 # on the coarse body with each candidate parameter moved by a stated amount, every measure of
 # the frame, written to out/sensitivity/SPA<spa>/runs.json for scripts/validation_report.py
-# (its table and tornado chart). About a minute per run on a 2-core machine, 24 runs. A run
+# (its table and tornado chart). About a minute per run on a 2-core machine, 25 runs. A run
 # already done is kept (delete the folder to start again). Usage:
 #   bash scripts/sensitivity.sh [--spa DEG] [--full]   (--full: the default body, not coarse)
 set -euo pipefail
@@ -60,6 +60,7 @@ run back_friction_high "$scn" --calibration "$(calib back_friction_high friction
 run setback_none "$scn" --calibration "$(calib setback_none body lumbar_setback_mm 0)"
 run setback_40 "$scn" --calibration "$(calib setback_40 body lumbar_setback_mm 40)"
 run hips_stiff "$scn" --calibration "$(calib hips_stiff joints hip_k_rot_nmm 60000)"
+run spine_bd6 "$scn" --calibration "$(calib spine_bd6 joints spine_k_rot_nmm 100000)"
 run spine_stiff "$scn" --calibration "$(calib spine_stiff joints spine_k_rot_nmm 300000)"
 run cavity "$scn" --calibration "$(calib cavity body abdominal_cavity true)"
 run girth_low "$scn" --calibration "$(calib girth_low body thigh_girth_scale "$(python3 -c "print(round($girth-0.1,3))")")"
@@ -98,6 +99,7 @@ what = {
     "setback_none": "no lumbar setback (%g mm)" % setback,
     "setback_40": "lumbar setback 40 mm (%g)" % setback,
     "hips_stiff": "hips 60 N m/rad (%g)" % hips,
+    "spine_bd6": "spine 100 N m/rad, BD-6's (%g)" % spine,
     "spine_stiff": "spine 300 N m/rad (%g)" % spine,
     "cavity": "the abdominal cavity (none)",
     "girth_low": "thigh girth scale %.2f (%.2f)" % (girth - 0.1, girth),
