@@ -35,22 +35,32 @@ sed "s/^\[flesh\]/[flesh]\nelform = $elform/" data/calibration/seatfe_calibratio
 for d in $densities; do
   out="$root/d$d"
   if [ ! -f "$out/done" ]; then
+    # a run whose solver fails (exit 3: its outputs are the settled state's) stays in the
+    # table as failed, not compared
     ./build/harness/seatfe run --spa "$spa" "${coarse[@]}" --mesh-density "$d" \
-      --calibration "$cal" --no-vtu --out "$out" > "$out.log" 2>&1
+      --calibration "$cal" --no-vtu --out "$out" > "$out.log" 2>&1 ||
+      echo "mesh_study: density $d failed (see $out.log)" >&2
     touch "$out/done"
   fi
 done
 python3 - "$root" $densities <<'PY'
 import json, re, sys, glob, os
 root, dens = sys.argv[1], sys.argv[2:]
-rows = []
+rows, failed = [], []
 for d in dens:
-    f = glob.glob(os.path.join(root, "d" + d, "*.json"))[0]
-    fr = json.load(open(f))
     log = open(os.path.join(root, "d" + d + ".log")).read()
     m = re.search(r"model: (\d+) elements", log)
     t = re.search(r"solve ([0-9.]+) s", log)
-    rows.append((d, int(m.group(1)) if m else 0, float(t.group(1)) if t else 0.0, fr))
+    f = glob.glob(os.path.join(root, "d" + d, "*.json"))
+    why = re.search(r"solver failure: (.*)", log)
+    if why or not f:  # no equilibrium to compare: the run's own message says why
+        failed.append("density %s (%s elements): %s" % (
+            d, m.group(1) if m else "?", why.group(1) if why else "no frame written"))
+        continue
+    rows.append((d, int(m.group(1)) if m else 0, float(t.group(1)) if t else 0.0,
+                 json.load(open(f[0]))))
+if not rows:
+    sys.exit("mesh_study: no density reached its equilibrium:\n" + "\n".join(failed))
 keys = ["Fx_SB_G", "Fz_SB_G", "Fx_SP_G", "Fz_SP_G", "Fx_FS_G", "Fz_FS_G"]
 mets = ["CA_SP_mm2", "PP_SP_kPa", "MP_SP_kPa", "P_I_pct", "P_II_pct", "P_III_pct", "P_IV_pct",
         "CA_SB_mm2", "PP_SB_kPa", "MP_SB_kPa", "ROI20_R_pct", "ROI50_R_pct"]
@@ -73,6 +83,8 @@ for k in mets:
     out.append("| %s | " % k + " | ".join(cells) + " |")
 text = "\n".join(out) + "\n\n(in brackets: the difference from the finest; points for the shares " \
        "and R, per cent for the rest)\n"
+for line in failed:
+    text += "\nNot compared, the Newton phase failed: %s\n" % line
 open(os.path.join(root, "table.md"), "w").write(text)
 print(text)
 PY

@@ -208,13 +208,15 @@ def tornado(sens, figdir, rel):
 
 
 def mesh_runs(table):
-    """The mesh study's runs beside its table.md: [(elements, frame)] by element count."""
+    """The mesh study's runs beside its table.md: [(elements, frame)] by element count, those
+    whose solver failed (their frame the settled state's) left out as the table leaves them."""
     root = os.path.dirname(table)
     runs = []
     for log_path in glob.glob(os.path.join(root, "d*.log")):
         frames = glob.glob(os.path.join(log_path[:-4], "*.json"))
-        n = log_figure(open(log_path).read(), r"model: (\d+) elements", int)
-        if frames and n:
+        log = open(log_path).read()
+        n = log_figure(log, r"model: (\d+) elements", int)
+        if frames and n and "solver failure" not in log:
             runs.append((n, json.load(open(frames[0]))))
     return sorted(runs, key=lambda r: r[0])
 

@@ -38,7 +38,7 @@ measure::Frame settle(const std::string& name) {
   EXPECT_TRUE(run.equilibrium.ok) << run.equilibrium.error;
   EXPECT_GT(run.newton_iterations(), 0) << "the Newton phase ran";
   // the calibration's foot support rule moved the support up to the lower legs (ST-10; the
-  // coarse body: 9.3 mm at SPA0, 22.5 mm at SPA10) and left the feet carrying their weight
+  // coarse body: 13.1 mm at SPA0, 27.0 mm at SPA10) and left the feet carrying their weight
   EXPECT_GT(run.foot_support_raise_mm, 1.0) << name;
   EXPECT_NEAR(run.foot_support_settle_n, run.foot_support_target_n,
               0.25 * run.foot_support_target_n)
@@ -85,7 +85,7 @@ TEST(SeatingValidation, CoarseBodyOnSpa0AndSpa10AgainstTheMeasurements) {
   EXPECT_LT(f10, f0);
   // Regression guards on every compared measure, against the measurements of SPA0 and SPA10:
   // the mean |D| of the global forces within a few newtons of the reference model's own (22.3
-  // N horizontal, 15.5 N vertical; the coarse body: 2.9 / 4.2 N at SPA0, 9.0 / 7.6 N at SPA10),
+  // N horizontal, 15.5 N vertical; the coarse body: 7.7 / 3.8 N at SPA0, 7.6 / 7.4 N at SPA10),
   // the seat pan's pressure metrics and shares, and the backrest's area, each with a margin
   // over what the coarse body gives (in the comments) that a regression would use up.
   auto d = [](const measure::Frame& f, const measure::Frame& e, const char* k) {
@@ -102,20 +102,20 @@ TEST(SeatingValidation, CoarseBodyOnSpa0AndSpa10AgainstTheMeasurements) {
                       std::abs(F.fs.g.fz - E.fs.g.fz)) /
                      3.0;
     std::printf("%s: mean |D| %.1f N horizontal, %.1f N vertical\n", name.c_str(), h, v);
-    EXPECT_LT(h, 12.0) << name;
-    EXPECT_LT(v, 11.0) << name;
+    EXPECT_LT(h, 10.0) << name;
+    EXPECT_LT(v, 10.0) << name;
     auto rel = [&](const char* k) { return d(f, e, k) / *e.get(k); };
-    EXPECT_LT(std::abs(rel("CA_SP_mm2")), 0.07) << name;  // -3.5 %, -4.6 %
-    EXPECT_LT(std::abs(rel("PP_SP_kPa")), 0.24) << name;  // -5.8 %, -20.4 %
-    EXPECT_LT(std::abs(rel("MP_SP_kPa")), 0.07) << name;  // +3.3 %, +4.7 %
-    EXPECT_LT(std::abs(rel("CA_SB_mm2")), 0.35) << name;  // -30.7 %, -16.0 %
+    EXPECT_LT(std::abs(rel("CA_SP_mm2")), 0.04) << name;  // +0.9 %, -0.7 %
+    EXPECT_LT(std::abs(rel("PP_SP_kPa")), 0.24) << name;  // -10.9 %, -21.7 %
+    EXPECT_LT(std::abs(rel("MP_SP_kPa")), 0.05) << name;  // -2.1 %, +0.7 %
+    EXPECT_LT(std::abs(rel("CA_SB_mm2")), 0.30) << name;  // -21.3 %, -25.1 %
     for (const char* k : {"P_I_pct", "P_II_pct", "P_III_pct", "P_IV_pct"})
-      EXPECT_LT(std::abs(d(f, e, k)), 7.5) << name << " " << k;  // at most 5.1 points
+      EXPECT_LT(std::abs(d(f, e, k)), 8.0) << name << " " << k;  // at most 7.1 points
   }
   // from SPA0 to SPA10 these change the way they were measured: the backrest takes more of
   // the body (Fx_SB, Fz_SB more negative, its contact area larger) and the seat pan less of
   // its weight with more shear (Fx_SP up, Fz_SP less negative). The foot support's changes go
-  // the wrong way (Fx_FS_G -1.1 N against +2.2, Fz_FS_G +6.0 against -7.5 measured), so only
+  // the wrong way (Fx_FS_G -1.3 N against +2.2, Fz_FS_G +6.4 against -7.5 measured), so only
   // their size is checked below
   const auto& a = *frames().at("SPA0").forces;
   const auto& b = *frames().at("SPA10").forces;
@@ -126,14 +126,14 @@ TEST(SeatingValidation, CoarseBodyOnSpa0AndSpa10AgainstTheMeasurements) {
     double sim, exp, bound;
   };
   // each change against the measured one (the coarse body's miss in the comment): within the
-  // 15 N the model is meant to meet where it does, with a margin where it does not yet
+  // 15 N the model is meant to meet, tighter where it does better, so that a regression shows
   const Change changes[] = {
-      {"Fx_SB_G", b.sb.g.fx - a.sb.g.fx, eb.sb.g.fx - ea.sb.g.fx, 17.0},  // 14.1 N
-      {"Fz_SB_G", b.sb.g.fz - a.sb.g.fz, eb.sb.g.fz - ea.sb.g.fz, 19.0},  // 17.0 N
-      {"Fx_SP_G", b.sp.g.fx - a.sp.g.fx, eb.sp.g.fx - ea.sp.g.fx, 15.0},  // 13.2 N
-      {"Fz_SP_G", b.sp.g.fz - a.sp.g.fz, eb.sp.g.fz - ea.sp.g.fz, 15.0},  // 2.3 N
-      {"Fx_FS_G", b.fs.g.fx - a.fs.g.fx, eb.fs.g.fx - ea.fs.g.fx, 15.0},  // 3.3 N
-      {"Fz_FS_G", b.fs.g.fz - a.fs.g.fz, eb.fs.g.fz - ea.fs.g.fz, 15.0},  // 13.6 N
+      {"Fx_SB_G", b.sb.g.fx - a.sb.g.fx, eb.sb.g.fx - ea.sb.g.fx, 6.0},   // 1.8 N
+      {"Fz_SB_G", b.sb.g.fz - a.sb.g.fz, eb.sb.g.fz - ea.sb.g.fz, 14.0},  // 10.4 N
+      {"Fx_SP_G", b.sp.g.fx - a.sp.g.fx, eb.sp.g.fx - ea.sp.g.fx, 6.0},   // 1.3 N
+      {"Fz_SP_G", b.sp.g.fz - a.sp.g.fz, eb.sp.g.fz - ea.sp.g.fz, 13.0},  // 9.2 N
+      {"Fx_FS_G", b.fs.g.fx - a.fs.g.fx, eb.fs.g.fx - ea.fs.g.fx, 7.0},   // 3.5 N
+      {"Fz_FS_G", b.fs.g.fz - a.fs.g.fz, eb.fs.g.fz - ea.fs.g.fz, 15.0},  // 13.9 N
   };
   for (const Change& c : changes) {
     std::printf("%s SPA0 -> SPA10: %+.1f N (measured %+.1f)\n", c.name, c.sim, c.exp);
