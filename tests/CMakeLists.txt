@@ -48,7 +48,7 @@ seatfe_test(test_hertz verification contact/test_hertz.cpp)
 seatfe_test(test_rigid unit rigid/test_rigid_body.cpp rigid/test_rigid_fit.cpp)
 seatfe_test(test_rigid_explicit verification rigid/test_rigid_explicit.cpp rigid/test_joints.cpp)
 seatfe_test(test_explicit verification solve/test_explicit.cpp solve/test_foam_dead_load.cpp
-  solve/test_mass_scaling.cpp)
+  solve/test_mass_scaling.cpp solve/test_run_profile.cpp)
 seatfe_test(test_seating_validation validation study/test_seating_validation.cpp)
 seatfe_test(test_study unit study/test_case_setup.cpp study/test_foot_support_rule.cpp
   study/test_sweep.cpp study/test_warm_start.cpp study/test_scenario.cpp)

@@ -12,23 +12,31 @@ using namespace seatfe;
 
 namespace {
 
-/// A block resting on another under 10 g, the lower one's base fixed.
+/// A block pressed on another of the same footprint by a uniform 0.01 MPa on its top (1 N; a
+/// quarter of the flat punch of tests/contact, symmetry planes at x = 0 and y = 0), the lower
+/// one's base on rollers, the contact frictionless.
 Model stacked_blocks() {
   BoxSpec lo;
-  lo.size = Vec3(12, 12, 4);
+  lo.origin = Vec3(0, 0, -5);
+  lo.size = Vec3(10, 10, 5);
   lo.divisions = {4, 4, 2};
   BoxSpec up;
-  up.origin = Vec3(2, 2, 4.01);
-  up.size = Vec3(8, 8, 4);
-  up.divisions = {3, 3, 2};
+  up.size = Vec3(10, 10, 5);
+  up.divisions = {4, 4, 2};
   Model m = test::two_blocks_in_contact(lo, up);
-  std::vector<int> base;
-  for (std::size_t i = 0; i < m.num_nodes(); ++i)
-    if (m.coords[i].z() == 0.0) base.push_back(static_cast<int>(i));
-  test::add_set(m, 1, base);
-  m.spcs.push_back({1, base, {true, true, true}});
-  test::add_constant_curve(m, 1, 1.0, 1);
-  m.body_loads.push_back({2, 1, -98100.0});
+  const double h = 2.5, p = 0.01;
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    const Vec3& X = m.coords[i];
+    const int n = static_cast<int>(i);
+    if (X.x() == 0.0) m.spcs.push_back({0, {n}, {true, false, false}});
+    if (X.y() == 0.0) m.spcs.push_back({0, {n}, {false, true, false}});
+    if (X.z() == -5.0) m.spcs.push_back({0, {n}, {false, false, true}});
+    if (X.z() == 5.0) {  // consistent nodal forces of the pressure: (1/2, 1, 1, 1, 1/2)^2 h^2 p
+      const double wx = X.x() == 0.0 || X.x() == 10.0 ? 0.5 : 1.0;
+      const double wy = X.y() == 0.0 || X.y() == 10.0 ? 0.5 : 1.0;
+      m.nodal_loads.push_back({0, {n}, 3, 0, -p * wx * wy * h * h});
+    }
+  }
   return m;
 }
 

@@ -1,6 +1,7 @@
 #include "seatfe/contact/contact_system.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -16,6 +17,10 @@ namespace seatfe::contact {
 namespace {
 
 Vec3 node_x(const double* x, int n) { return Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]); }
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 /// Geometry of a rigid wall at point p (CT-7): signed gap g along the outward normal n and the
 /// wall point c. False when p is beyond the edges of a finite wall.
@@ -215,6 +220,7 @@ struct ContactSystem::Impl {
   std::vector<Vec3> kin_off_prev;        // walls' offsets at the last constrain_walls
   std::vector<InterfaceResult> kin_res;  // per result, from the last constrain_walls
   double max_w2 = 0.0;
+  ContactSystem::Costs cost;  // wall seconds of the search updates and the assembly
   std::vector<char> w2_skip;  // per model node: left out of max_w2 (rigid-body nodes)
   /// The springs' frequency bound: the largest Gershgorin row sum over the nodal mass, nodes
   /// without mass and the caller's (w2_skip) left out (CT-4).
@@ -615,7 +621,9 @@ struct ContactSystem::Impl {
       InterfaceResult& res = results[p.result];
       res.searched_nodes += searched;
       res.near_nodes += near;
+      const auto t0 = std::chrono::steady_clock::now();
       assemble(p, v, f, K, K_rest);  // serial: deterministic
+      cost.assembly_s += seconds_since(t0);
     }
     if (kinematic) add_kinematic_results();
     max_w2 = spring_w2();
@@ -624,8 +632,10 @@ struct ContactSystem::Impl {
   /// The searches and snapshots at x, the master surfaces' node normals (CT-2a), the results
   /// and the spring rows of the last evaluation cleared.
   void prepare(const double* x) {
+    const auto t0 = std::chrono::steady_clock::now();
     for (auto& s : search)
       if (s) s->update(x);
+    cost.refit_s += seconds_since(t0);
     update_snapshots(x);
     if (opt.smooth_normals) {
       master_vn.resize(surfaces.size());
@@ -1079,6 +1089,8 @@ void ContactSystem::exclude_from_frequency(std::vector<char> nodes) {
   impl_->max_w2 = impl_->spring_w2();
 }
 const std::vector<InterfaceResult>& ContactSystem::results() const { return impl_->results; }
+
+ContactSystem::Costs ContactSystem::costs() const { return impl_->cost; }
 const std::vector<InitialPenetration>& ContactSystem::initial_penetrations() const {
   return impl_->initial;
 }

@@ -672,6 +672,11 @@ class ExplicitSolver::Impl::Run {
   void reactions(std::vector<double>& R) const;
   void accelerations();
   void collect_reactions();
+  /// The internal forces at the current state, their wall time in the profile.
+  bool timed_internal_forces(const std::vector<double>& v, bool with_history) {
+    detail::ScopedTimer timer(res_.profile.elements_s);
+    return s.internal_forces(v, with_history, err_);
+  }
 
   ExplicitSolver& solver_;
   ExplicitSolver::Impl& s;
@@ -688,6 +693,7 @@ class ExplicitSolver::Impl::Run {
   std::vector<char> pm_alive_;
   Energies E_;
   double ke0_ = 0.0;
+  contact::ContactSystem::Costs contact0_;  // the contact system's costs before this run
   double last_progress_ = -1e9;
   std::string err_;
 };
@@ -714,6 +720,7 @@ ExplicitSolver::Impl::Run::Run(ExplicitSolver& solver, ExplicitSolver::Impl& imp
   for (const auto& l : m.body_loads) fext_const_ = fext_const_ && l.curve_id == 0;
   for (const auto& l : m.nodal_loads) fext_const_ = fext_const_ && l.curve_id == 0;
   for (std::size_t d = 0; d < ndof_; ++d) ke0_ += 0.5 * s.mass[d / 3] * s.v[d] * s.v[d];
+  if (s.contact) contact0_ = s.contact->costs();
 }
 
 /// Reactions at constrained dofs: R = f_int - f_ext + m a (explicit.md, EX-7).
@@ -753,6 +760,12 @@ RunResult ExplicitSolver::Impl::Run::run() {
   }
   res_.wall_s = wall();
   res_.contact_wall_s = s.contact_wall_s;
+  res_.profile.contact_s = s.contact_wall_s;
+  if (s.contact) {
+    const contact::ContactSystem::Costs c1 = s.contact->costs();
+    res_.profile.contact_refit_s = c1.refit_s - contact0_.refit_s;
+    res_.profile.contact_assembly_s = c1.assembly_s - contact0_.assembly_s;
+  }
   return res_;
 }
 
@@ -781,7 +794,7 @@ bool ExplicitSolver::Impl::Run::start(Phase& p) {
   p.e_scale = std::max(ke0_, 1e-300);
   s.external_forces(0.0, p.dr);
   s.update_x();
-  if (!s.internal_forces(s.v, false, err_)) return false;
+  if (!timed_internal_forces(s.v, false)) return false;
   s.contact_forces(0.0, p.dt);
   accelerations();
   reactions(react_);
@@ -794,6 +807,7 @@ bool ExplicitSolver::Impl::Run::start(Phase& p) {
 /// scaling during the run (EX-12) at most every 100 cycles, the pass costing about one element
 /// force evaluation.
 double ExplicitSolver::Impl::Run::new_dt(Phase& p) {
+  detail::ScopedTimer timer(res_.profile.step_s);
   double stable = s.stable_dt();
   if (c.dt2ms < 0.0 && stable < 0.98 * -c.dt2ms && p.cyc - p.last_rescale >= 100) {
     s.rescale_masses(-c.dt2ms);
@@ -976,7 +990,7 @@ bool ExplicitSolver::Impl::Run::forces(Phase& p, const Step& st) {
     fext_old_.swap(s.fext);
     s.external_forces(st.tn, p.dr);
   }
-  if (!s.internal_forces(v_new_, true, err_)) {
+  if (!timed_internal_forces(v_new_, true)) {
     s.u.swap(s.u_prev);  // keep the last good state (v is still v^{n-1/2})
     s.fint.swap(fint_old_);
     s.update_x();
@@ -1026,8 +1040,12 @@ void ExplicitSolver::Impl::Run::works(Phase& p, const Step& st) {
 
 /// Curves set by feedback (EX-13), the next step, progress and output states.
 void ExplicitSolver::Impl::Run::report(Phase& p) {
-  for (const auto& [id, value] : s.feedback) s.fed[id] = value(p.t, solver_);
+  {
+    detail::ScopedTimer timer(res_.profile.report_s);
+    for (const auto& [id, value] : s.feedback) s.fed[id] = value(p.t, solver_);
+  }
   if (p.cyc % std::max(1, s.opt.dt_update_cycles) == 0) p.dt = new_dt(p);
+  detail::ScopedTimer timer(res_.profile.report_s);
   if (obs_ && wall() - last_progress_ >= s.opt.progress_interval_s) {
     last_progress_ = wall();
     obs_->progress(Progress{p.name, p.t, p.dr ? c.dr_end_time : p.t_end, p.cyc, p.dt, E_, p.ratio});

@@ -92,7 +92,26 @@ class QuasiStaticSolver::Impl::Stepper {
   bool repeat_ = false;
   int aug_round_ = 0;
   double aug_pen_ = 0.0;  // the largest penetration the last round started from (CT-11)
+  RunProfile profile0_;   // the problem's costs before this run
 };
+
+namespace {
+/// The Newton costs between two of the problem's profiles.
+RunProfile since(const RunProfile& a, const RunProfile& b) {
+  RunProfile r;
+  r.residuals = b.residuals - a.residuals;
+  r.tangents = b.tangents - a.tangents;
+  r.residual_s = b.residual_s - a.residual_s;
+  r.tangent_s = b.tangent_s - a.tangent_s;
+  r.tangent_map_s = b.tangent_map_s - a.tangent_map_s;
+  r.newton_contact_s = b.newton_contact_s - a.newton_contact_s;
+  r.factorisations = b.factorisations - a.factorisations;
+  r.factor_s = b.factor_s - a.factor_s;
+  r.solves = b.solves - a.solves;
+  r.solve_s = b.solve_s - a.solve_s;
+  return r;
+}
+}  // namespace
 
 QuasiStaticSolver::Impl::Stepper::Stepper(Impl& problem, Observer* obs)
     : s(problem),
@@ -115,6 +134,7 @@ QuasiStaticSolver::Impl::Stepper::Stepper(Impl& problem, Observer* obs)
   configure();
   s.u_conv = s.u;
   s.t_conv = s.t_start;
+  profile0_ = s.profile();
   // an augmented-Lagrangian round: the same load again (CT-11); from a given state at the end
   // of the load path, one step at that load (QS-9)
   repeat_ = s.t_start >= s.t_end * (1 - 1e-12);
@@ -835,6 +855,7 @@ RunResult QuasiStaticSolver::Impl::Stepper::finish() {
   if (s.contact) res_.contacts = s.contact->results();
   if (s.log.on(LogLevel::Stats)) s.print_costs();
   res_.wall_s = wall();
+  res_.profile = since(profile0_, s.profile());
   return res_;
 }
 

@@ -486,6 +486,22 @@ struct QuasiStaticSolver::Impl {
         t_res / std::max(1L, n_res), n_asm, t_asm / std::max(1L, n_asm), t_con, t_ktot);
   }
 
+  /// The Newton part of RunProfile: the counts and times so far (QS-10).
+  RunProfile profile() const {
+    RunProfile r;
+    r.residuals = n_res;
+    r.tangents = n_asm;
+    r.residual_s = t_res;
+    r.tangent_s = t_asm;
+    r.tangent_map_s = t_ktot;
+    r.newton_contact_s = t_con;
+    r.factorisations = prec.n_factor;
+    r.factor_s = prec.t_factor;
+    r.solves = prec.n_solve;
+    r.solve_s = prec.t_solve;
+    return r;
+  }
+
   /// R = f_int - f_ext (+ eta M (u - u_reg)) on the free equations (QS-2).
   long n_asm = 0, n_res = 0;
   /// The residual KINSOL's last func() call computed, with its point, for the evaluation the

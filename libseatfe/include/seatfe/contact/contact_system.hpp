@@ -101,6 +101,15 @@ class ContactSystem {
   ContactSystem& operator=(const ContactSystem&) = delete;
 
   bool empty() const;
+
+  /// Wall seconds spent since construction in two parts of evaluate(), for the benchmarks:
+  /// updating the search structures to the coordinates, and adding the pairs' forces and
+  /// stiffness to the caller's arrays (serial, CT-3).
+  struct Costs {
+    double refit_s = 0.0;
+    double assembly_s = 0.0;
+  };
+  Costs costs() const;
   /// The friction forces of `other` (a contact system of the same model, e.g. an explicit
   /// solver's) as this one's committed ones, so a quasi-static solve started from that state
   /// keeps the tangential loads it carried (QS-9). Call after commit(). Throws InputError when

@@ -35,6 +35,29 @@ struct SetReaction {
   Vec3 force = Vec3::Zero();
 };
 
+/// Where a run's wall time went, for the benchmarks (bench/study_cost.cpp; explicit.md EX-14,
+/// quasi_static.md QS-10): seconds and counts, each the run's total.
+struct RunProfile {
+  // the explicit solver's cycles
+  double elements_s = 0.0;       ///< internal forces: element blocks, membranes, bodies and joints
+  double contact_s = 0.0;        ///< contact and rigid walls (RunResult::contact_wall_s)
+  double contact_refit_s = 0.0;  ///< of contact_s: the search structures' updates
+  double contact_assembly_s = 0.0;  ///< of contact_s: the pairs' forces into the vector (serial)
+  double step_s = 0.0;              ///< stable-step estimates and mass scaling (EX-12)
+  double report_s = 0.0;  ///< the feedback curves (EX-13) and the observer's progress and output
+  // the quasi-static solver's Newton iterations
+  long residuals = 0;             ///< residual evaluations (line-search trials included)
+  long tangents = 0;              ///< of them, those that assembled the tangent
+  double residual_s = 0.0;        ///< all residual evaluations, their tangents and contact included
+  double tangent_s = 0.0;         ///< of residual_s: the element tangents
+  double tangent_map_s = 0.0;     ///< of residual_s: the tangent's map onto the equations
+  double newton_contact_s = 0.0;  ///< of residual_s: contact forces and stiffness
+  long factorisations = 0;
+  double factor_s = 0.0;  ///< numeric factorisations with their symbolic analyses
+  long solves = 0;        ///< preconditioner solves (one or more per Newton step)
+  double solve_s = 0.0;
+};
+
 struct RunResult {
   bool ok = true;
   bool cancelled = false;  ///< stopped because the observer asked (ok is false)
@@ -50,6 +73,7 @@ struct RunResult {
   long dr_cycles = 0;
   double wall_s = 0.0;
   double contact_wall_s = 0.0;  ///< of wall_s: contact search and forces (rigid walls included)
+  RunProfile profile;           ///< of wall_s: the phases' shares
 };
 
 class ExplicitSolver {
