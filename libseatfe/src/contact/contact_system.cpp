@@ -1,12 +1,12 @@
 #include "seatfe/contact/contact_system.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "../core/scoped_timer.hpp"
 #include "penalty_law.hpp"
 #include "seatfe/contact/closest_point_search.hpp"
 #include "seatfe/core/error.hpp"
@@ -17,10 +17,6 @@ namespace seatfe::contact {
 namespace {
 
 Vec3 node_x(const double* x, int n) { return Vec3(x[3 * n], x[3 * n + 1], x[3 * n + 2]); }
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Geometry of a rigid wall at point p (CT-7): signed gap g along the outward normal n and the
 /// wall point c. False when p is beyond the edges of a finite wall.
@@ -621,9 +617,8 @@ struct ContactSystem::Impl {
       InterfaceResult& res = results[p.result];
       res.searched_nodes += searched;
       res.near_nodes += near;
-      const auto t0 = std::chrono::steady_clock::now();
+      seatfe::detail::ScopedTimer timer(cost.assembly_s);
       assemble(p, v, f, K, K_rest);  // serial: deterministic
-      cost.assembly_s += seconds_since(t0);
     }
     if (kinematic) add_kinematic_results();
     max_w2 = spring_w2();
@@ -632,10 +627,11 @@ struct ContactSystem::Impl {
   /// The searches and snapshots at x, the master surfaces' node normals (CT-2a), the results
   /// and the spring rows of the last evaluation cleared.
   void prepare(const double* x) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (auto& s : search)
-      if (s) s->update(x);
-    cost.refit_s += seconds_since(t0);
+    {
+      seatfe::detail::ScopedTimer timer(cost.refit_s);
+      for (auto& s : search)
+        if (s) s->update(x);
+    }
     update_snapshots(x);
     if (opt.smooth_normals) {
       master_vn.resize(surfaces.size());

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "../core/scoped_timer.hpp"
 #include "seatfe/element/membrane.hpp"
 #include "seatfe/element/nodal_pressure.hpp"
 #include "seatfe/element/solid_block.hpp"
@@ -66,14 +67,6 @@ struct FirstInversion {
 /// (explicit.md, EX-7).
 std::vector<SetReaction> set_reactions(const Model& model, const std::vector<double>& react);
 
-/// Accumulates wall time into `acc` while alive (for the solver statistics).
-struct ScopedTimer {
-  explicit ScopedTimer(double& a) : acc(a), t0(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
-  double& acc;
-  std::chrono::steady_clock::time_point t0;
-};
+using seatfe::detail::ScopedTimer;  // the solver statistics' timer (core/scoped_timer.hpp)
 
 }  // namespace seatfe::solve::detail

@@ -59,6 +59,7 @@ class QuasiStaticSolver::Impl::Stepper {
   bool regularisation_passes(Step& st);
   bool cut_back(const Step& st);
   bool drop_round(const Step& st);
+  double* back_to_converged();
   std::string failure_message(const Step& st) const;
   void accept(const Step& st);
   void update_history();
@@ -316,10 +317,7 @@ void QuasiStaticSolver::Impl::Stepper::start_step(Step& st) {
   st.dts = repeat_ ? 0.0 : dt_;  // this step's increment
   st.tn = s.t_conv + st.dts;
   s.external_forces(st.tn);
-  double* u = uf();
-  s.u = s.u_conv;
-  for (int k = 0; k < s.nfree; ++k) u[k] = s.u_conv[s.free_dofs[k]];
-  s.start_bodies(u);
+  double* u = back_to_converged();
   s.uf_step.assign(u, u + s.neq);
   // each slave node keeps its master facet through the step unless it leaves it (CT-2b)
   if (s.contact) s.contact->hold_pairs(s.opt.hold_contact_pairs);
@@ -679,6 +677,15 @@ bool QuasiStaticSolver::Impl::Stepper::cut_back(const Step& st) {
   return true;
 }
 
+/// Every dof and the rigid bodies at the last converged state; the free unknowns, set to it.
+double* QuasiStaticSolver::Impl::Stepper::back_to_converged() {
+  double* u = uf();
+  s.u = s.u_conv;
+  for (int k = 0; k < s.nfree; ++k) u[k] = s.u_conv[s.free_dofs[k]];
+  s.start_bodies(u);
+  return u;
+}
+
 /// An augmented-Lagrangian round that did not converge is dropped (CT-11): the equilibrium is
 /// the converged solve at the same load before it, with the penalty's penetration; the run ends
 /// there with a note instead of a failure. False for any other step.
@@ -690,10 +697,7 @@ bool QuasiStaticSolver::Impl::Stepper::drop_round(const Step& st) {
     << " mm";
   res_.note = o.str();
   s.contact->undo_augment();
-  double* u = uf();
-  s.u = s.u_conv;
-  for (int k = 0; k < s.nfree; ++k) u[k] = s.u_conv[s.free_dofs[k]];
-  s.start_bodies(u);
+  double* u = back_to_converged();
   s.err.clear();
   s.eta = 0.0;
   s.residual(u, R_.data(), false);  // the contact's results at that state
